@@ -1,0 +1,5 @@
+"""``python -m gisynth`` runs the command-line interface."""
+
+from gisynth.cli import main
+
+main()

@@ -1,0 +1,9 @@
+"""Command-line interface: ``gisynth COMMAND``; each command is a thin layer over ``gisynth.pipeline``."""
+
+from gisynth.cli import solve as _solve  # noqa: F401  (registers the command)
+from gisynth.cli.app import app
+
+
+def main() -> None:
+    """Entry point of the ``gisynth`` console script."""
+    app()

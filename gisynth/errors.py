@@ -1,0 +1,82 @@
+"""Error types: every failure a user can cause is a ``GisynthError`` that knows where it happened.
+
+The CLI prints ``str(error)`` on one line and exits with ``error.exit_code``; anything that is not
+a ``GisynthError`` is a bug and keeps its traceback.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class Location:
+    """Where in a spec something is: file, 1-based line and column, and the dotted spec path."""
+
+    file: Path | None = None
+    line: int | None = None
+    column: int | None = None
+    path: str | None = None
+
+    def __str__(self) -> str:
+        parts: list[str] = []
+        if self.file is not None:
+            where = str(self.file)
+            if self.line is not None:
+                where += f":{self.line}"
+                if self.column is not None:
+                    where += f":{self.column}"
+            parts.append(where)
+        if self.path:
+            parts.append(self.path)
+        return ": ".join(parts)
+
+
+class GisynthError(ValueError):
+    """Base of all user-facing errors; ``exit_code`` 2 means bad input."""
+
+    exit_code = 2
+
+    def __init__(self, message: str, location: Location | None = None, hint: str | None = None):
+        self.message = message
+        self.location = location or Location()
+        self.hint = hint
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        where = str(self.location)
+        text = f"{where}: {self.message}" if where else self.message
+        return f"{text} ({self.hint})" if self.hint else text
+
+
+class SpecError(GisynthError):
+    """A spec (or another input file) cannot be read or is not a valid gisynth spec."""
+
+
+class CompileError(GisynthError):
+    """The spec is valid but its game cannot be built (too large, nondeterministic, ...)."""
+
+
+class SolveError(GisynthError):
+    """A question to the solver that has no answer (unknown initial state, no winning play)."""
+
+
+class LearnError(GisynthError):
+    """A learning session cannot run as asked (bad model file, spec without adversary class)."""
+
+
+def did_you_mean(word: str, choices: Iterable[str], limit: int = 8) -> str:
+    """Return a hint naming the closest choices, or the first few known ones.
+
+    >>> did_you_mean("q9", ["q1", "q2", "x"])
+    "did you mean 'q1', 'q2'?"
+    """
+    choices = [str(c) for c in choices]
+    close = difflib.get_close_matches(str(word), choices, n=3, cutoff=0.5)
+    if close:
+        return "did you mean " + ", ".join(repr(c) for c in close) + "?"
+    shown = ", ".join(choices[:limit]) + (", ..." if len(choices) > limit else "")
+    return f"known: {shown}"
