@@ -1,0 +1,84 @@
+"""Deterministic semiautomata <Q, Sigma, T> as integer tables, built from a player's spec.
+
+Stage: ``PlayerSpec`` -> ``Semiautomaton``. Determinism is checked here: two transitions from
+the same state on the same action to different states are an error at the second one's line.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from gisynth.errors import SpecError
+from gisynth.spec.expand import blocked_resources, expand_transitions, player_actions
+from gisynth.spec.models import PlayerSpec
+from gisynth.spec.source import SourceMap
+
+
+def _frozen(array: np.ndarray) -> np.ndarray:
+    array.setflags(write=False)
+    return array
+
+
+@dataclass(frozen=True, eq=False)
+class Semiautomaton:
+    """States and actions are indices into the name tables; ``next[q, a] == -1`` means undefined.
+
+    ``uses[(q, a)]`` and ``blocks[q]`` are the resources of the attribute form of the interaction.
+    ``silent`` is the index of the silent action (a self-loop at every state) or ``None``.
+    """
+
+    states: tuple[str, ...]
+    actions: tuple[str, ...]
+    next: np.ndarray
+    initial: np.ndarray
+    silent: int | None
+    uses: dict[tuple[int, int], frozenset[str]]
+    blocks: tuple[frozenset[str], ...]
+
+    @property
+    def n_states(self) -> int:
+        return len(self.states)
+
+    @property
+    def n_transitions(self) -> int:
+        return int((self.next >= 0).sum())
+
+    def enabled(self, q: int) -> list[int]:
+        """Gamma(q): the actions defined at state ``q``."""
+        return [a for a in range(len(self.actions)) if self.next[q, a] >= 0]
+
+
+def build_semiautomaton(player: PlayerSpec, section: str, source: SourceMap) -> Semiautomaton:
+    """Build the integer tables of ``player`` (``section`` is ``agent`` or ``environment``)."""
+    states = tuple(player.states)
+    index = {q: i for i, q in enumerate(states)}
+    actions = tuple(player_actions(player, section))
+    action_index = {a: i for i, a in enumerate(actions)}
+    table = np.full((len(states), len(actions)), -1, dtype=np.int32)
+    uses: dict[tuple[int, int], frozenset[str]] = {}
+    origin: dict[tuple[int, int], tuple] = {}
+    for t in expand_transitions(player, section):
+        q, a, r = index[t.source], action_index[t.action], index[t.target]
+        if table[q, a] >= 0:
+            previous = source.locate(origin[(q, a)])
+            if table[q, a] == r:
+                message = f"duplicate transition {t.source} --{t.action}--> {t.target}"
+            else:
+                message = (f"nondeterministic: {t.source} --{t.action}--> goes to both "
+                           f"{states[table[q, a]]!r} and {t.target!r}")
+            raise SpecError(message, source.locate(t.loc), f"first defined at {previous}")
+        table[q, a] = r
+        origin[(q, a)] = t.loc
+        if t.uses:
+            uses[(q, a)] = frozenset(t.uses)
+    silent = None
+    if player.silent is not None:
+        silent = action_index[player.silent]
+        table[:, silent] = np.arange(len(states), dtype=np.int32)
+    initial = (np.arange(len(states)) if player.initial == "all"
+               else np.array([index[q] for q in player.initial]))
+    held = blocked_resources(player)
+    blocks = tuple(held.get(q, frozenset()) for q in states)
+    return Semiautomaton(states, actions, _frozen(table), _frozen(initial.astype(np.int32)), silent, uses, blocks)

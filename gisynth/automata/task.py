@@ -1,0 +1,142 @@
+"""Task automata A_s = <Q_s, Sigma, T_s, I_s, F_s> as integer tables, written out or built.
+
+Stage: ``TaskSpec`` + the agent's semiautomaton -> ``TaskAutomaton``. A task reads either the
+players' actions (Sigma1 ∪ Sigma2) or the agent states entered; the builders read states, so
+"visit room 3" does not depend on how the move into room 3 is named. ``initial[q1, qs]`` says
+task state qs may start with agent initial state q1 (the paper's I_s depends on the agent).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from gisynth.automata.semiautomaton import Semiautomaton
+from gisynth.errors import SpecError
+from gisynth.spec.models import Spec
+
+MAX_VISIT_ALL = 20
+
+
+@dataclass(frozen=True, eq=False)
+class TaskAutomaton:
+    """``next[qs, symbol] == -1`` rejects; symbols index ``symbols`` (actions or agent states)."""
+
+    states: tuple[str, ...]
+    symbols: tuple[str, ...]
+    reads: str
+    next: np.ndarray
+    initial: np.ndarray
+    final: np.ndarray
+
+    @property
+    def n_states(self) -> int:
+        return len(self.states)
+
+
+def _join(names: list[str]) -> str:
+    """Name a set or sequence of states compactly, as the paper does ('124')."""
+    sep = "" if all(len(n) == 1 for n in names) else ","
+    return sep.join(names) if names else "∅"
+
+
+def _frozen(*arrays: np.ndarray) -> None:
+    for array in arrays:
+        array.setflags(write=False)
+
+
+def _visit_all(agent: Semiautomaton, targets: tuple[str, ...]) -> TaskAutomaton:
+    # Union of shuffle ideals of the permutations of the targets: a state is the set visited so
+    # far (a bitmask over ``targets``); the starting state counts as visited.
+    order = sorted(targets, key=agent.states.index)
+    bit = {q: 1 << i for i, q in enumerate(order)}
+    n = 1 << len(order)
+    masks = sorted(range(n), key=lambda m: (bin(m).count("1"), [i for i in range(len(order)) if m >> i & 1]))
+    position = {m: i for i, m in enumerate(masks)}
+    names = tuple(_join([q for q in order if m & bit[q]]) for m in masks)
+    table = np.empty((n, agent.n_states), dtype=np.int32)
+    for m in masks:
+        for j, q in enumerate(agent.states):
+            table[position[m], j] = position[m | bit.get(q, 0)]
+    initial = np.zeros((agent.n_states, n), dtype=bool)
+    for j, q in enumerate(agent.states):
+        initial[j, position[bit.get(q, 0)]] = True
+    final = np.zeros(n, dtype=bool)
+    final[position[n - 1]] = True
+    return TaskAutomaton(names, agent.states, "states", table, initial, final)
+
+
+def _visit_in_order(agent: Semiautomaton, sequence: tuple[str, ...]) -> TaskAutomaton:
+    # State i: the first i targets have been visited in order.
+    n = len(sequence) + 1
+    names = tuple(_join(list(sequence[:i])) if i else "∅" for i in range(n))
+    table = np.empty((n, agent.n_states), dtype=np.int32)
+    for i in range(n):
+        for j, q in enumerate(agent.states):
+            table[i, j] = i + 1 if i < len(sequence) and sequence[i] == q else i
+    initial = np.zeros((agent.n_states, n), dtype=bool)
+    for j in range(agent.n_states):
+        initial[j, table[0, j]] = True
+    final = np.zeros(n, dtype=bool)
+    final[-1] = True
+    return TaskAutomaton(names, agent.states, "states", table, initial, final)
+
+
+def _reach(agent: Semiautomaton, targets: tuple[str, ...]) -> TaskAutomaton:
+    hit = np.array([q in targets for q in agent.states])
+    table = np.vstack([hit.astype(np.int32), np.ones(agent.n_states, dtype=np.int32)])
+    initial = np.zeros((agent.n_states, 2), dtype=bool)
+    initial[np.arange(agent.n_states), hit.astype(int)] = True
+    return TaskAutomaton(("not reached", "reached"), agent.states, "states", table, initial,
+                         np.array([False, True]))
+
+
+def _written_out(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
+    fsa = spec.task.fsa
+    assert fsa is not None
+    states = tuple(fsa.states)
+    index = {q: i for i, q in enumerate(states)}
+    symbols = agent.states if fsa.reads == "states" else agent.actions + environment.actions
+    symbol_index = {s: i for i, s in enumerate(symbols)}
+    table = np.full((len(states), len(symbols)), -1, dtype=np.int32)
+    if fsa.missing == "stay":
+        table[:] = np.arange(len(states), dtype=np.int32)[:, None]
+    seen: set[tuple[int, int]] = set()
+    for i, t in enumerate(fsa.transitions):
+        key = (index[t.source], symbol_index[t.symbol])
+        if key in seen:
+            raise SpecError(f"nondeterministic task: {t.source} --{t.symbol}--> defined twice",
+                            spec.source.locate(("task", "fsa", "transitions", i)))
+        seen.add(key)
+        table[key] = index[t.target]
+    initial = np.zeros((agent.n_states, len(states)), dtype=bool)
+    if isinstance(fsa.initial, dict):
+        for q1, qs in fsa.initial.items():
+            initial[agent.states.index(q1), index[qs]] = True
+    else:
+        for qs in fsa.initial:
+            initial[:, index[qs]] = True
+    final = np.zeros(len(states), dtype=bool)
+    final[[index[q] for q in fsa.final]] = True
+    return TaskAutomaton(states, tuple(symbols), fsa.reads, table, initial, final)
+
+
+def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
+    """The task automaton of ``spec`` over the built players' names."""
+    task = spec.task
+    if task.visit_all is not None:
+        if len(task.visit_all) > MAX_VISIT_ALL:
+            raise SpecError(f"visit_all of {len(task.visit_all)} states needs 2^{len(task.visit_all)} task states",
+                            spec.source.locate(("task", "visit_all")), f"at most {MAX_VISIT_ALL}")
+        built = _visit_all(agent, task.visit_all)
+    elif task.visit_in_order is not None:
+        built = _visit_in_order(agent, task.visit_in_order)
+    elif task.reach is not None:
+        built = _reach(agent, task.reach)
+    elif task.fsa is not None:
+        built = _written_out(spec, agent, environment)
+    else:
+        raise SpecError("HOA task files are not supported yet", spec.source.locate(("task", "hoa")))
+    _frozen(built.next, built.initial, built.final)
+    return built

@@ -1,0 +1,94 @@
+"""The compiled game automaton G = P x A_s as read-only integer arrays (CSR), names in tables.
+
+Stage: produced by ``game.product``, consumed by ``solve`` and ``learn``. A state id indexes
+``components[q] = (agent state, environment state, turn, task state)``; ``turn`` is the paper's
+c: 1 = the agent (player 1) moves, 0 = the environment (player 2). Edge e goes from
+``source[e]`` to ``targets[e]`` labelled ``actions[e]`` (agent actions first, then the
+environment's); ``switch[e]`` is the environment pair ``q2 * |Sigma2| + b`` of an environment
+edge (-1 for the agent's), so a switching function over A2 is one boolean array (eq. extendsw).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+AGENT, ENVIRONMENT = 1, 0
+
+
+def _readonly(array: np.ndarray) -> np.ndarray:
+    array.setflags(write=False)
+    return array
+
+
+@dataclass(frozen=True, eq=False)
+class Game:
+    """A turn-based reachability game; see the module docstring for the layout."""
+
+    components: np.ndarray   # [n, 4] int32: agent, environment, turn, task
+    indptr: np.ndarray       # [n + 1] int64
+    targets: np.ndarray      # [m] int32
+    actions: np.ndarray      # [m] int32
+    switch: np.ndarray       # [m] int32
+    initial: np.ndarray      # Q0, int32 state ids
+    final: np.ndarray        # F, [n] bool
+    agent_states: tuple[str, ...]
+    environment_states: tuple[str, ...]
+    task_states: tuple[str, ...]
+    action_names: tuple[str, ...]
+    n_agent_actions: int
+
+    @property
+    def n_states(self) -> int:
+        return len(self.components)
+
+    @property
+    def n_transitions(self) -> int:
+        return len(self.targets)
+
+    @property
+    def n_environment_actions(self) -> int:
+        return len(self.action_names) - self.n_agent_actions
+
+    @cached_property
+    def turn(self) -> np.ndarray:
+        """1 where the agent moves, 0 where the environment does."""
+        return _readonly(self.components[:, 2].copy())
+
+    @cached_property
+    def source(self) -> np.ndarray:
+        """The source state of every edge."""
+        return _readonly(np.repeat(np.arange(self.n_states, dtype=np.int32), np.diff(self.indptr)))
+
+    @cached_property
+    def reverse(self) -> tuple[np.ndarray, np.ndarray]:
+        """Reverse CSR: (rindptr, edge ids sorted by target) for backward propagation."""
+        order = np.argsort(self.targets, kind="stable").astype(np.int64)
+        counts = np.bincount(self.targets, minlength=self.n_states)
+        rindptr = np.zeros(self.n_states + 1, dtype=np.int64)
+        np.cumsum(counts, out=rindptr[1:])
+        return _readonly(rindptr), _readonly(order)
+
+    def edges(self, q: int) -> range:
+        """The edge ids leaving state ``q``."""
+        return range(int(self.indptr[q]), int(self.indptr[q + 1]))
+
+    def describe(self, q: int) -> dict[str, str | int]:
+        """A state's components by name, for reports."""
+        a, e, c, s = (int(x) for x in self.components[q])
+        return {"agent": self.agent_states[a], "environment": self.environment_states[e],
+                "turn": c, "task": self.task_states[s]}
+
+    def label(self, q: int) -> str:
+        """A one-line name such as ``(1, ad, 1, 14)``."""
+        d = self.describe(q)
+        return f"({d['agent']}, {d['environment']}, {d['turn']}, {d['task']})"
+
+    def switch_mask(self, switched_on: np.ndarray) -> np.ndarray:
+        """Edge mask of eq. (extendsw): agent edges always, environment edges where sw(q2, b) = 1."""
+        mask = np.ones(self.n_transitions, dtype=bool)
+        env = self.switch >= 0
+        mask[env] = switched_on.reshape(-1)[self.switch[env]]
+        return mask

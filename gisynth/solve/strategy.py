@@ -1,0 +1,94 @@
+"""Strategies on a solved game: WS1, the optimal WS1* (eq. shortestws), the environment's best
+replies, and a fastest winning play (Prop. optimal-moves).
+
+Stage: ``Game`` + ``Region`` -> edge masks and ``Play``. By Lemma (Vprop), inside the attractor
+every optimal move of either player lowers the rank by exactly one: the agent's WS1* moves to
+V_{i-1}, and the environment's most delaying replies (the highest rank it can reach) also land in
+V_{i-1}. Outside the attractor the environment's best replies keep the play outside.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from gisynth.errors import SolveError
+from gisynth.game.compiled import AGENT, Game
+from gisynth.solve.attractor import Region
+
+
+def _enabled(game: Game, region: Region) -> np.ndarray:
+    return np.ones(game.n_transitions, dtype=bool) if region.edge_mask is None else region.edge_mask
+
+
+def winning_strategy(game: Game, region: Region) -> np.ndarray:
+    """WS1 as an edge mask: agent moves from the attractor that stay in it (Thm. win)."""
+    src = game.source
+    return _enabled(game, region) & (game.turn[src] == AGENT) & region.winning[src] & region.winning[game.targets]
+
+
+def _rank_step(game: Game, region: Region) -> np.ndarray:
+    src = game.source
+    rank = region.rank
+    return _enabled(game, region) & region.winning[src] & (rank[src] >= 1) & (rank[game.targets] == rank[src] - 1)
+
+
+def optimal_strategy(game: Game, region: Region) -> np.ndarray:
+    """WS1* of eq. (shortestws) as an edge mask: from q in V_i, the moves into V_{i-1}."""
+    return _rank_step(game, region) & (game.turn[game.source] == AGENT)
+
+
+def environment_replies(game: Game, region: Region) -> np.ndarray:
+    """The environment's best replies as an edge mask: delay inside the attractor (the highest
+    rank, which is rank - 1), and stay outside it when outside."""
+    src = game.source
+    env = _enabled(game, region) & (game.turn[src] != AGENT)
+    inside = _rank_step(game, region)
+    outside = ~region.winning[src] & ~region.winning[game.targets]
+    return env & (inside | outside)
+
+
+@dataclass(frozen=True)
+class Play:
+    """A finite play: ``states[0]`` is the start, edge ``edges[i]`` leads to ``states[i + 1]``."""
+
+    states: tuple[int, ...]
+    edges: tuple[int, ...]
+
+    @property
+    def turns(self) -> int:
+        return len(self.edges)
+
+
+Chooser = Callable[[np.ndarray], int]
+
+
+def first_choice(options: np.ndarray) -> int:
+    """Tie-break by the lowest edge id (the spec's action order): deterministic."""
+    return int(options[0])
+
+
+def fastest_play(game: Game, region: Region, start: int, choose: Chooser = first_choice) -> Play:
+    """Both players play their best from ``start`` (agent WS1*, environment delaying) until F.
+
+    Raises
+    ------
+    SolveError
+        If ``start`` is outside the attractor (no winning play exists).
+    """
+    if not region.winning[start]:
+        raise SolveError(f"state {game.label(start)} is not winning for the agent: no winning play")
+    best = optimal_strategy(game, region) | environment_replies(game, region)
+    states, edges = [start], []
+    q = start
+    while region.rank[q] > 0:
+        options = np.flatnonzero(best[game.indptr[q]:game.indptr[q + 1]]) + game.indptr[q]
+        if len(options) == 0:  # an environment state with no move: the environment is stuck
+            break
+        e = choose(options)
+        edges.append(e)
+        q = int(game.targets[e])
+        states.append(q)
+    return Play(tuple(states), tuple(edges))

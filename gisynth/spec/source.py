@@ -1,0 +1,147 @@
+"""Safe YAML reading that remembers where every value came from.
+
+Stage: file -> plain Python data plus a ``SourceMap`` (spec path -> line and column). Nothing in a
+spec is ever executed: only the standard YAML tags are accepted, aliases are expanded under a node
+budget (no "billion laughs"), and oversize files are refused before they are parsed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from gisynth.errors import Location, SpecError
+
+MAX_SPEC_BYTES = 8 * 1024 * 1024
+MAX_SPEC_NODES = 2_000_000
+
+_STANDARD_TAGS = {
+    "tag:yaml.org,2002:str",
+    "tag:yaml.org,2002:int",
+    "tag:yaml.org,2002:float",
+    "tag:yaml.org,2002:bool",
+    "tag:yaml.org,2002:null",
+    "tag:yaml.org,2002:seq",
+    "tag:yaml.org,2002:map",
+}
+
+
+def format_path(loc: tuple[str | int, ...]) -> str:
+    """Render a key path the way users read it.
+
+    >>> format_path(("agent", "transitions", 3, "to"))
+    'agent.transitions[3].to'
+    """
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += ("." if out else "") + str(part)
+    return out
+
+
+@dataclass(frozen=True)
+class SourceMap:
+    """Positions of the values of one spec file, keyed by spec path tuples."""
+
+    file: Path | None
+    marks: dict[tuple[str | int, ...], tuple[int, int]] = field(default_factory=dict)
+
+    def locate(self, loc: tuple[str | int, ...]) -> Location:
+        """The location of ``loc``, or of its nearest ancestor that has a known position."""
+        probe = tuple(loc)
+        while probe and probe not in self.marks:
+            probe = probe[:-1]
+        line, column = self.marks.get(probe, (None, None))
+        return Location(self.file, line, column, format_path(loc) or None)
+
+
+class _Builder:
+    """Turns a composed YAML node graph into Python data, recording marks and counting nodes."""
+
+    def __init__(self, file: Path | None):
+        self.file = file
+        self.marks: dict[tuple[str | int, ...], tuple[int, int]] = {}
+        self.nodes = 0
+        self.constructor = yaml.SafeLoader("")
+
+    def fail(self, node: yaml.Node, message: str, loc: tuple, hint: str | None = None) -> SpecError:
+        mark = node.start_mark
+        return SpecError(message, Location(self.file, mark.line + 1, mark.column + 1, format_path(loc) or None), hint)
+
+    def build(self, node: yaml.Node, loc: tuple[str | int, ...]) -> Any:
+        self.nodes += 1
+        if self.nodes > MAX_SPEC_NODES:
+            raise self.fail(node, f"spec expands to more than {MAX_SPEC_NODES:,} YAML nodes", loc,
+                            "anchors and aliases are expanded; is this an alias bomb?")
+        self.marks.setdefault(loc, (node.start_mark.line + 1, node.start_mark.column + 1))
+        if node.tag not in _STANDARD_TAGS:
+            raise self.fail(node, f"YAML tag {node.tag!r} is not allowed", loc,
+                            "specs are data: only plain YAML values are read")
+        if isinstance(node, yaml.MappingNode):
+            result: dict[Any, Any] = {}
+            for key_node, value_node in node.value:
+                if key_node.tag == "tag:yaml.org,2002:merge":
+                    raise self.fail(key_node, "YAML merge keys ('<<') are not supported", loc)
+                key = self.build(key_node, loc)
+                if isinstance(key, (dict, list)):
+                    raise self.fail(key_node, "a mapping key must be a plain value", loc)
+                key = str(key) if not isinstance(key, str) else key
+                if key in result:
+                    raise self.fail(key_node, f"duplicate key {key!r}", loc + (key,))
+                result[key] = self.build(value_node, loc + (key,))
+            return result
+        if isinstance(node, yaml.SequenceNode):
+            return [self.build(item, loc + (index,)) for index, item in enumerate(node.value)]
+        return self.constructor.construct_object(node, deep=True)
+
+
+def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
+    """Read a spec file safely; return its data and where each value stands.
+
+    Raises
+    ------
+    SpecError
+        For a missing file, a folder, an oversize or undecodable file, a YAML syntax error, a
+        non-standard tag or an alias bomb; the message names the file and, where known, the line.
+    """
+    path = Path(path)
+    if not path.exists():
+        raise SpecError("no such file", Location(path))
+    if path.is_dir():
+        raise SpecError("is a folder, not a spec file", Location(path), "give the path of a .yaml file")
+    size = path.stat().st_size
+    if size > MAX_SPEC_BYTES:
+        raise SpecError(f"spec file is {size:,} bytes, over the limit of {MAX_SPEC_BYTES:,}", Location(path))
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as error:
+        raise SpecError(f"not UTF-8 text ({error.reason} at byte {error.start})", Location(path)) from None
+    return parse_yaml(text, path)
+
+
+def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:
+    """Parse spec text (see ``read_yaml``); ``file`` only names it in messages."""
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.MarkedYAMLError as error:
+        mark = error.problem_mark or error.context_mark
+        line, column = (mark.line + 1, mark.column + 1) if mark else (None, None)
+        problem = error.problem or error.context or "invalid YAML"
+        raise SpecError(f"YAML syntax error: {problem}", Location(file, line, column)) from None
+    except yaml.YAMLError as error:
+        raise SpecError(f"YAML error: {error}", Location(file)) from None
+    if root is None:
+        raise SpecError("spec file is empty", Location(file))
+    builder = _Builder(file)
+    try:
+        data = builder.build(root, ())
+    except yaml.constructor.ConstructorError as error:
+        mark = error.problem_mark
+        raise SpecError(f"cannot read value: {error.problem}",
+                        Location(file, mark.line + 1 if mark else None, mark.column + 1 if mark else None)) from None
+    return data, SourceMap(file, builder.marks)
