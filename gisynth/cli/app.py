@@ -33,3 +33,8 @@ def user_errors() -> Iterator[None]:
     except GisynthError as error:
         err_console.print(f"[bold red]error:[/] {escape(str(error))}", soft_wrap=True, emoji=False)
         raise typer.Exit(error.exit_code) from None
+
+
+@app.callback()
+def _root() -> None:
+    """Symbolic planning and control with game theory and grammatical inference."""

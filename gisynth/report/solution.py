@@ -1,0 +1,84 @@
+"""Reports of a solved game: the JSON document and the rich console view.
+
+Stage: ``Solution`` -> JSON text / terminal output. Order is fixed (Q0 in compile order, play in
+turn order), so the same spec gives the same bytes.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from rich.console import Console
+from rich.table import Table
+
+from gisynth.game.compiled import AGENT
+from gisynth.pipeline import Solution
+
+REPORT_VERSION = 1
+
+
+def play_steps(solution: Solution) -> list[dict[str, Any]]:
+    """The play as a list of moves: who moved, the action, the state reached."""
+    game, play = solution.game, solution.play
+    if play is None:
+        return []
+    steps = []
+    for e, q_from, q_to in zip(play.edges, play.states, play.states[1:]):
+        steps.append({
+            "player": 1 if game.turn[q_from] == AGENT else 2,
+            "action": game.action_names[game.actions[e]],
+            "state": game.describe(q_to),
+        })
+    return steps
+
+
+def solution_json(solution: Solution) -> str:
+    """The ``gisynth solve --json`` document (see docs/spec.md, "Reports")."""
+    game, region = solution.game, solution.region
+    document = {
+        "version": REPORT_VERSION,
+        "spec": solution.spec.name,
+        "game": {
+            "states": game.n_states,
+            "transitions": game.n_transitions,
+            "final_states": int(game.final.sum()),
+            "attractor_states": int(region.winning.sum()),
+            "max_rank": region.max_rank,
+        },
+        "initial_states": [
+            {"agent": s.agent, "environment": s.environment, "task": s.task, "winning": s.winning, "rank": s.rank}
+            for s in solution.initial_states
+        ],
+        "winning_fraction": solution.winning_fraction,
+        "start": game.describe(solution.play.states[0]) if solution.play else None,
+        "play": play_steps(solution),
+    }
+    return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
+
+
+def show_solution(console: Console, solution: Solution) -> None:
+    """Print the initial states (won or lost, with ranks), the winning fraction and a fastest play."""
+    game = solution.game
+    title = solution.spec.name or "game"
+    console.print(f"[bold]{title}[/]: {game.n_states:,} states, {game.n_transitions:,} transitions, "
+                  f"attractor {int(solution.region.winning.sum()):,} states, max rank {solution.region.max_rank}")
+    table = Table(title="Initial states Q0", show_lines=False)
+    for column in ("agent", "environment", "task", "winning", "rank"):
+        table.add_column(column, justify="right" if column == "rank" else "left")
+    for s in solution.initial_states:
+        verdict = "[green]won[/]" if s.winning else "[red]lost[/]"
+        table.add_row(s.agent, s.environment, s.task, verdict, "-" if s.rank is None else str(s.rank))
+    console.print(table)
+    wins = sum(s.winning for s in solution.initial_states)
+    console.print(f"winning initial states: {wins} of {len(solution.initial_states)} "
+                  f"({solution.winning_fraction:.0%})")
+    if solution.play is None:
+        console.print("no winning play: the agent cannot force the task from any chosen initial state")
+        return
+    play = solution.play
+    path = game.label(play.states[0])
+    for step in play_steps(solution):
+        d = step["state"]
+        path += f" -{step['action']}-> ({d['agent']}, {d['environment']}, {d['turn']}, {d['task']})"
+    console.print(f"fastest winning play ({play.turns} turns): {path}", soft_wrap=True)
