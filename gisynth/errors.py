@@ -30,6 +30,8 @@ class Location:
                 if self.column is not None:
                     where += f":{self.column}"
             parts.append(where)
+        elif self.line is not None:
+            parts.append(f"line {self.line}" + (f":{self.column}" if self.column is not None else ""))
         if self.path:
             parts.append(self.path)
         return ": ".join(parts)

@@ -52,6 +52,7 @@ def _describe(error: dict, path: tuple) -> tuple[str, str | None]:
     message = error["msg"]
     if message.startswith("Value error, "):
         message = message[len("Value error, "):]
+    message = message.replace("a valid tuple", "a list").replace("a valid dictionary", "a mapping")
     return message[0].lower() + message[1:], None
 
 

@@ -1,0 +1,92 @@
+"""Properties of the attractor and of the strategies on random games (hypothesis).
+
+The attractor must be closed as eq. (attractor) says, its complement must be a trap for the
+agent, WS1* must lower the rank by one at each agent move and a fastest play must take exactly
+rank-many turns.
+"""
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gisynth.game.build import game_from_edges
+from gisynth.solve.attractor import attractor
+from gisynth.solve.strategy import environment_replies, fastest_play, optimal_strategy, winning_strategy
+
+
+@st.composite
+def games(draw):
+    """Random turn-based games with dead ends, self-loops and parallel edges, and a random mask."""
+    n = draw(st.integers(1, 14))
+    turn = draw(st.lists(st.integers(0, 1), min_size=n, max_size=n))
+    edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, 3), st.integers(0, n - 1)), max_size=40))
+    edges = list({(s, a, t) for s, a, t in edges})
+    final = draw(st.lists(st.booleans(), min_size=n, max_size=n))
+    game = game_from_edges(turn, edges, final, initial=list(range(n)))
+    mask = np.array(draw(st.lists(st.booleans(), min_size=len(edges), max_size=len(edges))), dtype=bool)
+    return game, mask if draw(st.booleans()) else None
+
+
+def successors(game, mask, q):
+    return [int(game.targets[e]) for e in game.edges(q) if mask is None or mask[e]]
+
+
+@settings(max_examples=300, deadline=None)
+@given(games())
+def test_attractor_is_the_fixed_point_with_its_ranks(case):
+    game, mask = case
+    region = attractor(game, edge_mask=mask)
+    for q in range(game.n_states):
+        succ = successors(game, mask, q)
+        ranks = [region.rank[t] for t in succ if region.winning[t]]
+        if game.final[q]:
+            assert region.rank[q] == 0
+        elif game.turn[q] == 1:
+            # Closed: some move reaches the attractor, and the rank is one more than the best.
+            assert region.winning[q] == bool(ranks)
+            if ranks:
+                assert region.rank[q] == 1 + min(ranks)
+        else:
+            everywhere = len(ranks) == len(succ)
+            assert region.winning[q] == everywhere
+            if everywhere:
+                assert region.rank[q] == 1 + max(ranks, default=0)
+
+
+@settings(max_examples=200, deadline=None)
+@given(games())
+def test_complement_is_a_trap_for_the_agent(case):
+    game, mask = case
+    region = attractor(game, edge_mask=mask)
+    for q in np.flatnonzero(~region.winning):
+        succ = successors(game, mask, q)
+        if game.turn[q] == 1:
+            assert not any(region.winning[t] for t in succ)  # every agent move stays outside
+        else:
+            assert any(not region.winning[t] for t in succ)  # the environment can stay outside
+
+
+@settings(max_examples=200, deadline=None)
+@given(games())
+def test_strategies_lower_the_rank_and_plays_take_rank_turns(case):
+    game, mask = case
+    region = attractor(game, edge_mask=mask)
+    star = optimal_strategy(game, region)
+    ws1 = winning_strategy(game, region)
+    assert not (star & ~ws1).any()  # WS1* ⊆ WS1
+    for e in np.flatnonzero(star):
+        assert region.rank[game.targets[e]] == region.rank[game.source[e]] - 1
+    replies = environment_replies(game, region)
+    for q in range(game.n_states):
+        if game.turn[q] == 1 and region.winning[q] and region.rank[q] > 0:
+            assert star[list(game.edges(q))].any()  # WS1* is defined on the whole attractor
+        if game.turn[q] == 0 and not game.final[q] and successors(game, mask, q):
+            assert replies[list(game.edges(q))].any()
+    for q in np.flatnonzero(region.winning):
+        play = fastest_play(game, region, int(q))
+        last = play.states[-1]
+        if game.final[last]:
+            assert play.turns == region.rank[q]
+        else:  # the play ended at an environment state with no move, which is rank 1
+            assert game.turn[last] == 0 and not successors(game, mask, last)
+            assert play.turns == region.rank[q] - 1
