@@ -74,7 +74,7 @@ def did_you_mean(word: str, choices: Iterable[str], limit: int = 8) -> str:
     """Return a hint naming the closest choices, or the first few known ones.
 
     >>> did_you_mean("q9", ["q1", "q2", "x"])
-    "did you mean 'q1', 'q2'?"
+    "did you mean 'q2', 'q1'?"
     """
     choices = [str(c) for c in choices]
     close = difflib.get_close_matches(str(word), choices, n=3, cutoff=0.5)
