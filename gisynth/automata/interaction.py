@@ -7,6 +7,7 @@ Attribute form: a move is blocked when the other player's state blocks a resourc
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -80,17 +81,25 @@ def _blocking(mover: Semiautomaton, other: Semiautomaton, use_resources: bool,
     return _Blocking(uses, blocks, table, other.n_states, n_actions)
 
 
-def build_interaction(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> Interaction:
-    """U1 and U2 from the spec's resources and explicit tables."""
+def build_interaction(spec: Spec, agent: Semiautomaton, environment: Semiautomaton,
+                      environment_stands_for: Sequence[str] | None = None) -> Interaction:
+    """U1 and U2 from the spec's resources and explicit tables.
+
+    ``environment_stands_for[q2]`` names the spec state that state q2 of ``environment`` stands
+    for, when it is not the spec's own environment (a learner's hypothesis); the explicit
+    tables then apply to every state standing for the state they name.
+    """
     a_state = {q: i for i, q in enumerate(agent.states)}
-    e_state = {q: i for i, q in enumerate(environment.states)}
+    e_states: dict[str, list[int]] = {}
+    for i, name in enumerate(environment_stands_for or environment.states):
+        e_states.setdefault(name, []).append(i)
     a_action = {a: i for i, a in enumerate(agent.actions)}
     e_action = {a: i for i, a in enumerate(environment.actions)}
     inter = spec.interaction
-    agent_rows = [(a_state[r.agent], e_state[r.environment], a_action[x])
-                  for r in inter.agent_blocked for x in r.actions]
-    env_rows = [(e_state[r.environment], a_state[r.agent], e_action[x])
-                for r in inter.environment_blocked for x in r.actions]
+    agent_rows = [(a_state[r.agent], q2, a_action[x])
+                  for r in inter.agent_blocked for q2 in e_states.get(r.environment, ()) for x in r.actions]
+    env_rows = [(q2, a_state[r.agent], e_action[x])
+                for r in inter.environment_blocked for q2 in e_states.get(r.environment, ()) for x in r.actions]
     return Interaction(
         agent=_blocking(agent, environment, inter.resources, agent_rows),
         environment=_blocking(environment, agent, inter.resources, env_rows),

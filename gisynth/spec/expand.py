@@ -58,8 +58,11 @@ def expand_transitions(player: PlayerSpec, section: str) -> list[ExpandedTransit
 
 
 def player_actions(player: PlayerSpec, section: str) -> list[str]:
-    """The player's actions in first-seen order, the silent action (if any) last."""
-    seen = dict.fromkeys(t.action for t in expand_transitions(player, section))
+    """The player's actions: those named by a state in the order of ``states``, then the others
+    in first-seen order, the silent action (if any) last."""
+    named = dict.fromkeys(t.action for t in expand_transitions(player, section))
+    seen = {q: None for q in player.states if q in named}
+    seen.update(named)
     if player.silent is not None:
         seen.pop(player.silent, None)
         seen[player.silent] = None

@@ -1,0 +1,1 @@
+"""Repeated games with learning (Sec. IV-E, VI-B): hypotheses, switching, agents, sessions."""

@@ -1,0 +1,62 @@
+"""Save and load a learned switching function as JSON, by names, so knowledge carries over
+between sessions (``gisynth learn --save-model / --load-model``)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from gisynth.errors import LearnError, Location
+from gisynth.learn.hypothesis import Hypothesis
+from gisynth.report.files import write_atomic
+
+MODEL_VERSION = 1
+
+
+def model_json(hypothesis: Hypothesis, switching: np.ndarray, spec_name: str | None) -> str:
+    """The switched-on moves of A2^(i) as ``[state, action]`` pairs, in table order."""
+    env = hypothesis.environment
+    pairs = [[env.states[u], env.actions[b]] for u, b in zip(*np.nonzero(switching))]
+    document = {"version": MODEL_VERSION, "spec": spec_name, "class": "sl", "k": hypothesis.k,
+                "alphabet": [a for i, a in enumerate(env.actions) if i != env.silent],
+                "switched_on": pairs}
+    return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
+
+
+def save_model(path: Path, hypothesis: Hypothesis, switching: np.ndarray, spec_name: str | None) -> None:
+    write_atomic(path, model_json(hypothesis, switching, spec_name))
+
+
+def load_model(path: Path, hypothesis: Hypothesis) -> np.ndarray:
+    """The switching function saved at ``path``, checked against this hypothesis.
+
+    Raises
+    ------
+    LearnError
+        If the file is missing, not a model, or made for another k or alphabet.
+    """
+    where = Location(Path(path))
+    try:
+        document = json.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise LearnError("no such model file", where) from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise LearnError(f"not a model file ({error})", where) from None
+    env = hypothesis.environment
+    if not isinstance(document, dict) or document.get("version") != MODEL_VERSION:
+        raise LearnError(f"not a gisynth model (version {MODEL_VERSION} expected)", where)
+    alphabet = [a for i, a in enumerate(env.actions) if i != env.silent]
+    if document.get("k") != hypothesis.k or document.get("alphabet") != alphabet:
+        raise LearnError(f"model is for k={document.get('k')} over {document.get('alphabet')}, "
+                         f"this game needs k={hypothesis.k} over {alphabet}", where)
+    switching = hypothesis.static_switching()
+    state_index = {q: i for i, q in enumerate(env.states)}
+    action_index = {a: i for i, a in enumerate(env.actions)}
+    for n, pair in enumerate(document.get("switched_on", [])):
+        if (not isinstance(pair, list) or len(pair) != 2 or pair[0] not in state_index
+                or pair[1] not in action_index):
+            raise LearnError(f"switched_on[{n}]: {pair!r} is not a [state, action] of this hypothesis", where)
+        switching[state_index[pair[0]], action_index[pair[1]]] = True
+    return switching

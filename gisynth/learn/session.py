@@ -1,0 +1,239 @@
+"""Repeated games between an agent and the true adversary (Sec. IV-E and the case study's algorithm).
+
+Stage: true ``Game`` + ``Hypothesis`` -> ``AgentReport``. One turn is one move of either player.
+Each agent turn: re-solve the hypothesised game only if the hypothesis changed (G^(i) is G^(0)
+with a mask, eq. extendsw), resign when the current state is outside the hypothesised attractor
+(condition termination), otherwise play a move of WS1*. The adversary moves on the true game.
+After a win, a resignation or ``max_turns_per_game`` turns, the next game starts at a random q0
+of the true Q0, the agent keeping what it learned.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gisynth.game.compiled import AGENT, Game
+from gisynth.learn.hypothesis import Hypothesis
+from gisynth.solve.attractor import Region, attractor
+from gisynth.solve.strategy import environment_replies, optimal_strategy
+
+AGENTS = ("learning", "no-learning", "full-knowledge")
+ADVERSARIES = ("optimal", "random", "static")
+DEFAULT_MAX_TURNS_PER_GAME = 60
+WIN, RESIGNED, TIMEOUT = "win", "resigned", "timeout"
+
+
+@dataclass(frozen=True)
+class AgentReport:
+    """What one agent did in a session; ``curve`` holds (turn, fraction identified in A2, in G)
+    at the start and at every turn where the fraction changed (a step function)."""
+
+    agent: str
+    games: int
+    wins: int
+    resigned: int
+    timeouts: int
+    turns: int
+    winning_starts: int
+    wins_from_winning_starts: int
+    identified_at_turn: int | None
+    identified_at_game: int | None
+    curve: tuple[tuple[int, float, float], ...]
+    outcomes: tuple[str, ...]
+
+
+def edge_with_action(game: Game, q: int, action: int) -> int:
+    """The edge leaving ``q`` labelled ``action`` (-1 if none)."""
+    lo, hi = int(game.indptr[q]), int(game.indptr[q + 1])
+    hits = np.flatnonzero(game.actions[lo:hi] == action)
+    return lo + int(hits[0]) if len(hits) else -1
+
+
+@dataclass
+class _Planner:
+    """The agent's model: the game it plans on, the switching function and its attractor."""
+
+    game: Game
+    switching: np.ndarray | None
+    learns: bool
+    region: Region | None = None
+
+    def solve(self) -> Region:
+        if self.region is None:
+            mask = None if self.switching is None else self.game.switch_mask(self.switching)
+            self.region = attractor(self.game, edge_mask=mask)
+        return self.region
+
+    def observe(self, p: int, action: int) -> None:
+        """eq. (updatesw): switch on (q2, action), the move just seen, if it was off."""
+        if not self.learns or self.switching is None:
+            return
+        u = int(self.game.components[p, 1])
+        b = action - self.game.n_agent_actions
+        if not self.switching[u, b]:
+            self.switching[u, b] = True
+            self.region = None
+
+
+@dataclass
+class Session:
+    """One agent against the true adversary; ``run`` may be interrupted and ``report`` still works."""
+
+    true_game: Game
+    true_region: Region
+    hypothesis: Hypothesis
+    agent: str
+    adversary: str = "optimal"
+    seed: int = 0
+    max_turns_per_game: int = DEFAULT_MAX_TURNS_PER_GAME
+    switching: np.ndarray | None = None
+    _outcomes: list[str] = field(default_factory=list)
+    _turns: int = 0
+    _winning_starts: int = 0
+    _wins_from_winning_starts: int = 0
+    _identified: tuple[int, int] | None = None
+    _curve: list[tuple[int, float, float]] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        if self.agent not in AGENTS:
+            raise ValueError(f"unknown agent {self.agent!r}")
+        if self.adversary not in ADVERSARIES:
+            raise ValueError(f"unknown adversary {self.adversary!r}")
+        h = self.hypothesis
+        if self.agent == "full-knowledge":
+            self.planner = _Planner(self.true_game, None, False, self.true_region)
+        else:
+            sw = h.static_switching() if self.switching is None or self.agent == "no-learning" else self.switching.copy()
+            self.planner = _Planner(h.game, sw, self.agent == "learning")
+        self._starts = np.random.default_rng([self.seed, 0])
+        self._rng = np.random.default_rng([self.seed, 1, AGENTS.index(self.agent)])
+        game = self.true_game
+        self._replies = {
+            "optimal": environment_replies(game, self.true_region),
+            "random": game.turn[game.source] != AGENT,
+            "static": game.actions == self._silent_action(),
+        }[self.adversary]
+        observable = np.ones(h.truth.shape, dtype=bool)
+        if h.silent is not None:
+            observable[:, h.silent] = False
+        self._observable = observable & h.truth
+        env_edges = h.game.switch[h.game.switch >= 0]
+        self._edges_per_pair = np.bincount(env_edges, minlength=h.truth.size).reshape(h.truth.shape)
+        self._totals = (int(self._observable.sum()), int(self._edges_per_pair[self._observable].sum()))
+        self._record()
+
+    def _silent_action(self) -> int:
+        silent = self.hypothesis.silent
+        if silent is None:
+            raise ValueError("the static adversary needs a silent action")
+        return self.true_game.n_agent_actions + silent
+
+    def _fractions(self) -> tuple[float, float]:
+        if self.agent == "full-knowledge":
+            return 1.0, 1.0
+        known = self.planner.switching & self._observable
+        a2, g = self._totals
+        return (float(known.sum()) / a2 if a2 else 1.0,
+                float(self._edges_per_pair[known].sum()) / g if g else 1.0)
+
+    def _record(self) -> None:
+        fractions = self._fractions()
+        if not self._curve or self._curve[-1][1:] != fractions:
+            self._curve.append((self._turns, *fractions))
+        if self._identified is None and fractions[0] == 1.0 and self.agent != "no-learning":
+            # The game it happened in, counting from 1; 0 means known before the first game.
+            self._identified = (self._turns, len(self._outcomes) + (1 if self._turns else 0))
+
+    def _choose(self, options: np.ndarray) -> int:
+        return int(options[self._rng.integers(len(options))])
+
+    def _plan_start(self, q0: int) -> int:
+        if self.agent == "full-knowledge":
+            return q0
+        q1, q2, _, qs = (int(x) for x in self.true_game.components[q0])
+        game = self.hypothesis.game
+        wanted = (q1, int(self.hypothesis.start[q2]), AGENT, qs)
+        for p in game.initial:
+            if tuple(int(x) for x in game.components[p]) == wanted:
+                return int(p)
+        raise AssertionError(f"initial state {self.true_game.label(q0)} has no hypothesis counterpart")
+
+    def play_game(self, max_turns: int | None = None) -> str:
+        """Play one game from a random q0; return ``win``, ``resigned`` or ``timeout``."""
+        true, plan = self.true_game, self.planner
+        q = int(true.initial[self._starts.integers(len(true.initial))])
+        p = self._plan_start(q)
+        starts_winning = bool(self.true_region.winning[q])
+        self._winning_starts += starts_winning
+        turns = 0
+        outcome = TIMEOUT
+        optimal = None
+        while turns < self.max_turns_per_game and (max_turns is None or self._turns < max_turns):
+            if true.turn[q] == AGENT:
+                region = plan.solve()
+                if not region.winning[p]:
+                    outcome = RESIGNED
+                    break
+                if optimal is None or optimal[1] is not region:
+                    optimal = (optimal_strategy(plan.game, region), region)
+                lo, hi = int(plan.game.indptr[p]), int(plan.game.indptr[p + 1])
+                e = self._choose(np.flatnonzero(optimal[0][lo:hi]) + lo)
+                action = int(plan.game.actions[e])
+            else:
+                lo, hi = int(true.indptr[q]), int(true.indptr[q + 1])
+                options = np.flatnonzero(self._replies[lo:hi]) + lo
+                if len(options) == 0:  # the environment is stuck: the agent wins (eq. attractor)
+                    outcome = WIN
+                    break
+                action = int(true.actions[self._choose(options)])
+                plan.observe(p, action)
+            q = int(true.targets[edge_with_action(true, q, action)])
+            p = int(plan.game.targets[edge_with_action(plan.game, p, action)])
+            turns += 1
+            self._turns += 1
+            self._record()
+            if true.final[q]:
+                outcome = WIN
+                break
+        self._outcomes.append(outcome)
+        self._wins_from_winning_starts += starts_winning and outcome == WIN
+        return outcome
+
+    def run(self, games: int, max_turns: int | None = None,
+            on_game: Callable[[str, int, str], None] | None = None) -> AgentReport:
+        """Play up to ``games`` games (and ``max_turns`` turns in all)."""
+        while len(self._outcomes) < games and (max_turns is None or self._turns < max_turns):
+            outcome = self.play_game(max_turns)
+            if on_game is not None:
+                on_game(self.agent, len(self._outcomes), outcome)
+        return self.report()
+
+    def report(self) -> AgentReport:
+        """The tally so far (also after an interruption)."""
+        fractions = self._fractions()
+        curve = list(self._curve)
+        if curve[-1][0] != self._turns:
+            curve.append((self._turns, *fractions))
+        identified = self._identified
+        return AgentReport(
+            agent=self.agent,
+            games=len(self._outcomes),
+            wins=self._outcomes.count(WIN),
+            resigned=self._outcomes.count(RESIGNED),
+            timeouts=self._outcomes.count(TIMEOUT),
+            turns=self._turns,
+            winning_starts=self._winning_starts,
+            wins_from_winning_starts=self._wins_from_winning_starts,
+            identified_at_turn=identified[0] if identified else None,
+            identified_at_game=identified[1] if identified else None,
+            curve=tuple(curve),
+            outcomes=tuple(self._outcomes),
+        )
+
+    @property
+    def learned(self) -> np.ndarray | None:
+        """The agent's current switching function (None for the full-knowledge agent)."""
+        return None if self.agent == "full-knowledge" else self.planner.switching.copy()
