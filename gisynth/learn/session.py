@@ -43,6 +43,27 @@ class AgentReport:
     identified_at_game: int | None
     curve: tuple[tuple[int, float, float], ...]
     outcomes: tuple[str, ...]
+    game_turns: tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class Move:
+    """One turn, as reported to ``Session.on_move``: who moved, the action, the true and the
+    planning states it was taken from, and the adversary pair it switched on (if any)."""
+
+    player: int
+    action: int
+    true_state: int
+    plan_state: int
+    switched_on: tuple[int, int] | None
+
+
+@dataclass(frozen=True)
+class Resignation:
+    """The agent resigned at these states (outside its hypothesised attractor)."""
+
+    true_state: int
+    plan_state: int
 
 
 def edge_with_action(game: Game, q: int, action: int) -> int:
@@ -67,15 +88,17 @@ class _Planner:
             self.region = attractor(self.game, edge_mask=mask)
         return self.region
 
-    def observe(self, p: int, action: int) -> None:
-        """eq. (updatesw): switch on (q2, action), the move just seen, if it was off."""
+    def observe(self, p: int, action: int) -> tuple[int, int] | None:
+        """eq. (updatesw): switch on (q2, action), the move just seen, if it was off; return it."""
         if not self.learns or self.switching is None:
-            return
+            return None
         u = int(self.game.components[p, 1])
         b = action - self.game.n_agent_actions
-        if not self.switching[u, b]:
-            self.switching[u, b] = True
-            self.region = None
+        if self.switching[u, b]:
+            return None
+        self.switching[u, b] = True
+        self.region = None
+        return u, b
 
 
 @dataclass
@@ -90,7 +113,9 @@ class Session:
     seed: int = 0
     max_turns_per_game: int = DEFAULT_MAX_TURNS_PER_GAME
     switching: np.ndarray | None = None
+    on_move: Callable[[Move | Resignation], None] | None = None
     _outcomes: list[str] = field(default_factory=list)
+    _game_turns: list[int] = field(default_factory=list)
     _turns: int = 0
     _winning_starts: int = 0
     _wins_from_winning_starts: int = 0
@@ -176,12 +201,15 @@ class Session:
                 region = plan.solve()
                 if not region.winning[p]:
                     outcome = RESIGNED
+                    if self.on_move is not None:
+                        self.on_move(Resignation(q, p))
                     break
                 if optimal is None or optimal[1] is not region:
                     optimal = (optimal_strategy(plan.game, region), region)
                 lo, hi = int(plan.game.indptr[p]), int(plan.game.indptr[p + 1])
                 e = self._choose(np.flatnonzero(optimal[0][lo:hi]) + lo)
                 action = int(plan.game.actions[e])
+                switched = None
             else:
                 lo, hi = int(true.indptr[q]), int(true.indptr[q + 1])
                 options = np.flatnonzero(self._replies[lo:hi]) + lo
@@ -189,7 +217,9 @@ class Session:
                     outcome = WIN
                     break
                 action = int(true.actions[self._choose(options)])
-                plan.observe(p, action)
+                switched = plan.observe(p, action)
+            if self.on_move is not None:
+                self.on_move(Move(1 if true.turn[q] == AGENT else 2, action, q, p, switched))
             q = int(true.targets[edge_with_action(true, q, action)])
             p = int(plan.game.targets[edge_with_action(plan.game, p, action)])
             turns += 1
@@ -199,6 +229,7 @@ class Session:
                 outcome = WIN
                 break
         self._outcomes.append(outcome)
+        self._game_turns.append(turns)
         self._wins_from_winning_starts += starts_winning and outcome == WIN
         return outcome
 
@@ -231,6 +262,7 @@ class Session:
             identified_at_game=identified[1] if identified else None,
             curve=tuple(curve),
             outcomes=tuple(self._outcomes),
+            game_turns=tuple(self._game_turns),
         )
 
     @property

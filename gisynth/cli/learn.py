@@ -1,0 +1,84 @@
+"""``gisynth learn``: repeated games of a learning, a non-learning and an all-knowing agent."""
+
+from __future__ import annotations
+
+from enum import Enum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from gisynth.cli.app import app, console, err_console, user_errors
+from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
+
+AgentChoice = Enum("AgentChoice", {name.replace("-", "_"): name for name in (*AGENTS, "all")}, type=str)
+AdversaryChoice = Enum("AdversaryChoice", {name: name for name in ("optimal", "random", "static")}, type=str)
+HypothesisChoice = Enum("HypothesisChoice", {name: name for name in ("static", "full")}, type=str)
+
+
+@app.command()
+def learn(
+    spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML) with an adversary class; default: the built-in door-robot Opposite game.")] = None,
+    games: Annotated[int, typer.Option(help="Games per agent (and per seed).", min=1)] = 300,
+    seed: Annotated[int, typer.Option(help="Seed of the random choices (starts and ties).")] = 0,
+    repeat: Annotated[int, typer.Option(help="Run seeds SEED .. SEED+REPEAT-1 and report medians.", min=1)] = 1,
+    agent: Annotated[AgentChoice, typer.Option(help="Which agent plays.")] = AgentChoice("all"),
+    adversary: Annotated[AdversaryChoice, typer.Option(help="How the adversary plays the true game.")] = AdversaryChoice("optimal"),
+    initial_hypothesis: Annotated[HypothesisChoice, typer.Option(help="The learner's first hypothesis: static (only epsilon, as in the paper) or full (everything switched on).")] = HypothesisChoice("static"),
+    max_turns_per_game: Annotated[int, typer.Option(help="Cut a game after this many turns (both players).", min=1)] = DEFAULT_MAX_TURNS_PER_GAME,
+    max_turns: Annotated[int | None, typer.Option(help="Stop an agent's session after this many turns in all.", min=1)] = None,
+    json_out: Annotated[Path | None, typer.Option("--json", help="Write the report as JSON ('-' for stdout).")] = None,
+    csv_out: Annotated[Path | None, typer.Option("--csv", help="Write one row per game as CSV.")] = None,
+    plot: Annotated[Path | None, typer.Option(help="Draw the convergence curve (PNG).")] = None,
+    save_model: Annotated[Path | None, typer.Option(help="Write the learned switching function (JSON).")] = None,
+    load_model: Annotated[Path | None, typer.Option(help="Start the learner from a saved switching function.")] = None,
+    max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
+) -> None:
+    """Play repeated games and compare how often each agent wins (the paper's Sec. VI-B)."""
+    from rich.progress import Progress
+
+    from gisynth import pipeline
+    from gisynth.learn.experiment import Experiment, prepare
+    from gisynth.learn.model_file import load_model as read_model
+    from gisynth.learn.model_file import save_model as write_model
+    from gisynth.report.files import write_atomic
+    from gisynth.report.learning import learning_csv, learning_json, plot_convergence, show_learning
+
+    agents = AGENTS if agent.value == "all" else (agent.value,)
+    with user_errors():
+        loaded = pipeline.load_spec(spec or pipeline.builtin_spec_path())
+        setup = prepare(loaded, max_states)
+        hypothesis = setup.hypothesis
+        if load_model is not None:
+            initial = read_model(load_model, hypothesis)
+        elif initial_hypothesis.value == "full":
+            initial = hypothesis.full_switching()
+        else:
+            initial = None
+    experiments: list[Experiment] = []
+    quiet = json_out is not None and str(json_out) == "-"
+    try:
+        with Progress(console=err_console, transient=True, disable=quiet) as progress:
+            task = progress.add_task("playing", total=games * len(agents) * repeat)
+            for offset in range(repeat):
+                experiment = Experiment(setup, agents, seed + offset, adversary.value, max_turns_per_game, initial)
+                experiments.append(experiment)
+                experiment.run(games, max_turns,
+                               on_game=lambda who, n, outcome: progress.update(task, advance=1, description=f"seed {seed + offset}: {who}"))
+    except KeyboardInterrupt:
+        experiments[-1].interrupted = True
+    reports = [e.report() for e in experiments]
+    learned = experiments[-1].learned
+    if save_model is not None and learned is not None:
+        write_model(save_model, hypothesis, learned, loaded.name)
+    if csv_out is not None:
+        write_atomic(csv_out, learning_csv(reports))
+    if plot is not None:
+        plot_convergence(reports, plot)
+    if json_out is not None:
+        write_atomic(json_out, learning_json(reports, loaded.name))
+    if not quiet:
+        show_learning(console, reports)
+    if reports[-1].interrupted:
+        raise typer.Exit(130)

@@ -1,0 +1,87 @@
+"""A learning experiment: the same spec, seed and adversary for each chosen agent, one
+``Session`` each, optionally repeated over consecutive seeds.
+
+Stage: ``Spec`` -> ``ExperimentReport``. The true game and the hypothesis are compiled once and
+shared by every session and every seed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gisynth.game.compiled import Game
+from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
+from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME, AgentReport, Session
+from gisynth.pipeline import build_model, compile_game, solve
+from gisynth.solve.attractor import Region
+from gisynth.spec.models import Spec
+
+
+@dataclass(frozen=True, eq=False)
+class LearningSetup:
+    """The true game with its attractor and the agent's precompiled hypothesis."""
+
+    spec: Spec
+    true_game: Game
+    true_region: Region
+    hypothesis: Hypothesis
+
+
+def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES) -> LearningSetup:
+    """Compile the true game and G^(0) once."""
+    model = build_model(spec)
+    game = compile_game(model, max_states)
+    return LearningSetup(spec, game, solve(game), build_hypothesis(model, max_states=max_states))
+
+
+@dataclass(frozen=True)
+class ExperimentReport:
+    """One seed's reports, one per agent, in the order of ``AGENTS``."""
+
+    seed: int
+    games: int
+    adversary: str
+    max_turns_per_game: int
+    agents: dict[str, AgentReport]
+    interrupted: bool = False
+
+
+@dataclass
+class Experiment:
+    """Runs the chosen agents for one seed; ``report`` works after an interruption too."""
+
+    setup: LearningSetup
+    agents: Sequence[str] = AGENTS
+    seed: int = 0
+    adversary: str = "optimal"
+    max_turns_per_game: int = DEFAULT_MAX_TURNS_PER_GAME
+    initial_switching: np.ndarray | None = None
+    sessions: list[Session] = field(default_factory=list)
+    interrupted: bool = False
+
+    def run(self, games: int, max_turns: int | None = None,
+            on_game: Callable[[str, int, str], None] | None = None) -> ExperimentReport:
+        self.games = games
+        s = self.setup
+        for agent in self.agents:
+            session = Session(s.true_game, s.true_region, s.hypothesis, agent, self.adversary, self.seed,
+                              self.max_turns_per_game, self.initial_switching)
+            self.sessions.append(session)
+            session.run(games, max_turns, on_game)
+        return self.report()
+
+    def report(self) -> ExperimentReport:
+        return ExperimentReport(self.seed, getattr(self, "games", 0), self.adversary, self.max_turns_per_game,
+                                {s.agent: s.report() for s in self.sessions}, self.interrupted)
+
+    @property
+    def learned(self) -> np.ndarray | None:
+        """The learning agent's switching function, if it played."""
+        for session in self.sessions:
+            if session.agent == "learning":
+                return session.learned
+        return None
