@@ -62,6 +62,7 @@ class Experiment:
     initial_switching: np.ndarray | None = None
     sessions: list[Session] = field(default_factory=list)
     interrupted: bool = False
+    games: int = 0
 
     def run(self, games: int, max_turns: int | None = None,
             on_game: Callable[[str, int, str], None] | None = None) -> ExperimentReport:
@@ -75,7 +76,7 @@ class Experiment:
         return self.report()
 
     def report(self) -> ExperimentReport:
-        return ExperimentReport(self.seed, getattr(self, "games", 0), self.adversary, self.max_turns_per_game,
+        return ExperimentReport(self.seed, self.games, self.adversary, self.max_turns_per_game,
                                 {s.agent: s.report() for s in self.sessions}, self.interrupted)
 
     @property

@@ -65,3 +65,26 @@ def test_bad_model_and_spec_without_adversary_exit_2(tmp_path):
                     "environment: {states: [x]}\ntask: {reach: [2]}\n")
     result = runner.invoke(app, ["learn", str(spec)])
     assert result.exit_code == 2 and "no 'adversary' section" in result.output
+
+
+def test_ctrl_c_writes_the_report_and_model_so_far(tmp_path, monkeypatch):
+    from gisynth.learn import session as session_module
+
+    original = session_module.Session.play_game
+    calls = {"n": 0}
+
+    def interrupted_after_four(self, max_turns=None):
+        calls["n"] += 1
+        if calls["n"] == 5:
+            raise KeyboardInterrupt
+        return original(self, max_turns)
+
+    monkeypatch.setattr(session_module.Session, "play_game", interrupted_after_four)
+    report, model = tmp_path / "r.json", tmp_path / "m.json"
+    result = runner.invoke(app, ["learn", "--agent", "learning", "--json", str(report), "--save-model", str(model)])
+    assert result.exit_code == 130
+    document = json.loads(report.read_text())
+    assert document["interrupted"] is True and document["agents"]["learning"]["games"] == 4
+    monkeypatch.undo()
+    resumed = runner.invoke(app, ["learn", "--agent", "learning", "--games", "1", "--load-model", str(model)])
+    assert resumed.exit_code == 0, resumed.output
