@@ -148,7 +148,26 @@ class Session:
         env_edges = h.game.switch[h.game.switch >= 0]
         self._edges_per_pair = np.bincount(env_edges, minlength=h.truth.size).reshape(h.truth.shape)
         self._totals = (int(self._observable.sum()), int(self._edges_per_pair[self._observable].sum()))
+        if self.agent == "full-knowledge":
+            self._known = list(self._totals)
+        else:
+            known = self.planner.switching & self._observable
+            self._known = [int(known.sum()), int(self._edges_per_pair[known].sum())]
+        self._plan_starts = self._map_starts()
         self._record()
+
+    def _map_starts(self) -> dict[int, int]:
+        """Each true initial state's counterpart in the game the agent plans on."""
+        true = self.true_game
+        if self.agent == "full-knowledge":
+            return {int(q): int(q) for q in true.initial}
+        game, start = self.hypothesis.game, self.hypothesis.start
+        by_components = {tuple(int(x) for x in game.components[p]): int(p) for p in game.initial}
+        mapping = {}
+        for q in true.initial:
+            q1, q2, c, qs = (int(x) for x in true.components[q])
+            mapping[int(q)] = by_components[(q1, int(start[q2]), c, qs)]
+        return mapping
 
     def _silent_action(self) -> int:
         silent = self.hypothesis.silent
@@ -157,12 +176,8 @@ class Session:
         return self.true_game.n_agent_actions + silent
 
     def _fractions(self) -> tuple[float, float]:
-        if self.agent == "full-knowledge":
-            return 1.0, 1.0
-        known = self.planner.switching & self._observable
-        a2, g = self._totals
-        return (float(known.sum()) / a2 if a2 else 1.0,
-                float(self._edges_per_pair[known].sum()) / g if g else 1.0)
+        (a2, g), (known_a2, known_g) = self._totals, self._known
+        return (known_a2 / a2 if a2 else 1.0, known_g / g if g else 1.0)
 
     def _record(self) -> None:
         fractions = self._fractions()
@@ -175,22 +190,11 @@ class Session:
     def _choose(self, options: np.ndarray) -> int:
         return int(options[self._rng.integers(len(options))])
 
-    def _plan_start(self, q0: int) -> int:
-        if self.agent == "full-knowledge":
-            return q0
-        q1, q2, _, qs = (int(x) for x in self.true_game.components[q0])
-        game = self.hypothesis.game
-        wanted = (q1, int(self.hypothesis.start[q2]), AGENT, qs)
-        for p in game.initial:
-            if tuple(int(x) for x in game.components[p]) == wanted:
-                return int(p)
-        raise AssertionError(f"initial state {self.true_game.label(q0)} has no hypothesis counterpart")
-
     def play_game(self, max_turns: int | None = None) -> str:
         """Play one game from a random q0; return ``win``, ``resigned`` or ``timeout``."""
         true, plan = self.true_game, self.planner
         q = int(true.initial[self._starts.integers(len(true.initial))])
-        p = self._plan_start(q)
+        p = self._plan_starts[q]
         starts_winning = bool(self.true_region.winning[q])
         self._winning_starts += starts_winning
         turns = 0
@@ -218,6 +222,9 @@ class Session:
                     break
                 action = int(true.actions[self._choose(options)])
                 switched = plan.observe(p, action)
+                if switched is not None and self._observable[switched]:
+                    self._known[0] += 1
+                    self._known[1] += int(self._edges_per_pair[switched])
             if self.on_move is not None:
                 self.on_move(Move(1 if true.turn[q] == AGENT else 2, action, q, p, switched))
             q = int(true.targets[edge_with_action(true, q, action)])
