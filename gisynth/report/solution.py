@@ -16,6 +16,7 @@ from gisynth.game.compiled import AGENT
 from gisynth.pipeline import Solution
 
 REPORT_VERSION = 1
+MAX_TABLE_ROWS = 64
 
 
 def play_steps(solution: Solution) -> list[dict[str, Any]]:
@@ -66,10 +67,13 @@ def show_solution(console: Console, solution: Solution) -> None:
     table = Table(title="Initial states Q0", show_lines=False)
     for column in ("agent", "environment", "task", "winning", "rank"):
         table.add_column(column, justify="right" if column == "rank" else "left")
-    for s in solution.initial_states:
+    for s in solution.initial_states[:MAX_TABLE_ROWS]:
         verdict = "[green]won[/]" if s.winning else "[red]lost[/]"
         table.add_row(s.agent, s.environment, s.task, verdict, "-" if s.rank is None else str(s.rank))
     console.print(table)
+    hidden = len(solution.initial_states) - MAX_TABLE_ROWS
+    if hidden > 0:
+        console.print(f"... and {hidden:,} more initial states (all of them are in the --json report)")
     wins = sum(s.winning for s in solution.initial_states)
     console.print(f"winning initial states: {wins} of {len(solution.initial_states)} "
                   f"({solution.winning_fraction:.0%})")
