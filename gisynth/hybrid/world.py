@@ -1,0 +1,497 @@
+"""World geometry of the hybrid agent: rooms as convex polygons, doors on shared walls.
+
+Stage: hybrid. Consumes the ``world:`` section of a spec (plain data or YAML) and produces a
+checked, frozen :class:`World` (numpy arrays, counter-clockwise rooms, wall pieces between the
+doors) for the controllers of :mod:`gisynth.hybrid.fields` and the execution checks.
+
+``WorldSpec`` is shape only (pydantic); :func:`compile_world` checks the geometry and raises
+:class:`~gisynth.errors.SpecError` naming the spec path, e.g.
+``world.doors.a: door a does not lie on the wall shared by rooms 1 and 2``.
+This module does not import :mod:`gisynth.spec`; the spec model embeds ``WorldSpec``.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Any
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, FiniteFloat, PositiveFloat, ValidationError, model_validator
+
+from gisynth.errors import Location, SpecError, did_you_mean
+from gisynth.hybrid import geometry as geo
+
+DEFAULT_WORLD_FILE = "door_world.yaml"
+
+
+def _name(value: Any) -> str:
+    # Room and door names are strings; YAML integers (room 1) are coerced, booleans are refused.
+    if isinstance(value, bool) or not isinstance(value, (str, int)):
+        raise ValueError("a name must be a string or an integer")
+    text = str(value).strip()
+    if not text:
+        raise ValueError("a name must not be empty")
+    return text
+
+
+Name = Annotated[str, BeforeValidator(_name)]
+Point = tuple[FiniteFloat, FiniteFloat]
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+class RoomSpec(_Frozen):
+    """A room: a convex polygon (vertices in either order) and an optional centre, the point
+    the convergent controller drives to (default: the polygon's area centroid).
+
+    Compact form: the vertex list alone, ``1: [[0, 0], [3, 0], [2.1, 0.52], [0.9, 0.52]]``.
+    """
+
+    polygon: tuple[Point, ...] = Field(min_length=3)
+    centre: Point | None = None
+
+    @model_validator(mode="before")
+    @classmethod
+    def _compact(cls, value: Any) -> Any:
+        return {"polygon": value} if isinstance(value, (list, tuple)) else value
+
+
+class DoorSpec(_Frozen):
+    """A door: the two rooms it joins and the segment of their shared wall it occupies."""
+
+    between: tuple[Name, Name]
+    segment: tuple[Point, Point]
+
+
+class RobotSpec(_Frozen):
+    """The unicycle and its controller gains (SI units: metres, seconds).
+
+    ``offset`` is the distance l of the feedback-linearized point ahead of the axle, ``speed``
+    the magnitude of the flow-through fields, ``gain`` K of the velocity loop
+    ``f = K (X - q')``, ``epsilon`` the radius of Post (the ball around a room's centre), and
+    ``margin`` the extra clearance kept from walls beyond ``offset``. The defaults are those of
+    a Khepera II sized robot (radius 3.5 cm).
+    """
+
+    offset: PositiveFloat = 0.04
+    speed: PositiveFloat = 0.1
+    gain: PositiveFloat = 10.0
+    epsilon: PositiveFloat = 0.03
+    margin: PositiveFloat = 0.03
+
+    @property
+    def clearance(self) -> float:
+        """c = offset + margin: how far the linearized point stays from walls, which keeps the
+        whole axle-to-point bar (length ``offset``) at least ``margin`` away from them."""
+        return self.offset + self.margin
+
+
+class WorldSpec(_Frozen):
+    """The ``world:`` section of a spec."""
+
+    rooms: dict[Name, RoomSpec] = Field(min_length=1)
+    doors: dict[Name, DoorSpec] = Field(default_factory=dict)
+    robot: RobotSpec = RobotSpec()
+
+
+@dataclass(frozen=True, eq=False)
+class Room:
+    """A checked room: counter-clockwise convex ``polygon`` ``(n, 2)`` and its ``centre``."""
+
+    name: str
+    polygon: np.ndarray
+    centre: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class Door:
+    """A checked door: ``ends`` ``(2, 2)`` on the wall shared by ``rooms``."""
+
+    name: str
+    rooms: tuple[str, str]
+    ends: np.ndarray
+
+    @property
+    def midpoint(self) -> np.ndarray:
+        return self.ends.mean(axis=0)
+
+    @property
+    def width(self) -> float:
+        return float(np.hypot(*(self.ends[1] - self.ends[0])))
+
+    def other(self, room: str) -> str:
+        """The room on the other side of the door from ``room``."""
+        return self.rooms[1] if room == self.rooms[0] else self.rooms[0]
+
+
+@dataclass(frozen=True, eq=False)
+class Wall:
+    """A piece of room boundary that is not a door; ``rooms`` are the rooms it bounds."""
+
+    ends: np.ndarray
+    rooms: tuple[str, ...]
+
+
+@dataclass(frozen=True, eq=False)
+class World:
+    """Rooms, doors and walls in spec order, plus the robot; built by :func:`compile_world`."""
+
+    rooms: tuple[Room, ...]
+    doors: tuple[Door, ...]
+    walls: tuple[Wall, ...]
+    robot: RobotSpec
+    spec: WorldSpec
+    _room_index: dict[str, int] = field(repr=False, default_factory=dict)
+    _door_index: dict[str, int] = field(repr=False, default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self._room_index.update({r.name: i for i, r in enumerate(self.rooms)})
+        self._door_index.update({d.name: i for i, d in enumerate(self.doors)})
+
+    @property
+    def room_names(self) -> tuple[str, ...]:
+        return tuple(r.name for r in self.rooms)
+
+    @property
+    def door_names(self) -> tuple[str, ...]:
+        return tuple(d.name for d in self.doors)
+
+    def has_room(self, name: str) -> bool:
+        return name in self._room_index
+
+    def has_door(self, name: str) -> bool:
+        return name in self._door_index
+
+    def room(self, name: str) -> Room:
+        return self.rooms[self._room_index[name]]
+
+    def door(self, name: str) -> Door:
+        return self.doors[self._door_index[name]]
+
+    def doors_between(self, a: str, b: str) -> tuple[Door, ...]:
+        """The doors joining rooms ``a`` and ``b``, in spec order."""
+        return tuple(d for d in self.doors if set(d.rooms) == {a, b} and a != b)
+
+    def doors_of(self, room: str) -> tuple[Door, ...]:
+        return tuple(d for d in self.doors if room in d.rooms)
+
+    def membership(self, points: np.ndarray) -> np.ndarray:
+        """``(N, n_rooms)`` mask: which (closed) rooms contain each point."""
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        tol = geo.TOLERANCE * self.size
+        return np.stack([geo.contains(r.polygon, pts, tol) for r in self.rooms], axis=1)
+
+    @functools.cached_property
+    def size(self) -> float:
+        return geo.scale(np.concatenate([r.polygon for r in self.rooms]))
+
+
+def _frozen(array: np.ndarray) -> np.ndarray:
+    array = np.array(array, dtype=float)
+    array.setflags(write=False)
+    return array
+
+
+class _Errors:
+    """Builds ``SpecError``s at spec paths; ``locate`` (from the spec loader) may add file:line."""
+
+    def __init__(self, locate: Callable[[str], Location] | None, source: Path | None):
+        self.locate, self.source = locate, source
+
+    def __call__(self, path: str, message: str, hint: str | None = None) -> SpecError:
+        location = self.locate(path) if self.locate else Location(file=self.source, path=path)
+        return SpecError(message, location, hint)
+
+
+def _fmt(x: float) -> str:
+    return f"{x:.3g}"
+
+
+def compile_world(spec: WorldSpec, locate: Callable[[str], Location] | None = None,
+                  source: Path | None = None, prefix: str = "world") -> World:
+    """Check the geometry of ``spec`` and build the :class:`World`.
+
+    Checks, in order: every room is a simple, convex polygon (the controllers need convex rooms)
+    whose centre lies inside; no two rooms overlap; every door joins two different known rooms,
+    has positive width and lies on the wall they share; no two doors overlap; the robot fits
+    (doors wider than twice its clearance, doors away from corners, centres clear of walls).
+
+    Parameters
+    ----------
+    spec : the validated ``world:`` section.
+    locate : maps a spec path such as ``world.doors.a`` to a ``Location`` (file, line, column);
+        the spec loader passes its own, otherwise errors name ``source`` and the path.
+    source : the file the world came from, for error messages.
+    prefix : the spec path of the world section.
+
+    Raises
+    ------
+    SpecError
+        At the first defect, e.g. ``world.doors.a: door a does not lie on the wall shared by
+        rooms 1 and 2``.
+    """
+    error = _Errors(locate, source)
+    rooms: list[Room] = []
+    for name, room in spec.rooms.items():
+        path = f"{prefix}.rooms.{name}"
+        raw = np.array(room.polygon, dtype=float)
+        defect = geo.simplicity_defect(raw)
+        if defect:
+            raise error(f"{path}.polygon", f"room {name} is not a simple polygon: {defect}")
+        polygon = geo.counter_clockwise(raw)
+        reflex = geo.reflex_vertex(polygon)
+        if reflex is not None:
+            vertex = reflex if geo.signed_area(raw) > 0 else len(raw) - 1 - reflex
+            raise error(f"{path}.polygon", f"room {name} is not convex at vertex {vertex + 1} "
+                        f"{tuple(raw[vertex].tolist())} (the flow-through controllers need convex rooms; "
+                        "split it into convex rooms joined by doors)")
+        centre = geo.centroid(polygon) if room.centre is None else np.array(room.centre, dtype=float)
+        if room.centre is not None and not geo.contains(polygon, centre)[0]:
+            raise error(f"{path}.centre", f"the centre {tuple(centre.tolist())} of room {name} is not inside it")
+        rooms.append(Room(name, _frozen(polygon), _frozen(centre)))
+
+    for i, a in enumerate(rooms):
+        for b in rooms[i + 1:]:
+            if geo.convex_interiors_overlap(a.polygon, b.polygon):
+                raise error(f"{prefix}.rooms.{b.name}", f"rooms {a.name} and {b.name} overlap")
+
+    by_name = {r.name: r for r in rooms}
+    doors: list[Door] = []
+    placed: dict[tuple[str, int], list[tuple[str, float, float]]] = {}   # (room, edge) -> doors on it
+    for name, door in spec.doors.items():
+        path = f"{prefix}.doors.{name}"
+        for k, room_name in enumerate(door.between):
+            if room_name not in by_name:
+                raise error(f"{path}.between[{k}]", f"door {name}: unknown room {room_name!r}",
+                            did_you_mean(room_name, by_name))
+        a_name, b_name = door.between
+        if a_name == b_name:
+            raise error(f"{path}.between", f"door {name} joins room {a_name} to itself")
+        ends = np.array(door.segment, dtype=float)
+        tol = geo.TOLERANCE * geo.scale(np.concatenate([by_name[a_name].polygon, by_name[b_name].polygon]))
+        if np.hypot(*(ends[1] - ends[0])) <= tol:
+            raise error(f"{path}.segment", f"door {name} has zero width")
+        for room_name in door.between:
+            edge = _edge_holding(by_name[room_name].polygon, ends, tol)
+            if edge is None:
+                raise error(path, f"door {name} does not lie on the wall shared by rooms {a_name} and {b_name}")
+            s0, s1 = sorted(_edge_parameters(by_name[room_name].polygon, edge, ends))
+            for other, t0, t1 in placed.get((room_name, edge), []):
+                if min(s1, t1) - max(s0, t0) > geo.TOLERANCE:
+                    raise error(path, f"doors {other} and {name} overlap")
+            placed.setdefault((room_name, edge), []).append((name, s0, s1))
+        doors.append(Door(name, (a_name, b_name), _frozen(ends)))
+
+    _check_robot_fits(spec.robot, rooms, doors, spec, prefix, error)
+    return World(tuple(rooms), tuple(doors), _walls(rooms, placed), spec.robot, spec)
+
+
+def _edge_holding(polygon: np.ndarray, ends: np.ndarray, tol: float) -> int | None:
+    """The index of the edge of ``polygon`` that contains both door ends, if any."""
+    n = len(polygon)
+    for k in range(n):
+        a, b = polygon[k], polygon[(k + 1) % n]
+        if all(geo.point_segment_distance(p, a, b) <= tol for p in ends):
+            return k
+    return None
+
+
+def _edge_parameters(polygon: np.ndarray, edge: int, points: np.ndarray) -> list[float]:
+    a, b = polygon[edge], polygon[(edge + 1) % len(polygon)]
+    ab = b - a
+    return [float(np.clip((p - a) @ ab / (ab @ ab), 0.0, 1.0)) for p in points]
+
+
+def _walls(rooms: list[Room], placed: Mapping[tuple[str, int], list[tuple[str, float, float]]]) -> tuple[Wall, ...]:
+    """Every room edge minus its doors, as wall pieces; a wall two rooms share appears once."""
+    pieces: dict[tuple[float, ...], tuple[np.ndarray, list[str]]] = {}
+    for room in rooms:
+        n = len(room.polygon)
+        for k in range(n):
+            a, b = room.polygon[k], room.polygon[(k + 1) % n]
+            cuts = sorted((s0, s1) for _, s0, s1 in placed.get((room.name, k), []))
+            s = 0.0
+            intervals = []
+            for s0, s1 in cuts:
+                if s0 > s:
+                    intervals.append((s, s0))
+                s = max(s, s1)
+            if s < 1.0:
+                intervals.append((s, 1.0))
+            for s0, s1 in intervals:
+                if s1 - s0 <= geo.TOLERANCE:
+                    continue
+                ends = np.array([a + s0 * (b - a), a + s1 * (b - a)])
+                ordered = tuple(sorted(map(tuple, np.round(ends, 9).tolist())))
+                key = tuple(x for p in ordered for x in p)
+                if key in pieces:
+                    pieces[key][1].append(room.name)
+                else:
+                    pieces[key] = (ends, [room.name])
+    return tuple(Wall(_frozen(ends), tuple(names)) for ends, names in pieces.values())
+
+
+def _check_robot_fits(robot: RobotSpec, rooms: list[Room], doors: list[Door], spec: WorldSpec,
+                      prefix: str, error: _Errors) -> None:
+    """The robot's clearance c must fit through each door and beside it, and at each centre.
+
+    The flow-through field of a door keeps the linearized point inside a corridor of half-width
+    ``width/2 - c`` that reaches ``c`` deep into both rooms; the corridor's corners must be at
+    least ``c`` from every other wall of either room (see docs/hybrid.md).
+    """
+    c = robot.clearance
+    by_name = {r.name: r for r in rooms}
+    for room in rooms:
+        room_clearance = geo.clearance(room.polygon, room.centre)
+        needed = c + robot.epsilon
+        if room_clearance < needed:
+            where = "centre" if spec.rooms[room.name].centre is not None else ""
+            raise error(f"{prefix}.rooms.{room.name}" + (f".{where}" if where else ""),
+                        f"the centre of room {room.name} is {_fmt(room_clearance)} from a wall; the robot needs "
+                        f"{_fmt(needed)} (offset + margin + epsilon)")
+    for door in doors:
+        half = door.width / 2 - c
+        if half <= 0:
+            raise error(f"{prefix}.doors.{door.name}",
+                        f"door {door.name} is {_fmt(door.width)} wide; the robot needs a door wider than "
+                        f"2 x (offset + margin) = {_fmt(2 * c)}")
+        for room_name in door.rooms:
+            room = by_name[room_name]
+            m, t, outward = door_frame(door, room)
+            n = -outward
+            corners = np.array([m + s * half * t + depth * c * n for s in (-1, 1) for depth in (0.0, 1.0)])
+            distances = geo.edge_distances(room.polygon, corners)
+            own = _edge_holding(room.polygon, door.ends, geo.TOLERANCE * geo.scale(room.polygon))
+            distances = np.delete(distances, own, axis=1)
+            if distances.size and distances.min() < c - geo.TOLERANCE * geo.scale(room.polygon):
+                raise error(f"{prefix}.doors.{door.name}",
+                            f"door {door.name} is too close to a corner of room {room_name} for the robot "
+                            f"(it needs {_fmt(c)} of clearance beside the door)")
+
+
+def check_moves(world: World, moves: Iterable[tuple[str, str]], path: str = "agent",
+                locate: Callable[[str], Location] | None = None, source: Path | None = None) -> None:
+    """Every agent move ``(i, j)`` (from room ``i`` to room ``j``) needs a door in ``world``.
+
+    Raises
+    ------
+    SpecError
+        ``agent: move 1 -> 5: unknown room '5'`` or ``agent: move 1 -> 3 has no door in the
+        world (doors of room 1: a, e)``.
+    """
+    error = _Errors(locate, source)
+    for i, j in moves:
+        for room in (i, j):
+            if not world.has_room(room):
+                raise error(path, f"move {i} -> {j}: unknown room {room!r}", did_you_mean(room, world.room_names))
+        if not world.doors_between(i, j):
+            known = ", ".join(d.name for d in world.doors_of(i)) or "none"
+            raise error(path, f"move {i} -> {j} has no door in the world (doors of room {i}: {known})")
+
+
+def format_spec_path(loc: Iterable[str | int]) -> str:
+    """A pydantic-style location as a spec path.
+
+    >>> format_spec_path(("world", "doors", "a", "segment", 1))
+    'world.doors.a.segment[1]'
+    """
+    out = ""
+    for part in loc:
+        if isinstance(part, int) and not isinstance(part, bool):
+            out += f"[{part}]"
+        else:
+            out += ("." if out else "") + str(part)
+    return out
+
+
+def spec_path_parts(path: str) -> tuple[str | int, ...]:
+    """The inverse of :func:`format_spec_path`, for loaders that locate key tuples.
+
+    >>> spec_path_parts("world.doors.a.between[0]")
+    ('world', 'doors', 'a', 'between', 0)
+    """
+    parts: list[str | int] = []
+    for chunk in path.split("."):
+        name, _, rest = chunk.partition("[")
+        if name:
+            parts.append(name)
+        for index in rest.replace("]", "").split("[") if rest else ():
+            parts.append(int(index))
+    return tuple(parts)
+
+
+def world_spec_from_data(data: Any, source: Path | None = None, prefix: str = "world",
+                         locate: Callable[[str], Location] | None = None) -> WorldSpec:
+    """Validate plain data (the value of ``world:``) into a ``WorldSpec``; errors are
+    ``SpecError``s naming the spec path of the first problem."""
+    if isinstance(data, WorldSpec):
+        return data
+    try:
+        return WorldSpec.model_validate(data)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        loc = list(first["loc"])
+        if loc and loc[-1] == "[key]":      # an invalid mapping key: name it by its value
+            loc[-2:] = [str(first["input"])]
+        path = format_spec_path((prefix, *loc))
+        message = first["msg"].removeprefix("Value error, ")
+        raise _Errors(locate, source)(path, message) from None
+
+
+def load_world(path: Path | str, locate: Callable[[str], Location] | None = None) -> World:
+    """Read a YAML file whose top level has a ``world:`` section (a spec or a fragment of one)
+    and compile it."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise SpecError(f"cannot read the world: {exc.strerror}", Location(file=path)) from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = Location(path, mark.line + 1, mark.column + 1) if mark else Location(path)
+        raise SpecError(f"not valid YAML: {getattr(exc, 'problem', exc)}", where) from None
+    if not isinstance(data, dict) or "world" not in data:
+        raise SpecError("no 'world:' section", Location(file=path))
+    return compile_world(world_spec_from_data(data["world"], path), locate, path)
+
+
+@functools.lru_cache(maxsize=1)
+def default_door_world() -> World:
+    """The triangular apartment of the case study (Sec. VI-A), shipped as
+    ``gisynth/data/door_world.yaml``.
+
+    An inner triangle (room 4) sits inside an outer one; the ring between them is cut into the
+    quadrilaterals 1 (bottom), 2 (right) and 3 (left) by segments joining corresponding vertices,
+    so every pair of rooms shares a wall (K4 is planar). The doors follow the door table:
+    a 1-2, b 1-3, c 2-3, d 3-4, e 1-4, f 2-4.
+
+    >>> default_door_world().door("a").rooms
+    ('1', '2')
+    """
+    with resources.as_file(resources.files("gisynth") / "data" / DEFAULT_WORLD_FILE) as path:
+        return load_world(path)
+
+
+def room_of(world: World, point: np.ndarray) -> str | None:
+    """The room containing ``point`` (the first in spec order on a shared wall), or ``None``."""
+    hits = np.nonzero(world.membership(point)[0])[0]
+    return world.rooms[int(hits[0])].name if len(hits) else None
+
+
+def door_frame(door: Door, origin_room: Room) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Midpoint ``m``, unit tangent ``t`` along the door and unit normal ``n`` pointing out of
+    ``origin_room`` through the door."""
+    t = (door.ends[1] - door.ends[0]) / door.width
+    n = np.array([-t[1], t[0]])
+    if n @ (origin_room.centre - door.midpoint) > 0:
+        n = -n
+    return door.midpoint, t, n
