@@ -44,6 +44,7 @@ class AgentReport:
     curve: tuple[tuple[int, float, float], ...]
     outcomes: tuple[str, ...]
     game_turns: tuple[int, ...]
+    solves: int
 
 
 @dataclass(frozen=True)
@@ -81,9 +82,11 @@ class _Planner:
     switching: np.ndarray | None
     learns: bool
     region: Region | None = None
+    solves: int = 0
 
     def solve(self) -> Region:
         if self.region is None:
+            self.solves += 1
             mask = None if self.switching is None else self.game.switch_mask(self.switching)
             self.region = attractor(self.game, edge_mask=mask)
         return self.region
@@ -270,6 +273,7 @@ class Session:
             curve=tuple(curve),
             outcomes=tuple(self._outcomes),
             game_turns=tuple(self._game_turns),
+            solves=self.planner.solves,
         )
 
     @property

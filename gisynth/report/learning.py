@@ -22,7 +22,7 @@ from gisynth.learn.session import AgentReport
 
 REPORT_VERSION = 1
 _COUNTS = ("games", "wins", "resigned", "timeouts", "turns", "winning_starts", "wins_from_winning_starts",
-           "identified_at_turn", "identified_at_game")
+           "identified_at_turn", "identified_at_game", "solves")
 
 
 def _agent_json(report: AgentReport) -> dict[str, Any]:
