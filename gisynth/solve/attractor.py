@@ -1,13 +1,20 @@
 """The attractor Attr(F) of eq. (attractor) and its rank function, in O(|Q| + |T|).
 
-Stage: ``Game`` (+ optional edge mask) -> ``Region``. Backward propagation, one BFS layer at a
-time: an agent state joins layer i+1 as soon as one enabled edge reaches layer i; an environment
-state joins when its counter of enabled edges not yet in the attractor reaches zero. Layer i is
-exactly V_i = W_i \\ W_{i-1}, so the layer index is the rank rho.
+Stage: ``Game`` (+ optional edge mask) -> ``Region``. Backward propagation from F with counters:
+an agent state joins as soon as one enabled edge reaches the attractor; an environment state
+joins when its counter of enabled edges not yet in the attractor reaches zero. States join in
+order of rank, so the rank of a state is one more than that of the successor that let it in:
+for the agent the first (lowest-ranked) one, for the environment the last (highest-ranked) one,
+which is exactly rho = min{i | q in W_i}, with V_i = W_i \\ W_{i-1} the layer of rank i.
 
 States without enabled moves follow the equation literally: an environment state with no move is
 in W_1 (the "for all" over an empty set holds: the environment is stuck and the agent wins), an
 agent state with no move is never added (there is no move to exist).
+
+Two implementations give identical results (the tests check it). ``numba``: a FIFO queue, each
+reverse edge looked at once, as a compiled kernel (~10-50 ns per transition). ``numpy``: one BFS
+layer per step, vectorised, with no sort (a scatter picks each layer's distinct states).
+``backend=None`` lets ``gisynth.game.compiled.backend`` choose (``GISYNTH_BACKEND``).
 """
 
 from __future__ import annotations
@@ -16,7 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gisynth.game.compiled import AGENT, Game, _readonly
+from gisynth.game.compiled import AGENT, Game, _readonly, jit
+from gisynth.game.compiled import backend as resolve_backend
 
 
 @dataclass(frozen=True, eq=False)
@@ -51,7 +59,102 @@ def _gather(indptr: np.ndarray, items: np.ndarray, nodes: np.ndarray) -> np.ndar
     return items[offsets + np.arange(total)]
 
 
-def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray | None = None) -> Region:
+def _distinct(items: np.ndarray, scratch: np.ndarray) -> np.ndarray:
+    """The distinct values of ``items`` (state ids) in O(len), using ``scratch`` ([n] int32)."""
+    positions = np.arange(len(items), dtype=np.int32)
+    scratch[items] = positions
+    return items[scratch[items] == positions]  # exactly one occurrence of each value won
+
+
+def _numpy_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None) -> np.ndarray:
+    n = game.n_states
+    rank = np.full(n, -1, dtype=np.int32)
+    src = game.source
+    counter = np.diff(game.indptr) if enabled is None else np.bincount(src[enabled], minlength=n)
+    is_agent = game.turn == AGENT
+    rindptr, redges = game.reverse
+    scratch = np.empty(n, dtype=np.int32)
+    layer = np.flatnonzero(target)
+    rank[layer] = 0
+    stuck = np.flatnonzero(~is_agent & (counter == 0) & ~target)
+    r = 0
+    while len(layer) or (r == 0 and len(stuck)):
+        edges = _gather(rindptr, redges, layer)
+        if enabled is not None:
+            edges = edges[enabled[edges]]
+        preds = src[edges]
+        preds = preds[rank[preds] < 0]
+        mover = is_agent[preds]
+        env_preds = preds[~mover]
+        np.subtract.at(counter, env_preds, 1)
+        found = [preds[mover], env_preds[counter[env_preds] == 0]]
+        if r == 0:
+            found.append(stuck)  # W_1 also holds the stuck environment states
+        layer = _distinct(np.concatenate(found), scratch)
+        r += 1
+        rank[layer] = r
+    return rank
+
+
+def _attractor_kernel(indptr: np.ndarray, rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray,
+                      is_agent: np.ndarray, target: np.ndarray, enabled: np.ndarray, masked: bool,
+                      rank: np.ndarray) -> None:
+    n = len(is_agent)
+    counter = np.empty(n, dtype=np.int32)  # enabled edges not yet known to reach the attractor
+    queue = np.empty(n, dtype=np.int32)    # states in order of rank (FIFO)
+    tail = 0
+    for q in range(n):
+        if masked:
+            c = 0
+            for e in range(indptr[q], indptr[q + 1]):
+                if enabled[e]:
+                    c += 1
+            counter[q] = c
+        else:
+            counter[q] = indptr[q + 1] - indptr[q]
+        if target[q]:
+            rank[q] = 0
+            queue[tail] = q
+            tail += 1
+        else:
+            rank[q] = -1
+    for q in range(n):  # rank 1: stuck environment states, queued after all of rank 0
+        if rank[q] < 0 and not is_agent[q] and counter[q] == 0:
+            rank[q] = 1
+            queue[tail] = q
+            tail += 1
+    head = 0
+    while head < tail:
+        v = queue[head]
+        head += 1
+        r = rank[v] + 1
+        for k in range(rindptr[v], rindptr[v + 1]):
+            e = redges[k]
+            if masked and not enabled[e]:
+                continue
+            u = source[e]
+            if rank[u] >= 0:
+                continue
+            if not is_agent[u]:
+                counter[u] -= 1
+                if counter[u] > 0:
+                    continue
+            rank[u] = r
+            queue[tail] = u
+            tail += 1
+
+
+def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None) -> np.ndarray:
+    rank = np.empty(game.n_states, dtype=np.int32)
+    rindptr, redges = game.reverse
+    mask = np.ones(1, dtype=bool) if enabled is None else enabled
+    jit(_attractor_kernel)(game.indptr, rindptr, redges, game.source, game.turn == AGENT, target, mask,
+                           enabled is not None, rank)
+    return rank
+
+
+def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray | None = None, *,
+              backend: str | None = None) -> Region:
     """Attr(target) for the agent (player 1) on ``game`` with the edges of ``edge_mask`` enabled.
 
     Parameters
@@ -60,30 +163,18 @@ def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarra
         Boolean mask of the states to reach; default F.
     edge_mask:
         Boolean mask over edges (e.g. a switching function, eq. extendsw); default all enabled.
+    backend:
+        ``numba``, ``numpy`` or ``auto``; default from ``GISYNTH_BACKEND``, else ``auto``.
+
+    >>> from gisynth.families import game_from_edges
+    >>> g = game_from_edges([1, 0, 1], [(0, 1), (1, 2), (2, 2)], [False, False, True])
+    >>> attractor(g).rank.tolist()
+    [2, 1, 0]
     """
-    n = game.n_states
     target = game.final if target is None else np.asarray(target, dtype=bool)
-    enabled = np.ones(game.n_transitions, dtype=bool) if edge_mask is None else np.asarray(edge_mask, dtype=bool)
-    rank = np.full(n, -1, dtype=np.int32)
-    counter = np.bincount(game.source[enabled], minlength=n).astype(np.int64)
-    is_agent = game.turn == AGENT
-    rindptr, redges = game.reverse
-    layer = np.flatnonzero(target).astype(np.int64)
-    rank[layer] = 0
-    stuck = np.flatnonzero(~is_agent & (counter == 0) & ~target)
-    r = 0
-    while len(layer) or (r == 0 and len(stuck)):
-        edges = _gather(rindptr, redges, layer)
-        edges = edges[enabled[edges]]
-        preds = game.source[edges].astype(np.int64)
-        preds = preds[rank[preds] < 0]
-        agent_preds = np.unique(preds[is_agent[preds]])
-        env_preds, hits = np.unique(preds[~is_agent[preds]], return_counts=True)
-        counter[env_preds] -= hits
-        ready = env_preds[counter[env_preds] == 0]
-        if r == 0:
-            ready = np.union1d(ready, stuck)
-        layer = np.union1d(agent_preds, ready)
-        r += 1
-        rank[layer] = r
-    return Region(_readonly(rank >= 0), _readonly(rank), None if edge_mask is None else _readonly(enabled.copy()))
+    enabled = None if edge_mask is None else np.ascontiguousarray(edge_mask, dtype=bool)
+    if resolve_backend(backend, game.n_transitions) == "numba":
+        rank = _numba_attractor(game, target, enabled)
+    else:
+        rank = _numpy_attractor(game, target, enabled)
+    return Region(_readonly(rank >= 0), _readonly(rank), None if enabled is None else _readonly(enabled.copy()))
