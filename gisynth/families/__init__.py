@@ -1,0 +1,13 @@
+"""Scalable game families for benchmarks and tests: grid worlds, door games, random games.
+
+Stage: parameters -> spec data (a plain mapping in the spec language, turned into YAML text or a
+validated ``Spec``) or, for random games, a ``Game`` built directly. Every generator is
+deterministic: the same parameters (and seed) give the same spec text and the same arrays.
+"""
+
+from gisynth.families.grid import grid_spec
+from gisynth.families.random_game import game_from_edges, random_game
+from gisynth.families.rooms import rooms_spec
+from gisynth.families.text import to_spec, to_yaml
+
+__all__ = ["game_from_edges", "grid_spec", "random_game", "rooms_spec", "to_spec", "to_yaml"]
