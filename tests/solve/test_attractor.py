@@ -1,0 +1,143 @@
+"""The fast attractor (numba kernel and numpy fallback) against the plain references."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gisynth.families import game_from_edges, random_game
+from gisynth.game.compiled import AGENT, Game, group_by, numba_available
+from gisynth.solve.attractor import attractor
+from gisynth.solve.reference import counter_attractor, fixed_point_attractor
+
+BACKENDS = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(not numba_available(), reason="no numba"))]
+
+
+@st.composite
+def games(draw: st.DrawFn, max_states: int = 12) -> Game:
+    """Small turn-based games: any owners, any edges (self-loops, repeats, dead ends), any F."""
+    n = draw(st.integers(1, max_states))
+    turn = draw(st.lists(st.integers(0, 1), min_size=n, max_size=n))
+    edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1)), max_size=4 * n))
+    final = draw(st.lists(st.booleans(), min_size=n, max_size=n))
+    return game_from_edges(turn, edges, final)
+
+
+@st.composite
+def masked_games(draw: st.DrawFn) -> tuple[Game, np.ndarray]:
+    game = draw(games())
+    mask = draw(st.lists(st.booleans(), min_size=game.n_transitions, max_size=game.n_transitions))
+    return game, np.array(mask, dtype=bool)
+
+
+def two_step_chain() -> Game:
+    """0 (agent) -> 1 (environment) -> 2 (agent, final): ranks 2, 1, 0."""
+    return game_from_edges([1, 0, 1], [(0, 1), (1, 2), (2, 2)], [False, False, True])
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@settings(max_examples=150, deadline=None)
+@given(case=masked_games(), use_mask=st.booleans())
+def test_agrees_with_references(backend: str, case: tuple[Game, np.ndarray], use_mask: bool) -> None:
+    game, mask = case
+    edge_mask = mask if use_mask else None
+    fast = attractor(game, edge_mask=edge_mask, backend=backend)
+    plain = fixed_point_attractor(game, edge_mask=edge_mask)
+    assert fast.rank.tolist() == plain.rank.tolist()
+    assert fast.winning.tolist() == plain.winning.tolist()
+    assert counter_attractor(game, edge_mask=edge_mask).rank.tolist() == plain.rank.tolist()
+    assert (fast.edge_mask is None) == (edge_mask is None)
+
+
+@settings(max_examples=60, deadline=None)
+@given(game=games(), target=st.data())
+def test_explicit_target(game: Game, target: st.DataObject) -> None:
+    goal = np.array(target.draw(st.lists(st.booleans(), min_size=game.n_states, max_size=game.n_states)), dtype=bool)
+    expected = fixed_point_attractor(game, target=goal).rank.tolist()
+    assert attractor(game, target=goal, backend="numpy").rank.tolist() == expected
+    if numba_available():
+        assert attractor(game, target=goal, backend="numba").rank.tolist() == expected
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@settings(max_examples=80, deadline=None)
+@given(case=masked_games())
+def test_lemma_vprop_and_trap(backend: str, case: tuple[Game, np.ndarray]) -> None:
+    # Lemma (Vprop): from V_{i+1} the agent has a move to V_i and every environment move lands
+    # in W_i with one of rank exactly i; the complement of Attr(F) is a trap for the agent.
+    game, mask = case
+    region = attractor(game, edge_mask=mask, backend=backend)
+    rank, win = region.rank, region.winning
+    for q in range(game.n_states):
+        succ = [int(game.targets[e]) for e in game.edges(q) if mask[e]]
+        agent = game.turn[q] == AGENT
+        if rank[q] > 0:
+            if agent:
+                assert min(rank[t] for t in succ if win[t]) == rank[q] - 1
+            elif succ:
+                assert all(win[t] for t in succ) and max(rank[t] for t in succ) == rank[q] - 1
+            else:
+                assert rank[q] == 1
+        elif not win[q]:
+            assert not any(win[t] for t in succ) if agent else any(not win[t] for t in succ)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_dead_ends(backend: str) -> None:
+    # State 1 (environment) and 2 (agent) have no move; only the stuck environment state wins.
+    game = game_from_edges([1, 0, 1, 1], [(0, 1), (3, 2)], [False, False, False, False])
+    region = attractor(game, backend=backend)
+    assert region.rank.tolist() == [2, 1, -1, -1]
+    assert region.layers()[1].tolist() == [1] and region.max_rank == 2
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_masking_an_edge_off(backend: str) -> None:
+    game = two_step_chain()
+    assert attractor(game, backend=backend).rank.tolist() == [2, 1, 0]
+    # Without its only move the environment state is stuck: rank 1, and the agent still wins.
+    assert attractor(game, edge_mask=[True, False, True], backend=backend).rank.tolist() == [2, 1, 0]
+    assert attractor(game, edge_mask=[False, True, True], backend=backend).rank.tolist() == [-1, 1, 0]
+
+
+@pytest.mark.skipif(not numba_available(), reason="no numba")
+@pytest.mark.parametrize("seed", range(3))
+def test_backends_agree_on_larger_random_games(seed: int) -> None:
+    game = random_game(20_000, mean_degree=1.5 + seed, final_fraction=0.01, seed=seed)
+    mask = np.random.default_rng(seed).random(game.n_transitions) < 0.8
+    for edge_mask in (None, mask):
+        a = attractor(game, edge_mask=edge_mask, backend="numba")
+        b = attractor(game, edge_mask=edge_mask, backend="numpy")
+        assert np.array_equal(a.rank, b.rank)
+    assert np.array_equal(a.rank, counter_attractor(game, edge_mask=mask).rank)
+
+
+def test_result_arrays_are_read_only_and_tight() -> None:
+    region = attractor(two_step_chain(), edge_mask=[True, True, True])
+    assert region.rank.dtype == np.int32 and not region.rank.flags.writeable
+    assert not region.winning.flags.writeable and not region.edge_mask.flags.writeable
+
+
+@pytest.mark.skipif(not numba_available(), reason="no numba")
+@settings(max_examples=50, deadline=None)
+@given(keys=st.lists(st.integers(0, 9), max_size=40))
+def test_group_by_kernels_agree(keys: list[int]) -> None:
+    array = np.array(keys, dtype=np.int32)
+    a = group_by(array, 10, kernel="numba")
+    b = group_by(array, 10, kernel="numpy")
+    assert a[0].tolist() == b[0].tolist() and a[1].tolist() == b[1].tolist()
+    assert a[1].dtype == np.int32
+
+
+def test_backend_choice(monkeypatch: pytest.MonkeyPatch) -> None:
+    from gisynth.game.compiled import backend
+
+    monkeypatch.setenv("GISYNTH_BACKEND", "numpy")
+    assert backend(None, 10**9) == "numpy"
+    monkeypatch.setenv("GISYNTH_BACKEND", "fortran")
+    with pytest.raises(ValueError, match="unknown backend 'fortran'"):
+        backend(None, 10)
+    monkeypatch.delenv("GISYNTH_BACKEND")
+    assert backend(None, 10) == "numpy"  # small games do not pay for importing numba
