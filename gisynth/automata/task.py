@@ -137,6 +137,8 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
     elif task.fsa is not None:
         built = _written_out(spec, agent, environment)
     else:
-        raise SpecError("HOA task files are not supported yet", spec.source.locate(("task", "hoa")))
+        from gisynth.automata.hoa import spec_hoa_task  # late: hoa.py builds a TaskAutomaton
+
+        built = spec_hoa_task(spec, agent, environment)
     _frozen(built.next, built.initial, built.final)
     return built
