@@ -67,8 +67,9 @@ def backend(requested: str | None, n_transitions: int) -> str:
     """Resolve a solver backend: ``numba`` or ``numpy``.
 
     ``requested`` (a solver's ``backend`` argument) wins, then the ``GISYNTH_BACKEND``
-    environment variable, then ``auto``: numba for games of at least
-    ``AUTO_NUMBA_MIN_TRANSITIONS`` transitions when it is installed.
+    environment variable, then ``auto``: numba when it is installed and the game has at least
+    ``AUTO_NUMBA_MIN_TRANSITIONS`` transitions or numba is loaded already (a long-running
+    process that solved one large game solves its small ones with the kernels too).
 
     >>> backend("numpy", 10**9)
     'numpy'
@@ -77,7 +78,8 @@ def backend(requested: str | None, n_transitions: int) -> str:
     if choice not in BACKENDS:
         raise ValueError(f"unknown backend {choice!r} (choose from {', '.join(BACKENDS)})")
     if choice == "auto":
-        choice = "numba" if n_transitions >= AUTO_NUMBA_MIN_TRANSITIONS and numba_available() else "numpy"
+        loaded = _numba_njit.cache_info().currsize > 0
+        choice = "numba" if (n_transitions >= AUTO_NUMBA_MIN_TRANSITIONS or loaded) and numba_available() else "numpy"
     if choice == "numba" and not numba_available():
         raise ValueError("backend 'numba' was asked for but numba is not installed (pip install numba)")
     return choice

@@ -140,4 +140,5 @@ def test_backend_choice(monkeypatch: pytest.MonkeyPatch) -> None:
     with pytest.raises(ValueError, match="unknown backend 'fortran'"):
         backend(None, 10)
     monkeypatch.delenv("GISYNTH_BACKEND")
-    assert backend(None, 10) == "numpy"  # small games do not pay for importing numba
+    assert backend(None, 10**9) == ("numba" if numba_available() else "numpy")
+    assert backend("numpy", 10**9) == "numpy"

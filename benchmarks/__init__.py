@@ -1,0 +1,1 @@
+"""Benchmarks of gisynth (run from the repository root): ``python -m benchmarks.run``."""
