@@ -1,0 +1,22 @@
+"""``gisynth schema``: write the JSON Schema of the spec language (for editors and CI)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from gisynth.cli.app import app, user_errors
+
+
+@app.command()
+def schema(
+    output: Annotated[Path, typer.Option("--output", "-o", help="Where to write the schema ('-' for stdout).")] = Path("-"),
+) -> None:
+    """Write the JSON Schema of gisynth specs (regenerate docs/spec.schema.json with -o)."""
+    from gisynth.check.schema import spec_schema_json
+    from gisynth.report.files import write_atomic
+
+    with user_errors():
+        write_atomic(output, spec_schema_json())

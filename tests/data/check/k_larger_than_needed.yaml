@@ -1,0 +1,11 @@
+# yaml-language-server: $schema=../../../docs/spec.schema.json
+# SL_3 is declared for an environment whose language is SL_2: it fits, with a note.
+agent:
+  states: [1, 2]
+  transitions: [[1, go, 2], [2, back, 1]]
+environment:
+  states: [x, y]
+  transitions: [[x, a, y], [y, b, x]]
+task:
+  reach: [2]
+adversary: {class: sl, k: 3}
