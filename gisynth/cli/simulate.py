@@ -1,0 +1,150 @@
+"""``gisynth simulate``: drive the unicycle robot through a play and check every move is realized."""
+
+from __future__ import annotations
+
+import importlib
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated
+
+import typer
+
+from gisynth.cli.app import app, console, user_errors
+from gisynth.errors import GisynthError
+
+if TYPE_CHECKING:
+    from gisynth.hybrid.play import Plan
+    from gisynth.hybrid.world import World
+
+_DEFAULT_DT = 0.02          # gisynth.hybrid.execution.DEFAULT_DT (not imported here: fast --help)
+_DEFAULT_TIME_LIMIT = 120.0
+
+
+@app.command()
+def simulate(
+    spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML) whose world and fastest winning play are used; "
+                                                "default: the built-in door-robot game, unless --moves or --play is given.")] = None,
+    play: Annotated[Path | None, typer.Option("--play", help="A 'gisynth solve --json' report whose play to execute.")] = None,
+    moves: Annotated[str | None, typer.Option("--moves", help="The rooms entered, in order, e.g. 4,2,1,3.")] = None,
+    closed: Annotated[str | None, typer.Option("--closed", help="With --moves: the doors closed at each move, e.g. "
+                                               "ad,ae,ce,ef (one group per move or one for all; '-' for none; "
+                                               "join longer door names with +). Default: all open.")] = None,
+    start: Annotated[str | None, typer.Option("--start", help="The starting room (needed with --moves; with a SPEC, the play starts from a winning initial state in this room).")] = None,
+    seed: Annotated[int, typer.Option(help="Seed of the random starting pose.")] = 0,
+    dt: Annotated[float, typer.Option(help="RK4 step in seconds.", min=1e-5)] = _DEFAULT_DT,
+    time_limit: Annotated[float, typer.Option(help="Seconds allowed per move to reach Post.", min=0.1)] = _DEFAULT_TIME_LIMIT,
+    plot: Annotated[Path | None, typer.Option("--plot", help="Write a PNG of the apartment and the trajectory.")] = None,
+    gif: Annotated[Path | None, typer.Option("--gif", help="Write an animated GIF (needs Pillow).")] = None,
+    csv_out: Annotated[Path | None, typer.Option("--csv", help="Write the trajectory as CSV ('-' for stdout).")] = None,
+    json_out: Annotated[Path | None, typer.Option("--json", help="Write the moves and trajectory as JSON ('-' for stdout).")] = None,
+) -> None:
+    """Refine a play onto the hybrid dynamics: a unicycle runs flow-through fields from room to room.
+
+    Every move must be realized: the robot crosses the named door into the named room, passes no closed door, stays in the apartment and reaches the centre of the room within the time limit. Exits with 1 if a move is not realized.
+    """
+    from gisynth.hybrid import simulate_plan
+    from gisynth.report.files import write_atomic
+    from gisynth.report.trajectory import (animate_execution, plot_execution, show_execution, trajectory_csv,
+                                           trajectory_json)
+
+    with user_errors():
+        world, plan = _inputs(spec, play, moves, closed, start)
+        execution = simulate_plan(world, plan, seed, dt=dt, time_limit=time_limit)
+        if csv_out is not None:
+            write_atomic(csv_out, trajectory_csv(execution))
+        if json_out is not None:
+            write_atomic(json_out, trajectory_json(execution))
+        if plot is not None:
+            write_atomic(plot, plot_execution(execution))
+        if gif is not None:
+            write_atomic(gif, animate_execution(execution))
+    if "-" not in (str(csv_out), str(json_out)):
+        show_execution(console, execution)
+    if not execution.realized:
+        raise typer.Exit(1)
+
+
+def _inputs(spec: Path | None, play: Path | None, moves: str | None, closed: str | None,
+            start: str | None) -> tuple[World, Plan]:
+    """The world and the plan the options ask for."""
+    from gisynth.hybrid.play import Plan, load_play, parse_closed, parse_moves
+    from gisynth.hybrid.world import default_door_world
+
+    if play is not None and moves is not None:
+        raise GisynthError("give either --play or --moves, not both")
+    if closed is not None and moves is None:
+        raise GisynthError("--closed goes with --moves (a --play names its closed doors itself)")
+    if spec is None and play is None and moves is None:
+        return _from_spec(None, start)
+    if spec is not None and play is None and moves is None:
+        return _from_spec(spec, start)
+    world, closed_doors_of = _spec_world(spec)[:2] if spec is not None else (default_door_world(), None)
+    if moves is not None:
+        if start is None:
+            raise GisynthError("--moves needs --start ROOM (the room the robot starts in)")
+        rooms = parse_moves(moves)
+        return world, Plan(start, rooms, parse_closed(closed, len(rooms), world))
+    assert play is not None
+    plan = load_play(play, world, closed_doors_of)
+    if start is not None and start != plan.start_room:
+        raise GisynthError(f"--start {start} contradicts the play, which starts in room {plan.start_room}")
+    return world, plan
+
+
+# Integration with the spec pipeline. Provisional: the lead may move this into gisynth.pipeline.
+
+def _pipeline():  # noqa: ANN202 - the module
+    try:
+        pipeline = importlib.import_module("gisynth.pipeline")
+    except ImportError as exc:
+        raise GisynthError(f"simulating a SPEC needs gisynth.pipeline, which cannot be imported ({exc}); "
+                           "use --moves or --play with the default door world") from None
+    return pipeline
+
+
+def _spec_world(spec_path: Path | None):  # noqa: ANN202 - (World, closed-doors map, Spec)
+    """Load the spec; its ``world:`` (the default door world if it has none, provided every agent
+    move has a door there) and the map environment state -> closed doors of its interaction."""
+    from gisynth.hybrid.world import check_moves, compile_world, default_door_world, spec_path_parts, world_spec_from_data
+
+    pipeline = _pipeline()
+    spec = pipeline.load_spec(spec_path if spec_path is not None else pipeline.builtin_spec_path())
+    model = pipeline.build_model(spec)
+
+    def locate(path: str):  # noqa: ANN202
+        return spec.source.locate(spec_path_parts(path))
+
+    data = getattr(spec, "world", None)
+    world = (compile_world(world_spec_from_data(data, spec_path, locate=locate), locate=locate)
+             if data is not None else default_door_world())
+    agent = model.agent
+    agent_moves = [(agent.states[q], agent.states[int(agent.next[q, a])])
+                   for q in range(agent.n_states) for a in agent.enabled(q)]
+    check_moves(world, agent_moves, path="agent", locate=locate)
+    blocks = dict(zip(model.environment.states, model.environment.blocks))
+
+    def closed_doors_of(state: str) -> frozenset[str]:
+        if state not in blocks:
+            raise ValueError("not an environment state of the spec")
+        return frozenset(d for d in blocks[state] if world.has_door(d))
+
+    return world, closed_doors_of, spec
+
+
+def _from_spec(spec_path: Path | None, start: str | None) -> tuple[World, Plan]:
+    """Solve the spec and take its fastest winning play (from the first winning initial state,
+    or the first one with the robot in room ``start``)."""
+    from gisynth.hybrid.play import plan_from_report
+    from gisynth.report.solution import play_steps
+
+    pipeline = _pipeline()
+    world, closed_doors_of, spec = _spec_world(spec_path)
+    solution = pipeline.solve_spec(spec)
+    if start is not None:
+        rows = [s for s in solution.initial_states if s.agent == start and s.winning]
+        if not rows:
+            raise GisynthError(f"--start {start}: no winning initial state has the robot in room {start}")
+        solution = pipeline.solve_spec(spec, start=f"{rows[0].agent},{rows[0].environment}")
+    if solution.play is None:
+        raise GisynthError("the spec has no winning play to simulate")
+    report = {"start": solution.game.describe(solution.play.states[0]), "play": play_steps(solution)}
+    return world, plan_from_report(report, world, closed_doors_of, spec_path)

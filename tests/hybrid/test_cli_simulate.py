@@ -1,0 +1,111 @@
+"""``gisynth simulate`` at the edge: outputs, byte-stable files, refusals and exit codes."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from typer.testing import CliRunner
+
+from gisynth.cli import app
+
+runner = CliRunner()
+OPPOSITE_SPEC = Path(__file__).resolve().parents[2] / "specs" / "door_robot" / "opposite.yaml"
+OPPOSITE_MOVES = ["--moves", "4,2,1,3", "--start", "1", "--closed", "ad,ae,ce,ef"]
+
+
+def _one_line_error(result) -> str:
+    lines = [line for line in result.output.splitlines() if line.strip()]
+    assert len(lines) == 1, result.output
+    assert "Traceback" not in result.output
+    return lines[0]
+
+
+def test_moves_write_png_csv_json_and_show_the_table(tmp_path):
+    png, csv, js = tmp_path / "play.png", tmp_path / "play.csv", tmp_path / "play.json"
+    result = runner.invoke(app, ["simulate", *OPPOSITE_MOVES, "--plot", str(png), "--csv", str(csv), "--json", str(js)])
+    assert result.exit_code == 0, result.output
+    assert png.read_bytes().startswith(b"\x89PNG")
+    assert csv.read_text().startswith("t,x,y,theta,room,move\n")
+    assert json.loads(js.read_text())["realized"] is True
+    for move in ("1 -> 4", "4 -> 2", "2 -> 1", "1 -> 3"):
+        assert move in result.output
+    assert "every move realized: 4 of 4 moves" in result.output
+
+
+def test_same_seed_gives_byte_identical_files(tmp_path):
+    outputs = []
+    for run, seed in (("a", "7"), ("b", "7"), ("c", "8")):
+        csv, js = tmp_path / f"{run}.csv", tmp_path / f"{run}.json"
+        result = runner.invoke(app, ["simulate", *OPPOSITE_MOVES, "--seed", seed, "--csv", str(csv), "--json", str(js)])
+        assert result.exit_code == 0, result.output
+        outputs.append((csv.read_bytes(), js.read_bytes()))
+    assert outputs[0] == outputs[1]
+    assert outputs[0][0] != outputs[2][0]
+
+
+def test_play_from_a_solve_report(tmp_path):
+    report = tmp_path / "solve.json"
+    solved = runner.invoke(app, ["solve", str(OPPOSITE_SPEC), "--json", str(report)])
+    assert solved.exit_code == 0, solved.output
+    result = runner.invoke(app, ["simulate", "--play", str(report), "--csv", "-"])
+    assert result.exit_code == 0, result.output
+    lines = result.stdout.splitlines()
+    assert lines[0] == "t,x,y,theta,room,move" and lines[1].startswith("0.000000,")
+    assert lines[-1].split(",")[4] == json.loads(report.read_text())["play"][-1]["state"]["agent"]
+
+
+def test_spec_uses_the_pipelines_fastest_play():
+    result = runner.invoke(app, ["simulate", str(OPPOSITE_SPEC)])
+    assert result.exit_code == 0, result.output
+    assert "every move realized: 4 of 4 moves" in result.output
+
+
+def test_spec_without_the_pipeline_is_a_clear_error(monkeypatch):
+    monkeypatch.setitem(sys.modules, "gisynth.pipeline", None)
+    result = runner.invoke(app, ["simulate", str(OPPOSITE_SPEC)])
+    assert result.exit_code == 2
+    assert "error: simulating a SPEC needs gisynth.pipeline, which cannot be imported" in _one_line_error(result)
+
+
+def test_gif(tmp_path):
+    gif = tmp_path / "move.gif"
+    result = runner.invoke(app, ["simulate", "--moves", "4", "--start", "1", "--gif", str(gif)])
+    assert result.exit_code == 0, result.output
+    assert gif.read_bytes().startswith(b"GIF89a")
+
+
+def test_move_through_a_closed_door_is_refused(tmp_path):
+    csv = tmp_path / "old.csv"
+    csv.write_text("old")
+    result = runner.invoke(app, ["simulate", "--moves", "4,2", "--start", "1", "--closed", "ad,af", "--csv", str(csv)])
+    assert result.exit_code == 2
+    assert _one_line_error(result) == "error: moves[1]: move 4 -> 2 goes through closed door f (closed: a, f)"
+    assert csv.read_text() == "old"
+
+
+def test_option_errors():
+    cases = [
+        (["--moves", "4"], "error: --moves needs --start ROOM (the room the robot starts in)"),
+        (["--moves", "4", "--start", "1", "--play", "x.json"], "error: give either --play or --moves, not both"),
+        (["--closed", "ad"], "error: --closed goes with --moves (a --play names its closed doors itself)"),
+        (["--moves", "4,7", "--start", "1"], "error: moves[1]: unknown room '7' (known: 1, 2, 3, 4)"),
+        (["--play", "missing.json"], "error: missing.json: cannot read the play: No such file or directory"),
+    ]
+    for args, message in cases:
+        result = runner.invoke(app, ["simulate", *args])
+        assert result.exit_code == 2, (args, result.output)
+        assert _one_line_error(result) == message
+
+
+def test_a_move_not_realized_exits_1():
+    result = runner.invoke(app, ["simulate", "--moves", "4,2", "--start", "1", "--time-limit", "1"])
+    assert result.exit_code == 1
+    assert "not reached" in result.output and "the play was not realized: 1 of 2 moves" in result.output
+
+
+def test_cli_defaults_are_the_librarys():
+    from gisynth.cli import simulate as command
+    from gisynth.hybrid.execution import DEFAULT_DT, DEFAULT_TIME_LIMIT
+    assert (command._DEFAULT_DT, command._DEFAULT_TIME_LIMIT) == (DEFAULT_DT, DEFAULT_TIME_LIMIT)
