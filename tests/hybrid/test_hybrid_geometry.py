@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from gisynth.hybrid import geometry as geo
@@ -77,20 +77,25 @@ def test_crossings_counts_touching_once_and_gives_direction():
     assert directions.tolist() == [1, -1]
 
 
+def _orient(u, v, w) -> float:
+    return (v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0])
+
+
 def _segments_cross(p, q, a, b) -> bool:
     """Reference: proper intersection of two segments in general position."""
-    def orient(u, v, w):
-        return np.sign((v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0]))
-    return orient(p, q, a) != orient(p, q, b) and orient(a, b, p) != orient(a, b, q)
+    return (np.sign(_orient(p, q, a)) != np.sign(_orient(p, q, b))
+            and np.sign(_orient(a, b, p)) != np.sign(_orient(a, b, q)))
 
 
 @settings(max_examples=60, deadline=None)
 @given(st.lists(st.tuples(st.floats(-3, 3), st.floats(-3, 3)), min_size=2, max_size=12),
        st.tuples(st.floats(-2, 2), st.floats(-2, 2), st.floats(-2, 2), st.floats(-2, 2)))
 def test_crossings_match_brute_force(points, segment):
-    path = np.array(points) + 1e-7 * np.arange(len(points))[:, None]   # avoid exact degeneracy
+    path = np.array(points)
     a, b = np.array(segment[:2]), np.array(segment[2:])
-    if np.hypot(*(b - a)) < 1e-3:
-        return
+    # General position only: touching cases follow the documented half-open convention instead.
+    assume(np.hypot(*(b - a)) > 1e-3)
+    assume(all(abs(_orient(a, b, p)) > 1e-6 for p in path))
+    assume(all(abs(_orient(path[k], path[k + 1], e)) > 1e-6 for k in range(len(path) - 1) for e in (a, b)))
     expected = [k for k in range(len(path) - 1) if _segments_cross(path[k], path[k + 1], a, b)]
     assert geo.crossings(path, a, b)[0].tolist() == expected
