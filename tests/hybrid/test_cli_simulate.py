@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -109,3 +110,32 @@ def test_cli_defaults_are_the_librarys():
     from gisynth.cli import simulate as command
     from gisynth.hybrid.execution import DEFAULT_DT, DEFAULT_TIME_LIMIT
     assert (command._DEFAULT_DT, command._DEFAULT_TIME_LIMIT) == (DEFAULT_DT, DEFAULT_TIME_LIMIT)
+
+
+def _spec_with_world(tmp_path: Path, edit=lambda text: text) -> Path:
+    """The Opposite spec with the default door world pasted in as its world: section."""
+    from importlib import resources
+    world = (resources.files("gisynth") / "data" / "door_world.yaml").read_text()
+    path = tmp_path / "with_world.yaml"
+    path.write_text(OPPOSITE_SPEC.read_text() + "\n" + edit(world[world.index("world:"):]))
+    return path
+
+
+def test_spec_with_a_world_section(tmp_path):
+    result = runner.invoke(app, ["simulate", str(_spec_with_world(tmp_path)), "--start", "2"])
+    assert result.exit_code == 0, result.output
+    assert "start: room 2" in result.output and "every move realized" in result.output
+
+
+def test_spec_world_errors_point_into_the_spec(tmp_path):
+    moved = _spec_with_world(tmp_path, lambda w: w.replace("[[2.685, 0.182]", "[[2.685, 0.19]"))
+    result = runner.invoke(app, ["simulate", str(moved)])
+    assert result.exit_code == 2
+    line = _one_line_error(result)
+    assert re.fullmatch(r"error: .*with_world\.yaml:\d+:\d+: world\.doors\.a: door a does not lie on the wall "
+                        r"shared by rooms 1 and 2", line), line
+    no_door_c = _spec_with_world(tmp_path, lambda w: "\n".join(x for x in w.splitlines() if not x.strip().startswith("c:")))
+    result = runner.invoke(app, ["simulate", str(no_door_c)])
+    assert result.exit_code == 2
+    assert re.fullmatch(r"error: .*with_world\.yaml:\d+:\d+: agent: move 2 -> 3 has no door in the world "
+                        r"\(doors of room 2: a, f\)", _one_line_error(result))
