@@ -1,0 +1,128 @@
+"""Word files: one word per line, read into frozen samples with their line numbers.
+
+Stage: inference (input edge). Consumes a UTF-8 text file; produces a ``Sample``. Format:
+
+* a line holds one word, its symbols separated by whitespace (``a a b``); with ``chars=True``
+  every non-whitespace character is a symbol (``aab``);
+* a line holding only ``λ`` is the empty word;
+* blank lines are skipped, and so are lines whose first non-blank character is ``#`` (comments).
+  Blank lines are not the empty word because a stray trailing blank line would then silently add
+  ``⋊⋉`` to an SL grammar, i.e. put λ into the learned language;
+* ``λ`` inside a longer word and the boundary symbols ``⋊``/``⋉`` are errors.
+
+Every error is a ``SampleError`` naming the file, line and column.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from gisynth.automata.slk import BOUNDARIES
+from gisynth.errors import Location, SpecError
+
+EMPTY_WORD = "λ"
+COMMENT = "#"
+
+Word = tuple[str, ...]
+
+
+class SampleError(SpecError):
+    """A word file cannot be read, or one of its lines is not a word."""
+
+
+@dataclass(frozen=True)
+class SampleLine:
+    """One word of a file: its 1-based line number, the stripped line text, and the word."""
+
+    line: int
+    text: str
+    word: Word
+
+
+@dataclass(frozen=True)
+class Sample:
+    """The words of one file, in file order."""
+
+    path: Path
+    lines: tuple[SampleLine, ...]
+
+    @property
+    def words(self) -> tuple[Word, ...]:
+        return tuple(line.word for line in self.lines)
+
+    @property
+    def symbols(self) -> tuple[str, ...]:
+        """The symbols that occur, sorted."""
+        return tuple(sorted({s for line in self.lines for s in line.word}))
+
+
+def parse_word(text: str, chars: bool = False, where: Location | None = None) -> Word | None:
+    """The word written on one line, or ``None`` for a blank or comment line.
+
+    >>> parse_word("a  b"), parse_word("ab", chars=True), parse_word("λ"), parse_word("# note")
+    (('a', 'b'), ('a', 'b'), (), None)
+    """
+    stripped = text.strip()
+    if not stripped or stripped.startswith(COMMENT):
+        return None
+    if stripped == EMPTY_WORD:
+        return ()
+    pattern = r"\S" if chars else r"\S+"
+    word = []
+    for match in re.finditer(pattern, text):
+        symbol = match.group()
+        at = Location(where.file, where.line, match.start() + 1) if where else None
+        if symbol == EMPTY_WORD:
+            raise SampleError(f"{EMPTY_WORD} stands for the empty word, alone on its line", at)
+        if symbol in BOUNDARIES:
+            raise SampleError(f"the boundary symbol {symbol!r} cannot occur in a word", at)
+        word.append(symbol)
+    return tuple(word)
+
+
+def _decode(path: Path, data: bytes) -> str:
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        line = data.count(b"\n", 0, error.start) + 1
+        column = error.start - (data.rfind(b"\n", 0, error.start) + 1) + 1
+        raise SampleError("not UTF-8 text", Location(path, line, column),
+                          f"byte 0x{data[error.start]:02x}") from None
+
+
+def read_sample(path: Path | str, chars: bool = False) -> Sample:
+    """Read a word file (module docstring). Raises ``SampleError`` naming file and line."""
+    path = Path(path)
+    if path.is_dir():
+        raise SampleError("is a directory, expected a file of words", Location(path))
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise SampleError("file not found", Location(path)) from None
+    except OSError as error:
+        raise SampleError(f"cannot read: {error.strerror}", Location(path)) from None
+    lines = []
+    for number, text in enumerate(_decode(path, data).splitlines(), start=1):
+        word = parse_word(text, chars, Location(path, number))
+        if word is not None:
+            lines.append(SampleLine(number, text.strip(), word))
+    return Sample(path, tuple(lines))
+
+
+def parse_tier(text: str, chars: bool = False) -> tuple[str, ...]:
+    """Tier symbols from the command line: separated by commas or whitespace (each character
+    with ``chars=True``), sorted and without repeats.
+
+    >>> parse_tier("s, S"), parse_tier("sS", chars=True)
+    (('S', 's'), ('S', 's'))
+    """
+    pattern = r"[^\s,]" if chars else r"[^\s,]+"
+    symbols = tuple(sorted(set(re.findall(pattern, text))))
+    if not symbols:
+        raise SampleError(f"the tier {text!r} names no symbol")
+    bad = [s for s in symbols if s in BOUNDARIES or s == EMPTY_WORD]
+    if bad:
+        raise SampleError(f"the tier cannot contain {bad[0]!r}")
+    return symbols
