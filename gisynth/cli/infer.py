@@ -1,0 +1,47 @@
+"""``gisynth infer``: learn an SL-k, SP-k or TSL-k grammar from a word file and test words."""
+
+from __future__ import annotations
+
+from enum import Enum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from gisynth.cli.app import app, console, err_console, user_errors
+
+
+class GrammarClass(str, Enum):
+    sl = "sl"
+    sp = "sp"
+    tsl = "tsl"
+
+
+@app.command()
+def infer(
+    file: Annotated[Path, typer.Argument(help="Training words, one per line (symbols separated by spaces; "
+                                              "'λ' alone is the empty word; '#' starts a comment line).")],
+    grammar_class: Annotated[GrammarClass, typer.Option("--class", help="Class of the grammar to learn.")],
+    k: Annotated[int, typer.Option("--k", help="Factor width k (at least 1).")],
+    tier: Annotated[str | None, typer.Option(help="TSL tier symbols, separated by commas or spaces.")] = None,
+    test: Annotated[Path | None, typer.Option(help="Words to test for membership, same format as FILE.")] = None,
+    json_out: Annotated[Path | None, typer.Option("--json", help="Write grammar and membership as JSON ('-' for stdout).")] = None,
+    dot: Annotated[Path | None, typer.Option(help="Write the grammar's automaton as Graphviz DOT ('-' for stdout).")] = None,
+    chars: Annotated[bool, typer.Option("--chars", help="Every character is a symbol (aab instead of a a b).")] = False,
+) -> None:
+    """Learn a string extension grammar from FILE (Gim_f of the paper) and decide the --test words."""
+    from gisynth.inference import infer_file
+    from gisynth.inference.sample import parse_tier
+    from gisynth.report.grammar import inference_dot, inference_json, render_inference, write_report
+
+    with user_errors():
+        tier_symbols = parse_tier(tier, chars) if tier is not None else None
+        result = infer_file(file, grammar_class.value, k, tier_symbols, test, chars)
+        dot_text = inference_dot(result) if dot is not None else None
+        if json_out is not None:
+            write_report(json_out, inference_json(result))
+        if dot_text is not None:
+            write_report(dot, dot_text)
+    # keep stdout machine-readable when a report goes there
+    to_stdout = "-" in (str(json_out), str(dot))
+    render_inference(err_console if to_stdout else console, result)

@@ -1,0 +1,131 @@
+"""Reports of a learned grammar: rich tables, deterministic JSON, and DOT of its automaton.
+
+Stage: report. Consumes an ``InferenceResult`` (``gisynth.inference.infer``); produces rich
+renderables and text. Factors and states are named as in the paper: symbols run together when
+each is one character (``⋊aa``), else separated by spaces (``⋊ door1 door2``); ``λ`` is the empty
+string.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from rich.console import Console, Group
+from rich.table import Table
+from rich.text import Text
+
+from gisynth.automata.slk import state_name
+from gisynth.errors import Location, SpecError
+from gisynth.inference.infer import InferenceResult
+from gisynth.report.dot import automaton_dot
+from gisynth.report.files import write_atomic
+
+CLASS_NAMES = {"sl": "SL", "sp": "SP", "tsl": "TSL"}
+
+
+def factor_name(factor: tuple[str, ...]) -> str:
+    """Display a factor or word compactly (``⋊aa``, ``a1 b``, ``λ``).
+
+    >>> factor_name(("⋊", "a", "a")), factor_name(("a1", "b")), factor_name(())
+    ('⋊aa', 'a1 b', 'λ')
+    """
+    return state_name(factor)
+
+
+def title(result: InferenceResult) -> str:
+    """``SL-3 grammar from words.txt: 6 factors, 3 words``."""
+    grammar = result.grammar
+    tier = f" on tier {{{', '.join(grammar.tier)}}}" if grammar.tier else ""
+    return (f"{CLASS_NAMES.get(grammar.family, grammar.family)}-{grammar.k} grammar{tier} from "
+            f"{result.sample.path}: {len(grammar)} factors, {result.n_words} words")
+
+
+def grammar_table(result: InferenceResult) -> Table:
+    """The factors of the grammar, one per row, in ``factor_key`` order."""
+    table = Table()
+    table.add_column("#", justify="right", style="dim")
+    table.add_column("factor")
+    for i, factor in enumerate(result.grammar.sorted(), start=1):
+        table.add_row(str(i), Text(factor_name(factor)))
+    return table
+
+
+def membership_table(result: InferenceResult) -> Table:
+    """One row per test line: the line as written and whether its word is in the language."""
+    table = Table()
+    table.add_column("line", justify="right", style="dim")
+    table.add_column("word")
+    table.add_column("in L(G)")
+    for m in result.membership:
+        verdict = Text("yes", style="green") if m.accepted else Text("no", style="red")
+        table.add_row(str(m.line), Text(m.text), verdict)
+    return table
+
+
+def render_inference(console: Console, result: InferenceResult) -> None:
+    """Print the grammar and, if there was a test file, the membership table, each under a
+    one-line heading (a table title would wrap at the width of a narrow table)."""
+    parts: list = [Text(title(result), style="bold"), grammar_table(result)]
+    if result.test_path is not None:
+        accepted = sum(m.accepted for m in result.membership)
+        heading = f"membership of {result.test_path}: {accepted} of {len(result.membership)} in L(G)"
+        parts += [Text(heading, style="bold"), membership_table(result)]
+    console.print(Group(*parts), soft_wrap=True)
+
+
+def inference_json(result: InferenceResult) -> str:
+    """The result as JSON with sorted keys and factors in ``factor_key`` order.
+
+    Keys: ``class``, ``k``, ``tier`` (a sorted list or null), ``alphabet``, ``words`` (how many
+    training words), ``grammar`` (a list of factors, each a list of symbols) and ``membership``
+    (test line as written, stripped -> bool). Equal inputs give byte-identical text.
+    """
+    grammar = result.grammar
+    document = {
+        "class": grammar.family,
+        "k": grammar.k,
+        "tier": list(grammar.tier) if grammar.tier is not None else None,
+        "alphabet": list(result.alphabet),
+        "words": result.n_words,
+        "grammar": [list(f) for f in grammar.sorted()],
+        "membership": {m.text: m.accepted for m in result.membership},
+    }
+    return _dumps(document)
+
+
+def _dumps(document: dict) -> str:
+    """JSON with sorted keys, one top-level entry per line and one factor or test per line."""
+    def dump(value: object) -> str:
+        return json.dumps(value, ensure_ascii=False, sort_keys=True)
+
+    lines = []
+    for key in sorted(document):
+        value = document[key]
+        if isinstance(value, list) and value and isinstance(value[0], list):
+            body = ",\n".join(f"    {dump(item)}" for item in value)
+            text = f"[\n{body}\n  ]"
+        elif isinstance(value, dict) and value:
+            body = ",\n".join(f"    {dump(name)}: {dump(value[name])}" for name in sorted(value))
+            text = f"{{\n{body}\n  }}"
+        else:
+            text = dump(value)
+        lines.append(f"  {dump(key)}: {text}")
+    return "{\n" + ",\n".join(lines) + "\n}\n"
+
+
+def inference_dot(result: InferenceResult) -> str:
+    """DOT of the grammar's automaton (its useful states), named as in the paper."""
+    fsa = result.automaton()
+    names = [fsa.name(q) for q in range(fsa.n_states)]
+    grammar = result.grammar
+    name = f"{CLASS_NAMES.get(grammar.family, grammar.family)}-{grammar.k} grammar of {result.sample.path.name}"
+    return automaton_dot(name, names, fsa.alphabet, fsa.next, [fsa.initial], fsa.final)
+
+
+def write_report(path: Path | str, text: str) -> None:
+    """Write a report atomically (``-`` is stdout); an unwritable path is a user error."""
+    try:
+        write_atomic(path, text)
+    except OSError as error:
+        raise SpecError(f"cannot write: {error.strerror or error}", Location(Path(path))) from None

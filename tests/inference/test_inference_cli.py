@@ -1,0 +1,90 @@
+"""``gisynth infer`` at the edge: golden JSON and DOT, tables, and one-line errors with exit 2."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from gisynth.cli import app
+
+DATA = Path(__file__).parent / "data"
+PAPER = [str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "3", "--test", str(DATA / "paper_sl3_test.txt")]
+
+
+def infer(*args: str):
+    return CliRunner().invoke(app, ["infer", *args])
+
+
+def test_paper_example_matches_the_golden_json_and_dot(tmp_path):
+    outputs = []
+    for run in ("first", "second"):
+        json_path, dot_path = tmp_path / f"{run}.json", tmp_path / f"{run}.dot"
+        result = infer(*PAPER, "--json", str(json_path), "--dot", str(dot_path))
+        assert result.exit_code == 0, result.output
+        outputs.append((json_path.read_bytes(), dot_path.read_bytes()))
+    assert outputs[0] == outputs[1]  # byte-identical across runs
+    assert outputs[0][0] == (DATA / "paper_sl3.json").read_bytes()
+    assert outputs[0][1] == (DATA / "paper_sl3.dot").read_bytes()
+    document = json.loads(outputs[0][0])
+    assert document["grammar"][0] == ["⋊", "a", "a"] and document["membership"]["a a b a b a"] is False
+
+
+def test_tables_show_grammar_and_membership():
+    result = infer(*PAPER)
+    assert result.exit_code == 0, result.output
+    for text in ("SL-3 grammar from", "6 factors, 3 words", "⋊aa", "ba⋉", "a a b a b a", "2 of 4 in L(G)"):
+        assert text in result.stdout
+    lines = {line.split("│")[2].strip(): line.split("│")[3].strip()
+             for line in result.stdout.splitlines() if line.count("│") == 4 and "a" in line.split("│")[2]}
+    assert lines == {"a a b a": "yes", "a a b a b a": "no", "a b a": "yes"}
+
+
+def test_json_to_stdout_stays_parseable():
+    result = infer(*PAPER, "--json", "-")
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout)["k"] == 3
+    assert "SL-3 grammar" in result.stderr
+
+
+def test_sp_and_tsl_write_their_automata(tmp_path):
+    sp_dot = tmp_path / "sp.dot"
+    result = infer(str(DATA / "sibilants.txt"), "--class", "sp", "--k", "2", "--chars", "--dot", str(sp_dot))
+    assert result.exit_code == 0, result.output
+    assert '"q0" ["label"="{λ}", "shape"="doublecircle"];' in sp_dot.read_text(encoding="utf-8")
+    result = infer(str(DATA / "sibilants.txt"), "--class", "tsl", "--k", "2", "--chars", "--tier", "sS",
+                   "--json", "-")
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout)["tier"] == ["S", "s"]
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["missing.txt", "--class", "sl", "--k", "2"], "missing.txt: file not found"),
+    ([".", "--class", "sl", "--k", "2"], "is a directory"),
+    ([str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "0"], "k must be a positive integer, got 0"),
+    ([str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "2", "--tier", "a"], "a tier applies only to the tsl class"),
+    ([str(DATA / "paper_sl3.txt"), "--class", "tsl", "--k", "2"], "the tsl class needs a tier"),
+    ([str(DATA / "paper_sl3.txt"), "--class", "tsl", "--k", "2", "--tier", "a,c"],
+     "paper_sl3.txt: tier symbol 'c' does not occur in the data"),
+])
+def test_user_errors_are_one_line_with_exit_code_2(args, message):
+    result = infer(*args)
+    assert result.exit_code == 2, result.output
+    assert message in result.stderr
+    assert result.stderr.count("\n") == 1 and result.stderr.startswith("error: ")
+
+
+def test_undecodable_file_names_the_line(tmp_path):
+    bad = tmp_path / "bad.txt"
+    bad.write_bytes(b"a b\n\xfe\n")
+    result = infer(str(bad), "--class", "sp", "--k", "2")
+    assert result.exit_code == 2, result.output
+    assert "bad.txt:2:1: not UTF-8 text (byte 0xfe)" in result.stderr
+
+
+def test_unwritable_output_is_a_user_error(tmp_path):
+    result = infer(*PAPER, "--json", str(tmp_path / "no" / "such" / "dir.json"))
+    assert result.exit_code == 2, result.output
+    assert "cannot write" in result.stderr
