@@ -5,7 +5,7 @@ Stage: inference. Consumes a ``DFA`` or a semiautomaton given as plain tables; p
 languages", 1998; Theor. Comput. Sci. 242, 2000), which decides strict local testability on the
 pair graph of the minimal automaton. We use the equivalent, exact suffix-substitution-closure
 characterisation (Rogers & Pullum 2011, "Aural pattern recognition experiments and the
-subregular hierarchy", Thm. 1) and read the smallest k off the same pair graph.
+subregular hierarchy") and read the smallest k off the same pair graph.
 
 **Closure.** With the paper's ``f_k`` on ``⋊w⋉`` (short words included, see
 ``gisynth.inference.strictly_local``), L is SL_k iff for all words ``u1, v1, u2, v2`` and every
