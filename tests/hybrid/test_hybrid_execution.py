@@ -8,14 +8,17 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
 
+from gisynth.errors import SpecError
 from gisynth.hybrid import execution
 from gisynth.hybrid import geometry as geo
 from gisynth.hybrid.execution import random_start_pose, simulate_play
 from gisynth.hybrid.fields import Convergent, MoveController, move_controller
 from gisynth.hybrid.play import PlayError
 from gisynth.hybrid.unicycle import Pose
-from gisynth.hybrid.world import default_door_world
+from gisynth.hybrid.world import compile_world, default_door_world, world_spec_from_data
 
 WORLD = default_door_world()
 OFFSET = WORLD.robot.offset
@@ -155,3 +158,47 @@ def test_timeout_and_pre_are_reported():
     outside = Pose(1.5, 0.87, 0.0)                  # in room 4, but the play starts in room 1
     ex = simulate_play(WORLD, "1", ["2"], [set()], start_pose=outside)
     assert "the axle was not in room 1 when the move began" in [v.message for v in ex.violations]
+
+
+def _hull(points: np.ndarray) -> np.ndarray:
+    """Convex hull, counter-clockwise (monotone chain)."""
+    pts = sorted(map(tuple, points))
+
+    def half(seq):
+        out: list = []
+        for p in seq:
+            while len(out) >= 2 and geo.cross2(np.subtract(out[-1], out[-2]), np.subtract(p, out[-2])) <= 0:
+                out.pop()
+            out.append(p)
+        return out[:-1]
+
+    return np.array(half(pts) + half(pts[::-1]))
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+@given(st.lists(st.tuples(st.floats(-1.5, 1.5), st.floats(-1.5, 1.5)), min_size=5, max_size=9),
+       st.floats(0.1, 0.9), st.floats(0.1, 0.9), st.floats(0.0, 1.0), st.floats(0.25, 0.6), st.integers(0, 3))
+def test_moves_are_realized_in_random_convex_worlds(points, s1, s2, door_at, door_width, seed):
+    """A random convex polygon cut by a chord into two convex rooms with a door on the chord:
+    whenever compile_world accepts it (the robot fits), both moves are realized."""
+    hull = _hull(np.array(points))
+    assume(len(hull) >= 4 and geo.signed_area(hull) > 1.0)
+    n = len(hull)
+    i, j = 0, n // 2
+    p = hull[i] + s1 * (hull[i + 1] - hull[i])
+    q = hull[j] + s2 * (hull[(j + 1) % n] - hull[j])
+    room_a = np.array([p, *hull[i + 1:j + 1], q])
+    room_b = np.array([q, *hull[j + 1:], *hull[:i + 1], p])
+    chord = np.hypot(*(q - p))
+    assume(door_width < chord)
+    start = door_at * (chord - door_width) / chord
+    ends = [p + start * (q - p), p + (start + door_width / chord) * (q - p)]
+    data = {"rooms": {"A": room_a.tolist(), "B": room_b.tolist()},
+            "doors": {"d": {"between": ["A", "B"], "segment": [e.tolist() for e in ends]}}}
+    try:
+        world = compile_world(world_spec_from_data(data))
+    except SpecError:
+        assume(False)
+    for origin, target in (("A", "B"), ("B", "A")):
+        ex = simulate_play(world, origin, [target], [set()], seed=seed)
+        assert ex.realized, (data, ex.violations)
