@@ -1,0 +1,316 @@
+"""Drawings of the pipeline's automata as DOT: ``gisynth export dot --what ...``.
+
+Stage: ``Model`` / ``Game`` + ``Region`` -> ``Drawing`` (what to draw, as plain values) -> DOT
+text -> optionally SVG/PNG through Graphviz. (The DOT writing is here, in ``drawing_dot`` and
+``quote``, until the general writer ``gisynth.report.dot`` exists to take it over.) The conventions
+(docs/export.md, "DOT"):
+
+* node ids are ``q0, q1, ...`` (state indices); names appear only in labels, which the DOT
+  writer quotes, so a state named ``"]; evil [`` stays text;
+* agent states (and game states where the agent moves, c = 1) are boxes, environment states
+  (c = 0) ellipses; initial states get an arrow from a small start point; final states (F, and
+  F_s of the task) a double border;
+* the game is filled by attractor rank with ``RANK_COLOURS`` (rank 0 = F first; ranks past the
+  palette share its last colour) and ``OUTSIDE_COLOUR`` outside Attr(F); WS1* (eq. shortestws)
+  is drawn bold in ``STRATEGY_COLOUR``;
+* ``strategy`` is the part of Attr(F) a play can visit from the winning initial states when the
+  agent follows WS1* and the environment does anything, up to F: WS1* moves and every
+  environment move (all stay in the attractor), its delaying best replies solid, the others
+  dashed (all of Attr(F) when no initial state is winning);
+* ``product`` is P = A1 ∘ A2 restricted to what the game reaches: the game's states projected on
+  (q1, q2, c), moves between them merged;
+* parallel moves between two states are one edge labelled ``a, b``; the silent action, a
+  self-loop at every environment state, is left out of the player drawings and said so.
+
+Everything is iterated in index order, so the same spec gives the same bytes.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from gisynth.automata.semiautomaton import Semiautomaton
+from gisynth.automata.task import TaskAutomaton
+from gisynth.errors import GisynthError
+from gisynth.game.compiled import AGENT, Game
+from gisynth.solve.attractor import Region
+from gisynth.solve.strategy import environment_replies, optimal_strategy
+
+WHATS = ("agent", "environment", "task", "product", "game", "strategy")
+RANK_COLOURS = ("#1a9850", "#66bd63", "#a6d96a", "#d9ef8b", "#fee08b", "#fdae61", "#f46d43", "#d73027")
+OUTSIDE_COLOUR = "#d9d9d9"
+STRATEGY_COLOUR = "#2166ac"
+RENDER_TIMEOUT_SECONDS = 120
+
+Attributes = tuple[tuple[str, str], ...]
+
+
+class ExportError(GisynthError):
+    """An export that cannot be made as asked: too large to draw, or Graphviz is missing."""
+
+
+@dataclass(frozen=True)
+class Drawing:
+    """A directed graph to draw: graph attributes, nodes ``(id, attributes)`` and edges
+    ``(tail, head, attributes)``, all in drawing order."""
+
+    name: str
+    attributes: Attributes
+    nodes: tuple[tuple[str, Attributes], ...]
+    edges: tuple[tuple[str, str, Attributes], ...]
+
+
+def _node_id(q: int) -> str:
+    return f"q{q}"
+
+
+def _merge(edges: Iterable[tuple[int, int, str]]) -> dict[tuple[int, int], list[str]]:
+    """Parallel edges (same tail and head) merged into one list of labels, in first-seen order."""
+    merged: dict[tuple[int, int], list[str]] = {}
+    for tail, head, label in edges:
+        merged.setdefault((tail, head), []).append(label)
+    return merged
+
+
+def _start_edges(initial: Iterable[int], labels: Iterable[str] | None = None) -> tuple[list, list]:
+    """An invisible point with an arrow to each initial state (the usual automaton notation)."""
+    nodes = [("start", (("shape", "point"), ("width", "0.08"), ("label", "")))]
+    labels = list(labels) if labels is not None else None
+    edges = []
+    for i, q in enumerate(initial):
+        attributes: Attributes = (("label", labels[i]),) if labels else ()
+        edges.append(("start", _node_id(int(q)), attributes))
+    return nodes, edges
+
+
+def _check_size(count: int, what: str, max_states: int) -> None:
+    if count > max_states:
+        raise ExportError(f"the {what} has {count:,} states, more than --max-states {max_states:,} to draw",
+                          hint="raise --max-states, draw --what strategy, or export json instead")
+
+
+def player_drawing(player: Semiautomaton, role: str, max_states: int) -> Drawing:
+    """A player's semiautomaton: states, moves (silent one left out), legitimate initial states."""
+    _check_size(player.n_states, f"{role}'s semiautomaton", max_states)
+    shape = "box" if role == "agent" else "ellipse"
+    nodes, edges = _start_edges(player.initial)
+    nodes += [(_node_id(q), (("label", name), ("shape", shape))) for q, name in enumerate(player.states)]
+    moves = ((q, int(player.next[q, a]), player.actions[a]) for q in range(player.n_states)
+             for a in range(len(player.actions)) if player.next[q, a] >= 0 and a != player.silent)
+    edges += [(_node_id(t), _node_id(h), (("label", ", ".join(labels)),)) for (t, h), labels in _merge(moves).items()]
+    title = f"{role}: {player.n_states} states"
+    if player.silent is not None:
+        title += f"; silent action {player.actions[player.silent]!r} (a self-loop at every state) not drawn"
+    return Drawing(role, (("label", title), ("rankdir", "LR")), tuple(nodes), tuple(edges))
+
+
+def task_drawing(task: TaskAutomaton, agent: Semiautomaton, max_states: int) -> Drawing:
+    """The task automaton A_s; when its start depends on the agent's initial state (I_s), each
+    start arrow is labelled with that agent state."""
+    _check_size(task.n_states, "task automaton", max_states)
+    rows = task.initial[agent.initial]
+    same = all(np.array_equal(row, rows[0]) for row in rows)
+    if same:
+        nodes, edges = _start_edges(np.flatnonzero(rows[0]) if len(rows) else [])
+    else:
+        pairs = [(int(s), agent.states[int(q1)]) for q1, row in zip(agent.initial, rows, strict=True)
+                 for s in np.flatnonzero(row)]
+        nodes, edges = _start_edges([s for s, _ in pairs], [f"from {q1}" for _, q1 in pairs])
+    for q, name in enumerate(task.states):
+        attributes: Attributes = (("label", name), ("shape", "circle"))
+        if task.final[q]:
+            attributes += (("peripheries", "2"),)
+        nodes.append((_node_id(q), attributes))
+    moves = ((q, int(task.next[q, a]), task.symbols[a]) for q in range(task.n_states)
+             for a in range(len(task.symbols)) if task.next[q, a] >= 0)
+    edges += [(_node_id(t), _node_id(h), (("label", ", ".join(labels)),)) for (t, h), labels in _merge(moves).items()]
+    reads = "agent states entered" if task.reads == "states" else "actions"
+    title = f"task: {task.n_states} states, reads {reads}"
+    return Drawing("task", (("label", title), ("rankdir", "LR")), tuple(nodes), tuple(edges))
+
+
+def product_drawing(game: Game, max_states: int) -> Drawing:
+    """P = A1 ∘ A2 restricted to the game's reachable part: states (q1, q2, c), task dropped."""
+    triples = game.components[:, :3]
+    keys, first, of_state = np.unique(triples, axis=0, return_index=True, return_inverse=True)
+    of_state = of_state.reshape(-1)
+    order = np.argsort(first, kind="stable")           # number product states by first appearance
+    renumber = np.empty(len(keys), dtype=np.int64)
+    renumber[order] = np.arange(len(keys))
+    product_of = renumber[of_state]
+    _check_size(len(keys), "product P", max_states)
+    initial = list(dict.fromkeys(int(product_of[q]) for q in game.initial))
+    nodes, edges = _start_edges(initial)
+    for p in order:
+        q1, q2, c = (int(x) for x in keys[p])
+        label = f"({game.agent_states[q1]}, {game.environment_states[q2]}, {c})"
+        nodes.append((_node_id(int(renumber[p])), (("label", label), ("shape", "box" if c == AGENT else "ellipse"))))
+    src = game.source
+    moves = ((int(product_of[src[e]]), int(product_of[game.targets[e]]), game.action_names[game.actions[e]])
+             for e in range(game.n_transitions))
+    seen: dict[tuple[int, int], list[str]] = {}
+    for (t, h), labels in _merge(moves).items():
+        seen[(t, h)] = list(dict.fromkeys(labels))  # one product move can appear with many task states
+    edges += [(_node_id(t), _node_id(h), (("label", ", ".join(labels)),)) for (t, h), labels in seen.items()]
+    title = f"product P = A1 ∘ A2 (reachable part): {len(keys)} states"
+    return Drawing("product", (("label", title), ("rankdir", "LR")), tuple(nodes), tuple(edges))
+
+
+def rank_colour(rank: int) -> str:
+    """The fill colour of a state of rank ``rank`` (-1: outside the attractor).
+
+    >>> rank_colour(0), rank_colour(99), rank_colour(-1)
+    ('#1a9850', '#d73027', '#d9d9d9')
+    """
+    if rank < 0:
+        return OUTSIDE_COLOUR
+    return RANK_COLOURS[min(rank, len(RANK_COLOURS) - 1)]
+
+
+def _game_node(game: Game, region: Region, q: int) -> tuple[str, Attributes]:
+    rank = int(region.rank[q])
+    label = game.label(q) + (f"\nrank {rank}" if rank >= 0 else "")
+    attributes: Attributes = (("label", label), ("shape", "box" if game.turn[q] == AGENT else "ellipse"),
+                              ("style", "filled"), ("fillcolor", rank_colour(rank)))
+    if game.final[q]:
+        attributes += (("peripheries", "2"),)
+    return _node_id(q), attributes
+
+
+def strategy_states(game: Game, region: Region, optimal: np.ndarray) -> np.ndarray:
+    """The states a play can visit from the winning initial states while the agent follows WS1*
+    and the environment does anything, up to F (or all of Attr(F) if no initial state wins).
+
+    Every such play stays in Attr(F) and its rank falls at each move (Lemma Vprop), so this is
+    the part of the attractor that the strategy actually uses.
+    """
+    roots = [int(q) for q in game.initial if region.winning[q]] or np.flatnonzero(region.winning).tolist()
+    seen = np.zeros(game.n_states, dtype=bool)
+    seen[roots] = True
+    stack = list(roots)
+    while stack:  # each state is pushed once
+        q = stack.pop()
+        if region.rank[q] == 0:
+            continue  # F: the play is won here
+        for e in game.edges(q):
+            head = int(game.targets[e])
+            follows = optimal[e] if game.turn[q] == AGENT else region.winning[head]
+            if follows and not seen[head]:
+                seen[head] = True
+                stack.append(head)
+    return seen
+
+
+def game_drawing(game: Game, region: Region, max_states: int, strategy_only: bool = False) -> Drawing:
+    """The game automaton coloured by rank with WS1* highlighted; with ``strategy_only``, only
+    ``strategy_states`` with WS1* and the environment's moves (module docstring)."""
+    optimal = optimal_strategy(game, region)
+    replies = environment_replies(game, region)
+    keep = strategy_states(game, region, optimal) if strategy_only else np.ones(game.n_states, dtype=bool)
+    what = "strategy (WS1* inside Attr(F))" if strategy_only else "game"
+    _check_size(int(keep.sum()), what, max_states)
+    nodes, edges = _start_edges([q for q in game.initial if keep[q]])
+    nodes += [_game_node(game, region, q) for q in range(game.n_states) if keep[q]]
+    src = game.source
+    for e in range(game.n_transitions):
+        tail, head = int(src[e]), int(game.targets[e])
+        if not (keep[tail] and keep[head]) or (strategy_only and region.rank[tail] == 0):
+            continue
+        attributes: Attributes = (("label", game.action_names[game.actions[e]]),)
+        agent_move = game.turn[tail] == AGENT
+        if optimal[e]:
+            attributes += (("color", STRATEGY_COLOUR), ("penwidth", "2.5"), ("fontcolor", STRATEGY_COLOUR))
+        elif strategy_only and agent_move:
+            continue  # the strategy drawing shows WS1* only among the agent's moves
+        elif strategy_only and not replies[e]:
+            attributes += (("style", "dashed"), ("color", "#737373"))
+        edges.append((_node_id(tail), _node_id(head), attributes))
+    won = int(region.winning[game.initial].sum())
+    title = (f"{what}: {int(keep.sum())} states, attractor {int(region.winning.sum())}, max rank {region.max_rank}, "
+             f"{won} of {len(game.initial)} initial states winning; boxes: agent moves, ellipses: environment")
+    return Drawing("strategy" if strategy_only else "game", (("label", title), ("rankdir", "LR")),
+                   tuple(nodes), tuple(edges))
+
+
+def quote(text: str) -> str:
+    r"""A DOT double-quoted ID that Graphviz shows as exactly ``text``.
+
+    Inside quotes only ``\"`` is special to the DOT parser, but Graphviz reads backslash
+    sequences in labels (``\n``, ``\l``, ``\N`` ...), so a backslash is doubled; a newline
+    becomes ``\n`` (a centred line break), other control characters a space. Since the ID is
+    quoted, ``<b>``, ``]``, ``;`` and keywords are plain text.
+
+    >>> print(quote('"]; evil [ \\N'))
+    "\"]; evil [ \\N"
+    """
+    out = text.replace("\\", "\\\\").replace('"', '\\"').replace("\r\n", "\n").replace("\n", "\\n")
+    out = "".join(c if c >= " " or c == "\t" else " " for c in out)
+    return f'"{out}"'
+
+
+def _attributes(attributes: Attributes) -> str:
+    return ", ".join(f"{key}={quote(value)}" for key, value in attributes)
+
+
+def drawing_dot(drawing: Drawing) -> str:
+    """The DOT text of a drawing: a ``digraph`` with one statement per line, in drawing order."""
+    lines = [f"digraph {quote(drawing.name)} {{"]
+    lines.append(f"  graph [{_attributes((('fontname', 'Helvetica'),) + drawing.attributes)}];")
+    lines.append('  node [fontname="Helvetica", fontsize="11"];')
+    lines.append('  edge [fontname="Helvetica", fontsize="10"];')
+    for node, attributes in drawing.nodes:
+        lines.append(f"  {quote(node)} [{_attributes(attributes)}];" if attributes else f"  {quote(node)};")
+    for tail, head, attributes in drawing.edges:
+        edge = f"  {quote(tail)} -> {quote(head)}"
+        lines.append(f"{edge} [{_attributes(attributes)}];" if attributes else f"{edge};")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def spec_dot(spec: Path | str, what: str, max_states: int) -> str:
+    """Load ``spec``, build what ``what`` names (``WHATS``) and return its DOT text."""
+    from gisynth import pipeline
+
+    if what not in WHATS:
+        raise ExportError(f"unknown drawing {what!r} (choose from {', '.join(WHATS)})")
+    model = pipeline.build_model(pipeline.load_spec(spec))
+    if what == "agent":
+        return drawing_dot(player_drawing(model.agent, "agent", max_states))
+    if what == "environment":
+        return drawing_dot(player_drawing(model.environment, "environment", max_states))
+    if what == "task":
+        return drawing_dot(task_drawing(model.task, model.agent, max_states))
+    game = pipeline.compile_game(model)
+    if what == "product":
+        return drawing_dot(product_drawing(game, max_states))
+    return drawing_dot(game_drawing(game, pipeline.solve(game), max_states, strategy_only=what == "strategy"))
+
+
+def render(dot_text: str, output_format: str) -> bytes:
+    """SVG or PNG bytes of DOT text, made by Graphviz's ``dot``.
+
+    Raises
+    ------
+    ExportError
+        When ``dot`` is not installed or fails.
+    """
+    program = shutil.which("dot")
+    if program is None:
+        raise ExportError(f"--format {output_format} needs Graphviz's 'dot' program, which is not installed",
+                          hint="install Graphviz (e.g. apt-get install graphviz), or write --format dot")
+    try:
+        done = subprocess.run([program, f"-T{output_format}"], input=dot_text.encode("utf-8"), capture_output=True,
+                              timeout=RENDER_TIMEOUT_SECONDS, check=False)
+    except subprocess.TimeoutExpired:
+        raise ExportError(f"Graphviz took more than {RENDER_TIMEOUT_SECONDS} s to lay the drawing out",
+                          hint="draw less: --what strategy, or a smaller --max-states") from None
+    if done.returncode != 0:
+        reason = done.stderr.decode("utf-8", "replace").strip().splitlines()
+        raise ExportError(f"Graphviz failed: {reason[0] if reason else f'exit code {done.returncode}'}")
+    return done.stdout

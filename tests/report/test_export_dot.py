@@ -1,0 +1,164 @@
+"""DOT drawings: goldens, parsing by pydot / networkx / Graphviz, names kept as text, limits.
+
+Goldens live beside their specs in tests/data/export/; regenerate after an intended change with
+``GISYNTH_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/report`` and review the diff.
+Graphviz tests are skipped when its ``dot`` program is not installed.
+"""
+
+import os
+import re
+import shutil
+import subprocess
+
+import networkx as nx
+import numpy as np
+import pydot
+import pytest
+from networkx.drawing.nx_pydot import read_dot
+
+import gisynth
+from gisynth.report import export_dot
+from gisynth.report.export_dot import (
+    OUTSIDE_COLOUR,
+    RANK_COLOURS,
+    STRATEGY_COLOUR,
+    WHATS,
+    ExportError,
+    quote,
+    render,
+    spec_dot,
+    strategy_states,
+)
+from gisynth.solve.strategy import optimal_strategy
+
+from conftest import DATA, DOOR_SPECS
+
+EXPORT = DATA / "export"
+EVIL_NAMES = ['"]; evil [', "<b>bold</b>", "back\\slash", "new\nline"]
+needs_graphviz = pytest.mark.skipif(shutil.which("dot") is None, reason="Graphviz's dot is not installed")
+
+
+def unquote(value):
+    """The text Graphviz shows for a quoted DOT string (the inverse of ``quote``)."""
+    assert value.startswith('"') and value.endswith('"'), value
+    return re.sub(r"\\(.)", lambda m: {"n": "\n"}.get(m.group(1), m.group(1)), value[1:-1])
+
+
+def name(value):
+    """A node id as written, without the quotes pydot keeps."""
+    return value.strip('"')
+
+
+def parsed(text):
+    graphs = pydot.graph_from_dot_data(text)
+    assert graphs is not None and len(graphs) == 1
+    return graphs[0]
+
+
+@pytest.mark.parametrize("name, what", [("corridor", "game"), ("corridor", "strategy"), ("evil", "game")])
+def test_golden(name, what):
+    text = spec_dot(EXPORT / f"{name}.yaml", what, 2000)
+    golden = EXPORT / f"{name}.{what}.dot"
+    if os.environ.get("GISYNTH_UPDATE_GOLDEN"):
+        golden.write_text(text, encoding="utf-8")
+    assert golden.read_text(encoding="utf-8") == text, f"{golden.name} differs: regenerate with GISYNTH_UPDATE_GOLDEN=1"
+
+
+@pytest.mark.parametrize("what", WHATS)
+def test_every_drawing_of_the_door_game_parses_with_pydot_and_networkx(tmp_path, what):
+    text = spec_dot(DOOR_SPECS / "opposite.yaml", what, 2000)
+    graph = parsed(text)
+    assert graph.get_type() == "digraph"
+    (tmp_path / "g.dot").write_text(text, encoding="utf-8")
+    loaded = read_dot(tmp_path / "g.dot")
+    assert isinstance(loaded, nx.MultiDiGraph) and loaded.number_of_nodes() > 1
+
+
+def test_the_game_drawing_matches_the_game():
+    spec = gisynth.load_spec(DOOR_SPECS / "opposite.yaml")
+    game = gisynth.compile_game(spec)
+    region = gisynth.solve(game)
+    graph = parsed(spec_dot(DOOR_SPECS / "opposite.yaml", "game", 2000))
+    nodes = {name(n.get_name()): n for n in graph.get_nodes() if name(n.get_name()).startswith("q")}
+    assert len(nodes) == game.n_states
+    for q in (0, 1, int(np.flatnonzero(game.final)[0])):
+        node = nodes[f"q{q}"]
+        rank = int(region.rank[q])
+        assert unquote(node.get_fillcolor()) == (RANK_COLOURS[min(rank, 7)] if rank >= 0 else OUTSIDE_COLOUR)
+        assert unquote(node.get_shape()) == ("box" if game.turn[q] == 1 else "ellipse")
+        assert unquote(node.get_label()).startswith(game.label(q))
+        assert (node.get_peripheries() is not None) == bool(game.final[q])
+    strategy_edges = [e for e in graph.get_edges() if e.get_color() == f'"{STRATEGY_COLOUR}"']
+    assert len(strategy_edges) == int(optimal_strategy(game, region).sum())
+    starts = [e for e in graph.get_edges() if name(e.get_source()) == "start"]
+    assert len(starts) == len(game.initial)
+
+
+def test_strategy_drawing_stays_in_the_attractor_and_lowers_the_rank():
+    game = gisynth.compile_game(gisynth.load_spec(DOOR_SPECS / "opposite.yaml"))
+    region = gisynth.solve(game)
+    keep = strategy_states(game, region, optimal_strategy(game, region))
+    assert keep.any() and region.winning[keep].all()
+    graph = parsed(spec_dot(DOOR_SPECS / "opposite.yaml", "strategy", 2000))
+    for edge in graph.get_edges():
+        if name(edge.get_source()) != "start":
+            tail, head = (int(name(x)[1:]) for x in (edge.get_source(), edge.get_destination()))
+            assert region.rank[head] < region.rank[tail]  # Lemma Vprop: every move gets closer to F
+
+
+def test_evil_names_stay_text():
+    graph = parsed(spec_dot(EXPORT / "evil.yaml", "agent", 2000))
+    labels = [unquote(n.get_label()) for n in graph.get_nodes() if name(n.get_name()).startswith("q")]
+    assert labels == EVIL_NAMES
+    edge_labels = sorted(unquote(e.get_label()) for e in graph.get_edges() if e.get_label())
+    assert edge_labels == sorted(["<b>bold</b>", "back\\slash", "new\nline"])
+    declared = [name(n.get_name()) for n in graph.get_nodes() if name(n.get_name()) not in ("graph", "node", "edge")]
+    assert declared == ["start", "q0", "q1", "q2", "q3"]  # no node was smuggled in by a name
+
+
+def test_quote_keeps_text_and_graphviz_escapes():
+    assert quote('say "hi"') == r'"say \"hi\""'
+    assert quote("a\\lb") == r'"a\\lb"'
+    assert quote("two\nlines\x07") == r'"two\nlines "'
+
+
+@needs_graphviz
+@pytest.mark.parametrize("what", WHATS)
+def test_graphviz_parses_every_drawing(what):
+    text = spec_dot(EXPORT / "evil.yaml", what, 2000)
+    done = subprocess.run(["dot", "-Tcanon"], input=text.encode(), capture_output=True, check=False)
+    assert done.returncode == 0, done.stderr.decode()
+
+
+@needs_graphviz
+def test_svg_shows_the_evil_names_as_text():
+    svg = render(spec_dot(EXPORT / "evil.yaml", "agent", 2000), "svg").decode()
+    assert svg.startswith("<?xml") and "&quot;]; evil [" in svg and "&lt;b&gt;bold&lt;/b&gt;" in svg
+    assert "back\\slash" in svg
+
+
+@needs_graphviz
+def test_png_is_a_png():
+    assert render(spec_dot(EXPORT / "corridor.yaml", "game", 2000), "png").startswith(b"\x89PNG")
+
+
+def test_missing_graphviz_is_one_clear_error(monkeypatch):
+    monkeypatch.setattr(export_dot.shutil, "which", lambda name: None)
+    with pytest.raises(ExportError, match=r"--format svg needs Graphviz's 'dot' program, which is not installed"):
+        render("digraph {}", "svg")
+
+
+def test_large_drawings_are_refused():
+    with pytest.raises(ExportError, match=r"the game has 327 states, more than --max-states 100 to draw"):
+        spec_dot(DOOR_SPECS / "opposite.yaml", "game", 100)
+    assert spec_dot(DOOR_SPECS / "opposite.yaml", "strategy", 100)  # 99 states: drawn
+
+
+def test_task_start_arrows_name_the_agent_start_when_I_s_depends_on_it():
+    graph = parsed(spec_dot(DOOR_SPECS / "opposite.yaml", "task", 2000))
+    starts = sorted(unquote(e.get_label()) for e in graph.get_edges() if name(e.get_source()) == "start")
+    assert starts == ["from 1", "from 2", "from 3", "from 4"]
+
+
+def test_byte_stable():
+    assert spec_dot(DOOR_SPECS / "opposite.yaml", "game", 2000) == spec_dot(DOOR_SPECS / "opposite.yaml", "game", 2000)
