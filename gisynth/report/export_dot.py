@@ -1,9 +1,8 @@
 """Drawings of the pipeline's automata as DOT: ``gisynth export dot --what ...``.
 
 Stage: ``Model`` / ``Game`` + ``Region`` -> ``Drawing`` (what to draw, as plain values) -> DOT
-text -> optionally SVG/PNG through Graphviz. (The DOT writing is here, in ``drawing_dot`` and
-``quote``, until the general writer ``gisynth.report.dot`` exists to take it over.) The conventions
-(docs/export.md, "DOT"):
+text (written by the general ``gisynth.report.dot``) -> optionally SVG/PNG through Graphviz.
+The conventions (docs/export.md, "DOT"):
 
 * node ids are ``q0, q1, ...`` (state indices); names appear only in labels, which the DOT
   writer quotes, so a state named ``"]; evil [`` stays text;
@@ -39,6 +38,7 @@ from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
 from gisynth.errors import GisynthError
 from gisynth.game.compiled import AGENT, Game
+from gisynth.report.dot import DotEdge, DotNode, render_dot
 from gisynth.solve.attractor import Region
 from gisynth.solve.strategy import environment_replies, optimal_strategy
 
@@ -238,39 +238,13 @@ def game_drawing(game: Game, region: Region, max_states: int, strategy_only: boo
                    tuple(nodes), tuple(edges))
 
 
-def quote(text: str) -> str:
-    r"""A DOT double-quoted ID that Graphviz shows as exactly ``text``.
-
-    Inside quotes only ``\"`` is special to the DOT parser, but Graphviz reads backslash
-    sequences in labels (``\n``, ``\l``, ``\N`` ...), so a backslash is doubled; a newline
-    becomes ``\n`` (a centred line break), other control characters a space. Since the ID is
-    quoted, ``<b>``, ``]``, ``;`` and keywords are plain text.
-
-    >>> print(quote('"]; evil [ \\N'))
-    "\"]; evil [ \\N"
-    """
-    out = text.replace("\\", "\\\\").replace('"', '\\"').replace("\r\n", "\n").replace("\n", "\\n")
-    out = "".join(c if c >= " " or c == "\t" else " " for c in out)
-    return f'"{out}"'
-
-
-def _attributes(attributes: Attributes) -> str:
-    return ", ".join(f"{key}={quote(value)}" for key, value in attributes)
-
-
 def drawing_dot(drawing: Drawing) -> str:
-    """The DOT text of a drawing: a ``digraph`` with one statement per line, in drawing order."""
-    lines = [f"digraph {quote(drawing.name)} {{"]
-    lines.append(f"  graph [{_attributes((('fontname', 'Helvetica'),) + drawing.attributes)}];")
-    lines.append('  node [fontname="Helvetica", fontsize="11"];')
-    lines.append('  edge [fontname="Helvetica", fontsize="10"];')
-    for node, attributes in drawing.nodes:
-        lines.append(f"  {quote(node)} [{_attributes(attributes)}];" if attributes else f"  {quote(node)};")
-    for tail, head, attributes in drawing.edges:
-        edge = f"  {quote(tail)} -> {quote(head)}"
-        lines.append(f"{edge} [{_attributes(attributes)}];" if attributes else f"{edge};")
-    lines.append("}")
-    return "\n".join(lines) + "\n"
+    """The DOT text of a drawing, written by ``gisynth.report.dot`` (every ID and value quoted)."""
+    nodes = [DotNode(node, dict(attributes)) for node, attributes in drawing.nodes]
+    edges = [DotEdge(tail, head, dict(attributes)) for tail, head, attributes in drawing.edges]
+    return render_dot(drawing.name, nodes, edges, graph={"fontname": "Helvetica", **dict(drawing.attributes)},
+                      node_defaults={"fontname": "Helvetica", "fontsize": "11"},
+                      edge_defaults={"fontname": "Helvetica", "fontsize": "10"})
 
 
 def spec_dot(spec: Path | str, what: str, max_states: int) -> str:

@@ -24,7 +24,6 @@ from gisynth.report.export_dot import (
     STRATEGY_COLOUR,
     WHATS,
     ExportError,
-    quote,
     render,
     spec_dot,
     strategy_states,
@@ -49,6 +48,12 @@ def name(value):
     return value.strip('"')
 
 
+def attribute(item, key):
+    """A pydot node's or edge's attribute; pydot keeps the quotes of quoted attribute names."""
+    attributes = item.get_attributes()
+    return attributes.get(key, attributes.get(f'"{key}"'))
+
+
 def parsed(text):
     graphs = pydot.graph_from_dot_data(text)
     assert graphs is not None and len(graphs) == 1
@@ -64,9 +69,14 @@ def test_golden(name, what):
     assert golden.read_text(encoding="utf-8") == text, f"{golden.name} differs: regenerate with GISYNTH_UPDATE_GOLDEN=1"
 
 
-@pytest.mark.parametrize("what", WHATS)
-def test_every_drawing_of_the_door_game_parses_with_pydot_and_networkx(tmp_path, what):
-    text = spec_dot(DOOR_SPECS / "opposite.yaml", what, 2000)
+PARSED = [(spec, what) for spec in ("corridor", "evil") for what in WHATS] + \
+    [("opposite", what) for what in WHATS if what != "game"]  # pydot needs ~10 s for the 327-state game
+
+
+@pytest.mark.parametrize("spec, what", PARSED)
+def test_drawings_parse_with_pydot_and_networkx(tmp_path, spec, what):
+    path = DOOR_SPECS / "opposite.yaml" if spec == "opposite" else EXPORT / f"{spec}.yaml"
+    text = spec_dot(path, what, 2000)
     graph = parsed(text)
     assert graph.get_type() == "digraph"
     (tmp_path / "g.dot").write_text(text, encoding="utf-8")
@@ -74,24 +84,39 @@ def test_every_drawing_of_the_door_game_parses_with_pydot_and_networkx(tmp_path,
     assert isinstance(loaded, nx.MultiDiGraph) and loaded.number_of_nodes() > 1
 
 
+STATEMENT = re.compile(r'^  "(q\d+|start)"(?: -> "(q\d+)")?(?: \[(.*)\])?;$')
+ATTRIBUTE = re.compile(r'"(\w+)"="((?:\\.|[^"\\])*)"')
+
+
+def statements(text):
+    """(tail, head or None, attributes) of every node and edge line (one statement per line)."""
+    out = []
+    for line in text.splitlines():
+        match = STATEMENT.match(line)
+        if match:
+            attributes = {k: unquote(f'"{v}"') for k, v in ATTRIBUTE.findall(match.group(3) or "")}
+            out.append((match.group(1), match.group(2), attributes))
+    return out
+
+
 def test_the_game_drawing_matches_the_game():
     spec = gisynth.load_spec(DOOR_SPECS / "opposite.yaml")
     game = gisynth.compile_game(spec)
     region = gisynth.solve(game)
-    graph = parsed(spec_dot(DOOR_SPECS / "opposite.yaml", "game", 2000))
-    nodes = {name(n.get_name()): n for n in graph.get_nodes() if name(n.get_name()).startswith("q")}
-    assert len(nodes) == game.n_states
-    for q in (0, 1, int(np.flatnonzero(game.final)[0])):
+    found = statements(spec_dot(DOOR_SPECS / "opposite.yaml", "game", 2000))
+    nodes = {tail: a for tail, head, a in found if head is None and tail != "start"}
+    edges = [(tail, head, a) for tail, head, a in found if head is not None]
+    assert len(nodes) == game.n_states and len(edges) == game.n_transitions + len(game.initial)
+    for q in range(game.n_states):
         node = nodes[f"q{q}"]
         rank = int(region.rank[q])
-        assert unquote(node.get_fillcolor()) == (RANK_COLOURS[min(rank, 7)] if rank >= 0 else OUTSIDE_COLOUR)
-        assert unquote(node.get_shape()) == ("box" if game.turn[q] == 1 else "ellipse")
-        assert unquote(node.get_label()).startswith(game.label(q))
-        assert (node.get_peripheries() is not None) == bool(game.final[q])
-    strategy_edges = [e for e in graph.get_edges() if e.get_color() == f'"{STRATEGY_COLOUR}"']
-    assert len(strategy_edges) == int(optimal_strategy(game, region).sum())
-    starts = [e for e in graph.get_edges() if name(e.get_source()) == "start"]
-    assert len(starts) == len(game.initial)
+        assert node["fillcolor"] == (RANK_COLOURS[min(rank, 7)] if rank >= 0 else OUTSIDE_COLOUR)
+        assert node["shape"] == ("box" if game.turn[q] == 1 else "ellipse")
+        assert node["label"] == game.label(q) + (f"\nrank {rank}" if rank >= 0 else "")
+        assert ("peripheries" in node) == bool(game.final[q])
+    strategy = [e for e in edges if e[2].get("color") == STRATEGY_COLOUR]
+    assert len(strategy) == int(optimal_strategy(game, region).sum())
+    assert sorted(head for tail, head, _ in edges if tail == "start") == sorted(f"q{q}" for q in game.initial)
 
 
 def test_strategy_drawing_stays_in_the_attractor_and_lowers_the_rank():
@@ -108,18 +133,12 @@ def test_strategy_drawing_stays_in_the_attractor_and_lowers_the_rank():
 
 def test_evil_names_stay_text():
     graph = parsed(spec_dot(EXPORT / "evil.yaml", "agent", 2000))
-    labels = [unquote(n.get_label()) for n in graph.get_nodes() if name(n.get_name()).startswith("q")]
+    labels = [unquote(attribute(n, "label")) for n in graph.get_nodes() if name(n.get_name()).startswith("q")]
     assert labels == EVIL_NAMES
-    edge_labels = sorted(unquote(e.get_label()) for e in graph.get_edges() if e.get_label())
+    edge_labels = sorted(unquote(attribute(e, "label")) for e in graph.get_edges() if attribute(e, "label"))
     assert edge_labels == sorted(["<b>bold</b>", "back\\slash", "new\nline"])
     declared = [name(n.get_name()) for n in graph.get_nodes() if name(n.get_name()) not in ("graph", "node", "edge")]
     assert declared == ["start", "q0", "q1", "q2", "q3"]  # no node was smuggled in by a name
-
-
-def test_quote_keeps_text_and_graphviz_escapes():
-    assert quote('say "hi"') == r'"say \"hi\""'
-    assert quote("a\\lb") == r'"a\\lb"'
-    assert quote("two\nlines\x07") == r'"two\nlines "'
 
 
 @needs_graphviz
@@ -156,7 +175,7 @@ def test_large_drawings_are_refused():
 
 def test_task_start_arrows_name_the_agent_start_when_I_s_depends_on_it():
     graph = parsed(spec_dot(DOOR_SPECS / "opposite.yaml", "task", 2000))
-    starts = sorted(unquote(e.get_label()) for e in graph.get_edges() if name(e.get_source()) == "start")
+    starts = sorted(unquote(attribute(e, "label")) for e in graph.get_edges() if name(e.get_source()) == "start")
     assert starts == ["from 1", "from 2", "from 3", "from 4"]
 
 
