@@ -35,6 +35,7 @@ CASES: dict[str, dict[str, tuple]] = {
 }
 TIERS = ("1e4", "1e5", "1e6", "1e7")
 E2E_GRID = 28  # about 1.06 * 10^7 transitions
+LEARNING_UPDATES = 50
 REPEAT = 3  # compile and solve timings are the best of REPEAT runs
 TARGETS = {"grid": 60.0, "random": 250.0}  # solve ns per transition at 10^7 (issue #7)
 
@@ -123,6 +124,48 @@ def run_case(family: str, tier: str, nx_cost: float, counter_cost: float, budget
     return out
 
 
+def run_learning(family: str, tier: str, updates: int) -> dict:
+    """Re-solves after switch-ons, as a learning session does (Sec. IV-D, E): the hypothesis
+    starts with only the silent action switched on and gains one adversary pair (q2, b) per
+    update, each time solved by ``resolve_after_switch_on`` and, for comparison, by a full
+    ``attractor`` under the same mask (the two must agree exactly)."""
+    import numpy as np
+
+    from gisynth.game.compiled import numba_available
+    from gisynth.solve.attractor import attractor
+    from gisynth.solve.incremental import resolve_after_switch_on
+
+    fast = "numba" if numba_available() else "numpy"
+    game, _ = _build(family, CASES[family][tier])
+    m2 = game.n_environment_actions
+    silent = game.action_names.index("epsilon") - game.n_agent_actions
+    switched = np.zeros(len(game.environment_states) * m2, dtype=bool)
+    switched[np.arange(len(game.environment_states)) * m2 + silent] = True
+    mask = game.switch_mask(switched)
+    region = attractor(game, edge_mask=mask, backend=fast)
+    attractor(game, edge_mask=mask, backend=fast)
+    resolve_after_switch_on(game, region, [], backend=fast)
+    by_pair = np.argsort(game.switch, kind="stable")
+    cuts = np.searchsorted(game.switch[by_pair], np.arange(len(switched) + 1))
+    used = np.flatnonzero((np.diff(cuts) > 0) & ~switched)
+    order = np.random.default_rng(0).permutation(used)[:updates]
+    local = full = 0.0
+    for pair in order:
+        edges = by_pair[cuts[pair]:cuts[pair + 1]]
+        mask = mask.copy()
+        mask[edges] = True
+        t0 = time.perf_counter()
+        region = resolve_after_switch_on(game, region, edges, backend=fast)
+        local += time.perf_counter() - t0
+        t0 = time.perf_counter()
+        expected = attractor(game, edge_mask=mask, backend=fast)
+        full += time.perf_counter() - t0
+        assert np.array_equal(region.rank, expected.rank), "re-solve disagrees with a full solve"
+    return {"family": family, "tier": tier, "transitions": game.n_transitions, "updates": len(order),
+            "local_ms": local / len(order) * 1e3, "full_ms": full / len(order) * 1e3,
+            "winning": float(region.winning.mean())}
+
+
 def run_e2e(size: int) -> dict:
     """``gisynth solve`` on the N x N grid spec (a YAML file), in a child process."""
     from gisynth.families import grid_spec, to_yaml
@@ -207,7 +250,12 @@ def main() -> None:
     parser.add_argument("--no-e2e", action="store_true", help="skip gisynth solve end to end")
     parser.add_argument("--case", help=argparse.SUPPRESS)
     parser.add_argument("--costs", default="0,0", help=argparse.SUPPRESS)
+    parser.add_argument("--learning", help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.learning:  # child mode: re-solves after switch-ons
+        family, tier = args.learning.split(":")
+        print(json.dumps(run_learning(family, tier, LEARNING_UPDATES)))
+        return
     if args.case:  # child mode: one measurement, one JSON line
         family, tier = args.case.split(":")
         nx_cost, counter_cost = (float(x) for x in args.costs.split(","))
@@ -235,6 +283,16 @@ def main() -> None:
     _print_table(rows)
     for line in _verdicts(rows):
         print(line)
+    print(f"\nre-solve after switching one adversary pair (q2, b) on, {LEARNING_UPDATES} updates, "
+          "mean per update (resolve_after_switch_on vs a full attractor under the same mask):")
+    for family in [f for f in families if f in ("grid", "rooms")]:
+        tier = max(tiers, key=TIERS.index) if args.quick else "1e6"
+        done = subprocess.run([sys.executable, "-m", "benchmarks.run", "--learning", f"{family}:{tier}"],
+                              capture_output=True, text=True, check=True)
+        row = json.loads(done.stdout.strip().splitlines()[-1])
+        print(f"  {family} {tier} ({row['transitions']:,} transitions): re-solve {row['local_ms']:.2f} ms, "
+              f"full solve {row['full_ms']:.2f} ms ({row['full_ms'] / row['local_ms']:.1f}x), "
+              f"winning at the end {row['winning']:.0%}")
     if not (args.quick or args.no_e2e):
         e2e = run_e2e(E2E_GRID)
         mib = e2e["peak_mib"]

@@ -132,14 +132,19 @@ class _Moves:
     target: np.ndarray      # [k] int64
     uses: np.ndarray        # [k, words] uint64: resources each move uses
     blocking: _Blocking
+    uses1: np.ndarray       # with one word of resources: uses[:, 0] and the other's blocks[:, 0]
+    blocks1: np.ndarray
 
     @classmethod
     def of(cls, player: Semiautomaton, blocking: _Blocking) -> _Moves:
         state, action = np.nonzero(player.next >= 0)  # row-major: by state, then action
         indptr = np.zeros(player.n_states + 1, dtype=np.int64)
         np.cumsum(np.bincount(state, minlength=player.n_states), out=indptr[1:])
-        return cls(indptr, action.astype(np.int64), player.next[state, action].astype(np.int64),
-                   blocking.uses[state, action], blocking)
+        uses = blocking.uses[state, action]
+        one = uses.shape[1] == 1
+        return cls(indptr, action.astype(np.int64), player.next[state, action].astype(np.int64), uses, blocking,
+                   np.ascontiguousarray(uses[:, 0]) if one else uses[:, :0],
+                   np.ascontiguousarray(blocking.blocks[:, 0]) if one else blocking.blocks[:, :0])
 
     def expand(self, own: np.ndarray, other: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(position in the frontier, move index) of every move not blocked by the other player,
@@ -153,7 +158,7 @@ class _Moves:
         words = self.uses.shape[1]
         blocked = None
         if words == 1:
-            blocked = (self.uses[move, 0] & b.blocks[other[pos], 0]) != 0
+            blocked = (self.uses1[move] & self.blocks1[other[pos]]) != 0
         elif words:
             blocked = (self.uses[move] & b.blocks[other[pos]]).any(axis=1)
         if len(b.table):
