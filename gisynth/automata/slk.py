@@ -39,7 +39,7 @@ from gisynth.errors import CompileError
 LEFT = "⋊"
 RIGHT = "⋉"
 BOUNDARIES = frozenset({LEFT, RIGHT})
-MAX_DK_STATES = 200_000
+MAX_DK_STATES = 100_000
 
 State = tuple[str, ...]
 Factor = tuple[str, ...]

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from gisynth.automata.dfa import DFA, accepted_words, equivalent, trim
 from gisynth.automata.slk import grammar_fsa
-from gisynth.inference import PAUSE, StrictlyLocalLearner, learn, sl_factors
+from gisynth.inference import PAUSE, Grammar, StrictlyLocalLearner, learn, learner_for, sl_factors
 
 FAST = settings(max_examples=40, deadline=None)
 ALPHABET = ("a", "b")
@@ -57,8 +57,7 @@ def test_short_words_are_their_own_factor():
 
 
 def test_paper_membership():
-    gim = StrictlyLocalLearner(3)
-    gim._grammar = {tuple(f) for f in ("⋊aa", "⋊ab", "aab", "aaa", "aba", "ba⋉")}
+    gim = learner_for(Grammar("sl", 3, frozenset(tuple(f) for f in ("⋊aa", "⋊ab", "aab", "aaa", "aba", "ba⋉"))))
     assert gim.accepts(tuple("aaba")) and not gim.accepts(tuple("aababa"))
 
 
@@ -66,8 +65,7 @@ def test_paper_membership():
 @given(sl_grammars(max_k=4), st.sampled_from([ALPHABET, ("a", "b", "c")]))
 def test_grammar_and_fsa_membership_agree(target, alphabet):
     k, grammar = target
-    gim = StrictlyLocalLearner(k)
-    gim._grammar = set(grammar)
+    gim = learner_for(Grammar("sl", k, grammar))
     fsa = gim.automaton(alphabet)
     for word in all_words(alphabet, 6):
         assert gim.accepts(word) == fsa.accepts(word), word

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from gisynth.automata.dfa import equivalent
 from gisynth.errors import CompileError
-from gisynth.inference import PAUSE, StrictlyPiecewiseLearner, sp_automaton, sp_factors
+from gisynth.inference import PAUSE, Grammar, StrictlyPiecewiseLearner, learner_for, sp_automaton, sp_factors
 
 FAST = settings(max_examples=40, deadline=None)
 ALPHABET = ("a", "b", "c")
@@ -61,8 +61,7 @@ def test_long_distance_constraint():
 @given(sp_grammars())
 def test_grammar_and_automaton_membership_agree(target):
     k, grammar = target
-    gim = StrictlyPiecewiseLearner(k)
-    gim._grammar = set(grammar)
+    gim = learner_for(Grammar("sp", k, grammar))
     fsa = gim.automaton(ALPHABET)
     for word in all_words(ALPHABET, 5):
         assert gim.accepts(word) == fsa.accepts(word), word
@@ -72,8 +71,7 @@ def test_grammar_and_automaton_membership_agree(target):
 @given(sp_grammars(), st.randoms(use_true_random=False))
 def test_identification_in_the_limit(target, rng):
     k, g0 = target
-    accepts = StrictlyPiecewiseLearner(k)
-    accepts._grammar = set(g0)
+    accepts = learner_for(Grammar("sp", k, g0))
     # SP languages are subsequence-closed, so f(L) = L ∩ Sigma^{<=k}: a characteristic sample
     sample = [w for w in all_words(ALPHABET[:2], k) if accepts.accepts(w)]
     longer = [w for w in all_words(ALPHABET[:2], k + 3) if len(w) > k and accepts.accepts(w)]

@@ -9,7 +9,16 @@ from hypothesis import strategies as st
 
 from gisynth.automata.dfa import accepted_words, equivalent, trim
 from gisynth.automata.slk import grammar_fsa
-from gisynth.inference import PAUSE, TierStrictlyLocalLearner, project, sl_factors, tsl_automaton, tsl_factors
+from gisynth.inference import (
+    PAUSE,
+    Grammar,
+    TierStrictlyLocalLearner,
+    learner_for,
+    project,
+    sl_factors,
+    tsl_automaton,
+    tsl_factors,
+)
 
 FAST = settings(max_examples=40, deadline=None)
 TIER = ("a", "b")
@@ -46,8 +55,7 @@ def test_off_tier_symbols_are_free_even_unseen_ones():
 @given(tsl_grammars(max_k=4))
 def test_grammar_and_automaton_membership_agree(target):
     k, grammar = target
-    gim = TierStrictlyLocalLearner(k, TIER)
-    gim._grammar = set(grammar)
+    gim = learner_for(Grammar("tsl", k, grammar, TIER))
     fsa = gim.automaton(ALPHABET)
     for word in all_words(ALPHABET, 6):
         assert gim.accepts(word) == fsa.accepts(word), word
