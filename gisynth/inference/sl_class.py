@@ -75,16 +75,19 @@ def off_diagonal_depth(dfa: DFA) -> int | None:
     n = m.n_states
     if n <= 1:
         return -1
-    p, q = np.triu_indices(n, k=1)
-    pair_id = np.full((n, n), -1, dtype=np.int64)
-    pair_id[p, q] = np.arange(p.size)
+    p, q = np.triu_indices(n, k=1)  # pair j is {p[j] < q[j]}, in row-major order
+
+    def pair_id(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        lo, hi = lo.astype(np.int64), hi.astype(np.int64)
+        return lo * (2 * n - lo - 1) // 2 + (hi - lo - 1)  # rows before lo, then the column
+
     sources, targets = [], []
     for a in range(len(m.alphabet)):
         sp, sq = m.next[p, a], m.next[q, a]
         keep = (sp >= 0) & (sq >= 0) & (sp != sq)  # moves onto the diagonal never matter
         lo, hi = np.minimum(sp[keep], sq[keep]), np.maximum(sp[keep], sq[keep])
         sources.append(np.flatnonzero(keep))
-        targets.append(pair_id[lo, hi])
+        targets.append(pair_id(lo, hi))
     src, dst = np.concatenate(sources), np.concatenate(targets)
     order = np.argsort(src, kind="stable")
     src, dst = src[order], dst[order]
