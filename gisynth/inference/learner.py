@@ -69,6 +69,12 @@ class Grammar:
     factors: frozenset[Factor]
     tier: tuple[str, ...] | None = None
 
+    def __post_init__(self) -> None:
+        # freeze on the way in: any collection of factor sequences becomes a frozenset of tuples
+        object.__setattr__(self, "factors", frozenset(tuple(f) for f in self.factors))
+        if self.tier is not None:
+            object.__setattr__(self, "tier", tuple(sorted(set(self.tier))))
+
     def __iter__(self):
         return iter(self.sorted())
 

@@ -63,6 +63,12 @@ def test_a_stored_grammar_answers_membership_like_its_learner():
     assert learner_for(grammar).grammar == grammar
 
 
+def test_grammar_freezes_what_it_is_given():
+    grammar = Grammar("tsl", 2, [["a", "b"], ("b", "⋉")], ["s", "S", "s"])
+    assert grammar.factors == frozenset({("a", "b"), ("b", "⋉")}) and grammar.tier == ("S", "s")
+    assert hash(grammar) == hash(Grammar("tsl", 2, frozenset({("b", "⋉"), ("a", "b")}), ("S", "s")))
+
+
 def test_factor_order_puts_boundaries_at_the_ends():
     factors = [("b", "⋉"), ("a", "b"), ("⋊", "b"), ("⋊", "⋉"), ("⋊", "a")]
     assert sorted(factors, key=factor_key) == [("⋊", "a"), ("⋊", "b"), ("⋊", "⋉"), ("a", "b"), ("b", "⋉")]
