@@ -11,7 +11,6 @@ import shutil
 import subprocess
 
 import networkx as nx
-import numpy as np
 import pydot
 import pytest
 from networkx.drawing.nx_pydot import read_dot
