@@ -42,8 +42,10 @@ class DFA:
 
     def __post_init__(self) -> None:
         alphabet = tuple(self.alphabet)
-        table = np.array(self.next, dtype=np.int32, copy=True).reshape(-1, len(alphabet))
         final = np.array(self.final, dtype=bool, copy=True).reshape(-1)
+        table = np.array(self.next, dtype=np.int32, copy=True)
+        # An empty alphabet gives a table with no columns, whose row count only ``final`` knows.
+        table = table.reshape(final.shape[0] if table.size == 0 else -1, len(alphabet))
         n = final.shape[0]
         if len(set(alphabet)) != len(alphabet):
             raise CompileError(f"DFA alphabet has repeated symbols: {alphabet}")
@@ -126,7 +128,7 @@ def determinize(alphabet: Sequence[str], next_table: np.ndarray, initial_states:
         rows.append(row)
         i += 1
     is_final = [bool(s) and bool(finals[sorted(s)].any()) for s in order]
-    return DFA(tuple(alphabet), np.array(rows, dtype=np.int32).reshape(len(order), -1), 0, is_final)
+    return DFA(tuple(alphabet), np.array(rows, dtype=np.int32).reshape(len(order), table.shape[1]), 0, is_final)
 
 
 def reachable(dfa: DFA) -> np.ndarray:

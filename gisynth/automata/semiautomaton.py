@@ -6,6 +6,7 @@ the same state on the same action to different states are an error at the second
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -82,3 +83,12 @@ def build_semiautomaton(player: PlayerSpec, section: str, source: SourceMap) -> 
     held = blocked_resources(player)
     blocks = tuple(held.get(q, frozenset()) for q in states)
     return Semiautomaton(states, actions, _frozen(table), _frozen(initial.astype(np.int32)), silent, uses, blocks)
+
+
+def observable_alphabet(env: Semiautomaton, declared: Sequence[str] | None) -> tuple[list[int], list[str]]:
+    """The environment's non-silent actions that a learner may see (those in ``declared``, all
+    if None), and the names of the actions it really takes outside ``declared``."""
+    observable = [b for b in range(len(env.actions)) if b != env.silent]
+    alphabet = [b for b in observable if declared is None or env.actions[b] in declared]
+    undeclared = [env.actions[b] for b in observable if b not in alphabet and (env.next[:, b] >= 0).any()]
+    return alphabet, undeclared

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from gisynth.automata.semiautomaton import Semiautomaton
+from gisynth.automata.semiautomaton import Semiautomaton, observable_alphabet
 from gisynth.errors import GisynthError, Location, SpecError
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
 from gisynth.game.product import DEFAULT_MAX_STATES
@@ -105,26 +105,20 @@ def adversary_fit(spec: Spec, model: Model) -> list[Finding]:
     ``sl_class_of_semiautomaton``. A declared SL_k that does not fit is an error: the learner
     would never identify the environment (Thm. sl needs the true class).
     """
-    from gisynth.inference.sl_class import SLVerdict, sl_class_of_semiautomaton
+    from gisynth.inference.sl_class import sl_class_of_semiautomaton
 
     env = model.environment
     adversary = spec.adversary
-    observable = [b for b in range(len(env.actions)) if b != env.silent]
     declared = adversary.alphabet if adversary is not None and adversary.alphabet else None
-    alphabet = [b for b in observable if declared is None or env.actions[b] in declared]
-    if declared is not None:
-        undeclared = [env.actions[b] for b in observable if b not in alphabet and (env.next[:, b] >= 0).any()]
-        if undeclared:
-            return [Finding(ERROR, "the environment takes actions outside the declared alphabet: "
-                            + ", ".join(undeclared), spec.source.locate(("adversary", "alphabet")))]
+    alphabet, undeclared = observable_alphabet(env, declared)
+    if undeclared:
+        return [Finding(ERROR, "the environment takes actions outside the declared alphabet: "
+                        + ", ".join(undeclared), spec.source.locate(("adversary", "alphabet")))]
     if adversary is not None and adversary.language_class != "sl":
         return [Finding(INFO, f"class {adversary.language_class} is not checked (only sl is decided)",
                         spec.source.locate(("adversary", "class")))]
-    if alphabet:
-        verdict = sl_class_of_semiautomaton(env.n_states, [env.actions[b] for b in alphabet],
-                                            env.next[:, alphabet], env.initial)
-    else:  # only the silent action: the observed language is {λ}, which is SL_1
-        verdict = SLVerdict(is_sl=True, k=1, k_max=1)
+    verdict = sl_class_of_semiautomaton(env.n_states, [env.actions[b] for b in alphabet],
+                                        env.next[:, alphabet], env.initial)
     if adversary is None:
         found = f"SL_{verdict.k}" if verdict.is_sl else "not Strictly Local"
         hint = f"adversary: {{class: sl, k: {verdict.k}}} would fit" if verdict.is_sl else None

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gisynth.automata.interaction import build_interaction
-from gisynth.automata.semiautomaton import Semiautomaton
+from gisynth.automata.semiautomaton import Semiautomaton, observable_alphabet
 from gisynth.automata.slk import sl_semiautomaton
 from gisynth.errors import LearnError
 from gisynth.game.compiled import Game
@@ -85,9 +85,7 @@ def build_hypothesis(model: Model, k: int | None = None, max_states: int = DEFAU
     if k < 2:
         raise LearnError("learning needs k >= 2, so that a hypothesis state knows the last move (and so the doors)")
     declared = adversary.alphabet if adversary is not None and adversary.alphabet else None
-    observable = [b for b in range(len(env.actions)) if b != env.silent]
-    alphabet = [b for b in observable if declared is None or env.actions[b] in declared]
-    undeclared = [env.actions[b] for b in observable if b not in alphabet and (env.next[:, b] >= 0).any()]
+    alphabet, undeclared = observable_alphabet(env, declared)
     if undeclared:
         raise LearnError(f"the environment takes actions outside the declared alphabet: {', '.join(undeclared)}",
                          spec.source.locate(("adversary", "alphabet")))
