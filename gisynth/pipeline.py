@@ -5,9 +5,11 @@ This is what the CLI calls and what notebooks import (re-exported by ``gisynth``
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -22,6 +24,11 @@ from gisynth.solve.attractor import Region, attractor
 from gisynth.solve.strategy import Play, fastest_play
 from gisynth.spec.load import load_spec
 from gisynth.spec.models import Spec
+
+if TYPE_CHECKING:
+    from gisynth.hybrid.execution import Execution
+    from gisynth.hybrid.play import Plan
+    from gisynth.hybrid.world import World
 
 BUILTIN_EXAMPLE = "door_robot_opposite.yaml"
 
@@ -126,3 +133,63 @@ def solve_spec(spec: Spec | Path | str, start: str | None = None, max_states: in
         first = next((r for r in rows if r.winning), None)
         play = fastest_play(game, region, first.state) if first else None
     return Solution(spec, game, region, rows, play)
+
+
+def world_of(model: Model) -> World:
+    """The spec's ``world:`` (the built-in door world when it has none), checked to have a door
+    for every move of the agent."""
+    from gisynth.hybrid.world import check_moves, compile_world, default_door_world
+
+    spec = model.spec
+    world = (compile_world(spec.world, spec.source.locate_path, spec.source.file)
+             if spec.world is not None else default_door_world())
+    agent = model.agent
+    moves = [(agent.states[q], agent.states[int(agent.next[q, a])]) for q in range(agent.n_states) for a in agent.enabled(q)]
+    check_moves(world, moves, path="agent", locate=spec.source.locate_path)
+    return world
+
+
+def closed_doors_of(model: Model, world: World) -> Callable[[str], frozenset[str]]:
+    """The doors an environment state keeps closed: the resources it blocks that are doors."""
+    blocks = dict(zip(model.environment.states, model.environment.blocks))
+
+    def closed(state: str) -> frozenset[str]:
+        if state not in blocks:
+            raise ValueError(f"{state!r} is not an environment state of the spec")
+        return frozenset(d for d in blocks[state] if world.has_door(d))
+
+    return closed
+
+
+def plan_of(solution: Solution, world: World, model: Model) -> Plan:
+    """The fastest winning play of ``solution`` as moves between rooms with their closed doors."""
+    from gisynth.hybrid.play import plan_from_report
+    from gisynth.report.solution import play_steps
+
+    if solution.play is None:
+        raise SolveError("the spec has no winning play to simulate")
+    report = {"start": solution.game.describe(solution.play.states[0]), "play": play_steps(solution)}
+    return plan_from_report(report, world, closed_doors_of(model, world), model.spec.source.file)
+
+
+def spec_plan(spec: Spec | Path | str, start_room: str | None = None) -> tuple[World, Plan]:
+    """The spec's world and its fastest winning play as a plan (from the first winning initial
+    state, or the first with the agent in ``start_room``)."""
+    spec = spec if isinstance(spec, Spec) else load_spec(spec)
+    model = build_model(spec)
+    world = world_of(model)
+    solution = solve_spec(spec)
+    if start_room is not None:
+        rows = [s for s in solution.initial_states if s.agent == start_room and s.winning]
+        if not rows:
+            raise SolveError(f"no winning initial state has the agent in {start_room!r}")
+        solution = solve_spec(spec, start=f"{rows[0].agent},{rows[0].environment}")
+    return world, plan_of(solution, world, model)
+
+
+def simulate_spec(spec: Spec | Path | str, start_room: str | None = None, seed: int = 0,
+                  **options: float) -> Execution:
+    """Drive the hybrid robot through the spec's fastest winning play (see ``spec_plan``)."""
+    from gisynth.hybrid.execution import simulate_plan
+
+    return simulate_plan(*spec_plan(spec, start_room), seed, **options)

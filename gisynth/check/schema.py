@@ -24,6 +24,7 @@ from pydantic.json_schema import GenerateJsonSchema, JsonSchemaValue
 from pydantic_core import core_schema
 
 from gisynth.spec import models
+from gisynth.spec.names import as_name
 
 SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
 SCHEMA_ID = "urn:gisynth:spec:1"
@@ -106,7 +107,7 @@ class _SpecSchema(GenerateJsonSchema):
     """pydantic's generator, taught the two input forms the model validators accept."""
 
     def function_before_schema(self, schema: core_schema.BeforeValidatorFunctionSchema) -> JsonSchemaValue:
-        if _function(schema) is models._name:
+        if _function(schema) is as_name:
             return dict(_NAME)
         return super().function_before_schema(schema)
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -66,6 +65,7 @@ def simulate(
 def _inputs(spec: Path | None, play: Path | None, moves: str | None, closed: str | None,
             start: str | None) -> tuple[World, Plan]:
     """The world and the plan the options ask for."""
+    from gisynth import pipeline
     from gisynth.hybrid.play import Plan, load_play, parse_closed, parse_moves
     from gisynth.hybrid.world import default_door_world
 
@@ -73,11 +73,15 @@ def _inputs(spec: Path | None, play: Path | None, moves: str | None, closed: str
         raise GisynthError("give either --play or --moves, not both")
     if closed is not None and moves is None:
         raise GisynthError("--closed goes with --moves (a --play names its closed doors itself)")
-    if spec is None and play is None and moves is None:
-        return _from_spec(None, start)
-    if spec is not None and play is None and moves is None:
-        return _from_spec(spec, start)
-    world, closed_doors_of = _spec_world(spec)[:2] if spec is not None else (default_door_world(), None)
+    if play is None and moves is None:  # the spec's own fastest winning play
+        return pipeline.spec_plan(spec or pipeline.builtin_spec_path(), start)
+    closed_doors_of = None
+    if spec is not None:
+        model = pipeline.build_model(pipeline.load_spec(spec))
+        world = pipeline.world_of(model)
+        closed_doors_of = pipeline.closed_doors_of(model, world)
+    else:
+        world = default_door_world()
     if moves is not None:
         if start is None:
             raise GisynthError("--moves needs --start ROOM (the room the robot starts in)")
@@ -88,63 +92,3 @@ def _inputs(spec: Path | None, play: Path | None, moves: str | None, closed: str
     if start is not None and start != plan.start_room:
         raise GisynthError(f"--start {start} contradicts the play, which starts in room {plan.start_room}")
     return world, plan
-
-
-# Integration with the spec pipeline. Provisional: the lead may move this into gisynth.pipeline.
-
-def _pipeline():  # noqa: ANN202 - the module
-    try:
-        pipeline = importlib.import_module("gisynth.pipeline")
-    except ImportError as exc:
-        raise GisynthError(f"simulating a SPEC needs gisynth.pipeline, which cannot be imported ({exc}); "
-                           "use --moves or --play with the default door world") from None
-    return pipeline
-
-
-def _spec_world(spec_path: Path | None):  # noqa: ANN202 - (World, closed-doors map, Spec)
-    """Load the spec; its ``world:`` (the default door world if it has none, provided every agent
-    move has a door there) and the map environment state -> closed doors of its interaction."""
-    from gisynth.hybrid.world import check_moves, compile_world, default_door_world, spec_path_parts, world_spec_from_data
-
-    pipeline = _pipeline()
-    spec = pipeline.load_spec(spec_path if spec_path is not None else pipeline.builtin_spec_path())
-    model = pipeline.build_model(spec)
-
-    def locate(path: str):  # noqa: ANN202
-        return spec.source.locate(spec_path_parts(path))
-
-    data = getattr(spec, "world", None)
-    world = (compile_world(world_spec_from_data(data, spec_path, locate=locate), locate=locate)
-             if data is not None else default_door_world())
-    agent = model.agent
-    agent_moves = [(agent.states[q], agent.states[int(agent.next[q, a])])
-                   for q in range(agent.n_states) for a in agent.enabled(q)]
-    check_moves(world, agent_moves, path="agent", locate=locate)
-    blocks = dict(zip(model.environment.states, model.environment.blocks))
-
-    def closed_doors_of(state: str) -> frozenset[str]:
-        if state not in blocks:
-            raise ValueError("not an environment state of the spec")
-        return frozenset(d for d in blocks[state] if world.has_door(d))
-
-    return world, closed_doors_of, spec
-
-
-def _from_spec(spec_path: Path | None, start: str | None) -> tuple[World, Plan]:
-    """Solve the spec and take its fastest winning play (from the first winning initial state,
-    or the first one with the robot in room ``start``)."""
-    from gisynth.hybrid.play import plan_from_report
-    from gisynth.report.solution import play_steps
-
-    pipeline = _pipeline()
-    world, closed_doors_of, spec = _spec_world(spec_path)
-    solution = pipeline.solve_spec(spec)
-    if start is not None:
-        rows = [s for s in solution.initial_states if s.agent == start and s.winning]
-        if not rows:
-            raise GisynthError(f"--start {start}: no winning initial state has the robot in room {start}")
-        solution = pipeline.solve_spec(spec, start=f"{rows[0].agent},{rows[0].environment}")
-    if solution.play is None:
-        raise GisynthError("the spec has no winning play to simulate")
-    report = {"start": solution.game.describe(solution.play.states[0]), "play": play_steps(solution)}
-    return world, plan_from_report(report, world, closed_doors_of, spec_path)

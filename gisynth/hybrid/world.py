@@ -17,29 +17,19 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Any
 
 import numpy as np
-import yaml
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, FiniteFloat, PositiveFloat, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, FiniteFloat, PositiveFloat, ValidationError, model_validator
 
 from gisynth.errors import Location, SpecError, did_you_mean
 from gisynth.hybrid import geometry as geo
+from gisynth.spec.names import Name
+from gisynth.spec.source import format_path, read_yaml
 
 DEFAULT_WORLD_FILE = "door_world.yaml"
 
 
-def _name(value: Any) -> str:
-    # Room and door names are strings; YAML integers (room 1) are coerced, booleans are refused.
-    if isinstance(value, bool) or not isinstance(value, (str, int)):
-        raise ValueError("a name must be a string or an integer")
-    text = str(value).strip()
-    if not text:
-        raise ValueError("a name must not be empty")
-    return text
-
-
-Name = Annotated[str, BeforeValidator(_name)]
 Point = tuple[FiniteFloat, FiniteFloat]
 
 
@@ -396,37 +386,6 @@ def check_moves(world: World, moves: Iterable[tuple[str, str]], path: str = "age
             raise error(path, f"move {i} -> {j} has no door in the world (doors of room {i}: {known})")
 
 
-def format_spec_path(loc: Iterable[str | int]) -> str:
-    """A pydantic-style location as a spec path.
-
-    >>> format_spec_path(("world", "doors", "a", "segment", 1))
-    'world.doors.a.segment[1]'
-    """
-    out = ""
-    for part in loc:
-        if isinstance(part, int) and not isinstance(part, bool):
-            out += f"[{part}]"
-        else:
-            out += ("." if out else "") + str(part)
-    return out
-
-
-def spec_path_parts(path: str) -> tuple[str | int, ...]:
-    """The inverse of :func:`format_spec_path`, for loaders that locate key tuples.
-
-    >>> spec_path_parts("world.doors.a.between[0]")
-    ('world', 'doors', 'a', 'between', 0)
-    """
-    parts: list[str | int] = []
-    for chunk in path.split("."):
-        name, _, rest = chunk.partition("[")
-        if name:
-            parts.append(name)
-        for index in rest.replace("]", "").split("[") if rest else ():
-            parts.append(int(index))
-    return tuple(parts)
-
-
 def world_spec_from_data(data: Any, source: Path | None = None, prefix: str = "world",
                          locate: Callable[[str], Location] | None = None) -> WorldSpec:
     """Validate plain data (the value of ``world:``) into a ``WorldSpec``; errors are
@@ -440,28 +399,19 @@ def world_spec_from_data(data: Any, source: Path | None = None, prefix: str = "w
         loc = list(first["loc"])
         if loc and loc[-1] == "[key]":      # an invalid mapping key: name it by its value
             loc[-2:] = [str(first["input"])]
-        path = format_spec_path((prefix, *loc))
+        path = format_path((prefix, *loc))
         message = first["msg"].removeprefix("Value error, ")
         raise _Errors(locate, source)(path, message) from None
 
 
-def load_world(path: Path | str, locate: Callable[[str], Location] | None = None) -> World:
+def load_world(path: Path | str) -> World:
     """Read a YAML file whose top level has a ``world:`` section (a spec or a fragment of one)
-    and compile it."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise SpecError(f"cannot read the world: {exc.strerror}", Location(file=path)) from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = Location(path, mark.line + 1, mark.column + 1) if mark else Location(path)
-        raise SpecError(f"not valid YAML: {getattr(exc, 'problem', exc)}", where) from None
+    safely, and compile it; errors name the file, line and spec path."""
+    data, source = read_yaml(path)
     if not isinstance(data, dict) or "world" not in data:
-        raise SpecError("no 'world:' section", Location(file=path))
-    return compile_world(world_spec_from_data(data["world"], path), locate, path)
+        raise SpecError("no 'world:' section", Location(file=Path(path)))
+    return compile_world(world_spec_from_data(data["world"], Path(path), locate=source.locate_path),
+                         source.locate_path, Path(path))
 
 
 @functools.lru_cache(maxsize=1)

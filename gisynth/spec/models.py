@@ -7,24 +7,26 @@ See docs/spec.md for the reference with examples.
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Any, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, PrivateAttr, model_validator
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
+
+from gisynth.hybrid.world import WorldSpec
+from gisynth.spec.names import Name
 
 from gisynth.spec.source import SourceMap
 
 
-def _name(value: Any) -> str:
-    if isinstance(value, bool) or not isinstance(value, (str, int)):
-        raise ValueError("a name must be a string or an integer (quote words such as 'yes' or 'on')")
-    text = str(value).strip()
-    if not text:
-        raise ValueError("a name must not be empty")
-    return text
-
-
-Name = Annotated[str, BeforeValidator(_name)]
 Names = tuple[Name, ...]
+
+
+def _from_triple(value: Any, label: str) -> Any:
+    """The compact form of a transition, ``[from, label, to]``, as its mapping form."""
+    if isinstance(value, (list, tuple)):
+        if len(value) != 3:
+            raise ValueError(f"a transition written as a list is [from, {label}, to]")
+        return {"from": value[0], label: value[1], "to": value[2]}
+    return value
 
 
 class Frozen(BaseModel):
@@ -42,12 +44,7 @@ class Transition(Frozen):
     @model_validator(mode="before")
     @classmethod
     def _triple(cls, value: Any) -> Any:
-        # Compact form: [from, action, to].
-        if isinstance(value, (list, tuple)):
-            if len(value) != 3:
-                raise ValueError("a transition written as a list is [from, action, to]")
-            return {"from": value[0], "action": value[1], "to": value[2]}
-        return value
+        return _from_triple(value, "action")
 
 
 class PlayerSpec(Frozen):
@@ -115,11 +112,7 @@ class SymbolTransition(Frozen):
     @model_validator(mode="before")
     @classmethod
     def _triple(cls, value: Any) -> Any:
-        if isinstance(value, (list, tuple)):
-            if len(value) != 3:
-                raise ValueError("a transition written as a list is [from, symbol, to]")
-            return {"from": value[0], "symbol": value[1], "to": value[2]}
-        return value
+        return _from_triple(value, "symbol")
 
 
 class TaskFSASpec(Frozen):
@@ -180,7 +173,7 @@ class Spec(Frozen):
     interaction: InteractionSpec = InteractionSpec()
     task: TaskSpec
     adversary: AdversarySpec | None = None
-    world: dict[str, Any] | None = None
+    world: WorldSpec | None = None
 
     _source: SourceMap = PrivateAttr(default_factory=lambda: SourceMap(None))
 

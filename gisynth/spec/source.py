@@ -44,6 +44,22 @@ def format_path(loc: tuple[str | int, ...]) -> str:
     return out
 
 
+def parse_path(path: str) -> tuple[str | int, ...]:
+    """The inverse of ``format_path``, for code that names places by their dotted path.
+
+    >>> parse_path("world.doors.a.between[0]")
+    ('world', 'doors', 'a', 'between', 0)
+    """
+    parts: list[str | int] = []
+    for chunk in path.split("."):
+        name, _, rest = chunk.partition("[")
+        if name:
+            parts.append(name)
+        for index in rest.replace("]", "").split("[") if rest else ():
+            parts.append(int(index))
+    return tuple(parts)
+
+
 @dataclass(frozen=True)
 class SourceMap:
     """Positions of the values of one spec file, keyed by spec path tuples."""
@@ -58,6 +74,10 @@ class SourceMap:
             probe = probe[:-1]
         line, column = self.marks.get(probe, (None, None))
         return Location(self.file, line, column, format_path(loc) or None)
+
+    def locate_path(self, path: str) -> Location:
+        """``locate`` for a dotted path such as ``world.doors.a``."""
+        return self.locate(parse_path(path))
 
 
 class _Builder:

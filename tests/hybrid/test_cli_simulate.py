@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import re
-import sys
 from pathlib import Path
 
 from typer.testing import CliRunner
@@ -61,13 +60,6 @@ def test_spec_uses_the_pipelines_fastest_play():
     result = runner.invoke(app, ["simulate", str(OPPOSITE_SPEC)])
     assert result.exit_code == 0, result.output
     assert "every move realized: 4 of 4 moves" in result.output
-
-
-def test_spec_without_the_pipeline_is_a_clear_error(monkeypatch):
-    monkeypatch.setitem(sys.modules, "gisynth.pipeline", None)
-    result = runner.invoke(app, ["simulate", str(OPPOSITE_SPEC)])
-    assert result.exit_code == 2
-    assert "error: simulating a SPEC needs gisynth.pipeline, which cannot be imported" in _one_line_error(result)
 
 
 def test_gif(tmp_path):

@@ -129,7 +129,7 @@ def test_world_validation_errors(change, message):
     ({"rooms": {"A": [[0, 0], [1, 0]]}}, r"^world\.rooms\.A\.polygon: Tuple should have at least 3 items"),
     ({"rooms": {"A": {"polygon": [[0, 0], [1, 0], [0, 1]], "colour": "red"}}},
      r"^world\.rooms\.A\.colour: Extra inputs are not permitted$"),
-    ({"rooms": {True: [[0, 0], [1, 0], [0, 1]]}}, r"^world\.rooms\.True: a name must be a string or an integer$"),
+    ({"rooms": {True: [[0, 0], [1, 0], [0, 1]]}}, r"^world\.rooms\.True: a name must be a string or an integer \(quote words"),
     ({"rooms": {"A": [[0, 0], [1, 0], [0, "x"]]}}, r"^world\.rooms\.A\.polygon\[2\]\[1\]: Input should be a valid number"),
     ({"rooms": {"A": [[0, 0], [1, 0], [0, 1]]}, "robot": {"gain": -1}},
      r"^world\.robot\.gain: Input should be greater than 0$"),
@@ -174,11 +174,12 @@ def test_every_agent_move_needs_a_door():
 
 
 def test_load_world_errors(tmp_path):
-    with pytest.raises(SpecError, match=r"missing\.yaml: cannot read the world"):
+    """World files are read by the spec's safe loader: same messages, with lines."""
+    with pytest.raises(SpecError, match=r"missing\.yaml: no such file"):
         load_world(tmp_path / "missing.yaml")
     (tmp_path / "none.yaml").write_text("name: x\n")
     with pytest.raises(SpecError, match=r"none\.yaml: no 'world:' section$"):
         load_world(tmp_path / "none.yaml")
     (tmp_path / "bad.yaml").write_text("world:\n  rooms: [\n")
-    with pytest.raises(SpecError, match=r"bad\.yaml:3:1: not valid YAML"):
+    with pytest.raises(SpecError, match=r"bad\.yaml:3:1: YAML syntax error"):
         load_world(tmp_path / "bad.yaml")

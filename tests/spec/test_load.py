@@ -71,3 +71,9 @@ def test_adversary_alphabet_is_checked(two_rooms_text):
     text = two_rooms_text + "adversary: {class: sl, k: 2, alphabet: [flop]}\n"
     with pytest.raises(SpecError, match=r"adversary.alphabet\[0\]: unknown environment action 'flop' \(did you mean 'flip'"):
         load(text)
+
+
+def test_world_section_is_validated_with_lines(opposite_spec):
+    text = opposite_spec.read_text() + "world:\n  rooms:\n    1: [[0, 0], [1, 0], [0, x]]\n"
+    with pytest.raises(SpecError, match=r"t.yaml:\d+:\d+: world.rooms.1\[2\]\[1\]: input should be a valid number"):
+        loads_spec(text, "t.yaml")
