@@ -1,4 +1,4 @@
-"""Random turn-based games built directly as a ``Game`` (no spec), and a builder from edge lists.
+"""Random turn-based games built directly as a ``Game`` (no spec).
 
 Stage: parameters or edges -> ``Game``. Used where a spec would only get in the way: random
 graphs for property tests and for the solver benchmark (uniform targets are the worst case for
@@ -14,58 +14,8 @@ import math
 
 import numpy as np
 
-from gisynth.game.compiled import AGENT, Game, _readonly
-
-
-def _from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, final: np.ndarray,
-              initial: np.ndarray) -> Game:
-    n = len(turn)
-    m = len(targets)
-    width = max(1, math.isqrt(max(n - 1, 0)) + 1)
-    degree = np.diff(indptr)
-    src = np.repeat(np.arange(n, dtype=np.int64), degree)
-    local = (np.arange(m, dtype=np.int64) - indptr[src]).astype(np.int32)
-    is_agent = turn[src] == AGENT
-    m1 = int(degree[turn == AGENT].max(initial=0))
-    m2 = int(degree[turn != AGENT].max(initial=0))
-    actions = np.where(is_agent, local, m1 + local).astype(np.int32)
-    q = np.arange(n, dtype=np.int64)
-    components = np.stack([q % width, q // width, turn, np.zeros(n, dtype=np.int64)], axis=1).astype(np.int32)
-    switch = np.where(is_agent, -1, components[src, 1].astype(np.int64) * m2 + local).astype(np.int32)
-    return Game(
-        components=_readonly(components),
-        indptr=_readonly(indptr.astype(np.int64)),
-        targets=_readonly(targets.astype(np.int32)),
-        actions=_readonly(actions),
-        switch=_readonly(switch),
-        initial=_readonly(np.asarray(initial, dtype=np.int32)),
-        final=_readonly(np.asarray(final, dtype=bool).copy()),
-        agent_states=tuple(str(i) for i in range(width)),
-        environment_states=tuple(str(i) for i in range(n // width + 1)),
-        task_states=("0",),
-        action_names=tuple(f"a{j}" for j in range(m1)) + tuple(f"b{j}" for j in range(m2)),
-        n_agent_actions=m1,
-    )
-
-
-def game_from_edges(turn: list[int] | np.ndarray, edges: list[tuple[int, int]] | np.ndarray,
-                    final: list[bool] | np.ndarray, initial: list[int] | np.ndarray = (0,)) -> Game:
-    """A game on states ``0 .. len(turn) - 1`` with the given (source, target) edges.
-
-    ``turn[q]`` is 1 where the agent moves and 0 where the environment does. Edges keep their
-    order within each source (their action numbers follow it).
-
-    >>> g = game_from_edges([1, 0], [(0, 1), (1, 0), (1, 1)], [False, True])
-    >>> g.n_states, g.n_transitions, g.targets.tolist(), g.switch.tolist()
-    (2, 3, [1, 0, 1], [-1, 0, 1])
-    """
-    turn = np.asarray(turn, dtype=np.int64).reshape(-1)
-    pairs = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
-    order = np.argsort(pairs[:, 0], kind="stable")
-    pairs = pairs[order]
-    indptr = np.zeros(len(turn) + 1, dtype=np.int64)
-    np.cumsum(np.bincount(pairs[:, 0], minlength=len(turn)), out=indptr[1:])
-    return _from_csr(turn, indptr, pairs[:, 1], np.asarray(final, dtype=bool), np.asarray(initial))
+from gisynth.game.build import game_from_csr
+from gisynth.game.compiled import Game
 
 
 def random_game(n_states: int, mean_degree: float = 4.0, final_fraction: float = 0.01,
@@ -85,4 +35,4 @@ def random_game(n_states: int, mean_degree: float = 4.0, final_fraction: float =
     np.cumsum(degree, out=indptr[1:])
     targets = rng.integers(0, n_states, int(indptr[-1]), dtype=np.int32)
     final = rng.random(n_states) < final_fraction
-    return _from_csr(turn, indptr, targets, final, np.arange(min(n_states, 1)))
+    return game_from_csr(turn, indptr, targets, final, np.arange(min(n_states, 1)))

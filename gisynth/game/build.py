@@ -1,44 +1,66 @@
-"""Build a ``Game`` straight from a list of edges, for games that do not come from a spec
+"""Build a ``Game`` straight from arrays or edge lists, for games that do not come from a spec
 (random games in tests and benchmarks, games read from other tools)."""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import math
 
 import numpy as np
 
-from gisynth.game.compiled import Game, _readonly
+from gisynth.game.compiled import AGENT, Game, _readonly
 
 
-def game_from_edges(turn: Sequence[int], edges: Sequence[tuple[int, int, int]], final: Sequence[bool],
-                    initial: Sequence[int] = (0,), n_agent_actions: int | None = None) -> Game:
-    """A game whose state q is owned by the agent when ``turn[q] == 1``; ``edges`` are
-    ``(source, action, target)`` with action ids below ``n_agent_actions`` for the agent's moves.
-    States are named by their index; the switch id of an environment edge is its own index."""
+def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, final: np.ndarray,
+              initial: np.ndarray) -> Game:
+    """A game from CSR arrays: state q owns edges ``indptr[q]:indptr[q+1]``; edge j of q carries
+    action j (agent) or ``n_agent_actions + j`` (environment). A state is named by two
+    components, ``q % width`` and ``q // width`` with ``width = ceil(sqrt(n))``, so the name
+    tables stay small; the switch pair of environment edge j of q is ``(q // width) * |Sigma2| + j``.
+    """
     n = len(turn)
-    array = np.array(edges, dtype=np.int64).reshape(-1, 3)
-    order = np.lexsort((array[:, 1], array[:, 0]))
-    array = array[order]
-    indptr = np.zeros(n + 1, dtype=np.int64)
-    np.cumsum(np.bincount(array[:, 0], minlength=n), out=indptr[1:])
-    n_actions = int(array[:, 1].max(initial=-1)) + 1
-    n_agent = n_actions if n_agent_actions is None else n_agent_actions
-    components = np.zeros((n, 4), dtype=np.int32)
-    components[:, 0] = np.arange(n)
-    components[:, 2] = np.asarray(turn, dtype=np.int32)
-    is_env_edge = components[array[:, 0], 2] == 0
-    switch = np.where(is_env_edge, np.arange(len(array)), -1).astype(np.int32)
+    m = len(targets)
+    width = max(1, math.isqrt(max(n - 1, 0)) + 1)
+    degree = np.diff(indptr)
+    src = np.repeat(np.arange(n, dtype=np.int64), degree)
+    local = (np.arange(m, dtype=np.int64) - indptr[src]).astype(np.int32)
+    is_agent = turn[src] == AGENT
+    m1 = int(degree[turn == AGENT].max(initial=0))
+    m2 = int(degree[turn != AGENT].max(initial=0))
+    actions = np.where(is_agent, local, m1 + local).astype(np.int32)
+    q = np.arange(n, dtype=np.int64)
+    components = np.stack([q % width, q // width, turn, np.zeros(n, dtype=np.int64)], axis=1).astype(np.int32)
+    switch = np.where(is_agent, -1, components[src, 1].astype(np.int64) * m2 + local).astype(np.int32)
     return Game(
         components=_readonly(components),
-        indptr=_readonly(indptr),
-        targets=_readonly(array[:, 2].astype(np.int32)),
-        actions=_readonly(array[:, 1].astype(np.int32)),
+        indptr=_readonly(indptr.astype(np.int64)),
+        targets=_readonly(targets.astype(np.int32)),
+        actions=_readonly(actions),
         switch=_readonly(switch),
         initial=_readonly(np.asarray(initial, dtype=np.int32)),
-        final=_readonly(np.asarray(final, dtype=bool)),
-        agent_states=tuple(str(i) for i in range(n)),
-        environment_states=("-",),
-        task_states=("-",),
-        action_names=tuple(str(a) for a in range(max(n_actions, n_agent))),
-        n_agent_actions=n_agent,
+        final=_readonly(np.asarray(final, dtype=bool).copy()),
+        agent_states=tuple(str(i) for i in range(width)),
+        environment_states=tuple(str(i) for i in range(n // width + 1)),
+        task_states=("0",),
+        action_names=tuple(f"a{j}" for j in range(m1)) + tuple(f"b{j}" for j in range(m2)),
+        n_agent_actions=m1,
     )
+
+
+def game_from_edges(turn: list[int] | np.ndarray, edges: list[tuple[int, int]] | np.ndarray,
+                    final: list[bool] | np.ndarray, initial: list[int] | np.ndarray = (0,)) -> Game:
+    """A game on states ``0 .. len(turn) - 1`` with the given (source, target) edges.
+
+    ``turn[q]`` is 1 where the agent moves and 0 where the environment does. Edges keep their
+    order within each source (their action numbers follow it).
+
+    >>> g = game_from_edges([1, 0], [(0, 1), (1, 0), (1, 1)], [False, True])
+    >>> g.n_states, g.n_transitions, g.targets.tolist(), g.switch.tolist()
+    (2, 3, [1, 0, 1], [-1, 0, 1])
+    """
+    turn = np.asarray(turn, dtype=np.int64).reshape(-1)
+    pairs = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
+    order = np.argsort(pairs[:, 0], kind="stable")
+    pairs = pairs[order]
+    indptr = np.zeros(len(turn) + 1, dtype=np.int64)
+    np.cumsum(np.bincount(pairs[:, 0], minlength=len(turn)), out=indptr[1:])
+    return game_from_csr(turn, indptr, pairs[:, 1], np.asarray(final, dtype=bool), np.asarray(initial))

@@ -107,7 +107,7 @@ def game_json(game: Game, region: Region, name: str | None = None) -> str:
 
     >>> from gisynth.game.build import game_from_edges
     >>> from gisynth.solve.attractor import attractor
-    >>> g = game_from_edges([1, 0], [(0, 0, 1)], [False, True])
+    >>> g = game_from_edges([1, 0], [(0, 1)], [False, True])
     >>> json.loads(game_json(g, attractor(g)))["nodes"][0]["rank"]
     1
     """

@@ -38,10 +38,10 @@ def pgsolver_text(game: Game) -> str:
     """The parity game encoding reachability of F on ``game`` (module docstring).
 
     >>> from gisynth.game.build import game_from_edges
-    >>> print(pgsolver_text(game_from_edges([1, 0], [(0, 0, 1)], [False, True])), end="")
+    >>> print(pgsolver_text(game_from_edges([1, 0], [(0, 1)], [False, True])), end="")
     parity 3;
-    0 1 0 1 "(0, -, 1, -)";
-    1 2 1 1 "(1, -, 0, -)";
+    0 1 0 1 "(0, 0, 1, 0)";
+    1 2 1 1 "(1, 0, 0, 0)";
     2 1 1 2 "lose";
     3 2 0 3 "win";
     """

@@ -166,7 +166,7 @@ def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarra
     backend:
         ``numba``, ``numpy`` or ``auto``; default from ``GISYNTH_BACKEND``, else ``auto``.
 
-    >>> from gisynth.families import game_from_edges
+    >>> from gisynth.game.build import game_from_edges
     >>> g = game_from_edges([1, 0, 1], [(0, 1), (1, 2), (2, 2)], [False, False, True])
     >>> attractor(g).rank.tolist()
     [2, 1, 0]

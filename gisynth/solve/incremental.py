@@ -187,7 +187,7 @@ def resolve_after_switch_on(game: Game, region: Region, newly_enabled_edges: np.
         If an edge id is out of range or names an agent edge (switching functions act on the
         adversary only; enabling an agent move can grow the attractor, which this does not do).
 
-    >>> from gisynth.families import game_from_edges
+    >>> from gisynth.game.build import game_from_edges
     >>> g = game_from_edges([0, 1, 1], [(0, 1), (0, 2), (1, 1), (2, 0)], [False, True, False])
     >>> before = attractor(g, edge_mask=[True, False, True, True])
     >>> before.rank.tolist(), resolve_after_switch_on(g, before, [1]).rank.tolist()

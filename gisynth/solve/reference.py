@@ -75,7 +75,7 @@ def fixed_point_attractor(game: Game, target: np.ndarray | None = None,
                           edge_mask: np.ndarray | None = None) -> Region:
     """Attr(target) by the definition, iterated to its fixed point on a networkx graph.
 
-    >>> from gisynth.families import game_from_edges
+    >>> from gisynth.game.build import game_from_edges
     >>> g = game_from_edges([1, 0, 1], [(0, 1), (1, 2), (2, 2)], [False, False, True])
     >>> fixed_point_attractor(g).rank.tolist()
     [2, 1, 0]
@@ -137,7 +137,7 @@ def counter_attractor(game: Game, target: np.ndarray | None = None,
                       edge_mask: np.ndarray | None = None) -> Region:
     """Attr(target) by the linear-time counter algorithm in pure Python.
 
-    >>> from gisynth.families import game_from_edges
+    >>> from gisynth.game.build import game_from_edges
     >>> g = game_from_edges([1, 0, 1], [(0, 1), (1, 2), (2, 2)], [False, False, True])
     >>> counter_attractor(g).rank.tolist()
     [2, 1, 0]

@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gisynth.families import game_from_edges, grid_spec, random_game, rooms_spec, to_spec, to_yaml
+from gisynth.families import grid_spec, random_game, rooms_spec, to_spec, to_yaml
+from gisynth.game.build import game_from_edges
 from gisynth.pipeline import compile_game
 from gisynth.solve.attractor import attractor
 from gisynth.spec.load import load_spec, loads_spec

@@ -96,7 +96,7 @@ def games(draw):
     turn = draw(st.lists(st.integers(0, 1), min_size=n, max_size=n))
     edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, 2), st.integers(0, n - 1)), max_size=30))
     final = draw(st.lists(st.booleans(), min_size=n, max_size=n))
-    return game_from_edges(turn, sorted(set(edges)), final, initial=list(range(n)))
+    return game_from_edges(turn, [(s, t) for s, _, t in sorted(set(edges))], final, initial=list(range(n)))
 
 
 @settings(max_examples=150, deadline=None)
@@ -109,7 +109,7 @@ def test_random_games_agree_with_the_attractor(game):
 
 def test_encoding_of_targets_and_dead_ends():
     # 0 (agent) -> 1 (environment, dead end) ; 2 (agent, dead end) ; 3 final with a move away.
-    game = game_from_edges([1, 0, 1, 0], [(0, 0, 1), (3, 1, 0)], [False, False, False, True])
+    game = game_from_edges([1, 0, 1, 0], [(0, 1), (3, 0)], [False, False, False, True])
     priority, owner, successors = parse_pgsolver(pgsolver_text(game))
     assert successors[3] == [3] and priority[3] == 2          # F: absorbing, priority 2
     assert successors[1] == [5] and priority[5] == 2 and successors[5] == [5]  # env dead end: won

@@ -7,7 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from gisynth.families import game_from_edges, random_game
+from gisynth.families import random_game
+from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT, Game, group_by, numba_available
 from gisynth.solve.attractor import attractor
 from gisynth.solve.reference import counter_attractor, fixed_point_attractor

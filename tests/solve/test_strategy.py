@@ -22,7 +22,7 @@ def games(draw):
     edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, 3), st.integers(0, n - 1)), max_size=40))
     edges = list({(s, a, t) for s, a, t in edges})
     final = draw(st.lists(st.booleans(), min_size=n, max_size=n))
-    game = game_from_edges(turn, edges, final, initial=list(range(n)))
+    game = game_from_edges(turn, [(s, t) for s, _, t in edges], final, initial=list(range(n)))
     mask = np.array(draw(st.lists(st.booleans(), min_size=len(edges), max_size=len(edges))), dtype=bool)
     return game, mask if draw(st.booleans()) else None
 
