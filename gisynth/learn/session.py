@@ -15,10 +15,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from gisynth.game.compiled import AGENT, Game
+from gisynth.game.compiled import AGENT, Game, group_by
 from gisynth.learn.hypothesis import Hypothesis
 from gisynth.solve.attractor import Region, attractor
-from gisynth.solve.strategy import environment_replies, optimal_strategy
+from gisynth.solve.incremental import resolve_after_switch_on
+from gisynth.solve.strategy import best_moves, environment_replies
 
 AGENTS = ("learning", "no-learning", "full-knowledge")
 ADVERSARIES = ("optimal", "random", "static")
@@ -76,20 +77,42 @@ def edge_with_action(game: Game, q: int, action: int) -> int:
 
 @dataclass
 class _Planner:
-    """The agent's model: the game it plans on, the switching function and its attractor."""
+    """The agent's model: the game it plans on, the switching function and its attractor.
+
+    After the first solve, switching adversary moves on re-solves incrementally
+    (``resolve_after_switch_on``: cost in proportion to the states whose rank may change)
+    unless ``incremental`` is off, when each change costs a full solve.
+    """
 
     game: Game
     switching: np.ndarray | None
     learns: bool
     region: Region | None = None
+    incremental: bool = True
     solves: int = 0
+    _pending: list[int] = field(default_factory=list)
+    _by_pair: tuple[np.ndarray, np.ndarray] | None = None
 
     def solve(self) -> Region:
-        if self.region is None:
-            self.solves += 1
+        if self.region is not None and not self._pending:
+            return self.region
+        self.solves += 1
+        if self.region is None or not self.incremental:
             mask = None if self.switching is None else self.game.switch_mask(self.switching)
             self.region = attractor(self.game, edge_mask=mask)
+        else:
+            self.region = resolve_after_switch_on(self.game, self.region, self._edges_of(self._pending))
+        self._pending.clear()
         return self.region
+
+    def _edges_of(self, pairs: list[int]) -> np.ndarray:
+        """The game edges whose switch pair is one of ``pairs`` (eq. extendsw, inverted)."""
+        if self._by_pair is None:
+            env = np.flatnonzero(self.game.switch >= 0)
+            indptr, order = group_by(self.game.switch[env], self.switching.size)
+            self._by_pair = (indptr, env[order])
+        indptr, edges = self._by_pair
+        return np.concatenate([edges[indptr[k]:indptr[k + 1]] for k in pairs])
 
     def observe(self, p: int, action: int) -> tuple[int, int] | None:
         """eq. (updatesw): switch on (q2, action), the move just seen, if it was off; return it."""
@@ -100,7 +123,7 @@ class _Planner:
         if self.switching[u, b]:
             return None
         self.switching[u, b] = True
-        self.region = None
+        self._pending.append(u * self.switching.shape[1] + b)
         return u, b
 
 
@@ -117,6 +140,7 @@ class Session:
     max_turns_per_game: int = DEFAULT_MAX_TURNS_PER_GAME
     switching: np.ndarray | None = None
     on_move: Callable[[Move | Resignation], None] | None = None
+    incremental: bool = True
     _outcomes: list[str] = field(default_factory=list)
     _game_turns: list[int] = field(default_factory=list)
     _turns: int = 0
@@ -132,10 +156,10 @@ class Session:
             raise ValueError(f"unknown adversary {self.adversary!r}")
         h = self.hypothesis
         if self.agent == "full-knowledge":
-            self.planner = _Planner(self.true_game, None, False, self.true_region)
+            self.planner = _Planner(self.true_game, None, False, self.true_region, self.incremental)
         else:
             sw = h.static_switching() if self.switching is None or self.agent == "no-learning" else self.switching.copy()
-            self.planner = _Planner(h.game, sw, self.agent == "learning")
+            self.planner = _Planner(h.game, sw, self.agent == "learning", incremental=self.incremental)
         self._starts = np.random.default_rng([self.seed, 0])
         self._rng = np.random.default_rng([self.seed, 1, AGENTS.index(self.agent)])
         game = self.true_game
@@ -202,7 +226,6 @@ class Session:
         self._winning_starts += starts_winning
         turns = 0
         outcome = TIMEOUT
-        optimal = None
         while turns < self.max_turns_per_game and (max_turns is None or self._turns < max_turns):
             if true.turn[q] == AGENT:
                 region = plan.solve()
@@ -211,10 +234,7 @@ class Session:
                     if self.on_move is not None:
                         self.on_move(Resignation(q, p))
                     break
-                if optimal is None or optimal[1] is not region:
-                    optimal = (optimal_strategy(plan.game, region), region)
-                lo, hi = int(plan.game.indptr[p]), int(plan.game.indptr[p + 1])
-                e = self._choose(np.flatnonzero(optimal[0][lo:hi]) + lo)
+                e = self._choose(best_moves(plan.game, region, p))  # a move of WS1*
                 action = int(plan.game.actions[e])
                 switched = None
             else:

@@ -50,6 +50,26 @@ def environment_replies(game: Game, region: Region) -> np.ndarray:
     return env & (inside | outside)
 
 
+def best_moves(game: Game, region: Region, q: int) -> np.ndarray:
+    """The best edges from one state, in O(its degree): inside the attractor (above rank 0) the
+    moves that lower the rank by one (WS1*(q) for the agent, the most delaying replies for the
+    environment); outside it, the environment's moves that stay outside (none for the agent).
+
+    Agrees with ``optimal_strategy | environment_replies`` restricted to q's edges.
+    """
+    lo, hi = int(game.indptr[q]), int(game.indptr[q + 1])
+    targets = game.targets[lo:hi]
+    if region.winning[q]:  # rank 0 (the target) has no best move: the play is over
+        ok = (region.rank[targets] == region.rank[q] - 1) & (region.rank[q] >= 1)
+    elif game.turn[q] != AGENT:
+        ok = ~region.winning[targets]
+    else:
+        ok = np.zeros(hi - lo, dtype=bool)
+    if region.edge_mask is not None:
+        ok &= region.edge_mask[lo:hi]
+    return np.flatnonzero(ok) + lo
+
+
 @dataclass(frozen=True)
 class Play:
     """A finite play: ``states[0]`` is the start, edge ``edges[i]`` leads to ``states[i + 1]``."""
@@ -80,11 +100,10 @@ def fastest_play(game: Game, region: Region, start: int, choose: Chooser = first
     """
     if not region.winning[start]:
         raise SolveError(f"state {game.label(start)} is not winning for the agent: no winning play")
-    best = optimal_strategy(game, region) | environment_replies(game, region)
     states, edges = [start], []
     q = start
     while region.rank[q] > 0:
-        options = np.flatnonzero(best[game.indptr[q]:game.indptr[q + 1]]) + game.indptr[q]
+        options = best_moves(game, region, q)
         if len(options) == 0:  # an environment state with no move: the environment is stuck
             break
         e = choose(options)

@@ -121,3 +121,14 @@ def test_other_adversaries(setup, adversary):
     assert report.games == 100
     if adversary == "static":
         assert report.curve[-1][1] == 0.0  # epsilon only: nothing to learn
+
+
+def test_incremental_re_solves_change_nothing_but_the_cost(setup):
+    def run(incremental):
+        session = Session(setup.true_game, setup.true_region, setup.hypothesis, "learning", seed=6,
+                          incremental=incremental)
+        return session.run(300)
+
+    fast, full = run(True), run(False)
+    assert fast == full
+    assert fast.solves == 19  # the first solve and one per update of the 18 transitions

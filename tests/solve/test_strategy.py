@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from gisynth.game.build import game_from_edges
 from gisynth.solve.attractor import attractor
-from gisynth.solve.strategy import environment_replies, fastest_play, optimal_strategy, winning_strategy
+from gisynth.solve.strategy import best_moves, environment_replies, fastest_play, optimal_strategy, winning_strategy
 
 
 @st.composite
@@ -90,3 +90,17 @@ def test_strategies_lower_the_rank_and_plays_take_rank_turns(case):
         else:  # the play ended at an environment state with no move, which is rank 1
             assert game.turn[last] == 0 and not successors(game, mask, last)
             assert play.turns == region.rank[q] - 1
+
+
+@settings(max_examples=200, deadline=None)
+@given(games())
+def test_best_moves_of_one_state_agree_with_the_global_masks(case):
+    game, mask = case
+    region = attractor(game, edge_mask=mask)
+    best = optimal_strategy(game, region) | environment_replies(game, region)
+    for q in range(game.n_states):
+        local = best_moves(game, region, q).tolist()
+        if game.turn[q] == 1 and not region.winning[q]:
+            assert local == []
+        else:
+            assert local == [e for e in game.edges(q) if best[e]]
