@@ -16,6 +16,17 @@ import yaml
 from gisynth.errors import Location, SpecError
 
 MAX_SPEC_BYTES = 8 * 1024 * 1024
+# libyaml's composer when PyYAML was built with it (several times faster on large specs); it gives
+# the same node graph with the same marks. Nothing is constructed by it: values are built below.
+# A syntax error is composed again in pure Python, so messages are the same on every machine.
+_FAST_COMPOSER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def _compose(text: str) -> yaml.Node | None:
+    try:
+        return yaml.compose(text, Loader=_FAST_COMPOSER)
+    except yaml.YAMLError:
+        return yaml.compose(text, Loader=yaml.SafeLoader)
 MAX_SPEC_NODES = 2_000_000
 
 _STANDARD_TAGS = {
@@ -147,7 +158,7 @@ def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
 def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:
     """Parse spec text (see ``read_yaml``); ``file`` only names it in messages."""
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = _compose(text)
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark or error.context_mark
         line, column = (mark.line + 1, mark.column + 1) if mark else (None, None)

@@ -75,3 +75,10 @@ def test_empty_and_undecodable_files(tmp_path):
     binary.write_bytes(b"\xff\xfe\x00a")
     with pytest.raises(SpecError, match="not UTF-8"):
         read_yaml(binary)
+
+
+def test_fast_and_pure_python_composers_agree(monkeypatch):
+    text = "agent:\n  states: [1, 2]\n  links: {a: [1, 2]}\nx: &v [1, {y: 2}]\nz: *v\n"
+    fast = parse_yaml(text, Path("s.yaml"))
+    monkeypatch.setattr(source, "_FAST_COMPOSER", source.yaml.SafeLoader)
+    assert parse_yaml(text, Path("s.yaml")) == fast
