@@ -35,7 +35,7 @@ import numpy as np
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.errors import Location, SpecError, did_you_mean
 from gisynth.spec.models import Spec
-from gisynth.spec.source import MAX_SPEC_BYTES
+from gisynth.spec.source import read_input
 
 if TYPE_CHECKING:
     from gisynth.automata.task import TaskAutomaton
@@ -430,17 +430,7 @@ def parse_hoa(text: str, file: Path | None = None) -> HoaAutomaton:
 
 def read_hoa(path: Path | str) -> HoaAutomaton:
     """Read and parse a HOA file (refusing a missing, oversize or non-UTF-8 file)."""
-    path = Path(path)
-    if not path.is_file():
-        raise SpecError("no such HOA file", Location(path))
-    size = path.stat().st_size
-    if size > MAX_SPEC_BYTES:
-        raise SpecError(f"HOA file is {size:,} bytes, over the limit of {MAX_SPEC_BYTES:,}", Location(path))
-    try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as error:
-        raise SpecError(f"not UTF-8 text ({error.reason} at byte {error.start})", Location(path)) from None
-    return parse_hoa(text, path)
+    return parse_hoa(read_input(path, "HOA file"), Path(path))
 
 
 def evaluate(label: Label, bits: int) -> bool:

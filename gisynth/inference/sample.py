@@ -21,6 +21,7 @@ from pathlib import Path
 
 from gisynth.automata.slk import BOUNDARIES
 from gisynth.errors import Location, SpecError
+from gisynth.spec.source import read_input
 
 EMPTY_WORD = "λ"
 COMMENT = "#"
@@ -82,29 +83,12 @@ def parse_word(text: str, chars: bool = False, where: Location | None = None) ->
     return tuple(word)
 
 
-def _decode(path: Path, data: bytes) -> str:
-    try:
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as error:
-        line = data.count(b"\n", 0, error.start) + 1
-        column = error.start - (data.rfind(b"\n", 0, error.start) + 1) + 1
-        raise SampleError("not UTF-8 text", Location(path, line, column),
-                          f"byte 0x{data[error.start]:02x}") from None
-
-
 def read_sample(path: Path | str, chars: bool = False) -> Sample:
     """Read a word file (module docstring). Raises ``SampleError`` naming file and line."""
     path = Path(path)
-    if path.is_dir():
-        raise SampleError("is a directory, expected a file of words", Location(path))
-    try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise SampleError("file not found", Location(path)) from None
-    except OSError as error:
-        raise SampleError(f"cannot read: {error.strerror}", Location(path)) from None
+    text = read_input(path, "file of words", SampleError)
     lines = []
-    for number, text in enumerate(_decode(path, data).splitlines(), start=1):
+    for number, text in enumerate(text.splitlines(), start=1):
         word = parse_word(text, chars, Location(path, number))
         if word is not None:
             lines.append(SampleLine(number, text.strip(), word))

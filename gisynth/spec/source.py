@@ -131,6 +131,33 @@ class _Builder:
         return self.constructor.construct_object(node, deep=True)
 
 
+def read_input(path: Path | str, what: str = "spec file", error: type[SpecError] = SpecError) -> str:
+    """The text of an input file, or one ``error`` saying why not (missing, a folder, over
+    ``MAX_SPEC_BYTES``, unreadable, not UTF-8 with the line and column of the bad byte).
+
+    A UTF-8 byte-order mark is dropped.
+    """
+    path = Path(path)
+    limit = MAX_SPEC_BYTES
+    if path.is_dir():
+        raise error(f"is a folder, not a {what}", Location(path))
+    try:
+        size = path.stat().st_size
+        if size > limit:
+            raise error(f"{what} is {size:,} bytes, over the limit of {limit:,}", Location(path))
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise error("no such file", Location(path)) from None
+    except OSError as exc:
+        raise error(f"cannot read: {exc.strerror}", Location(path)) from None
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise error("not UTF-8 text", Location(path, line, column), f"byte 0x{data[exc.start]:02x}") from None
+
+
 def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
     """Read a spec file safely; return its data and where each value stands.
 
@@ -140,19 +167,7 @@ def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
         For a missing file, a folder, an oversize or undecodable file, a YAML syntax error, a
         non-standard tag or an alias bomb; the message names the file and, where known, the line.
     """
-    path = Path(path)
-    if not path.exists():
-        raise SpecError("no such file", Location(path))
-    if path.is_dir():
-        raise SpecError("is a folder, not a spec file", Location(path), "give the path of a .yaml file")
-    size = path.stat().st_size
-    if size > MAX_SPEC_BYTES:
-        raise SpecError(f"spec file is {size:,} bytes, over the limit of {MAX_SPEC_BYTES:,}", Location(path))
-    try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as error:
-        raise SpecError(f"not UTF-8 text ({error.reason} at byte {error.start})", Location(path)) from None
-    return parse_yaml(text, path)
+    return parse_yaml(read_input(path), Path(path))
 
 
 def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:

@@ -61,8 +61,8 @@ def test_sp_and_tsl_write_their_automata(tmp_path):
 
 
 @pytest.mark.parametrize(("args", "message"), [
-    (["missing.txt", "--class", "sl", "--k", "2"], "missing.txt: file not found"),
-    ([".", "--class", "sl", "--k", "2"], "is a directory"),
+    (["missing.txt", "--class", "sl", "--k", "2"], "missing.txt: no such file"),
+    ([".", "--class", "sl", "--k", "2"], "is a folder"),
     ([str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "0"], "k must be a positive integer, got 0"),
     ([str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "2", "--tier", "a"], "a tier applies only to the tsl class"),
     ([str(DATA / "paper_sl3.txt"), "--class", "tsl", "--k", "2"], "the tsl class needs a tier"),

@@ -51,9 +51,9 @@ def test_bad_lines(tmp_path, text, chars, message):
 
 
 def test_missing_file_and_folder(tmp_path):
-    with pytest.raises(SampleError, match=r"nope\.txt: file not found"):
+    with pytest.raises(SampleError, match=r"nope\.txt: no such file"):
         read_sample(tmp_path / "nope.txt")
-    with pytest.raises(SampleError, match="is a directory, expected a file of words"):
+    with pytest.raises(SampleError, match="is a folder, not a file of words"):
         read_sample(tmp_path)
     assert issubclass(SampleError, SpecError)
 
