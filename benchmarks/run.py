@@ -66,7 +66,7 @@ def run_case(family: str, tier: str, nx_cost: float, counter_cost: float, budget
     import numpy as np
 
     from gisynth.families import random_game
-    from gisynth.game.compiled import numba_available
+    from gisynth.game.kernels import numba_available
     from gisynth.solve import reference
     from gisynth.solve.attractor import attractor
 
@@ -131,7 +131,7 @@ def run_learning(family: str, tier: str, updates: int) -> dict:
     ``attractor`` under the same mask (the two must agree exactly)."""
     import numpy as np
 
-    from gisynth.game.compiled import numba_available
+    from gisynth.game.kernels import numba_available
     from gisynth.solve.attractor import attractor
     from gisynth.solve.incremental import resolve_after_switch_on
 

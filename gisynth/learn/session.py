@@ -15,7 +15,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from gisynth.game.compiled import AGENT, Game, group_by
+from gisynth.game.compiled import AGENT, Game
+from gisynth.game.kernels import group_by
 from gisynth.learn.hypothesis import Hypothesis
 from gisynth.solve.attractor import Region, attractor
 from gisynth.solve.incremental import resolve_after_switch_on

@@ -14,7 +14,7 @@ agent state with no move is never added (there is no move to exist).
 Two implementations give identical results (the tests check it). ``numba``: a FIFO queue, each
 reverse edge looked at once, as a compiled kernel (~10-50 ns per transition). ``numpy``: one BFS
 layer per step, vectorised, with no sort (a scatter picks each layer's distinct states).
-``backend=None`` lets ``gisynth.game.compiled.backend`` choose (``GISYNTH_BACKEND``).
+``backend=None`` lets ``gisynth.game.kernels.backend`` choose (``GISYNTH_BACKEND``).
 """
 
 from __future__ import annotations
@@ -23,8 +23,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gisynth.game.compiled import AGENT, Game, _readonly, jit
-from gisynth.game.compiled import backend as resolve_backend
+from gisynth.game.compiled import AGENT, Game, _readonly
+from gisynth.game.kernels import backend as resolve_backend
+from gisynth.game.kernels import jit
 
 
 @dataclass(frozen=True, eq=False)

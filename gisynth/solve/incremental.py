@@ -31,8 +31,9 @@ import heapq
 import numpy as np
 
 from gisynth.errors import SolveError
-from gisynth.game.compiled import AGENT, Game, _readonly, jit
-from gisynth.game.compiled import backend as resolve_backend
+from gisynth.game.compiled import AGENT, Game, _readonly
+from gisynth.game.kernels import backend as resolve_backend
+from gisynth.game.kernels import jit
 from gisynth.solve.attractor import Region, attractor
 
 _IN_X, _HAS_SUPPORT = 1, 2

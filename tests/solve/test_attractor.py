@@ -9,7 +9,8 @@ from hypothesis import strategies as st
 
 from gisynth.families import random_game
 from gisynth.game.build import game_from_edges
-from gisynth.game.compiled import AGENT, Game, group_by, numba_available
+from gisynth.game.compiled import AGENT, Game
+from gisynth.game.kernels import group_by, numba_available
 from gisynth.solve.attractor import attractor
 from gisynth.solve.reference import counter_attractor, fixed_point_attractor
 
@@ -133,7 +134,7 @@ def test_group_by_kernels_agree(keys: list[int]) -> None:
 
 
 def test_backend_choice(monkeypatch: pytest.MonkeyPatch) -> None:
-    from gisynth.game.compiled import backend
+    from gisynth.game.kernels import backend
 
     monkeypatch.setenv("GISYNTH_BACKEND", "numpy")
     assert backend(None, 10**9) == "numpy"

@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 from gisynth.errors import SolveError
 from gisynth.families import random_game
 from gisynth.game.build import game_from_edges
-from gisynth.game.compiled import Game, numba_available
+from gisynth.game.compiled import Game
+from gisynth.game.kernels import numba_available
 from gisynth.solve.attractor import attractor
 from gisynth.solve.incremental import resolve_after_switch_on
 from gisynth.solve.reference import fixed_point_attractor
