@@ -24,10 +24,11 @@ import numpy as np
 from gisynth.game.kernels import group_by
 
 AGENT, ENVIRONMENT = 1, 0
+
+
 def _readonly(array: np.ndarray) -> np.ndarray:
     array.setflags(write=False)
     return array
-
 
 
 @dataclass(frozen=True, eq=False)
