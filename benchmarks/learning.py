@@ -17,10 +17,10 @@ import statistics
 import time
 
 import gisynth
+from gisynth.families import rooms_spec, to_spec
 from gisynth.learn.experiment import prepare
 from gisynth.learn.hypothesis import build_hypothesis
 from gisynth.learn.session import AGENTS, Session
-from gisynth.families import rooms_spec, to_spec
 from gisynth.pipeline import build_model, builtin_spec_path
 
 

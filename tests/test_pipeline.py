@@ -2,12 +2,11 @@
 
 import numpy as np
 import pytest
+from conftest import DOOR_SPECS
 
 import gisynth
 from gisynth.pipeline import builtin_spec_path, find_initial_state
 from gisynth.solve.strategy import environment_replies, optimal_strategy
-
-from conftest import DOOR_SPECS
 
 PAPER_WINNING = {("1", "ad"), ("1", "ce"), ("2", "ad"), ("2", "bf"), ("4", "ce"), ("4", "bf")}
 PAPER_PLAY = ["4", "ae", "2", "ce", "1", "ef", "3"]

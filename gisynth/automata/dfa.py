@@ -17,12 +17,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from gisynth.arrays import readonly
 from gisynth.errors import CompileError
-
-
-def _frozen(array: np.ndarray) -> np.ndarray:
-    array.setflags(write=False)
-    return array
 
 
 @dataclass(frozen=True, eq=False)
@@ -60,8 +56,8 @@ class DFA:
         if self.state_names and len(self.state_names) != n:
             raise CompileError(f"DFA has {n} states but {len(self.state_names)} state names")
         object.__setattr__(self, "alphabet", alphabet)
-        object.__setattr__(self, "next", _frozen(table))
-        object.__setattr__(self, "final", _frozen(final))
+        object.__setattr__(self, "next", readonly(table))
+        object.__setattr__(self, "final", readonly(final))
         object.__setattr__(self, "initial", int(self.initial))
         object.__setattr__(self, "state_names", tuple(str(s) for s in self.state_names))
 

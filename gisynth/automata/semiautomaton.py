@@ -11,15 +11,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gisynth.arrays import readonly
 from gisynth.errors import SpecError
 from gisynth.spec.expand import blocked_resources, expand_transitions, player_actions
 from gisynth.spec.models import PlayerSpec
 from gisynth.spec.source import SourceMap
-
-
-def _frozen(array: np.ndarray) -> np.ndarray:
-    array.setflags(write=False)
-    return array
 
 
 @dataclass(frozen=True, eq=False)
@@ -82,7 +78,7 @@ def build_semiautomaton(player: PlayerSpec, section: str, source: SourceMap) -> 
                else np.array([index[q] for q in player.initial]))
     held = blocked_resources(player)
     blocks = tuple(held.get(q, frozenset()) for q in states)
-    return Semiautomaton(states, actions, _frozen(table), _frozen(initial.astype(np.int32)), silent, uses, blocks)
+    return Semiautomaton(states, actions, readonly(table), readonly(initial.astype(np.int32)), silent, uses, blocks)
 
 
 def observable_alphabet(env: Semiautomaton, declared: Sequence[str] | None) -> tuple[list[int], list[str]]:

@@ -33,6 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gisynth.arrays import readonly
 from gisynth.automata.dfa import DFA
 from gisynth.errors import CompileError
 
@@ -44,10 +45,6 @@ MAX_DK_STATES = 100_000
 State = tuple[str, ...]
 Factor = tuple[str, ...]
 
-
-def _frozen(array: np.ndarray) -> np.ndarray:
-    array.setflags(write=False)
-    return array
 
 
 def state_name(state: Sequence[str]) -> str:
@@ -175,8 +172,8 @@ def sl_semiautomaton(alphabet: Sequence[str], k: int, max_states: int = MAX_DK_S
                 completes[q, a] = factor_id((LEFT, *ua))
         ends[q] = factor_id((*u, RIGHT) if len(u) == k - 1 else (LEFT, *u, RIGHT))
     factors = tuple(factor_index)
-    return SLkSemiautomaton(k, alphabet, states, _frozen(table), factors, _frozen(completes),
-                            _frozen(ends), (LEFT,) if k == 1 else None)
+    return SLkSemiautomaton(k, alphabet, states, readonly(table), factors, readonly(completes),
+                            readonly(ends), (LEFT,) if k == 1 else None)
 
 
 def grammar_alphabet(grammar: Iterable[Factor]) -> tuple[str, ...]:

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gisynth.arrays import readonly
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.errors import SpecError
 from gisynth.spec.models import Spec
@@ -39,11 +40,6 @@ def _join(names: list[str]) -> str:
     """Name a set or sequence of states compactly, as the paper does ('124')."""
     sep = "" if all(len(n) == 1 for n in names) else ","
     return sep.join(names) if names else "∅"
-
-
-def _frozen(*arrays: np.ndarray) -> None:
-    for array in arrays:
-        array.setflags(write=False)
 
 
 def _visit_all(agent: Semiautomaton, targets: tuple[str, ...]) -> TaskAutomaton:
@@ -137,8 +133,11 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
     elif task.fsa is not None:
         built = _written_out(spec, agent, environment)
     else:
-        from gisynth.automata.hoa import spec_hoa_task  # late: hoa.py builds a TaskAutomaton
+        from gisynth.automata.hoa import (
+            spec_hoa_task,  # late: hoa.py builds a TaskAutomaton
+        )
 
         built = spec_hoa_task(spec, agent, environment)
-    _frozen(built.next, built.initial, built.final)
+    for array in (built.next, built.initial, built.final):
+        readonly(array)
     return built

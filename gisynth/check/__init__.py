@@ -6,7 +6,15 @@ pydantic models. Nothing here prints; the CLI renders.
 """
 
 from gisynth.check.checks import SpecCheck, check_spec, check_specs
-from gisynth.check.findings import ERROR, INFO, WARNING, Finding, exit_code, github_line, text_line
+from gisynth.check.findings import (
+           ERROR,
+           INFO,
+           WARNING,
+           Finding,
+           exit_code,
+           github_line,
+           text_line,
+)
 
 __all__ = ["ERROR", "INFO", "WARNING", "Finding", "SpecCheck", "check_spec", "check_specs", "exit_code",
            "github_line", "text_line"]

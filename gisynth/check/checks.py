@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from gisynth.automata.semiautomaton import Semiautomaton, observable_alphabet
-from gisynth.errors import GisynthError, Location, SpecError
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
+from gisynth.errors import GisynthError, Location, SpecError
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.pipeline import Model, build_model, compile_game, solve
 from gisynth.spec.load import spec_from_data

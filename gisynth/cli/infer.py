@@ -32,7 +32,12 @@ def infer(
     """Learn a string extension grammar from FILE (Gim_f of the paper) and decide the --test words."""
     from gisynth.inference import infer_file
     from gisynth.inference.sample import parse_tier
-    from gisynth.report.grammar import inference_dot, inference_json, render_inference, write_report
+    from gisynth.report.grammar import (
+        inference_dot,
+        inference_json,
+        render_inference,
+        write_report,
+    )
 
     with user_errors():
         tier_symbols = parse_tier(tier, chars) if tier is not None else None

@@ -43,7 +43,12 @@ def learn(
     from gisynth.learn.model_file import load_model as read_model
     from gisynth.learn.model_file import save_model as write_model
     from gisynth.report.files import write_atomic
-    from gisynth.report.learning import learning_csv, learning_json, plot_convergence, show_learning
+    from gisynth.report.learning import (
+        learning_csv,
+        learning_json,
+        plot_convergence,
+        show_learning,
+    )
 
     agents = AGENTS if agent.value == "all" else (agent.value,)
     with user_errors():

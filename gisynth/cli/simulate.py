@@ -42,8 +42,13 @@ def simulate(
     """
     from gisynth.hybrid import simulate_plan
     from gisynth.report.files import write_atomic
-    from gisynth.report.trajectory import (animate_execution, plot_execution, show_execution, trajectory_csv,
-                                           trajectory_json)
+    from gisynth.report.trajectory import (
+        animate_execution,
+        plot_execution,
+        show_execution,
+        trajectory_csv,
+        trajectory_json,
+    )
 
     with user_errors():
         world, plan = _inputs(spec, play, moves, closed, start)

@@ -10,8 +10,6 @@ carries action j (agent) or ``n_agent_actions + j`` (environment), whose switch 
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from gisynth.game.build import game_from_csr

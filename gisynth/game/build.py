@@ -7,7 +7,8 @@ import math
 
 import numpy as np
 
-from gisynth.game.compiled import AGENT, Game, _readonly
+from gisynth.arrays import readonly
+from gisynth.game.compiled import AGENT, Game
 
 
 def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, final: np.ndarray,
@@ -31,13 +32,13 @@ def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, fin
     components = np.stack([q % width, q // width, turn, np.zeros(n, dtype=np.int64)], axis=1).astype(np.int32)
     switch = np.where(is_agent, -1, components[src, 1].astype(np.int64) * m2 + local).astype(np.int32)
     return Game(
-        components=_readonly(components),
-        indptr=_readonly(indptr.astype(np.int64)),
-        targets=_readonly(targets.astype(np.int32)),
-        actions=_readonly(actions),
-        switch=_readonly(switch),
-        initial=_readonly(np.asarray(initial, dtype=np.int32)),
-        final=_readonly(np.asarray(final, dtype=bool).copy()),
+        components=readonly(components),
+        indptr=readonly(indptr.astype(np.int64)),
+        targets=readonly(targets.astype(np.int32)),
+        actions=readonly(actions),
+        switch=readonly(switch),
+        initial=readonly(np.asarray(initial, dtype=np.int32)),
+        final=readonly(np.asarray(final, dtype=bool).copy()),
         agent_states=tuple(str(i) for i in range(width)),
         environment_states=tuple(str(i) for i in range(n // width + 1)),
         task_states=("0",),

@@ -21,14 +21,11 @@ from functools import cached_property
 
 import numpy as np
 
+from gisynth.arrays import readonly
 from gisynth.game.kernels import group_by
 
 AGENT, ENVIRONMENT = 1, 0
 
-
-def _readonly(array: np.ndarray) -> np.ndarray:
-    array.setflags(write=False)
-    return array
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,18 +60,18 @@ class Game:
     @cached_property
     def turn(self) -> np.ndarray:
         """1 where the agent moves, 0 where the environment does."""
-        return _readonly(self.components[:, 2].copy())
+        return readonly(self.components[:, 2].copy())
 
     @cached_property
     def source(self) -> np.ndarray:
         """The source state of every edge."""
-        return _readonly(np.repeat(np.arange(self.n_states, dtype=np.int32), np.diff(self.indptr)))
+        return readonly(np.repeat(np.arange(self.n_states, dtype=np.int32), np.diff(self.indptr)))
 
     @cached_property
     def reverse(self) -> tuple[np.ndarray, np.ndarray]:
         """Reverse CSR: (rindptr, edge ids stably sorted by target) for backward propagation."""
         rindptr, order = group_by(self.targets, self.n_states)
-        return _readonly(rindptr), _readonly(order)
+        return readonly(rindptr), readonly(order)
 
     def edges(self, q: int) -> range:
         """The edge ids leaving state ``q``."""

@@ -24,11 +24,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gisynth.arrays import readonly
 from gisynth.automata.interaction import Interaction, _Blocking
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
 from gisynth.errors import CompileError
-from gisynth.game.compiled import AGENT, ENVIRONMENT, Game, _readonly
+from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
 
 DEFAULT_MAX_STATES = 20_000_000
 DENSE_MAX_SPACE = 1 << 26       # a dense id map of at most 256 MiB (int32 per key of the space)
@@ -281,13 +282,13 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
     components = np.stack([rest // n2, rest % n2, c, qs], axis=1).astype(np.int32)
     final = (c == ENVIRONMENT) & task.final[qs]
     return Game(
-        components=_readonly(components),
-        indptr=_readonly(indptr),
-        targets=_readonly(np.concatenate(targets)),
-        actions=_readonly(np.concatenate(actions)),
-        switch=_readonly(np.concatenate(switches)),
-        initial=_readonly(np.arange(len(keys), dtype=np.int32)),
-        final=_readonly(final),
+        components=readonly(components),
+        indptr=readonly(indptr),
+        targets=readonly(np.concatenate(targets)),
+        actions=readonly(np.concatenate(actions)),
+        switch=readonly(np.concatenate(switches)),
+        initial=readonly(np.arange(len(keys), dtype=np.int32)),
+        final=readonly(final),
         agent_states=agent.states,
         environment_states=env.states,
         task_states=task.states,

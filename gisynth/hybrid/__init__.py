@@ -17,8 +17,20 @@ from gisynth.hybrid.execution import (
     simulate_plan,
     simulate_play,
 )
-from gisynth.hybrid.fields import Convergent, FlowThrough, MoveController, move_controller
-from gisynth.hybrid.play import Plan, PlayError, check_play, letters_as_doors, load_play, plan_from_report
+from gisynth.hybrid.fields import (
+    Convergent,
+    FlowThrough,
+    MoveController,
+    move_controller,
+)
+from gisynth.hybrid.play import (
+    Plan,
+    PlayError,
+    check_play,
+    letters_as_doors,
+    load_play,
+    plan_from_report,
+)
 from gisynth.hybrid.unicycle import Pose
 from gisynth.hybrid.world import (
     Door,

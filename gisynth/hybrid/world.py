@@ -20,8 +20,17 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, FiniteFloat, PositiveFloat, ValidationError, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    FiniteFloat,
+    PositiveFloat,
+    ValidationError,
+    model_validator,
+)
 
+from gisynth.arrays import readonly
 from gisynth.errors import Location, SpecError, did_you_mean
 from gisynth.hybrid import geometry as geo
 from gisynth.spec.names import Name
@@ -183,10 +192,8 @@ class World:
         return geo.scale(np.concatenate([r.polygon for r in self.rooms]))
 
 
-def _frozen(array: np.ndarray) -> np.ndarray:
-    array = np.array(array, dtype=float)
-    array.setflags(write=False)
-    return array
+def _readonly_floats(array: np.ndarray) -> np.ndarray:
+    return readonly(np.array(array, dtype=float))
 
 
 class _Errors:
@@ -245,7 +252,7 @@ def compile_world(spec: WorldSpec, locate: Callable[[str], Location] | None = No
         centre = geo.centroid(polygon) if room.centre is None else np.array(room.centre, dtype=float)
         if room.centre is not None and not geo.contains(polygon, centre)[0]:
             raise error(f"{path}.centre", f"the centre {tuple(centre.tolist())} of room {name} is not inside it")
-        rooms.append(Room(name, _frozen(polygon), _frozen(centre)))
+        rooms.append(Room(name, _readonly_floats(polygon), _readonly_floats(centre)))
 
     for i, a in enumerate(rooms):
         for b in rooms[i + 1:]:
@@ -277,7 +284,7 @@ def compile_world(spec: WorldSpec, locate: Callable[[str], Location] | None = No
                 if min(s1, t1) - max(s0, t0) > geo.TOLERANCE:
                     raise error(path, f"doors {other} and {name} overlap")
             placed.setdefault((room_name, edge), []).append((name, s0, s1))
-        doors.append(Door(name, (a_name, b_name), _frozen(ends)))
+        doors.append(Door(name, (a_name, b_name), _readonly_floats(ends)))
 
     _check_robot_fits(spec.robot, rooms, doors, spec, prefix, error)
     return World(tuple(rooms), tuple(doors), _walls(rooms, placed), spec.robot, spec)
@@ -325,7 +332,7 @@ def _walls(rooms: list[Room], placed: Mapping[tuple[str, int], list[tuple[str, f
                     pieces[key][1].append(room.name)
                 else:
                     pieces[key] = (ends, [room.name])
-    return tuple(Wall(_frozen(ends), tuple(names)) for ends, names in pieces.values())
+    return tuple(Wall(_readonly_floats(ends), tuple(names)) for ends, names in pieces.values())
 
 
 def _check_robot_fits(robot: RobotSpec, rooms: list[Room], doors: list[Door], spec: WorldSpec,

@@ -4,7 +4,12 @@ Stage: inference (Sec. II-A and IV-C of the paper). Words are tuples of symbol n
 are frozen ``Grammar`` values; automata are ``gisynth.automata.dfa.DFA`` tables.
 """
 
-from gisynth.inference.infer import InferenceResult, Membership, infer_file, make_learner
+from gisynth.inference.infer import (
+    InferenceResult,
+    Membership,
+    infer_file,
+    make_learner,
+)
 from gisynth.inference.learner import (
     PAUSE,
     Grammar,
@@ -14,10 +19,24 @@ from gisynth.inference.learner import (
     learner_for,
 )
 from gisynth.inference.sample import Sample, SampleError, read_sample
-from gisynth.inference.sl_class import SLVerdict, is_sl_k, sl_class, sl_class_of_semiautomaton
+from gisynth.inference.sl_class import (
+    SLVerdict,
+    is_sl_k,
+    sl_class,
+    sl_class_of_semiautomaton,
+)
 from gisynth.inference.strictly_local import StrictlyLocalLearner, sl_factors
-from gisynth.inference.strictly_piecewise import StrictlyPiecewiseLearner, sp_automaton, sp_factors
-from gisynth.inference.tier_local import TierStrictlyLocalLearner, project, tsl_automaton, tsl_factors
+from gisynth.inference.strictly_piecewise import (
+    StrictlyPiecewiseLearner,
+    sp_automaton,
+    sp_factors,
+)
+from gisynth.inference.tier_local import (
+    TierStrictlyLocalLearner,
+    project,
+    tsl_automaton,
+    tsl_factors,
+)
 
 __all__ = [
     "PAUSE",

@@ -13,7 +13,12 @@ from pathlib import Path
 
 from gisynth.automata.dfa import DFA, trim
 from gisynth.errors import Location, SpecError, did_you_mean
-from gisynth.inference.learner import Grammar, StringExtensionLearner, check_k, learner_for
+from gisynth.inference.learner import (
+    Grammar,
+    StringExtensionLearner,
+    check_k,
+    learner_for,
+)
 from gisynth.inference.sample import Sample, read_sample
 from gisynth.inference.strictly_local import StrictlyLocalLearner
 from gisynth.inference.strictly_piecewise import StrictlyPiecewiseLearner

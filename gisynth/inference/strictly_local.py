@@ -14,7 +14,12 @@ from collections.abc import Sequence
 
 from gisynth.automata.dfa import DFA
 from gisynth.automata.slk import LEFT, RIGHT, grammar_alphabet, grammar_fsa
-from gisynth.inference.learner import Factor, StringExtensionLearner, check_k, check_word
+from gisynth.inference.learner import (
+    Factor,
+    StringExtensionLearner,
+    check_k,
+    check_word,
+)
 
 
 def sl_factors(word: Sequence[str], k: int) -> frozenset[Factor]:

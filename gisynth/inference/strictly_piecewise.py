@@ -24,7 +24,12 @@ import numpy as np
 
 from gisynth.automata.dfa import DFA
 from gisynth.errors import CompileError
-from gisynth.inference.learner import Factor, StringExtensionLearner, check_k, check_word
+from gisynth.inference.learner import (
+    Factor,
+    StringExtensionLearner,
+    check_k,
+    check_word,
+)
 
 MAX_SP_STATES = 100_000
 

@@ -17,7 +17,12 @@ import numpy as np
 from gisynth.automata.dfa import DFA
 from gisynth.automata.slk import BOUNDARIES, grammar_alphabet, grammar_fsa
 from gisynth.errors import SpecError
-from gisynth.inference.learner import Factor, Grammar, StringExtensionLearner, check_word
+from gisynth.inference.learner import (
+    Factor,
+    Grammar,
+    StringExtensionLearner,
+    check_word,
+)
 from gisynth.inference.strictly_local import sl_factors
 
 

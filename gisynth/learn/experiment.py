@@ -15,7 +15,12 @@ import numpy as np
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
-from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME, AgentReport, Session
+from gisynth.learn.session import (
+    AGENTS,
+    DEFAULT_MAX_TURNS_PER_GAME,
+    AgentReport,
+    Session,
+)
 from gisynth.pipeline import build_model, compile_game, solve
 from gisynth.solve.attractor import Region
 from gisynth.spec.models import Spec

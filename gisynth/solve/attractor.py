@@ -23,7 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gisynth.game.compiled import AGENT, Game, _readonly
+from gisynth.arrays import readonly
+from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import backend as resolve_backend
 from gisynth.game.kernels import jit
 
@@ -178,4 +179,4 @@ def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarra
         rank = _numba_attractor(game, target, enabled)
     else:
         rank = _numpy_attractor(game, target, enabled)
-    return Region(_readonly(rank >= 0), _readonly(rank), None if enabled is None else _readonly(enabled.copy()))
+    return Region(readonly(rank >= 0), readonly(rank), None if enabled is None else readonly(enabled.copy()))

@@ -30,8 +30,9 @@ import heapq
 
 import numpy as np
 
+from gisynth.arrays import readonly
 from gisynth.errors import SolveError
-from gisynth.game.compiled import AGENT, Game, _readonly
+from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import backend as resolve_backend
 from gisynth.game.kernels import jit
 from gisynth.solve.attractor import Region, attractor
@@ -230,4 +231,4 @@ def resolve_after_switch_on(game: Game, region: Region, newly_enabled_edges: np.
                       region.rank, np.unique(edges), limit, rank, *scratch)
     if affected < 0:
         return attractor(game, target=region.rank == 0, edge_mask=mask, backend=chosen)
-    return Region(_readonly(rank >= 0), _readonly(rank), _readonly(mask))
+    return Region(readonly(rank >= 0), readonly(rank), readonly(mask))

@@ -21,7 +21,8 @@ from dataclasses import dataclass
 import networkx as nx
 import numpy as np
 
-from gisynth.game.compiled import AGENT, Game, _readonly
+from gisynth.arrays import readonly
+from gisynth.game.compiled import AGENT, Game
 from gisynth.solve.attractor import Region
 
 
@@ -33,8 +34,8 @@ def _inputs(game: Game, target: np.ndarray | None, edge_mask: np.ndarray | None)
 
 def _region(rank: list[int], edge_mask: np.ndarray | None) -> Region:
     ranks = np.array(rank, dtype=np.int32)
-    mask = None if edge_mask is None else _readonly(np.array(edge_mask, dtype=bool))
-    return Region(_readonly(ranks >= 0), _readonly(ranks), mask)
+    mask = None if edge_mask is None else readonly(np.array(edge_mask, dtype=bool))
+    return Region(readonly(ranks >= 0), readonly(ranks), mask)
 
 
 def to_networkx(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray | None = None) -> nx.MultiDiGraph:

@@ -13,9 +13,7 @@ from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
 
 from gisynth.hybrid.world import WorldSpec
 from gisynth.spec.names import Name
-
 from gisynth.spec.source import SourceMap
-
 
 Names = tuple[Name, ...]
 

@@ -8,13 +8,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import DOOR_SPECS
 
 import gisynth
 from gisynth.automata.dfa import DFA, determinize, equivalent
 from gisynth.automata.hoa import evaluate, parse_hoa, task_from_hoa, tokenize
 from gisynth.errors import SpecError
-
-from conftest import DOOR_SPECS
 
 EXPORT = Path(__file__).parent.parent / "data" / "export"
 

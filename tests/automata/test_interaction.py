@@ -1,10 +1,9 @@
 """U1 and U2: resources and explicit tables."""
 
 import numpy as np
+from conftest import DOOR_SPECS
 
 import gisynth
-
-from conftest import DOOR_SPECS
 
 
 def blocked_agent_moves(model, room, doors):

@@ -1,10 +1,9 @@
 """Semiautomata built from the compact forms of a player's spec."""
 
 import numpy as np
+from conftest import DOOR_SPECS
 
 import gisynth
-
-from conftest import DOOR_SPECS
 
 
 def test_links_give_two_way_moves_named_by_the_state_entered():

@@ -2,10 +2,9 @@
 
 import numpy as np
 import pytest
+from conftest import DOOR_SPECS
 
 import gisynth
-
-from conftest import DOOR_SPECS
 
 
 def model_with_task(task_yaml: str):

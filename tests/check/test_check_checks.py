@@ -8,11 +8,18 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from gisynth.check import ERROR, INFO, WARNING, check_spec, check_specs, exit_code, text_line
-from gisynth.check.checks import reachable
-
 from conftest import DOOR_SPECS
+
+from gisynth.check import (
+    ERROR,
+    INFO,
+    WARNING,
+    check_spec,
+    check_specs,
+    exit_code,
+    text_line,
+)
+from gisynth.check.checks import reachable
 
 CHECK = Path(__file__).parent.parent / "data" / "check"
 

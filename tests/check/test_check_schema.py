@@ -13,7 +13,12 @@ import pytest
 import yaml
 
 from gisynth import builtin_spec_path
-from gisynth.check.schema import SCHEMA_DIALECT, SCHEMA_ID, spec_schema, spec_schema_json
+from gisynth.check.schema import (
+    SCHEMA_DIALECT,
+    SCHEMA_ID,
+    spec_schema,
+    spec_schema_json,
+)
 
 ROOT = Path(__file__).resolve().parent.parent.parent
 SCHEMA_FILE = ROOT / "docs" / "spec.schema.json"

@@ -3,11 +3,10 @@
 from pathlib import Path
 
 import pytest
+from conftest import DOOR_SPECS
 from typer.testing import CliRunner
 
 from gisynth.cli import app
-
-from conftest import DOOR_SPECS
 
 runner = CliRunner()
 CHECK = Path(__file__).parent.parent / "data" / "check"

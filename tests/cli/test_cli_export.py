@@ -5,12 +5,11 @@ import shutil
 
 import pydot
 import pytest
+from conftest import DATA, DOOR_SPECS
 from typer.testing import CliRunner
 
 from gisynth.cli import app
 from gisynth.report import export_dot
-
-from conftest import DATA, DOOR_SPECS
 
 runner = CliRunner()
 EXPORT = DATA / "export"

@@ -2,11 +2,10 @@
 
 import json
 
+from conftest import DOOR_SPECS
 from typer.testing import CliRunner
 
 from gisynth.cli import app
-
-from conftest import DOOR_SPECS
 
 runner = CliRunner()
 

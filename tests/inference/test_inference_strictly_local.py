@@ -9,7 +9,14 @@ from hypothesis import strategies as st
 
 from gisynth.automata.dfa import DFA, accepted_words, equivalent, trim
 from gisynth.automata.slk import grammar_fsa
-from gisynth.inference import PAUSE, Grammar, StrictlyLocalLearner, learn, learner_for, sl_factors
+from gisynth.inference import (
+    PAUSE,
+    Grammar,
+    StrictlyLocalLearner,
+    learn,
+    learner_for,
+    sl_factors,
+)
 
 FAST = settings(max_examples=40, deadline=None)
 ALPHABET = ("a", "b")

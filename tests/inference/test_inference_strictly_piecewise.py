@@ -10,7 +10,14 @@ from hypothesis import strategies as st
 
 from gisynth.automata.dfa import equivalent
 from gisynth.errors import CompileError
-from gisynth.inference import PAUSE, Grammar, StrictlyPiecewiseLearner, learner_for, sp_automaton, sp_factors
+from gisynth.inference import (
+    PAUSE,
+    Grammar,
+    StrictlyPiecewiseLearner,
+    learner_for,
+    sp_automaton,
+    sp_factors,
+)
 
 FAST = settings(max_examples=40, deadline=None)
 ALPHABET = ("a", "b", "c")

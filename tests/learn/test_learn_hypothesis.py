@@ -2,12 +2,11 @@
 
 import numpy as np
 import pytest
+from conftest import DOOR_SPECS
 
 import gisynth
 from gisynth.errors import LearnError
 from gisynth.learn.hypothesis import build_hypothesis
-
-from conftest import DOOR_SPECS
 
 
 @pytest.fixture(scope="module")

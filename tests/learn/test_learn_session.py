@@ -4,6 +4,7 @@ import json
 
 import numpy as np
 import pytest
+from conftest import DOOR_SPECS
 
 import gisynth
 from gisynth.learn.experiment import Experiment, prepare
@@ -11,8 +12,6 @@ from gisynth.learn.model_file import load_model, save_model
 from gisynth.learn.session import Move, Resignation, Session
 from gisynth.solve.attractor import attractor
 from gisynth.solve.strategy import optimal_strategy
-
-from conftest import DOOR_SPECS
 
 
 @pytest.fixture(scope="module")

@@ -13,6 +13,7 @@ import subprocess
 import networkx as nx
 import pydot
 import pytest
+from conftest import DATA, DOOR_SPECS
 from networkx.drawing.nx_pydot import read_dot
 
 import gisynth
@@ -28,8 +29,6 @@ from gisynth.report.export_dot import (
     strategy_states,
 )
 from gisynth.solve.strategy import optimal_strategy
-
-from conftest import DATA, DOOR_SPECS
 
 EXPORT = DATA / "export"
 EVIL_NAMES = ['"]; evil [', "<b>bold</b>", "back\\slash", "new\nline"]

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import DATA, DOOR_SPECS
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -18,8 +19,6 @@ from gisynth.automata.hoa import parse_hoa, task_from_hoa
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
 from gisynth.report.hoa import task_hoa
-
-from conftest import DATA, DOOR_SPECS
 
 EXPORT = DATA / "export"
 

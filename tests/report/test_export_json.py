@@ -11,11 +11,10 @@ from pathlib import Path
 import networkx as nx
 import numpy as np
 import pytest
+from conftest import DOOR_SPECS
 
 import gisynth
 from gisynth.report.game_json import FORMAT, VERSION, game_document, game_json
-
-from conftest import DOOR_SPECS
 
 EXPORT = Path(__file__).parent.parent / "data" / "export"
 

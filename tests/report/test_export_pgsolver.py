@@ -10,14 +10,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import DOOR_SPECS
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import gisynth
 from gisynth.game.build import game_from_edges
 from gisynth.report.pgsolver import pgsolver_text
-
-from conftest import DOOR_SPECS
 
 LINE = re.compile(r'^(\d+) (\d+) ([01]) (\d+(?:,\d+)*)(?: "([^"]*)")?;$')
 

@@ -11,7 +11,13 @@ from hypothesis import strategies as st
 
 from gisynth.game.build import game_from_edges
 from gisynth.solve.attractor import attractor
-from gisynth.solve.strategy import best_moves, environment_replies, fastest_play, optimal_strategy, winning_strategy
+from gisynth.solve.strategy import (
+    best_moves,
+    environment_replies,
+    fastest_play,
+    optimal_strategy,
+    winning_strategy,
+)
 
 
 @st.composite
