@@ -133,8 +133,8 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
     elif task.fsa is not None:
         built = _written_out(spec, agent, environment)
     else:
-        from gisynth.automata.hoa import (
-            spec_hoa_task,  # late: hoa.py builds a TaskAutomaton
+        from gisynth.automata.hoa_task import (
+            spec_hoa_task,  # late: hoa_task.py builds a TaskAutomaton
         )
 
         built = spec_hoa_task(spec, agent, environment)

@@ -15,7 +15,8 @@ from hypothesis import strategies as st
 
 import gisynth
 from gisynth.automata.dfa import determinize, equivalent
-from gisynth.automata.hoa import parse_hoa, task_from_hoa
+from gisynth.automata.hoa import parse_hoa
+from gisynth.automata.hoa_task import task_from_hoa
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
 from gisynth.report.hoa import task_hoa
