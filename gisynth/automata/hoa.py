@@ -4,6 +4,7 @@ turns an automaton into a task; ``report.hoa`` writes one).
 
 Every problem is a ``SpecError`` naming the HOA file, line and column. The conventions
 (docs/export.md, "HOA"), so that a task survives the round trip:
+
 * **Symbols.** A gisynth task reads one symbol per move, so a symbol ``s`` is read as the letter
   in which exactly the proposition named ``s`` holds, and a symbol that no proposition names as
   the letter in which none holds (so ``[!0]`` matches every other symbol, as in LTL). The
