@@ -28,16 +28,21 @@ def _from_triple(value: Any, label: str) -> Any:
 
 
 class Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True)
+    # Field docstrings become the JSON Schema's descriptions (``gisynth schema``).
+    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True, use_attribute_docstrings=True)
 
 
 class Transition(Frozen):
     """One move ``from --action--> to``; ``uses`` names the resources the move needs."""
 
     source: Name = Field(alias="from")
+    """The state the move leaves."""
     action: Name
+    """The action's name (an action belongs to one player only)."""
     target: Name = Field(alias="to")
+    """The state the move enters."""
     uses: Names = ()
+    """Resources the move needs; a state of the other player that blocks one blocks the move."""
 
     @model_validator(mode="before")
     @classmethod
@@ -56,13 +61,21 @@ class PlayerSpec(Frozen):
     """
 
     states: Names = Field(min_length=1)
+    """The states Q: a non-empty list of unique names."""
     initial: Names | Literal["all"] = "all"
+    """The legitimate initial states I: a list, or 'all'."""
     transitions: tuple[Transition, ...] = ()
+    """Explicit moves {from, action, to, uses} or [from, action, to]."""
     links: dict[Name, tuple[Name, Name]] = Field(default_factory=dict)
+    """Named two-way links (doors): name: [q, r] gives q -r-> r and r -q-> q, each using the link."""
     adjacency: dict[Name, Names] = Field(default_factory=dict)
+    """q: [r, ...] gives the moves q -r-> r (each named by the state entered)."""
     moves: Literal["complete", "swap-one"] | None = None
+    """A rule: 'complete' (every state to every other) or 'swap-one' (exchange one member of blocks)."""
     blocks: dict[Name, Names] | Literal["by-name"] | None = None
+    """The resources each state holds closed: state: [resources], or 'by-name' (each character)."""
     silent: Name | None = None
+    """The silent action, a self-loop at every state (environment only; null for none)."""
 
 
 class AgentSpec(PlayerSpec):
@@ -79,14 +92,18 @@ class EnvironmentSpec(PlayerSpec):
     """Player 2. ``silent`` (default ``epsilon``) is a self-loop at every state; null disables it."""
 
     silent: Name | None = "epsilon"
+    """The silent action, a self-loop at every state (environment only; null for none)."""
 
 
 class BlockedActions(Frozen):
     """One row of an explicit interaction table: at (agent, environment) these actions are blocked."""
 
     agent: Name
+    """The agent's state."""
     environment: Name
+    """The environment's state."""
     actions: Names = Field(min_length=1)
+    """The actions blocked there."""
 
 
 class InteractionSpec(Frozen):
@@ -98,14 +115,20 @@ class InteractionSpec(Frozen):
     """
 
     resources: bool = True
+    """Attribute form: a move is blocked when the other player's state blocks a resource it uses."""
     agent_blocked: tuple[BlockedActions, ...] = ()
+    """Explicit U2: agent actions blocked at (agent, environment)."""
     environment_blocked: tuple[BlockedActions, ...] = ()
+    """Explicit U1: environment actions blocked at (agent, environment)."""
 
 
 class SymbolTransition(Frozen):
     source: Name = Field(alias="from")
+    """The task state the move leaves."""
     symbol: Name
+    """The symbol read: an action, or an agent state when the task reads states."""
     target: Name = Field(alias="to")
+    """The task state entered."""
 
     @model_validator(mode="before")
     @classmethod
@@ -120,11 +143,17 @@ class TaskFSASpec(Frozen):
     transition a self-loop, ``reject`` (default, the standard product) blocks the move."""
 
     states: Names = Field(min_length=1)
+    """The task states Q_s."""
     initial: Names | dict[Name, Name]
+    """The initial states I_s: a list, or a mapping agent initial state -> task state."""
     final: Names = Field(min_length=1)
+    """The final states F_s."""
     transitions: tuple[SymbolTransition, ...] = ()
+    """Moves {from, symbol, to} or [from, symbol, to]."""
     reads: Literal["actions", "states"] = "actions"
+    """'actions' (symbols are actions of either player) or 'states' (agent states entered)."""
     missing: Literal["reject", "stay"] = "reject"
+    """'reject' (an undefined transition blocks the move) or 'stay' (a self-loop)."""
 
 
 class TaskSpec(Frozen):
@@ -132,10 +161,15 @@ class TaskSpec(Frozen):
     ``visit_in_order``, ``reach`` (agent states), ``fsa`` (written out) or ``hoa`` (a file)."""
 
     visit_all: Names | None = Field(default=None, min_length=1)
+    """Visit all these agent states in any order (the starting state counts)."""
     visit_in_order: Names | None = Field(default=None, min_length=1)
+    """Visit these agent states in this order."""
     reach: Names | None = Field(default=None, min_length=1)
+    """Reach one of these agent states."""
     fsa: TaskFSASpec | None = None
+    """A task automaton written out."""
     hoa: str | None = None
+    """A task automaton in a HOA v1 file (path relative to this spec), e.g. from Spot or Owl."""
 
     @model_validator(mode="after")
     def _exactly_one(self) -> TaskSpec:
@@ -150,9 +184,13 @@ class AdversarySpec(Frozen):
     """The class the agent assumes of the environment's language, used by learning."""
 
     language_class: Literal["sl", "sp", "tsl"] = Field(alias="class")
+    """The language class: sl (Strictly k-Local), sp (Strictly k-Piecewise) or tsl (Tier-based SL)."""
     k: int = Field(ge=1, le=12)
+    """The k of the class."""
     alphabet: Names | None = None
+    """The adversary's alphabet; default: the environment's actions other than the silent one."""
     tier: Names | None = None
+    """The tier of a tsl class."""
 
     @model_validator(mode="after")
     def _tier(self) -> AdversarySpec:
@@ -165,13 +203,21 @@ class Spec(Frozen):
     """A whole gisynth spec: the two players, how they interact, the task, the adversary class."""
 
     name: str | None = None
+    """Shown in reports."""
     description: str | None = None
+    """Free text about the game."""
     agent: AgentSpec
+    """Player 1: the agent's semiautomaton A1 with its legitimate initial states I1."""
     environment: EnvironmentSpec
+    """Player 2: the environment's semiautomaton A2 with its legitimate initial states I2."""
     interaction: InteractionSpec = InteractionSpec()
+    """The interaction functions U1 and U2: how one player's state blocks the other's moves."""
     task: TaskSpec
+    """The task automaton A_s the agent must satisfy."""
     adversary: AdversarySpec | None = None
+    """The class the agent assumes of its adversary's language (gisynth learn, gisynth check)."""
     world: WorldSpec | None = None
+    """Room geometry for gisynth simulate."""
 
     _source: SourceMap = PrivateAttr(default_factory=lambda: SourceMap(None))
 
