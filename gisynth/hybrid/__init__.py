@@ -34,19 +34,16 @@ from gisynth.hybrid.play import (
 from gisynth.hybrid.unicycle import Pose
 from gisynth.hybrid.world import (
     Door,
-    DoorSpec,
-    RobotSpec,
     Room,
-    RoomSpec,
     Wall,
     World,
-    WorldSpec,
     check_moves,
     compile_world,
     default_door_world,
     load_world,
     world_spec_from_data,
 )
+from gisynth.hybrid.world_spec import DoorSpec, RobotSpec, RoomSpec, WorldSpec
 
 __all__ = [
     "DEFAULT_DT", "DEFAULT_TIME_LIMIT", "Convergent", "Door", "DoorSpec", "Execution", "FlowThrough",

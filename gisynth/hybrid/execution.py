@@ -29,7 +29,8 @@ from gisynth.hybrid import geometry as geo
 from gisynth.hybrid.fields import MoveController, move_controller
 from gisynth.hybrid.play import Plan, check_play
 from gisynth.hybrid.unicycle import Pose, State, rk4_step
-from gisynth.hybrid.world import World, WorldSpec, compile_world, door_frame
+from gisynth.hybrid.world import World, compile_world, door_frame
+from gisynth.hybrid.world_spec import WorldSpec
 
 #: Integration step (s): 1/5 of the velocity loop's time constant 1/K at the default gain.
 DEFAULT_DT = 0.02

@@ -11,7 +11,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
 
-from gisynth.hybrid.world import WorldSpec
+from gisynth.hybrid.world_spec import WorldSpec
 from gisynth.spec.names import Name
 from gisynth.spec.source import SourceMap
 
