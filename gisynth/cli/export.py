@@ -14,8 +14,8 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, user_errors
-from gisynth.errors import GisynthError, Location
 from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.report.files import write_atomic
 
 export_app = typer.Typer(name="export", help="Write automata and games as DOT, JSON, PGSolver or HOA.",
                          no_args_is_help=True)
@@ -28,17 +28,6 @@ HoaWhat = Enum("HoaWhat", {"task": "task"}, type=str)
 SpecArgument = Annotated[Path | None, typer.Argument(help="Game spec (YAML); default: the built-in door-robot Opposite game.")]
 OutputOption = Annotated[Path, typer.Option("--output", "-o", help="Where to write ('-' for stdout).")]
 MaxStatesOption = Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)]
-
-
-def write_output(path: Path, data: str | bytes) -> None:
-    """``write_atomic``, with a folder that does not exist or cannot be written as a user error."""
-    from gisynth.report.files import write_atomic
-
-
-    try:
-        write_atomic(path, data)
-    except OSError as error:
-        raise GisynthError(f"cannot write: {error.strerror or error}", Location(path)) from None
 
 
 def _spec_path(spec: Path | None) -> Path:
@@ -61,7 +50,7 @@ def export_dot(
     with user_errors():
         text = spec_dot(_spec_path(spec), what.value, max_states)
         data: str | bytes = text if output_format.value == "dot" else render(text, output_format.value)
-        write_output(output, data)
+        write_atomic(output, data)
 
 
 @export_app.command("json")
@@ -74,7 +63,7 @@ def export_json(spec: SpecArgument = None, output: OutputOption = Path("-"),
     with user_errors():
         loaded = pipeline.load_spec(_spec_path(spec))
         game = pipeline.compile_game(loaded, max_states)
-        write_output(output, game_json(game, pipeline.solve(game), loaded.name))
+        write_atomic(output, game_json(game, pipeline.solve(game), loaded.name))
 
 
 @export_app.command("pgsolver")
@@ -86,7 +75,7 @@ def export_pgsolver(spec: SpecArgument = None, output: OutputOption = Path("-"),
 
     with user_errors():
         game = pipeline.compile_game(pipeline.load_spec(_spec_path(spec)), max_states)
-        write_output(output, pgsolver_text(game))
+        write_atomic(output, pgsolver_text(game))
 
 
 @export_app.command("hoa")
@@ -99,4 +88,4 @@ def export_hoa(spec: SpecArgument = None,
 
     with user_errors():
         model = pipeline.build_model(pipeline.load_spec(_spec_path(spec)))
-        write_output(output, task_hoa(model.task, model.agent.states, model.spec.name))
+        write_atomic(output, task_hoa(model.task, model.agent.states, model.spec.name))

@@ -32,21 +32,17 @@ def infer(
     """Learn a string extension grammar from FILE (Gim_f of the paper) and decide the --test words."""
     from gisynth.inference import infer_file
     from gisynth.inference.sample import parse_tier
-    from gisynth.report.grammar import (
-        inference_dot,
-        inference_json,
-        render_inference,
-        write_report,
-    )
+    from gisynth.report.files import write_atomic
+    from gisynth.report.grammar import inference_dot, inference_json, render_inference
 
     with user_errors():
         tier_symbols = parse_tier(tier, chars) if tier is not None else None
         result = infer_file(file, grammar_class.value, k, tier_symbols, test, chars)
         dot_text = inference_dot(result) if dot is not None else None
         if json_out is not None:
-            write_report(json_out, inference_json(result))
+            write_atomic(json_out, inference_json(result))
         if dot_text is not None:
-            write_report(dot, dot_text)
+            write_atomic(dot, dot_text)
     # keep stdout machine-readable when a report goes there
     to_stdout = "-" in (str(json_out), str(dot))
     render_inference(err_console if to_stdout else console, result)

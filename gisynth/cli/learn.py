@@ -75,14 +75,15 @@ def learn(
         experiments[-1].interrupted = True
     reports = [e.report() for e in experiments]
     learned = experiments[-1].learned
-    if save_model is not None and learned is not None:
-        write_model(save_model, hypothesis, learned, loaded.name)
-    if csv_out is not None:
-        write_atomic(csv_out, learning_csv(reports))
-    if plot is not None:
-        plot_convergence(reports, plot)
-    if json_out is not None:
-        write_atomic(json_out, learning_json(reports, loaded.name))
+    with user_errors():
+        if save_model is not None and learned is not None:
+            write_model(save_model, hypothesis, learned, loaded.name)
+        if csv_out is not None:
+            write_atomic(csv_out, learning_csv(reports))
+        if plot is not None:
+            plot_convergence(reports, plot)
+        if json_out is not None:
+            write_atomic(json_out, learning_json(reports, loaded.name))
     if not quiet:
         show_learning(console, reports)
     if reports[-1].interrupted:

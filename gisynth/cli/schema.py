@@ -16,7 +16,7 @@ def schema(
 ) -> None:
     """Write the JSON Schema of gisynth specs (regenerate docs/spec.schema.json with -o)."""
     from gisynth.check.schema import spec_schema_json
-    from gisynth.cli.export import write_output
+    from gisynth.report.files import write_atomic
 
     with user_errors():
-        write_output(output, spec_schema_json())
+        write_atomic(output, spec_schema_json())

@@ -25,8 +25,8 @@ def solve(
 
     with user_errors():
         solution = pipeline.solve_spec(spec or pipeline.builtin_spec_path(), start=start, max_states=max_states)
-    if json_out is not None:
-        write_atomic(json_out, solution_json(solution))
-        if str(json_out) == "-":
-            return
+        if json_out is not None:
+            write_atomic(json_out, solution_json(solution))
+    if json_out is not None and str(json_out) == "-":
+        return
     show_solution(console, solution)

@@ -9,17 +9,14 @@ string.
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 from rich.console import Console, Group
 from rich.table import Table
 from rich.text import Text
 
 from gisynth.automata.slk import state_name
-from gisynth.errors import Location, SpecError
 from gisynth.inference.infer import InferenceResult
 from gisynth.report.dot import automaton_dot
-from gisynth.report.files import write_atomic
 
 CLASS_NAMES = {"sl": "SL", "sp": "SP", "tsl": "TSL"}
 
@@ -121,11 +118,3 @@ def inference_dot(result: InferenceResult) -> str:
     grammar = result.grammar
     name = f"{CLASS_NAMES.get(grammar.family, grammar.family)}-{grammar.k} grammar of {result.sample.path.name}"
     return automaton_dot(name, names, fsa.alphabet, fsa.next, [fsa.initial], fsa.final)
-
-
-def write_report(path: Path | str, text: str) -> None:
-    """Write a report atomically (``-`` is stdout); an unwritable path is a user error."""
-    try:
-        write_atomic(path, text)
-    except OSError as error:
-        raise SpecError(f"cannot write: {error.strerror or error}", Location(Path(path))) from None

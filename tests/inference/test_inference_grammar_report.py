@@ -9,7 +9,6 @@ import pydot
 import pytest
 from rich.console import Console
 
-from gisynth.errors import SpecError
 from gisynth.inference import infer_file
 from gisynth.report.grammar import (
     factor_name,
@@ -17,7 +16,6 @@ from gisynth.report.grammar import (
     inference_json,
     render_inference,
     title,
-    write_report,
 )
 
 DATA = Path(__file__).parent / "data"
@@ -64,10 +62,3 @@ def test_dot_keeps_hostile_state_names_as_text(tmp_path):
     assert '"\\"]; evil ["' in labels  # the state after reading all three symbols
     assert len(nodes) == result.automaton().n_states + 1  # + the start point
     assert len(graph.get_edges()) == 1 + 3
-
-
-def test_write_report_turns_os_errors_into_user_errors(tmp_path):
-    write_report(tmp_path / "ok.txt", "x")
-    assert (tmp_path / "ok.txt").read_text() == "x"
-    with pytest.raises(SpecError, match=r"missing/out\.json: cannot write"):
-        write_report(tmp_path / "missing" / "out.json", "x")
