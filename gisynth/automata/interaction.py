@@ -31,11 +31,20 @@ class _Blocking:
     n_other: int
     n_actions: int
 
-    def blocked(self, q: np.ndarray, p: np.ndarray, a: int) -> np.ndarray:
-        """For arrays of own states ``q`` and other states ``p``: is action ``a`` blocked?"""
-        hit = np.zeros(len(q), dtype=bool)
-        if self.uses.shape[2]:
-            hit |= (self.uses[q, a, :] & self.blocks[p, :]).any(axis=1)
+    def blocked(self, q: np.ndarray, p: np.ndarray, a: int | np.ndarray) -> np.ndarray:
+        """For arrays of own states ``q`` and other states ``p``: is action ``a`` (one action, or
+        one per element) blocked?"""
+        return self.blocked_moves(q, p, a, self.uses[q, a])
+
+    def blocked_moves(self, q: np.ndarray, p: np.ndarray, a: int | np.ndarray, uses: np.ndarray) -> np.ndarray:
+        """``blocked`` for moves whose resource rows ``uses`` (``[k, words]``) the caller has."""
+        words = uses.shape[1]
+        if words == 1:  # the common case, one machine word of resources: no reduction over words
+            hit = (uses[:, 0] & self.blocks[p, 0]) != 0
+        elif words:
+            hit = (uses & self.blocks[p]).any(axis=1)
+        else:
+            hit = np.zeros(len(q), dtype=bool)
         if len(self.table):
             codes = (q.astype(np.int64) * self.n_other + p) * self.n_actions + a
             pos = np.searchsorted(self.table, codes)

@@ -133,19 +133,14 @@ class _Moves:
     target: np.ndarray      # [k] int64
     uses: np.ndarray        # [k, words] uint64: resources each move uses
     blocking: _Blocking
-    uses1: np.ndarray       # with one word of resources: uses[:, 0] and the other's blocks[:, 0]
-    blocks1: np.ndarray
 
     @classmethod
     def of(cls, player: Semiautomaton, blocking: _Blocking) -> _Moves:
         state, action = np.nonzero(player.next >= 0)  # row-major: by state, then action
         indptr = np.zeros(player.n_states + 1, dtype=np.int64)
         np.cumsum(np.bincount(state, minlength=player.n_states), out=indptr[1:])
-        uses = blocking.uses[state, action]
-        one = uses.shape[1] == 1
-        return cls(indptr, action.astype(np.int64), player.next[state, action].astype(np.int64), uses, blocking,
-                   np.ascontiguousarray(uses[:, 0]) if one else uses[:, :0],
-                   np.ascontiguousarray(blocking.blocks[:, 0]) if one else blocking.blocks[:, :0])
+        return cls(indptr, action.astype(np.int64), player.next[state, action].astype(np.int64),
+                   np.ascontiguousarray(blocking.uses[state, action]), blocking)
 
     def expand(self, own: np.ndarray, other: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(position in the frontier, move index) of every move not blocked by the other player,
@@ -155,22 +150,11 @@ class _Moves:
         total = int(degree.sum())
         pos = np.repeat(np.arange(len(own), dtype=np.int64), degree)
         move = np.repeat(starts - (np.cumsum(degree) - degree), degree) + np.arange(total, dtype=np.int64)
-        b = self.blocking
-        words = self.uses.shape[1]
-        blocked = None
-        if words == 1:
-            blocked = (self.uses1[move] & self.blocks1[other[pos]]) != 0
-        elif words:
-            blocked = (self.uses[move] & b.blocks[other[pos]]).any(axis=1)
-        if len(b.table):
-            codes = (own[pos] * b.n_other + other[pos]) * b.n_actions + self.action[move]
-            at = np.searchsorted(b.table, codes)
-            at[at == len(b.table)] = 0
-            listed = b.table[at] == codes
-            blocked = listed if blocked is None else blocked | listed
-        if blocked is not None and blocked.any():
-            keep = ~blocked
-            pos, move = pos[keep], move[keep]
+        if self.uses.shape[1] or len(self.blocking.table):
+            blocked = self.blocking.blocked_moves(own[pos], other[pos], self.action[move], self.uses[move])
+            if blocked.any():
+                keep = ~blocked
+                pos, move = pos[keep], move[keep]
         return pos, move
 
 
