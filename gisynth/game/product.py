@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gisynth.arrays import readonly
+from gisynth.arrays import csr_positions, readonly
 from gisynth.automata.interaction import Interaction, _Blocking
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
@@ -145,11 +145,9 @@ class _Moves:
     def expand(self, own: np.ndarray, other: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(position in the frontier, move index) of every move not blocked by the other player,
         in frontier order, then action order."""
-        starts = self.indptr[own]
-        degree = self.indptr[own + 1] - starts
-        total = int(degree.sum())
+        degree = self.indptr[own + 1] - self.indptr[own]
         pos = np.repeat(np.arange(len(own), dtype=np.int64), degree)
-        move = np.repeat(starts - (np.cumsum(degree) - degree), degree) + np.arange(total, dtype=np.int64)
+        move = csr_positions(self.indptr, own)
         if self.uses.shape[1] or len(self.blocking.table):
             blocked = self.blocking.blocked_moves(own[pos], other[pos], self.action[move], self.uses[move])
             if blocked.any():

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gisynth.arrays import readonly
+from gisynth.arrays import csr_positions, readonly
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import backend as resolve_backend
 from gisynth.game.kernels import jit
@@ -52,13 +52,7 @@ class Region:
 
 def _gather(indptr: np.ndarray, items: np.ndarray, nodes: np.ndarray) -> np.ndarray:
     """Concatenate ``items[indptr[v]:indptr[v+1]]`` for every v in ``nodes``."""
-    starts = indptr[nodes]
-    lengths = indptr[nodes + 1] - starts
-    total = int(lengths.sum())
-    if total == 0:
-        return np.empty(0, dtype=items.dtype)
-    offsets = np.repeat(starts - np.cumsum(lengths) + lengths, lengths)
-    return items[offsets + np.arange(total)]
+    return items[csr_positions(indptr, nodes)]
 
 
 def _distinct(items: np.ndarray, scratch: np.ndarray) -> np.ndarray:
