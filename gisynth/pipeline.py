@@ -6,7 +6,7 @@ This is what the CLI calls and what notebooks import (re-exported by ``gisynth``
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -119,11 +119,14 @@ def find_initial_state(game: Game, rows: tuple[InitialState, ...], name: str) ->
     raise SolveError(f"--from {name!r} is not an initial state (write agent,environment)", hint=did_you_mean(name, names))
 
 
-def solve_spec(spec: Spec | Path | str, start: str | None = None, max_states: int = DEFAULT_MAX_STATES) -> Solution:
+def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
+               max_states: int = DEFAULT_MAX_STATES) -> Solution:
     """Load (if needed), compile and solve a spec; the play starts at ``start`` or at the first
     winning initial state."""
-    spec = spec if isinstance(spec, Spec) else load_spec(spec)
+    if not isinstance(spec, Model):
+        spec = spec if isinstance(spec, Spec) else load_spec(spec)
     game = compile_game(spec, max_states)
+    spec = spec.spec if isinstance(spec, Model) else spec
     region = solve(game)
     rows = initial_states(game, region)
     if start is not None:
@@ -175,15 +178,14 @@ def plan_of(solution: Solution, world: World, model: Model) -> Plan:
 def spec_plan(spec: Spec | Path | str, start_room: str | None = None) -> tuple[World, Plan]:
     """The spec's world and its fastest winning play as a plan (from the first winning initial
     state, or the first with the agent in ``start_room``)."""
-    spec = spec if isinstance(spec, Spec) else load_spec(spec)
-    model = build_model(spec)
+    model = build_model(spec if isinstance(spec, Spec) else load_spec(spec))
     world = world_of(model)
-    solution = solve_spec(spec)
+    solution = solve_spec(model)
     if start_room is not None:
-        rows = [s for s in solution.initial_states if s.agent == start_room and s.winning]
-        if not rows:
+        row = next((s for s in solution.initial_states if s.agent == start_room and s.winning), None)
+        if row is None:
             raise SolveError(f"no winning initial state has the agent in {start_room!r}")
-        solution = solve_spec(spec, start=f"{rows[0].agent},{rows[0].environment}")
+        solution = replace(solution, play=fastest_play(solution.game, solution.region, row.state))
     return world, plan_of(solution, world, model)
 
 
