@@ -82,7 +82,6 @@ def show_solution(console: Console, solution: Solution) -> None:
         return
     play = solution.play
     path = game.label(play.states[0])
-    for step in play_steps(solution):
-        d = step["state"]
-        path += f" -{step['action']}-> ({d['agent']}, {d['environment']}, {d['turn']}, {d['task']})"
+    for e, q in zip(play.edges, play.states[1:]):
+        path += f" -{game.action_names[game.actions[e]]}-> {game.label(q)}"
     console.print(f"fastest winning play ({play.turns} turns): {path}", soft_wrap=True)
