@@ -108,7 +108,7 @@ def initial_states(game: Game, region: Region) -> tuple[InitialState, ...]:
     return tuple(rows)
 
 
-def find_initial_state(game: Game, rows: tuple[InitialState, ...], name: str) -> InitialState:
+def find_initial_state(rows: tuple[InitialState, ...], name: str) -> InitialState:
     """The initial state named ``agent,environment`` or ``agent,environment,task``."""
     wanted = [part.strip() for part in name.split(",")]
     for row in rows:
@@ -130,7 +130,7 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
     region = solve(game)
     rows = initial_states(game, region)
     if start is not None:
-        chosen = find_initial_state(game, rows, start)
+        chosen = find_initial_state(rows, start)
         play = fastest_play(game, region, chosen.state) if chosen.winning else None
     else:
         first = next((r for r in rows if r.winning), None)

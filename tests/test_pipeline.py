@@ -39,7 +39,7 @@ def test_the_papers_play_is_a_fastest_play(opposite):
     """Every move of the paper's play is a WS1* move or a most delaying reply of the adversary."""
     game, region = opposite.game, opposite.region
     best = optimal_strategy(game, region) | environment_replies(game, region)
-    q = find_initial_state(game, opposite.initial_states, "1,ad").state
+    q = find_initial_state(opposite.initial_states, "1,ad").state
     for action in PAPER_PLAY:
         (edge,) = [e for e in game.edges(q) if game.action_names[game.actions[e]] == action]
         assert best[edge], action
@@ -86,6 +86,6 @@ def test_from_a_losing_state_has_no_play():
 def test_interaction_blocks_exactly_the_closed_doors(opposite):
     """U2(ab, 1) = {2, 3} in the paper; with doors a, d closed, room 1 can reach only 3 and 4."""
     game = opposite.game
-    q = find_initial_state(game, opposite.initial_states, "1,ad").state
+    q = find_initial_state(opposite.initial_states, "1,ad").state
     moves = sorted(game.action_names[game.actions[e]] for e in game.edges(q))
     assert moves == ["3", "4"]
