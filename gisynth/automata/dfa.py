@@ -127,18 +127,27 @@ def determinize(alphabet: Sequence[str], next_table: np.ndarray, initial_states:
     return DFA(tuple(alphabet), np.array(rows, dtype=np.int32).reshape(len(order), table.shape[1]), 0, is_final)
 
 
+def reachable_states(table: np.ndarray, initial: Sequence[int] | np.ndarray) -> np.ndarray:
+    """States reachable from ``initial`` in a transition table (``-1`` = undefined), for any
+    table of this layout (DFAs, semiautomata, task automata).
+
+    >>> reachable_states(np.array([[1], [1], [0]]), [0]).tolist()
+    [True, True, False]
+    """
+    seen = np.zeros(table.shape[0], dtype=bool)
+    frontier = np.unique(np.asarray(initial, dtype=np.int64))
+    seen[frontier] = True
+    while frontier.size:  # every round marks at least one new state, so at most n rounds
+        successors = table[frontier].reshape(-1)
+        successors = np.unique(successors[successors >= 0])
+        frontier = successors[~seen[successors]]
+        seen[frontier] = True
+    return seen
+
+
 def reachable(dfa: DFA) -> np.ndarray:
     """Boolean mask of the states reachable from the initial state."""
-    seen = np.zeros(dfa.n_states, dtype=bool)
-    seen[dfa.initial] = True
-    frontier = [dfa.initial]
-    while frontier:
-        targets = dfa.next[frontier].reshape(-1)
-        targets = np.unique(targets[targets >= 0])
-        new = targets[~seen[targets]]
-        seen[new] = True
-        frontier = new.tolist()
-    return seen
+    return reachable_states(dfa.next, [dfa.initial])
 
 
 def coreachable(dfa: DFA) -> np.ndarray:

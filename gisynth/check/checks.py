@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gisynth.automata.dfa import reachable_states
 from gisynth.automata.semiautomaton import Semiautomaton, observable_alphabet
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
 from gisynth.errors import GisynthError, Location, SpecError
@@ -35,26 +36,9 @@ class SpecCheck:
     readable: bool
 
 
-def reachable(table: np.ndarray, initial: Sequence[int] | np.ndarray) -> np.ndarray:
-    """States reachable from ``initial`` in a transition table (``-1`` = undefined).
-
-    >>> reachable(np.array([[1], [1], [0]]), [0]).tolist()
-    [True, True, False]
-    """
-    seen = np.zeros(table.shape[0], dtype=bool)
-    frontier = np.unique(np.asarray(initial, dtype=np.int64))
-    seen[frontier] = True
-    while frontier.size:  # every round marks at least one new state, so at most n rounds
-        successors = table[frontier].reshape(-1)
-        successors = np.unique(successors[successors >= 0])
-        frontier = successors[~seen[successors]]
-        seen[frontier] = True
-    return seen
-
-
 def unreachable_player_states(spec: Spec, player: Semiautomaton, section: str) -> list[Finding]:
     """A warning for each state no word reaches from the player's legitimate initial states."""
-    seen = reachable(player.next, player.initial)
+    seen = reachable_states(player.next, player.initial)
     return [Finding(WARNING, f"state {player.states[q]!r} is not reachable from the initial states",
                     spec.source.locate((section, "states", int(q))), "remove it or add a move into it")
             for q in np.flatnonzero(~seen)]
@@ -71,7 +55,7 @@ def unreachable_task_states(spec: Spec, model: Model) -> list[Finding]:
     if spec.task.fsa is None and spec.task.hoa is None:
         return []
     starts = np.flatnonzero(task.initial[model.agent.initial].any(axis=0))
-    seen = reachable(task.next, starts)
+    seen = reachable_states(task.next, starts)
     if spec.task.fsa is not None:
         where = [spec.source.locate(("task", "fsa", "states", q)) for q in range(task.n_states)]
         whole = spec.source.locate(("task", "fsa", "final"))

@@ -23,6 +23,7 @@ from gisynth.automata.dfa import (
     levels,
     minimize,
     reachable,
+    reachable_states,
     trim,
     with_alphabet,
 )
@@ -179,3 +180,9 @@ def test_determinize_reads_the_union_of_the_initial_states(data):
 def test_determinize_refuses_unknown_initial_states():
     with pytest.raises(CompileError, match=r"initial states \[0, 4\]"):
         determinize(("a",), np.array([[0]]), [0, 4])
+
+
+def test_reachable_follows_every_action():
+    table = np.array([[1, -1], [-1, 2], [2, 2], [0, 0]])
+    assert reachable_states(table, [0]).tolist() == [True, True, True, False]
+    assert reachable_states(table, [3]).all()

@@ -6,7 +6,6 @@ and the exit code what it returns for that spec alone (docs/check.md).
 
 from pathlib import Path
 
-import numpy as np
 import pytest
 from conftest import DOOR_SPECS
 
@@ -19,7 +18,6 @@ from gisynth.check import (
     exit_code,
     text_line,
 )
-from gisynth.check.checks import reachable
 
 CHECK = Path(__file__).parent.parent / "data" / "check"
 
@@ -122,9 +120,3 @@ def test_levels_order_and_exit_codes():
     assert error.level == ERROR and error.at_least(WARNING) and not info.at_least(WARNING)
     assert exit_code([info], unreadable=False) == 0 and exit_code([error], unreadable=False) == 1
     assert exit_code([], unreadable=True) == 2
-
-
-def test_reachable_follows_every_action():
-    table = np.array([[1, -1], [-1, 2], [2, 2], [0, 0]])
-    assert reachable(table, [0]).tolist() == [True, True, True, False]
-    assert reachable(table, [3]).all()
