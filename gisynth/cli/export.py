@@ -1,4 +1,4 @@
-"""``gisynth export dot|json|pgsolver|hoa``: the pipeline's automata and game for other tools.
+"""``gisynth export dot|json|pgsolver|hoa|strategy``: the pipeline's automata and game for other tools.
 
 Each command loads the spec (default: the built-in door game), builds what it exports through
 ``gisynth.pipeline`` and writes one renderer's output atomically (``-o -``, the default, is
@@ -89,3 +89,23 @@ def export_hoa(spec: SpecArgument = None,
     with user_errors():
         model = pipeline.build_model(pipeline.load_spec(_spec_path(spec)))
         write_atomic(output, task_hoa(model.task, model.agent.states, model.spec.name))
+
+
+StrategyFormat = Enum("StrategyFormat", {f: f for f in ("json", "python", "mealy")}, type=str)
+
+
+@export_app.command("strategy")
+def export_strategy(spec: SpecArgument = None,
+                    output_format: Annotated[StrategyFormat, typer.Option("--format", help="json table, standalone Python module, or Mealy machine.")] = StrategyFormat("json"),
+                    output: OutputOption = Path("-"),
+                    max_states: MaxStatesOption = DEFAULT_MAX_STATES) -> None:
+    """Write the agent's winning strategy as a controller that runs without gisynth (docs/control.md)."""
+    from gisynth import pipeline
+    from gisynth.control.strategy_table import strategy_table
+    from gisynth.report.controller import strategy_json, strategy_mealy, strategy_python
+
+    render = {"json": strategy_json, "python": strategy_python, "mealy": strategy_mealy}[output_format.value]
+    with user_errors():
+        loaded = pipeline.load_spec(_spec_path(spec))
+        game = pipeline.compile_game(loaded, max_states)
+        write_atomic(output, render(strategy_table(game, pipeline.solve(game)), loaded.name))
