@@ -7,9 +7,11 @@ order of rank, so the rank of a state is one more than that of the successor tha
 for the agent the first (lowest-ranked) one, for the environment the last (highest-ranked) one,
 which is exactly rho = min{i | q in W_i}, with V_i = W_i \\ W_{i-1} the layer of rank i.
 
-States without enabled moves follow the equation literally: an environment state with no move is
-in W_1 (the "for all" over an empty set holds: the environment is stuck and the agent wins), an
-agent state with no move is never added (there is no move to exist).
+States without enabled moves (dead ends) follow the equation literally by default
+(``dead_ends="agent-wins"``, the paper's rule): an environment state with no move is in W_1 (the
+"for all" over an empty set holds: the environment is stuck and the agent wins), an agent state
+with no move is never added (there is no move to exist). With ``dead_ends="agent-loses"`` a stuck
+environment is not a win either: only F is, so a play must end in F (docs/spec.md, "Dead ends").
 
 Two implementations give identical results (the tests check it). ``numba``: a FIFO queue, each
 reverse edge looked at once, as a compiled kernel (~10-50 ns per transition). ``numpy``: one BFS
@@ -20,6 +22,7 @@ layer per step, vectorised, with no sort (a scatter picks each layer's distinct 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -28,14 +31,20 @@ from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import backend as resolve_backend
 from gisynth.game.kernels import jit
 
+DeadEnds = Literal["agent-wins", "agent-loses"]
+PAPERS_RULE: DeadEnds = "agent-wins"
+DEAD_END_RULES: tuple[DeadEnds, ...] = ("agent-wins", "agent-loses")
+
 
 @dataclass(frozen=True, eq=False)
 class Region:
-    """Attr(F) as a mask, with ranks (-1 outside) and the edge mask it was computed under."""
+    """Attr(F) as a mask, with ranks (-1 outside), the edge mask and the dead-end rule it was
+    computed under."""
 
     winning: np.ndarray
     rank: np.ndarray
     edge_mask: np.ndarray | None
+    dead_ends: DeadEnds = PAPERS_RULE
 
     @property
     def max_rank(self) -> int:
@@ -62,7 +71,19 @@ def _distinct(items: np.ndarray, scratch: np.ndarray) -> np.ndarray:
     return items[scratch[items] == positions]  # exactly one occurrence of each value won
 
 
-def _numpy_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None) -> np.ndarray:
+def dead_end_states(game: Game, edge_mask: np.ndarray | None = None) -> np.ndarray:
+    """Mask of the states with no enabled move (either player's), F included.
+
+    >>> from gisynth.game.build import game_from_edges
+    >>> dead_end_states(game_from_edges([1, 0], [(0, 1)], [False, False])).tolist()
+    [False, True]
+    """
+    if edge_mask is None:
+        return np.diff(game.indptr) == 0
+    return np.bincount(game.source[np.asarray(edge_mask, dtype=bool)], minlength=game.n_states) == 0
+
+
+def _numpy_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool) -> np.ndarray:
     n = game.n_states
     rank = np.full(n, -1, dtype=np.int32)
     src = game.source
@@ -72,7 +93,7 @@ def _numpy_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None)
     scratch = np.empty(n, dtype=np.int32)
     layer = np.flatnonzero(target)
     rank[layer] = 0
-    stuck = np.flatnonzero(~is_agent & (counter == 0) & ~target)
+    stuck = np.flatnonzero(~is_agent & (counter == 0) & ~target & stuck_wins)
     r = 0
     while len(layer) or (r == 0 and len(stuck)):
         edges = _gather(rindptr, redges, layer)
@@ -94,7 +115,7 @@ def _numpy_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None)
 
 def _attractor_kernel(indptr: np.ndarray, rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray,
                       is_agent: np.ndarray, target: np.ndarray, enabled: np.ndarray, masked: bool,
-                      rank: np.ndarray) -> None:
+                      stuck_wins: bool, rank: np.ndarray) -> None:
     n = len(is_agent)
     counter = np.empty(n, dtype=np.int32)  # enabled edges not yet known to reach the attractor
     queue = np.empty(n, dtype=np.int32)    # states in order of rank (FIFO)
@@ -115,7 +136,7 @@ def _attractor_kernel(indptr: np.ndarray, rindptr: np.ndarray, redges: np.ndarra
         else:
             rank[q] = -1
     for q in range(n):  # rank 1: stuck environment states, queued after all of rank 0
-        if rank[q] < 0 and not is_agent[q] and counter[q] == 0:
+        if stuck_wins and rank[q] < 0 and not is_agent[q] and counter[q] == 0:
             rank[q] = 1
             queue[tail] = q
             tail += 1
@@ -140,17 +161,17 @@ def _attractor_kernel(indptr: np.ndarray, rindptr: np.ndarray, redges: np.ndarra
             tail += 1
 
 
-def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None) -> np.ndarray:
+def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool) -> np.ndarray:
     rank = np.empty(game.n_states, dtype=np.int32)
     rindptr, redges = game.reverse
     mask = np.ones(1, dtype=bool) if enabled is None else enabled
     jit(_attractor_kernel)(game.indptr, rindptr, redges, game.source, game.turn == AGENT, target, mask,
-                           enabled is not None, rank)
+                           enabled is not None, stuck_wins, rank)
     return rank
 
 
 def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray | None = None, *,
-              backend: str | None = None) -> Region:
+              backend: str | None = None, dead_ends: DeadEnds = PAPERS_RULE) -> Region:
     """Attr(target) for the agent (player 1) on ``game`` with the edges of ``edge_mask`` enabled.
 
     Parameters
@@ -161,16 +182,28 @@ def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarra
         Boolean mask over edges (e.g. a switching function, eq. extendsw); default all enabled.
     backend:
         ``numba``, ``numpy`` or ``auto``; default from ``GISYNTH_BACKEND``, else ``auto``.
+    dead_ends:
+        Who wins where the environment cannot move: ``agent-wins`` (eq. attractor as written,
+        the paper's rule) or ``agent-loses``. An agent that cannot move loses under both.
 
     >>> from gisynth.game.build import game_from_edges
     >>> g = game_from_edges([1, 0, 1], [(0, 1), (1, 2), (2, 2)], [False, False, True])
     >>> attractor(g).rank.tolist()
     [2, 1, 0]
     """
+    stuck_wins = _stuck_wins(dead_ends)
     target = game.final if target is None else np.asarray(target, dtype=bool)
     enabled = None if edge_mask is None else np.ascontiguousarray(edge_mask, dtype=bool)
     if resolve_backend(backend, game.n_transitions) == "numba":
-        rank = _numba_attractor(game, target, enabled)
+        rank = _numba_attractor(game, target, enabled, stuck_wins)
     else:
-        rank = _numpy_attractor(game, target, enabled)
-    return Region(readonly(rank >= 0), readonly(rank), None if enabled is None else readonly(enabled.copy()))
+        rank = _numpy_attractor(game, target, enabled, stuck_wins)
+    return Region(readonly(rank >= 0), readonly(rank), None if enabled is None else readonly(enabled.copy()),
+                  dead_ends)
+
+
+def _stuck_wins(dead_ends: str) -> bool:
+    """Whether a stuck environment state is won by the agent under the rule ``dead_ends``."""
+    if dead_ends not in DEAD_END_RULES:
+        raise ValueError(f"dead_ends must be one of {', '.join(DEAD_END_RULES)}, not {dead_ends!r}")
+    return dead_ends == PAPERS_RULE

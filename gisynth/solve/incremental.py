@@ -35,7 +35,7 @@ from gisynth.errors import SolveError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import backend as resolve_backend
 from gisynth.game.kernels import jit
-from gisynth.solve.attractor import Region, attractor
+from gisynth.solve.attractor import PAPERS_RULE, Region, attractor, dead_end_states
 
 _IN_X, _HAS_SUPPORT = 1, 2
 _NEVER = 2**31 - 1
@@ -217,6 +217,10 @@ def resolve_after_switch_on(game: Game, region: Region, newly_enabled_edges: np.
     mask = old_mask.copy()
     mask[edges] = True
     chosen = resolve_backend(backend, m)
+    if region.dead_ends != PAPERS_RULE and dead_end_states(game, old_mask)[game.source[edges]].any():
+        # A stuck environment lost under agent-loses may win once it can move: ranks are not
+        # monotone there, so the local update does not apply.
+        return attractor(game, target=region.rank == 0, edge_mask=mask, backend=chosen, dead_ends=region.dead_ends)
     if max_affected is None:
         max_affected = max(64, game.n_states // (4 if chosen == "numba" else 64))
     kernel = jit(_resolve_kernel) if chosen == "numba" else _resolve_kernel
@@ -230,5 +234,5 @@ def resolve_after_switch_on(game: Game, region: Region, newly_enabled_edges: np.
     affected = kernel(game.indptr, game.targets, rindptr, redges, game.source, game.turn == AGENT, mask,
                       region.rank, np.unique(edges), limit, rank, *scratch)
     if affected < 0:
-        return attractor(game, target=region.rank == 0, edge_mask=mask, backend=chosen)
-    return Region(readonly(rank >= 0), readonly(rank), readonly(mask))
+        return attractor(game, target=region.rank == 0, edge_mask=mask, backend=chosen, dead_ends=region.dead_ends)
+    return Region(readonly(rank >= 0), readonly(rank), readonly(mask), region.dead_ends)

@@ -8,6 +8,10 @@ Stage: ``Game`` -> ``Region``, like ``solve.attractor``, which must agree with b
 * ``counter_attractor``: the textbook linear-time algorithm in pure Python (lists, a deque and a
   counter per environment state), O(|Q| + |T|).
 
+Both take the dead-end rule of ``solve.attractor`` (``dead_ends``): under ``agent-wins`` (the
+paper's) the "for all" over a stuck environment's no moves holds; under ``agent-loses`` it does
+not, which the definition says as "for all, and there is at least one".
+
 Each comes in two parts so a benchmark can time the algorithm apart from the conversion of the
 arrays into its natural data structure: ``to_networkx`` / ``to_lists`` convert, then
 ``fixed_point`` / ``counter_ranks`` solve.
@@ -23,7 +27,7 @@ import numpy as np
 
 from gisynth.arrays import readonly
 from gisynth.game.compiled import AGENT, Game
-from gisynth.solve.attractor import Region
+from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region
 
 
 def _inputs(game: Game, target: np.ndarray | None, edge_mask: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
@@ -32,10 +36,10 @@ def _inputs(game: Game, target: np.ndarray | None, edge_mask: np.ndarray | None)
     return target, mask
 
 
-def _region(rank: list[int], edge_mask: np.ndarray | None) -> Region:
+def _region(rank: list[int], edge_mask: np.ndarray | None, dead_ends: DeadEnds) -> Region:
     ranks = np.array(rank, dtype=np.int32)
     mask = None if edge_mask is None else readonly(np.array(edge_mask, dtype=bool))
-    return Region(readonly(ranks >= 0), readonly(ranks), mask)
+    return Region(readonly(ranks >= 0), readonly(ranks), mask, dead_ends)
 
 
 def to_networkx(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray | None = None) -> nx.MultiDiGraph:
@@ -49,8 +53,9 @@ def to_networkx(game: Game, target: np.ndarray | None = None, edge_mask: np.ndar
     return graph
 
 
-def fixed_point(graph: nx.MultiDiGraph) -> list[int]:
+def fixed_point(graph: nx.MultiDiGraph, dead_ends: DeadEnds = PAPERS_RULE) -> list[int]:
     """Ranks by iterating eq. (attractor) on a graph from ``to_networkx`` (-1 outside)."""
+    stuck_wins = dead_ends == PAPERS_RULE
     rank = {q: 0 for q, goal in graph.nodes(data="target") if goal}
     i = 0
     while True:  # W_i grows or the loop stops: at most |Q| + 1 rounds
@@ -62,7 +67,7 @@ def fixed_point(graph: nx.MultiDiGraph) -> list[int]:
             if is_agent:
                 if any(t in rank for t in successors):  # exists sigma: T(q, sigma) in W_i
                     joined.append(q)
-            elif all(t in rank for t in successors):     # forall sigma: T(q, sigma) in W_i
+            elif all(t in rank for t in successors) and (successors or stuck_wins):  # forall sigma
                 joined.append(q)
         if not joined:
             break  # W_{i+1} = W_i
@@ -73,7 +78,7 @@ def fixed_point(graph: nx.MultiDiGraph) -> list[int]:
 
 
 def fixed_point_attractor(game: Game, target: np.ndarray | None = None,
-                          edge_mask: np.ndarray | None = None) -> Region:
+                          edge_mask: np.ndarray | None = None, *, dead_ends: DeadEnds = PAPERS_RULE) -> Region:
     """Attr(target) by the definition, iterated to its fixed point on a networkx graph.
 
     >>> from gisynth.game.build import game_from_edges
@@ -81,7 +86,7 @@ def fixed_point_attractor(game: Game, target: np.ndarray | None = None,
     >>> fixed_point_attractor(g).rank.tolist()
     [2, 1, 0]
     """
-    return _region(fixed_point(to_networkx(game, target, edge_mask)), edge_mask)
+    return _region(fixed_point(to_networkx(game, target, edge_mask), dead_ends), edge_mask, dead_ends)
 
 
 @dataclass(frozen=True)
@@ -106,8 +111,9 @@ def to_lists(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray
     return Lists([c == AGENT for c in game.turn.tolist()], target.tolist(), out_degree, predecessors)
 
 
-def counter_ranks(lists: Lists) -> list[int]:
+def counter_ranks(lists: Lists, dead_ends: DeadEnds = PAPERS_RULE) -> list[int]:
     """Ranks by backward breadth-first propagation with counters (-1 outside)."""
+    stuck_wins = dead_ends == PAPERS_RULE
     n = len(lists.agent)
     rank = [-1] * n
     counter = list(lists.out_degree)  # environment: enabled edges not yet into the attractor
@@ -117,7 +123,7 @@ def counter_ranks(lists: Lists) -> list[int]:
             rank[q] = 0
             queue.append(q)
     for q in range(n):  # stuck environment states: "for all" over no move holds, rank 1
-        if rank[q] < 0 and not lists.agent[q] and counter[q] == 0:
+        if stuck_wins and rank[q] < 0 and not lists.agent[q] and counter[q] == 0:
             rank[q] = 1
             queue.append(q)
     while queue:  # FIFO: states leave the queue in order of rank
@@ -135,7 +141,7 @@ def counter_ranks(lists: Lists) -> list[int]:
 
 
 def counter_attractor(game: Game, target: np.ndarray | None = None,
-                      edge_mask: np.ndarray | None = None) -> Region:
+                      edge_mask: np.ndarray | None = None, *, dead_ends: DeadEnds = PAPERS_RULE) -> Region:
     """Attr(target) by the linear-time counter algorithm in pure Python.
 
     >>> from gisynth.game.build import game_from_edges
@@ -143,4 +149,4 @@ def counter_attractor(game: Game, target: np.ndarray | None = None,
     >>> counter_attractor(g).rank.tolist()
     [2, 1, 0]
     """
-    return _region(counter_ranks(to_lists(game, target, edge_mask)), edge_mask)
+    return _region(counter_ranks(to_lists(game, target, edge_mask), dead_ends), edge_mask, dead_ends)

@@ -72,14 +72,26 @@ def best_moves(game: Game, region: Region, q: int) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Play:
-    """A finite play: ``states[0]`` is the start, edge ``edges[i]`` leads to ``states[i + 1]``."""
+    """A finite play: ``states[0]`` is the start, edge ``edges[i]`` leads to ``states[i + 1]``.
+
+    ``dead_end`` is True when the play ended because the player to move had no move (under the
+    paper's rule, a stuck environment, which the agent wins), False when it ended in F.
+    """
 
     states: tuple[int, ...]
     edges: tuple[int, ...]
+    dead_end: bool = False
+
+    @property
+    def moves(self) -> int:
+        """The moves made."""
+        return len(self.edges)
 
     @property
     def turns(self) -> int:
-        return len(self.edges)
+        """The turns played: the moves, and the last turn when a player could not move. A fastest
+        play takes as many turns as its start's rank (a stuck environment is rank 1)."""
+        return len(self.edges) + int(self.dead_end)
 
 
 Chooser = Callable[[np.ndarray], int]
@@ -91,7 +103,8 @@ def first_choice(options: np.ndarray) -> int:
 
 
 def fastest_play(game: Game, region: Region, start: int, choose: Chooser = first_choice) -> Play:
-    """Both players play their best from ``start`` (agent WS1*, environment delaying) until F.
+    """Both players play their best from ``start`` (agent WS1*, environment delaying) until F,
+    or until the environment cannot move (``Play.dead_end``, only under the paper's rule).
 
     Raises
     ------
@@ -105,7 +118,7 @@ def fastest_play(game: Game, region: Region, start: int, choose: Chooser = first
     while region.rank[q] > 0:
         options = best_moves(game, region, q)
         if len(options) == 0:  # an environment state with no move: the environment is stuck
-            break
+            return Play(tuple(states), tuple(edges), dead_end=True)
         e = choose(options)
         edges.append(e)
         q = int(game.targets[e])

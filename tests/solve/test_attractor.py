@@ -11,7 +11,7 @@ from gisynth.families import random_game
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import group_by, numba_available
-from gisynth.solve.attractor import attractor
+from gisynth.solve.attractor import DEAD_END_RULES, attractor, dead_end_states
 from gisynth.solve.reference import counter_attractor, fixed_point_attractor
 
 BACKENDS = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(not numba_available(), reason="no numba"))]
@@ -40,17 +40,34 @@ def two_step_chain() -> Game:
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("dead_ends", DEAD_END_RULES)
 @settings(max_examples=150, deadline=None)
 @given(case=masked_games(), use_mask=st.booleans())
-def test_agrees_with_references(backend: str, case: tuple[Game, np.ndarray], use_mask: bool) -> None:
+def test_agrees_with_references(backend: str, dead_ends: str, case: tuple[Game, np.ndarray], use_mask: bool) -> None:
     game, mask = case
     edge_mask = mask if use_mask else None
-    fast = attractor(game, edge_mask=edge_mask, backend=backend)
-    plain = fixed_point_attractor(game, edge_mask=edge_mask)
+    fast = attractor(game, edge_mask=edge_mask, backend=backend, dead_ends=dead_ends)
+    plain = fixed_point_attractor(game, edge_mask=edge_mask, dead_ends=dead_ends)
     assert fast.rank.tolist() == plain.rank.tolist()
     assert fast.winning.tolist() == plain.winning.tolist()
-    assert counter_attractor(game, edge_mask=edge_mask).rank.tolist() == plain.rank.tolist()
+    assert counter_attractor(game, edge_mask=edge_mask, dead_ends=dead_ends).rank.tolist() == plain.rank.tolist()
     assert (fast.edge_mask is None) == (edge_mask is None)
+    assert fast.dead_ends == plain.dead_ends == dead_ends
+
+
+@settings(max_examples=150, deadline=None)
+@given(case=masked_games())
+def test_the_rules_differ_only_by_stuck_environments(case: tuple[Game, np.ndarray]) -> None:
+    # agent-loses is the paper's attractor with the stuck environment states made agent dead ends:
+    # Attr shrinks, and is exactly what the agent wins without relying on a stuck environment.
+    game, mask = case
+    wins = attractor(game, edge_mask=mask, dead_ends="agent-wins")
+    loses = attractor(game, edge_mask=mask, dead_ends="agent-loses")
+    assert not (loses.winning & ~wins.winning).any()
+    stuck = dead_end_states(game, mask) & (game.turn != AGENT) & ~game.final
+    assert wins.winning[stuck].all() and not loses.winning[stuck].any()
+    if not stuck.any():
+        assert wins.rank.tolist() == loses.rank.tolist()
 
 
 @settings(max_examples=60, deadline=None)
@@ -93,6 +110,13 @@ def test_dead_ends(backend: str) -> None:
     region = attractor(game, backend=backend)
     assert region.rank.tolist() == [2, 1, -1, -1]
     assert region.layers()[1].tolist() == [1] and region.max_rank == 2
+    # Under agent-loses the stuck environment is lost too, and so is the agent state before it.
+    assert attractor(game, backend=backend, dead_ends="agent-loses").rank.tolist() == [-1, -1, -1, -1]
+
+
+def test_unknown_dead_end_rule_is_refused() -> None:
+    with pytest.raises(ValueError, match="dead_ends must be one of agent-wins, agent-loses"):
+        attractor(two_step_chain(), dead_ends="draw")
 
 
 @pytest.mark.parametrize("backend", BACKENDS)

@@ -12,7 +12,7 @@ from gisynth.families import random_game
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import Game
 from gisynth.game.kernels import numba_available
-from gisynth.solve.attractor import attractor
+from gisynth.solve.attractor import DEAD_END_RULES, attractor
 from gisynth.solve.incremental import resolve_after_switch_on
 from gisynth.solve.reference import fixed_point_attractor
 
@@ -38,15 +38,17 @@ def learning_runs(draw: st.DrawFn) -> tuple[Game, np.ndarray, list[list[int]]]:
 
 @pytest.mark.parametrize("backend", BACKENDS)
 @settings(max_examples=200, deadline=None)
-@given(run=learning_runs(), budget=st.sampled_from([None, 1, 3]))
-def test_equals_full_solve(backend: str, run: tuple[Game, np.ndarray, list[list[int]]], budget: int | None) -> None:
+@given(run=learning_runs(), budget=st.sampled_from([None, 1, 3]), dead_ends=st.sampled_from(DEAD_END_RULES))
+def test_equals_full_solve(backend: str, run: tuple[Game, np.ndarray, list[list[int]]], budget: int | None,
+                           dead_ends: str) -> None:
     game, mask, batches = run
-    region = attractor(game, edge_mask=mask, backend=backend)
+    region = attractor(game, edge_mask=mask, backend=backend, dead_ends=dead_ends)
     for batch in batches:
         mask = mask.copy()
         mask[batch] = True
         region = resolve_after_switch_on(game, region, np.array(batch), max_affected=budget, backend=backend)
-        expected = fixed_point_attractor(game, edge_mask=mask)
+        expected = fixed_point_attractor(game, edge_mask=mask, dead_ends=dead_ends)
+        assert region.dead_ends == dead_ends
         assert region.rank.tolist() == expected.rank.tolist()
         assert region.winning.tolist() == expected.winning.tolist()
         assert region.edge_mask.tolist() == mask.tolist()

@@ -6,11 +6,12 @@ rank-many turns.
 """
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from gisynth.game.build import game_from_edges
-from gisynth.solve.attractor import attractor
+from gisynth.solve.attractor import DEAD_END_RULES, attractor
 from gisynth.solve.strategy import (
     best_moves,
     environment_replies,
@@ -37,11 +38,12 @@ def successors(game, mask, q):
     return [int(game.targets[e]) for e in game.edges(q) if mask is None or mask[e]]
 
 
-@settings(max_examples=300, deadline=None)
+@pytest.mark.parametrize("dead_ends", DEAD_END_RULES)
+@settings(max_examples=200, deadline=None)
 @given(games())
-def test_attractor_is_the_fixed_point_with_its_ranks(case):
+def test_attractor_is_the_fixed_point_with_its_ranks(dead_ends, case):
     game, mask = case
-    region = attractor(game, edge_mask=mask)
+    region = attractor(game, edge_mask=mask, dead_ends=dead_ends)
     for q in range(game.n_states):
         succ = successors(game, mask, q)
         ranks = [region.rank[t] for t in succ if region.winning[t]]
@@ -53,30 +55,33 @@ def test_attractor_is_the_fixed_point_with_its_ranks(case):
             if ranks:
                 assert region.rank[q] == 1 + min(ranks)
         else:
-            everywhere = len(ranks) == len(succ)
+            everywhere = len(ranks) == len(succ) and (bool(succ) or dead_ends == "agent-wins")
             assert region.winning[q] == everywhere
             if everywhere:
                 assert region.rank[q] == 1 + max(ranks, default=0)
 
 
-@settings(max_examples=200, deadline=None)
+@pytest.mark.parametrize("dead_ends", DEAD_END_RULES)
+@settings(max_examples=150, deadline=None)
 @given(games())
-def test_complement_is_a_trap_for_the_agent(case):
+def test_complement_is_a_trap_for_the_agent(dead_ends, case):
     game, mask = case
-    region = attractor(game, edge_mask=mask)
+    region = attractor(game, edge_mask=mask, dead_ends=dead_ends)
     for q in np.flatnonzero(~region.winning):
         succ = successors(game, mask, q)
         if game.turn[q] == 1:
             assert not any(region.winning[t] for t in succ)  # every agent move stays outside
         else:
-            assert any(not region.winning[t] for t in succ)  # the environment can stay outside
+            # the environment can stay outside, or is stuck where that is a loss for the agent
+            assert any(not region.winning[t] for t in succ) or (not succ and dead_ends == "agent-loses")
 
 
-@settings(max_examples=200, deadline=None)
+@pytest.mark.parametrize("dead_ends", DEAD_END_RULES)
+@settings(max_examples=150, deadline=None)
 @given(games())
-def test_strategies_lower_the_rank_and_plays_take_rank_turns(case):
+def test_strategies_lower_the_rank_and_plays_take_rank_turns(dead_ends, case):
     game, mask = case
-    region = attractor(game, edge_mask=mask)
+    region = attractor(game, edge_mask=mask, dead_ends=dead_ends)
     star = optimal_strategy(game, region)
     ws1 = winning_strategy(game, region)
     assert not (star & ~ws1).any()  # WS1* ⊆ WS1
@@ -91,11 +96,13 @@ def test_strategies_lower_the_rank_and_plays_take_rank_turns(case):
     for q in np.flatnonzero(region.winning):
         play = fastest_play(game, region, int(q))
         last = play.states[-1]
+        assert play.turns == region.rank[q]  # a stuck environment's last turn counts
         if game.final[last]:
-            assert play.turns == region.rank[q]
+            assert not play.dead_end and play.moves == region.rank[q]
         else:  # the play ended at an environment state with no move, which is rank 1
             assert game.turn[last] == 0 and not successors(game, mask, last)
-            assert play.turns == region.rank[q] - 1
+            assert play.dead_end and play.moves == region.rank[q] - 1
+            assert dead_ends == "agent-wins"
 
 
 @settings(max_examples=200, deadline=None)
