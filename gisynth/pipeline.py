@@ -20,7 +20,8 @@ from gisynth.errors import SolveError, did_you_mean
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.product import compile_game as _compile
-from gisynth.solve.attractor import Region, attractor
+from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
+from gisynth.solve.dead_ends import won_by_dead_ends
 from gisynth.solve.strategy import Play, fastest_play
 from gisynth.spec.load import load_spec
 from gisynth.spec.models import Spec
@@ -63,9 +64,10 @@ def compile_game(spec: Spec | Model, max_states: int = DEFAULT_MAX_STATES) -> Ga
     return _compile(model.agent, model.environment, model.interaction, model.task, max_states)
 
 
-def solve(game: Game, edge_mask: np.ndarray | None = None) -> Region:
-    """Attr(F) with ranks on ``game``, under an optional edge mask (a switching function)."""
-    return attractor(game, edge_mask=edge_mask)
+def solve(game: Game, edge_mask: np.ndarray | None = None, *, dead_ends: DeadEnds = PAPERS_RULE) -> Region:
+    """Attr(F) with ranks on ``game``, under an optional edge mask (a switching function) and the
+    spec's dead-end rule (``task.dead_ends``)."""
+    return attractor(game, edge_mask=edge_mask, dead_ends=dead_ends)
 
 
 @dataclass(frozen=True)
@@ -78,6 +80,8 @@ class InitialState:
     task: str
     winning: bool
     rank: int | None
+    by_dead_end: bool = False
+    """Won only because the environment can get stuck (``task.dead_ends: agent-wins``)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -100,21 +104,25 @@ class Solution:
 def initial_states(game: Game, region: Region) -> tuple[InitialState, ...]:
     """Q0 in compile order with won/lost and ranks."""
     rows = []
+    by_dead_end = won_by_dead_ends(game, region)
     for q in game.initial:
         d = game.describe(int(q))
         win = bool(region.winning[q])
         rows.append(InitialState(int(q), str(d["agent"]), str(d["environment"]), str(d["task"]), win,
-                                 int(region.rank[q]) if win else None))
+                                 int(region.rank[q]) if win else None, bool(by_dead_end[q])))
     return tuple(rows)
 
 
 def find_initial_state(rows: tuple[InitialState, ...], name: str) -> InitialState:
-    """The initial state named ``agent,environment`` or ``agent,environment,task``."""
+    """The initial state named ``agent,environment`` or ``agent,environment,task``.
+
+    ``agent,environment`` may name several initial states (one per task start, the paper's I_s):
+    then the winning one of lowest rank, the first in compile order among equals, else the first.
+    """
     wanted = [part.strip() for part in name.split(",")]
-    for row in rows:
-        full = [row.agent, row.environment, row.task]
-        if wanted == full[:len(wanted)] and len(wanted) >= 2:
-            return row
+    matches = [row for row in rows if len(wanted) >= 2 and wanted == [row.agent, row.environment, row.task][:len(wanted)]]
+    if matches:
+        return min(matches, key=lambda row: (not row.winning, row.rank or 0))
     names = [f"{r.agent},{r.environment}" for r in rows]
     raise SolveError(f"--from {name!r} is not an initial state (write agent,environment)", hint=did_you_mean(name, names))
 
@@ -127,7 +135,7 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
         spec = spec if isinstance(spec, Spec) else load_spec(spec)
     game = compile_game(spec, max_states)
     spec = spec.spec if isinstance(spec, Model) else spec
-    region = solve(game)
+    region = solve(game, dead_ends=spec.task.dead_ends)
     rows = initial_states(game, region)
     if start is not None:
         chosen = find_initial_state(rows, start)
@@ -167,11 +175,12 @@ def closed_doors_of(model: Model, world: World) -> Callable[[str], frozenset[str
 def plan_of(solution: Solution, world: World, model: Model) -> Plan:
     """The fastest winning play of ``solution`` as moves between rooms with their closed doors."""
     from gisynth.hybrid.play import plan_from_report
-    from gisynth.report.solution import play_steps
+    from gisynth.report.solution import play_end, play_steps
 
     if solution.play is None:
         raise SolveError("the spec has no winning play to simulate")
-    report = {"start": solution.game.describe(solution.play.states[0]), "play": play_steps(solution)}
+    report = {"start": solution.game.describe(solution.play.states[0]), "play": play_steps(solution),
+              "play_end": play_end(solution)}
     return plan_from_report(report, world, closed_doors_of(model, world), model.spec.source.file)
 
 

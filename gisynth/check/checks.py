@@ -125,7 +125,7 @@ def adversary_fit(spec: Spec, model: Model) -> list[Finding]:
 def winning_start(spec: Spec, model: Model, max_states: int) -> list[Finding]:
     """Whether some initial state is winning (Thm. win: Attr(F) ∩ Q0 ≠ ∅)."""
     game = compile_game(model, max_states)
-    region = solve(game)
+    region = solve(game, dead_ends=spec.task.dead_ends)
     won = int(region.winning[game.initial].sum())
     total = len(game.initial)
     where = spec.source.locate(("task",))

@@ -63,7 +63,7 @@ def export_json(spec: SpecArgument = None, output: OutputOption = Path("-"),
     with user_errors():
         loaded = pipeline.load_spec(_spec_path(spec))
         game = pipeline.compile_game(loaded, max_states)
-        write_atomic(output, game_json(game, pipeline.solve(game), loaded.name))
+        write_atomic(output, game_json(game, pipeline.solve(game, dead_ends=loaded.task.dead_ends), loaded.name))
 
 
 @export_app.command("pgsolver")

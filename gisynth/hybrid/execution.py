@@ -109,6 +109,8 @@ class Execution:
     start_pose: Pose
     trajectory: Trajectory
     transitions: tuple[Transition, ...]
+    dead_end: bool = False
+    """The play ended because the environment could not move (its moves done, the task not)."""
 
     @property
     def violations(self) -> tuple[Violation, ...]:
@@ -134,7 +136,7 @@ def simulate_play(world: World | WorldSpec, start_room: str, moves: Sequence[str
                   closed_doors_per_move: Sequence[Iterable[str]], seed: int | None = 0, *,
                   dt: float = DEFAULT_DT, time_limit: float = DEFAULT_TIME_LIMIT,
                   start_pose: Pose | None = None, where: Sequence[str] | None = None,
-                  source: Path | None = None) -> Execution:
+                  source: Path | None = None, dead_end: bool = False) -> Execution:
     """Drive the unicycle through the agent's ``moves`` (each the room entered) from a random
     pose in ``start_room`` and check that every move is realized.
 
@@ -149,6 +151,7 @@ def simulate_play(world: World | WorldSpec, start_room: str, moves: Sequence[str
     dt : RK4 step (s). time_limit : time allowed per move to reach Post (s).
     start_pose : overrides the random starting pose.
     where, source : how the moves are named in error messages (see ``Plan``).
+    dead_end : the play ends in a dead end (``Plan.dead_end``), reported with the execution.
 
     Raises
     ------
@@ -188,14 +191,15 @@ def simulate_play(world: World | WorldSpec, start_room: str, moves: Sequence[str
     trajectory = Trajectory(t, x, y, theta, _rooms(world, np.stack([x, y], axis=1)), np.array(ms))
     for array in (trajectory.t, trajectory.x, trajectory.y, trajectory.theta, trajectory.room, trajectory.move):
         array.setflags(write=False)
-    return Execution(world, start_room, moves, closed, seed, dt, time_limit, pose, trajectory, tuple(transitions))
+    return Execution(world, start_room, moves, closed, seed, dt, time_limit, pose, trajectory, tuple(transitions),
+                     dead_end)
 
 
 def simulate_plan(world: World | WorldSpec, plan: Plan, seed: int | None = 0, *, dt: float = DEFAULT_DT,
                   time_limit: float = DEFAULT_TIME_LIMIT, start_pose: Pose | None = None) -> Execution:
     """:func:`simulate_play` on a :class:`~gisynth.hybrid.play.Plan` (errors name its moves)."""
     return simulate_play(world, plan.start_room, plan.moves, plan.closed, seed, dt=dt, time_limit=time_limit,
-                         start_pose=start_pose, where=plan.where, source=plan.source)
+                         start_pose=start_pose, where=plan.where, source=plan.source, dead_end=plan.dead_end)
 
 
 def _run(controller: MoveController, state: State, dt: float, max_steps: int, gain: float, offset: float,

@@ -39,6 +39,8 @@ class Plan:
     closed: tuple[frozenset[str], ...]
     where: tuple[str, ...] = ()
     source: Path | None = None
+    dead_end: bool = False
+    """The play ends because the environment cannot move, not with the task done."""
 
     def __post_init__(self) -> None:
         if not self.where:
@@ -169,7 +171,7 @@ def plan_from_report(report: Any, world: World, closed_doors_of: ClosedDoorsOf |
             where.append(path)
         if state is not None:
             current = closed_of(state, f"{path}.state")
-    return Plan(start_room, tuple(moves), tuple(closed), tuple(where), source)
+    return Plan(start_room, tuple(moves), tuple(closed), tuple(where), source, report.get("play_end") == "dead-end")
 
 
 def load_play(path: Path | str, world: World, closed_doors_of: ClosedDoorsOf | None = None) -> Plan:

@@ -14,6 +14,7 @@ from rich.table import Table
 
 from gisynth.game.compiled import AGENT
 from gisynth.pipeline import Solution
+from gisynth.solve.dead_ends import dead_end_states
 
 REPORT_VERSION = 1
 MAX_TABLE_ROWS = 64
@@ -34,6 +35,21 @@ def play_steps(solution: Solution) -> list[dict[str, Any]]:
     return steps
 
 
+def play_end(solution: Solution) -> str | None:
+    """How the play ends: ``task`` (in F), ``dead-end`` (the environment cannot move), or None."""
+    if solution.play is None:
+        return None
+    return "dead-end" if solution.play.dead_end else "task"
+
+
+def dead_end_counts(solution: Solution) -> dict[str, int]:
+    """The reachable states outside F where the agent / the environment has no move."""
+    game = solution.game
+    stuck = dead_end_states(game)
+    agent = int((stuck & (game.turn == AGENT)).sum())
+    return {"agent": agent, "environment": int(stuck.sum()) - agent}
+
+
 def solution_json(solution: Solution) -> str:
     """The ``gisynth solve --json`` document (see docs/spec.md, "Reports")."""
     game, region = solution.game, solution.region
@@ -48,13 +64,17 @@ def solution_json(solution: Solution) -> str:
             "max_rank": region.max_rank,
         },
         "initial_states": [
-            {"agent": s.agent, "environment": s.environment, "task": s.task, "winning": s.winning, "rank": s.rank}
+            {"agent": s.agent, "environment": s.environment, "task": s.task, "winning": s.winning, "rank": s.rank,
+             "by_dead_end": s.by_dead_end}
             for s in solution.initial_states
         ],
         "winning_fraction": solution.winning_fraction,
         "start": game.describe(solution.play.states[0]) if solution.play else None,
         "play": play_steps(solution),
+        "play_end": play_end(solution),
     }
+    document["game"]["dead_ends"] = region.dead_ends
+    document["game"]["dead_end_states"] = dead_end_counts(solution)
     return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
 
 
@@ -68,15 +88,18 @@ def show_solution(console: Console, solution: Solution) -> None:
     for column in ("agent", "environment", "task", "winning", "rank"):
         table.add_column(column, justify="right" if column == "rank" else "left")
     for s in solution.initial_states[:MAX_TABLE_ROWS]:
-        verdict = "[green]won[/]" if s.winning else "[red]lost[/]"
+        verdict = ("[yellow]won by a dead end[/]" if s.by_dead_end else "[green]won[/]") if s.winning else "[red]lost[/]"
         table.add_row(s.agent, s.environment, s.task, verdict, "-" if s.rank is None else str(s.rank))
     console.print(table)
     hidden = len(solution.initial_states) - MAX_TABLE_ROWS
     if hidden > 0:
         console.print(f"... and {hidden:,} more initial states (all of them are in the --json report)")
     wins = sum(s.winning for s in solution.initial_states)
+    by_dead_end = sum(s.by_dead_end for s in solution.initial_states)
     console.print(f"winning initial states: {wins} of {len(solution.initial_states)} "
-                  f"({solution.winning_fraction:.0%})")
+                  f"({solution.winning_fraction:.0%})"
+                  + (f", {by_dead_end} of them only because the environment can get stuck" if by_dead_end else ""))
+    show_dead_ends(console, solution)
     if solution.play is None:
         console.print("no winning play: the agent cannot force the task from any chosen initial state")
         return
@@ -84,4 +107,22 @@ def show_solution(console: Console, solution: Solution) -> None:
     path = game.label(play.states[0])
     for e, q in zip(play.edges, play.states[1:]):
         path += f" -{game.action_names[game.actions[e]]}-> {game.label(q)}"
+    if play.dead_end:
+        path += " (the environment cannot move: the play ends in a dead end, the task not done)"
     console.print(f"fastest winning play ({play.turns} turns): {path}", soft_wrap=True)
+
+
+def show_dead_ends(console: Console, solution: Solution) -> None:
+    """One line when some reachable state has no move: how many, and the rule that decides them."""
+    counts = dead_end_counts(solution)
+    if not any(counts.values()):
+        return
+    rule = solution.region.dead_ends
+    verdict = ("won by the agent (the paper's rule)" if rule == "agent-wins" else "lost by the agent")
+    console.print(f"[yellow]dead ends[/]: {_states(counts['environment'], 'environment')} and "
+                  f"{_states(counts['agent'], 'agent')} have no move; task.dead_ends: {rule}: "
+                  f"a stuck environment is {verdict}, a stuck agent loses")
+
+
+def _states(count: int, player: str) -> str:
+    return f"{count:,} {player} state" + ("" if count == 1 else "s")

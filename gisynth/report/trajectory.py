@@ -49,6 +49,7 @@ def execution_document(execution: Execution) -> dict[str, Any]:
         "time_limit": ex.time_limit,
         "robot": ex.world.robot.model_dump(),
         "realized": ex.realized,
+        "dead_end": ex.dead_end,
         "moves": [{"to": m, "closed": sorted(c)} for m, c in zip(ex.moves, ex.closed)],
         "transitions": [
             {"index": tr.index, "from": tr.origin, "to": tr.target, "door": tr.door, "closed": list(tr.closed),
@@ -97,6 +98,8 @@ def show_execution(console: Console, execution: Execution) -> None:
     total = sum(tr.duration for tr in ex.transitions)
     length = sum(tr.path_length for tr in ex.transitions)
     verdict = "[green]every move realized[/]" if ex.realized else "[red]the play was not realized[/]"
+    if ex.realized and ex.dead_end:
+        verdict = "[yellow]every move realized, then the play ended in a dead end[/] (the environment cannot move)"
     console.print(f"{verdict}: {len(ex.transitions)} of {len(ex.moves)} moves, {total:.2f} s, {length:.3f} m")
 
 

@@ -71,18 +71,6 @@ def _distinct(items: np.ndarray, scratch: np.ndarray) -> np.ndarray:
     return items[scratch[items] == positions]  # exactly one occurrence of each value won
 
 
-def dead_end_states(game: Game, edge_mask: np.ndarray | None = None) -> np.ndarray:
-    """Mask of the states with no enabled move (either player's), F included.
-
-    >>> from gisynth.game.build import game_from_edges
-    >>> dead_end_states(game_from_edges([1, 0], [(0, 1)], [False, False])).tolist()
-    [False, True]
-    """
-    if edge_mask is None:
-        return np.diff(game.indptr) == 0
-    return np.bincount(game.source[np.asarray(edge_mask, dtype=bool)], minlength=game.n_states) == 0
-
-
 def _numpy_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool) -> np.ndarray:
     n = game.n_states
     rank = np.full(n, -1, dtype=np.int32)

@@ -35,7 +35,8 @@ from gisynth.errors import SolveError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import backend as resolve_backend
 from gisynth.game.kernels import jit
-from gisynth.solve.attractor import PAPERS_RULE, Region, attractor, dead_end_states
+from gisynth.solve.attractor import PAPERS_RULE, Region, attractor
+from gisynth.solve.dead_ends import dead_end_states
 
 _IN_X, _HAS_SUPPORT = 1, 2
 _NEVER = 2**31 - 1

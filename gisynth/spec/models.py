@@ -158,7 +158,8 @@ class TaskFSASpec(Frozen):
 
 class TaskSpec(Frozen):
     """Exactly one of: ``visit_all`` (any order; the starting state counts as visited),
-    ``visit_in_order``, ``reach`` (agent states), ``fsa`` (written out) or ``hoa`` (a file)."""
+    ``visit_in_order``, ``reach`` (agent states), ``fsa`` (written out) or ``hoa`` (a file);
+    and ``dead_ends``, the rule for a play that ends because a player cannot move."""
 
     visit_all: Names | None = Field(default=None, min_length=1)
     """Visit all these agent states in any order (the starting state counts)."""
@@ -170,6 +171,8 @@ class TaskSpec(Frozen):
     """A task automaton written out."""
     hoa: str | None = None
     """A task automaton in a HOA v1 file (path relative to this spec), e.g. from Spot or Owl."""
+    dead_ends: Literal["agent-wins", "agent-loses"] = "agent-wins"
+    """Who wins where the environment cannot move: 'agent-wins' (the paper's eq. attractor) or 'agent-loses'."""
 
     @model_validator(mode="after")
     def _exactly_one(self) -> TaskSpec:

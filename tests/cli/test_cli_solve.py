@@ -2,7 +2,7 @@
 
 import json
 
-from conftest import DOOR_SPECS
+from conftest import DATA, DOOR_SPECS
 from typer.testing import CliRunner
 
 from gisynth.cli import app
@@ -29,12 +29,15 @@ def test_json_to_stdout_keeps_the_documented_names():
     report = json.loads(result.stdout)
     assert report["game"]["states"] > 0 and report["game"]["transitions"] > 0
     first = report["initial_states"][0]
-    assert first == {"agent": "1", "environment": "ad", "task": "1", "winning": True, "rank": 7}
+    assert first == {"agent": "1", "environment": "ad", "task": "1", "winning": True, "rank": 7, "by_dead_end": False}
     assert report["winning_fraction"] == 0.25
     assert [s["player"] for s in report["play"]] == [1, 2, 1, 2, 1, 2, 1]
     assert report["play"][0] == {"player": 1, "action": "4",
                                  "state": {"agent": "4", "environment": "ad", "turn": 0, "task": "14"}}
     assert report["initial_states"][1]["rank"] is None
+    assert report["play_end"] == "task"
+    assert report["game"]["dead_ends"] == "agent-wins"
+    assert report["game"]["dead_end_states"] == {"agent": 0, "environment": 0}
 
 
 def test_json_file_is_byte_identical_across_runs(tmp_path):
@@ -74,3 +77,36 @@ def test_unwritable_report_path_is_one_line_exit_2(tmp_path):
     assert result.exit_code == 2
     assert "r.json: cannot write: No such file or directory" in result.output
     assert "Traceback" not in result.output
+
+
+STUCK = DATA / "dead_ends"
+
+
+def test_a_win_by_a_stuck_environment_is_said_out_loud():
+    result = runner.invoke(app, ["solve", str(STUCK / "stuck_environment.yaml")])
+    assert result.exit_code == 0, result.output
+    said = " ".join(result.output.split())
+    assert "won by a dead end" in said
+    assert "winning initial states: 2 of 3 (67%), 2 of them only because the environment can get stuck" in said
+    assert ("dead ends: 2 environment states and 1 agent state have no move; task.dead_ends: agent-wins: "
+            "a stuck environment is won by the agent (the paper's rule), a stuck agent loses") in said
+    assert ("fastest winning play (4 turns): (1, a, 1, not reached) -2-> (2, a, 0, not reached) -go-> "
+            "(2, b, 1, not reached) -1-> (1, b, 0, not reached) (the environment cannot move: the play ends "
+            "in a dead end, the task not done)") in said
+
+
+def test_dead_ends_in_the_json_report():
+    report = json.loads(runner.invoke(app, ["solve", str(STUCK / "stuck_environment.yaml"), "--json", "-"]).stdout)
+    assert report["play_end"] == "dead-end" and len(report["play"]) == 3
+    assert report["initial_states"][0] == {"agent": "1", "environment": "a", "task": "not reached",
+                                           "winning": True, "rank": 4, "by_dead_end": True}
+    assert report["game"]["dead_ends"] == "agent-wins"
+    assert report["game"]["dead_end_states"] == {"agent": 1, "environment": 2}
+
+
+def test_dead_ends_agent_loses_counts_a_stuck_environment_as_a_loss():
+    result = runner.invoke(app, ["solve", str(STUCK / "stuck_environment_loses.yaml"), "--json", "-"])
+    report = json.loads(result.stdout)
+    assert report["winning_fraction"] == 0.0 and report["play"] == [] and report["play_end"] is None
+    assert report["game"]["dead_ends"] == "agent-loses"
+    assert not any(s["by_dead_end"] for s in report["initial_states"])

@@ -56,6 +56,20 @@ def test_play_from_a_solve_report(tmp_path):
     assert lines[-1].split(",")[4] == json.loads(report.read_text())["play"][-1]["state"]["agent"]
 
 
+def test_a_play_that_ends_in_a_dead_end_says_so(tmp_path):
+    report = tmp_path / "solve.json"
+    assert runner.invoke(app, ["solve", str(OPPOSITE_SPEC), "--json", str(report)]).exit_code == 0
+    document = json.loads(report.read_text())
+    document["play_end"] = "dead-end"  # as solve writes it when the environment gets stuck
+    report.write_text(json.dumps(document))
+    out = tmp_path / "run.json"
+    result = runner.invoke(app, ["simulate", "--play", str(report), "--json", str(out)])
+    assert result.exit_code == 0, result.output
+    said = " ".join(result.output.split())
+    assert "every move realized, then the play ended in a dead end (the environment cannot move): 4 of 4" in said
+    assert json.loads(out.read_text())["dead_end"] is True
+
+
 def test_spec_uses_the_pipelines_fastest_play():
     result = runner.invoke(app, ["simulate", str(OPPOSITE_SPEC)])
     assert result.exit_code == 0, result.output

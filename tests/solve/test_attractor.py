@@ -11,7 +11,8 @@ from gisynth.families import random_game
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import group_by, numba_available
-from gisynth.solve.attractor import DEAD_END_RULES, attractor, dead_end_states
+from gisynth.solve.attractor import DEAD_END_RULES, attractor
+from gisynth.solve.dead_ends import dead_end_states
 from gisynth.solve.reference import counter_attractor, fixed_point_attractor
 
 BACKENDS = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(not numba_available(), reason="no numba"))]
