@@ -18,10 +18,14 @@ import numpy as np
 
 from gisynth.automata.dfa import reachable_states
 from gisynth.automata.semiautomaton import Semiautomaton, observable_alphabet
+from gisynth.check.dead_ends import dead_end_findings
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
+from gisynth.check.no_ops import resource_no_ops
 from gisynth.errors import GisynthError, Location, SpecError
+from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.pipeline import Model, build_model, compile_game, solve
+from gisynth.solve.dead_ends import won_by_dead_ends
 from gisynth.spec.load import spec_from_data
 from gisynth.spec.models import Spec
 from gisynth.spec.source import read_yaml
@@ -122,9 +126,9 @@ def adversary_fit(spec: Spec, model: Model) -> list[Finding]:
     return [Finding(INFO, f"declared SL_{k} fits and is the smallest k", where)]
 
 
-def winning_start(spec: Spec, model: Model, max_states: int) -> list[Finding]:
+def winning_start(spec: Spec, model: Model, max_states: int, game: Game | None = None) -> list[Finding]:
     """Whether some initial state is winning (Thm. win: Attr(F) ∩ Q0 ≠ ∅)."""
-    game = compile_game(model, max_states)
+    game = compile_game(model, max_states) if game is None else game
     region = solve(game, dead_ends=spec.task.dead_ends)
     won = int(region.winning[game.initial].sum())
     total = len(game.initial)
@@ -132,7 +136,9 @@ def winning_start(spec: Spec, model: Model, max_states: int) -> list[Finding]:
     if won == 0:
         starts = "its initial state" if total == 1 else f"any of its {total} initial states"
         return [Finding(WARNING, f"no initial state is winning: the agent cannot force the task from {starts}", where)]
-    return [Finding(INFO, f"{won} of {total} initial states are winning", where)]
+    stuck = int(won_by_dead_ends(game, region)[game.initial].sum())
+    because = f" ({stuck} only because the environment can get stuck)" if stuck else ""
+    return [Finding(INFO, f"{won} of {total} initial states are winning{because}", where)]
 
 
 def check_spec(path: Path | str, max_states: int = DEFAULT_MAX_STATES) -> SpecCheck:
@@ -149,8 +155,11 @@ def check_spec(path: Path | str, max_states: int = DEFAULT_MAX_STATES) -> SpecCh
         findings += unreachable_player_states(spec, model.agent, "agent")
         findings += unreachable_player_states(spec, model.environment, "environment")
         findings += unreachable_task_states(spec, model)
+        findings += resource_no_ops(spec, model)
         findings += adversary_fit(spec, model)
-        findings += winning_start(spec, model, max_states)
+        game = compile_game(model, max_states)
+        findings += dead_end_findings(spec, game)
+        findings += winning_start(spec, model, max_states, game)
     except GisynthError as error:  # a load, determinism, HOA or compile problem: stop here
         finding = Finding.from_error(error)
         if finding.location.file is None:  # e.g. an empty Q0: name the spec it is about

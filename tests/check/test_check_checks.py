@@ -22,8 +22,19 @@ from gisynth.check import (
 CHECK = Path(__file__).parent.parent / "data" / "check"
 
 EXPECTED = [
+    ('adjacency_with_blocks', 0, [
+        "adjacency_with_blocks.yaml:4:14: warning: agent.adjacency: the agent's adjacency moves use no resource, so the environment's 'blocks' cannot block them (write the moves to block as transitions with 'uses' (or links), or list them in interaction.agent_blocked)",
+        "adjacency_with_blocks.yaml:7:15: warning: environment.blocks.x: environment states block '2', which no agent move uses: it blocks nothing (add each to the 'uses' of the agent moves it should block, or remove it)",
+        'adjacency_with_blocks.yaml:13:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'adjacency_with_blocks.yaml:12:3: info: task: 4 of 4 initial states are winning',
+    ]),
     ('bad_hoa', 1, [
         "bad_hoa.hoa:10:1: error: HOA: nondeterministic: state 0 reads agent state '2' into both 1 (line 9) and 0 (give a deterministic automaton, e.g. from ltl2tgba -D or autfilt -D)",
+    ]),
+    ('blocks_unused', 0, [
+        "blocks_unused.yaml:10:26: warning: environment.blocks.y: environment states block 'key', which no agent move uses: it blocks nothing (add each to the 'uses' of the agent moves it should block, or remove it)",
+        'blocks_unused.yaml:16:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'blocks_unused.yaml:15:3: info: task: 3 of 4 initial states are winning',
     ]),
     ('broken_yaml', 2, [
         "broken_yaml.yaml:5:12: error: YAML syntax error: expected ',' or ']', but got ':'",
@@ -31,6 +42,12 @@ EXPECTED = [
     ('clean', 0, [
         'clean.yaml:12:27: info: adversary.k: declared SL_1 fits and is the smallest k',
         'clean.yaml:11:3: info: task: 4 of 4 initial states are winning',
+    ]),
+    ('dead_ends', 0, [
+        'dead_ends.yaml:13:27: info: adversary.k: declared SL_2 fits and is the smallest k',
+        'dead_ends.yaml:6:15: warning: environment.states[1]: 2 reachable game states leave the environment without a move, e.g. (1, b, 0, not reached); task.dead_ends: agent-wins: the agent wins there (set task.dead_ends: agent-loses if the task must be done, or give the environment a move there)',
+        "dead_ends.yaml:3:18: warning: agent.states[2]: 2 reachable game states leave the agent without a move, e.g. (3, a, 1, reached): the agent loses there (give the agent a move from state '3')",
+        'dead_ends.yaml:12:3: info: task: 2 of 3 initial states are winning',
     ]),
     ('k_larger_than_needed', 0, [
         'k_larger_than_needed.yaml:11:27: info: adversary.k: declared SL_3 fits; the smallest k is 2 (a smaller k needs fewer observations)',
@@ -46,6 +63,7 @@ EXPECTED = [
     ]),
     ('no_winning_start', 0, [
         'no_winning_start.yaml:13:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        "no_winning_start.yaml:4:12: warning: agent.states[0]: 1 reachable game state leaves the agent without a move, e.g. (1, x, 1, not reached): the agent loses there (give the agent a move from state '1')",
         'no_winning_start.yaml:12:3: warning: task: no initial state is winning: the agent cannot force the task from its initial state',
     ]),
     ('nondeterministic', 1, [
@@ -58,6 +76,11 @@ EXPECTED = [
     ('outside_alphabet', 1, [
         'outside_alphabet.yaml:11:40: error: adversary.alphabet: the environment takes actions outside the declared alphabet: b',
         'outside_alphabet.yaml:10:3: info: task: 4 of 4 initial states are winning',
+    ]),
+    ('resources_off', 0, [
+        "resources_off.yaml:12:14: warning: interaction.resources: interaction.resources is false, so no 'blocks' or 'uses' (links included) blocks any move (remove them, or set resources: true)",
+        'resources_off.yaml:15:27: info: adversary.k: declared SL_2 fits and is the smallest k',
+        'resources_off.yaml:14:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('sp_class', 0, [
         'sp_class.yaml:11:20: info: adversary.class: class sp is not checked (only sl is decided)',
@@ -89,6 +112,11 @@ EXPECTED = [
         "unreachable_task_state.yaml:10:27: warning: task.fsa.states[2]: task state 'lost' is not reachable from the task's initial states",
         'unreachable_task_state.yaml:16:27: info: adversary.k: declared SL_1 fits and is the smallest k',
         'unreachable_task_state.yaml:9:3: info: task: 2 of 2 initial states are winning',
+    ]),
+    ('uses_unblocked', 0, [
+        "uses_unblocked.yaml:5:49: warning: agent.transitions[0].uses[1]: agent moves use 'window', which no environment state blocks: those moves are never blocked by them (add each to the environment's 'blocks', or remove it from 'uses')",
+        'uses_unblocked.yaml:16:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'uses_unblocked.yaml:15:3: info: task: 3 of 4 initial states are winning',
     ]),
 ]
 

@@ -33,7 +33,10 @@ def test_clean_spec_exits_0_with_info_lines():
 def test_warnings_do_not_fail():
     result = run("no_winning_start.yaml", "--level", "warning")
     assert result.exit_code == 0, result.output
-    assert result.stdout == ("no_winning_start.yaml:12:3: warning: task: no initial state is winning: "
+    assert result.stdout == ("no_winning_start.yaml:4:12: warning: agent.states[0]: 1 reachable game state leaves "
+                             "the agent without a move, e.g. (1, x, 1, not reached): the agent loses there "
+                             "(give the agent a move from state '1')\n"
+                             "no_winning_start.yaml:12:3: warning: task: no initial state is winning: "
                              "the agent cannot force the task from its initial state\n")
 
 

@@ -1,0 +1,16 @@
+# The agent's move uses "window", which no environment state blocks.
+agent:
+  states: [1, 2]
+  transitions:
+    - {from: 1, action: go, to: 2, uses: [door, window]}
+    - {from: 2, action: back, to: 1}
+    - [1, wait, 1]
+environment:
+  states: [x, y]
+  blocks: {x: [door]}
+  transitions:
+    - [x, flip, y]
+    - [y, flip, x]
+task:
+  reach: [2]
+adversary: {class: sl, k: 1}
