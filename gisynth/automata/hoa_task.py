@@ -87,8 +87,9 @@ def _reads(automaton: HoaAutomaton) -> str:
         if len(values) != 1 or values[0].value not in ("states", "actions"):
             raise SpecError(f"HOA: {READS_HEADER}: must be 'states' or 'actions'", _header_line(automaton, READS_HEADER))
         return values[0].value
-    aps = automaton.propositions
-    return "states" if aps and all(p.startswith(STATE_PREFIX) for p in aps) else "actions"
+    # docs/export.md: states when every proposition is written at_q, so also when there are none
+    # (AP: 0), where both readings see the same letter and only the turns read differ.
+    return "states" if all(p.startswith(STATE_PREFIX) for p in automaton.propositions) else "actions"
 
 
 def _symbol_bits(automaton: HoaAutomaton, reads: str, symbols: tuple[str, ...]) -> list[int]:

@@ -45,7 +45,7 @@ def _join(names: list[str]) -> str:
 def _visit_all(agent: Semiautomaton, targets: tuple[str, ...]) -> TaskAutomaton:
     # Union of shuffle ideals of the permutations of the targets: a state is the set visited so
     # far (a bitmask over ``targets``); the starting state counts as visited.
-    order = sorted(targets, key=agent.states.index)
+    order = sorted(set(targets), key=agent.states.index)  # a set: a target listed twice is one
     bit = {q: 1 << i for i, q in enumerate(order)}
     n = 1 << len(order)
     masks = sorted(range(n), key=lambda m: (bin(m).count("1"), [i for i in range(len(order)) if m >> i & 1]))
@@ -122,8 +122,9 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
     """The task automaton of ``spec`` over the built players' names."""
     task = spec.task
     if task.visit_all is not None:
-        if len(task.visit_all) > MAX_VISIT_ALL:
-            raise SpecError(f"visit_all of {len(task.visit_all)} states needs 2^{len(task.visit_all)} task states",
+        count = len(set(task.visit_all))
+        if count > MAX_VISIT_ALL:
+            raise SpecError(f"visit_all of {count} states needs 2^{count} task states",
                             spec.source.locate(("task", "visit_all")), f"at most {MAX_VISIT_ALL}")
         built = _visit_all(agent, task.visit_all)
     elif task.visit_in_order is not None:

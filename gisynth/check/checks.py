@@ -20,7 +20,7 @@ from gisynth.automata.dfa import reachable_states
 from gisynth.automata.semiautomaton import Semiautomaton, observable_alphabet
 from gisynth.check.dead_ends import dead_end_findings
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
-from gisynth.check.no_ops import resource_no_ops
+from gisynth.check.no_ops import repeated_targets, resource_no_ops
 from gisynth.errors import GisynthError, Location, SpecError
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
@@ -156,6 +156,7 @@ def check_spec(path: Path | str, max_states: int = DEFAULT_MAX_STATES) -> SpecCh
         findings += unreachable_player_states(spec, model.environment, "environment")
         findings += unreachable_task_states(spec, model)
         findings += resource_no_ops(spec, model)
+        findings += repeated_targets(spec)
         findings += adversary_fit(spec, model)
         game = compile_game(model, max_states)
         findings += dead_end_findings(spec, game)

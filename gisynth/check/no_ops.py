@@ -5,7 +5,8 @@ Stage: ``Spec`` + built ``Model`` -> ``Finding`` values. In the attribute form o
 the move ``uses``. A resource blocked but used by no move of the other player, a ``uses:``
 naming a resource nothing blocks, and ``adjacency`` or ``moves:`` rules (which use no resource)
 beside the other player's ``blocks`` all look like blocking and block nothing; so does every
-``blocks`` and ``uses`` under ``interaction.resources: false``.
+``blocks`` and ``uses`` under ``interaction.resources: false``. A target listed twice in a task
+that reads its targets as a set (``reach``, ``visit_all``) is a no-op too.
 """
 
 from __future__ import annotations
@@ -85,4 +86,17 @@ def resource_no_ops(spec: Spec, model: Model) -> list[Finding]:
                 "cannot block them", locate((section, rule)),
                 f"write the moves to block as transitions with 'uses' (or links), or list them in "
                 f"interaction.{section}_blocked"))
+    return findings
+
+
+def repeated_targets(spec: Spec) -> list[Finding]:
+    """A warning for each repeat in ``task.reach`` or ``task.visit_all`` (sets: the repeat is one)."""
+    findings = []
+    for key in ("reach", "visit_all"):
+        seen: set[str] = set()
+        for i, q in enumerate(getattr(spec.task, key) or ()):
+            if q in seen:
+                findings.append(Finding(WARNING, f"agent state {q!r} is listed twice: the targets are a set",
+                                        spec.source.locate(("task", key, i)), "remove the repeat"))
+            seen.add(q)
     return findings

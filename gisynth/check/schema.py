@@ -7,8 +7,10 @@ what pydantic cannot see from the types:
 
 * a name (state, action, resource) may be written as a YAML integer (``states: [1, 2]``); the
   models read it as its digits, so the schema accepts strings and integers there;
-* a transition may be written compactly as ``[from, action, to]`` (a model validator accepts
-  it), so the schema offers that array form beside the mapping;
+* a transition may be written compactly as ``[from, action, to]`` and a room as its vertex
+  list (model validators accept them), so the schema offers those array forms beside the mapping;
+* the rules the model validators enforce across fields: exactly one task form, ``tier`` exactly
+  with class ``tsl``, no ``silent`` action for the agent;
 * (each field's description, for hover help in editors, is its docstring in the models.)
 
 Validation beyond shape (references between names, determinism) needs gisynth itself:
@@ -23,13 +25,14 @@ from typing import Any
 from pydantic.json_schema import GenerateJsonSchema, JsonSchemaValue
 from pydantic_core import core_schema
 
+from gisynth.hybrid.world_spec import RoomSpec
 from gisynth.spec import models
 from gisynth.spec.names import as_name
 
 SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
 SCHEMA_ID = "urn:gisynth:spec:1"
-_NAME: dict[str, Any] = {"type": ["string", "integer"], "pattern": r"\S",
-                         "description": "a name; an integer is read as its digits"}
+_NAME: dict[str, Any] = {"type": ["string", "integer"], "pattern": r"^\S(?:[\s\S]*\S)?$",
+                         "description": "a name, without surrounding spaces; an integer is read as its digits"}
 
 
 
@@ -51,13 +54,34 @@ class _SpecSchema(GenerateJsonSchema):
         cls = schema["cls"]
         if cls in (models.Transition, models.SymbolTransition):
             middle = "action" if cls is models.Transition else "symbol"
-            mapping = {k: v for k, v in generated.items() if k not in ("title", "description")}
             triple = {"type": "array", "prefixItems": [dict(_NAME)] * 3, "minItems": 3, "maxItems": 3,
                       "description": f"[from, {middle}, to]"}
-            return {"title": generated.get("title", cls.__name__),
-                    "description": generated.get("description", ""),
-                    "anyOf": [mapping, triple]}
+            return _or_compact(generated, cls, triple)
+        if cls is RoomSpec:
+            vertices = dict(generated["properties"]["polygon"], description="the polygon's vertices alone")
+            vertices.pop("title", None)
+            return _or_compact(generated, cls, vertices)
+        if cls is models.AgentSpec:
+            generated["properties"]["silent"] = {"type": "null", "default": None,
+                                                 "description": "The agent may not give up its turn: no silent action."}
+        if cls is models.TaskSpec:
+            generated["oneOf"] = [{"required": [form], "properties": {form: {"not": {"type": "null"}}}}
+                                  for form in _TASK_FORMS]
+        if cls is models.AdversarySpec:
+            generated["if"] = {"properties": {"class": {"const": "tsl"}}}
+            generated["then"] = {"required": ["tier"], "properties": {"tier": {"type": "array"}}}
+            generated["else"] = {"properties": {"tier": {"type": "null"}}}
         return generated
+
+
+_TASK_FORMS = ("visit_all", "visit_in_order", "reach", "fsa", "hoa")
+
+
+def _or_compact(generated: JsonSchemaValue, cls: type, compact: JsonSchemaValue) -> JsonSchemaValue:
+    """The mapping form of ``cls`` or its compact array form."""
+    mapping = {k: v for k, v in generated.items() if k not in ("title", "description")}
+    return {"title": generated.get("title", cls.__name__), "description": generated.get("description", ""),
+            "anyOf": [mapping, compact]}
 
 
 def spec_schema() -> dict[str, Any]:

@@ -12,14 +12,13 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
-    FiniteFloat,
-    PositiveFloat,
     model_validator,
 )
 
 from gisynth.spec.names import Name
+from gisynth.spec.scalars import FiniteNumber, PositiveNumber
 
-Point = tuple[FiniteFloat, FiniteFloat]
+Point = tuple[FiniteNumber, FiniteNumber]
 
 
 class _Frozen(BaseModel):
@@ -59,11 +58,11 @@ class RobotSpec(_Frozen):
     a Khepera II sized robot (radius 3.5 cm).
     """
 
-    offset: PositiveFloat = 0.04
-    speed: PositiveFloat = 0.1
-    gain: PositiveFloat = 10.0
-    epsilon: PositiveFloat = 0.03
-    margin: PositiveFloat = 0.03
+    offset: PositiveNumber = 0.04
+    speed: PositiveNumber = 0.1
+    gain: PositiveNumber = 10.0
+    epsilon: PositiveNumber = 0.03
+    margin: PositiveNumber = 0.03
 
     @property
     def clearance(self) -> float:

@@ -7,12 +7,13 @@ See docs/spec.md for the reference with examples.
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
 
 from gisynth.hybrid.world_spec import WorldSpec
 from gisynth.spec.names import Name
+from gisynth.spec.scalars import NUMBERS_ONLY, Flag
 from gisynth.spec.source import SourceMap
 
 Names = tuple[Name, ...]
@@ -114,7 +115,7 @@ class InteractionSpec(Frozen):
     may not be taken), ``environment_blocked`` that of U1. The forms add up.
     """
 
-    resources: bool = True
+    resources: Flag = True
     """Attribute form: a move is blocked when the other player's state blocks a resource it uses."""
     agent_blocked: tuple[BlockedActions, ...] = ()
     """Explicit U2: agent actions blocked at (agent, environment)."""
@@ -188,7 +189,7 @@ class AdversarySpec(Frozen):
 
     language_class: Literal["sl", "sp", "tsl"] = Field(alias="class")
     """The language class: sl (Strictly k-Local), sp (Strictly k-Piecewise) or tsl (Tier-based SL)."""
-    k: int = Field(ge=1, le=12)
+    k: Annotated[int, Field(ge=1, le=12), NUMBERS_ONLY]
     """The k of the class."""
     alphabet: Names | None = None
     """The adversary's alphabet; default: the environment's actions other than the silent one."""

@@ -8,16 +8,22 @@ from pydantic import BeforeValidator
 
 
 def as_name(value: Any) -> str:
-    """Accept a string or an integer (room ``1`` is ``"1"``); refuse booleans and empty names.
+    """Accept a string or an integer (room ``1`` is ``"1"``, and so is ``1.0``: JSON Schema counts
+    it an integer); refuse booleans, empty names and names that begin or end with a space (two
+    names differing only by such spaces would otherwise be one).
 
-    >>> as_name(1), as_name(" ad ")
-    ('1', 'ad')
+    >>> as_name(1), as_name(2.0), as_name("a b")
+    ('1', '2', 'a b')
     """
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
     if isinstance(value, bool) or not isinstance(value, (str, int)):
         raise ValueError("a name must be a string or an integer (quote words such as 'yes' or 'on')")
-    text = str(value).strip()
-    if not text:
+    text = str(value)
+    if not text.strip():
         raise ValueError("a name must not be empty")
+    if text != text.strip():
+        raise ValueError(f"the name {text!r} begins or ends with a space; write it without")
     return text
 
 

@@ -61,8 +61,6 @@ class _Checker:
         if player.moves == "swap-one" and player.blocks is None:
             self.fail((section, "moves"), "moves: swap-one needs 'blocks' (the set each state holds)",
                       "add blocks: by-name, or a mapping state -> resources")
-        if not expand_transitions(player, section) and player.silent is None:
-            self.fail((section,), "empty alphabet: no transitions and no silent action")
 
     def interaction(self, agent_actions: list[str], env_actions: list[str]) -> None:
         spec = self.spec
@@ -82,8 +80,6 @@ class _Checker:
             if names is not None:
                 for i, q in enumerate(names):
                     self.known(q, agent_states, "agent state", ("task", key, i))
-                if key != "visit_in_order":
-                    self.unique(names, "agent state", ("task", key))
         fsa = task.fsa
         if fsa is None:
             return

@@ -200,3 +200,15 @@ def test_missing_hoa_file_names_the_spec_line(tmp_path):
     (tmp_path / "spec.yaml").write_text(text)
     with pytest.raises(SpecError, match=r"spec.yaml:25:8: task.hoa: no such HOA file .*nowhere.hoa"):
         gisynth.build_model(gisynth.load_spec(tmp_path / "spec.yaml"))
+
+
+def test_no_propositions_and_no_reads_header_read_states(door):
+    # docs/export.md: a file without gisynth-reads reads states when every proposition is at_q,
+    # which holds of AP: 0 too (docs/spec.md, "Edge cases").
+    text = """HOA: v1 States: 2 Start: 0 AP: 0 Acceptance: 1 Inf(0)
+    --BODY-- State: 0 [t] 1 State: 1 {0} [t] 1 --END--"""
+    task = task_from_hoa(parse_hoa(text), door.agent, door.environment)
+    assert task.reads == "states" and task.symbols == door.agent.states
+    assert task.next.tolist() == [[1, 1, 1, 1], [1, 1, 1, 1]]
+    header = text.replace("AP: 0", 'AP: 0 gisynth-reads: actions')
+    assert task_from_hoa(parse_hoa(header), door.agent, door.environment).reads == "actions"

@@ -77,6 +77,11 @@ EXPECTED = [
         'outside_alphabet.yaml:11:40: error: adversary.alphabet: the environment takes actions outside the declared alphabet: b',
         'outside_alphabet.yaml:10:3: info: task: 4 of 4 initial states are winning',
     ]),
+    ('repeated_target', 0, [
+        "repeated_target.yaml:9:14: warning: task.reach[1]: agent state '2' is listed twice: the targets are a set (remove the repeat)",
+        'repeated_target.yaml:10:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'repeated_target.yaml:9:3: info: task: 4 of 4 initial states are winning',
+    ]),
     ('resources_off', 0, [
         "resources_off.yaml:12:14: warning: interaction.resources: interaction.resources is false, so no 'blocks' or 'uses' (links included) blocks any move (remove them, or set resources: true)",
         'resources_off.yaml:15:27: info: adversary.k: declared SL_2 fits and is the smallest k',
