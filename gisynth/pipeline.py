@@ -120,7 +120,8 @@ def find_initial_state(rows: tuple[InitialState, ...], name: str) -> InitialStat
     then the winning one of lowest rank, the first in compile order among equals, else the first.
     """
     wanted = [part.strip() for part in name.split(",")]
-    matches = [row for row in rows if len(wanted) >= 2 and wanted == [row.agent, row.environment, row.task][:len(wanted)]]
+    matches = [row for row in rows
+               if len(wanted) >= 2 and wanted == [row.agent, row.environment, row.task][:len(wanted)]]
     if matches:
         return min(matches, key=lambda row: (not row.winning, row.rank or 0))
     names = [f"{r.agent},{r.environment}" for r in rows]

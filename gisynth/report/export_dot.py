@@ -263,7 +263,8 @@ def spec_dot(spec: Path | str, what: str, max_states: int) -> str:
     game = pipeline.compile_game(model)
     if what == "product":
         return drawing_dot(product_drawing(game, max_states))
-    return drawing_dot(game_drawing(game, pipeline.solve(game, dead_ends=model.spec.task.dead_ends), max_states, strategy_only=what == "strategy"))
+    region = pipeline.solve(game, dead_ends=model.spec.task.dead_ends)
+    return drawing_dot(game_drawing(game, region, max_states, strategy_only=what == "strategy"))
 
 
 def render(dot_text: str, output_format: str) -> bytes:

@@ -88,7 +88,8 @@ def show_solution(console: Console, solution: Solution) -> None:
     for column in ("agent", "environment", "task", "winning", "rank"):
         table.add_column(column, justify="right" if column == "rank" else "left")
     for s in solution.initial_states[:MAX_TABLE_ROWS]:
-        verdict = ("[yellow]won by a dead end[/]" if s.by_dead_end else "[green]won[/]") if s.winning else "[red]lost[/]"
+        won = "[yellow]won by a dead end[/]" if s.by_dead_end else "[green]won[/]"
+        verdict = won if s.winning else "[red]lost[/]"
         table.add_row(s.agent, s.environment, s.task, verdict, "-" if s.rank is None else str(s.rank))
     console.print(table)
     hidden = len(solution.initial_states) - MAX_TABLE_ROWS

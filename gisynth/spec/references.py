@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from gisynth.errors import SpecError, did_you_mean
-from gisynth.spec.expand import expand_transitions, player_actions
+from gisynth.spec.expand import player_actions
 from gisynth.spec.models import PlayerSpec, Spec
 
 

@@ -71,7 +71,8 @@ WORLD = sections({
     "rooms": st.dictionaries(st.sampled_from(["1", "2"]), ROOM, min_size=1, max_size=2),
     "doors": name_maps(sections({"between": st.lists(NAMES, min_size=2, max_size=2),
                                  "segment": st.lists(POINT, min_size=2, max_size=2)}, ("between", "segment"))),
-    "robot": sections({key: st.sampled_from([0.05, 1, 2.5]) for key in ("offset", "speed", "gain", "epsilon", "margin")}),
+    "robot": sections({key: st.sampled_from([0.05, 1, 2.5])
+                       for key in ("offset", "speed", "gain", "epsilon", "margin")}),
 }, ("rooms",))
 FSA = sections({
     "states": names(),

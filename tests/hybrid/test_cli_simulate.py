@@ -70,6 +70,14 @@ def test_a_play_that_ends_in_a_dead_end_says_so(tmp_path):
     assert json.loads(out.read_text())["dead_end"] is True
 
 
+def test_a_spec_whose_environment_gets_stuck_says_so():
+    stuck = Path(__file__).resolve().parents[1] / "data" / "dead_ends" / "stuck_doors.yaml"
+    result = runner.invoke(app, ["simulate", str(stuck)])
+    assert result.exit_code == 0, result.output
+    assert "every move realized, then the play ended in a dead end (the environment cannot move): 1 of 1 moves" \
+        in " ".join(result.output.split())
+
+
 def test_spec_uses_the_pipelines_fastest_play():
     result = runner.invoke(app, ["simulate", str(OPPOSITE_SPEC)])
     assert result.exit_code == 0, result.output

@@ -35,11 +35,14 @@ def test_from_agent_environment_plays_from_the_winning_task_start():
 
 
 def test_from_picks_the_lowest_rank_among_winning_task_starts():
-    text = TWO_TASK_STARTS.replace("initial: [stuck, ready]", "initial: [stuck, ready, done]")
-    text = text.replace("[done, back, done]", "[done, back, done], [done, go, done]")
+    text = TWO_TASK_STARTS.replace("states: [stuck, ready, done]", "states: [far, near, done]")
+    text = text.replace("initial: [stuck, ready]       # two task starts for every agent state",
+                        "initial: [far, near]\n    missing: stay")
+    text = text.replace("[[ready, go, done], [done, back, done]]", "[[far, go, near], [near, go, done]]")
     solution = solve_spec(gisynth.loads_spec(text), start="1,x")
-    assert solution.game.describe(solution.play.states[0])["task"] in {"ready", "done"}
-    assert solution.play.turns == min(r.rank for r in solution.initial_states if r.winning and r.agent == "1")
+    rows = {r.task: r.rank for r in solution.initial_states if (r.agent, r.environment) == ("1", "x")}
+    assert list(rows) == ["far", "near"] and rows["far"] > rows["near"] == 1  # both win; far comes first
+    assert solution.game.describe(solution.play.states[0])["task"] == "near" and solution.play.turns == 1
 
 
 AGENT_WITHOUT_MOVES = """
@@ -95,7 +98,8 @@ task:
                                          ("visit_all: [1, 3]", "visit_all: [3, 1, 3]")])
 def test_repeated_targets_are_one_target(once, twice):
     def ranks(task: str) -> list:
-        return [(r.winning, r.rank) for r in solve_spec(gisynth.loads_spec(CORRIDOR.replace("TASK", task))).initial_states]
+        solution = solve_spec(gisynth.loads_spec(CORRIDOR.replace("TASK", task)))
+        return [(r.winning, r.rank) for r in solution.initial_states]
 
     assert ranks(twice) == ranks(once)
     assert any(rank for _, rank in ranks(once))  # not a game where everything is lost
@@ -104,7 +108,8 @@ def test_repeated_targets_are_one_target(once, twice):
 @pytest.mark.parametrize("names, where", [('[a, " a"]', "agent.states[1]"), ('["b ", a]', "agent.states[0]")])
 def test_names_with_surrounding_spaces_are_refused(names, where):
     text = f"agent:\n  states: {names}\nenvironment:\n  states: [x]\ntask:\n  reach: [a]\n"
-    with pytest.raises(SpecError, match=re.escape(where) + r": the name '.*' begins or ends with a space; write it without"):
+    message = re.escape(where) + r": the name '.*' begins or ends with a space; write it without"
+    with pytest.raises(SpecError, match=message):
         gisynth.loads_spec(text)
 
 
