@@ -14,7 +14,7 @@ from typing import Any
 
 import jsonschema
 import pytest
-from hypothesis import HealthCheck, find, given, settings
+from hypothesis import HealthCheck, Phase, find, given, settings
 from hypothesis import strategies as st
 from pydantic import ValidationError
 
@@ -181,8 +181,9 @@ def test_schema_and_loader_agree(validator: jsonschema.Draft202012Validator, dat
 
 def test_the_generator_gives_both_verdicts() -> None:
     # Both are common, so the property above is tested on either side of the boundary.
-    find(specs(), loader_accepts, settings=settings(database=None))
-    find(specs(), lambda data: not loader_accepts(data), settings=settings(database=None))
+    quick = settings(database=None, phases=[Phase.generate], max_examples=100)  # no shrinking: any one will do
+    find(specs(), loader_accepts, settings=quick)
+    find(specs(), lambda data: not loader_accepts(data), settings=quick)
 
 
 @pytest.mark.parametrize("document", [

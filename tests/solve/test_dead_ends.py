@@ -37,3 +37,13 @@ def test_dead_end_states_are_the_states_without_an_enabled_move(case: tuple[Game
 def test_a_final_state_without_moves_is_no_dead_end() -> None:
     game = game_from_edges([1, 0], [(0, 1)], [False, True])
     assert not dead_end_states(game).any()
+
+
+def test_the_spec_offers_exactly_the_solvers_rules() -> None:
+    from typing import get_args
+
+    from gisynth.solve.attractor import DEAD_END_RULES, PAPERS_RULE
+    from gisynth.spec.models import TaskSpec
+
+    field = TaskSpec.model_fields["dead_ends"]
+    assert get_args(field.annotation) == DEAD_END_RULES and field.default == PAPERS_RULE
