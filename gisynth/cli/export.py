@@ -74,8 +74,9 @@ def export_pgsolver(spec: SpecArgument = None, output: OutputOption = Path("-"),
     from gisynth.report.pgsolver import pgsolver_text
 
     with user_errors():
-        game = pipeline.compile_game(pipeline.load_spec(_spec_path(spec)), max_states)
-        write_atomic(output, pgsolver_text(game))
+        loaded = pipeline.load_spec(_spec_path(spec))
+        game = pipeline.compile_game(loaded, max_states)
+        write_atomic(output, pgsolver_text(game, dead_ends=loaded.task.dead_ends))
 
 
 @export_app.command("hoa")

@@ -11,7 +11,8 @@ priorities and absorbing targets (docs/export.md, "PGSolver"):
   attractor's literal reading of eq. (attractor), an agent dead end is lost for the agent (there
   is no move to exist) and moves to the losing sink ``n`` (priority 1, self-loop), and an
   environment dead end is won by the agent (the "for all" holds vacuously) and moves to the
-  winning sink ``n + 1`` (priority 2, self-loop). Both sinks are always written.
+  winning sink ``n + 1`` (priority 2, self-loop); under ``task.dead_ends: agent-loses`` it moves
+  to the losing sink too. Both sinks are always written.
 
 With max-parity (PGSolver's convention) and min-parity alike, the plays won by Even are exactly
 those that reach F or a winning sink, so Even's winning region restricted to ``0 .. n-1`` is
@@ -24,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
+from gisynth.solve.attractor import PAPERS_RULE, DeadEnds
 
 EVEN, ODD = 0, 1
 LOSING, WINNING = 1, 2
@@ -34,8 +36,9 @@ def _name(text: str) -> str:
     return f'"{clean}"'
 
 
-def pgsolver_text(game: Game) -> str:
-    """The parity game encoding reachability of F on ``game`` (module docstring).
+def pgsolver_text(game: Game, *, dead_ends: DeadEnds = PAPERS_RULE) -> str:
+    """The parity game encoding reachability of F on ``game`` (module docstring); under
+    ``dead_ends="agent-loses"`` an environment dead end moves to the losing sink as well.
 
     >>> from gisynth.game.build import game_from_edges
     >>> print(pgsolver_text(game_from_edges([1, 0], [(0, 1)], [False, True])), end="")
@@ -54,7 +57,7 @@ def pgsolver_text(game: Game) -> str:
         if game.final[q]:
             priority, successors = WINNING, [q]
         elif degree[q] == 0:
-            priority, successors = LOSING, [lose if agent else win]
+            priority, successors = LOSING, [lose if agent or dead_ends != PAPERS_RULE else win]
         else:
             priority = LOSING
             # Parallel edges (two actions to one state) are one successor in a parity game.

@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 import gisynth
 from gisynth.game.build import game_from_edges
 from gisynth.report.pgsolver import pgsolver_text
+from gisynth.solve.attractor import DEAD_END_RULES
 
 LINE = re.compile(r'^(\d+) (\d+) ([01]) (\d+(?:,\d+)*)(?: "([^"]*)")?;$')
 
@@ -99,10 +100,10 @@ def games(draw):
 
 
 @settings(max_examples=150, deadline=None)
-@given(games())
-def test_random_games_agree_with_the_attractor(game):
-    region = gisynth.solve(game)
-    even = even_region(pgsolver_text(game))
+@given(games(), st.sampled_from(DEAD_END_RULES))
+def test_random_games_agree_with_the_attractor(game, dead_ends):
+    region = gisynth.solve(game, dead_ends=dead_ends)
+    even = even_region(pgsolver_text(game, dead_ends=dead_ends))
     assert sorted(q for q in even if q < game.n_states) == np.flatnonzero(region.winning).tolist()
 
 
