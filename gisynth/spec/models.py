@@ -7,12 +7,13 @@ See docs/spec.md for the reference with examples.
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
 
 from gisynth.hybrid.world_spec import WorldSpec
 from gisynth.spec.names import Name
+from gisynth.spec.scalars import NUMBERS_ONLY, Flag
 from gisynth.spec.source import SourceMap
 
 Names = tuple[Name, ...]
@@ -114,7 +115,7 @@ class InteractionSpec(Frozen):
     may not be taken), ``environment_blocked`` that of U1. The forms add up.
     """
 
-    resources: bool = True
+    resources: Flag = True
     """Attribute form: a move is blocked when the other player's state blocks a resource it uses."""
     agent_blocked: tuple[BlockedActions, ...] = ()
     """Explicit U2: agent actions blocked at (agent, environment)."""
@@ -158,7 +159,8 @@ class TaskFSASpec(Frozen):
 
 class TaskSpec(Frozen):
     """Exactly one of: ``visit_all`` (any order; the starting state counts as visited),
-    ``visit_in_order``, ``reach`` (agent states), ``fsa`` (written out) or ``hoa`` (a file)."""
+    ``visit_in_order``, ``reach`` (agent states), ``fsa`` (written out) or ``hoa`` (a file);
+    and ``dead_ends``, the rule for a play that ends because a player cannot move."""
 
     visit_all: Names | None = Field(default=None, min_length=1)
     """Visit all these agent states in any order (the starting state counts)."""
@@ -170,6 +172,8 @@ class TaskSpec(Frozen):
     """A task automaton written out."""
     hoa: str | None = None
     """A task automaton in a HOA v1 file (path relative to this spec), e.g. from Spot or Owl."""
+    dead_ends: Literal["agent-wins", "agent-loses"] = "agent-wins"
+    """Who wins where the environment cannot move: 'agent-wins' (the paper's eq. attractor) or 'agent-loses'."""
 
     @model_validator(mode="after")
     def _exactly_one(self) -> TaskSpec:
@@ -185,7 +189,7 @@ class AdversarySpec(Frozen):
 
     language_class: Literal["sl", "sp", "tsl"] = Field(alias="class")
     """The language class: sl (Strictly k-Local), sp (Strictly k-Piecewise) or tsl (Tier-based SL)."""
-    k: int = Field(ge=1, le=12)
+    k: Annotated[int, Field(ge=1, le=12), NUMBERS_ONLY]
     """The k of the class."""
     alphabet: Names | None = None
     """The adversary's alphabet; default: the environment's actions other than the silent one."""
