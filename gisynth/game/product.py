@@ -135,21 +135,25 @@ class _Moves:
     blocking: _Blocking
 
     @classmethod
-    def of(cls, player: Semiautomaton, blocking: _Blocking) -> _Moves:
+    def of(cls, player: Semiautomaton, blocking: _Blocking, projection: np.ndarray | None = None) -> _Moves:
         state, action = np.nonzero(player.next >= 0)  # row-major: by state, then action
         indptr = np.zeros(player.n_states + 1, dtype=np.int64)
         np.cumsum(np.bincount(state, minlength=player.n_states), out=indptr[1:])
+        physical = state if projection is None else projection[state]
         return cls(indptr, action.astype(np.int64), player.next[state, action].astype(np.int64),
-                   np.ascontiguousarray(blocking.uses[state, action]), blocking)
+                   np.ascontiguousarray(blocking.uses[physical, action]), blocking)
 
-    def expand(self, own: np.ndarray, other: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def expand(self, own: np.ndarray, other: np.ndarray,
+               own_physical: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """(position in the frontier, move index) of every move not blocked by the other player,
-        in frontier order, then action order."""
+        in frontier order, then action order. The interaction reads ``own_physical`` (default
+        ``own``) and ``other``: the states it is written over."""
         degree = self.indptr[own + 1] - self.indptr[own]
         pos = np.repeat(np.arange(len(own), dtype=np.int64), degree)
         move = csr_positions(self.indptr, own)
         if self.uses.shape[1] or len(self.blocking.table):
-            blocked = self.blocking.blocked_moves(own[pos], other[pos], self.action[move], self.uses[move])
+            mover = own if own_physical is None else own_physical
+            blocked = self.blocking.blocked_moves(mover[pos], other[pos], self.action[move], self.uses[move])
             if blocked.any():
                 keep = ~blocked
                 pos, move = pos[keep], move[keep]
@@ -166,8 +170,13 @@ def _initial_keys(agent: Semiautomaton, env: Semiautomaton, task: TaskAutomaton)
 
 
 def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interaction, task: TaskAutomaton,
-                 max_states: int = DEFAULT_MAX_STATES) -> Game:
+                 max_states: int = DEFAULT_MAX_STATES, environment_projection: np.ndarray | None = None) -> Game:
     """Build the reachable game automaton.
+
+    ``environment_projection[q2]`` is the physical environment state that state q2 of ``env``
+    stands for, when ``env`` is not the one ``interaction`` was built over (a learner's
+    hypothesis, a true adversary with a rule): the interaction is then evaluated on
+    (agent state, physical environment state, action), whatever its form.
 
     Raises
     ------
@@ -192,7 +201,9 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
                            hint="raise --max-states, or shrink the spec")
     ids.add(keys, 0)
     n_found = len(keys)
-    moves = {AGENT: _Moves.of(agent, interaction.agent), ENVIRONMENT: _Moves.of(env, interaction.environment)}
+    projection = None if environment_projection is None else np.asarray(environment_projection, dtype=np.int64)
+    moves = {AGENT: _Moves.of(agent, interaction.agent),
+             ENVIRONMENT: _Moves.of(env, interaction.environment, projection)}
     reads_states = task.reads == "states"
     state_keys, counts, targets, actions, switches = [keys], [], [], [], []
     frontier = keys
@@ -209,14 +220,14 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
                 continue
             a1, a2, at = q1[who], q2[who], qs[who]
             if turn == AGENT:
-                pos, move = moves[AGENT].expand(a1, a2)
+                pos, move = moves[AGENT].expand(a1, a2 if projection is None else projection[a2])
                 act = moves[AGENT].action[move]
                 t1, t2 = moves[AGENT].target[move], a2[pos]
                 symbol = t1 if reads_states else act
                 tq = task.next[at[pos], symbol].astype(np.int64)
                 sw = np.full(len(pos), -1, dtype=np.int64)
             else:
-                pos, move = moves[ENVIRONMENT].expand(a2, a1)
+                pos, move = moves[ENVIRONMENT].expand(a2, a1, None if projection is None else projection[a2])
                 act = moves[ENVIRONMENT].action[move]
                 t1, t2 = a1[pos], moves[ENVIRONMENT].target[move]
                 # Reading agent states, the task does not move when the environment does.

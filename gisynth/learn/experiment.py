@@ -2,7 +2,9 @@
 ``Session`` each, optionally repeated over consecutive seeds.
 
 Stage: ``Spec`` -> ``ExperimentReport``. The true game and the hypothesis are compiled once and
-shared by every session and every seed.
+shared by every session and every seed. The true game is the physical environment, or, when the
+spec writes the adversary's rule, the product the rule allows (``learn.rule``), compiled with the
+interaction evaluated on its physical states.
 """
 
 from __future__ import annotations
@@ -14,7 +16,9 @@ import numpy as np
 
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.game.product import compile_game as compile_product
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
+from gisynth.learn.rule import true_environment
 from gisynth.learn.session import (
     AGENTS,
     DEFAULT_MAX_TURNS_PER_GAME,
@@ -36,11 +40,18 @@ class LearningSetup:
     hypothesis: Hypothesis
 
 
-def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES) -> LearningSetup:
-    """Compile the true game and G^(0) once."""
+def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: str | None = None,
+            k: int | None = None, tier: tuple[str, ...] | None = None) -> LearningSetup:
+    """Compile the true game and G^(0) once (for the spec's class, or the class, k, tier given)."""
     model = build_model(spec)
-    game = compile_game(model, max_states)
-    return LearningSetup(spec, game, solve(game), build_hypothesis(model, max_states=max_states))
+    truth = true_environment(model)
+    if truth is None:
+        game = compile_game(model, max_states)
+    else:
+        game = compile_product(model.agent, truth.environment, model.interaction, model.task, max_states,
+                               environment_projection=truth.projection)
+    hypothesis = build_hypothesis(model, truth, language_class, k, tier, max_states)
+    return LearningSetup(spec, game, solve(game), hypothesis)
 
 
 @dataclass(frozen=True)
@@ -65,6 +76,7 @@ class Experiment:
     adversary: str = "optimal"
     max_turns_per_game: int = DEFAULT_MAX_TURNS_PER_GAME
     initial_switching: np.ndarray | None = None
+    no_learning: str = "replan"
     sessions: list[Session] = field(default_factory=list)
     interrupted: bool = False
     games: int = 0
@@ -75,7 +87,7 @@ class Experiment:
         s = self.setup
         for agent in self.agents:
             session = Session(s.true_game, s.true_region, s.hypothesis, agent, self.adversary, self.seed,
-                              self.max_turns_per_game, self.initial_switching)
+                              self.max_turns_per_game, self.initial_switching, no_learning=self.no_learning)
             self.sessions.append(session)
             session.run(games, max_turns, on_game)
         return self.report()

@@ -6,6 +6,11 @@ with a mask, eq. extendsw), resign when the current state is outside the hypothe
 (condition termination), otherwise play a move of WS1*. The adversary moves on the true game.
 After a win, a resignation or ``max_turns_per_game`` turns, the next game starts at a random q0
 of the true Q0, the agent keeping what it learned.
+
+A play can also end at a dead end, where the player to move has no move in the true game
+(``environment-stuck``, ``agent-stuck``), or, for the blind non-learning agent, at a move the true
+game does not allow (``blocked``: a closed door it did not see close). A dead end counts as won
+exactly when the solved true game says so (``Region.winning`` at that state).
 """
 
 from __future__ import annotations
@@ -18,14 +23,18 @@ import numpy as np
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import group_by
 from gisynth.learn.hypothesis import Hypothesis
+from gisynth.learn.switching import FactorSwitching
 from gisynth.solve.attractor import Region, attractor
 from gisynth.solve.incremental import resolve_after_switch_on
 from gisynth.solve.strategy import best_moves, environment_replies
 
 AGENTS = ("learning", "no-learning", "full-knowledge")
 ADVERSARIES = ("optimal", "random", "static")
+NO_LEARNING = ("replan", "blind")
 DEFAULT_MAX_TURNS_PER_GAME = 60
 WIN, RESIGNED, TIMEOUT = "win", "resigned", "timeout"
+ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED = "environment-stuck", "agent-stuck", "blocked"
+OUTCOMES = (WIN, RESIGNED, TIMEOUT, ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED)
 
 
 @dataclass(frozen=True)
@@ -38,6 +47,9 @@ class AgentReport:
     wins: int
     resigned: int
     timeouts: int
+    environment_stuck: int
+    agent_stuck: int
+    blocked: int
     turns: int
     winning_starts: int
     wins_from_winning_starts: int
@@ -52,13 +64,15 @@ class AgentReport:
 @dataclass(frozen=True)
 class Move:
     """One turn, as reported to ``Session.on_move``: who moved, the action, the true and the
-    planning states it was taken from, and the adversary pair it switched on (if any)."""
+    planning states it was taken from, the adversary pair it switched on (if any) and the other
+    pairs that learning its factors switched on with it."""
 
     player: int
     action: int
     true_state: int
     plan_state: int
     switched_on: tuple[int, int] | None
+    also_switched_on: tuple[tuple[int, int], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -87,7 +101,7 @@ class _Planner:
 
     game: Game
     switching: np.ndarray | None
-    learns: bool
+    learner: FactorSwitching | None
     region: Region | None = None
     incremental: bool = True
     solves: int = 0
@@ -115,17 +129,16 @@ class _Planner:
         indptr, edges = self._by_pair
         return np.concatenate([edges[indptr[k]:indptr[k + 1]] for k in pairs])
 
-    def observe(self, p: int, action: int) -> tuple[int, int] | None:
-        """eq. (updatesw): switch on (q2, action), the move just seen, if it was off; return it."""
-        if not self.learns or self.switching is None:
-            return None
+    def observe(self, p: int, action: int) -> list[tuple[int, int]]:
+        """eq. (updatesw): switch on (q2, action), the move just seen, if it was off, and every
+        move whose factors are now all known; return them, the move seen first."""
+        if self.learner is None:
+            return []
         u = int(self.game.components[p, 1])
-        b = action - self.game.n_agent_actions
-        if self.switching[u, b]:
-            return None
-        self.switching[u, b] = True
-        self._pending.append(u * self.switching.shape[1] + b)
-        return u, b
+        m = self.switching.shape[1]
+        switched = self.learner.learn(u * m + action - self.game.n_agent_actions)
+        self._pending.extend(switched)
+        return [divmod(s, m) for s in switched]
 
 
 @dataclass
@@ -142,7 +155,9 @@ class Session:
     switching: np.ndarray | None = None
     on_move: Callable[[Move | Resignation], None] | None = None
     incremental: bool = True
+    no_learning: str = "replan"
     _outcomes: list[str] = field(default_factory=list)
+    _won: list[bool] = field(default_factory=list)
     _game_turns: list[int] = field(default_factory=list)
     _turns: int = 0
     _winning_starts: int = 0
@@ -155,19 +170,25 @@ class Session:
             raise ValueError(f"unknown agent {self.agent!r}")
         if self.adversary not in ADVERSARIES:
             raise ValueError(f"unknown adversary {self.adversary!r}")
+        if self.no_learning not in NO_LEARNING:
+            raise ValueError(f"unknown no-learning reading {self.no_learning!r}")
         h = self.hypothesis
         if self.agent == "full-knowledge":
-            self.planner = _Planner(self.true_game, None, False, self.true_region, self.incremental)
+            self.planner = _Planner(self.true_game, None, None, self.true_region, self.incremental)
         else:
             sw = h.static_switching() if self.switching is None or self.agent == "no-learning" else self.switching.copy()
-            self.planner = _Planner(h.game, sw, self.agent == "learning", incremental=self.incremental)
+            learner = FactorSwitching(h, sw) if self.agent == "learning" else None
+            self.planner = _Planner(h.game, sw, learner, incremental=self.incremental)
+        # The blind reading does not track the adversary: its model stays where the silent
+        # action would leave it (it cannot ignore a move when there is no silent action).
+        self._blind = self.agent == "no-learning" and self.no_learning == "blind" and h.silent is not None
         self._starts = np.random.default_rng([self.seed, 0])
         self._rng = np.random.default_rng([self.seed, 1, AGENTS.index(self.agent)])
         game = self.true_game
         self._replies = {
             "optimal": environment_replies(game, self.true_region),
             "random": game.turn[game.source] != AGENT,
-            "static": game.actions == self._silent_action(),
+            "static": game.actions == self._silent_action,
         }[self.adversary]
         observable = np.ones(h.truth.shape, dtype=bool)
         if h.silent is not None:
@@ -197,6 +218,7 @@ class Session:
             mapping[int(q)] = by_components[(q1, int(start[q2]), c, qs)]
         return mapping
 
+    @property
     def _silent_action(self) -> int:
         silent = self.hypothesis.silent
         if silent is None:
@@ -219,7 +241,7 @@ class Session:
         return int(options[self._rng.integers(len(options))])
 
     def play_game(self, max_turns: int | None = None) -> str:
-        """Play one game from a random q0; return ``win``, ``resigned`` or ``timeout``."""
+        """Play one game from a random q0; return its outcome (one of ``OUTCOMES``)."""
         true, plan = self.true_game, self.planner
         q = int(true.initial[self._starts.integers(len(true.initial))])
         p = self._plan_starts[q]
@@ -228,6 +250,10 @@ class Session:
         turns = 0
         outcome = TIMEOUT
         while turns < self.max_turns_per_game and (max_turns is None or self._turns < max_turns):
+            switched: list[tuple[int, int]] = []
+            if true.indptr[q] == true.indptr[q + 1]:  # a dead end: the player to move cannot
+                outcome = AGENT_STUCK if true.turn[q] == AGENT else ENVIRONMENT_STUCK
+                break
             if true.turn[q] == AGENT:
                 region = plan.solve()
                 if not region.winning[p]:
@@ -237,31 +263,38 @@ class Session:
                     break
                 e = self._choose(best_moves(plan.game, region, p))  # a move of WS1*
                 action = int(plan.game.actions[e])
-                switched = None
+                if edge_with_action(true, q, action) < 0:  # only a blind model plans this
+                    outcome = BLOCKED
+                    break
             else:
                 lo, hi = int(true.indptr[q]), int(true.indptr[q + 1])
                 options = np.flatnonzero(self._replies[lo:hi]) + lo
-                if len(options) == 0:  # the environment is stuck: the agent wins (eq. attractor)
-                    outcome = WIN
+                if len(options) == 0:  # the policy has no move here (static without a silent action)
+                    outcome = ENVIRONMENT_STUCK
                     break
                 action = int(true.actions[self._choose(options)])
                 switched = plan.observe(p, action)
-                if switched is not None and self._observable[switched]:
-                    self._known[0] += 1
-                    self._known[1] += int(self._edges_per_pair[switched])
+                for pair in switched:
+                    if self._observable[pair]:
+                        self._known[0] += 1
+                        self._known[1] += int(self._edges_per_pair[pair])
             if self.on_move is not None:
-                self.on_move(Move(1 if true.turn[q] == AGENT else 2, action, q, p, switched))
+                self.on_move(Move(1 if true.turn[q] == AGENT else 2, action, q, p,
+                                  switched[0] if switched else None, tuple(switched[1:])))
+            tracked = self._silent_action if self._blind and true.turn[q] != AGENT else action
             q = int(true.targets[edge_with_action(true, q, action)])
-            p = int(plan.game.targets[edge_with_action(plan.game, p, action)])
+            p = int(plan.game.targets[edge_with_action(plan.game, p, tracked)])
             turns += 1
             self._turns += 1
             self._record()
             if true.final[q]:
                 outcome = WIN
                 break
+        won = outcome == WIN or (outcome in (AGENT_STUCK, ENVIRONMENT_STUCK) and bool(self.true_region.winning[q]))
         self._outcomes.append(outcome)
+        self._won.append(won)
         self._game_turns.append(turns)
-        self._wins_from_winning_starts += starts_winning and outcome == WIN
+        self._wins_from_winning_starts += starts_winning and won
         return outcome
 
     def run(self, games: int, max_turns: int | None = None,
@@ -283,9 +316,12 @@ class Session:
         return AgentReport(
             agent=self.agent,
             games=len(self._outcomes),
-            wins=self._outcomes.count(WIN),
+            wins=sum(self._won),
             resigned=self._outcomes.count(RESIGNED),
             timeouts=self._outcomes.count(TIMEOUT),
+            environment_stuck=self._outcomes.count(ENVIRONMENT_STUCK),
+            agent_stuck=self._outcomes.count(AGENT_STUCK),
+            blocked=self._outcomes.count(BLOCKED),
             turns=self._turns,
             winning_starts=self._winning_starts,
             wins_from_winning_starts=self._wins_from_winning_starts,

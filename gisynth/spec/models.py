@@ -191,11 +191,19 @@ class AdversarySpec(Frozen):
     """The adversary's alphabet; default: the environment's actions other than the silent one."""
     tier: Names | None = None
     """The tier of a tsl class."""
+    reads: Literal["actions", "states"] = "actions"
+    """What the adversary's words are over: its actions, or the environment states its moves enter."""
+    permitted: tuple[Names, ...] | None = None
+    """The true rule as a grammar of the class: the factors the adversary may complete (⋊ and ⋉ mark the ends)."""
+    forbidden: tuple[Names, ...] | None = None
+    """The true rule as the factors the adversary never completes (everything else is permitted)."""
 
     @model_validator(mode="after")
     def _tier(self) -> AdversarySpec:
         if (self.tier is not None) != (self.language_class == "tsl"):
             raise ValueError("'tier' is given exactly when class is tsl")
+        if self.permitted is not None and self.forbidden is not None:
+            raise ValueError("give the true rule as 'permitted' or as 'forbidden', not both")
         return self
 
 

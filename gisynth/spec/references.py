@@ -110,10 +110,18 @@ class _Checker:
             return
         silent = self.spec.environment.silent
         observable = [a for a in env_actions if a != silent]
+        what = "environment action"
+        if adversary.reads == "states":  # the adversary's words are over the states it enters
+            observable, what = list(self.spec.environment.states), "environment state"
         for key in ("alphabet", "tier"):
             names = getattr(adversary, key)
             for i, a in enumerate(names or ()):
-                self.known(a, observable, "environment action", ("adversary", key, i))
+                self.known(a, observable, what, ("adversary", key, i))
+        for key in ("permitted", "forbidden"):
+            for i, factor in enumerate(getattr(adversary, key) or ()):
+                for j, a in enumerate(factor):
+                    if a not in ("⋊", "⋉"):  # the word boundaries of automata.slk
+                        self.known(a, observable, what, ("adversary", key, i, j))
 
 
 def check_references(spec: Spec) -> None:

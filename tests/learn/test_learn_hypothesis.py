@@ -18,8 +18,9 @@ def test_sl2_hypothesis_states_are_the_door_pairs(opposite_model):
     h = build_hypothesis(opposite_model)
     assert h.k == 2
     assert set(h.environment.states) == {"ad", "ae", "af", "bf", "ce", "ef"}
-    # D_2 has every move between pairs; only 18 of the 36 are real (plus the 6 epsilons).
-    assert (h.environment.next >= 0).sum() == 6 * 7
+    # The agent knows where each action leads: the 18 real moves between pairs (plus the 6
+    # epsilons) of D_2's 36, and the true adversary (no rule) can take all of them.
+    assert (h.environment.next >= 0).sum() == 18 + 6
     assert h.truth.sum() == 18 + 6
     assert [h.environment.states[u] for u in h.stands_for] == [opposite_model.environment.states[q] for q in h.stands_for]
 
@@ -28,7 +29,7 @@ def test_static_hypothesis_switches_on_only_epsilon(opposite_model):
     h = build_hypothesis(opposite_model)
     sw = h.static_switching()
     assert sw[:, h.silent].all() and sw.sum() == h.environment.n_states
-    assert h.full_switching().sum() == 6 * 7
+    assert h.full_switching().sum() == 18 + 6
 
 
 def test_with_the_true_switching_the_hypothesis_game_wins_where_the_truth_does(opposite_model):
@@ -57,12 +58,17 @@ def test_learning_needs_an_adversary_class(two_rooms_text):
     model = gisynth.build_model(gisynth.loads_spec(two_rooms_text, "t.yaml"))
     with pytest.raises(LearnError, match="no 'adversary' section"):
         build_hypothesis(model)
-    with pytest.raises(LearnError, match="k >= 2"):
-        build_hypothesis(model, k=1)
+    assert build_hypothesis(model, language_class="sl", k=1).k == 1
 
 
-def test_actions_must_enter_one_state(two_rooms_text):
+def test_an_action_entering_different_states_is_learned_per_history(two_rooms_text):
+    # 'flip' enters x or y: no Myhill graph, so a D_k state alone cannot say where the
+    # environment is; the pair (physical state, history) can.
     text = two_rooms_text + "adversary: {class: sl, k: 2}\n"
     model = gisynth.build_model(gisynth.loads_spec(text, "t.yaml"))
-    with pytest.raises(LearnError, match=r"environment action 'flip' enters different states \(x, y\)"):
-        build_hypothesis(model)
+    h = build_hypothesis(model)
+    env, hyp = model.environment, h.environment
+    assert {env.states[q] for q in h.stands_for} == set(env.states)
+    for u, b in zip(*np.nonzero(hyp.next >= 0)):  # the projection follows every move
+        assert h.stands_for[hyp.next[u, b]] == env.next[h.stands_for[u], b]
+    assert (hyp.next >= 0).sum() == sum((env.next[q] >= 0).sum() for q in h.stands_for)

@@ -1,0 +1,84 @@
+"""The adversary's true rule, written in the spec's ``adversary`` section, as a true environment.
+
+Stage: ``Model`` -> ``EnvironmentProduct`` | None. The ``environment`` section is the physical
+model; ``adversary.permitted`` (the grammar G of the declared class, as in the paper) or
+``adversary.forbidden`` (the factors it never completes) restrict which of its moves the
+adversary really makes. The true environment is the physical one crossed with the class's
+acceptor, keeping the moves the rule allows: the same construction as the learner's A2^(0)
+(``automata.environment_product``). With no rule the physical environment is the truth.
+"""
+
+from __future__ import annotations
+
+from gisynth.automata.acceptors import Acceptor, allowed, forbids
+from gisynth.automata.environment_product import EnvironmentProduct, environment_product
+from gisynth.automata.semiautomaton import Semiautomaton, observable_alphabet
+from gisynth.automata.slk import LEFT, RIGHT
+from gisynth.errors import LearnError
+from gisynth.pipeline import Model
+from gisynth.spec.models import AdversarySpec, Spec
+
+
+def adversary_symbols(spec: Spec, env: Semiautomaton, adversary: AdversarySpec | None) -> tuple[str, ...]:
+    """What the adversary's words are over: its declared alphabet, else every non-silent action
+    (``reads: actions``) or every environment state (``reads: states``)."""
+    if adversary is not None and adversary.reads == "states":
+        return tuple(adversary.alphabet) if adversary.alphabet else env.states
+    declared = adversary.alphabet if adversary is not None and adversary.alphabet else None
+    alphabet, undeclared = observable_alphabet(env, declared)
+    if undeclared:
+        raise LearnError(f"the environment takes actions outside the declared alphabet: {', '.join(undeclared)}",
+                         spec.source.locate(("adversary", "alphabet")))
+    return tuple(env.actions[b] for b in alphabet)
+
+
+def spec_acceptor(spec: Spec, symbols: tuple[str, ...], language_class: str, k: int,
+                  tier: tuple[str, ...] | None) -> Acceptor:
+    """The acceptor of a class; a tsl tier must be made of the adversary's symbols."""
+    if language_class == "tsl":
+        if not tier:
+            raise LearnError("class tsl needs a tier (adversary.tier, or --tier)", spec.source.locate(("adversary",)))
+        outside = [t for t in tier if t not in symbols]
+        if outside:
+            raise LearnError(f"tier symbols {', '.join(outside)} are not symbols of the adversary",
+                             spec.source.locate(("adversary", "tier")))
+    return Acceptor(language_class, k, symbols, frozenset(tier or ()))
+
+
+def true_environment(model: Model) -> EnvironmentProduct | None:
+    """The environment the adversary really is: the physical one restricted by its rule, or None
+    when the spec writes no rule (then the physical environment is the truth)."""
+    spec, adversary = model.spec, model.spec.adversary
+    if adversary is None or (adversary.permitted is None and adversary.forbidden is None):
+        return None
+    symbols = adversary_symbols(spec, model.environment, adversary)
+    acceptor = spec_acceptor(spec, symbols, adversary.language_class, adversary.k, adversary.tier)
+    key = "permitted" if adversary.permitted is not None else "forbidden"
+    factors = frozenset(tuple(f) for f in getattr(adversary, key))
+    for i, factor in enumerate(getattr(adversary, key)):
+        problem = _factor_problem(tuple(factor), acceptor)
+        if problem:
+            raise LearnError(f"adversary.{key}[{i}]: {problem}", spec.source.locate(("adversary", key, i)))
+    k = acceptor.k
+    if key == "permitted":
+        return environment_product(model.environment, acceptor, adversary.reads, lambda f: allowed(f, factors, k))
+    return environment_product(model.environment, acceptor, adversary.reads, lambda f: not forbids(f, factors))
+
+
+def _factor_problem(factor: tuple[str, ...], acceptor: Acceptor) -> str | None:
+    """Why ``factor`` cannot be a factor of the class's grammar (None if it can)."""
+    k, cls = acceptor.k, acceptor.language_class
+    if not factor:
+        return "an empty factor"
+    if len(factor) > k:
+        return f"{len(factor)} symbols, more than k = {k}"
+    inner = factor[1:-1]
+    if LEFT in inner or RIGHT in inner or factor[-1] == LEFT or factor[0] == RIGHT:
+        return f"⋊ may only open a factor and ⋉ only close it"
+    if cls == "sp" and (LEFT in factor or RIGHT in factor):
+        return "a subsequence (class sp) has no ⋊ or ⋉"
+    if cls == "tsl":
+        off = [s for s in factor if s not in acceptor.tier and s not in (LEFT, RIGHT)]
+        if off:
+            return f"{', '.join(off)} not on the tier"
+    return None
