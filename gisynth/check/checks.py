@@ -3,7 +3,8 @@
 Stage: a spec file -> ``SpecCheck`` (its findings, and whether it could be read at all). The
 checks run in pipeline order and stop at the first stage that fails, since later ones need its
 result: reading (YAML) -> shape and references (schema) -> automata (determinism, HOA task) ->
-reachability of each automaton's states -> the declared adversary class -> the game (is an
+reachability of each automaton's states -> the declared adversary class and whether learn can
+run (``check.learnability``) -> the game (is an
 initial state winning?). Levels are chosen so CI fails only on what makes a spec wrong or
 misleading (docs/check.md).
 """
@@ -17,8 +18,9 @@ from pathlib import Path
 import numpy as np
 
 from gisynth.automata.dfa import reachable_states
-from gisynth.automata.semiautomaton import Semiautomaton, observable_alphabet
+from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
+from gisynth.check.learnability import learnability
 from gisynth.errors import GisynthError, Location, SpecError
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.pipeline import Model, build_model, compile_game, solve
@@ -81,47 +83,6 @@ def _hoa_state_locations(spec: Spec, n_states: int) -> list[Location]:
     return [lines.get(q, Location(path, 1, 1)) for q in range(n_states)]
 
 
-def adversary_fit(spec: Spec, model: Model) -> list[Finding]:
-    """Does the declared class fit the true environment (Sec. IV-C), and what is the smallest k?
-
-    The language is the environment's admissible language from its initial states over the
-    adversary's alphabet (silent action excluded), decided exactly by
-    ``sl_class_of_semiautomaton``. A declared SL_k that does not fit is an error: the learner
-    would never identify the environment (Thm. sl needs the true class).
-    """
-    from gisynth.inference.sl_class import sl_class_of_semiautomaton
-
-    env = model.environment
-    adversary = spec.adversary
-    declared = adversary.alphabet if adversary is not None and adversary.alphabet else None
-    alphabet, undeclared = observable_alphabet(env, declared)
-    if undeclared:
-        return [Finding(ERROR, "the environment takes actions outside the declared alphabet: "
-                        + ", ".join(undeclared), spec.source.locate(("adversary", "alphabet")))]
-    if adversary is not None and adversary.language_class != "sl":
-        return [Finding(INFO, f"class {adversary.language_class} is not checked (only sl is decided)",
-                        spec.source.locate(("adversary", "class")))]
-    verdict = sl_class_of_semiautomaton(env.n_states, [env.actions[b] for b in alphabet],
-                                        env.next[:, alphabet], env.initial)
-    if adversary is None:
-        found = f"SL_{verdict.k}" if verdict.is_sl else "not Strictly Local"
-        hint = f"adversary: {{class: sl, k: {verdict.k}}} would fit" if verdict.is_sl else None
-        return [Finding(INFO, f"no adversary class declared; the environment's language is {found}",
-                        spec.source.locate(()), hint)]
-    where = spec.source.locate(("adversary", "k"))
-    k = adversary.k
-    if not verdict.is_sl:
-        return [Finding(ERROR, f"declared SL_{k}, but the environment's language is not Strictly Local "
-                        "for any k", where, "a string extension learner for SL cannot identify it")]
-    if verdict.k is not None and verdict.k > k:
-        return [Finding(ERROR, f"declared SL_{k} does not fit: the environment's language is SL_{verdict.k} "
-                        f"and not SL_{verdict.k - 1}", where, f"use k: {verdict.k}")]
-    if verdict.k is not None and verdict.k < k:
-        return [Finding(INFO, f"declared SL_{k} fits; the smallest k is {verdict.k}", where,
-                        "a smaller k needs fewer observations")]
-    return [Finding(INFO, f"declared SL_{k} fits and is the smallest k", where)]
-
-
 def winning_start(spec: Spec, model: Model, max_states: int) -> list[Finding]:
     """Whether some initial state is winning (Thm. win: Attr(F) ∩ Q0 ≠ ∅)."""
     game = compile_game(model, max_states)
@@ -149,7 +110,7 @@ def check_spec(path: Path | str, max_states: int = DEFAULT_MAX_STATES) -> SpecCh
         findings += unreachable_player_states(spec, model.agent, "agent")
         findings += unreachable_player_states(spec, model.environment, "environment")
         findings += unreachable_task_states(spec, model)
-        findings += adversary_fit(spec, model)
+        findings += learnability(spec, model, max_states)
         findings += winning_start(spec, model, max_states)
     except GisynthError as error:  # a load, determinism, HOA or compile problem: stop here
         finding = Finding.from_error(error)

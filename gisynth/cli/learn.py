@@ -10,11 +10,13 @@ import typer
 
 from gisynth.cli.app import app, console, err_console, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
+from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME, NO_LEARNING
 
 AgentChoice = Enum("AgentChoice", {name.replace("-", "_"): name for name in (*AGENTS, "all")}, type=str)
 AdversaryChoice = Enum("AdversaryChoice", {name: name for name in ("optimal", "random", "static")}, type=str)
 HypothesisChoice = Enum("HypothesisChoice", {name: name for name in ("static", "full")}, type=str)
+ClassChoice = Enum("ClassChoice", {name: name for name in ("sl", "sp", "tsl")}, type=str)
+NoLearningChoice = Enum("NoLearningChoice", {name: name for name in NO_LEARNING}, type=str)
 
 
 @app.command()
@@ -34,12 +36,16 @@ def learn(
     save_model: Annotated[Path | None, typer.Option(help="Write the learned switching function (JSON).")] = None,
     load_model: Annotated[Path | None, typer.Option(help="Start the learner from a saved switching function.")] = None,
     max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
+    language_class: Annotated[ClassChoice | None, typer.Option("--class", help="The class the agent assumes (overrides adversary.class).")] = None,
+    k: Annotated[int | None, typer.Option("--k", help="The k the agent assumes (overrides adversary.k).", min=1, max=12)] = None,
+    tier: Annotated[str | None, typer.Option(help="The tier of a tsl class, comma-separated (overrides adversary.tier).")] = None,
+    no_learning: Annotated[NoLearningChoice, typer.Option(help="The non-learning agent: replan (tracks the adversary, replans on the static model) or blind (keeps its initial plan).")] = NoLearningChoice("replan"),
 ) -> None:
     """Play repeated games and compare how often each agent wins (the paper's Sec. VI-B)."""
     from rich.progress import Progress
 
     from gisynth import pipeline
-    from gisynth.learn.experiment import Experiment, prepare
+    from gisynth.learn.experiment import Experiment, check_policy, prepare
     from gisynth.learn.model_file import load_model as read_model
     from gisynth.learn.model_file import save_model as write_model
     from gisynth.report.files import write_atomic
@@ -53,7 +59,9 @@ def learn(
     agents = AGENTS if agent.value == "all" else (agent.value,)
     with user_errors():
         loaded = pipeline.load_spec(spec or pipeline.builtin_spec_path())
-        setup = prepare(loaded, max_states)
+        tiers = tuple(t.strip() for t in tier.split(",") if t.strip()) if tier is not None else None
+        setup = prepare(loaded, max_states, language_class.value if language_class else None, k, tiers)
+        check_policy(loaded, setup, adversary.value)
         hypothesis = setup.hypothesis
         if load_model is not None:
             initial = read_model(load_model, hypothesis)
@@ -67,7 +75,8 @@ def learn(
         with Progress(console=err_console, transient=True, disable=quiet) as progress:
             task = progress.add_task("playing", total=games * len(agents) * repeat)
             for offset in range(repeat):
-                experiment = Experiment(setup, agents, seed + offset, adversary.value, max_turns_per_game, initial)
+                experiment = Experiment(setup, agents, seed + offset, adversary.value, max_turns_per_game, initial,
+                                        no_learning.value)
                 experiments.append(experiment)
                 experiment.run(games, max_turns,
                                on_game=lambda who, n, outcome: progress.update(task, advance=1, description=f"seed {seed + offset}: {who}"))

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from gisynth.errors import LearnError
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.product import compile_game as compile_product
@@ -52,6 +53,17 @@ def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: st
                                environment_projection=truth.projection)
     hypothesis = build_hypothesis(model, truth, language_class, k, tier, max_states)
     return LearningSetup(spec, game, solve(game), hypothesis)
+
+
+def check_policy(spec: Spec, setup: LearningSetup, adversary: str) -> None:
+    """Refuse an adversary policy the spec cannot play: ``static`` stays put with the silent action.
+
+    Raises ``LearnError`` naming the environment's ``silent`` line.
+    """
+    if adversary == "static" and setup.hypothesis.silent is None:
+        raise LearnError("--adversary static stays put with the silent action, and the environment has none "
+                         "(silent: null)", spec.source.locate(("environment", "silent")),
+                         "use --adversary optimal or random, or give the environment a silent action")
 
 
 @dataclass(frozen=True)

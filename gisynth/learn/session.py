@@ -185,11 +185,12 @@ class Session:
         self._starts = np.random.default_rng([self.seed, 0])
         self._rng = np.random.default_rng([self.seed, 1, AGENTS.index(self.agent)])
         game = self.true_game
-        self._replies = {
-            "optimal": environment_replies(game, self.true_region),
-            "random": game.turn[game.source] != AGENT,
-            "static": game.actions == self._silent_action,
-        }[self.adversary]
+        if self.adversary == "optimal":
+            self._replies = environment_replies(game, self.true_region)
+        elif self.adversary == "random":
+            self._replies = game.turn[game.source] != AGENT
+        else:
+            self._replies = game.actions == self._silent_action
         observable = np.ones(h.truth.shape, dtype=bool)
         if h.silent is not None:
             observable[:, h.silent] = False

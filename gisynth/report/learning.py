@@ -22,7 +22,7 @@ from gisynth.learn.session import AgentReport
 
 REPORT_VERSION = 1
 _COUNTS = ("games", "wins", "resigned", "timeouts", "turns", "winning_starts", "wins_from_winning_starts",
-           "identified_at_turn", "identified_at_game", "solves")
+           "identified_at_turn", "identified_at_game", "solves", "environment_stuck", "agent_stuck", "blocked")
 
 
 def _agent_json(report: AgentReport) -> dict[str, Any]:
@@ -89,6 +89,13 @@ def show_learning(console: Console, reports: Sequence[ExperimentReport]) -> None
         table.add_row(agent, fmt(row["games"]), fmt(row["wins"]), fmt(row["resigned"]), fmt(row["timeouts"]),
                       fmt(row["turns"]), fmt(row["identified_at_turn"]), fmt(row["identified_at_game"]))
     console.print(table)
+    ended = {name: sum(row[key] or 0 for row in rows.values())
+             for name, key in (("the environment could not move", "environment_stuck"),
+                               ("the agent could not move", "agent_stuck"),
+                               ("the agent's move was blocked", "blocked"))}
+    for name, count in ended.items():
+        if count:
+            console.print(f"games that ended because {name}: {count:g} (median over seeds, all agents)")
     if any(r.interrupted for r in reports):
         console.print("[yellow]interrupted: the figures cover the games played so far[/]")
 

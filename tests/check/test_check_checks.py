@@ -30,14 +30,17 @@ EXPECTED = [
     ]),
     ('clean', 0, [
         'clean.yaml:12:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'clean.yaml:12:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 10 states)',
         'clean.yaml:11:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('k_larger_than_needed', 0, [
         'k_larger_than_needed.yaml:11:27: info: adversary.k: declared SL_3 fits; the smallest k is 2 (a smaller k needs fewer observations)',
+        'k_larger_than_needed.yaml:11:12: info: adversary: gisynth learn can run (A2^(0): 4 states, G^(0): 18 states)',
         'k_larger_than_needed.yaml:10:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('k_too_small', 1, [
         "k_too_small.yaml:11:27: error: adversary.k: declared SL_1 does not fit: the environment's language is SL_2 and not SL_1 (use k: 2)",
+        'k_too_small.yaml:11:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 10 states)',
         'k_too_small.yaml:10:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('no_adversary', 0, [
@@ -46,6 +49,7 @@ EXPECTED = [
     ]),
     ('no_winning_start', 0, [
         'no_winning_start.yaml:13:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'no_winning_start.yaml:13:12: info: adversary: gisynth learn can run (A2^(0): 1 states, G^(0): 1 states)',
         'no_winning_start.yaml:12:3: warning: task: no initial state is winning: the agent cannot force the task from its initial state',
     ]),
     ('nondeterministic', 1, [
@@ -53,20 +57,24 @@ EXPECTED = [
     ]),
     ('not_strictly_local', 1, [
         "not_strictly_local.yaml:12:27: error: adversary.k: declared SL_2, but the environment's language is not Strictly Local for any k (a string extension learner for SL cannot identify it)",
+        'not_strictly_local.yaml:12:12: info: adversary: gisynth learn can run (A2^(0): 3 states, G^(0): 13 states)',
         'not_strictly_local.yaml:11:3: info: task: 2 of 2 initial states are winning',
     ]),
     ('outside_alphabet', 1, [
         'outside_alphabet.yaml:11:40: error: adversary.alphabet: the environment takes actions outside the declared alphabet: b',
+        'outside_alphabet.yaml:11:40: error: adversary.alphabet: gisynth learn cannot run: the environment takes actions outside the declared alphabet: b',
         'outside_alphabet.yaml:10:3: info: task: 4 of 4 initial states are winning',
     ]),
-    ('sp_class', 0, [
-        'sp_class.yaml:11:20: info: adversary.class: class sp is not checked (only sl is decided)',
+    ('sp_class', 1, [
+        'sp_class.yaml:11:27: error: adversary.k: declared SP_2 does not fit, nor does any k up to 12 (the learner would switch on moves the adversary never makes)',
+        'sp_class.yaml:11:12: info: adversary: gisynth learn can run (A2^(0): 4 states, G^(0): 18 states)',
         'sp_class.yaml:10:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('task_never_done', 0, [
         "task_never_done.yaml:10:21: warning: task.fsa.states[1]: task state 'done' is not reachable from the task's initial states",
         'task_never_done.yaml:12:12: warning: task.fsa.final: no final task state is reachable: the task can never be done',
         'task_never_done.yaml:16:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'task_never_done.yaml:16:12: info: adversary: gisynth learn can run (A2^(0): 1 states, G^(0): 4 states)',
         'task_never_done.yaml:9:3: warning: task: no initial state is winning: the agent cannot force the task from any of its 2 initial states',
     ]),
     ('unknown_field', 1, [
@@ -78,16 +86,19 @@ EXPECTED = [
     ('unreachable_agent_state', 0, [
         "unreachable_agent_state.yaml:4:18: warning: agent.states[2]: state '3' is not reachable from the initial states (remove it or add a move into it)",
         'unreachable_agent_state.yaml:11:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'unreachable_agent_state.yaml:11:12: info: adversary: gisynth learn can run (A2^(0): 1 states, G^(0): 5 states)',
         'unreachable_agent_state.yaml:10:3: info: task: 1 of 1 initial states are winning',
     ]),
     ('unreachable_environment_state', 0, [
         "unreachable_environment_state.yaml:7:18: warning: environment.states[2]: state 'z' is not reachable from the initial states (remove it or add a move into it)",
         'unreachable_environment_state.yaml:12:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'unreachable_environment_state.yaml:12:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 9 states)',
         'unreachable_environment_state.yaml:11:3: info: task: 2 of 2 initial states are winning',
     ]),
     ('unreachable_task_state', 0, [
         "unreachable_task_state.yaml:10:27: warning: task.fsa.states[2]: task state 'lost' is not reachable from the task's initial states",
         'unreachable_task_state.yaml:16:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'unreachable_task_state.yaml:16:12: info: adversary: gisynth learn can run (A2^(0): 1 states, G^(0): 7 states)',
         'unreachable_task_state.yaml:9:3: info: task: 2 of 2 initial states are winning',
     ]),
 ]
@@ -116,7 +127,7 @@ def test_door_specs_are_clean_and_opposite_is_winnable():
 
 def test_levels_order_and_exit_codes():
     result = check_spec(CHECK / "k_too_small.yaml")
-    error, info = result.findings
+    error, _, info = result.findings
     assert error.level == ERROR and error.at_least(WARNING) and not info.at_least(WARNING)
     assert exit_code([info], unreadable=False) == 0 and exit_code([error], unreadable=False) == 1
     assert exit_code([], unreadable=True) == 2

@@ -26,6 +26,7 @@ def test_clean_spec_exits_0_with_info_lines():
     assert result.exit_code == 0, result.output
     assert result.stdout.splitlines() == [
         "clean.yaml:12:27: info: adversary.k: declared SL_1 fits and is the smallest k",
+        "clean.yaml:12:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 10 states)",
         "clean.yaml:11:3: info: task: 4 of 4 initial states are winning",
     ]
 
@@ -62,9 +63,13 @@ def test_github_annotations():
         "::warning file=unreachable_agent_state.yaml,line=4,col=18::agent.states[2]: state '3' is not reachable "
         "from the initial states (remove it or add a move into it)",
         "::notice file=unreachable_agent_state.yaml,line=11,col=27::adversary.k: declared SL_1 fits and is the smallest k",
+        "::notice file=unreachable_agent_state.yaml,line=11,col=12::adversary: gisynth learn can run (A2^(0): 1 states, "
+        "G^(0): 5 states)",
         "::notice file=unreachable_agent_state.yaml,line=10,col=3::task: 1 of 1 initial states are winning",
         "::error file=k_too_small.yaml,line=11,col=27::adversary.k: declared SL_1 does not fit: the environment's "
         "language is SL_2 and not SL_1 (use k: 2)",
+        "::notice file=k_too_small.yaml,line=11,col=12::adversary: gisynth learn can run (A2^(0): 2 states, "
+        "G^(0): 10 states)",
         "::notice file=k_too_small.yaml,line=10,col=3::task: 4 of 4 initial states are winning",
     ]
 
@@ -78,7 +83,9 @@ def test_the_shipped_door_specs_pass():
 def test_a_too_small_game_budget_is_an_error():
     result = run("clean.yaml", "--max-states", "5", "--level", "error")
     assert result.exit_code == 1, result.output
-    assert result.stdout == ("clean.yaml: error: the game has more than 5 reachable states "
+    assert result.stdout == ("clean.yaml:12:12: error: adversary: gisynth learn cannot run: the game has more than "
+                             "5 reachable states (raise --max-states, or shrink the spec)\n"
+                             "clean.yaml: error: the game has more than 5 reachable states "
                              "(raise --max-states, or shrink the spec)\n")
 
 

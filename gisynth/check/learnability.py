@@ -1,0 +1,153 @@
+"""Learnability findings of ``gisynth check``: does the declared class fit the true adversary,
+with which smallest k, and can ``gisynth learn`` run on this spec?
+
+Stage: ``Spec`` + ``Model`` -> findings. The true adversary is the physical environment or,
+with a rule in ``adversary``, the product the rule allows (``learn.rule``); its language is over
+what the adversary reads (actions, or the states it enters).
+
+* SL: decided exactly on that language (``inference.sl_class``, as before).
+* SP and TSL: the class fits at k when the adversary's moves depend only on the acceptor's state:
+  over the pairs (true state, acceptor state) reachable from the announced starts, a symbol the
+  adversary cannot read completes a factor it never completes. Then the string extension
+  learner, once it has seen every move, switches on exactly the true moves. k runs from 1 up.
+
+"learn can run" is decided by running what ``learn`` runs before its first game (``prepare``),
+so check and learn cannot disagree.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gisynth.automata.acceptors import Acceptor
+from gisynth.automata.environment_product import announced
+from gisynth.check.findings import ERROR, INFO, Finding
+from gisynth.errors import GisynthError
+from gisynth.learn.rule import adversary_symbols, spec_acceptor, true_environment
+from gisynth.pipeline import Model
+from gisynth.spec.models import Spec
+
+MAX_K = 12
+FIT_LIMIT = 200_000  # pairs explored per k before the SP/TSL fit is left undecided
+
+
+def adversary_language(model: Model) -> tuple[tuple[str, ...], np.ndarray, np.ndarray, list[str | None]]:
+    """The true adversary as a deterministic table over its symbols: (symbols, next[t, symbol],
+    initial states, the announced first symbol of each state (None where not initial))."""
+    spec, env = model.spec, model.environment
+    adversary = spec.adversary
+    symbols = adversary_symbols(spec, env, adversary)
+    reads = adversary.reads if adversary is not None else "actions"
+    truth = true_environment(model)
+    true_env = env if truth is None else truth.environment
+    physical = np.arange(env.n_states) if truth is None else truth.projection
+    index = {s: i for i, s in enumerate(symbols)}
+    table = np.full((true_env.n_states, len(symbols)), -1, dtype=np.int32)
+    for t, b in zip(*np.nonzero(true_env.next >= 0)):
+        if b == true_env.silent:
+            continue
+        target = int(true_env.next[t, b])
+        name = env.states[physical[target]] if reads == "states" else env.actions[b]
+        if name in index:
+            table[t, index[name]] = target
+    first: list[str | None] = [None] * true_env.n_states
+    for t in true_env.initial:
+        first[t] = announced(env, reads, symbols, int(physical[t]))
+    return symbols, table, true_env.initial, first
+
+
+def moves_follow_acceptor(table: np.ndarray, initial: np.ndarray, first: list[str | None],
+                          acceptor: Acceptor, limit: int = FIT_LIMIT) -> bool | None:
+    """Whether the adversary's moves depend only on ``acceptor``'s state (module docstring);
+    None when more than ``limit`` pairs would have to be explored."""
+    symbols = acceptor.symbols
+    starts = [(int(t), acceptor.initial if first[t] is None else acceptor.step(acceptor.initial, first[t])[0])
+              for t in initial]
+    seen, stack, grammar = set(starts), list(starts), set()
+    absent: list[tuple] = []
+    while stack:
+        t, state = stack.pop()
+        for a, symbol in enumerate(symbols):
+            after, factors = acceptor.step(state, symbol)
+            if table[t, a] < 0:
+                absent.append(factors)
+                continue
+            grammar.update(factors)
+            pair = (int(table[t, a]), after)
+            if pair not in seen:
+                if len(seen) >= limit:
+                    return None
+                seen.add(pair)
+                stack.append(pair)
+    return all(not set(f) <= grammar for f in absent)
+
+
+def class_fit(spec: Spec, model: Model) -> list[Finding]:
+    """Whether the declared class fits the true adversary, and its smallest k."""
+    from gisynth.inference.sl_class import sl_class_of_semiautomaton
+
+    adversary = spec.adversary
+    symbols, table, initial, first = adversary_language(model)
+    if adversary is None:
+        verdict = sl_class_of_semiautomaton(len(table), symbols, table, initial)
+        found = f"SL_{verdict.k}" if verdict.is_sl else "not Strictly Local"
+        hint = f"adversary: {{class: sl, k: {verdict.k}}} would fit" if verdict.is_sl else None
+        return [Finding(INFO, f"no adversary class declared; the environment's language is {found}",
+                        spec.source.locate(()), hint)]
+    where = spec.source.locate(("adversary", "k"))
+    k, name = adversary.k, adversary.language_class.upper()
+    if adversary.language_class == "sl":
+        verdict = sl_class_of_semiautomaton(len(table), symbols, table, initial)
+        smallest = verdict.k if verdict.is_sl else None
+        if not verdict.is_sl:
+            return [Finding(ERROR, f"declared SL_{k}, but the environment's language is not Strictly Local "
+                            "for any k", where, "a string extension learner for SL cannot identify it")]
+    else:
+        smallest, undecided = None, False
+        for j in range(1, MAX_K + 1):
+            fits = moves_follow_acceptor(table, initial, first,
+                                         spec_acceptor(spec, symbols, adversary.language_class, j, adversary.tier))
+            if fits is None:
+                undecided = True
+                break
+            if fits:
+                smallest = j
+                break
+        if smallest is None:
+            if undecided and j <= k:
+                return [Finding(INFO, f"declared {name}_{k}: not decided (more than {FIT_LIMIT:,} histories "
+                                f"at k = {j})", where)]
+            last = j - 1 if undecided else MAX_K
+            return [Finding(ERROR, f"declared {name}_{k} does not fit, nor does any k up to {last}", where,
+                            "the learner would switch on moves the adversary never makes")]
+    if smallest > k:
+        return [Finding(ERROR, f"declared {name}_{k} does not fit: the environment's language is {name}_{smallest} "
+                        f"and not {name}_{smallest - 1}", where, f"use k: {smallest}")]
+    if smallest < k:
+        return [Finding(INFO, f"declared {name}_{k} fits; the smallest k is {smallest}", where,
+                        "a smaller k needs fewer observations")]
+    return [Finding(INFO, f"declared {name}_{k} fits and is the smallest k", where)]
+
+
+def learn_readiness(spec: Spec, max_states: int) -> list[Finding]:
+    """Whether ``gisynth learn`` can run on this spec: what it compiles before its first game."""
+    from gisynth.learn.experiment import prepare
+
+    if spec.adversary is None:
+        return []
+    try:
+        setup = prepare(spec, max_states)
+    except GisynthError as error:
+        where = error.location if error.location.file is not None else spec.source.locate(("adversary",))
+        return [Finding(ERROR, f"gisynth learn cannot run: {error.message}", where, error.hint)]
+    return [Finding(INFO, f"gisynth learn can run (A2^(0): {setup.hypothesis.environment.n_states} states, "
+                    f"G^(0): {setup.hypothesis.game.n_states} states)", spec.source.locate(("adversary",)))]
+
+
+def learnability(spec: Spec, model: Model, max_states: int) -> list[Finding]:
+    """The class fit, then whether learn can run."""
+    try:
+        fit = class_fit(spec, model)
+    except GisynthError as error:  # e.g. an action outside the declared alphabet
+        fit = [Finding.from_error(error)]
+    return fit + learn_readiness(spec, max_states)
