@@ -58,8 +58,18 @@ def build_model(spec: Spec) -> Model:
 
 
 def compile_game(spec: Spec | Model, max_states: int = DEFAULT_MAX_STATES) -> Game:
-    """The reachable game automaton G = (A1 ∘ A2) x A_s of a spec."""
+    """The reachable game automaton G = (A1 ∘ A2) x A_s of a spec.
+
+    When the spec writes the adversary's rule (``adversary.permitted`` / ``forbidden``), A2 is
+    the true adversary: the environment's moves the rule allows (``learn.rule``).
+    """
+    from gisynth.learn.rule import true_environment
+
     model = spec if isinstance(spec, Model) else build_model(spec)
+    truth = true_environment(model.spec, model.environment)
+    if truth is not None:
+        return _compile(model.agent, truth.environment, model.interaction, model.task, max_states,
+                        environment_projection=truth.projection)
     return _compile(model.agent, model.environment, model.interaction, model.task, max_states)
 
 

@@ -38,7 +38,7 @@ def adversary_language(model: Model) -> tuple[tuple[str, ...], np.ndarray, np.nd
     adversary = spec.adversary
     symbols = adversary_symbols(spec, env, adversary)
     reads = adversary.reads if adversary is not None else "actions"
-    truth = true_environment(model)
+    truth = true_environment(spec, env)
     true_env = env if truth is None else truth.environment
     physical = np.arange(env.n_states) if truth is None else truth.projection
     index = {s: i for i, s in enumerate(symbols)}

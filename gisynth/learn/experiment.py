@@ -17,7 +17,6 @@ import numpy as np
 from gisynth.errors import LearnError
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.game.product import compile_game as compile_product
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
 from gisynth.learn.rule import true_environment
 from gisynth.learn.session import (
@@ -45,13 +44,8 @@ def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: st
             k: int | None = None, tier: tuple[str, ...] | None = None) -> LearningSetup:
     """Compile the true game and G^(0) once (for the spec's class, or the class, k, tier given)."""
     model = build_model(spec)
-    truth = true_environment(model)
-    if truth is None:
-        game = compile_game(model, max_states)
-    else:
-        game = compile_product(model.agent, truth.environment, model.interaction, model.task, max_states,
-                               environment_projection=truth.projection)
-    hypothesis = build_hypothesis(model, truth, language_class, k, tier, max_states)
+    game = compile_game(model, max_states)
+    hypothesis = build_hypothesis(model, true_environment(spec, model.environment), language_class, k, tier, max_states)
     return LearningSetup(spec, game, solve(game), hypothesis)
 
 

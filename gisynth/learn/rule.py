@@ -1,11 +1,12 @@
 """The adversary's true rule, written in the spec's ``adversary`` section, as a true environment.
 
-Stage: ``Model`` -> ``EnvironmentProduct`` | None. The ``environment`` section is the physical
+Stage: ``Spec`` + the environment's ``Semiautomaton`` -> ``EnvironmentProduct`` | None. The ``environment`` section is the physical
 model; ``adversary.permitted`` (the grammar G of the declared class, as in the paper) or
 ``adversary.forbidden`` (the factors it never completes) restrict which of its moves the
 adversary really makes. The true environment is the physical one crossed with the class's
 acceptor, keeping the moves the rule allows: the same construction as the learner's A2^(0)
 (``automata.environment_product``). With no rule the physical environment is the truth.
+``pipeline.compile_game`` compiles the true game from it, so solve, check and learn agree.
 """
 
 from __future__ import annotations
@@ -15,7 +16,6 @@ from gisynth.automata.environment_product import EnvironmentProduct, environment
 from gisynth.automata.semiautomaton import Semiautomaton, observable_alphabet
 from gisynth.automata.slk import LEFT, RIGHT
 from gisynth.errors import LearnError
-from gisynth.pipeline import Model
 from gisynth.spec.models import AdversarySpec, Spec
 
 
@@ -45,13 +45,13 @@ def spec_acceptor(spec: Spec, symbols: tuple[str, ...], language_class: str, k: 
     return Acceptor(language_class, k, symbols, frozenset(tier or ()))
 
 
-def true_environment(model: Model) -> EnvironmentProduct | None:
-    """The environment the adversary really is: the physical one restricted by its rule, or None
-    when the spec writes no rule (then the physical environment is the truth)."""
-    spec, adversary = model.spec, model.spec.adversary
+def true_environment(spec: Spec, env: Semiautomaton) -> EnvironmentProduct | None:
+    """The environment the adversary really is: the physical ``env`` restricted by the spec's
+    rule, or None when the spec writes no rule (then the physical environment is the truth)."""
+    adversary = spec.adversary
     if adversary is None or (adversary.permitted is None and adversary.forbidden is None):
         return None
-    symbols = adversary_symbols(spec, model.environment, adversary)
+    symbols = adversary_symbols(spec, env, adversary)
     acceptor = spec_acceptor(spec, symbols, adversary.language_class, adversary.k, adversary.tier)
     key = "permitted" if adversary.permitted is not None else "forbidden"
     factors = frozenset(tuple(f) for f in getattr(adversary, key))
@@ -61,8 +61,8 @@ def true_environment(model: Model) -> EnvironmentProduct | None:
             raise LearnError(f"adversary.{key}[{i}]: {problem}", spec.source.locate(("adversary", key, i)))
     k = acceptor.k
     if key == "permitted":
-        return environment_product(model.environment, acceptor, adversary.reads, lambda f: allowed(f, factors, k))
-    return environment_product(model.environment, acceptor, adversary.reads, lambda f: not forbids(f, factors))
+        return environment_product(env, acceptor, adversary.reads, lambda f: allowed(f, factors, k))
+    return environment_product(env, acceptor, adversary.reads, lambda f: not forbids(f, factors))
 
 
 def _factor_problem(factor: tuple[str, ...], acceptor: Acceptor) -> str | None:
