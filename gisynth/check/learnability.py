@@ -134,18 +134,25 @@ def learn_readiness(spec: Spec, max_states: int) -> list[Finding]:
     from gisynth.learn.experiment import prepare
 
     if spec.adversary is None:
-        return []
+        return [Finding(INFO, "gisynth learn cannot run: the spec has no 'adversary' section",
+                        spec.source.locate(()), "declare the class the agent assumes, or pass --class and --k")]
+    findings = []
+    if spec.environment.silent is None:
+        findings.append(Finding(INFO, "gisynth learn --adversary static cannot run: the environment has no silent "
+                                "action to stay put with", spec.source.locate(("environment", "silent"))))
     try:
         setup = prepare(spec, max_states)
     except GisynthError as error:
         where = error.location if error.location.file is not None else spec.source.locate(("adversary",))
         return [Finding(ERROR, f"gisynth learn cannot run: {error.message}", where, error.hint)]
-    return [Finding(INFO, f"gisynth learn can run (A2^(0): {setup.hypothesis.environment.n_states} states, "
+    return findings + [Finding(INFO, f"gisynth learn can run (A2^(0): {setup.hypothesis.environment.n_states} states, "
                     f"G^(0): {setup.hypothesis.game.n_states} states)", spec.source.locate(("adversary",)))]
 
 
 def learnability(spec: Spec, model: Model, max_states: int) -> list[Finding]:
-    """The class fit, then whether learn can run."""
+    """The class fit, then whether learn can run. A rule that cannot be built is raised: it
+    breaks every command (``pipeline.compile_game`` builds it), so ``check_spec`` stops there."""
+    true_environment(spec, model.environment)
     try:
         fit = class_fit(spec, model)
     except GisynthError as error:  # e.g. an action outside the declared alphabet

@@ -15,7 +15,7 @@ from gisynth.automata.acceptors import Acceptor, allowed, forbids
 from gisynth.automata.environment_product import EnvironmentProduct, environment_product
 from gisynth.automata.semiautomaton import Semiautomaton, observable_alphabet
 from gisynth.automata.slk import LEFT, RIGHT
-from gisynth.errors import LearnError
+from gisynth.errors import LearnError, SpecError
 from gisynth.spec.models import AdversarySpec, Spec
 
 
@@ -58,7 +58,7 @@ def true_environment(spec: Spec, env: Semiautomaton) -> EnvironmentProduct | Non
     for i, factor in enumerate(getattr(adversary, key)):
         problem = _factor_problem(tuple(factor), acceptor)
         if problem:
-            raise LearnError(f"adversary.{key}[{i}]: {problem}", spec.source.locate(("adversary", key, i)))
+            raise SpecError(problem, spec.source.locate(("adversary", key, i)))
     k = acceptor.k
     if key == "permitted":
         return environment_product(env, acceptor, adversary.reads, lambda f: allowed(f, factors, k))
@@ -74,7 +74,7 @@ def _factor_problem(factor: tuple[str, ...], acceptor: Acceptor) -> str | None:
         return f"{len(factor)} symbols, more than k = {k}"
     inner = factor[1:-1]
     if LEFT in inner or RIGHT in inner or factor[-1] == LEFT or factor[0] == RIGHT:
-        return f"⋊ may only open a factor and ⋉ only close it"
+        return "⋊ may only open a factor and ⋉ only close it"
     if cls == "sp" and (LEFT in factor or RIGHT in factor):
         return "a subsequence (class sp) has no ⋊ or ⋉"
     if cls == "tsl":

@@ -45,6 +45,7 @@ EXPECTED = [
     ]),
     ('no_adversary', 0, [
         "no_adversary.yaml:3:1: info: no adversary class declared; the environment's language is SL_2 (adversary: {class: sl, k: 2} would fit)",
+        "no_adversary.yaml:3:1: info: gisynth learn cannot run: the spec has no 'adversary' section (declare the class the agent assumes, or pass --class and --k)",
         'no_adversary.yaml:10:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('no_winning_start', 0, [

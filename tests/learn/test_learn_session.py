@@ -131,3 +131,36 @@ def test_incremental_re_solves_change_nothing_but_the_cost(setup):
     fast, full = run(True), run(False)
     assert fast == full
     assert fast.solves == 19  # the first solve and one per update of the 18 transitions
+
+
+STUCK_ENVIRONMENT = """
+agent:
+  states: [1, 2, 3, 4]
+  initial: [1]
+  transitions: [[1, go, 2], [2, go, 3], [3, go, 4]]
+environment:
+  states: [x, y]
+  initial: [x]
+  transitions: [[x, a, y]]
+  silent: null
+task:
+  reach: [4]
+adversary: {class: sl, k: 1}
+"""
+
+
+@pytest.mark.parametrize("agent", ["learning", "no-learning", "full-knowledge"])
+def test_a_play_ending_where_the_environment_cannot_move_says_so(agent):
+    setup = prepare(gisynth.loads_spec(STUCK_ENVIRONMENT, "stuck.yaml"))
+    report = Session(setup.true_game, setup.true_region, setup.hypothesis, agent, "random").run(4)
+    # A dead end of the environment is won, as the solved true game says (Attr(F) holds it).
+    assert report.outcomes == ("environment-stuck",) * 4 and report.environment_stuck == 4
+    assert report.wins == 4 and report.games == 4
+
+
+def test_the_blind_no_learning_agent_is_trapped_at_a_closed_door_as_in_the_paper(setup):
+    # Sec. VI-B: "For the case of no learning, the robot eventually ... gets trapped": 0 of 300.
+    blind = Session(setup.true_game, setup.true_region, setup.hypothesis, "no-learning", no_learning="blind").run(300)
+    replan = Session(setup.true_game, setup.true_region, setup.hypothesis, "no-learning").run(300)
+    assert (blind.wins, blind.blocked) == (0, 300)
+    assert replan.wins == 27 and replan.blocked == 0

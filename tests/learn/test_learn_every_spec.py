@@ -1,0 +1,61 @@
+"""``gisynth learn`` on every spec of the repository, with each agent and adversary policy:
+it plays or refuses in one line (exit 2), never a traceback; and it refuses exactly where
+``gisynth check`` says it cannot run (the agreement of issue 10)."""
+
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from gisynth.check.checks import check_spec
+from gisynth.cli.app import app
+
+ROOT = Path(__file__).resolve().parent.parent.parent
+SPECS = sorted([*ROOT.glob("specs/**/*.yaml"), *ROOT.glob("tests/data/**/*.yaml")])
+POLICIES = [["--adversary", "optimal"], ["--adversary", "random"], ["--adversary", "static"],
+            ["--agent", "no-learning", "--no-learning", "blind"]]
+runner = CliRunner()
+
+
+def learn(spec: Path, *options: str):
+    return runner.invoke(app, ["learn", str(spec), "--games", "3", "--max-turns-per-game", "20", *options])
+
+
+def one_line_error(result) -> bool:
+    lines = result.output.strip().splitlines()
+    return result.exit_code == 2 and len(lines) == 1 and lines[0].startswith("error:")
+
+
+def refusals(spec: Path) -> tuple[list[str], bool]:
+    """What check says learn cannot do: the messages, and whether it refuses static only."""
+    findings = check_spec(spec).findings
+    verdicts = [f.message for f in findings if f.message.startswith("gisynth learn ")]
+    cannot = [m.removeprefix("gisynth learn cannot run: ") for m in verdicts if m.startswith("gisynth learn cannot run")]
+    static_only = any(m.startswith("gisynth learn --adversary static cannot run") for m in verdicts)
+    if not verdicts:  # the spec itself is broken: check stopped before learnability
+        cannot = [f.message for f in findings if f.level == "error"]
+    return cannot, static_only
+
+
+def test_the_specs_cover_every_reason_learn_can_refuse():
+    assert len(SPECS) >= 20
+    reasons = {m for spec in SPECS for m in refusals(spec)[0]}
+    for expected in ("no 'adversary' section", "outside the declared alphabet", "more than k", "not on the tier",
+                     "⋊ may only open", "unknown environment state", "YAML syntax error"):
+        assert any(expected in r for r in reasons), expected
+    assert any(refusals(spec)[1] for spec in SPECS)
+
+
+@pytest.mark.parametrize("spec", SPECS, ids=[str(p.relative_to(ROOT)) for p in SPECS])
+def test_learn_runs_or_refuses_in_one_line_where_check_says(spec):
+    cannot, static_only = refusals(spec)
+    for options in POLICIES:
+        result = learn(spec, *options)
+        assert result.exception is None or isinstance(result.exception, SystemExit), result.output
+        refused = bool(cannot) or (static_only and "static" in options)
+        if refused:
+            assert one_line_error(result), result.output
+            if cannot:
+                assert any(m.split(" (")[0] in result.output.replace("\n", " ") for m in cannot), result.output
+        else:
+            assert result.exit_code == 0, result.output
