@@ -19,7 +19,7 @@ def model_json(hypothesis: Hypothesis, switching: np.ndarray, spec_name: str | N
     """The switched-on moves of A2^(i) as ``[state, action]`` pairs, in table order."""
     env = hypothesis.environment
     pairs = [[env.states[u], env.actions[b]] for u, b in zip(*np.nonzero(switching))]
-    document = {"version": MODEL_VERSION, "spec": spec_name, "class": "sl", "k": hypothesis.k,
+    document = {"version": MODEL_VERSION, "spec": spec_name, "class": hypothesis.acceptor.language_class, "k": hypothesis.k,
                 "alphabet": [a for i, a in enumerate(env.actions) if i != env.silent],
                 "switched_on": pairs}
     return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
@@ -48,9 +48,12 @@ def load_model(path: Path, hypothesis: Hypothesis) -> np.ndarray:
     if not isinstance(document, dict) or document.get("version") != MODEL_VERSION:
         raise LearnError(f"not a gisynth model (version {MODEL_VERSION} expected)", where)
     alphabet = [a for i, a in enumerate(env.actions) if i != env.silent]
-    if document.get("k") != hypothesis.k or document.get("alphabet") != alphabet:
-        raise LearnError(f"model is for k={document.get('k')} over {document.get('alphabet')}, "
-                         f"this game needs k={hypothesis.k} over {alphabet}", where)
+    language_class = hypothesis.acceptor.language_class
+    if (document.get("class", "sl") != language_class or document.get("k") != hypothesis.k
+            or document.get("alphabet") != alphabet):
+        raise LearnError(f"model is for class {document.get('class', 'sl')}, k={document.get('k')} over "
+                         f"{document.get('alphabet')}; this game needs class {language_class}, k={hypothesis.k} "
+                         f"over {alphabet}", where)
     switching = hypothesis.static_switching()
     state_index = {q: i for i, q in enumerate(env.states)}
     action_index = {a: i for i, a in enumerate(env.actions)}

@@ -105,7 +105,7 @@ def test_resumed_session_starts_from_exactly_the_saved_hypothesis(setup, tmp_pat
 def test_bad_model_files_are_refused(setup, tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text(json.dumps({"version": 1, "k": 3, "alphabet": []}))
-    with pytest.raises(gisynth.LearnError, match="model is for k=3"):
+    with pytest.raises(gisynth.LearnError, match="model is for class sl, k=3 over"):
         load_model(bad, setup.hypothesis)
     bad.write_text("{not json")
     with pytest.raises(gisynth.LearnError, match="not a model file"):
