@@ -7,7 +7,6 @@ Attribute form: a move is blocked when the other player's state blocks a resourc
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -90,17 +89,12 @@ def _blocking(mover: Semiautomaton, other: Semiautomaton, use_resources: bool,
     return _Blocking(uses, blocks, table, other.n_states, n_actions)
 
 
-def build_interaction(spec: Spec, agent: Semiautomaton, environment: Semiautomaton,
-                      environment_stands_for: Sequence[str] | None = None) -> Interaction:
-    """U1 and U2 from the spec's resources and explicit tables.
-
-    ``environment_stands_for[q2]`` names the spec state that state q2 of ``environment`` stands
-    for, when it is not the spec's own environment (a learner's hypothesis); the explicit
-    tables then apply to every state standing for the state they name.
-    """
+def build_interaction(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> Interaction:
+    """U1 and U2 from the spec's resources and explicit tables, over the spec's own players (a
+    learner's hypothesis is evaluated on them through ``compile_game``'s projection)."""
     a_state = {q: i for i, q in enumerate(agent.states)}
     e_states: dict[str, list[int]] = {}
-    for i, name in enumerate(environment_stands_for or environment.states):
+    for i, name in enumerate(environment.states):
         e_states.setdefault(name, []).append(i)
     a_action = {a: i for i, a in enumerate(agent.actions)}
     e_action = {a: i for i, a in enumerate(environment.actions)}

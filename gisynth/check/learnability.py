@@ -138,8 +138,8 @@ def learn_readiness(spec: Spec, max_states: int) -> list[Finding]:
                         spec.source.locate(()), "declare the class the agent assumes, or pass --class and --k")]
     findings = []
     if spec.environment.silent is None:
-        findings.append(Finding(INFO, "gisynth learn --adversary static cannot run: the environment has no silent "
-                                "action to stay put with", spec.source.locate(("environment", "silent"))))
+        findings.append(Finding(INFO, "gisynth learn --adversary static and --no-learning blind cannot run: the "
+                                "environment has no silent action", spec.source.locate(("environment", "silent"))))
     try:
         setup = prepare(spec, max_states)
     except GisynthError as error:

@@ -61,7 +61,7 @@ def learn(
         loaded = pipeline.load_spec(spec or pipeline.builtin_spec_path())
         tiers = tuple(t.strip() for t in tier.split(",") if t.strip()) if tier is not None else None
         setup = prepare(loaded, max_states, language_class.value if language_class else None, k, tiers)
-        check_policy(loaded, setup, adversary.value)
+        check_policy(loaded, setup, adversary.value, no_learning.value if agent.value in ("no-learning", "all") else "replan")
         hypothesis = setup.hypothesis
         if load_model is not None:
             initial = read_model(load_model, hypothesis)

@@ -49,15 +49,21 @@ def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: st
     return LearningSetup(spec, game, solve(game), hypothesis)
 
 
-def check_policy(spec: Spec, setup: LearningSetup, adversary: str) -> None:
-    """Refuse an adversary policy the spec cannot play: ``static`` stays put with the silent action.
+def check_policy(spec: Spec, setup: LearningSetup, adversary: str, no_learning: str = "replan") -> None:
+    """Refuse a policy the spec cannot play: ``--adversary static`` stays put with the silent
+    action, and ``--no-learning blind`` keeps its model where the silent action leaves it.
 
     Raises ``LearnError`` naming the environment's ``silent`` line.
     """
-    if adversary == "static" and setup.hypothesis.silent is None:
+    if setup.hypothesis.silent is not None:
+        return
+    where = spec.source.locate(("environment", "silent"))
+    if adversary == "static":
         raise LearnError("--adversary static stays put with the silent action, and the environment has none "
-                         "(silent: null)", spec.source.locate(("environment", "silent")),
-                         "use --adversary optimal or random, or give the environment a silent action")
+                         "(silent: null)", where, "use --adversary optimal or random, or give the environment a silent action")
+    if no_learning == "blind":
+        raise LearnError("--no-learning blind keeps its model where the silent action leaves it, and the environment "
+                         "has none (silent: null)", where, "use --no-learning replan")
 
 
 @dataclass(frozen=True)

@@ -180,8 +180,8 @@ class Session:
             learner = FactorSwitching(h, sw) if self.agent == "learning" else None
             self.planner = _Planner(h.game, sw, learner, incremental=self.incremental)
         # The blind reading does not track the adversary: its model stays where the silent
-        # action would leave it (it cannot ignore a move when there is no silent action).
-        self._blind = self.agent == "no-learning" and self.no_learning == "blind" and h.silent is not None
+        # action would leave it (``experiment.check_policy`` refuses it without one).
+        self._blind = self.agent == "no-learning" and self.no_learning == "blind"
         self._starts = np.random.default_rng([self.seed, 0])
         self._rng = np.random.default_rng([self.seed, 1, AGENTS.index(self.agent)])
         game = self.true_game

@@ -27,11 +27,13 @@ def one_line_error(result) -> bool:
 
 
 def refusals(spec: Path) -> tuple[list[str], bool]:
-    """What check says learn cannot do: the messages, and whether it refuses static only."""
+    """What check says learn cannot do: the messages, and whether it refuses only the policies
+    that need a silent action."""
     findings = check_spec(spec).findings
     verdicts = [f.message for f in findings if f.message.startswith("gisynth learn ")]
     cannot = [m.removeprefix("gisynth learn cannot run: ") for m in verdicts if m.startswith("gisynth learn cannot run")]
-    static_only = any(m.startswith("gisynth learn --adversary static cannot run") for m in verdicts)
+    static_only = any(m.startswith("gisynth learn --adversary static and --no-learning blind cannot run")
+                      for m in verdicts)
     if not verdicts:  # the spec itself is broken: check stopped before learnability
         cannot = [f.message for f in findings if f.level == "error"]
     return cannot, static_only
@@ -52,7 +54,7 @@ def test_learn_runs_or_refuses_in_one_line_where_check_says(spec):
     for options in POLICIES:
         result = learn(spec, *options)
         assert result.exception is None or isinstance(result.exception, SystemExit), result.output
-        refused = bool(cannot) or (static_only and "static" in options)
+        refused = bool(cannot) or (static_only and ("static" in options or "blind" in options))
         if refused:
             assert one_line_error(result), result.output
             if cannot:
