@@ -61,3 +61,15 @@ def test_learn_runs_or_refuses_in_one_line_where_check_says(spec):
                 assert any(m.split(" (")[0] in result.output.replace("\n", " ") for m in cannot), result.output
         else:
             assert result.exit_code == 0, result.output
+
+
+def test_class_k_and_tier_on_the_command_line_override_the_spec():
+    spec = ROOT / "specs" / "learning" / "tsl_doors.yaml"
+    as_sl = learn(spec, "--class", "sl", "--k", "2", "--agent", "learning")
+    assert as_sl.exit_code == 0, as_sl.output
+    no_tier = runner.invoke(app, ["learn", str(ROOT / "specs" / "door_robot" / "opposite.yaml"), "--class", "tsl",
+                                  "--games", "1"])
+    assert one_line_error(no_tier) and "class tsl needs a tier" in no_tier.output
+    tier = runner.invoke(app, ["learn", str(ROOT / "specs" / "door_robot" / "opposite.yaml"), "--class", "tsl",
+                               "--tier", "ad,ae", "--k", "2", "--games", "1"])
+    assert tier.exit_code == 0, tier.output
