@@ -28,7 +28,7 @@ from gisynth.pipeline import Model
 from gisynth.spec.models import Spec
 
 MAX_K = 12
-FIT_LIMIT = 200_000  # pairs explored per k before the SP/TSL fit is left undecided
+FIT_LIMIT = 20_000  # pairs explored per k before the SP/TSL fit is left undecided
 
 
 def adversary_language(model: Model) -> tuple[tuple[str, ...], np.ndarray, np.ndarray, list[str | None]]:

@@ -76,6 +76,7 @@ class ExperimentReport:
     max_turns_per_game: int
     agents: dict[str, AgentReport]
     interrupted: bool = False
+    no_learning: str = "replan"
 
 
 @dataclass
@@ -106,7 +107,7 @@ class Experiment:
 
     def report(self) -> ExperimentReport:
         return ExperimentReport(self.seed, self.games, self.adversary, self.max_turns_per_game,
-                                {s.agent: s.report() for s in self.sessions}, self.interrupted)
+                                {s.agent: s.report() for s in self.sessions}, self.interrupted, self.no_learning)
 
     @property
     def learned(self) -> np.ndarray | None:

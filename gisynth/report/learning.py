@@ -34,7 +34,8 @@ def _agent_json(report: AgentReport) -> dict[str, Any]:
 
 def _run_json(report: ExperimentReport) -> dict[str, Any]:
     return {"seed": report.seed, "games": report.games, "adversary": report.adversary,
-            "max_turns_per_game": report.max_turns_per_game, "interrupted": report.interrupted,
+            "max_turns_per_game": report.max_turns_per_game, "no_learning": report.no_learning,
+            "interrupted": report.interrupted,
             "agents": {name: _agent_json(r) for name, r in report.agents.items()}}
 
 
