@@ -23,7 +23,15 @@ def adversary_symbols(spec: Spec, env: Semiautomaton, adversary: AdversarySpec |
     """What the adversary's words are over: its declared alphabet, else every non-silent action
     (``reads: actions``) or every environment state (``reads: states``)."""
     if adversary is not None and adversary.reads == "states":
-        return tuple(adversary.alphabet) if adversary.alphabet else env.states
+        if not adversary.alphabet:
+            return env.states
+        moves = env.next[:, [b for b in range(len(env.actions)) if b != env.silent]]
+        entered = {env.states[t] for t in moves[moves >= 0]}
+        undeclared = sorted(entered - set(adversary.alphabet))
+        if undeclared:
+            raise LearnError(f"the environment enters states outside the declared alphabet: {', '.join(undeclared)}",
+                             spec.source.locate(("adversary", "alphabet")))
+        return tuple(adversary.alphabet)
     declared = adversary.alphabet if adversary is not None and adversary.alphabet else None
     alphabet, undeclared = observable_alphabet(env, declared)
     if undeclared:

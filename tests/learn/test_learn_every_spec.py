@@ -42,7 +42,8 @@ def refusals(spec: Path) -> tuple[list[str], bool]:
 def test_the_specs_cover_every_reason_learn_can_refuse():
     assert len(SPECS) >= 20
     reasons = {m for spec in SPECS for m in refusals(spec)[0]}
-    for expected in ("no 'adversary' section", "outside the declared alphabet", "more than k", "not on the tier",
+    for expected in ("no 'adversary' section", "actions outside the declared alphabet", "states outside the declared",
+                     "more than k", "not on the tier",
                      "⋊ may only open", "unknown environment state", "YAML syntax error"):
         assert any(expected in r for r in reasons), expected
     assert any(refusals(spec)[1] for spec in SPECS)
@@ -73,3 +74,11 @@ def test_class_k_and_tier_on_the_command_line_override_the_spec():
     tier = runner.invoke(app, ["learn", str(ROOT / "specs" / "door_robot" / "opposite.yaml"), "--class", "tsl",
                                "--tier", "ad,ae", "--k", "2", "--games", "1"])
     assert tier.exit_code == 0, tier.output
+
+
+def test_a_game_past_the_state_budget_is_refused_by_both():
+    spec = ROOT / "specs" / "learning" / "tsl_doors.yaml"
+    verdicts = [f.message for f in check_spec(spec, max_states=50).findings if f.message.startswith("gisynth learn")]
+    assert verdicts == ["gisynth learn cannot run: the game has more than 50 reachable states"]
+    result = learn(spec, "--max-states", "50")
+    assert one_line_error(result) and "the game has more than 50 reachable states" in result.output
