@@ -19,9 +19,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from gisynth.automata.acceptors import Acceptor
-from gisynth.automata.environment_product import announced
-from gisynth.check.findings import ERROR, INFO, Finding
+from gisynth.automata.acceptors import Acceptor, forbids
+from gisynth.automata.environment_product import announced, environment_product
+from gisynth.check.findings import ERROR, INFO, WARNING, Finding
 from gisynth.errors import GisynthError
 from gisynth.learn.rule import adversary_symbols, spec_acceptor, true_environment
 from gisynth.pipeline import Model
@@ -129,6 +129,28 @@ def class_fit(spec: Spec, model: Model) -> list[Finding]:
     return [Finding(INFO, f"declared {name}_{k} fits and is the smallest k", where)]
 
 
+def idle_rule_factors(spec: Spec, model: Model) -> list[Finding]:
+    """A warning for each factor of the rule that no move of the environment can complete (a
+    forbidden factor no completed factor contains, a permitted one never completed): it has no
+    effect, and is usually a typo."""
+    adversary = spec.adversary
+    if adversary is None or (adversary.permitted is None and adversary.forbidden is None):
+        return []
+    env = model.environment
+    acceptor = spec_acceptor(spec, adversary_symbols(spec, env, adversary), adversary.language_class,
+                             adversary.k, adversary.tier)
+    completed = set(environment_product(env, acceptor, adversary.reads).factors)
+    key = "permitted" if adversary.permitted is not None else "forbidden"
+    findings = []
+    for i, factor in enumerate(getattr(adversary, key)):
+        g = tuple(factor)
+        used = g in completed if key == "permitted" else forbids(tuple(completed), frozenset({g}))
+        if not used:
+            findings.append(Finding(WARNING, f"no move of the environment completes {' '.join(g)}: this factor has "
+                                    "no effect", spec.source.locate(("adversary", key, i))))
+    return findings
+
+
 def learn_readiness(spec: Spec, max_states: int) -> list[Finding]:
     """Whether ``gisynth learn`` can run on this spec: what it compiles before its first game."""
     from gisynth.learn.experiment import prepare
@@ -157,4 +179,4 @@ def learnability(spec: Spec, model: Model, max_states: int) -> list[Finding]:
         fit = class_fit(spec, model)
     except GisynthError as error:  # e.g. an action outside the declared alphabet
         fit = [Finding.from_error(error)]
-    return fit + learn_readiness(spec, max_states)
+    return fit + idle_rule_factors(spec, model) + learn_readiness(spec, max_states)
