@@ -6,6 +6,7 @@ from conftest import DOOR_SPECS
 
 import gisynth
 from gisynth.errors import LearnError
+from gisynth.learn.experiment import prepare
 from gisynth.learn.hypothesis import build_hypothesis
 
 
@@ -72,3 +73,21 @@ def test_an_action_entering_different_states_is_learned_per_history(two_rooms_te
     for u, b in zip(*np.nonzero(hyp.next >= 0)):  # the projection follows every move
         assert h.stands_for[hyp.next[u, b]] == env.next[h.stands_for[u], b]
     assert (hyp.next >= 0).sum() == sum((env.next[q] >= 0).sum() for q in h.stands_for)
+
+
+LEARNING = DOOR_SPECS.parent / "learning"
+
+
+@pytest.mark.parametrize("path", [*sorted(LEARNING.glob("*.yaml")), *sorted(DOOR_SPECS.glob("*.yaml"))],
+                         ids=lambda p: p.stem)
+def test_knowing_the_truth_the_hypothesis_wins_exactly_where_the_true_game_does(path):
+    # G^(0) (interaction through the projection) masked by the true moves against the true
+    # game compiled on its own: same verdict from every initial state.
+    setup = prepare(gisynth.load_spec(path))
+    h, true = setup.hypothesis, setup.true_game
+    hyp_region = gisynth.solve(h.game, h.game.switch_mask(h.truth))
+    start_of = {tuple(int(x) for x in h.game.components[p]): int(p) for p in h.game.initial}
+    for q in true.initial:
+        q1, q2, c, qs = (int(x) for x in true.components[q])
+        p = start_of[(q1, int(h.start[q2]), c, qs)]
+        assert hyp_region.winning[p] == setup.true_region.winning[q]
