@@ -2,9 +2,12 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from conftest import DOOR_SPECS
 
 import gisynth
+from gisynth.families import to_spec
 from gisynth.errors import LearnError
 from gisynth.learn.experiment import prepare
 from gisynth.learn.hypothesis import build_hypothesis
@@ -91,3 +94,44 @@ def test_knowing_the_truth_the_hypothesis_wins_exactly_where_the_true_game_does(
         q1, q2, c, qs = (int(x) for x in true.components[q])
         p = start_of[(q1, int(h.start[q2]), c, qs)]
         assert hyp_region.winning[p] == setup.true_region.winning[q]
+
+
+@st.composite
+def random_adversaries(draw):
+    """A small agent walking a line, an environment of random moves that block agent states,
+    and a random forbidden rule of a random class, as spec data."""
+    n, m = draw(st.integers(2, 4)), draw(st.integers(1, 3))
+    states, actions = [f"s{i}" for i in range(n)], [f"e{j}" for j in range(m)]
+    moves = draw(st.lists(st.tuples(st.sampled_from(states), st.sampled_from(actions), st.sampled_from(states)),
+                          min_size=1, max_size=10, unique_by=lambda t: t[:2]))
+    actions = sorted({b for _, b, _ in moves})  # an action is one the environment takes
+    language_class = draw(st.sampled_from(["sl", "sp", "tsl"]))
+    k = draw(st.integers(1, 3))
+    tier = draw(st.lists(st.sampled_from(actions), min_size=1, unique=True)) if language_class == "tsl" else None
+    symbols = tier or actions
+    forbidden = draw(st.lists(st.lists(st.sampled_from(symbols), min_size=1, max_size=k), max_size=3))
+    adversary = {"class": language_class, "k": k, "forbidden": forbidden}
+    if tier:
+        adversary["tier"] = tier
+    return {
+        "agent": {"states": ["1", "2", "3"], "initial": ["1"],
+                  "transitions": [{"from": a, "action": f"go{b}", "to": b, "uses": [b]}
+                                  for a, b in (("1", "2"), ("2", "3"), ("2", "1"), ("3", "2"))]},
+        "environment": {"states": states, "initial": "all", "transitions": [list(t) for t in moves],
+                        "blocks": {s: [draw(st.sampled_from(["1", "2", "3"]))] for s in states},
+                        "silent": draw(st.sampled_from(["epsilon", None]))},
+        "task": {"reach": ["3"]},
+        "adversary": adversary,
+    }
+
+
+@settings(max_examples=40, deadline=None)
+@given(random_adversaries())
+def test_on_random_rules_the_hypothesis_with_the_true_moves_agrees_with_the_true_game(data):
+    setup = prepare(to_spec(data))
+    h, true = setup.hypothesis, setup.true_game
+    hyp_region = gisynth.solve(h.game, h.game.switch_mask(h.truth))
+    start_of = {tuple(int(x) for x in h.game.components[p]): int(p) for p in h.game.initial}
+    for q in true.initial:
+        q1, q2, c, qs = (int(x) for x in true.components[q])
+        assert hyp_region.winning[start_of[(q1, int(h.start[q2]), c, qs)]] == setup.true_region.winning[q]
