@@ -2,7 +2,9 @@
 ``Session`` each, optionally repeated over consecutive seeds.
 
 Stage: ``Spec`` -> ``ExperimentReport``. The true game and the hypothesis are compiled once and
-shared by every session and every seed.
+shared by every session and every seed. The true game is the physical environment, or, when the
+spec writes the adversary's rule, the product the rule allows (``learn.rule``), compiled with the
+interaction evaluated on its physical states.
 """
 
 from __future__ import annotations
@@ -12,9 +14,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from gisynth.errors import LearnError
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
+from gisynth.learn.rule import true_environment
 from gisynth.learn.session import (
     AGENTS,
     DEFAULT_MAX_TURNS_PER_GAME,
@@ -36,11 +40,30 @@ class LearningSetup:
     hypothesis: Hypothesis
 
 
-def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES) -> LearningSetup:
-    """Compile the true game and G^(0) once."""
+def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: str | None = None,
+            k: int | None = None, tier: tuple[str, ...] | None = None) -> LearningSetup:
+    """Compile the true game and G^(0) once (for the spec's class, or the class, k, tier given)."""
     model = build_model(spec)
     game = compile_game(model, max_states)
-    return LearningSetup(spec, game, solve(game), build_hypothesis(model, max_states=max_states))
+    hypothesis = build_hypothesis(model, true_environment(spec, model.environment), language_class, k, tier, max_states)
+    return LearningSetup(spec, game, solve(game, dead_ends=spec.task.dead_ends), hypothesis)
+
+
+def check_policy(spec: Spec, setup: LearningSetup, adversary: str, no_learning: str = "replan") -> None:
+    """Refuse a policy the spec cannot play: ``--adversary static`` stays put with the silent
+    action, and ``--no-learning blind`` keeps its model where the silent action leaves it.
+
+    Raises ``LearnError`` naming the environment's ``silent`` line.
+    """
+    if setup.hypothesis.silent is not None:
+        return
+    where = spec.source.locate(("environment", "silent"))
+    if adversary == "static":
+        raise LearnError("--adversary static stays put with the silent action, and the environment has none "
+                         "(silent: null)", where, "use --adversary optimal or random, or give the environment a silent action")
+    if no_learning == "blind":
+        raise LearnError("--no-learning blind keeps its model where the silent action leaves it, and the environment "
+                         "has none (silent: null)", where, "use --no-learning replan")
 
 
 @dataclass(frozen=True)
@@ -53,6 +76,7 @@ class ExperimentReport:
     max_turns_per_game: int
     agents: dict[str, AgentReport]
     interrupted: bool = False
+    no_learning: str = "replan"
 
 
 @dataclass
@@ -65,6 +89,7 @@ class Experiment:
     adversary: str = "optimal"
     max_turns_per_game: int = DEFAULT_MAX_TURNS_PER_GAME
     initial_switching: np.ndarray | None = None
+    no_learning: str = "replan"
     sessions: list[Session] = field(default_factory=list)
     interrupted: bool = False
     games: int = 0
@@ -75,14 +100,14 @@ class Experiment:
         s = self.setup
         for agent in self.agents:
             session = Session(s.true_game, s.true_region, s.hypothesis, agent, self.adversary, self.seed,
-                              self.max_turns_per_game, self.initial_switching)
+                              self.max_turns_per_game, self.initial_switching, no_learning=self.no_learning)
             self.sessions.append(session)
             session.run(games, max_turns, on_game)
         return self.report()
 
     def report(self) -> ExperimentReport:
         return ExperimentReport(self.seed, self.games, self.adversary, self.max_turns_per_game,
-                                {s.agent: s.report() for s in self.sessions}, self.interrupted)
+                                {s.agent: s.report() for s in self.sessions}, self.interrupted, self.no_learning)
 
     @property
     def learned(self) -> np.ndarray | None:

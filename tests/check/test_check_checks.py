@@ -26,6 +26,7 @@ EXPECTED = [
         "adjacency_with_blocks.yaml:4:14: warning: agent.adjacency: the agent's adjacency moves use no resource, so the environment's 'blocks' cannot block them (write the moves to block as transitions with 'uses' (or links), or list them in interaction.agent_blocked)",
         "adjacency_with_blocks.yaml:7:15: warning: environment.blocks.x: environment states block '2', which no agent move uses: it blocks nothing (add each to the 'uses' of the agent moves it should block, or remove it)",
         'adjacency_with_blocks.yaml:13:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'adjacency_with_blocks.yaml:13:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 10 states)',
         'adjacency_with_blocks.yaml:12:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('bad_hoa', 1, [
@@ -34,6 +35,7 @@ EXPECTED = [
     ('blocks_unused', 0, [
         "blocks_unused.yaml:10:26: warning: environment.blocks.y: environment states block 'key', which no agent move uses: it blocks nothing (add each to the 'uses' of the agent moves it should block, or remove it)",
         'blocks_unused.yaml:16:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'blocks_unused.yaml:16:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 11 states)',
         'blocks_unused.yaml:15:3: info: task: 3 of 4 initial states are winning',
     ]),
     ('broken_yaml', 2, [
@@ -41,28 +43,35 @@ EXPECTED = [
     ]),
     ('clean', 0, [
         'clean.yaml:12:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'clean.yaml:12:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 10 states)',
         'clean.yaml:11:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('dead_ends', 0, [
         'dead_ends.yaml:13:27: info: adversary.k: declared SL_2 fits and is the smallest k',
+        'dead_ends.yaml:10:11: info: environment.silent: gisynth learn --adversary static and --no-learning blind cannot run: the environment has no silent action',
+        'dead_ends.yaml:13:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 12 states)',
         'dead_ends.yaml:6:15: warning: environment.states[1]: 2 reachable game states leave the environment without a move, e.g. (1, b, 0, not reached); task.dead_ends: agent-wins: the agent wins there (set task.dead_ends: agent-loses if the task must be done, or give the environment a move there)',
         "dead_ends.yaml:3:18: warning: agent.states[2]: 2 reachable game states leave the agent without a move, e.g. (3, a, 1, reached): the agent loses there (give the agent a move from state '3')",
         'dead_ends.yaml:12:3: info: task: 2 of 3 initial states are winning',
     ]),
     ('k_larger_than_needed', 0, [
         'k_larger_than_needed.yaml:11:27: info: adversary.k: declared SL_3 fits; the smallest k is 2 (a smaller k needs fewer observations)',
+        'k_larger_than_needed.yaml:11:12: info: adversary: gisynth learn can run (A2^(0): 4 states, G^(0): 18 states)',
         'k_larger_than_needed.yaml:10:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('k_too_small', 1, [
         "k_too_small.yaml:11:27: error: adversary.k: declared SL_1 does not fit: the environment's language is SL_2 and not SL_1 (use k: 2)",
+        'k_too_small.yaml:11:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 10 states)',
         'k_too_small.yaml:10:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('no_adversary', 0, [
         "no_adversary.yaml:3:1: info: no adversary class declared; the environment's language is SL_2 (adversary: {class: sl, k: 2} would fit)",
+        "no_adversary.yaml:3:1: info: gisynth learn cannot run: the spec has no 'adversary' section (declare the class the agent assumes, or pass --class and --k)",
         'no_adversary.yaml:10:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('no_winning_start', 0, [
         'no_winning_start.yaml:13:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'no_winning_start.yaml:13:12: info: adversary: gisynth learn can run (A2^(0): 1 states, G^(0): 1 states)',
         "no_winning_start.yaml:4:12: warning: agent.states[0]: 1 reachable game state leaves the agent without a move, e.g. (1, x, 1, not reached): the agent loses there (give the agent a move from state '1')",
         'no_winning_start.yaml:12:3: warning: task: no initial state is winning: the agent cannot force the task from its initial state',
     ]),
@@ -71,30 +80,36 @@ EXPECTED = [
     ]),
     ('not_strictly_local', 1, [
         "not_strictly_local.yaml:12:27: error: adversary.k: declared SL_2, but the environment's language is not Strictly Local for any k (a string extension learner for SL cannot identify it)",
+        'not_strictly_local.yaml:12:12: info: adversary: gisynth learn can run (A2^(0): 3 states, G^(0): 13 states)',
         'not_strictly_local.yaml:11:3: info: task: 2 of 2 initial states are winning',
     ]),
     ('outside_alphabet', 1, [
         'outside_alphabet.yaml:11:40: error: adversary.alphabet: the environment takes actions outside the declared alphabet: b',
+        'outside_alphabet.yaml:11:40: error: adversary.alphabet: gisynth learn cannot run: the environment takes actions outside the declared alphabet: b',
         'outside_alphabet.yaml:10:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('repeated_target', 0, [
         "repeated_target.yaml:9:14: warning: task.reach[1]: agent state '2' is listed twice: the targets are a set (remove the repeat)",
         'repeated_target.yaml:10:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'repeated_target.yaml:10:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 10 states)',
         'repeated_target.yaml:9:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('resources_off', 0, [
         "resources_off.yaml:12:14: warning: interaction.resources: interaction.resources is false, so no 'blocks' or 'uses' (links included) blocks any move (remove them, or set resources: true)",
         'resources_off.yaml:15:27: info: adversary.k: declared SL_2 fits and is the smallest k',
+        'resources_off.yaml:15:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 10 states)',
         'resources_off.yaml:14:3: info: task: 4 of 4 initial states are winning',
     ]),
-    ('sp_class', 0, [
-        'sp_class.yaml:11:20: info: adversary.class: class sp is not checked (only sl is decided)',
+    ('sp_class', 1, [
+        'sp_class.yaml:11:27: error: adversary.k: declared SP_2 does not fit, nor does any k up to 12 (the learner would switch on moves the adversary never makes)',
+        'sp_class.yaml:11:12: info: adversary: gisynth learn can run (A2^(0): 4 states, G^(0): 18 states)',
         'sp_class.yaml:10:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('task_never_done', 0, [
         "task_never_done.yaml:10:21: warning: task.fsa.states[1]: task state 'done' is not reachable from the task's initial states",
         'task_never_done.yaml:12:12: warning: task.fsa.final: no final task state is reachable: the task can never be done',
         'task_never_done.yaml:16:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'task_never_done.yaml:16:12: info: adversary: gisynth learn can run (A2^(0): 1 states, G^(0): 4 states)',
         'task_never_done.yaml:9:3: warning: task: no initial state is winning: the agent cannot force the task from any of its 2 initial states',
     ]),
     ('unknown_field', 1, [
@@ -106,21 +121,25 @@ EXPECTED = [
     ('unreachable_agent_state', 0, [
         "unreachable_agent_state.yaml:4:18: warning: agent.states[2]: state '3' is not reachable from the initial states (remove it or add a move into it)",
         'unreachable_agent_state.yaml:11:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'unreachable_agent_state.yaml:11:12: info: adversary: gisynth learn can run (A2^(0): 1 states, G^(0): 5 states)',
         'unreachable_agent_state.yaml:10:3: info: task: 1 of 1 initial states are winning',
     ]),
     ('unreachable_environment_state', 0, [
         "unreachable_environment_state.yaml:7:18: warning: environment.states[2]: state 'z' is not reachable from the initial states (remove it or add a move into it)",
         'unreachable_environment_state.yaml:12:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'unreachable_environment_state.yaml:12:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 9 states)',
         'unreachable_environment_state.yaml:11:3: info: task: 2 of 2 initial states are winning',
     ]),
     ('unreachable_task_state', 0, [
         "unreachable_task_state.yaml:10:27: warning: task.fsa.states[2]: task state 'lost' is not reachable from the task's initial states",
         'unreachable_task_state.yaml:16:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'unreachable_task_state.yaml:16:12: info: adversary: gisynth learn can run (A2^(0): 1 states, G^(0): 7 states)',
         'unreachable_task_state.yaml:9:3: info: task: 2 of 2 initial states are winning',
     ]),
     ('uses_unblocked', 0, [
         "uses_unblocked.yaml:5:49: warning: agent.transitions[0].uses[1]: agent moves use 'window', which no environment state blocks: those moves are never blocked by them (add each to the environment's 'blocks', or remove it from 'uses')",
         'uses_unblocked.yaml:16:27: info: adversary.k: declared SL_1 fits and is the smallest k',
+        'uses_unblocked.yaml:16:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 11 states)',
         'uses_unblocked.yaml:15:3: info: task: 3 of 4 initial states are winning',
     ]),
 ]
@@ -149,7 +168,7 @@ def test_door_specs_are_clean_and_opposite_is_winnable():
 
 def test_levels_order_and_exit_codes():
     result = check_spec(CHECK / "k_too_small.yaml")
-    error, info = result.findings
+    error, _, info = result.findings
     assert error.level == ERROR and error.at_least(WARNING) and not info.at_least(WARNING)
     assert exit_code([info], unreadable=False) == 0 and exit_code([error], unreadable=False) == 1
     assert exit_code([], unreadable=True) == 2
