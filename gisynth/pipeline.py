@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from gisynth.automata.interaction import Interaction, build_interaction
-from gisynth.automata.semiautomaton import Semiautomaton, build_semiautomaton
+from gisynth.automata.semiautomaton import Semiautomaton, build_player
 from gisynth.automata.task import TaskAutomaton, build_task
 from gisynth.errors import SolveError, did_you_mean
 from gisynth.game.compiled import Game
@@ -51,8 +51,8 @@ class Model:
 
 def build_model(spec: Spec) -> Model:
     """Turn a validated spec into integer-indexed automata (checks determinism)."""
-    agent = build_semiautomaton(spec.agent, "agent", spec.source)
-    environment = build_semiautomaton(spec.environment, "environment", spec.source)
+    agent = build_player(spec, "agent")
+    environment = build_player(spec, "environment")
     return Model(spec, agent, environment, build_interaction(spec, agent, environment),
                  build_task(spec, agent, environment))
 

@@ -7,8 +7,8 @@ Attribute form: a move is blocked when the other player's state blocks a resourc
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -30,6 +30,12 @@ class _Blocking:
     table: np.ndarray       # sorted int64 codes (q * n_other + p) * n_actions + a
     n_other: int
     n_actions: int
+    guard: Callable[[np.ndarray, np.ndarray, int | np.ndarray], np.ndarray] | None = None  # blocked_when
+
+    @property
+    def blocks_anything(self) -> bool:
+        """Can any move be blocked at all (else the compiler skips the test)?"""
+        return bool(self.uses.shape[-1] or len(self.table) or self.guard is not None)
 
     def blocked(self, q: np.ndarray, p: np.ndarray, a: int | np.ndarray) -> np.ndarray:
         """For arrays of own states ``q`` and other states ``p``: is action ``a`` (one action, or
@@ -50,6 +56,8 @@ class _Blocking:
             pos = np.searchsorted(self.table, codes)
             pos[pos == len(self.table)] = 0
             hit |= self.table[pos] == codes
+        if self.guard is not None:
+            hit |= self.guard(q, p, a)
         return hit
 
 
@@ -109,7 +117,11 @@ def build_interaction(spec: Spec, agent: Semiautomaton, environment: Semiautomat
                   for r in inter.agent_blocked for q2 in e_states.get(r.environment, ()) for x in r.actions]
     env_rows = [(q2, a_state[r.agent], e_action[x])
                 for r in inter.environment_blocked for q2 in e_states.get(r.environment, ()) for x in r.actions]
+    from gisynth.automata.guards import blocked_when  # late: guards builds on the semiautomata
+
     return Interaction(
-        agent=_blocking(agent, environment, inter.resources, agent_rows),
-        environment=_blocking(environment, agent, inter.resources, env_rows),
+        agent=replace(_blocking(agent, environment, inter.resources, agent_rows),
+                      guard=blocked_when(spec, "agent", agent, environment)),
+        environment=replace(_blocking(environment, agent, inter.resources, env_rows),
+                            guard=blocked_when(spec, "environment", environment, agent)),
     )

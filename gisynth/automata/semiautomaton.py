@@ -8,14 +8,18 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from gisynth.arrays import readonly
 from gisynth.errors import SpecError
 from gisynth.spec.expand import blocked_resources, expand_transitions, player_actions
-from gisynth.spec.models import PlayerSpec
+from gisynth.spec.models import PlayerSpec, Spec
 from gisynth.spec.source import SourceMap
+
+if TYPE_CHECKING:
+    from gisynth.automata.parametric import Valuations
 
 
 @dataclass(frozen=True, eq=False)
@@ -24,6 +28,7 @@ class Semiautomaton:
 
     ``uses[(q, a)]`` and ``blocks[q]`` are the resources of the attribute form of the interaction.
     ``silent`` is the index of the silent action (a self-loop at every state) or ``None``.
+    ``variables`` holds each state's values when the player is parametric (``vars``), else None.
     """
 
     states: tuple[str, ...]
@@ -33,6 +38,7 @@ class Semiautomaton:
     silent: int | None
     uses: dict[tuple[int, int], frozenset[str]]
     blocks: tuple[frozenset[str], ...]
+    variables: Valuations | None = None
 
     @property
     def n_states(self) -> int:
@@ -79,6 +85,16 @@ def build_semiautomaton(player: PlayerSpec, section: str, source: SourceMap) -> 
     held = blocked_resources(player)
     blocks = tuple(held.get(q, frozenset()) for q in states)
     return Semiautomaton(states, actions, readonly(table), readonly(initial.astype(np.int32)), silent, uses, blocks)
+
+
+def build_player(spec: Spec, section: str) -> Semiautomaton:
+    """The semiautomaton of the player at ``section``: listed states, or parametric (``vars``)."""
+    player = getattr(spec, section)
+    if player.vars is not None:
+        from gisynth.automata.parametric import build_parametric  # late: it builds a Semiautomaton
+
+        return build_parametric(spec, section)
+    return build_semiautomaton(player, section, spec.source)
 
 
 def observable_alphabet(env: Semiautomaton, declared: Sequence[str] | None) -> tuple[list[int], list[str]]:

@@ -80,7 +80,8 @@ def _visit_in_order(agent: Semiautomaton, sequence: tuple[str, ...]) -> TaskAuto
 
 
 def _reach(agent: Semiautomaton, targets: tuple[str, ...]) -> TaskAutomaton:
-    hit = np.array([q in targets for q in agent.states])
+    wanted = set(targets)
+    hit = np.array([q in wanted for q in agent.states], dtype=bool)
     table = np.vstack([hit.astype(np.int32), np.ones(agent.n_states, dtype=np.int32)])
     initial = np.zeros((agent.n_states, 2), dtype=bool)
     initial[np.arange(agent.n_states), hit.astype(int)] = True
@@ -128,6 +129,10 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
         built = _visit_all(agent, task.visit_all)
     elif task.visit_in_order is not None:
         built = _visit_in_order(agent, task.visit_in_order)
+    elif isinstance(task.reach, str):
+        from gisynth.automata.conditions import states_where  # late: it reads parametric players
+
+        built = _reach(agent, tuple(agent.states[q] for q in np.flatnonzero(states_where(spec, agent, task.reach, ("task", "reach")))))
     elif task.reach is not None:
         built = _reach(agent, task.reach)
     elif task.fsa is not None:

@@ -148,7 +148,7 @@ class _Moves:
         degree = self.indptr[own + 1] - self.indptr[own]
         pos = np.repeat(np.arange(len(own), dtype=np.int64), degree)
         move = csr_positions(self.indptr, own)
-        if self.uses.shape[1] or len(self.blocking.table):
+        if self.blocking.blocks_anything:
             blocked = self.blocking.blocked_moves(own[pos], other[pos], self.action[move], self.uses[move])
             if blocked.any():
                 keep = ~blocked

@@ -61,6 +61,8 @@ def player_actions(player: PlayerSpec, section: str) -> list[str]:
     """The player's actions: those named by a state in the order of ``states``, then the others
     in first-seen order, the silent action (if any) last."""
     named = dict.fromkeys(t.action for t in expand_transitions(player, section))
+    if isinstance(player.moves, dict):  # a parametric player's guarded moves, in spec order
+        named.update(dict.fromkeys(player.moves))
     seen = {q: None for q in player.states if q in named}
     seen.update(named)
     if player.silent is not None:

@@ -25,6 +25,9 @@ def _field_names() -> list[str]:
     return sorted(names)
 
 
+_UNION_TAGS = ("str", "int", "bool", "float")  # pydantic's names of scalar union branches, not fields
+
+
 def _data_path(data: Any, loc: tuple) -> tuple:
     """Keep the parts of a pydantic ``loc`` that index the user's data (drop union branch tags)."""
     path: list = []
@@ -36,7 +39,8 @@ def _data_path(data: Any, loc: tuple) -> tuple:
         elif isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
             node = node[part]
             path.append(part)
-        elif isinstance(node, dict) and isinstance(part, str) and not part.startswith(("tuple[", "dict[", "literal[", "function-")) and part.isidentifier():
+        elif isinstance(node, dict) and isinstance(part, str) and not part.startswith(("tuple[", "dict[", "literal[", "function-")) and part.isidentifier() \
+                and part not in _UNION_TAGS:
             path.append(part)  # a missing or unknown field: name it
             node = None
     return tuple(path)

@@ -7,7 +7,7 @@ See docs/spec.md for the reference with examples.
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Any, ClassVar, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
 
@@ -50,6 +50,32 @@ class Transition(Frozen):
         return _from_triple(value, "action")
 
 
+class GuardedMove(Frozen):
+    """One move of a parametric player: enabled where ``when`` holds, it sets each variable of
+    ``then`` to its expression (the others keep their values)."""
+
+    when: str = "true"
+    """A condition over the player's own variables (and spec constants) where the move is enabled."""
+    then: dict[Name, str | int | bool] = Field(default_factory=dict)
+    """variable: expression, evaluated on the values before the move (all at once)."""
+    blocked_when: str | None = None
+    """A condition over the values this move enters and the other player's current values that
+    blocks it (interaction), added to the player's own blocked_when."""
+
+
+class GridSpec(Frozen):
+    """A player that walks the free cells of an ASCII map (docs/spec.md "Grid maps")."""
+
+    map: str
+    """Rows of the map: '#' a wall, '.' a free cell, a letter or digit a named free cell."""
+    stay: bool = False
+    """Add a move 'stay' (prefixed) that keeps the player on its cell."""
+    avoid: Names = ()
+    """Named cells this player never enters nor starts on."""
+    prefix: str | None = None
+    """Prefix of the move names N, E, S, W (default: none for the agent, 'o' for the environment)."""
+
+
 class PlayerSpec(Frozen):
     """A semiautomaton <Q, Sigma, T> with legitimate initial states, in one or more compact forms.
 
@@ -60,22 +86,50 @@ class PlayerSpec(Frozen):
     whose ``blocks`` set differs by exchanging exactly one member).
     """
 
-    states: Names = Field(min_length=1)
-    """The states Q: a non-empty list of unique names."""
-    initial: Names | Literal["all"] = "all"
-    """The legitimate initial states I: a list, or 'all'."""
+    states: Names = Field(default=(), min_length=1)
+    """The states Q: a non-empty list of unique names (a parametric player has vars instead)."""
+    initial: Names | Literal["all"] | dict[Name, int | bool] | str = "all"
+    """The legitimate initial states I: a list, or 'all'; for a parametric player also a
+    valuation {var: value} or a condition."""
     transitions: tuple[Transition, ...] = ()
     """Explicit moves {from, action, to, uses} or [from, action, to]."""
     links: dict[Name, tuple[Name, Name]] = Field(default_factory=dict)
     """Named two-way links (doors): name: [q, r] gives q -r-> r and r -q-> q, each using the link."""
     adjacency: dict[Name, Names] = Field(default_factory=dict)
     """q: [r, ...] gives the moves q -r-> r (each named by the state entered)."""
-    moves: Literal["complete", "swap-one"] | None = None
-    """A rule: 'complete' (every state to every other) or 'swap-one' (exchange one member of blocks)."""
+    moves: Literal["complete", "swap-one"] | dict[Name, GuardedMove] | None = None
+    """A rule: 'complete' (every state to every other) or 'swap-one' (exchange one member of
+    blocks); for a parametric player, its guarded moves action: {when, then, blocked_when}."""
     blocks: dict[Name, Names] | Literal["by-name"] | None = None
     """The resources each state holds closed: state: [resources], or 'by-name' (each character)."""
     silent: Name | None = None
     """The silent action, a self-loop at every state (environment only; null for none)."""
+    vars: dict[Name, str] | None = None
+    """Parametric player: finite-domain variables, each 'lo..hi' (integers) or 'bool'; the states
+    are their valuations."""
+    where: str | None = None
+    """Parametric player: the valuations that are states; a move into any other is not enabled."""
+    blocked_when: str | None = None
+    """Parametric player: a condition over the values a move enters and the other player's
+    current values that blocks the move (interaction)."""
+    grid: GridSpec | None = None
+    """Walk an ASCII map: states are its free cells, moves N/E/S/W (expanded when loaded)."""
+
+    _grid_prefix: ClassVar[str] = ""
+
+    @model_validator(mode="before")
+    @classmethod
+    def _grid_cells(cls, value: Any) -> Any:
+        from gisynth.spec.grid_map import expand_grid_player
+
+        return expand_grid_player(value, cls._grid_prefix)
+
+    @model_validator(mode="after")
+    def _one_form(self) -> PlayerSpec:
+        from gisynth.spec.parametric import check_player_forms
+
+        check_player_forms(self)
+        return self
 
 
 class AgentSpec(PlayerSpec):
@@ -93,6 +147,8 @@ class EnvironmentSpec(PlayerSpec):
 
     silent: Name | None = "epsilon"
     """The silent action, a self-loop at every state (environment only; null for none)."""
+
+    _grid_prefix: ClassVar[str] = "o"
 
 
 class BlockedActions(Frozen):
@@ -164,8 +220,8 @@ class TaskSpec(Frozen):
     """Visit all these agent states in any order (the starting state counts)."""
     visit_in_order: Names | None = Field(default=None, min_length=1)
     """Visit these agent states in this order."""
-    reach: Names | None = Field(default=None, min_length=1)
-    """Reach one of these agent states."""
+    reach: Names | str | None = Field(default=None, min_length=1)
+    """Reach one of these agent states, or (parametric agent) a state where this condition holds."""
     fsa: TaskFSASpec | None = None
     """A task automaton written out."""
     hoa: str | None = None
@@ -206,6 +262,9 @@ class Spec(Frozen):
     """Shown in reports."""
     description: str | None = None
     """Free text about the game."""
+    constants: dict[Name, int | bool | str] = Field(default_factory=dict)
+    """Named constants for the expressions of parametric players (a value, or an expression over
+    the constants before it)."""
     agent: AgentSpec
     """Player 1: the agent's semiautomaton A1 with its legitimate initial states I1."""
     environment: EnvironmentSpec

@@ -32,6 +32,13 @@ class _Checker:
             seen.add(name)
 
     def player(self, player: PlayerSpec, section: str) -> None:
+        if player.vars is not None:
+            from gisynth.spec.parametric import parse_player  # late: it imports the models' users
+
+            parse_player(self.spec, section)
+            if not player.moves and player.silent is None:
+                self.fail((section,), "empty alphabet: no moves and no silent action")
+            return
         states = player.states
         self.unique(states, "state", (section, "states"))
         if player.initial != "all":
@@ -77,9 +84,11 @@ class _Checker:
 
     def task(self, symbols: list[str]) -> None:
         task, agent_states = self.spec.task, self.spec.agent.states
+        if isinstance(task.reach, str):
+            self.reach_condition(task.reach)
         for key in ("visit_all", "visit_in_order", "reach"):
             names = getattr(task, key)
-            if names is not None:
+            if names is not None and not isinstance(names, str):
                 for i, q in enumerate(names):
                     self.known(q, agent_states, "agent state", ("task", key, i))
                 if key != "visit_in_order":
@@ -103,6 +112,19 @@ class _Checker:
             self.known(t.source, fsa.states, "task state", loc + ("transitions", i, "from"))
             self.known(t.target, fsa.states, "task state", loc + ("transitions", i, "to"))
             self.known(t.symbol, alphabet, "symbol", loc + ("transitions", i, "symbol"))
+
+    def reach_condition(self, text: str) -> None:
+        from gisynth.spec.expressions import BOOL, ExpressionError, parse_expression
+        from gisynth.spec.parametric import located_error, parse_player, spec_constants
+
+        if self.spec.agent.vars is None:
+            self.fail(("task", "reach"), "a task written as a condition needs a parametric agent (vars)",
+                      "list the agent states instead")
+        kinds = parse_player(self.spec, "agent").kinds()
+        try:
+            parse_expression(text, kinds, spec_constants(self.spec), BOOL)
+        except ExpressionError as exc:
+            raise located_error(self.spec.source, ("task", "reach"), exc) from None
 
     def adversary(self, env_actions: list[str]) -> None:
         adversary = self.spec.adversary
