@@ -9,7 +9,6 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from pathlib import Path
 
 from gisynth.errors import Location, SpecError, did_you_mean
 from gisynth.spec.expressions import BOOL, INT, Expression, ExpressionError, constant_value, parse_expression, parse_range
@@ -90,23 +89,10 @@ def expression_location(source: SourceMap, loc: Loc, offset: int) -> Location:
     """The place of character ``offset`` of the expression at ``loc``: the scalar's line and its
     column plus the offset (one more when the scalar is quoted)."""
     where = source.locate(loc)
-    if where.line is None or where.column is None:
+    if where.line is None or where.column is None or tuple(loc) not in source.marks:
         return where
-    shift = offset
-    line = _source_line(source.file, where.line)
-    if line is not None and len(line) >= where.column and line[where.column - 1] in "\"'":
-        shift += 1
+    shift = offset + (1 if tuple(loc) in source.quoted else 0)
     return Location(where.file, where.line, where.column + shift, where.path)
-
-
-def _source_line(file: Path | None, number: int) -> str | None:
-    if file is None:
-        return None
-    try:
-        lines = Path(file).read_text(encoding="utf-8-sig").splitlines()
-    except (OSError, UnicodeDecodeError):
-        return None
-    return lines[number - 1] if 0 < number <= len(lines) else None
 
 
 def located_error(source: SourceMap, loc: Loc, error: ExpressionError, message: str | None = None) -> SpecError:

@@ -77,6 +77,8 @@ class SourceMap:
 
     file: Path | None
     marks: dict[tuple[str | int, ...], tuple[int, int]] = field(default_factory=dict)
+    quoted: frozenset[tuple[str | int, ...]] = frozenset()
+    """The paths of quoted scalars (an expression's first character is one column further on)."""
 
     def locate(self, loc: tuple[str | int, ...]) -> Location:
         """The location of ``loc``, or of its nearest ancestor that has a known position."""
@@ -97,6 +99,7 @@ class _Builder:
     def __init__(self, file: Path | None):
         self.file = file
         self.marks: dict[tuple[str | int, ...], tuple[int, int]] = {}
+        self.quoted: set[tuple[str | int, ...]] = set()
         self.nodes = 0
         self.constructor = yaml.SafeLoader("")
 
@@ -128,6 +131,8 @@ class _Builder:
             return result
         if isinstance(node, yaml.SequenceNode):
             return [self.build(item, loc + (index,)) for index, item in enumerate(node.value)]
+        if node.style in ("'", '"'):
+            self.quoted.add(loc)
         return self.constructor.construct_object(node, deep=True)
 
 
@@ -190,4 +195,4 @@ def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:
         mark = error.problem_mark
         raise SpecError(f"cannot read value: {error.problem}",
                         Location(file, mark.line + 1 if mark else None, mark.column + 1 if mark else None)) from None
-    return data, SourceMap(file, builder.marks)
+    return data, SourceMap(file, builder.marks, frozenset(builder.quoted))

@@ -1,0 +1,82 @@
+"""Grid maps: an ASCII map expands into a listed player; two players on one map collide."""
+
+from pathlib import Path
+
+import pytest
+
+from gisynth import build_model, loads_spec, solve_spec
+from gisynth.errors import SpecError
+from gisynth.spec.grid_map import parse_map
+
+GALLERY = Path(__file__).parents[2] / "specs" / "gallery"
+
+
+def tulip_map(n: int) -> str:
+    w0, w1 = int(0.3 * n), n - 1 - int(0.3 * n)
+    rows = []
+    for r in range(n):
+        row = "".join("#" if w0 <= c <= w1 and r != n // 2 else "." for c in range(n))
+        rows.append(row[:-1] + "G" if r == 0 else row)
+    return "\n".join(rows)
+
+
+def tulip_grid_spec(n: int) -> str:
+    indented = "\n".join("      " + line for line in tulip_map(n).splitlines())
+    return (f"agent:\n  grid:\n    map: |\n{indented}\n"
+            f"environment:\n  grid:\n    avoid: [G]\n    map: |\n{indented}\n  silent: stay\n"
+            "task: {reach: [G]}\n")
+
+
+def test_map_cells_names_and_moves():
+    spec = loads_spec("agent:\n  grid: |\n    A.#\n    .#B\nenvironment:\n  grid: {map: \"A.#\\n.#B\", stay: true}\ntask: {reach: [B]}\n")
+    assert spec.agent.states == ("A", "r0c1", "r1c0", "B")
+    moves = {(t.source, t.action, t.target) for t in spec.agent.transitions}
+    assert moves == {("A", "E", "r0c1"), ("r0c1", "W", "A"), ("A", "S", "r1c0"), ("r1c0", "N", "A")}
+    assert ("B", "ostay", "B") in {(t.source, t.action, t.target) for t in spec.environment.transitions}
+    assert spec.agent.blocks["r0c1"] == ("r0c1",)
+
+
+@pytest.mark.parametrize("grid, pattern", [
+    ('"A.\\n."', "grid map row 1 has 1 cells, row 0 has 2"),
+    ('"A?"', "grid map row 0 column 1: '\\?' is not"),
+    ('"AA"', "grid map names cell 'A' twice"),
+    ('"##"', "the grid map has no free cell"),
+    ('{map: "A.", avoid: [Z]}', "grid avoid names 'Z'"),
+])
+def test_bad_maps_are_errors(grid, pattern):
+    with pytest.raises(SpecError, match=pattern):
+        loads_spec(f"agent:\n  grid: {grid}\nenvironment: {{states: [x]}}\ntask: {{reach: [A]}}\n")
+
+
+def test_a_grid_player_lists_no_states_itself():
+    with pytest.raises(SpecError, match="a grid player has no 'states'"):
+        loads_spec("agent: {grid: 'A.', states: [A]}\nenvironment: {states: [x]}\ntask: {reach: [A]}\n")
+
+
+def test_parse_map_ignores_blank_edges():
+    assert parse_map("\n..\n#A\n\n").names == ("r0c0", "r0c1", "A")
+
+
+def test_tulip_gridworld_as_a_map_equals_the_parametric_spec():
+    grid = solve_spec(loads_spec(tulip_grid_spec(10)))
+    parametric = solve_spec(GALLERY / "tulip_gridworld_10.yaml")
+
+    def cell(name: str) -> str:  # the map's names as the parametric player's values
+        if name == "G":
+            return "r=0,c=9"
+        row, col = name[1:].split("c")
+        return f"r={row},c={col}"
+
+    want = {(s.agent, s.environment.replace("obs_", "")): s.winning for s in parametric.initial_states}
+    got = {(cell(s.agent), cell(s.environment)): s.winning for s in grid.initial_states}
+    assert got == want
+    assert sum(got.values()) == 2223 and len(got) == 4032
+
+
+def test_robot_and_obstacle_never_share_a_cell():
+    model = build_model(loads_spec(tulip_grid_spec(6)))
+    game = solve_spec(model).game
+    agent, env = game.components[:, 0], game.components[:, 1]
+    same = [model.agent.states[a] == model.environment.states[e] for a, e in zip(agent, env)]
+    # only initial states (every pair is one) may put both on one cell
+    assert not any(same[i] for i in range(len(same)) if i >= len(game.initial))
