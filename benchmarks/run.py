@@ -12,6 +12,9 @@ point of eq. (attractor) and the pure-Python counter algorithm, whose ranks must
 reference whose estimated time (from the previous size of the same family) is over ``--budget``
 seconds is skipped and the table says so. Last, ``gisynth solve`` runs end to end on a
 10^7-transition grid spec written to a temporary YAML file: wall time and peak RSS of the process.
+The parametric block (``--parametric 1e6,1e7``, ``--parametric none`` to skip) compiles the grid
+family written as parametric players (``families.parametric_grid``) and the same game in listed
+form, in one subprocess per size, and checks that both give the same game size and verdicts.
 """
 
 from __future__ import annotations
@@ -183,6 +186,49 @@ def run_e2e(size: int) -> dict:
     return {"size": size, "wall_s": wall, "peak_mib": usage.ru_maxrss / 1024, "status": status, "summary": first}
 
 
+PARAMETRIC_TIERS = ("1e6", "1e7")
+PARAMETRIC_TARGET = 500.0  # compile ns per transition at 10^7 from the parametric form (issue #11)
+
+
+def run_parametric(tier: str) -> dict:
+    """Compile the grid of ``CASES["grid"][tier]`` from its parametric and its listed spec
+    (each from a validated ``Spec``: automata + product), best of ``REPEAT``."""
+    from gisynth.families import grid_spec, parametric_grid_spec, to_spec
+    from gisynth.pipeline import compile_game
+    from gisynth.solve.attractor import attractor
+
+    size = CASES["grid"][tier][0]
+    out: dict = {"tier": tier, "size": size}
+    for form, data in (("parametric", parametric_grid_spec(size)), ("listed", grid_spec(size))):
+        spec = to_spec(data)
+        best = float("inf")
+        for _ in range(REPEAT):
+            t0 = time.perf_counter()
+            game = compile_game(spec)
+            best = min(best, time.perf_counter() - t0)
+        region = attractor(game)
+        out[form] = {"compile_s": best, "states": game.n_states, "transitions": game.n_transitions,
+                     "winning_initial": int(region.winning[game.initial].sum())}
+        del game, region
+    same = all(out["parametric"][k] == out["listed"][k] for k in ("states", "transitions", "winning_initial"))
+    assert same, f"parametric and listed forms differ: {out}"
+    return out
+
+
+def _print_parametric(rows: list[dict]) -> None:
+    print("\nparametric grid (vars + guarded moves + blocked_when) vs the same game in listed form, compile from a validated spec:")
+    for row in rows:
+        p, q = row["parametric"], row["listed"]
+        m = p["transitions"]
+        ns_p, ns_l = p["compile_s"] / m * 1e9, q["compile_s"] / m * 1e9
+        print(f"  {row['tier']} (N={row['size']}, {p['states']:,} states, {m:,} transitions): parametric "
+              f"{p['compile_s']:.2f} s = {ns_p:.0f} ns/tr, listed {q['compile_s']:.2f} s = {ns_l:.0f} ns/tr "
+              f"(parametric / listed {ns_p / ns_l:.2f}x); same winning initial states: {p['winning_initial']}")
+        if row["tier"] == "1e7":
+            print(f"  compile parametric grid 10^7: {ns_p:.0f} ns/transition, target <= {PARAMETRIC_TARGET:.0f}: "
+                  + ("met" if ns_p <= PARAMETRIC_TARGET else f"MISSED by {ns_p / PARAMETRIC_TARGET:.1f}x"))
+
+
 def _child(family: str, tier: str, costs: tuple[float, float], budget: float) -> dict:
     command = [sys.executable, "-m", "benchmarks.run", "--case", f"{family}:{tier}",
                "--costs", f"{costs[0]!r},{costs[1]!r}", "--budget", str(budget)]
@@ -245,13 +291,19 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="sizes 1e4 and 1e5 only, and no end-to-end run")
     parser.add_argument("--sizes", default=",".join(TIERS), help=f"comma-separated tiers from {', '.join(TIERS)}")
-    parser.add_argument("--families", default=",".join(CASES), help=f"comma-separated, from {', '.join(CASES)}")
+    parser.add_argument("--families", default=",".join(CASES), help=f"comma-separated, from {', '.join(CASES)} ('none': only the parametric block)")
     parser.add_argument("--budget", type=float, default=60.0, help="skip a reference estimated to take longer (s)")
     parser.add_argument("--no-e2e", action="store_true", help="skip gisynth solve end to end")
     parser.add_argument("--case", help=argparse.SUPPRESS)
     parser.add_argument("--costs", default="0,0", help=argparse.SUPPRESS)
     parser.add_argument("--learning", help=argparse.SUPPRESS)
+    parser.add_argument("--parametric", default=",".join(PARAMETRIC_TIERS),
+                        help="tiers of the parametric-vs-listed grid block (comma-separated; 'none' to skip)")
+    parser.add_argument("--parametric-case", help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.parametric_case:  # child mode: one parametric-vs-listed measurement
+        print(json.dumps(run_parametric(args.parametric_case)))
+        return
     if args.learning:  # child mode: re-solves after switch-ons
         family, tier = args.learning.split(":")
         print(json.dumps(run_learning(family, tier, LEARNING_UPDATES)))
@@ -262,7 +314,7 @@ def main() -> None:
         print(json.dumps(run_case(family, tier, nx_cost, counter_cost, args.budget)))
         return
     tiers = ["1e4", "1e5"] if args.quick else [t.strip() for t in args.sizes.split(",")]
-    families = [f.strip() for f in args.families.split(",")]
+    families = [] if args.families == "none" else [f.strip() for f in args.families.split(",")]
     for name in tiers:
         if name not in TIERS:
             parser.error(f"unknown size {name!r} (choose from {', '.join(TIERS)})")
@@ -280,19 +332,35 @@ def main() -> None:
             m = row["transitions"]
             costs = (row["networkx_s"] / (m * row["iterations"]) if "networkx_s" in row else costs[0],
                      row["counter_s"] / m if "counter_s" in row else costs[1])
-    _print_table(rows)
+    if rows:
+        _print_table(rows)
     for line in _verdicts(rows):
         print(line)
-    print(f"\nre-solve after switching one adversary pair (q2, b) on, {LEARNING_UPDATES} updates, "
-          "mean per update (resolve_after_switch_on vs a full attractor under the same mask):")
-    for family in [f for f in families if f in ("grid", "rooms")]:
-        tier = max(tiers, key=TIERS.index) if args.quick else "1e6"
-        done = subprocess.run([sys.executable, "-m", "benchmarks.run", "--learning", f"{family}:{tier}"],
-                              capture_output=True, text=True, check=True)
-        row = json.loads(done.stdout.strip().splitlines()[-1])
-        print(f"  {family} {tier} ({row['transitions']:,} transitions): re-solve {row['local_ms']:.2f} ms, "
-              f"full solve {row['full_ms']:.2f} ms ({row['full_ms'] / row['local_ms']:.1f}x), "
-              f"winning at the end {row['winning']:.0%}")
+    if families:
+        print(f"\nre-solve after switching one adversary pair (q2, b) on, {LEARNING_UPDATES} updates, "
+              "mean per update (resolve_after_switch_on vs a full attractor under the same mask):")
+        for family in [f for f in families if f in ("grid", "rooms")]:
+            tier = max(tiers, key=TIERS.index) if args.quick else "1e6"
+            done = subprocess.run([sys.executable, "-m", "benchmarks.run", "--learning", f"{family}:{tier}"],
+                                  capture_output=True, text=True, check=True)
+            row = json.loads(done.stdout.strip().splitlines()[-1])
+            print(f"  {family} {tier} ({row['transitions']:,} transitions): re-solve {row['local_ms']:.2f} ms, "
+                  f"full solve {row['full_ms']:.2f} ms ({row['full_ms'] / row['local_ms']:.1f}x), "
+                  f"winning at the end {row['winning']:.0%}")
+    parametric = [] if args.parametric == "none" else [t.strip() for t in args.parametric.split(",")]
+    if args.quick and args.parametric == parser.get_default("parametric"):
+        parametric = ["1e4", "1e5"]
+    for name in parametric:
+        if name not in TIERS:
+            parser.error(f"unknown parametric size {name!r} (choose from {', '.join(TIERS)})")
+    if parametric:
+        rows_p = []
+        for tier in parametric:
+            print(f"  parametric grid {tier} ...", file=sys.stderr, flush=True)
+            done = subprocess.run([sys.executable, "-m", "benchmarks.run", "--parametric-case", tier],
+                                  capture_output=True, text=True, check=True)
+            rows_p.append(json.loads(done.stdout.strip().splitlines()[-1]))
+        _print_parametric(rows_p)
     if not (args.quick or args.no_e2e):
         e2e = run_e2e(E2E_GRID)
         mib = e2e["peak_mib"]

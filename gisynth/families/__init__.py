@@ -6,8 +6,9 @@ deterministic: the same parameters (and seed) give the same spec text and the sa
 """
 
 from gisynth.families.grid import grid_spec
+from gisynth.families.parametric_grid import parametric_grid_spec
 from gisynth.families.random_game import random_game
 from gisynth.families.rooms import rooms_spec
 from gisynth.families.text import to_spec, to_yaml
 
-__all__ = ["grid_spec", "random_game", "rooms_spec", "to_spec", "to_yaml"]
+__all__ = ["grid_spec", "parametric_grid_spec", "random_game", "rooms_spec", "to_spec", "to_yaml"]

@@ -87,3 +87,13 @@ def test_game_from_edges_keeps_each_sources_order() -> None:
     assert game.targets.tolist() == [2, 1, 2, 0]
     assert [game.action_names[a] for a in game.actions] == ["b0", "b1", "a0", "a1"]
     assert game.describe(2) == {"agent": "0", "environment": "1", "turn": 1, "task": "0"}  # width 2
+
+
+@pytest.mark.parametrize("size", [3, 6])
+def test_parametric_grid_is_the_listed_grid_game(size: int) -> None:
+    from gisynth.families import parametric_grid_spec
+
+    listed, parametric = compile_game(to_spec(grid_spec(size))), compile_game(loads_spec(to_yaml(parametric_grid_spec(size))))
+    assert (parametric.n_states, parametric.n_transitions) == (listed.n_states, listed.n_transitions)
+    assert np.array_equal(attractor(parametric).winning[parametric.initial], attractor(listed).winning[listed.initial])
+    assert attractor(parametric).max_rank == attractor(listed).max_rank
