@@ -139,13 +139,16 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
 
 
 def world_of(model: Model) -> World:
-    """The spec's ``world:`` (the built-in door world when it has none), checked to have a door
-    for every move of the agent."""
+    """The spec's ``world:`` (generated from the agent's ``grid:`` map, or the built-in door
+    world, when it has none), checked to have a door for every move of the agent."""
+    from gisynth.hybrid.grid_world import grid_world
     from gisynth.hybrid.world import check_moves, compile_world, default_door_world
 
     spec = model.spec
-    world = (compile_world(spec.world, spec.source.locate_path, spec.source.file)
-             if spec.world is not None else default_door_world())
+    if spec.world is not None:
+        world = compile_world(spec.world, spec.source.locate_path, spec.source.file)
+    else:
+        world = grid_world(spec.agent.grid) if spec.agent.grid is not None else default_door_world()
     agent = model.agent
     moves = [(agent.states[q], agent.states[int(agent.next[q, a])]) for q in range(agent.n_states) for a in agent.enabled(q)]
     check_moves(world, moves, path="agent", locate=spec.source.locate_path)
@@ -169,10 +172,17 @@ def plan_of(solution: Solution, world: World, model: Model) -> Plan:
     from gisynth.hybrid.play import plan_from_report
     from gisynth.report.solution import play_steps
 
+    from gisynth.hybrid.grid_world import cell_places
+    from gisynth.hybrid.obstacles import blocked_places
+
     if solution.play is None:
         raise SolveError("the spec has no winning play to simulate")
+    spec = model.spec
+    places = cell_places(spec.agent.grid) if spec.world is None and spec.agent.grid is not None else None
+    blocked = blocked_places(model.environment, world, places)
     report = {"start": solution.game.describe(solution.play.states[0]), "play": play_steps(solution)}
-    return plan_from_report(report, world, closed_doors_of(model, world), model.spec.source.file)
+    plan = plan_from_report(report, world, blocked.closed_doors, spec.source.file, blocked.occupied_rooms)
+    return replace(plan, unplaced=blocked.unplaced)
 
 
 def spec_plan(spec: Spec | Path | str, start_room: str | None = None) -> tuple[World, Plan]:

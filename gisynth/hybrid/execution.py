@@ -61,7 +61,8 @@ class Trajectory:
 @dataclass(frozen=True)
 class Violation:
     """A way in which a move was not realized. ``kind`` is one of ``pre``, ``outside``,
-    ``wall``, ``closed-door``, ``wrong-door``, ``wrong-room``, ``timeout``."""
+    ``wall``, ``closed-door``, ``occupied`` (entered a room the environment holds),
+    ``wrong-door``, ``wrong-room``, ``timeout``."""
 
     move: int
     time: float
@@ -83,6 +84,7 @@ class Transition:
     path_length: float
     reached: bool
     violations: tuple[Violation, ...]
+    occupied: tuple[str, ...] = ()
 
     @property
     def duration(self) -> float:
@@ -109,6 +111,10 @@ class Execution:
     start_pose: Pose
     trajectory: Trajectory
     transitions: tuple[Transition, ...]
+    occupied: tuple[frozenset[str], ...] = ()
+    """The rooms the environment occupies during each move (its obstacle's cell)."""
+    unplaced: tuple[str, ...] = ()
+    """Blocked resources with no place in the world: reported, not simulated."""
 
     @property
     def violations(self) -> tuple[Violation, ...]:
@@ -134,7 +140,8 @@ def simulate_play(world: World | WorldSpec, start_room: str, moves: Sequence[str
                   closed_doors_per_move: Sequence[Iterable[str]], seed: int | None = 0, *,
                   dt: float = DEFAULT_DT, time_limit: float = DEFAULT_TIME_LIMIT,
                   start_pose: Pose | None = None, where: Sequence[str] | None = None,
-                  source: Path | None = None) -> Execution:
+                  source: Path | None = None, occupied: Sequence[Iterable[str]] | None = None,
+                  unplaced: Sequence[str] = ()) -> Execution:
     """Drive the unicycle through the agent's ``moves`` (each the room entered) from a random
     pose in ``start_room`` and check that every move is realized.
 
@@ -149,17 +156,22 @@ def simulate_play(world: World | WorldSpec, start_room: str, moves: Sequence[str
     dt : RK4 step (s). time_limit : time allowed per move to reach Post (s).
     start_pose : overrides the random starting pose.
     where, source : how the moves are named in error messages (see ``Plan``).
+    occupied : the rooms the environment occupies at each move (a moving obstacle's cell): the
+        robot may not enter them. unplaced : blocked resources with no place in the world,
+        carried into the result so reports name them.
 
     Raises
     ------
     PlayError
-        Before simulating anything, if a move has no door or only closed ones.
+        Before simulating anything, if a move has no door or only closed ones, or enters an
+        occupied room.
     """
     if isinstance(world, WorldSpec):
         world = compile_world(world)
     moves = tuple(str(m) for m in moves)
     closed = tuple(frozenset(c) for c in closed_doors_per_move)
-    doors = check_play(world, start_room, moves, closed, where, source)
+    held = tuple(frozenset(o) for o in occupied) if occupied else tuple(frozenset() for _ in moves)
+    doors = check_play(world, start_room, moves, closed, where, source, held)
     if dt <= 0 or time_limit <= 0:
         raise GisynthError(f"dt ({dt:g}) and time_limit ({time_limit:g}) must be positive")
     pose = start_pose or random_start_pose(world, start_room, np.random.default_rng(seed))
@@ -177,7 +189,8 @@ def simulate_play(world: World | WorldSpec, start_room: str, moves: Sequence[str
         state, reached = _run(controller, state, dt, max_steps, gain, offset, k, ts, xs, ys, ths, ms)
         # Checked against the play's move (here -> target through door), not the controller's.
         transition = _check(world, here, target, door, k, closed[k], reached, time_limit,
-                            np.array(ts[first:]), np.array(xs[first:]), np.array(ys[first:]), np.array(ths[first:]))
+                            np.array(ts[first:]), np.array(xs[first:]), np.array(ys[first:]), np.array(ths[first:]),
+                            held[k])
         transitions.append(transition)
         here = target
         if not transition.realized:
@@ -188,14 +201,16 @@ def simulate_play(world: World | WorldSpec, start_room: str, moves: Sequence[str
     trajectory = Trajectory(t, x, y, theta, _rooms(world, np.stack([x, y], axis=1)), np.array(ms))
     for array in (trajectory.t, trajectory.x, trajectory.y, trajectory.theta, trajectory.room, trajectory.move):
         array.setflags(write=False)
-    return Execution(world, start_room, moves, closed, seed, dt, time_limit, pose, trajectory, tuple(transitions))
+    return Execution(world, start_room, moves, closed, seed, dt, time_limit, pose, trajectory, tuple(transitions),
+                     held, tuple(unplaced))
 
 
 def simulate_plan(world: World | WorldSpec, plan: Plan, seed: int | None = 0, *, dt: float = DEFAULT_DT,
                   time_limit: float = DEFAULT_TIME_LIMIT, start_pose: Pose | None = None) -> Execution:
     """:func:`simulate_play` on a :class:`~gisynth.hybrid.play.Plan` (errors name its moves)."""
     return simulate_play(world, plan.start_room, plan.moves, plan.closed, seed, dt=dt, time_limit=time_limit,
-                         start_pose=start_pose, where=plan.where, source=plan.source)
+                         start_pose=start_pose, where=plan.where, source=plan.source, occupied=plan.occupied,
+                         unplaced=plan.unplaced)
 
 
 def _run(controller: MoveController, state: State, dt: float, max_steps: int, gain: float, offset: float,
@@ -241,7 +256,8 @@ def _rooms(world: World, points: np.ndarray) -> np.ndarray:
 
 
 def _check(world: World, origin: str, target: str, door_name: str, k: int, closed: frozenset[str], reached: bool,
-           time_limit: float, t: np.ndarray, x: np.ndarray, y: np.ndarray, theta: np.ndarray) -> Transition:
+           time_limit: float, t: np.ndarray, x: np.ndarray, y: np.ndarray, theta: np.ndarray,
+           occupied: frozenset[str] = frozenset()) -> Transition:
     """The violations of the move ``origin -> target`` through ``door_name``, on the axle's
     midpoint and on the linearized point."""
     offset = world.robot.offset
@@ -288,6 +304,11 @@ def _check(world: World, origin: str, target: str, door_name: str, k: int, close
             elif int(directions.sum()) * into_target != 1:
                 add(i, "wrong-door", f"the {label} crossed door {door_name} {len(steps)} times without "
                     f"ending up on the side of room {target}")
+        for room in sorted(occupied - {origin}):  # sharing the start cell is no entering (Q0 may)
+            entered = np.flatnonzero(inside[:, world.room_names.index(room)])
+            if len(entered):
+                i = int(entered[0])
+                add(i, "occupied", f"the {label} entered room {room}, occupied by the environment, at t={t[i]:.2f} s")
         if reached and not inside[-1, target_column]:
             add(None, "wrong-room", f"the {label} ended outside room {target}")
     if not reached:
@@ -298,4 +319,4 @@ def _check(world: World, origin: str, target: str, door_name: str, k: int, close
     post = reached and float(np.hypot(*(q_end - world.room(target).centre))) < world.robot.epsilon
     steps = np.hypot(np.diff(x), np.diff(y))
     return Transition(k, origin, target, door_name, tuple(sorted(closed)), float(t[0]), float(t[-1]),
-                      float(steps.sum()), post, tuple(violations))
+                      float(steps.sum()), post, tuple(violations), tuple(sorted(occupied)))

@@ -23,7 +23,8 @@ ClosedDoorsOf = Callable[[str], Iterable[str]]
 
 class PlayError(SpecError):
     """A play that cannot be executed in the world: an unknown room or door, a move between
-    rooms with no door, or a move through a door that is closed at the time."""
+    rooms with no door, a move through a door that is closed at the time, or into a room the
+    environment occupies."""
 
 
 @dataclass(frozen=True)
@@ -39,10 +40,16 @@ class Plan:
     closed: tuple[frozenset[str], ...]
     where: tuple[str, ...] = ()
     source: Path | None = None
+    occupied: tuple[frozenset[str], ...] = ()
+    """The rooms the environment occupies at the time of each move (a moving obstacle's cell)."""
+    unplaced: tuple[str, ...] = ()
+    """Resources the environment blocks that have no place in the world (reported, not simulated)."""
 
     def __post_init__(self) -> None:
         if not self.where:
             object.__setattr__(self, "where", tuple(f"moves[{k}]" for k in range(len(self.moves))))
+        if not self.occupied:
+            object.__setattr__(self, "occupied", tuple(frozenset() for _ in self.moves))
 
 
 def _error(path: str, message: str, source: Path | None, hint: str | None = None) -> PlayError:
@@ -50,7 +57,8 @@ def _error(path: str, message: str, source: Path | None, hint: str | None = None
 
 
 def check_play(world: World, start_room: str, moves: Sequence[str], closed: Sequence[Iterable[str]],
-               where: Sequence[str] | None = None, source: Path | None = None) -> tuple[str, ...]:
+               where: Sequence[str] | None = None, source: Path | None = None,
+               occupied: Sequence[Iterable[str]] | None = None) -> tuple[str, ...]:
     """Refuse a play that cannot be executed; return the door each move goes through.
 
     A move ``i -> j`` goes through the first door between ``i`` and ``j`` (in spec order) that
@@ -79,6 +87,8 @@ def check_play(world: World, start_room: str, moves: Sequence[str], closed: Sequ
                              did_you_mean(name, world.door_names))
         if target == here:
             raise _error(path, f"move {here} -> {target} does not leave room {here}", source)
+        if occupied is not None and target in set(occupied[k]):
+            raise _error(path, f"move {here} -> {target} enters room {target}, occupied by the environment", source)
         between = world.doors_between(here, target)
         if not between:
             raise _error(path, f"move {here} -> {target}: rooms {here} and {target} share no door", source)
@@ -115,13 +125,13 @@ def letters_as_doors(world: World) -> ClosedDoorsOf:
 
 
 def plan_from_report(report: Any, world: World, closed_doors_of: ClosedDoorsOf | None = None,
-                     source: Path | None = None) -> Plan:
+                     source: Path | None = None, occupied_of: ClosedDoorsOf | None = None) -> Plan:
     """The agent's part of a play from the ``gisynth solve --json`` report.
 
     The report has ``start`` (a state ``{"agent", "environment", ...}``) and ``play``, a list of
     ``{"player", "action", "state"}``; player 1 is the agent, whose state is the room it is in,
     and the doors closed at the time of an agent move are those of the environment state just
-    before it.
+    before it; ``occupied_of`` (optional) names the rooms an environment state occupies.
 
     Raises
     ------
@@ -152,10 +162,21 @@ def plan_from_report(report: Any, world: World, closed_doors_of: ClosedDoorsOf |
             raise _error(f"{path}.environment", f"environment state {env!r} does not name closed doors: {exc}",
                          source) from None
 
+    def occupied_by(state: Any, path: str) -> frozenset[str]:
+        if occupied_of is None:
+            return frozenset()
+        env = state_field(state, path, "environment")
+        try:
+            return frozenset(occupied_of(env))
+        except (ValueError, KeyError) as exc:
+            raise _error(f"{path}.environment", f"environment state {env!r}: {exc}", source) from None
+
     start_room = state_field(start, "start", "agent")
     current = closed_of(start, "start")
+    held = occupied_by(start, "start")
     moves: list[str] = []
     closed: list[frozenset[str]] = []
+    occupied: list[frozenset[str]] = []
     where: list[str] = []
     for k, step in enumerate(steps):
         path = f"play[{k}]"
@@ -166,10 +187,12 @@ def plan_from_report(report: Any, world: World, closed_doors_of: ClosedDoorsOf |
             room = state_field(state, f"{path}.state", "agent") if state is not None else str(step.get("action"))
             moves.append(room)
             closed.append(current)
+            occupied.append(held)
             where.append(path)
         if state is not None:
             current = closed_of(state, f"{path}.state")
-    return Plan(start_room, tuple(moves), tuple(closed), tuple(where), source)
+            held = occupied_by(state, f"{path}.state")
+    return Plan(start_room, tuple(moves), tuple(closed), tuple(where), source, tuple(occupied))
 
 
 def load_play(path: Path | str, world: World, closed_doors_of: ClosedDoorsOf | None = None) -> Plan:

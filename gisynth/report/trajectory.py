@@ -20,6 +20,7 @@ from gisynth.hybrid.world import World
 
 REPORT_VERSION = 1
 _OPEN, _CLOSED, _CHANGING = "#2ca02c", "#d62728", "#ff7f0e"
+_OCCUPIED = "#f4a6a6"
 _ROOM_COLOURS = ("#dbe9f6", "#fde9d9", "#e2f0d9", "#ece1f5", "#fff2cc", "#ddebf7", "#f8cbad", "#e7e6e6")
 
 
@@ -49,7 +50,8 @@ def execution_document(execution: Execution) -> dict[str, Any]:
         "time_limit": ex.time_limit,
         "robot": ex.world.robot.model_dump(),
         "realized": ex.realized,
-        "moves": [{"to": m, "closed": sorted(c)} for m, c in zip(ex.moves, ex.closed)],
+        "moves": [{"to": m, "closed": sorted(c), "occupied": sorted(o)} for m, c, o in zip(ex.moves, ex.closed, ex.occupied)],
+        "unplaced": list(ex.unplaced),
         "transitions": [
             {"index": tr.index, "from": tr.origin, "to": tr.target, "door": tr.door, "closed": list(tr.closed),
              "t_start": _r(tr.t_start), "t_end": _r(tr.t_end), "duration": _r(tr.duration),
@@ -76,8 +78,10 @@ def summary_table(execution: Execution) -> Table:
     for column, justify in (("#", "right"), ("move", "left"), ("door", "left"), ("closed", "left"),
                             ("time (s)", "right"), ("path (m)", "right"), ("Post", "left"), ("violations", "left")):
         table.add_column(column, justify=justify)
+    # A room the environment occupies (an obstacle's cell) is shown with the closed doors.
     for tr in execution.transitions:
-        table.add_row(str(tr.index + 1), f"{tr.origin} -> {tr.target}", tr.door, ", ".join(tr.closed) or "-",
+        blocked = list(tr.closed) + [f"obstacle in {room}" for room in tr.occupied]
+        table.add_row(str(tr.index + 1), f"{tr.origin} -> {tr.target}", tr.door, ", ".join(blocked) or "-",
                       f"{tr.duration:.2f}", f"{tr.path_length:.3f}",
                       "[green]reached[/]" if tr.reached else "[red]not reached[/]",
                       "[red]" + "; ".join(v.message for v in tr.violations) + "[/]" if tr.violations else "none")
@@ -94,6 +98,9 @@ def show_execution(console: Console, execution: Execution) -> None:
     console.print(f"start: room {ex.start_room}, pose x={pose.x:.3f} m, y={pose.y:.3f} m, theta={pose.theta:.3f} rad "
                   f"(seed {ex.seed}); RK4 dt={ex.dt:g} s, {len(ex.trajectory):,} samples")
     console.print(summary_table(ex))
+    if ex.unplaced:
+        console.print(f"[yellow]not simulated[/]: blocked resource{'s' if len(ex.unplaced) > 1 else ''} with no place "
+                      f"in the world (neither a door nor a room): {', '.join(ex.unplaced)}")
     total = sum(tr.duration for tr in ex.transitions)
     length = sum(tr.path_length for tr in ex.transitions)
     verdict = "[green]every move realized[/]" if ex.realized else "[red]the play was not realized[/]"
@@ -111,12 +118,15 @@ def _door_states(execution: Execution) -> dict[str, str]:
     return states
 
 
-def _draw_world(ax: Any, world: World, door_colour: dict[str, str], label_rooms: bool = True) -> dict[str, Any]:
+def _draw_world(ax: Any, world: World, door_colour: dict[str, str], label_rooms: bool = True,
+                occupied: frozenset[str] = frozenset()) -> dict[str, Any]:
     from matplotlib.patches import Polygon
 
+    label_rooms = label_rooms and len(world.rooms) <= 40  # a large grid would be all labels
     for k, room in enumerate(world.rooms):
-        ax.add_patch(Polygon(room.polygon, closed=True, facecolor=_ROOM_COLOURS[k % len(_ROOM_COLOURS)],
-                             edgecolor="none", zorder=0))
+        held = room.name in occupied  # a moving obstacle's cell at this move
+        ax.add_patch(Polygon(room.polygon, closed=True, facecolor=_OCCUPIED if held else _ROOM_COLOURS[k % len(_ROOM_COLOURS)],
+                             edgecolor="none", hatch="xx" if held else None, zorder=0))
         if label_rooms:
             ax.text(*room.centre, room.name, ha="center", va="center", fontsize=11, color="#555555", zorder=1)
     for wall in world.walls:
@@ -127,7 +137,8 @@ def _draw_world(ax: Any, world: World, door_colour: dict[str, str], label_rooms:
         (line,) = ax.plot(door.ends[:, 0], door.ends[:, 1], color=colour, linewidth=4.0 if colour == _CLOSED else 1.5,
                           linestyle="--" if colour == _CHANGING else "-", solid_capstyle="butt", zorder=3)
         m = door.midpoint
-        ax.text(m[0], m[1], f" {door.name}", fontsize=8, color=colour, zorder=4, ha="left", va="bottom")
+        if len(world.doors) <= 8:  # a grid world has a door per shared edge: labels would hide it
+            ax.text(m[0], m[1], f" {door.name}", fontsize=8, color=colour, zorder=4, ha="left", va="bottom")
         artists[door.name] = line
     ax.set_aspect("equal")
     ax.axis("off")
@@ -181,7 +192,8 @@ def plot_execution(execution: Execution, max_panels: int = 12) -> bytes:
     for p, transition in enumerate(shown, start=2):
         ax = fig.add_subplot(rows, columns, p)
         closed = set(transition.closed)
-        _draw_world(ax, world, {d: (_CLOSED if d in closed else _OPEN) for d in world.door_names})
+        _draw_world(ax, world, {d: (_CLOSED if d in closed else _OPEN) for d in world.door_names},
+                    occupied=frozenset(transition.occupied))
         before = tr.move < transition.index
         now = tr.move == transition.index
         ax.plot(tr.x[before], tr.y[before], color="#999999", linewidth=0.8, zorder=5)
@@ -190,8 +202,9 @@ def plot_execution(execution: Execution, max_panels: int = 12) -> bytes:
         if len(idx):
             ax.plot(tr.x[idx[-1]], tr.y[idx[-1]], "s", color="black", markersize=4, zorder=7)
         status = "" if transition.realized else " (NOT realized)"
+        obstacle = f", obstacle {','.join(transition.occupied)}" if transition.occupied else ""
         ax.set_title(f"{transition.index + 1}: {transition.origin} -> {transition.target} via {transition.door}, "
-                     f"closed {','.join(transition.closed) or '-'}, {transition.duration:.1f} s{status}", fontsize=8)
+                     f"closed {','.join(transition.closed) or '-'}{obstacle}, {transition.duration:.1f} s{status}", fontsize=8)
     if len(ex.transitions) > len(shown):
         fig.suptitle(f"first {len(shown)} of {len(ex.transitions)} moves shown", fontsize=9)
     fig.tight_layout()
