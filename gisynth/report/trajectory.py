@@ -122,12 +122,11 @@ def _draw_world(ax: Any, world: World, door_colour: dict[str, str], label_rooms:
                 occupied: frozenset[str] = frozenset()) -> dict[str, Any]:
     from matplotlib.patches import Polygon
 
-    label_rooms = label_rooms and len(world.rooms) <= 40  # a large grid would be all labels
     for k, room in enumerate(world.rooms):
         held = room.name in occupied  # a moving obstacle's cell at this move
         ax.add_patch(Polygon(room.polygon, closed=True, facecolor=_OCCUPIED if held else _ROOM_COLOURS[k % len(_ROOM_COLOURS)],
                              edgecolor="none", hatch="xx" if held else None, zorder=0))
-        if label_rooms:
+        if label_rooms and (len(world.rooms) <= 16 or len(room.name) <= 2):  # a grid: its named cells only
             ax.text(*room.centre, room.name, ha="center", va="center", fontsize=11, color="#555555", zorder=1)
     for wall in world.walls:
         ax.plot(wall.ends[:, 0], wall.ends[:, 1], color="black", linewidth=2.0, solid_capstyle="butt", zorder=2)
@@ -183,7 +182,8 @@ def plot_execution(execution: Execution, max_panels: int = 12) -> bytes:
     overview.plot(tr.x[0], tr.y[0], "o", color="black", markersize=5, zorder=6)
     overview.plot(tr.x[-1], tr.y[-1], "s", color="black", markersize=5, zorder=6)
     verdict = "realized" if ex.realized else "NOT realized"
-    overview.set_title(f"start {ex.start_room}, moves {' '.join(ex.moves)}: {verdict}", fontsize=9)
+    shown_moves = " ".join(ex.moves[:8]) + (f" ... ({len(ex.moves)} moves)" if len(ex.moves) > 8 else "")
+    overview.set_title(f"start {ex.start_room}, moves {shown_moves}: {verdict}", fontsize=9)
     overview.legend(handles=[Line2D([], [], color=_OPEN, lw=1.5, label="open"),
                              Line2D([], [], color=_CLOSED, lw=4, label="closed"),
                              Line2D([], [], color=_CHANGING, lw=1.5, ls="--", label="changed")],
