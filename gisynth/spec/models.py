@@ -112,8 +112,9 @@ class PlayerSpec(Frozen):
     blocked_when: str | None = None
     """Parametric player: a condition over the values a move enters and the other player's
     current values that blocks the move (interaction)."""
-    grid: GridSpec | None = None
-    """Walk an ASCII map: states are its free cells, moves N/E/S/W (expanded when loaded)."""
+    grid: GridSpec | str | None = None
+    """Walk an ASCII map (the map, or {map, stay, avoid, prefix}): states are its free cells,
+    moves N/E/S/W (expanded when loaded; the map alone becomes {map: ...})."""
 
     _grid_prefix: ClassVar[str] = ""
 
