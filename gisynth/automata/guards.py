@@ -15,7 +15,7 @@ import numpy as np
 
 from gisynth.automata.parametric import Valuations
 from gisynth.automata.semiautomaton import Semiautomaton
-from gisynth.errors import SpecError
+from gisynth.errors import CompileError, SpecError
 from gisynth.spec.expressions import ExpressionError, evaluate
 from gisynth.spec.models import Spec
 from gisynth.spec.parametric import Located, located_error, parse_player, spec_constants
@@ -75,5 +75,7 @@ def blocked_when(spec: Spec, section: str, mover: Semiautomaton, other: Semiauto
     if reads_other and other.variables is None:
         raise SpecError("blocked_when reads the other player's variables, but its states are not given by values",
                         spec.source.locate((section, "blocked_when")))
-    assert mover.variables is not None
+    if mover.variables is None:  # a learner's hypothesis standing for this player's states
+        raise CompileError(f"the {section}'s blocked_when needs its states as values, which this automaton "
+                           "(a hypothesis standing for them) does not carry", spec.source.locate((section, "blocked_when")))
     return BlockedWhen(spec, mover.next, mover.variables, other.variables, parsed.blocked_when, per_action, other.states)

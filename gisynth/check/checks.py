@@ -39,6 +39,11 @@ class SpecCheck:
 def unreachable_player_states(spec: Spec, player: Semiautomaton, section: str) -> list[Finding]:
     """A warning for each state no word reaches from the player's legitimate initial states."""
     seen = reachable_states(player.next, player.initial)
+    if player.variables is not None and not seen.all():  # valuations: one finding, not one per state
+        lost = np.flatnonzero(~seen)
+        return [Finding(WARNING, f"{len(lost):,} of {player.n_states:,} states (valuations) are not reachable from "
+                        f"the initial states, e.g. {player.states[int(lost[0])]}", spec.source.locate((section, "vars")),
+                        "restrict them with 'where', or check the initial valuation and the guards")]
     return [Finding(WARNING, f"state {player.states[q]!r} is not reachable from the initial states",
                     spec.source.locate((section, "states", int(q))), "remove it or add a move into it")
             for q in np.flatnonzero(~seen)]

@@ -191,3 +191,13 @@ def test_parametric_and_listed_forms_win_the_same_initial_states(rows, cols, dat
     want = {(a, e.replace("i=", "r=").replace("j=", "c=")): w for (a, e), w in verdict(listed).items()}
     assert got == want
     assert parametric.game.n_states == listed.game.n_states
+
+
+def test_check_sums_up_unreachable_valuations(tmp_path):
+    from gisynth.check.checks import check_spec
+
+    path = tmp_path / "p.yaml"
+    path.write_text(WALK.replace('initial: "o == N - 1"', 'initial: "o == 0"'))
+    unreachable = [f for f in check_spec(path).findings if "not reachable" in f.message]
+    assert [(f.message, f.location.path) for f in unreachable] == [
+        ("2 of 3 states (valuations) are not reachable from the initial states, e.g. o=1", "environment.vars")]
