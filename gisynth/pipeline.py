@@ -111,6 +111,9 @@ def initial_states(game: Game, region: Region) -> tuple[InitialState, ...]:
 def find_initial_state(rows: tuple[InitialState, ...], name: str) -> InitialState:
     """The initial state named ``agent,environment`` or ``agent,environment,task``."""
     wanted = [part.strip() for part in name.split(",")]
+    for row in rows:  # parametric players' names hold commas themselves: x=0,y=0,ox=4,oy=4
+        if name.strip() in (f"{row.agent},{row.environment}", f"{row.agent},{row.environment},{row.task}"):
+            return row
     for row in rows:
         full = [row.agent, row.environment, row.task]
         if wanted == full[:len(wanted)] and len(wanted) >= 2:

@@ -123,11 +123,9 @@ class _Typer:
             raise ExpressionError(f"{what} needs {'an' if kind == INT else 'a'} {kind}, got {'an' if node.kind == INT else 'a'} {node.kind}", node.offset)
         return node
 
-    def node(self, tree: Tree | Token) -> Node:
+    def node(self, tree: Tree) -> Node:
         at = _offset(tree)
-        if isinstance(tree, Token):  # never reached: the grammar wraps every token in a rule
-            raise ExpressionError(f"unexpected {tree.value!r}", at)
-        rule, kids = tree.data, tree.children
+        rule, kids = tree.data, tree.children  # the grammar wraps every token in a rule
         if rule == "integer":
             return Node("const", (), int(kids[0]), INT, at)
         if rule in ("true", "false"):
@@ -166,7 +164,7 @@ class _Typer:
                 self.need(left, INT, f"'{op}'")
                 self.need(right, INT, f"'{op}'")
             return Node(op, (left, right), None, BOOL, at)
-        raise ExpressionError(f"unsupported construct {rule!r}", at)  # pragma: no cover (grammar)
+        raise ExpressionError(f"unsupported construct {rule!r}", at)
 
 
 def parse_expression(text: str, variables: Mapping[str, str], constants: Mapping[str, int | bool] | None = None,

@@ -201,3 +201,30 @@ def test_check_sums_up_unreachable_valuations(tmp_path):
     unreachable = [f for f in check_spec(path).findings if "not reachable" in f.message]
     assert [(f.message, f.location.path) for f in unreachable] == [
         ("2 of 3 states (valuations) are not reachable from the initial states, e.g. o=1", "environment.vars")]
+
+
+@pytest.mark.parametrize("old, new, message", [
+    ('"x < N - 1"', '"x < M - 1"', "unknown variable 'M'"),
+    ('"x < N - 1"', '"x + lit"', "'+' needs an integer, got a boolean"),
+    ('"x < N - 1"', '"x + 1"', "expected a boolean expression, got an integer"),
+    ('{x: "x + 1"}', '{x: "x + 1 / (x - 1)"}', "division by zero at x=1,lit=false"),
+])
+def test_every_kind_of_bad_expression_exits_2_with_one_line(tmp_path, old, new, message):
+    path = tmp_path / "p.yaml"
+    path.write_text(WALK.replace(old, new))
+    for command in (["solve", str(path)], ["check", str(path)]):
+        result = CliRunner().invoke(app, command)
+        assert result.exit_code == 2 if command[0] == "solve" else result.exit_code != 0, result.output
+        lines = result.output.strip().splitlines()
+        assert len(lines) == 1 and message in lines[0] and f"{path}:6:" in lines[0], result.output
+
+
+def test_from_names_a_start_by_its_values_and_json_is_stable(tmp_path):
+    path = tmp_path / "p.yaml"
+    path.write_text(WALK)
+    outputs = []
+    for _ in range(2):
+        result = CliRunner().invoke(app, ["solve", str(path), "--from", "x=0,lit=false,o=2", "--json", "-"])
+        assert result.exit_code == 0, result.output
+        outputs.append(result.output)
+    assert outputs[0] == outputs[1] and '"agent": "x=0,lit=false"' in outputs[0]
