@@ -10,7 +10,9 @@ the state (never a wrap-around); a move into a valuation outside ``where`` is no
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -18,9 +20,12 @@ from gisynth.arrays import readonly
 from gisynth.errors import CompileError, SpecError
 from gisynth.spec.expressions import BOOL, ExpressionError, evaluate
 from gisynth.spec.models import Spec
-from gisynth.spec.parametric import Located, ParametricPlayer, Variable, located_error, parse_player
+from gisynth.spec.parametric import GuardedAction, Located, ParametricPlayer, Variable, located_error, parse_player
 
-MAX_VALUATIONS = 1 << 26
+if TYPE_CHECKING:
+    from gisynth.automata.semiautomaton import Semiautomaton
+
+MAX_VALUATIONS = 1 << 24   # int64 per variable per valuation: 128 MiB a variable at most
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,7 +68,8 @@ def _all_valuations(variables: tuple[Variable, ...], section: str) -> tuple[np.n
     return code, values
 
 
-def _holds(spec: Spec, located: Located, env: dict[str, np.ndarray], size: int, describe) -> np.ndarray:
+def _holds(spec: Spec, located: Located, env: dict[str, np.ndarray], size: int,
+           describe: Callable[[int], str]) -> np.ndarray:
     try:
         return evaluate(located.expression, env, size)
     except ExpressionError as exc:
@@ -72,7 +78,7 @@ def _holds(spec: Spec, located: Located, env: dict[str, np.ndarray], size: int, 
                             exc.message + (f" at {state}" if state else "")) from None
 
 
-def build_parametric(spec: Spec, section: str):
+def build_parametric(spec: Spec, section: str) -> Semiautomaton:
     """The semiautomaton of the parametric player at ``section``.
 
     Raises
@@ -81,7 +87,7 @@ def build_parametric(spec: Spec, section: str):
         For a bad expression, a run-time error in one (division by zero) naming the state, an
         update out of its variable's domain naming the move and the state, or no initial state.
     """
-    from gisynth.automata.semiautomaton import Semiautomaton
+    from gisynth.automata.semiautomaton import Semiautomaton  # noqa: F811 (late: it imports this module's users)
 
     player = parse_player(spec, section)
     variables = player.variables
@@ -107,13 +113,13 @@ def build_parametric(spec: Spec, section: str):
         table[:, a] = _successors(spec, player, move, valuations, state_of)
     if silent is not None:
         table[:, len(actions) - 1] = np.arange(n, dtype=np.int32)
-    initial = _initial(spec, player, valuations, state_of)
+    initial = _initial(spec, player, valuations)
     names = tuple(valuations.name(q) for q in range(n))
     return Semiautomaton(names, tuple(actions), readonly(table), readonly(initial), None if silent is None else len(actions) - 1,
                          {}, tuple(frozenset() for _ in range(n)), valuations)
 
 
-def _successors(spec: Spec, player: ParametricPlayer, move, valuations: Valuations, state_of: np.ndarray) -> np.ndarray:
+def _successors(spec: Spec, player: ParametricPlayer, move: GuardedAction, valuations: Valuations, state_of: np.ndarray) -> np.ndarray:
     """next[:, move]: the state each state enters by ``move`` (-1: not enabled)."""
     n = valuations.size
     enabled = _holds(spec, move.when, valuations.values, n, valuations.name)
@@ -139,7 +145,7 @@ def _successors(spec: Spec, player: ParametricPlayer, move, valuations: Valuatio
     return out
 
 
-def _initial(spec: Spec, player: ParametricPlayer, valuations: Valuations, state_of: np.ndarray) -> np.ndarray:
+def _initial(spec: Spec, player: ParametricPlayer, valuations: Valuations) -> np.ndarray:
     n = valuations.size
     section = player.section
     if player.initial is None:

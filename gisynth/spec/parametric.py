@@ -39,6 +39,8 @@ def check_player_forms(player: PlayerSpec) -> None:
         raise ValueError("'vars' names at least one variable")
     if isinstance(player.moves, str):
         raise ValueError(f"moves: {player.moves} is for listed states; a parametric player's moves are a mapping")
+    if isinstance(player.moves, dict) and player.silent in player.moves:
+        raise ValueError(f"the silent action {player.silent!r} is a self-loop everywhere already: rename the move")
 
 
 @dataclass(frozen=True)

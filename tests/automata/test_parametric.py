@@ -94,6 +94,8 @@ def test_bad_expressions_are_one_located_error(old, new, pattern):
 def test_forms_do_not_mix():
     with pytest.raises(SpecError, match="a parametric player \\(vars\\) has no 'states'"):
         load(WALK.replace("  vars: {o: 0..N-1}", "  vars: {o: 0..N-1}\n  states: [a]"))
+    with pytest.raises(SpecError, match="the silent action 'epsilon' is a self-loop everywhere already"):
+        load(WALK.replace("    left:", "    epsilon:"))
     with pytest.raises(SpecError, match="'where' is for a parametric player"):
         load("agent: {states: [a], where: 'true', transitions: [[a, go, a]]}\nenvironment: {states: [b]}\ntask: {reach: [a]}\n")
     with pytest.raises(SpecError, match="a task written as a condition needs a parametric agent"):
