@@ -186,8 +186,15 @@ def compile_world(spec: WorldSpec, locate: Callable[[str], Location] | None = No
             raise error(f"{path}.centre", f"the centre {tuple(centre.tolist())} of room {name} is not inside it")
         rooms.append(Room(name, _readonly_floats(polygon), _readonly_floats(centre)))
 
+    # Only rooms whose bounding boxes overlap can overlap: the exact test runs on those pairs only,
+    # in the same order, so a grid of n cells costs O(n) exact tests, not O(n^2).
+    low = np.array([r.polygon.min(axis=0) for r in rooms])
+    high = np.array([r.polygon.max(axis=0) for r in rooms])
     for i, a in enumerate(rooms):
-        for b in rooms[i + 1:]:
+        later = np.arange(i + 1, len(rooms))
+        near = later[((np.minimum(high[i], high[later]) - np.maximum(low[i], low[later])) > 0).all(axis=1)]
+        for j in near:
+            b = rooms[int(j)]
             if geo.convex_interiors_overlap(a.polygon, b.polygon):
                 raise error(f"{prefix}.rooms.{b.name}", f"rooms {a.name} and {b.name} overlap")
 

@@ -95,3 +95,16 @@ def test_simulate_runs_a_grid_spec_without_geometry(tmp_path):
     document = json.loads(out.read_text())
     assert document["moves"][0]["occupied"] == ["r2c0"] and document["unplaced"] == []
     assert (tmp_path / "run.png").read_bytes().startswith(b"\x89PNG")
+
+
+def test_overlap_is_found_among_many_rooms():
+    from gisynth.errors import SpecError
+    from gisynth.hybrid.world import compile_world
+    from gisynth.hybrid.world_spec import WorldSpec
+
+    rooms = {f"c{k}": [[k, 0], [k + 1, 0], [k + 1, 1], [k, 1]] for k in range(30)}
+    rooms["late"] = [[10.5, 0.2], [11.5, 0.2], [11.5, 0.8], [10.5, 0.8]]  # inside c10 and c11
+    with pytest.raises(SpecError, match="rooms c10 and late overlap"):
+        compile_world(WorldSpec.model_validate({"rooms": rooms}))
+    del rooms["late"]
+    assert len(compile_world(WorldSpec.model_validate({"rooms": rooms})).rooms) == 30
