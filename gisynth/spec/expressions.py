@@ -52,6 +52,15 @@ INT: /[0-9]+/
 _KEYWORDS = {"and", "or", "not", "true", "false"}
 
 
+def is_identifier(name: str) -> bool:
+    """Can ``name`` be a variable or constant of an expression?
+
+    >>> is_identifier("obs_r"), is_identifier("or"), is_identifier("2x")
+    (True, False, False)
+    """
+    return name.isidentifier() and name.isascii() and name not in _KEYWORDS
+
+
 class ExpressionError(ValueError):
     """A problem at ``offset`` (0-based, into the expression text); ``index`` is the position in
     the evaluated batch where it happened (for run-time errors such as division by zero)."""

@@ -11,7 +11,16 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from gisynth.errors import Location, SpecError, did_you_mean
-from gisynth.spec.expressions import BOOL, INT, Expression, ExpressionError, constant_value, parse_expression, parse_range
+from gisynth.spec.expressions import (
+    BOOL,
+    INT,
+    Expression,
+    ExpressionError,
+    constant_value,
+    is_identifier,
+    parse_expression,
+    parse_range,
+)
 from gisynth.spec.models import PlayerSpec, Spec
 from gisynth.spec.source import SourceMap
 
@@ -114,6 +123,11 @@ def spec_constants(spec: Spec) -> dict[str, int | bool]:
 
 
 def _variable(name: str, text: str, constants: Mapping[str, int | bool], source: SourceMap, loc: Loc) -> Variable:
+    if not is_identifier(name):
+        raise SpecError(f"variable name {name!r} is not a name expressions can use",
+                        source.locate(loc), "letters, digits and _, not starting with a digit, not and/or/not/true/false")
+    if name in constants:
+        raise SpecError(f"variable {name!r} has the name of a constant", source.locate(loc))
     if str(text).strip() in ("bool", "boolean"):
         return Variable(name, BOOL, 0, 1)
     try:

@@ -83,6 +83,8 @@ def test_reach_condition_is_solved():
     ("{x: 0, lit: false}", "{x: 5, lit: false}", r"agent.initial.x: x = 5 is outside its domain 0..2"),
     ('"o == N - 1"', '"o == 7"', r"environment.initial: no initial state"),
     ("  vars: {o: 0..N-1}", "  vars: {x: 0..N-1}", r"variable 'x' belongs to both players"),
+    ("  vars: {o: 0..N-1}", "  vars: {N: 0..2}", r"environment.vars.N: variable 'N' has the name of a constant"),
+    ("  vars: {o: 0..N-1}", "  vars: {or: 0..2}", r"variable name 'or' is not a name expressions can use"),
     ("{then: {lit: \"not lit\"}}", "{then: {of: \"not lit\"}}", r"move 'flip' sets unknown variable 'of'"),
 ])
 def test_bad_expressions_are_one_located_error(old, new, pattern):

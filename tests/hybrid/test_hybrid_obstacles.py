@@ -108,3 +108,17 @@ def test_overlap_is_found_among_many_rooms():
         compile_world(WorldSpec.model_validate({"rooms": rooms}))
     del rooms["late"]
     assert len(compile_world(WorldSpec.model_validate({"rooms": rooms})).rooms) == 30
+
+
+def test_simulate_reports_a_resource_with_no_place(tmp_path):
+    from pathlib import Path
+
+    opposite = (Path(__file__).parents[2] / "specs" / "door_robot" / "opposite.yaml").read_text()
+    pairs = ("ad", "ae", "af", "bf", "ce", "ef")
+    blocks = "  blocks: {" + ", ".join(f"{p}: [{p[0]}, {p[1]}, lever]" for p in pairs) + "}"
+    path = tmp_path / "lever.yaml"
+    path.write_text(opposite.replace("  blocks: by-name                # state \"ad\" keeps doors a and d closed", blocks))
+    result = CliRunner().invoke(app, ["simulate", str(path), "--json", str(tmp_path / "run.json")])
+    assert result.exit_code == 0, result.output
+    assert "not simulated" in result.output and "lever" in result.output
+    assert json.loads((tmp_path / "run.json").read_text())["unplaced"] == ["lever"]
