@@ -232,3 +232,12 @@ def test_from_names_a_start_by_its_values_and_json_is_stable(tmp_path):
         assert result.exit_code == 0, result.output
         outputs.append(result.output)
     assert outputs[0] == outputs[1] and '"agent": "x=0,lit=false"' in outputs[0]
+
+
+def test_learn_on_a_parametric_adversary_is_one_located_line(tmp_path):
+    path = tmp_path / "p.yaml"
+    path.write_text(WALK + "adversary: {class: sl, k: 2}\n")
+    result = CliRunner().invoke(app, ["learn", str(path), "--games", "2"])
+    assert "Traceback" not in result.output and result.exit_code in (0, 2), result.output
+    if result.exit_code == 2:
+        assert len(result.output.strip().splitlines()) == 1
