@@ -48,6 +48,12 @@ def test_gallery_spec_end_to_end(path, tmp_path):
         assert simulate_spec(path).realized
 
 
+def test_the_patrol_adversary_is_learned_by_gisynth_learn():
+    result = CliRunner().invoke(app, ["learn", str(GALLERY / "patrol.yaml"), "--games", "3", "--seed", "1"])
+    assert result.exit_code == 0, result.output
+    assert "learning" in result.output
+
+
 def test_tulip_gridworld_at_40_is_tulips_answer():
     game = compile_game(load_spec(GALLERY / "tulip_gridworld_40.yaml"))
     assert int(solve(game).winning[game.initial].sum()) == 484_622

@@ -16,3 +16,4 @@ environment:
     fa: [ef, ab]
 task:
   visit_in_order: [2, 4, 3, 1]
+adversary: {class: sl, k: 2}      # the rule is Strictly 2-Local: gisynth learn can learn it
