@@ -1,4 +1,5 @@
-"""Scalable game families for benchmarks and tests: grid worlds, door games, random games.
+"""Scalable game families for benchmarks and tests: grid worlds, door games, random games,
+TuLiP's gridworld.
 
 Stage: parameters -> spec data (a plain mapping in the spec language, turned into YAML text or a
 validated ``Spec``) or, for random games, a ``Game`` built directly. Every generator is
@@ -10,5 +11,6 @@ from gisynth.families.parametric_grid import parametric_grid_spec
 from gisynth.families.random_game import random_game
 from gisynth.families.rooms import rooms_spec
 from gisynth.families.text import to_spec, to_yaml
+from gisynth.families.tulip import tulip_map, tulip_map_spec
 
-__all__ = ["grid_spec", "parametric_grid_spec", "random_game", "rooms_spec", "to_spec", "to_yaml"]
+__all__ = ["grid_spec", "parametric_grid_spec", "random_game", "rooms_spec", "to_spec", "to_yaml", "tulip_map", "tulip_map_spec"]

@@ -23,11 +23,16 @@ class FlowList(list):
     """A list written on one line: ``[r0c0, r0c1]``."""
 
 
+class Block(str):
+    """A multi-line string written as a YAML literal block (``|``): an ASCII map."""
+
+
 class _Dumper(yaml.SafeDumper):
     pass
 
 
 _Dumper.add_representer(Flow, lambda d, v: d.represent_mapping("tag:yaml.org,2002:map", v.items(), flow_style=True))
+_Dumper.add_representer(Block, lambda d, v: d.represent_scalar("tag:yaml.org,2002:str", str(v), style="|"))
 _Dumper.add_representer(FlowList, lambda d, v: d.represent_sequence("tag:yaml.org,2002:seq", v, flow_style=True))
 
 

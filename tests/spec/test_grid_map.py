@@ -5,26 +5,11 @@ from pathlib import Path
 import pytest
 
 from gisynth import build_model, loads_spec, solve_spec
+from gisynth.families import to_spec, tulip_map_spec
 from gisynth.errors import SpecError
 from gisynth.spec.grid_map import parse_map
 
 GALLERY = Path(__file__).parents[2] / "specs" / "gallery"
-
-
-def tulip_map(n: int) -> str:
-    w0, w1 = int(0.3 * n), n - 1 - int(0.3 * n)
-    rows = []
-    for r in range(n):
-        row = "".join("#" if w0 <= c <= w1 and r != n // 2 else "." for c in range(n))
-        rows.append(row[:-1] + "G" if r == 0 else row)
-    return "\n".join(rows)
-
-
-def tulip_grid_spec(n: int) -> str:
-    indented = "\n".join("      " + line for line in tulip_map(n).splitlines())
-    return (f"agent:\n  grid:\n    map: |\n{indented}\n"
-            f"environment:\n  grid:\n    avoid: [G]\n    map: |\n{indented}\n  silent: stay\n"
-            "task: {reach: [G]}\n")
 
 
 def test_map_cells_names_and_moves():
@@ -58,7 +43,7 @@ def test_parse_map_ignores_blank_edges():
 
 
 def test_tulip_gridworld_as_a_map_equals_the_parametric_spec():
-    grid = solve_spec(loads_spec(tulip_grid_spec(10)))
+    grid = solve_spec(to_spec(tulip_map_spec(10)))
     parametric = solve_spec(GALLERY / "tulip_gridworld_10.yaml")
 
     def cell(name: str) -> str:  # the map's names as the parametric player's values
@@ -74,7 +59,7 @@ def test_tulip_gridworld_as_a_map_equals_the_parametric_spec():
 
 
 def test_robot_and_obstacle_never_share_a_cell():
-    model = build_model(loads_spec(tulip_grid_spec(6)))
+    model = build_model(to_spec(tulip_map_spec(6)))
     game = solve_spec(model).game
     agent, env = game.components[:, 0], game.components[:, 1]
     same = [model.agent.states[a] == model.environment.states[e] for a, e in zip(agent, env)]
