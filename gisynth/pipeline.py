@@ -27,6 +27,7 @@ from gisynth.spec.models import Spec
 
 if TYPE_CHECKING:
     from gisynth.hybrid.execution import Execution
+    from gisynth.hybrid.obstacles import BlockedPlaces
     from gisynth.hybrid.play import Plan
     from gisynth.hybrid.world import World
 
@@ -160,14 +161,18 @@ def world_of(model: Model) -> World:
 
 def closed_doors_of(model: Model, world: World) -> Callable[[str], frozenset[str]]:
     """The doors an environment state keeps closed: the resources it blocks that are doors."""
-    blocks = dict(zip(model.environment.states, model.environment.blocks))
+    return blocked_places_of(model, world).closed_doors
 
-    def closed(state: str) -> frozenset[str]:
-        if state not in blocks:
-            raise ValueError(f"{state!r} is not an environment state of the spec")
-        return frozenset(d for d in blocks[state] if world.has_door(d))
 
-    return closed
+def blocked_places_of(model: Model, world: World) -> BlockedPlaces:
+    """Where the environment's blocked resources are in ``world``: closed doors, rooms it
+    occupies (a grid spec's cells), and resources with no place."""
+    from gisynth.hybrid.grid_world import cell_places
+    from gisynth.hybrid.obstacles import blocked_places
+
+    spec = model.spec
+    places = cell_places(spec.agent.grid) if spec.world is None and spec.agent.grid is not None else None
+    return blocked_places(model.environment, world, places)
 
 
 def plan_of(solution: Solution, world: World, model: Model) -> Plan:
@@ -175,14 +180,10 @@ def plan_of(solution: Solution, world: World, model: Model) -> Plan:
     from gisynth.hybrid.play import plan_from_report
     from gisynth.report.solution import play_steps
 
-    from gisynth.hybrid.grid_world import cell_places
-    from gisynth.hybrid.obstacles import blocked_places
-
     if solution.play is None:
         raise SolveError("the spec has no winning play to simulate")
     spec = model.spec
-    places = cell_places(spec.agent.grid) if spec.world is None and spec.agent.grid is not None else None
-    blocked = blocked_places(model.environment, world, places)
+    blocked = blocked_places_of(model, world)
     report = {"start": solution.game.describe(solution.play.states[0]), "play": play_steps(solution)}
     plan = plan_from_report(report, world, blocked.closed_doors, spec.source.file, blocked.occupied_rooms)
     return replace(plan, unplaced=blocked.unplaced)

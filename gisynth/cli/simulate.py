@@ -80,11 +80,12 @@ def _inputs(spec: Path | None, play: Path | None, moves: str | None, closed: str
         raise GisynthError("--closed goes with --moves (a --play names its closed doors itself)")
     if play is None and moves is None:  # the spec's own fastest winning play
         return pipeline.spec_plan(spec or pipeline.builtin_spec_path(), start)
-    closed_doors_of = None
+    closed_doors_of = occupied_of = None
     if spec is not None:
         model = pipeline.build_model(pipeline.load_spec(spec))
         world = pipeline.world_of(model)
-        closed_doors_of = pipeline.closed_doors_of(model, world)
+        blocked = pipeline.blocked_places_of(model, world)
+        closed_doors_of, occupied_of = blocked.closed_doors, blocked.occupied_rooms
     else:
         world = default_door_world()
     if moves is not None:
@@ -93,7 +94,7 @@ def _inputs(spec: Path | None, play: Path | None, moves: str | None, closed: str
         rooms = parse_moves(moves)
         return world, Plan(start, rooms, parse_closed(closed, len(rooms), world))
     assert play is not None
-    plan = load_play(play, world, closed_doors_of)
+    plan = load_play(play, world, closed_doors_of, occupied_of)
     if start is not None and start != plan.start_room:
         raise GisynthError(f"--start {start} contradicts the play, which starts in room {plan.start_room}")
     return world, plan

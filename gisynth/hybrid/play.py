@@ -195,7 +195,8 @@ def plan_from_report(report: Any, world: World, closed_doors_of: ClosedDoorsOf |
     return Plan(start_room, tuple(moves), tuple(closed), tuple(where), source, tuple(occupied))
 
 
-def load_play(path: Path | str, world: World, closed_doors_of: ClosedDoorsOf | None = None) -> Plan:
+def load_play(path: Path | str, world: World, closed_doors_of: ClosedDoorsOf | None = None,
+              occupied_of: ClosedDoorsOf | None = None) -> Plan:
     """Read a ``gisynth solve --json`` report from ``path`` and take its play."""
     path = Path(path)
     try:
@@ -204,7 +205,7 @@ def load_play(path: Path | str, world: World, closed_doors_of: ClosedDoorsOf | N
         raise PlayError(f"cannot read the play: {exc.strerror}", Location(file=path)) from None
     except json.JSONDecodeError as exc:
         raise PlayError(f"not valid JSON: {exc.msg}", Location(path, exc.lineno, exc.colno)) from None
-    return plan_from_report(report, world, closed_doors_of, path)
+    return plan_from_report(report, world, closed_doors_of, path, occupied_of)
 
 
 def parse_moves(text: str) -> tuple[str, ...]:

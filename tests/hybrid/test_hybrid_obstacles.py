@@ -122,3 +122,13 @@ def test_simulate_reports_a_resource_with_no_place(tmp_path):
     assert result.exit_code == 0, result.output
     assert "not simulated" in result.output and "lever" in result.output
     assert json.loads((tmp_path / "run.json").read_text())["unplaced"] == ["lever"]
+
+
+def test_a_solve_report_replayed_by_simulate_play_keeps_the_obstacle(tmp_path):
+    spec, report = tmp_path / "g.yaml", tmp_path / "play.json"
+    spec.write_text(GRID_SPEC)
+    assert CliRunner().invoke(app, ["solve", str(spec), "--json", str(report)]).exit_code == 0
+    out = tmp_path / "run.json"
+    result = CliRunner().invoke(app, ["simulate", str(spec), "--play", str(report), "--json", str(out)])
+    assert result.exit_code == 0, result.output
+    assert json.loads(out.read_text())["moves"][0]["occupied"] == ["r2c0"]
