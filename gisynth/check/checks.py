@@ -49,6 +49,16 @@ def unreachable_player_states(spec: Spec, player: Semiautomaton, section: str) -
             for q in np.flatnonzero(~seen)]
 
 
+def never_enabled_moves(spec: Spec, player: Semiautomaton, section: str) -> list[Finding]:
+    """A warning for each guarded move of a parametric player that no state enables (its guard
+    never holds, or it always leads outside 'where'): a move written to no effect."""
+    if player.variables is None:
+        return []
+    return [Finding(WARNING, f"move {player.actions[a]!r} is enabled at no state", spec.source.locate((section, "moves", player.actions[a])),
+                    "its 'when' never holds, or every move it makes leaves 'where'")
+            for a in range(len(player.actions)) if a != player.silent and not (player.next[:, a] >= 0).any()]
+
+
 def unreachable_task_states(spec: Spec, model: Model) -> list[Finding]:
     """For a task written out (``fsa``) or read from HOA: states no symbol sequence reaches
     from the initial states of the agent's initial states, and a task that cannot be done.
@@ -153,6 +163,8 @@ def check_spec(path: Path | str, max_states: int = DEFAULT_MAX_STATES) -> SpecCh
         model = build_model(spec)
         findings += unreachable_player_states(spec, model.agent, "agent")
         findings += unreachable_player_states(spec, model.environment, "environment")
+        findings += never_enabled_moves(spec, model.agent, "agent")
+        findings += never_enabled_moves(spec, model.environment, "environment")
         findings += unreachable_task_states(spec, model)
         findings += adversary_fit(spec, model)
         findings += winning_start(spec, model, max_states)

@@ -241,3 +241,12 @@ def test_learn_on_a_parametric_adversary_is_one_located_line(tmp_path):
     assert "Traceback" not in result.output and result.exit_code in (0, 2), result.output
     if result.exit_code == 2:
         assert len(result.output.strip().splitlines()) == 1
+
+
+def test_check_warns_about_a_move_no_state_enables(tmp_path):
+    from gisynth.check.checks import check_spec
+
+    path = tmp_path / "p.yaml"
+    path.write_text(WALK.replace('left: {when: "o > 0"', 'left: {when: "o > N"'))
+    warnings = [(f.message, f.location.path) for f in check_spec(path).findings if "enabled at no state" in f.message]
+    assert warnings == [("move 'left' is enabled at no state", "environment.moves.left")]
