@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from gisynth.automata.interaction import Interaction, build_interaction
-from gisynth.automata.semiautomaton import Semiautomaton, build_semiautomaton
+from gisynth.automata.semiautomaton import Semiautomaton, build_player
 from gisynth.automata.task import TaskAutomaton, build_task
 from gisynth.errors import SolveError, did_you_mean
 from gisynth.game.compiled import Game
@@ -28,6 +28,7 @@ from gisynth.spec.models import Spec
 
 if TYPE_CHECKING:
     from gisynth.hybrid.execution import Execution
+    from gisynth.hybrid.obstacles import BlockedPlaces
     from gisynth.hybrid.play import Plan
     from gisynth.hybrid.world import World
 
@@ -52,8 +53,8 @@ class Model:
 
 def build_model(spec: Spec) -> Model:
     """Turn a validated spec into integer-indexed automata (checks determinism)."""
-    agent = build_semiautomaton(spec.agent, "agent", spec.source)
-    environment = build_semiautomaton(spec.environment, "environment", spec.source)
+    agent = build_player(spec, "agent")
+    environment = build_player(spec, "environment")
     return Model(spec, agent, environment, build_interaction(spec, agent, environment),
                  build_task(spec, agent, environment))
 
@@ -130,8 +131,11 @@ def find_initial_state(rows: tuple[InitialState, ...], name: str) -> InitialStat
     then the winning one of lowest rank, the first in compile order among equals, else the first.
     """
     wanted = [part.strip() for part in name.split(",")]
-    matches = [row for row in rows
-               if len(wanted) >= 2 and wanted == [row.agent, row.environment, row.task][:len(wanted)]]
+    # Parametric players' names hold commas themselves (x=0,y=0,ox=4,oy=4): whole names first.
+    exact = [row for row in rows
+             if name.strip() in (f"{row.agent},{row.environment}", f"{row.agent},{row.environment},{row.task}")]
+    matches = exact or [row for row in rows
+                        if len(wanted) >= 2 and wanted == [row.agent, row.environment, row.task][:len(wanted)]]
     if matches:
         return min(matches, key=lambda row: (not row.winning, row.rank or 0))
     names = [f"{r.agent},{r.environment}" for r in rows]
@@ -158,13 +162,16 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
 
 
 def world_of(model: Model) -> World:
-    """The spec's ``world:`` (the built-in door world when it has none), checked to have a door
-    for every move of the agent."""
+    """The spec's ``world:`` (generated from the agent's ``grid:`` map, or the built-in door
+    world, when it has none), checked to have a door for every move of the agent."""
+    from gisynth.hybrid.grid_world import grid_world
     from gisynth.hybrid.world import check_moves, compile_world, default_door_world
 
     spec = model.spec
-    world = (compile_world(spec.world, spec.source.locate_path, spec.source.file)
-             if spec.world is not None else default_door_world())
+    if spec.world is not None:
+        world = compile_world(spec.world, spec.source.locate_path, spec.source.file)
+    else:
+        world = grid_world(spec.agent.grid) if spec.agent.grid is not None else default_door_world()
     agent = model.agent
     moves = [(agent.states[q], agent.states[int(agent.next[q, a])]) for q in range(agent.n_states) for a in agent.enabled(q)]
     check_moves(world, moves, path="agent", locate=spec.source.locate_path)
@@ -173,14 +180,18 @@ def world_of(model: Model) -> World:
 
 def closed_doors_of(model: Model, world: World) -> Callable[[str], frozenset[str]]:
     """The doors an environment state keeps closed: the resources it blocks that are doors."""
-    blocks = dict(zip(model.environment.states, model.environment.blocks))
+    return blocked_places_of(model, world).closed_doors
 
-    def closed(state: str) -> frozenset[str]:
-        if state not in blocks:
-            raise ValueError(f"{state!r} is not an environment state of the spec")
-        return frozenset(d for d in blocks[state] if world.has_door(d))
 
-    return closed
+def blocked_places_of(model: Model, world: World) -> BlockedPlaces:
+    """Where the environment's blocked resources are in ``world``: closed doors, rooms it
+    occupies (a grid spec's cells), and resources with no place."""
+    from gisynth.hybrid.grid_world import cell_places
+    from gisynth.hybrid.obstacles import blocked_places
+
+    spec = model.spec
+    places = cell_places(spec.agent.grid) if spec.world is None and spec.agent.grid is not None else None
+    return blocked_places(model.environment, world, places)
 
 
 def plan_of(solution: Solution, world: World, model: Model) -> Plan:
@@ -190,9 +201,12 @@ def plan_of(solution: Solution, world: World, model: Model) -> Plan:
 
     if solution.play is None:
         raise SolveError("the spec has no winning play to simulate")
+    spec = model.spec
+    blocked = blocked_places_of(model, world)
     report = {"start": solution.game.describe(solution.play.states[0]), "play": play_steps(solution),
               "play_end": play_end(solution)}
-    return plan_from_report(report, world, closed_doors_of(model, world), model.spec.source.file)
+    plan = plan_from_report(report, world, blocked.closed_doors, spec.source.file, blocked.occupied_rooms)
+    return replace(plan, unplaced=blocked.unplaced)
 
 
 def spec_plan(spec: Spec | Path | str, start_room: str | None = None) -> tuple[World, Plan]:

@@ -45,9 +45,24 @@ class SpecCheck:
 def unreachable_player_states(spec: Spec, player: Semiautomaton, section: str) -> list[Finding]:
     """A warning for each state no word reaches from the player's legitimate initial states."""
     seen = reachable_states(player.next, player.initial)
+    if player.variables is not None and not seen.all():  # valuations: one finding, not one per state
+        lost = np.flatnonzero(~seen)
+        return [Finding(WARNING, f"{len(lost):,} of {player.n_states:,} states (valuations) are not reachable from "
+                        f"the initial states, e.g. {player.states[int(lost[0])]}", spec.source.locate((section, "vars")),
+                        "restrict them with 'where', or check the initial valuation and the guards")]
     return [Finding(WARNING, f"state {player.states[q]!r} is not reachable from the initial states",
                     spec.source.locate((section, "states", int(q))), "remove it or add a move into it")
             for q in np.flatnonzero(~seen)]
+
+
+def never_enabled_moves(spec: Spec, player: Semiautomaton, section: str) -> list[Finding]:
+    """A warning for each guarded move of a parametric player that no state enables (its guard
+    never holds, or it always leads outside 'where'): a move written to no effect."""
+    if player.variables is None:
+        return []
+    return [Finding(WARNING, f"move {player.actions[a]!r} is enabled at no state", spec.source.locate((section, "moves", player.actions[a])),
+                    "its 'when' never holds, or every move it makes leaves 'where'")
+            for a in range(len(player.actions)) if a != player.silent and not (player.next[:, a] >= 0).any()]
 
 
 def unreachable_task_states(spec: Spec, model: Model) -> list[Finding]:
@@ -115,6 +130,8 @@ def check_spec(path: Path | str, max_states: int = DEFAULT_MAX_STATES) -> SpecCh
         model = build_model(spec)
         findings += unreachable_player_states(spec, model.agent, "agent")
         findings += unreachable_player_states(spec, model.environment, "environment")
+        findings += never_enabled_moves(spec, model.agent, "agent")
+        findings += never_enabled_moves(spec, model.environment, "environment")
         findings += unreachable_task_states(spec, model)
         findings += resource_no_ops(spec, model)
         findings += repeated_targets(spec)

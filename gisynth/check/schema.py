@@ -10,10 +10,12 @@ what pydantic cannot see from the types:
 * a transition may be written compactly as ``[from, action, to]`` and a room as its vertex
   list (model validators accept them), so the schema offers those array forms beside the mapping;
 * the rules the model validators enforce across fields: exactly one task form, ``tier`` exactly
-  with class ``tsl``, no ``silent`` action for the agent;
+  with class ``tsl``, no ``silent`` action for the agent, a player written in one of its three
+  forms (listed ``states``, parametric ``vars``, a ``grid`` map);
 * (each field's description, for hover help in editors, is its docstring in the models.)
 
-Validation beyond shape (references between names, determinism) needs gisynth itself:
+Validation beyond shape (references between names, determinism, the expressions of parametric
+players) needs gisynth itself:
 ``gisynth check``.
 """
 
@@ -61,6 +63,8 @@ class _SpecSchema(GenerateJsonSchema):
             vertices = dict(generated["properties"]["polygon"], description="the polygon's vertices alone")
             vertices.pop("title", None)
             return _or_compact(generated, cls, vertices)
+        if isinstance(cls, type) and issubclass(cls, models.PlayerSpec):
+            generated["anyOf"] = list(_PLAYER_FORMS)
         if cls is models.AgentSpec:
             generated["properties"]["silent"] = {"type": "null", "default": None,
                                                  "description": "The agent may not give up its turn: no silent action."}
@@ -75,6 +79,23 @@ class _SpecSchema(GenerateJsonSchema):
 
 
 _TASK_FORMS = ("visit_all", "visit_in_order", "reach", "fsa", "hoa")
+
+_NULL = {"type": "null"}
+_EMPTY = {"anyOf": [_NULL, {"type": "array", "maxItems": 0}, {"type": "object", "maxProperties": 0}]}
+# The three ways to write a player (spec.parametric.check_player_forms, spec.grid_map.expand_grid_player):
+_PLAYER_FORMS = (
+    {"title": "listed states", "required": ["states"],
+     "properties": {"states": {"type": "array", "minItems": 1}, "vars": _NULL, "grid": _NULL, "where": _NULL,
+                    "blocked_when": _NULL, "moves": {"not": {"type": "object"}},
+                    "initial": {"anyOf": [{"const": "all"}, {"type": "array"}]}}},
+    {"title": "parametric (vars)", "required": ["vars"],
+     "properties": {"vars": {"type": "object", "minProperties": 1}, "grid": _NULL,
+                    "moves": {"not": {"type": "string"}},
+                    **{key: _EMPTY for key in ("states", "transitions", "links", "adjacency", "blocks")}}},
+    {"title": "grid map", "required": ["grid"], "properties": {"grid": {"not": _NULL}},
+     "not": {"anyOf": [{"required": [key]} for key in
+                       ("states", "transitions", "links", "adjacency", "moves", "blocks", "vars")]}},
+)
 
 
 def _or_compact(generated: JsonSchemaValue, cls: type, compact: JsonSchemaValue) -> JsonSchemaValue:

@@ -151,7 +151,7 @@ class _Moves:
         degree = self.indptr[own + 1] - self.indptr[own]
         pos = np.repeat(np.arange(len(own), dtype=np.int64), degree)
         move = csr_positions(self.indptr, own)
-        if self.uses.shape[1] or len(self.blocking.table):
+        if self.blocking.blocks_anything:
             mover = own if own_physical is None else own_physical
             blocked = self.blocking.blocked_moves(mover[pos], other[pos], self.action[move], self.uses[move])
             if blocked.any():
