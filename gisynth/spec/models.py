@@ -223,7 +223,7 @@ class TaskSpec(Frozen):
     """Visit all these agent states in any order (the starting state counts)."""
     visit_in_order: Names | None = Field(default=None, min_length=1)
     """Visit these agent states in this order."""
-    reach: Names | str | None = Field(default=None, min_length=1)
+    reach: Annotated[Names, Field(min_length=1)] | Annotated[str, Field(min_length=1)] | None = None
     """Reach one of these agent states, or (parametric agent) a state where this condition holds."""
     fsa: TaskFSASpec | None = None
     """A task automaton written out."""
