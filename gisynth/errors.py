@@ -1,7 +1,9 @@
 """Error types: every failure a user can cause is a ``GisynthError`` that knows where it happened.
 
-The CLI prints ``str(error)`` on one line and exits with ``error.exit_code``; anything that is not
-a ``GisynthError`` is a bug and keeps its traceback.
+The CLI prints ``error.diagnostic()`` on one line, ``file:line:col: error: path: message``, the
+compiler convention editors and CI parse (``diagnostic`` is also the format of ``gisynth check``),
+and exits with ``error.exit_code``; anything that is not a ``GisynthError`` is a bug and keeps its
+traceback.
 """
 
 from __future__ import annotations
@@ -36,6 +38,35 @@ class Location:
             parts.append(self.path)
         return ": ".join(parts)
 
+    @property
+    def where(self) -> str | None:
+        """``file:line:col`` (line and column left out when unknown), or None without a file."""
+        if self.file is None:
+            return None
+        where = str(self.file)
+        if self.line is not None:
+            where += f":{self.line}"
+            if self.column is not None:
+                where += f":{self.column}"
+        return where
+
+
+PROGRAM = "gisynth"
+
+
+def diagnostic(level: str, message: str, location: Location, hint: str | None = None) -> str:
+    """One line ``file:line:col: level: path: message (hint)``; ``gisynth:`` stands for an unknown file.
+
+    >>> diagnostic("error", "unknown state 'q9'", Location(Path("a.yaml"), 3, 5, "agent.initial"))
+    "a.yaml:3:5: error: agent.initial: unknown state 'q9'"
+    >>> diagnostic("error", "give --moves", Location())
+    'gisynth: error: give --moves'
+    """
+    body = f"{location.path}: {message}" if location.path else message
+    if hint:
+        body += f" ({hint})"
+    return f"{location.where or PROGRAM}: {level}: {body}"
+
 
 class GisynthError(ValueError):
     """Base of all user-facing errors; ``exit_code`` 2 means bad input."""
@@ -47,6 +78,10 @@ class GisynthError(ValueError):
         self.location = location or Location()
         self.hint = hint
         super().__init__(str(self))
+
+    def diagnostic(self) -> str:
+        """The one line the CLI prints: ``file:line:col: error: path: message (hint)``."""
+        return diagnostic("error", self.message, self.location, self.hint)
 
     def __str__(self) -> str:
         where = str(self.location)

@@ -16,7 +16,7 @@ import numpy as np
 from gisynth.automata.interaction import Interaction, build_interaction
 from gisynth.automata.semiautomaton import Semiautomaton, build_semiautomaton
 from gisynth.automata.task import TaskAutomaton, build_task
-from gisynth.errors import SolveError, did_you_mean
+from gisynth.errors import Location, SolveError, did_you_mean
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.product import compile_game as _compile
@@ -116,7 +116,8 @@ def find_initial_state(rows: tuple[InitialState, ...], name: str) -> InitialStat
         if wanted == full[:len(wanted)] and len(wanted) >= 2:
             return row
     names = [f"{r.agent},{r.environment}" for r in rows]
-    raise SolveError(f"--from {name!r} is not an initial state (write agent,environment)", hint=did_you_mean(name, names))
+    raise SolveError(f"{name!r} is not an initial state (write agent,environment)", Location(path="start"),
+                     did_you_mean(name, names))
 
 
 def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,

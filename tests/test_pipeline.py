@@ -74,7 +74,7 @@ def test_max_states_is_enforced(opposite):
 
 
 def test_from_unknown_state_suggests_names():
-    with pytest.raises(gisynth.SolveError, match=r"--from '1,zz' is not an initial state.*did you mean"):
+    with pytest.raises(gisynth.SolveError, match=r"^start: '1,zz' is not an initial state.*did you mean"):
         gisynth.solve_spec(DOOR_SPECS / "opposite.yaml", start="1,zz")
 
 

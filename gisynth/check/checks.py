@@ -22,9 +22,10 @@ from gisynth.check.findings import ERROR, INFO, WARNING, Finding
 from gisynth.errors import GisynthError, Location, SpecError
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.pipeline import Model, build_model, compile_game, solve
+from gisynth.report.wording import is_are
 from gisynth.spec.load import spec_from_data
 from gisynth.spec.models import Spec
-from gisynth.spec.source import read_yaml
+from gisynth.spec.source import parse_yaml, read_yaml
 
 
 @dataclass(frozen=True)
@@ -132,14 +133,16 @@ def winning_start(spec: Spec, model: Model, max_states: int) -> list[Finding]:
     if won == 0:
         starts = "its initial state" if total == 1 else f"any of its {total} initial states"
         return [Finding(WARNING, f"no initial state is winning: the agent cannot force the task from {starts}", where)]
-    return [Finding(INFO, f"{won} of {total} initial states are winning", where)]
+    verdict = "the initial state is winning" if total == 1 else f"{won} of {total} initial states {is_are(won)} winning"
+    return [Finding(INFO, verdict, where)]
 
 
-def check_spec(path: Path | str, max_states: int = DEFAULT_MAX_STATES) -> SpecCheck:
-    """All checks of one spec file, in pipeline order (module docstring)."""
+def check_spec(path: Path | str, max_states: int = DEFAULT_MAX_STATES, text: str | None = None) -> SpecCheck:
+    """All checks of one spec file, in pipeline order (module docstring); ``text``, when given,
+    is the spec itself (read from stdin) and ``path`` only names it."""
     path = Path(path)
     try:
-        data, source = read_yaml(path)
+        data, source = read_yaml(path) if text is None else parse_yaml(text, path)
     except SpecError as error:
         return SpecCheck(path, (Finding.from_error(error),), readable=False)
     findings: list[Finding] = []
@@ -155,7 +158,8 @@ def check_spec(path: Path | str, max_states: int = DEFAULT_MAX_STATES) -> SpecCh
         finding = Finding.from_error(error)
         if finding.location.file is None:  # e.g. an empty Q0: name the spec it is about
             where = finding.location
-            finding = Finding(ERROR, finding.message, Location(path, where.line, where.column, where.path), finding.hint)
+            finding = Finding(ERROR, finding.message, Location(path, where.line, where.column, where.path), finding.hint,
+                              finding.rule)
         findings.append(finding)
     return SpecCheck(path, tuple(findings), readable=True)
 

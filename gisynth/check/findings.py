@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from gisynth.errors import GisynthError, Location
+from gisynth.errors import GisynthError, Location, diagnostic
 
 ERROR, WARNING, INFO = "error", "warning", "info"
 LEVELS = (ERROR, WARNING, INFO)  # most severe first
@@ -25,11 +25,17 @@ class Finding:
     message: str
     location: Location
     hint: str | None = None
+    rule: str | None = None
 
     @classmethod
     def from_error(cls, error: GisynthError) -> Finding:
         """A ``GisynthError`` (a load, determinism or compile problem) as an error finding."""
-        return cls(ERROR, error.message, error.location, error.hint)
+        return cls(ERROR, error.message, error.location, error.hint, rule_of(error))
+
+    @property
+    def rule_id(self) -> str:
+        """The kind of finding, for SARIF's rules: the error type, or ``gisynth-LEVEL``."""
+        return self.rule or f"gisynth-{self.level}"
 
     def at_least(self, level: str) -> bool:
         """Whether this finding is ``level`` or more severe."""
@@ -42,13 +48,15 @@ class Finding:
         return f"{body} ({self.hint})" if self.hint else body
 
 
-def _where(location: Location) -> str:
-    where = str(location.file) if location.file is not None else "<spec>"
-    if location.line is not None:
-        where += f":{location.line}"
-        if location.column is not None:
-            where += f":{location.column}"
-    return where
+def rule_of(error: GisynthError) -> str:
+    """``SpecError`` -> ``spec-error``: the kebab-case name of an error's type.
+
+    >>> from gisynth.errors import CompileError
+    >>> rule_of(CompileError("too large"))
+    'compile-error'
+    """
+    name = type(error).__name__
+    return "".join("-" + c.lower() if c.isupper() and i else c.lower() for i, c in enumerate(name))
 
 
 def text_line(finding: Finding) -> str:
@@ -58,7 +66,7 @@ def text_line(finding: Finding) -> str:
     >>> text_line(Finding("warning", "unreachable", Location(Path("a.yaml"), 3, 5, "agent.states[2]")))
     'a.yaml:3:5: warning: agent.states[2]: unreachable'
     """
-    return f"{_where(finding.location)}: {finding.level}: {finding.text}"
+    return diagnostic(finding.level, finding.message, finding.location, finding.hint)
 
 
 def _escape_data(text: str) -> str:

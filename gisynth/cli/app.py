@@ -1,28 +1,47 @@
-"""The typer application and the one place where user errors become exit codes.
+"""The typer application and the conventions every command inherits.
 
-Each command lives in its own module of ``gisynth.cli`` and registers itself on ``app``.
+Each command lives in its own module of ``gisynth.cli`` and registers itself on ``app``. The
+conventions live here and only here, so a new command gets them by using these helpers:
+
+* ``user_errors``: a ``GisynthError`` becomes one line ``file:line:col: error: message`` on
+  stderr and its exit code (2 bad input, 1 a negative answer); bugs keep their traceback.
+* ``console``: stdout, never wrapped or cut when it is not a terminal (CI logs, pipes).
+* ``--quiet``: no report on stdout and no progress on stderr; files are still written and the
+  exit code still answers.
+* ``read_spec``: a spec argument that is a file, ``-`` (stdin) or absent (the built-in game).
+* ``progress``: a rich bar or spinner on stderr, shown only on a terminal and without --quiet.
+* ``-h``/``--help``, ``--version``/``-V``, ``--install-completion``/``--show-completion``.
 """
 
 from __future__ import annotations
 
 import contextlib
-from collections.abc import Iterator
+import sys
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.console import Console
-from rich.markup import escape
 
 from gisynth.errors import GisynthError
+
+if TYPE_CHECKING:
+    from gisynth.spec.models import Spec
 
 app = typer.Typer(
     name="gisynth",
     help="Symbolic planning and control with game theory and grammatical inference.",
     no_args_is_help=True,
-    add_completion=False,
     pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
 )
-console = Console(highlight=False)
-err_console = Console(stderr=True, highlight=False)
+console = Console(highlight=False, soft_wrap=True)
+err_console = Console(stderr=True, highlight=False, soft_wrap=True)
+
+# Wide enough that no table column of a report is ever cut; tables only take the room they need.
+PIPE_WIDTH = 100_000
+STDIN = "-"
 
 
 @contextlib.contextmanager
@@ -31,10 +50,64 @@ def user_errors() -> Iterator[None]:
     try:
         yield
     except GisynthError as error:
-        err_console.print(f"[bold red]error:[/] {escape(str(error))}", soft_wrap=True, emoji=False)
+        err_console.print(error.diagnostic(), markup=False, emoji=False)
         raise typer.Exit(error.exit_code) from None
 
 
+def quiet() -> bool:
+    """Whether ``--quiet`` was given (stdout carries no report, stderr no progress)."""
+    return console.quiet
+
+
+def read_spec(spec: Path | None) -> Spec:
+    """Load a spec argument: a file, ``-`` for stdin, or None for the built-in door game."""
+    from gisynth import pipeline
+    from gisynth.spec.load import loads_spec
+
+    if spec is None:
+        return pipeline.load_spec(pipeline.builtin_spec_path())
+    if str(spec) == STDIN:
+        return loads_spec(sys.stdin.read(), "<stdin>")
+    return pipeline.load_spec(spec)
+
+
+@contextlib.contextmanager
+def progress(description: str, total: int | None = None) -> Iterator[Callable[..., None]]:
+    """A progress bar (``total`` steps) or a spinner (no total) on stderr while the block runs.
+
+    Yields ``advance(steps=1, description=None)``, the callback to hand to the pipeline. Nothing
+    is drawn when stderr is not a terminal or with ``--quiet``, so logs and pipes stay clean.
+    """
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    shown = err_console.is_terminal and not quiet()
+    columns = ([SpinnerColumn(), TextColumn("{task.description}")]
+               + ([BarColumn(), MofNCompleteColumn()] if total is not None else []) + [TimeElapsedColumn()])
+    with Progress(*columns, console=err_console, transient=True, disable=not shown) as bar:
+        task = bar.add_task(description, total=total)
+
+        def advance(steps: int = 1, description: str | None = None) -> None:
+            bar.update(task, advance=steps, **({"description": description} if description else {}))
+
+        yield advance
+
+
+def _version(value: bool) -> None:
+    if value:
+        from gisynth import __version__
+
+        typer.echo(f"gisynth {__version__}")
+        raise typer.Exit()
+
+
 @app.callback()
-def _root() -> None:
+def _root(
+    quiet_option: Annotated[bool, typer.Option("--quiet", "-q", help="No report on stdout and no progress bars; "
+                                               "files are still written and the exit code still answers.")] = False,
+    version: Annotated[bool, typer.Option("--version", "-V", help="Print the version and exit.", callback=_version,
+                                          is_eager=True)] = False,
+) -> None:
     """Symbolic planning and control with game theory and grammatical inference."""
+    console.quiet = quiet_option
+    # A terminal's width is the user's; a pipe or a log has no width, so nothing is cut or wrapped.
+    console.width = None if console.is_terminal else PIPE_WIDTH  # type: ignore[assignment]

@@ -13,7 +13,7 @@ from typing import Annotated
 
 import typer
 
-from gisynth.cli.app import app, user_errors
+from gisynth.cli.app import app, read_spec, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.report.files import write_atomic
 
@@ -25,15 +25,9 @@ DotWhat = Enum("DotWhat", {w: w for w in ("agent", "environment", "task", "produ
 DotFormat = Enum("DotFormat", {f: f for f in ("dot", "svg", "png")}, type=str)
 HoaWhat = Enum("HoaWhat", {"task": "task"}, type=str)
 
-SpecArgument = Annotated[Path | None, typer.Argument(help="Game spec (YAML); default: the built-in door-robot Opposite game.")]
+SpecArgument = Annotated[Path | None, typer.Argument(help="Game spec (YAML, '-' for stdin); default: the built-in door-robot Opposite game.")]
 OutputOption = Annotated[Path, typer.Option("--output", "-o", help="Where to write ('-' for stdout).")]
 MaxStatesOption = Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)]
-
-
-def _spec_path(spec: Path | None) -> Path:
-    from gisynth import pipeline
-
-    return spec or pipeline.builtin_spec_path()
 
 
 @export_app.command("dot")
@@ -48,7 +42,7 @@ def export_dot(
     from gisynth.report.export_dot import render, spec_dot
 
     with user_errors():
-        text = spec_dot(_spec_path(spec), what.value, max_states)
+        text = spec_dot(read_spec(spec), what.value, max_states)
         data: str | bytes = text if output_format.value == "dot" else render(text, output_format.value)
         write_atomic(output, data)
 
@@ -61,7 +55,7 @@ def export_json(spec: SpecArgument = None, output: OutputOption = Path("-"),
     from gisynth.report.game_json import game_json
 
     with user_errors():
-        loaded = pipeline.load_spec(_spec_path(spec))
+        loaded = read_spec(spec)
         game = pipeline.compile_game(loaded, max_states)
         write_atomic(output, game_json(game, pipeline.solve(game), loaded.name))
 
@@ -74,7 +68,7 @@ def export_pgsolver(spec: SpecArgument = None, output: OutputOption = Path("-"),
     from gisynth.report.pgsolver import pgsolver_text
 
     with user_errors():
-        game = pipeline.compile_game(pipeline.load_spec(_spec_path(spec)), max_states)
+        game = pipeline.compile_game(read_spec(spec), max_states)
         write_atomic(output, pgsolver_text(game))
 
 
@@ -87,5 +81,5 @@ def export_hoa(spec: SpecArgument = None,
     from gisynth.report.hoa import task_hoa
 
     with user_errors():
-        model = pipeline.build_model(pipeline.load_spec(_spec_path(spec)))
+        model = pipeline.build_model(read_spec(spec))
         write_atomic(output, task_hoa(model.task, model.agent.states, model.spec.name))

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from gisynth.cli.app import app, console, err_console, user_errors
+from gisynth.cli.app import app, console, err_console, quiet, read_spec, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
 
@@ -19,7 +19,7 @@ HypothesisChoice = Enum("HypothesisChoice", {name: name for name in ("static", "
 
 @app.command()
 def learn(
-    spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML) with an adversary class; default: the built-in door-robot Opposite game.")] = None,
+    spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML, '-' for stdin) with an adversary class; default: the built-in door-robot Opposite game.")] = None,
     games: Annotated[int, typer.Option(help="Games per agent (and per seed).", min=1)] = 300,
     seed: Annotated[int, typer.Option(help="Seed of the random choices (starts and ties).")] = 0,
     repeat: Annotated[int, typer.Option(help="Run seeds SEED .. SEED+REPEAT-1 and report medians.", min=1)] = 1,
@@ -30,18 +30,19 @@ def learn(
     max_turns: Annotated[int | None, typer.Option(help="Stop an agent's session after this many turns in all.", min=1)] = None,
     json_out: Annotated[Path | None, typer.Option("--json", help="Write the report as JSON ('-' for stdout).")] = None,
     csv_out: Annotated[Path | None, typer.Option("--csv", help="Write one row per game as CSV.")] = None,
-    plot: Annotated[Path | None, typer.Option(help="Draw the convergence curve (PNG).")] = None,
-    save_model: Annotated[Path | None, typer.Option(help="Write the learned switching function (JSON).")] = None,
+    plot: Annotated[Path | None, typer.Option(help="Draw the convergence curve (PNG, SVG or PDF, as the extension says).")] = None,
+    save_model: Annotated[Path | None, typer.Option(help="Write the learned switching function (JSON; needs the learning agent).")] = None,
     load_model: Annotated[Path | None, typer.Option(help="Start the learner from a saved switching function.")] = None,
     max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
 ) -> None:
     """Play repeated games and compare how often each agent wins (the paper's Sec. VI-B)."""
     from rich.progress import Progress
 
-    from gisynth import pipeline
     from gisynth.learn.experiment import Experiment, prepare
     from gisynth.learn.model_file import load_model as read_model
     from gisynth.learn.model_file import save_model as write_model
+    from gisynth.errors import LearnError, Location
+    from gisynth.report.figures import plot_format
     from gisynth.report.files import write_atomic
     from gisynth.report.learning import (
         learning_csv,
@@ -52,7 +53,12 @@ def learn(
 
     agents = AGENTS if agent.value == "all" else (agent.value,)
     with user_errors():
-        loaded = pipeline.load_spec(spec or pipeline.builtin_spec_path())
+        if save_model is not None and "learning" not in agents:
+            raise LearnError(f"--agent {agent.value} learns nothing to save (use --agent learning or all)",
+                             Location(path="--save-model"))
+        if plot is not None:
+            plot_format(plot)
+        loaded = read_spec(spec)
         setup = prepare(loaded, max_states)
         hypothesis = setup.hypothesis
         if load_model is not None:
@@ -62,9 +68,9 @@ def learn(
         else:
             initial = None
     experiments: list[Experiment] = []
-    quiet = json_out is not None and str(json_out) == "-"
+    silent = quiet() or (json_out is not None and str(json_out) == "-")
     try:
-        with Progress(console=err_console, transient=True, disable=quiet) as progress:
+        with Progress(console=err_console, transient=True, disable=silent) as progress:
             task = progress.add_task("playing", total=games * len(agents) * repeat)
             for offset in range(repeat):
                 experiment = Experiment(setup, agents, seed + offset, adversary.value, max_turns_per_game, initial)
@@ -84,7 +90,7 @@ def learn(
             plot_convergence(reports, plot)
         if json_out is not None:
             write_atomic(json_out, learning_json(reports, loaded.name))
-    if not quiet:
+    if not silent:
         show_learning(console, reports)
     if reports[-1].interrupted:
         raise typer.Exit(130)

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from gisynth.cli.app import app, console, user_errors
+from gisynth.cli.app import app, console, quiet, read_spec, user_errors
 from gisynth.errors import GisynthError
 
 if TYPE_CHECKING:
@@ -20,7 +20,7 @@ _DEFAULT_TIME_LIMIT = 120.0
 
 @app.command()
 def simulate(
-    spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML) whose world and fastest winning play are used; "
+    spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML, '-' for stdin) whose world and fastest winning play are used; "
                                                 "default: the built-in door-robot game, unless --moves or --play is given.")] = None,
     play: Annotated[Path | None, typer.Option("--play", help="A 'gisynth solve --json' report whose play to execute.")] = None,
     moves: Annotated[str | None, typer.Option("--moves", help="The rooms entered, in order, e.g. 4,2,1,3.")] = None,
@@ -31,7 +31,7 @@ def simulate(
     seed: Annotated[int, typer.Option(help="Seed of the random starting pose.")] = 0,
     dt: Annotated[float, typer.Option(help="RK4 step in seconds.", min=1e-5)] = _DEFAULT_DT,
     time_limit: Annotated[float, typer.Option(help="Seconds allowed per move to reach Post.", min=0.1)] = _DEFAULT_TIME_LIMIT,
-    plot: Annotated[Path | None, typer.Option("--plot", help="Write a PNG of the apartment and the trajectory.")] = None,
+    plot: Annotated[Path | None, typer.Option("--plot", help="Draw the apartment and the trajectory (PNG, SVG or PDF, as the extension says).")] = None,
     gif: Annotated[Path | None, typer.Option("--gif", help="Write an animated GIF (needs Pillow).")] = None,
     csv_out: Annotated[Path | None, typer.Option("--csv", help="Write the trajectory as CSV ('-' for stdout).")] = None,
     json_out: Annotated[Path | None, typer.Option("--json", help="Write the moves and trajectory as JSON ('-' for stdout).")] = None,
@@ -41,6 +41,7 @@ def simulate(
     Every move must be realized: the robot crosses the named door into the named room, passes no closed door, stays in the apartment and reaches the centre of the room within the time limit. Exits with 1 if a move is not realized.
     """
     from gisynth.hybrid import simulate_plan
+    from gisynth.report.figures import plot_format
     from gisynth.report.files import write_atomic
     from gisynth.report.trajectory import (
         animate_execution,
@@ -51,6 +52,7 @@ def simulate(
     )
 
     with user_errors():
+        plot_fmt = plot_format(plot) if plot is not None else None
         world, plan = _inputs(spec, play, moves, closed, start)
         execution = simulate_plan(world, plan, seed, dt=dt, time_limit=time_limit)
         if csv_out is not None:
@@ -58,10 +60,10 @@ def simulate(
         if json_out is not None:
             write_atomic(json_out, trajectory_json(execution))
         if plot is not None:
-            write_atomic(plot, plot_execution(execution))
+            write_atomic(plot, plot_execution(execution, fmt=plot_fmt or "png"))
         if gif is not None:
             write_atomic(gif, animate_execution(execution))
-    if "-" not in (str(csv_out), str(json_out)):
+    if not quiet() and "-" not in (str(csv_out), str(json_out)):
         show_execution(console, execution)
     if not execution.realized:
         raise typer.Exit(1)
@@ -79,10 +81,10 @@ def _inputs(spec: Path | None, play: Path | None, moves: str | None, closed: str
     if closed is not None and moves is None:
         raise GisynthError("--closed goes with --moves (a --play names its closed doors itself)")
     if play is None and moves is None:  # the spec's own fastest winning play
-        return pipeline.spec_plan(spec or pipeline.builtin_spec_path(), start)
+        return pipeline.spec_plan(read_spec(spec), start)
     closed_doors_of = None
     if spec is not None:
-        model = pipeline.build_model(pipeline.load_spec(spec))
+        model = pipeline.build_model(read_spec(spec))
         world = pipeline.world_of(model)
         closed_doors_of = pipeline.closed_doors_of(model, world)
     else:

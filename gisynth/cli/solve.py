@@ -2,20 +2,26 @@
 
 from __future__ import annotations
 
+from enum import Enum
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
-from gisynth.cli.app import app, console, user_errors
+from gisynth.cli.app import app, console, quiet, read_spec, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
+
+RequireChoice = Enum("RequireChoice", {"any": "any", "all": "all"}, type=str)
+UNREALIZABLE = 1  # Spot's ltlsynt: 0 realizable, 1 unrealizable, 2 error
 
 
 @app.command()
 def solve(
-    spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML); default: the built-in door-robot Opposite game.")] = None,
+    spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML, '-' for stdin); default: the built-in door-robot Opposite game.")] = None,
     start: Annotated[str | None, typer.Option("--from", help="Initial state for the play, as agent,environment (e.g. 1,ad).")] = None,
     json_out: Annotated[Path | None, typer.Option("--json", help="Write the report as JSON ('-' for stdout).")] = None,
+    require: Annotated[RequireChoice | None, typer.Option(help="Exit 1 unless any (or all) initial states are winning "
+                                                           "(as ltlsynt: 0 realizable, 1 unrealizable, 2 error).")] = None,
     max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
 ) -> None:
     """Compile SPEC, solve the reachability game, show the winning initial states and a fastest play."""
@@ -24,9 +30,19 @@ def solve(
     from gisynth.report.solution import show_solution, solution_json
 
     with user_errors():
-        solution = pipeline.solve_spec(spec or pipeline.builtin_spec_path(), start=start, max_states=max_states)
+        solution = pipeline.solve_spec(read_spec(spec), start=start, max_states=max_states)
         if json_out is not None:
             write_atomic(json_out, solution_json(solution))
-    if json_out is not None and str(json_out) == "-":
-        return
-    show_solution(console, solution)
+    if not (quiet() or (json_out is not None and str(json_out) == "-")):
+        show_solution(console, solution)
+    if require is not None and not realized(solution.winning_fraction, require.value):
+        raise typer.Exit(UNREALIZABLE)
+
+
+def realized(winning_fraction: float, require: str) -> bool:
+    """Whether ``any`` (some) or ``all`` initial states are winning.
+
+    >>> realized(0.25, "any"), realized(0.25, "all"), realized(1.0, "all")
+    (True, False, True)
+    """
+    return winning_fraction == 1.0 if require == "all" else winning_fraction > 0.0

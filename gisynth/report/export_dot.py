@@ -41,6 +41,7 @@ from gisynth.game.compiled import AGENT, Game
 from gisynth.report.dot import DotEdge, DotNode, render_dot
 from gisynth.solve.attractor import Region
 from gisynth.solve.strategy import environment_replies, optimal_strategy
+from gisynth.spec.models import Spec
 
 WHATS = ("agent", "environment", "task", "product", "game", "strategy")
 RANK_COLOURS = ("#1a9850", "#66bd63", "#a6d96a", "#d9ef8b", "#fee08b", "#fdae61", "#f46d43", "#d73027")
@@ -247,13 +248,13 @@ def drawing_dot(drawing: Drawing) -> str:
                       edge_defaults={"fontname": "Helvetica", "fontsize": "10"})
 
 
-def spec_dot(spec: Path | str, what: str, max_states: int) -> str:
-    """Load ``spec``, build what ``what`` names (``WHATS``) and return its DOT text."""
+def spec_dot(spec: Spec | Path | str, what: str, max_states: int) -> str:
+    """Load ``spec`` (if needed), build what ``what`` names (``WHATS``) and return its DOT text."""
     from gisynth import pipeline
 
     if what not in WHATS:
         raise ExportError(f"unknown drawing {what!r} (choose from {', '.join(WHATS)})")
-    model = pipeline.build_model(pipeline.load_spec(spec))
+    model = pipeline.build_model(spec if isinstance(spec, Spec) else pipeline.load_spec(spec))
     if what == "agent":
         return drawing_dot(player_drawing(model.agent, "agent", max_states))
     if what == "environment":

@@ -19,6 +19,7 @@ from rich.table import Table
 
 from gisynth.learn.experiment import ExperimentReport
 from gisynth.learn.session import AgentReport
+from gisynth.report.wording import number
 
 REPORT_VERSION = 1
 _COUNTS = ("games", "wins", "resigned", "timeouts", "turns", "winning_starts", "wins_from_winning_starts",
@@ -45,7 +46,7 @@ def medians(reports: Sequence[ExperimentReport]) -> dict[str, dict[str, float | 
         row: dict[str, float | None] = {}
         for name in _COUNTS:
             values = [getattr(r.agents[agent], name) for r in reports if agent in r.agents]
-            row[name] = None if any(v is None for v in values) else statistics.median(values)
+            row[name] = None if any(v is None for v in values) else number(statistics.median(values))
         out[agent] = row
     return out
 
@@ -94,13 +95,15 @@ def show_learning(console: Console, reports: Sequence[ExperimentReport]) -> None
 
 
 def plot_convergence(reports: Sequence[ExperimentReport], path: Path) -> None:
-    """Fraction of the adversary's transitions identified against turns, one line per seed."""
+    """Fraction of the adversary's transitions identified against turns, one line per seed, as
+    the file ``path`` names (PNG, SVG or PDF)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from gisynth.report.files import write_atomic
+    from gisynth.report.figures import figure_bytes, plot_format
 
     figure, axis = plt.subplots(figsize=(7, 4), dpi=120)
     for report in reports:
@@ -122,7 +125,6 @@ def plot_convergence(reports: Sequence[ExperimentReport], path: Path) -> None:
     if len(reports) <= 12:
         axis.legend(fontsize=7, loc="lower right")
     figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", metadata={"Software": None})
+    data = figure_bytes(figure, plot_format(path))
     plt.close(figure)
-    write_atomic(path, buffer.getvalue())
+    write_atomic(path, data)

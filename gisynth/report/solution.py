@@ -14,6 +14,7 @@ from rich.table import Table
 
 from gisynth.game.compiled import AGENT
 from gisynth.pipeline import Solution
+from gisynth.report.wording import counted
 
 REPORT_VERSION = 1
 MAX_TABLE_ROWS = 64
@@ -84,4 +85,4 @@ def show_solution(console: Console, solution: Solution) -> None:
     path = game.label(play.states[0])
     for e, q in zip(play.edges, play.states[1:]):
         path += f" -{game.action_names[game.actions[e]]}-> {game.label(q)}"
-    console.print(f"fastest winning play ({play.turns} turns): {path}", soft_wrap=True)
+    console.print(f"fastest winning play ({counted(play.turns, 'turn')}): {path}", soft_wrap=True)

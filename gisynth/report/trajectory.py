@@ -140,14 +140,16 @@ def _draw_world(ax: Any, world: World, door_colour: dict[str, str], label_rooms:
     return artists
 
 
-def plot_execution(execution: Execution, max_panels: int = 12) -> bytes:
-    """PNG bytes: an overview of the whole trajectory (coloured by move; doors green if open
+def plot_execution(execution: Execution, max_panels: int = 12, fmt: str = "png") -> bytes:
+    """PNG (or ``fmt``: svg, pdf) bytes: an overview of the whole trajectory (coloured by move; doors green if open
     throughout, red if closed throughout, dashed orange if they changed), then one panel per
     move with the doors as they were at that move."""
     from matplotlib import colormaps
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
+
+    from gisynth.report.figures import figure_bytes
 
     ex, tr = execution, execution.trajectory
     world = ex.world
@@ -195,9 +197,7 @@ def plot_execution(execution: Execution, max_panels: int = 12) -> bytes:
     if len(ex.transitions) > len(shown):
         fig.suptitle(f"first {len(shown)} of {len(ex.transitions)} moves shown", fontsize=9)
     fig.tight_layout()
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", metadata={"Software": None})
-    return buffer.getvalue()
+    return figure_bytes(fig, fmt)
 
 
 def animate_execution(execution: Execution, fps: int = 12, max_frames: int = 180) -> bytes:

@@ -6,23 +6,39 @@ Every problem becomes one ``SpecError`` naming file:line:column, the spec path a
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, get_args
 
 from pydantic import BaseModel, ValidationError
 
 from gisynth.errors import SpecError, did_you_mean
 from gisynth.spec import models
 from gisynth.spec.references import check_references
-from gisynth.spec.source import SourceMap, parse_yaml, read_yaml
+from gisynth.spec.source import SourceMap, format_path, parse_yaml, read_yaml
 
 
-def _field_names() -> list[str]:
-    names: set[str] = set()
-    for value in vars(models).values():
-        if isinstance(value, type) and issubclass(value, BaseModel):
-            for name, info in value.model_fields.items():
-                names.add(info.alias or name)
-    return sorted(names)
+def _models_in(annotation: Any) -> list[type[BaseModel]]:
+    """The pydantic models a field's annotation can hold (through unions, tuples, lists, dicts)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    found: list[type[BaseModel]] = []
+    for argument in get_args(annotation):
+        found.extend(m for m in _models_in(argument) if m not in found)
+    return found
+
+
+def _fields_at(path: tuple) -> list[str]:
+    """The field names valid in the mapping at ``path`` (the parent of an unknown field)."""
+    candidates: list[type[BaseModel]] = [models.Spec]
+    for part in path:
+        if isinstance(part, int):
+            continue  # an index into a list: the element's models are already the candidates
+        inner: list[type[BaseModel]] = []
+        for model in candidates:
+            for name, info in model.model_fields.items():
+                if part in (name, info.alias):
+                    inner.extend(m for m in _models_in(info.annotation) if m not in inner)
+        candidates = inner
+    return sorted({info.alias or name for model in candidates for name, info in model.model_fields.items()})
 
 
 def _data_path(data: Any, loc: tuple) -> tuple:
@@ -48,12 +64,27 @@ def _describe(error: dict, path: tuple) -> tuple[str, str | None]:
     if kind == "missing":
         return f"missing required field '{last}'", None
     if kind == "extra_forbidden":
-        return f"unknown field '{last}'", did_you_mean(str(last), _field_names())
+        return f"unknown field '{last}'", did_you_mean(str(last), _fields_at(path[:-1]))
     message = error["msg"]
     if message.startswith("Value error, "):
         message = message[len("Value error, "):]
     message = message.replace("a valid tuple", "a list").replace("a valid dictionary", "a mapping")
     return message[0].lower() + message[1:], None
+
+
+MAX_LISTED = 3
+
+
+def _listed(errors: list[dict], data: Any) -> str:
+    """The other problems of one validation, the first ``MAX_LISTED`` by spec path, with a count."""
+    shown = []
+    for error in errors[:MAX_LISTED]:
+        path = _data_path(data, error["loc"])
+        message, _ = _describe(error, path)
+        shown.append(f"{format_path(path)}: {message}" if path else message)
+    rest = len(errors) - len(shown)
+    text = f"{len(errors)} more: " + "; ".join(shown)
+    return text + (f"; {rest} more not shown" if rest > 0 else "")
 
 
 def spec_from_data(data: Any, source: SourceMap) -> models.Spec:
@@ -68,9 +99,9 @@ def spec_from_data(data: Any, source: SourceMap) -> models.Spec:
         best = max(errors, key=lambda e: len(_data_path(data, e["loc"])))
         path = _data_path(data, best["loc"])
         message, hint = _describe(best, path)
-        more = len(errors) - 1
-        if more and best["type"] not in ("missing", "extra_forbidden"):
-            message += f" (and {more} more problem{'s' if more > 1 else ''})"
+        others = [e for e in errors if e is not best]
+        if others and best["type"] not in ("missing", "extra_forbidden"):
+            message += f" (and {_listed(others, data)})"
         raise SpecError(message, source.locate(path), hint) from None
     spec._source = source
     check_references(spec)

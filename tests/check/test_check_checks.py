@@ -70,7 +70,7 @@ EXPECTED = [
         'task_never_done.yaml:9:3: warning: task: no initial state is winning: the agent cannot force the task from any of its 2 initial states',
     ]),
     ('unknown_field', 1, [
-        "unknown_field.yaml:5:11: error: agent.intial: unknown field 'intial' (did you mean 'initial', 'final', 'visit_all'?)",
+        "unknown_field.yaml:5:11: error: agent.intial: unknown field 'intial' (did you mean 'initial', 'silent'?)",
     ]),
     ('unknown_state', 1, [
         "unknown_state.yaml:5:17: error: agent.transitions[0].to: unknown state '3' (known: 1, 2)",
@@ -78,7 +78,7 @@ EXPECTED = [
     ('unreachable_agent_state', 0, [
         "unreachable_agent_state.yaml:4:18: warning: agent.states[2]: state '3' is not reachable from the initial states (remove it or add a move into it)",
         'unreachable_agent_state.yaml:11:27: info: adversary.k: declared SL_1 fits and is the smallest k',
-        'unreachable_agent_state.yaml:10:3: info: task: 1 of 1 initial states are winning',
+        'unreachable_agent_state.yaml:10:3: info: task: the initial state is winning',
     ]),
     ('unreachable_environment_state', 0, [
         "unreachable_environment_state.yaml:7:18: warning: environment.states[2]: state 'z' is not reachable from the initial states (remove it or add a move into it)",

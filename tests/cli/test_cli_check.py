@@ -62,7 +62,7 @@ def test_github_annotations():
         "::warning file=unreachable_agent_state.yaml,line=4,col=18::agent.states[2]: state '3' is not reachable "
         "from the initial states (remove it or add a move into it)",
         "::notice file=unreachable_agent_state.yaml,line=11,col=27::adversary.k: declared SL_1 fits and is the smallest k",
-        "::notice file=unreachable_agent_state.yaml,line=10,col=3::task: 1 of 1 initial states are winning",
+        "::notice file=unreachable_agent_state.yaml,line=10,col=3::task: the initial state is winning",
         "::error file=k_too_small.yaml,line=11,col=27::adversary.k: declared SL_1 does not fit: the environment's "
         "language is SL_2 and not SL_1 (use k: 2)",
         "::notice file=k_too_small.yaml,line=10,col=3::task: 4 of 4 initial states are winning",

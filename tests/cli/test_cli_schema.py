@@ -29,4 +29,4 @@ def test_unwritable_target_is_not_a_traceback(tmp_path):
     target = tmp_path / "no" / "such" / "s.json"
     result = runner.invoke(app, ["schema", "-o", str(target)])
     assert result.exit_code == 2, result.output
-    assert f"error: {target}: cannot write: No such file or directory" in " ".join(result.output.split())
+    assert result.output == f"{target}: error: cannot write: No such file or directory\n"

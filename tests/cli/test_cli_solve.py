@@ -72,5 +72,5 @@ def test_max_states_and_missing_file_exit_2(tmp_path):
 def test_unwritable_report_path_is_one_line_exit_2(tmp_path):
     result = runner.invoke(app, ["solve", "--json", str(tmp_path / "no" / "such" / "r.json")])
     assert result.exit_code == 2
-    assert "r.json: cannot write: No such file or directory" in result.output
+    assert "r.json: error: cannot write: No such file or directory" in result.output
     assert "Traceback" not in result.output

@@ -74,17 +74,17 @@ def test_move_through_a_closed_door_is_refused(tmp_path):
     csv.write_text("old")
     result = runner.invoke(app, ["simulate", "--moves", "4,2", "--start", "1", "--closed", "ad,af", "--csv", str(csv)])
     assert result.exit_code == 2
-    assert _one_line_error(result) == "error: moves[1]: move 4 -> 2 goes through closed door f (closed: a, f)"
+    assert _one_line_error(result) == "gisynth: error: moves[1]: move 4 -> 2 goes through closed door f (closed: a, f)"
     assert csv.read_text() == "old"
 
 
 def test_option_errors():
     cases = [
-        (["--moves", "4"], "error: --moves needs --start ROOM (the room the robot starts in)"),
-        (["--moves", "4", "--start", "1", "--play", "x.json"], "error: give either --play or --moves, not both"),
-        (["--closed", "ad"], "error: --closed goes with --moves (a --play names its closed doors itself)"),
-        (["--moves", "4,7", "--start", "1"], "error: moves[1]: unknown room '7' (known: 1, 2, 3, 4)"),
-        (["--play", "missing.json"], "error: missing.json: cannot read the play: No such file or directory"),
+        (["--moves", "4"], "gisynth: error: --moves needs --start ROOM (the room the robot starts in)"),
+        (["--moves", "4", "--start", "1", "--play", "x.json"], "gisynth: error: give either --play or --moves, not both"),
+        (["--closed", "ad"], "gisynth: error: --closed goes with --moves (a --play names its closed doors itself)"),
+        (["--moves", "4,7", "--start", "1"], "gisynth: error: moves[1]: unknown room '7' (known: 1, 2, 3, 4)"),
+        (["--play", "missing.json"], "missing.json: error: cannot read the play: No such file or directory"),
     ]
     for args, message in cases:
         result = runner.invoke(app, ["simulate", *args])
@@ -124,10 +124,10 @@ def test_spec_world_errors_point_into_the_spec(tmp_path):
     result = runner.invoke(app, ["simulate", str(moved)])
     assert result.exit_code == 2
     line = _one_line_error(result)
-    assert re.fullmatch(r"error: .*with_world\.yaml:\d+:\d+: world\.doors\.a: door a does not lie on the wall "
+    assert re.fullmatch(r".*with_world\.yaml:\d+:\d+: error: world\.doors\.a: door a does not lie on the wall "
                         r"shared by rooms 1 and 2", line), line
     no_door_c = _spec_with_world(tmp_path, lambda w: "\n".join(x for x in w.splitlines() if not x.strip().startswith("c:")))
     result = runner.invoke(app, ["simulate", str(no_door_c)])
     assert result.exit_code == 2
-    assert re.fullmatch(r"error: .*with_world\.yaml:\d+:\d+: agent: move 2 -> 3 has no door in the world "
+    assert re.fullmatch(r".*with_world\.yaml:\d+:\d+: error: agent: move 2 -> 3 has no door in the world "
                         r"\(doors of room 2: a, f\)", _one_line_error(result))

@@ -61,19 +61,19 @@ def test_sp_and_tsl_write_their_automata(tmp_path):
 
 
 @pytest.mark.parametrize(("args", "message"), [
-    (["missing.txt", "--class", "sl", "--k", "2"], "missing.txt: no such file"),
+    (["missing.txt", "--class", "sl", "--k", "2"], "missing.txt: error: no such file"),
     ([".", "--class", "sl", "--k", "2"], "is a folder"),
     ([str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "0"], "k must be a positive integer, got 0"),
     ([str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "2", "--tier", "a"], "a tier applies only to the tsl class"),
     ([str(DATA / "paper_sl3.txt"), "--class", "tsl", "--k", "2"], "the tsl class needs a tier"),
     ([str(DATA / "paper_sl3.txt"), "--class", "tsl", "--k", "2", "--tier", "a,c"],
-     "paper_sl3.txt: tier symbol 'c' does not occur in the data"),
+     "paper_sl3.txt: error: tier symbol 'c' does not occur in the data"),
 ])
 def test_user_errors_are_one_line_with_exit_code_2(args, message):
     result = infer(*args)
     assert result.exit_code == 2, result.output
     assert message in result.stderr
-    assert result.stderr.count("\n") == 1 and result.stderr.startswith("error: ")
+    assert result.stderr.count("\n") == 1 and ": error: " in result.stderr
 
 
 def test_undecodable_file_names_the_line(tmp_path):
@@ -81,7 +81,7 @@ def test_undecodable_file_names_the_line(tmp_path):
     bad.write_bytes(b"a b\n\xfe\n")
     result = infer(str(bad), "--class", "sp", "--k", "2")
     assert result.exit_code == 2, result.output
-    assert "bad.txt:2:1: not UTF-8 text (byte 0xfe)" in result.stderr
+    assert "bad.txt:2:1: error: not UTF-8 text (byte 0xfe)" in result.stderr
 
 
 def test_unwritable_output_is_a_user_error(tmp_path):

@@ -1,0 +1,125 @@
+"""The conventions every command shares (cli/app.py): error lines, pipes, --quiet, stdin, -V, -h."""
+
+import json
+import re
+import subprocess
+import sys
+
+import pytest
+from conftest import DATA, DOOR_SPECS
+from typer.testing import CliRunner
+
+import gisynth
+from gisynth.cli import app
+
+runner = CliRunner()
+OPPOSITE = str(DOOR_SPECS / "opposite.yaml")
+ERROR_LINE = re.compile(r"^[^\s:][^:]*(:\d+(:\d+)?)?: error: \S.*\n$")
+
+
+def _bad_spec(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((DOOR_SPECS / "opposite.yaml").read_text().replace("visit_all: [1, 2, 3, 4]", "visit_all: [1, 9]"))
+    return bad
+
+
+@pytest.mark.parametrize("command", [["solve"], ["learn", "--games", "1"], ["export", "json"], ["export", "dot"],
+                                     ["export", "pgsolver"], ["export", "hoa"], ["simulate"], ["check"]])
+def test_every_command_reports_a_bad_spec_in_the_compiler_format(tmp_path, command):
+    result = runner.invoke(app, [*command, str(_bad_spec(tmp_path))])
+    assert result.exit_code == (1 if command == ["check"] else 2), result.output
+    stream = result.stdout if command == ["check"] else result.stderr
+    assert ERROR_LINE.match(stream), stream
+    assert stream.startswith(f"{tmp_path / 'bad.yaml'}:25:18: error: task.visit_all[1]: unknown agent state '9'")
+
+
+def test_an_error_without_a_file_names_the_program():
+    result = runner.invoke(app, ["simulate", "--moves", "4"])
+    assert result.exit_code == 2
+    assert result.stderr == "gisynth: error: --moves needs --start ROOM (the room the robot starts in)\n"
+
+
+def test_piped_output_is_never_wrapped_or_cut():
+    # CliRunner's stdout is not a terminal, exactly like `| cat`
+    solved = runner.invoke(app, ["solve"]).stdout.splitlines()
+    assert solved[0] == ("door-robot-opposite: 327 states, 933 transitions, attractor 183 states, max rank 7")
+    assert any(line.startswith("fastest winning play (7 turns): (1, ad, 1, 1) -4-> ") and line.endswith("-3-> (3, ae, 0, 1234)")
+               for line in solved)
+    learned = runner.invoke(app, ["learn", "--games", "2"]).stdout
+    assert "no-learning" in learned and "full-knowledge" in learned and "…" not in learned
+
+
+def test_require_gives_ltlsynt_exit_codes(tmp_path):
+    assert runner.invoke(app, ["solve", OPPOSITE, "--require", "any"]).exit_code == 0
+    assert runner.invoke(app, ["solve", OPPOSITE, "--require", "all"]).exit_code == 1
+    assert runner.invoke(app, ["solve", OPPOSITE]).exit_code == 0
+    lost = runner.invoke(app, ["solve", str(DATA / "check" / "no_winning_start.yaml"), "--require", "any"])
+    assert lost.exit_code == 1, lost.output
+    assert runner.invoke(app, ["solve", str(_bad_spec(tmp_path)), "--require", "any"]).exit_code == 2
+
+
+def test_quiet_prints_nothing_but_writes_and_answers(tmp_path):
+    report = tmp_path / "r.json"
+    result = runner.invoke(app, ["--quiet", "solve", OPPOSITE, "--json", str(report), "--require", "all"])
+    assert result.exit_code == 1
+    assert result.stdout == "" and result.stderr == ""
+    assert json.loads(report.read_text())["winning_fraction"] == 0.25
+    assert runner.invoke(app, ["-q", "check", OPPOSITE]).stdout == ""
+
+
+def test_a_spec_is_read_from_stdin():
+    text = (DOOR_SPECS / "opposite.yaml").read_text()
+    solved = runner.invoke(app, ["solve", "-", "--json", "-"], input=text)
+    assert solved.exit_code == 0, solved.output
+    assert json.loads(solved.stdout)["winning_fraction"] == 0.25
+    checked = runner.invoke(app, ["check", "-"], input=text)
+    assert checked.exit_code == 0 and checked.stdout.startswith("-:"), checked.output
+    broken = runner.invoke(app, ["solve", "-"], input="agent: [")
+    assert broken.exit_code == 2 and broken.stderr.startswith("<stdin>:"), broken.output
+
+
+def test_version_and_short_help():
+    for flag in ("--version", "-V"):
+        result = runner.invoke(app, [flag])
+        assert result.exit_code == 0 and result.stdout == f"gisynth {gisynth.__version__}\n"
+    assert "Usage:" in runner.invoke(app, ["solve", "-h"]).stdout
+    assert "Usage:" in runner.invoke(app, ["export", "dot", "-h"]).stdout
+
+
+def test_shell_completion_is_offered():
+    result = subprocess.run([sys.executable, "-m", "gisynth", "--show-completion", "bash"],
+                            capture_output=True, text=True, env={"_TYPER_COMPLETE_TEST_DISABLE_SHELL_DETECTION": "1",
+                                                                 "PATH": "/usr/bin:/bin"})
+    assert result.returncode == 0, result.stderr
+    assert "complete" in result.stdout and "gisynth" in result.stdout
+
+
+@pytest.mark.parametrize("command", [["learn", "--games", "1", "--plot"], ["simulate", "--plot"]])
+def test_plots_refuse_an_extension_matplotlib_cannot_write(tmp_path, command):
+    result = runner.invoke(app, [*command, str(tmp_path / "x.jpg")])
+    assert result.exit_code == 2
+    assert result.stderr == f"{tmp_path / 'x.jpg'}: error: cannot draw a plot with '.jpg' (name it .png, .svg or .pdf)\n"
+
+
+def test_plots_are_written_in_the_format_the_extension_names(tmp_path):
+    svg, pdf = tmp_path / "curve.svg", tmp_path / "curve.pdf"
+    for path in (svg, pdf):
+        assert runner.invoke(app, ["learn", "--games", "2", "--agent", "learning", "--plot", str(path)]).exit_code == 0
+    assert svg.read_bytes().lstrip().startswith(b"<?xml") and b"<svg" in svg.read_bytes()
+    assert pdf.read_bytes().startswith(b"%PDF")
+
+
+@pytest.mark.parametrize("agent", ["no-learning", "full-knowledge"])
+def test_save_model_without_a_learner_is_refused(tmp_path, agent):
+    result = runner.invoke(app, ["learn", "--games", "1", "--agent", agent, "--save-model", str(tmp_path / "m.json")])
+    assert result.exit_code == 2
+    assert result.stderr == (f"gisynth: error: --save-model: --agent {agent} learns nothing to save "
+                             "(use --agent learning or all)\n")
+    assert not (tmp_path / "m.json").exists()
+
+
+def test_one_turn_play_is_singular(tmp_path):
+    spec = tmp_path / "one.yaml"
+    spec.write_text((DATA / "two_rooms.yaml").read_text())
+    result = runner.invoke(app, ["solve", str(spec)])
+    assert "(1 turn)" in result.stdout, result.stdout
