@@ -5,24 +5,33 @@ The pipeline is one call away::
     import gisynth
     spec = gisynth.load_spec("specs/door_robot/opposite.yaml")
     game = gisynth.compile_game(spec)
-    region = gisynth.solve(game)
+    region = gisynth.solve_game(game)
+
+The stages stay importable as modules (``gisynth.solve.attractor``, ``gisynth.game.compiled``):
+the top-level function is ``solve_game`` so that it never shadows the ``gisynth.solve`` package.
 """
 
-from gisynth.errors import CompileError, GisynthError, LearnError, SolveError, SpecError
+from gisynth.errors import CompileError, GisynthError, LearnError, Location, SolveError, SpecError
+from gisynth.game.compiled import Game
 from gisynth.pipeline import (
+    InitialState,
+    Model,
     Solution,
     build_model,
     builtin_spec_path,
     compile_game,
-    solve,
     solve_spec,
 )
+from gisynth.pipeline import solve as solve_game
+from gisynth.solve.attractor import Region
+from gisynth.solve.strategy import Play
 from gisynth.spec.load import load_spec, loads_spec
+from gisynth.spec.models import Spec
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "CompileError", "GisynthError", "LearnError", "SolveError", "SpecError", "Solution",
-    "build_model", "builtin_spec_path", "compile_game", "load_spec", "loads_spec", "solve",
-    "solve_spec", "__version__",
+    "CompileError", "Game", "GisynthError", "InitialState", "LearnError", "Location", "Model", "Play", "Region",
+    "SolveError", "Solution", "Spec", "SpecError", "build_model", "builtin_spec_path", "compile_game", "load_spec",
+    "loads_spec", "solve_game", "solve_spec", "__version__",
 ]

@@ -9,7 +9,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -191,8 +191,9 @@ def spec_plan(spec: Spec | Path | str, start_room: str | None = None) -> tuple[W
 
 
 def simulate_spec(spec: Spec | Path | str, start_room: str | None = None, seed: int = 0,
-                  **options: float) -> Execution:
+                  **options: Any) -> Execution:
     """Drive the hybrid robot through the spec's fastest winning play (see ``spec_plan``)."""
     from gisynth.hybrid.execution import simulate_plan
 
-    return simulate_plan(*spec_plan(spec, start_room), seed, **options)
+    world, plan = spec_plan(spec, start_room)
+    return simulate_plan(world, plan, seed, **options)

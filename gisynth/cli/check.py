@@ -12,8 +12,17 @@ import typer
 from gisynth.cli.app import STDIN, app, quiet
 from gisynth.game.product import DEFAULT_MAX_STATES
 
-FormatChoice = Enum("FormatChoice", {f: f for f in ("text", "github", "json", "sarif")}, type=str)
-LevelChoice = Enum("LevelChoice", {"info": "info", "warning": "warning", "error": "error"}, type=str)
+class FormatChoice(str, Enum):
+    text = "text"
+    github = "github"
+    json = "json"
+    sarif = "sarif"
+
+
+class LevelChoice(str, Enum):
+    info = "info"
+    warning = "warning"
+    error = "error"
 
 
 @app.command()

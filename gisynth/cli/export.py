@@ -21,8 +21,19 @@ export_app = typer.Typer(name="export", help="Write automata and games as DOT, J
                          no_args_is_help=True)
 app.add_typer(export_app)
 
-DotWhat = Enum("DotWhat", {w: w for w in ("agent", "environment", "task", "product", "game", "strategy")}, type=str)
-DotFormat = Enum("DotFormat", {f: f for f in ("dot", "svg", "png")}, type=str)
+class DotWhat(str, Enum):
+    agent = "agent"
+    environment = "environment"
+    task = "task"
+    product = "product"
+    game = "game"
+    strategy = "strategy"
+
+
+class DotFormat(str, Enum):
+    dot = "dot"
+    svg = "svg"
+    png = "png"
 HoaWhat = Enum("HoaWhat", {"task": "task"}, type=str)
 
 SpecArgument = Annotated[Path | None, typer.Argument(help="Game spec (YAML, '-' for stdin); default: the built-in door-robot Opposite game.")]

@@ -41,7 +41,7 @@ def infer(
         dot_text = inference_dot(result) if dot is not None else None
         if json_out is not None:
             write_atomic(json_out, inference_json(result))
-        if dot_text is not None:
+        if dot is not None and dot_text is not None:
             write_atomic(dot, dot_text)
     # keep stdout machine-readable when a report goes there
     to_stdout = "-" in (str(json_out), str(dot))

@@ -11,7 +11,9 @@ import typer
 from gisynth.cli.app import app, console, quiet, read_spec, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
 
-RequireChoice = Enum("RequireChoice", {"any": "any", "all": "all"}, type=str)
+class RequireChoice(str, Enum):
+    any = "any"
+    all = "all"
 UNREALIZABLE = 1  # Spot's ltlsynt: 0 realizable, 1 unrealizable, 2 error
 
 

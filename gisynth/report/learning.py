@@ -113,8 +113,8 @@ def plot_convergence(reports: Sequence[ExperimentReport], path: Path) -> None:
         turns = [t for t, _, _ in learning.curve]
         fractions = [a for _, a, _ in learning.curve]
         axis.step(turns, fractions, where="post", alpha=0.8, label=f"seed {report.seed}")
-    identified = [r.agents["learning"].identified_at_turn for r in reports if "learning" in r.agents]
-    identified = [t for t in identified if t is not None]
+    turns_at = [r.agents["learning"].identified_at_turn for r in reports if "learning" in r.agents]
+    identified = [t for t in turns_at if t is not None]
     if identified:
         axis.axvline(statistics.median(identified), color="black", linestyle="--", linewidth=1,
                      label=f"median identification: {statistics.median(identified):g} turns")

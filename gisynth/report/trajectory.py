@@ -75,7 +75,7 @@ def summary_table(execution: Execution) -> Table:
     table = Table(title="Moves of the hybrid agent", show_lines=False)
     for column, justify in (("#", "right"), ("move", "left"), ("door", "left"), ("closed", "left"),
                             ("time (s)", "right"), ("path (m)", "right"), ("Post", "left"), ("violations", "left")):
-        table.add_column(column, justify=justify)
+        table.add_column(column, justify="right" if justify == "right" else "left")
     for tr in execution.transitions:
         table.add_row(str(tr.index + 1), f"{tr.origin} -> {tr.target}", tr.door, ", ".join(tr.closed) or "-",
                       f"{tr.duration:.2f}", f"{tr.path_length:.3f}",

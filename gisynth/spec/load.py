@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any, get_args
 
 from pydantic import BaseModel, ValidationError
+from pydantic_core import ErrorDetails
 
 from gisynth.errors import SpecError, did_you_mean
 from gisynth.spec import models
@@ -58,7 +59,7 @@ def _data_path(data: Any, loc: tuple) -> tuple:
     return tuple(path)
 
 
-def _describe(error: dict, path: tuple) -> tuple[str, str | None]:
+def _describe(error: ErrorDetails, path: tuple) -> tuple[str, str | None]:
     kind = error["type"]
     last = path[-1] if path else None
     if kind == "missing":
@@ -75,7 +76,7 @@ def _describe(error: dict, path: tuple) -> tuple[str, str | None]:
 MAX_LISTED = 3
 
 
-def _listed(errors: list[dict], data: Any) -> str:
+def _listed(errors: list[ErrorDetails], data: Any) -> str:
     """The other problems of one validation, the first ``MAX_LISTED`` by spec path, with a count."""
     shown = []
     for error in errors[:MAX_LISTED]:

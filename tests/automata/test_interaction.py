@@ -31,7 +31,7 @@ def test_explicit_tables_add_to_resources(two_rooms_text):
     assert list(inter.agent_blocked(q1, q2, go)) == [False, True, False, False]
     assert list(inter.environment_blocked(q1, q2, flip)) == [False, False, True, False]
     game = gisynth.compile_game(model)
-    solution = gisynth.solve(game)
+    solution = gisynth.solve_game(game)
     assert solution.winning[game.initial].any()
 
 

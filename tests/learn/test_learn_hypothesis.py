@@ -34,15 +34,15 @@ def test_static_hypothesis_switches_on_only_epsilon(opposite_model):
 def test_with_the_true_switching_the_hypothesis_game_wins_where_the_truth_does(opposite_model):
     h = build_hypothesis(opposite_model)
     true_game = gisynth.compile_game(opposite_model)
-    truth = gisynth.solve(true_game)
-    hyp = gisynth.solve(h.game, h.game.switch_mask(h.truth))
+    truth = gisynth.solve_game(true_game)
+    hyp = gisynth.solve_game(h.game, h.game.switch_mask(h.truth))
 
     def won(game, region):
         return {(game.agent_states[a], game.environment_states[e]) for q in game.initial
                 for a, e, _, _ in [game.components[q]] if region.winning[q]}
 
     assert won(h.game, hyp) == won(true_game, truth)
-    static = gisynth.solve(h.game, h.game.switch_mask(h.static_switching()))
+    static = gisynth.solve_game(h.game, h.game.switch_mask(h.static_switching()))
     assert static.winning[h.game.initial].sum() > 6  # the naive agent is over-confident
 
 

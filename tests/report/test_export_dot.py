@@ -100,7 +100,7 @@ def statements(text):
 def test_the_game_drawing_matches_the_game():
     spec = gisynth.load_spec(DOOR_SPECS / "opposite.yaml")
     game = gisynth.compile_game(spec)
-    region = gisynth.solve(game)
+    region = gisynth.solve_game(game)
     found = statements(spec_dot(DOOR_SPECS / "opposite.yaml", "game", 2000))
     nodes = {tail: a for tail, head, a in found if head is None and tail != "start"}
     edges = [(tail, head, a) for tail, head, a in found if head is not None]
@@ -119,7 +119,7 @@ def test_the_game_drawing_matches_the_game():
 
 def test_strategy_drawing_stays_in_the_attractor_and_lowers_the_rank():
     game = gisynth.compile_game(gisynth.load_spec(DOOR_SPECS / "opposite.yaml"))
-    region = gisynth.solve(game)
+    region = gisynth.solve_game(game)
     keep = strategy_states(game, region, optimal_strategy(game, region))
     assert keep.any() and region.winning[keep].all()
     graph = parsed(spec_dot(DOOR_SPECS / "opposite.yaml", "strategy", 2000))

@@ -22,7 +22,7 @@ EXPORT = Path(__file__).parent.parent / "data" / "export"
 def exported(name):
     spec = gisynth.load_spec(EXPORT / f"{name}.yaml")
     game = gisynth.compile_game(spec)
-    return game, gisynth.solve(game), game_json(game, gisynth.solve(game), spec.name)
+    return game, gisynth.solve_game(game), game_json(game, gisynth.solve_game(game), spec.name)
 
 
 def check_golden(path, text):
@@ -53,7 +53,7 @@ def test_networkx_node_link_loads_it():
 def test_fields_match_the_solution_on_the_door_game():
     spec = gisynth.load_spec(DOOR_SPECS / "opposite.yaml")
     game = gisynth.compile_game(spec)
-    region = gisynth.solve(game)
+    region = gisynth.solve_game(game)
     document = json.loads(game_json(game, region, spec.name))
     assert document["format"] == FORMAT == "gisynth-game" and document["version"] == VERSION == 1
     assert document == game_document(game, region, spec.name)  # the text is exactly the data

@@ -83,7 +83,7 @@ def even_region(text):
 @pytest.mark.parametrize("name", ["opposite", "adjacent", "general"])
 def test_door_games_agree_with_gisynth_solve(name):
     game = gisynth.compile_game(gisynth.load_spec(DOOR_SPECS / f"{name}.yaml"))
-    region = gisynth.solve(game)
+    region = gisynth.solve_game(game)
     even = even_region(pgsolver_text(game))
     assert sorted(q for q in even if q < game.n_states) == np.flatnonzero(region.winning).tolist()
 
@@ -101,7 +101,7 @@ def games(draw):
 @settings(max_examples=150, deadline=None)
 @given(games())
 def test_random_games_agree_with_the_attractor(game):
-    region = gisynth.solve(game)
+    region = gisynth.solve_game(game)
     even = even_region(pgsolver_text(game))
     assert sorted(q for q in even if q < game.n_states) == np.flatnonzero(region.winning).tolist()
 

@@ -1,0 +1,41 @@
+"""The public API (gisynth/__init__.py): what imports as documented, and its types checked by mypy."""
+
+import importlib
+import subprocess
+import sys
+import types
+from pathlib import Path
+
+import pytest
+from conftest import ROOT
+
+import gisynth
+
+
+def test_the_solve_package_is_not_shadowed_by_a_function():
+    import gisynth.solve as solve_package
+    import gisynth.solve.attractor
+
+    assert isinstance(solve_package, types.ModuleType)
+    assert gisynth.solve is solve_package and gisynth.solve.attractor.attractor is not None
+    assert callable(gisynth.solve_game)
+
+
+def test_every_exported_name_exists_and_the_result_types_are_there():
+    for name in gisynth.__all__:
+        assert hasattr(gisynth, name), name
+    for name in ("Spec", "Game", "Region", "Play", "Solution"):
+        assert isinstance(getattr(gisynth, name), type)
+
+
+def test_the_package_says_it_is_typed():
+    assert (Path(gisynth.__file__).parent / "py.typed").is_file()
+
+
+def test_public_api_type_checks(tmp_path):
+    if importlib.util.find_spec("mypy") is None:
+        pytest.skip("mypy is not installed (it is a test dependency: pip install -e '.[test]')")
+    # [tool.mypy] in pyproject.toml names the files: the API as a notebook uses it, and the modules it goes through
+    result = subprocess.run([sys.executable, "-m", "mypy", "--cache-dir", str(tmp_path)], cwd=ROOT,
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
