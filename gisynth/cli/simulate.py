@@ -41,7 +41,7 @@ def simulate(
     Every move must be realized: the robot crosses the named door into the named room, passes no closed door, stays in the apartment and reaches the centre of the room within the time limit. Exits with 1 if a move is not realized.
     """
     from gisynth.hybrid import simulate_plan
-    from gisynth.report.figures import plot_format
+    from gisynth.report.figures import plot_format, require
     from gisynth.report.files import write_atomic
     from gisynth.report.trajectory import (
         animate_execution,
@@ -53,6 +53,9 @@ def simulate(
 
     with user_errors():
         plot_fmt = plot_format(plot) if plot is not None else None
+        if gif is not None:
+            require("matplotlib", "--gif")
+            require("PIL", "--gif")
         world, plan = _inputs(spec, play, moves, closed, start)
         execution = simulate_plan(world, plan, seed, dt=dt, time_limit=time_limit)
         if csv_out is not None:

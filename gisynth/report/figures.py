@@ -8,6 +8,7 @@ of the files, so the same input gives the same bytes.
 
 from __future__ import annotations
 
+import importlib.util
 import io
 from pathlib import Path
 from typing import Any
@@ -19,12 +20,21 @@ _METADATA: dict[str, dict[str, Any]] = {"png": {"Software": None}, "svg": {"Date
                                         "pdf": {"CreationDate": None, "Producer": None}}
 
 
-def plot_format(path: Path | str) -> str:
-    """The format a plot file's extension names; a ``GisynthError`` for any other.
+def require(module: str, option: str, extra: str = "plot") -> None:
+    """Refuse ``option`` up front, naming the extra to install, when ``module`` is missing (the
+    core install, e.g. the pre-commit hook's, has no matplotlib or pillow)."""
+    if importlib.util.find_spec(module) is None:
+        raise GisynthError(f"{option} needs {module} (pip install 'gisynth[{extra}]')")
+
+
+def plot_format(path: Path | str, option: str = "--plot") -> str:
+    """The format a plot file's extension names; a ``GisynthError`` for any other, or without
+    matplotlib.
 
     >>> plot_format("curve.SVG")
     'svg'
     """
+    require("matplotlib", option)
     suffix = Path(path).suffix.lower().lstrip(".")
     if suffix not in PLOT_FORMATS:
         shown = f"'.{suffix}'" if suffix else "no extension"

@@ -1,0 +1,135 @@
+"""Every command block of every page (README.md, docs/*.md) runs as written from a fresh set-up.
+
+A page's ```` ```sh ```` (or ``bash``, ``shell``) block is run by bash, ``set -e``, in a copy of the
+checkout whose ``.venv`` is this test's environment (so ``.venv/bin/gisynth`` works as after the
+README's set-up, and a bare ``gisynth`` is on PATH); a ```` ```python ```` block is run by that
+environment's Python, in the same folder. A block must leave the checkout as it found it: outputs go
+to a temporary folder or /tmp, never into the repository.
+
+Markers (docs/getting-started.md, "Writing docs"):
+
+* ```` ```console ```` or ```` ```text ````: output or a transcript, never run;
+* ``<!-- docs-test: skip (reason) -->`` on the line before a block: not run, for the reason given
+  (a fresh-machine install, a benchmark of minutes);
+* ``<!-- docs-test: timeout 120 -->`` before a block: allow it more than the default seconds.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+from conftest import ROOT
+
+RUN = {"sh": "bash", "bash": "bash", "shell": "bash", "python": "python", "py": "python"}
+DEFAULT_TIMEOUT = 60
+_FENCE = re.compile(r"^(`{3,})\s*([^`\s]*)[^`]*$")  # CommonMark: no backtick in a backtick fence's info string
+_MARKER = re.compile(r"^<!--\s*docs-test:\s*(skip|timeout)\b\s*(.*?)\s*-->$")
+
+
+@dataclass(frozen=True)
+class Block:
+    """One fenced block of a page: where it starts, its language, its text and its markers."""
+
+    page: str
+    line: int
+    language: str
+    text: str
+    skip: str | None
+    timeout: int
+
+    @property
+    def name(self) -> str:
+        return f"{self.page}:{self.line}"
+
+
+def page_blocks(page: Path) -> list[Block]:
+    """The fenced blocks of a Markdown page, each with the marker on the line before it."""
+    lines = page.read_text(encoding="utf-8").splitlines()
+    blocks, i = [], 0
+    while i < len(lines):
+        fence = _FENCE.match(lines[i])
+        if not fence:
+            i += 1
+            continue
+        ticks = fence.group(1)
+        end = next((j for j in range(i + 1, len(lines)) if re.fullmatch(f"{ticks}`*\\s*", lines[j])), len(lines))
+        marker = _MARKER.match(lines[i - 1].strip()) if i else None
+        skip = marker.group(2) or "no reason given" if marker and marker.group(1) == "skip" else None
+        timeout = int(marker.group(2)) if marker and marker.group(1) == "timeout" else DEFAULT_TIMEOUT
+        blocks.append(Block(page.relative_to(ROOT).as_posix(), i + 1, fence.group(2).lower(),
+                            "\n".join(lines[i + 1:end]) + "\n", skip, timeout))
+        i = end + 1
+    return blocks
+
+
+def runnable_blocks() -> list[Block]:
+    pages = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+    return [b for page in pages for b in page_blocks(page) if b.language in RUN]
+
+
+def _tracked_files() -> list[str]:
+    listed = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, text=True)
+    if listed.returncode != 0:
+        pytest.skip("not a git checkout: the docs runner copies the tracked files")
+    return [name for name in listed.stdout.split("\0") if name]
+
+
+def _snapshot(folder: Path) -> dict[str, tuple[int, int]]:
+    return {p.relative_to(folder).as_posix(): (p.stat().st_size, p.stat().st_mtime_ns)
+            for p in folder.rglob("*") if p.is_file() and ".venv" not in p.parts}
+
+
+@pytest.fixture(scope="module")
+def checkout(tmp_path_factory) -> Path:
+    """A copy of the tracked files with this environment as its ``.venv``: the README's set-up."""
+    if shutil.which("bash") is None:
+        pytest.skip("bash is not installed")
+    folder = tmp_path_factory.mktemp("checkout")
+    for name in _tracked_files():
+        source = ROOT / name
+        if source.is_file():
+            (folder / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(source, folder / name)
+    (folder / ".venv").symlink_to(Path(sys.prefix), target_is_directory=True)
+    return folder
+
+
+BLOCKS = runnable_blocks()
+
+
+@pytest.mark.parametrize("block", BLOCKS, ids=[b.name for b in BLOCKS])
+def test_block_runs_as_written(block: Block, checkout: Path, tmp_path: Path):
+    if block.skip:
+        pytest.skip(f"{block.name}: {block.skip}")
+    if RUN[block.language] == "bash":
+        command = ["bash", "-e", "-o", "pipefail", "-c", block.text]
+    else:
+        command = [str(checkout / ".venv" / "bin" / "python"), "-c", block.text]
+    env = {**os.environ, "PATH": f"{checkout / '.venv' / 'bin'}{os.pathsep}{os.environ.get('PATH', '')}",
+           "TMPDIR": str(tmp_path), "COLUMNS": "100"}
+    before = _snapshot(checkout)
+    try:
+        result = subprocess.run(command, cwd=checkout, env=env, capture_output=True, text=True, timeout=block.timeout)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"{block.name}: still running after {block.timeout} s (mark it <!-- docs-test: timeout N -->)")
+    assert result.returncode == 0, f"{block.name} failed ({result.returncode}):\n{block.text}\n{result.stdout}\n{result.stderr}"
+    after = _snapshot(checkout)
+    changed = sorted(name for name in after.keys() | before.keys() if after.get(name) != before.get(name))
+    assert not changed, f"{block.name} wrote into the repository: {', '.join(changed)} (write to a temp folder or /tmp)"
+
+
+def test_markers_are_read():
+    page = ROOT / "tests" / "data" / "docs" / "marked.md"
+    blocks = {b.line: b for b in page_blocks(page)}
+    assert blocks[4].language == "sh" and blocks[4].skip == "(a fresh machine)"
+    assert blocks[9].timeout == 120 and blocks[9].skip is None
+    assert blocks[13].language == "console"
+    assert sorted(blocks) == [4, 9, 13, 19]  # the inline fence is text, the nested one is inside a block
+    assert blocks[19].language == "markdown"

@@ -1,0 +1,85 @@
+"""The package as pip sees it: a wheel and an sdist that build and pass twine, and a core install
+light enough for the pre-commit hook (``gisynth check`` without numba, matplotlib or pillow)."""
+
+from __future__ import annotations
+
+import importlib.util
+import shutil
+import subprocess
+import sys
+import zipfile
+from email.parser import Parser
+from pathlib import Path
+
+import pytest
+from conftest import DOOR_SPECS, ROOT
+
+HEAVY = ("numba", "llvmlite", "matplotlib", "PIL", "networkx")
+
+
+def _tracked_copy(folder: Path) -> Path:
+    listed = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, text=True)
+    if listed.returncode != 0:
+        pytest.skip("not a git checkout")
+    for name in filter(None, listed.stdout.split("\0")):
+        if (ROOT / name).is_file():
+            (folder / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, folder / name)
+    return folder
+
+
+@pytest.fixture(scope="module")
+def dist(tmp_path_factory) -> Path:
+    """The wheel and the sdist, built from a copy of the checkout (the build writes next to its sources)."""
+    for module in ("build", "twine", "setuptools"):
+        if importlib.util.find_spec(module) is None:
+            pytest.skip(f"{module} is not installed (a test dependency: pip install -e '.[test]')")
+    source = _tracked_copy(tmp_path_factory.mktemp("source"))
+    out = tmp_path_factory.mktemp("dist")
+    built = subprocess.run([sys.executable, "-m", "build", "--no-isolation", "--sdist", "--wheel", "--outdir", str(out),
+                            str(source)], capture_output=True, text=True)
+    assert built.returncode == 0, built.stdout[-3000:] + built.stderr[-3000:]
+    return out
+
+
+def test_wheel_and_sdist_pass_twine_check(dist):
+    files = sorted(str(p) for p in dist.iterdir())
+    assert any(f.endswith(".whl") for f in files) and any(f.endswith(".tar.gz") for f in files)
+    checked = subprocess.run([sys.executable, "-m", "twine", "check", "--strict", *files], capture_output=True, text=True)
+    assert checked.returncode == 0, checked.stdout + checked.stderr
+
+
+def test_wheel_ships_the_data_and_the_type_marker_and_keeps_heavy_dependencies_optional(dist):
+    wheel = next(dist.glob("*.whl"))
+    with zipfile.ZipFile(wheel) as archive:
+        names = set(archive.namelist())
+        metadata = Parser().parsestr(archive.read(next(n for n in names if n.endswith("/METADATA"))).decode())
+    assert {"gisynth/py.typed", "gisynth/data/door_robot_opposite.yaml", "gisynth/cli/app.py"} <= names
+    required = metadata.get_all("Requires-Dist")
+    core = [r for r in required if "extra ==" not in r]
+    assert not [r for r in core if r.split(">")[0].split("[")[0].strip().lower() in {"numba", "matplotlib", "pillow"}]
+    assert {"fast", "plot", "test"} <= set(metadata.get_all("Provides-Extra"))
+
+
+# A None in sys.modules is how Python spells "not installed" for import and find_spec alike.
+BLOCK_HEAVY = f"""
+import sys
+sys.modules.update(dict.fromkeys({HEAVY!r}))
+sys.argv = ["gisynth", *sys.argv[1:]]
+from gisynth.cli import main
+main()
+"""
+
+
+def test_check_and_solve_run_without_the_heavy_dependencies():
+    for args in (["check", str(DOOR_SPECS / "opposite.yaml")], ["solve", "--require", "any"]):
+        result = subprocess.run([sys.executable, "-c", BLOCK_HEAVY, *args], capture_output=True, text=True)
+        assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_a_plot_without_matplotlib_names_the_extra(tmp_path):
+    result = subprocess.run([sys.executable, "-c", BLOCK_HEAVY, "simulate", "--plot", str(tmp_path / "p.png")],
+                            capture_output=True, text=True)
+    assert result.returncode == 2, result.stdout + result.stderr
+    assert result.stderr == "gisynth: error: --plot needs matplotlib (pip install 'gisynth[plot]')\n"
+    assert not (tmp_path / "p.png").exists()
