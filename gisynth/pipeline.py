@@ -5,11 +5,11 @@ This is what the CLI calls and what notebooks import (re-exported by ``gisynth``
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, overload
 
 import numpy as np
 
@@ -81,41 +81,93 @@ class InitialState:
 
 
 @dataclass(frozen=True, eq=False)
+class InitialStates(Sequence[InitialState]):
+    """Q0 in compile order with verdicts: arrays for the whole set (``states``, ``winning``,
+    ``rank``), an ``InitialState`` made on demand per item, so millions of starts cost arrays."""
+
+    game: Game
+    region: Region
+
+    @property
+    def states(self) -> np.ndarray:
+        return self.game.initial
+
+    @property
+    def winning(self) -> np.ndarray:
+        return np.asarray(self.region.winning[self.game.initial], dtype=bool)
+
+    @property
+    def rank(self) -> np.ndarray:
+        """Ranks of the winning ones (-1 for the others)."""
+        return np.where(self.winning, self.region.rank[self.game.initial], -1)
+
+    def __len__(self) -> int:
+        return len(self.game.initial)
+
+    def __eq__(self, other: object) -> bool:
+        """Equal to any sequence of the same initial states (as the tuple it once was)."""
+        if not isinstance(other, Sequence) or isinstance(other, str):
+            return NotImplemented
+        return len(other) == len(self) and all(a == b for a, b in zip(self, other))
+
+    __hash__ = None  # type: ignore[assignment]
+
+    @overload
+    def __getitem__(self, index: int) -> InitialState: ...
+    @overload
+    def __getitem__(self, index: slice) -> tuple[InitialState, ...]: ...
+
+    def __getitem__(self, index: int | slice) -> InitialState | tuple[InitialState, ...]:
+        if isinstance(index, slice):
+            return tuple(self[i] for i in range(*index.indices(len(self))))
+        q = int(self.game.initial[index])
+        d = self.game.describe(q)
+        win = bool(self.region.winning[q])
+        return InitialState(q, str(d["agent"]), str(d["environment"]), str(d["task"]), win,
+                            int(self.region.rank[q]) if win else None)
+
+    def find(self, agent: str, environment: str, task: str | None = None) -> int | None:
+        """The position of the initial state with these names, or None."""
+        c = self.game.components[self.game.initial]
+        names = (self.game.agent_states, self.game.environment_states, self.game.task_states)
+        match = np.ones(len(self), dtype=bool)
+        for column, table, name in zip((0, 1, 3), names, (agent, environment, task)):  # components: a, e, turn, task
+            if name is not None:
+                match &= c[:, column] == (table.index(name) if name in table else -1)
+        hits = np.flatnonzero(match)
+        return int(hits[0]) if len(hits) else None
+
+
+@dataclass(frozen=True, eq=False)
 class Solution:
     """Everything ``gisynth solve`` reports."""
 
     spec: Spec
     game: Game
     region: Region
-    initial_states: tuple[InitialState, ...]
+    initial_states: Sequence[InitialState]
     play: Play | None
 
     @property
     def winning_fraction(self) -> float:
-        if not self.initial_states:
+        if not len(self.initial_states):
             return 0.0
-        return sum(s.winning for s in self.initial_states) / len(self.initial_states)
+        return float(np.count_nonzero(self.region.winning[self.game.initial])) / len(self.initial_states)
 
 
-def initial_states(game: Game, region: Region) -> tuple[InitialState, ...]:
+def initial_states(game: Game, region: Region) -> InitialStates:
     """Q0 in compile order with won/lost and ranks."""
-    rows = []
-    for q in game.initial:
-        d = game.describe(int(q))
-        win = bool(region.winning[q])
-        rows.append(InitialState(int(q), str(d["agent"]), str(d["environment"]), str(d["task"]), win,
-                                 int(region.rank[q]) if win else None))
-    return tuple(rows)
+    return InitialStates(game, region)
 
 
-def find_initial_state(rows: tuple[InitialState, ...], name: str) -> InitialState:
+def find_initial_state(rows: InitialStates, name: str) -> InitialState:
     """The initial state named ``agent,environment`` or ``agent,environment,task``."""
     wanted = [part.strip() for part in name.split(",")]
-    for row in rows:
-        full = [row.agent, row.environment, row.task]
-        if wanted == full[:len(wanted)] and len(wanted) >= 2:
-            return row
-    names = [f"{r.agent},{r.environment}" for r in rows]
+    if len(wanted) in (2, 3):
+        found = rows.find(*wanted)
+        if found is not None:
+            return rows[found]
+    names = [f"{r.agent},{r.environment}" for r in rows[:1000]]
     raise SolveError(f"{name!r} is not an initial state (write agent,environment)", Location(path="start"),
                      did_you_mean(name, names))
 
@@ -134,8 +186,8 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
         chosen = find_initial_state(rows, start)
         play = fastest_play(game, region, chosen.state) if chosen.winning else None
     else:
-        first = next((r for r in rows if r.winning), None)
-        play = fastest_play(game, region, first.state) if first else None
+        won = np.flatnonzero(rows.winning)
+        play = fastest_play(game, region, int(rows.states[won[0]])) if len(won) else None
     return Solution(spec, game, region, rows, play)
 
 

@@ -8,17 +8,20 @@ name as the multigraph ``key`` (the game is deterministic, so an action names at
 between two states). See docs/export.md for every field.
 
 One node or edge per line, in id order and edge order (the compiled CSR order), so the same spec
-gives the same bytes and a change to a game reads as a short diff.
+gives the same bytes and a change to a game reads as a short diff. ``game_document`` builds the
+same document as plain data, one dict per node and edge; the tests hold the two equal.
 """
 
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
+from gisynth.report.columns import Choice, Const, Ints, text_rows
 from gisynth.solve.attractor import Region
 from gisynth.solve.strategy import environment_replies, optimal_strategy
 
@@ -75,9 +78,10 @@ def game_edges(game: Game, region: Region) -> list[dict[str, Any]]:
     return edges
 
 
-def game_document(game: Game, region: Region, name: str | None = None) -> dict[str, Any]:
-    """The whole ``gisynth-game`` v1 document as plain data."""
-    return {
+def game_document(game: Game, region: Region, name: str | None = None, items: bool = True) -> dict[str, Any]:
+    """The whole ``gisynth-game`` v1 document as plain data (without nodes and edges when not
+    ``items``: ``game_json`` writes those from the arrays)."""
+    head = {
         "format": FORMAT,
         "version": VERSION,
         "directed": True,
@@ -93,17 +97,69 @@ def game_document(game: Game, region: Region, name: str | None = None) -> dict[s
             "agent_actions": list(game.action_names[:game.n_agent_actions]),
             "environment_actions": list(game.action_names[game.n_agent_actions:]),
         },
-        "nodes": game_nodes(game, region),
-        "edges": game_edges(game, region),
     }
+    return head | {"nodes": game_nodes(game, region), "edges": game_edges(game, region)} if items else head
 
 
 def _line(value: Any) -> str:
     return json.dumps(value, ensure_ascii=False, separators=(", ", ": "))
 
 
+def _escaped(names: Sequence[str]) -> list[bytes]:
+    """Each name as the inside of a JSON string (escaping is per character, so pieces concatenate)."""
+    return [json.dumps(name, ensure_ascii=False)[1:-1].encode() for name in names]
+
+
+_BOOL = [b"false", b"true"]
+
+
+def _separators(n: int) -> Const:
+    """``,`` after every item but the last."""
+    where = np.ones(n, dtype=bool)
+    if n:
+        where[-1] = False
+    return Const(b",", where)
+
+
+def _node_lines(game: Game, region: Region) -> bytes:
+    """``game_nodes`` as text, one node per line, written from the arrays (``report.columns``)."""
+    n = game.n_states
+    c = game.components
+    initial = np.zeros(n, dtype=bool)
+    initial[game.initial] = True
+    win = np.asarray(region.winning, dtype=bool)
+    agent, environment, task = (_escaped(names) for names in (game.agent_states, game.environment_states, game.task_states))
+    owner = (game.turn == AGENT).astype(np.int64)
+    return text_rows([
+        Const(b'    {"id": '), Ints(np.arange(n)), Const(b', "label": "('), Choice(c[:, 0], agent), Const(b", "),
+        Choice(c[:, 1], environment), Const(b", "), Ints(c[:, 2]), Const(b", "), Choice(c[:, 3], task),
+        Const(b')", "agent": "'), Choice(c[:, 0], agent), Const(b'", "environment": "'), Choice(c[:, 1], environment),
+        Const(b'", "turn": '), Ints(c[:, 2]), Const(b', "task": "'), Choice(c[:, 3], task), Const(b'", "owner": '),
+        Choice(owner, [b'"environment"', b'"agent"']), Const(b', "winning": '), Choice(win.astype(np.int64), _BOOL),
+        Const(b', "rank": '), Ints(region.rank, win), Const(b"null", ~win), Const(b', "initial": '),
+        Choice(initial.astype(np.int64), _BOOL), Const(b', "final": '), Choice(game.final.astype(np.int64), _BOOL),
+        Const(b"}"), _separators(n), Const(b"\n"),
+    ], n)
+
+
+def _edge_lines(game: Game, region: Region) -> bytes:
+    """``game_edges`` as text, one edge per line."""
+    m = game.n_transitions
+    actions = _escaped(game.action_names)
+    player = (game.turn[game.source] == AGENT).astype(np.int64)
+    return text_rows([
+        Const(b'    {"source": '), Ints(game.source), Const(b', "target": '), Ints(game.targets),
+        Const(b', "key": "'), Choice(game.actions, actions), Const(b'", "action": "'), Choice(game.actions, actions),
+        Const(b'", "player": '), Choice(player, [b'"environment"', b'"agent"']),
+        Const(b', "optimal": '), Choice(optimal_strategy(game, region).astype(np.int64), _BOOL),
+        Const(b', "best_reply": '), Choice(environment_replies(game, region).astype(np.int64), _BOOL),
+        Const(b"}"), _separators(m), Const(b"\n"),
+    ], m)
+
+
 def game_json(game: Game, region: Region, name: str | None = None) -> str:
-    """The document as JSON text: the header indented, one node or edge per line.
+    """The document (``game_document``) as JSON text: the header indented, one node or edge per
+    line. Nodes and edges are written straight from the arrays, so 10^7 edges take seconds.
 
     >>> from gisynth.game.build import game_from_edges
     >>> from gisynth.solve.attractor import attractor
@@ -111,8 +167,7 @@ def game_json(game: Game, region: Region, name: str | None = None) -> str:
     >>> json.loads(game_json(g, attractor(g)))["nodes"][0]["rank"]
     1
     """
-    document = game_document(game, region, name)
-    head = {k: v for k, v in document.items() if k not in ("nodes", "edges")}
+    head = {k: v for k, v in game_document(game, region, name, items=False).items()}
     parts = ["{"]
     for key, value in head.items():
         if isinstance(value, dict):  # the graph attributes: one per line, lists kept on it
@@ -122,14 +177,7 @@ def game_json(game: Game, region: Region, name: str | None = None) -> str:
             parts.append("  },")
         else:
             parts.append(f"  {json.dumps(key)}: {_line(value)},")
-    for key in ("nodes", "edges"):
-        items = document[key]
-        closing = "]," if key == "nodes" else "]"
-        if not items:
-            parts.append(f'  "{key}": []' + ("," if key == "nodes" else ""))
-            continue
-        parts.append(f'  "{key}": [')
-        parts.extend(f"    {_line(item)}" + ("," if i + 1 < len(items) else "") for i, item in enumerate(items))
-        parts.append(f"  {closing}")
-    parts.append("}")
-    return "\n".join(parts) + "\n"
+    text = "\n".join(parts) + "\n"
+    nodes = '  "nodes": [\n' + _node_lines(game, region).decode() + "  ],\n" if game.n_states else '  "nodes": [],\n'
+    edges = '  "edges": [\n' + _edge_lines(game, region).decode() + "  ]\n" if game.n_transitions else '  "edges": []\n'
+    return text + nodes + edges + "}\n"

@@ -17,6 +17,9 @@ With max-parity (PGSolver's convention) and min-parity alike, the plays won by E
 those that reach F or a winning sink, so Even's winning region restricted to ``0 .. n-1`` is
 Attr(F). Node ``q`` is game state ``q``; names are the state labels with ``"`` replaced by ``'``
 (PGSolver names cannot escape quotes).
+
+Lines are written from the game's arrays in a few numpy passes (``report.columns``): a game of
+10^7 transitions is written in seconds, not minutes.
 """
 
 from __future__ import annotations
@@ -24,14 +27,25 @@ from __future__ import annotations
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
+from gisynth.report.columns import Choice, Const, Ints, text_rows
 
 EVEN, ODD = 0, 1
 LOSING, WINNING = 1, 2
 
 
-def _name(text: str) -> str:
-    clean = text.replace('"', "'").replace("\\", "/").replace("\n", " ").replace("\r", " ")
-    return f'"{clean}"'
+def _clean(text: str) -> bytes:
+    return text.replace('"', "'").replace("\\", "/").replace("\n", " ").replace("\r", " ").replace("\0", " ").encode()
+
+
+def first_successors(game: Game) -> np.ndarray:
+    """Per edge, whether it is the first edge of its source to its target (parallel edges, two
+    actions to one state, are one successor in a parity game)."""
+    key = game.source.astype(np.int64) * max(game.n_states, 1) + game.targets
+    order = np.argsort(key, kind="stable")
+    ordered = key[order]
+    first = np.ones(len(key), dtype=bool)
+    first[order[1:]] = ordered[1:] != ordered[:-1]
+    return first
 
 
 def pgsolver_text(game: Game) -> str:
@@ -47,20 +61,32 @@ def pgsolver_text(game: Game) -> str:
     """
     n = game.n_states
     lose, win = n, n + 1
-    lines = [f"parity {win};"]
+    agent = game.turn == AGENT
     degree = np.diff(game.indptr)
-    for q in range(n):
-        agent = game.turn[q] == AGENT
-        if game.final[q]:
-            priority, successors = WINNING, [q]
-        elif degree[q] == 0:
-            priority, successors = LOSING, [lose if agent else win]
-        else:
-            priority = LOSING
-            # Parallel edges (two actions to one state) are one successor in a parity game.
-            successors = list(dict.fromkeys(int(t) for t in game.targets[game.indptr[q]:game.indptr[q + 1]]))
-        owner = EVEN if agent else ODD
-        lines.append(f"{q} {priority} {owner} {','.join(map(str, successors))} {_name(game.label(q))};")
-    lines.append(f"{lose} {LOSING} {ODD} {lose} \"lose\";")
-    lines.append(f"{win} {WINNING} {EVEN} {win} \"win\";")
-    return "\n".join(lines) + "\n"
+    moving = ~game.final & (degree > 0)
+    kept = first_successors(game) & moving[game.source]
+    # One entry (node, successor) per line element: the kept moves, F's self-loops, dead ends' sinks.
+    special = np.flatnonzero(~moving)
+    special_target = np.where(game.final[special], special, np.where(agent[special], lose, win))
+    node = np.concatenate([game.source[kept], special]).astype(np.int64)
+    order = np.argsort(node, kind="stable")
+    node = node[order]
+    target = np.concatenate([game.targets[kept], special_target]).astype(np.int64)[order]
+    first = np.ones(len(node), dtype=bool)
+    first[1:] = node[1:] != node[:-1]
+    last = np.ones(len(node), dtype=bool)
+    last[:-1] = first[1:]
+    priority = np.where(game.final, WINNING, LOSING)[node]
+    owner = np.where(agent, EVEN, ODD)[node]
+    components = game.components[node]
+    rows = text_rows([
+        Ints(node, first), Const(b" ", first), Ints(priority, first), Const(b" ", first), Ints(owner, first),
+        Const(b" ", first), Ints(target), Const(b",", ~last),
+        Const(b' "(', last), Choice(components[:, 0], [_clean(s) for s in game.agent_states], last),
+        Const(b", ", last), Choice(components[:, 1], [_clean(s) for s in game.environment_states], last),
+        Const(b", ", last), Ints(components[:, 2], last), Const(b", ", last),
+        Choice(components[:, 3], [_clean(s) for s in game.task_states], last), Const(b')";\n', last),
+    ], len(node))
+    header = f"parity {win};\n".encode()
+    sinks = f'{lose} {LOSING} {ODD} {lose} "lose";\n{win} {WINNING} {EVEN} {win} "win";\n'.encode()
+    return (header + rows + sinks).decode()

@@ -9,11 +9,13 @@ from __future__ import annotations
 import json
 from typing import Any
 
+import numpy as np
 from rich.console import Console
 from rich.table import Table
 
 from gisynth.game.compiled import AGENT
 from gisynth.pipeline import Solution
+from gisynth.report.columns import Choice, Const, Ints, text_rows
 from gisynth.report.wording import counted
 
 REPORT_VERSION = 1
@@ -35,10 +37,37 @@ def play_steps(solution: Solution) -> list[dict[str, Any]]:
     return steps
 
 
+def _initial_states_json(solution: Solution) -> str:
+    """The ``initial_states`` list as ``json.dumps(indent=2)`` lays it out inside the report,
+    written from the arrays (``report.columns``): millions of starts take a second, not minutes."""
+    game, rows = solution.game, solution.initial_states
+    if not len(rows):
+        return "[]"
+    q = game.initial
+    c = game.components[q]
+    win = np.asarray(solution.region.winning[q], dtype=bool)
+    escaped = [[json.dumps(name, ensure_ascii=False).encode() for name in names]
+               for names in (game.agent_states, game.environment_states, game.task_states)]
+    last = np.zeros(len(q), dtype=bool)
+    last[-1] = True
+    text = text_rows([
+        Const(b'    {\n      "agent": '), Choice(c[:, 0], escaped[0]), Const(b',\n      "environment": '),
+        Choice(c[:, 1], escaped[1]), Const(b',\n      "task": '), Choice(c[:, 3], escaped[2]),
+        Const(b',\n      "winning": '), Choice(win.astype(np.int64), [b"false", b"true"]), Const(b',\n      "rank": '),
+        Ints(solution.region.rank[q], win), Const(b"null", ~win), Const(b"\n    },\n", ~last), Const(b"\n    }\n", last),
+    ], len(q))
+    return "[\n" + text.decode() + "  ]"
+
+
+def _members(document: dict[str, Any]) -> str:
+    """The members of ``document`` as ``json.dumps(indent=2)`` writes them at the top level."""
+    return json.dumps(document, indent=2, ensure_ascii=False)[2:-2]
+
+
 def solution_json(solution: Solution) -> str:
     """The ``gisynth solve --json`` document (see docs/spec.md, "Reports")."""
     game, region = solution.game, solution.region
-    document = {
+    before = {
         "version": REPORT_VERSION,
         "spec": solution.spec.name,
         "game": {
@@ -48,15 +77,14 @@ def solution_json(solution: Solution) -> str:
             "attractor_states": int(region.winning.sum()),
             "max_rank": region.max_rank,
         },
-        "initial_states": [
-            {"agent": s.agent, "environment": s.environment, "task": s.task, "winning": s.winning, "rank": s.rank}
-            for s in solution.initial_states
-        ],
+    }
+    after = {
         "winning_fraction": solution.winning_fraction,
         "start": game.describe(solution.play.states[0]) if solution.play else None,
         "play": play_steps(solution),
     }
-    return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
+    return ("{\n" + _members(before) + ',\n  "initial_states": ' + _initial_states_json(solution) + ",\n"
+            + _members(after) + "\n}\n")
 
 
 def show_solution(console: Console, solution: Solution) -> None:
@@ -75,7 +103,7 @@ def show_solution(console: Console, solution: Solution) -> None:
     hidden = len(solution.initial_states) - MAX_TABLE_ROWS
     if hidden > 0:
         console.print(f"... and {hidden:,} more initial states (all of them are in the --json report)")
-    wins = sum(s.winning for s in solution.initial_states)
+    wins = int(np.count_nonzero(solution.region.winning[game.initial]))
     console.print(f"winning initial states: {wins} of {len(solution.initial_states)} "
                   f"({solution.winning_fraction:.0%})")
     if solution.play is None:

@@ -16,9 +16,29 @@ from hypothesis import strategies as st
 
 import gisynth
 from gisynth.game.build import game_from_edges
+from gisynth.game.compiled import AGENT
 from gisynth.report.pgsolver import pgsolver_text
 
 LINE = re.compile(r'^(\d+) (\d+) ([01]) (\d+(?:,\d+)*)(?: "([^"]*)")?;$')
+
+
+def reference_pgsolver(game):
+    """The encoding written the plain way, one state at a time (the vectorised writer must agree)."""
+    def name(text):
+        return '"' + text.replace('"', "'").replace("\\", "/").replace("\n", " ").replace("\r", " ").replace("\0", " ") + '"'
+
+    n = game.n_states
+    lines = [f"parity {n + 1};"]
+    for q in range(n):
+        agent = game.turn[q] == AGENT
+        succ = list(dict.fromkeys(int(t) for t in game.targets[game.indptr[q]:game.indptr[q + 1]]))
+        if game.final[q]:
+            priority, succ = 2, [q]
+        else:
+            priority, succ = 1, succ or [n if agent else n + 1]
+        lines.append(f"{q} {priority} {0 if agent else 1} {','.join(map(str, succ))} {name(game.label(q))};")
+    lines += [f'{n} 1 1 {n} "lose";', f'{n + 1} 2 0 {n + 1} "win";']
+    return "\n".join(lines) + "\n"
 
 
 def parse_pgsolver(text):
@@ -84,6 +104,7 @@ def even_region(text):
 def test_door_games_agree_with_gisynth_solve(name):
     game = gisynth.compile_game(gisynth.load_spec(DOOR_SPECS / f"{name}.yaml"))
     region = gisynth.solve_game(game)
+    assert pgsolver_text(game) == reference_pgsolver(game)
     even = even_region(pgsolver_text(game))
     assert sorted(q for q in even if q < game.n_states) == np.flatnonzero(region.winning).tolist()
 
@@ -102,7 +123,9 @@ def games(draw):
 @given(games())
 def test_random_games_agree_with_the_attractor(game):
     region = gisynth.solve_game(game)
-    even = even_region(pgsolver_text(game))
+    text = pgsolver_text(game)
+    assert text == reference_pgsolver(game)
+    even = even_region(text)
     assert sorted(q for q in even if q < game.n_states) == np.flatnonzero(region.winning).tolist()
 
 
@@ -120,5 +143,6 @@ def test_names_cannot_break_the_line():
     spec = gisynth.load_spec(Path(__file__).parent.parent / "data" / "export" / "evil.yaml")
     text = pgsolver_text(gisynth.compile_game(spec))
     parse_pgsolver(text)  # every line still matches the strict grammar
+    assert text == reference_pgsolver(gisynth.compile_game(spec))
     assert "\"(']; evil [, {x|y}, 1, not reached)\";" in text
     assert "\"(new line, {x|y}, 0, reached)\";" in text

@@ -1,0 +1,67 @@
+"""The solve report written from arrays equals the plain one: json.dumps of one dict per start."""
+
+import json
+
+import numpy as np
+from conftest import DOOR_SPECS
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import gisynth
+from gisynth.game.build import game_from_edges
+from gisynth.pipeline import Solution, initial_states
+from gisynth.report.solution import play_steps, solution_json
+from gisynth.solve.strategy import fastest_play
+
+SPEC = gisynth.load_spec(DOOR_SPECS / "opposite.yaml")
+
+
+def reference_json(solution):
+    game, region = solution.game, solution.region
+    rows = []
+    for q in game.initial:
+        d = game.describe(int(q))
+        win = bool(region.winning[q])
+        rows.append({"agent": d["agent"], "environment": d["environment"], "task": d["task"], "winning": win,
+                     "rank": int(region.rank[q]) if win else None})
+    document = {
+        "version": 1, "spec": solution.spec.name,
+        "game": {"states": game.n_states, "transitions": game.n_transitions, "final_states": int(game.final.sum()),
+                 "attractor_states": int(region.winning.sum()), "max_rank": region.max_rank},
+        "initial_states": rows,
+        "winning_fraction": sum(r["winning"] for r in rows) / len(rows) if rows else 0.0,
+        "start": game.describe(solution.play.states[0]) if solution.play else None,
+        "play": play_steps(solution),
+    }
+    return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
+
+
+def test_door_game_report_is_the_plain_one():
+    solution = gisynth.solve_spec(SPEC)
+    assert solution_json(solution) == reference_json(solution)
+
+
+@st.composite
+def games(draw):
+    n = draw(st.integers(1, 10))
+    turn = draw(st.lists(st.integers(0, 1), min_size=n, max_size=n))
+    edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1)), max_size=25))
+    final = draw(st.lists(st.booleans(), min_size=n, max_size=n))
+    initial = draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=n, unique=True))
+    return game_from_edges(turn, sorted(set(edges)), final, initial=initial)
+
+
+@settings(max_examples=100, deadline=None)
+@given(games())
+def test_random_reports_are_the_plain_ones(game):
+    region = gisynth.solve_game(game)
+    rows = initial_states(game, region)
+    won = np.flatnonzero(rows.winning)
+    play = fastest_play(game, region, int(rows.states[won[0]])) if len(won) else None
+    solution = Solution(SPEC, game, region, rows, play)
+    assert solution_json(solution) == reference_json(solution)
+    for row in rows:  # the first start with these names, as a scan in compile order finds it
+        first = next(r for r in rows if (r.agent, r.environment, r.task) == (row.agent, row.environment, row.task))
+        assert rows[rows.find(row.agent, row.environment, row.task)] == first
+        assert rows[rows.find(row.agent, row.environment)] == next(
+            r for r in rows if (r.agent, r.environment) == (row.agent, row.environment))
