@@ -6,7 +6,8 @@ or one of a few byte strings picked per row (``Choice``: names, already escaped 
 Any field can be present in some rows only (``where``), which is how ragged lines are written
 (a node line followed by its successors). Each chunk of rows is laid out in a fixed-width byte
 matrix, every field left-aligned in its slot and padded with NUL, and the padding is then
-squeezed out in one pass: a few numpy operations per field over the whole chunk.
+squeezed out in one pass: a few numpy operations per field over the whole chunk, so the cost is
+the bytes written, not a Python call per row.
 """
 
 from __future__ import annotations
@@ -48,37 +49,59 @@ class Choice:
 Field = Const | Ints | Choice
 
 
-def _slot(field: Field, rows: slice, n: int) -> np.ndarray:
-    """The field's bytes for ``rows``: a [n, width] uint8 matrix, NUL-padded on the right."""
+def _table(field: Choice) -> np.ndarray:
+    """The choices as a [choices, width] uint8 matrix, NUL-padded."""
+    width = max((len(t) for t in field.table), default=0)
+    matrix = np.zeros((len(field.table), width), dtype=np.uint8)
+    for i, text in enumerate(field.table):
+        if PAD in text:
+            raise ValueError(f"a table entry contains NUL: {text!r}")
+        matrix[i, :len(text)] = np.frombuffer(text, dtype=np.uint8)
+    return matrix
+
+
+def _values(field: Ints, rows: slice) -> np.ndarray:
+    values = np.asarray(field.values[rows], dtype=np.int64)
+    if field.where is not None:  # absent cells may hold anything (a rank of -1 outside Attr(F))
+        values = np.where(np.asarray(field.where[rows], dtype=bool), values, 0)
+    if values.size and values.min() < 0:
+        raise ValueError("Ints writes non-negative integers only")
+    return values
+
+
+def _fill(out: np.ndarray, field: Field, rows: slice, table: np.ndarray | None) -> None:
+    """Write the field's bytes for ``rows`` into ``out`` ([rows, width] view), NUL where none.
+
+    Numbers are right-aligned with NUL for leading zeros: the padding is squeezed out anyway, so
+    where it stands does not matter, and no per-digit mask is needed.
+    """
     if isinstance(field, Const):
-        out = np.empty((n, len(field.text)), dtype=np.uint8)
         out[:] = np.frombuffer(field.text, dtype=np.uint8)
     elif isinstance(field, Choice):
-        width = max((len(t) for t in field.table), default=0)
-        matrix = np.zeros((len(field.table), width), dtype=np.uint8)
-        for i, text in enumerate(field.table):
-            if PAD in text:
-                raise ValueError(f"a table entry contains NUL: {text!r}")
-            matrix[i, :len(text)] = np.frombuffer(text, dtype=np.uint8)
-        out = matrix[np.asarray(field.codes[rows])]
+        assert table is not None
+        out[:] = table[np.asarray(field.codes[rows])]
     else:
-        values = np.asarray(field.values[rows], dtype=np.int64)
-        if field.where is not None:  # absent cells may hold anything (a rank of -1 outside Attr(F))
-            values = np.where(np.asarray(field.where[rows], dtype=bool), values, 0)
-        if values.size and values.min() < 0:
-            raise ValueError("Ints writes non-negative integers only")
-        top = int(values.max()) if values.size else 0
-        width = len(str(top))
-        powers = 10 ** np.arange(width, dtype=np.int64)
-        digits = np.maximum(np.searchsorted(powers, values, side="right"), 1)  # 0 has one digit
-        out = np.zeros((n, width), dtype=np.uint8)
-        for k in range(width):  # the k-th digit from the left, where the number has one
-            exponent = digits - 1 - k
-            has = exponent >= 0
-            out[has, k] = (values[has] // powers[exponent[has]]) % 10 + ord("0")
+        values = _values(field, rows)
+        width = out.shape[1]
+        digits = np.ones(len(values), dtype=np.int64)
+        for power in range(1, width):
+            digits += values >= 10 ** power
+        for k in range(width):  # column k holds the digit of 10^(width-1-k)
+            exponent = width - 1 - k
+            digit = (values // 10 ** exponent) % 10 + ord("0")
+            out[:, k] = np.where(digits > exponent, digit, PAD)
     if field.where is not None:
         out[~np.asarray(field.where[rows], dtype=bool)] = PAD
-    return out
+
+
+def _width(field: Field, table: np.ndarray | None) -> int:
+    if isinstance(field, Const):
+        return len(field.text)
+    if isinstance(field, Choice):
+        assert table is not None
+        return table.shape[1]
+    values = _values(field, slice(None))
+    return len(str(int(values.max()))) if values.size else 1
 
 
 def text_rows(fields: Sequence[Field], n_rows: int, chunk_rows: int = CHUNK_ROWS) -> bytes:
@@ -89,11 +112,15 @@ def text_rows(fields: Sequence[Field], n_rows: int, chunk_rows: int = CHUNK_ROWS
     ...            Const(b"!", where=np.array([False, True])), Const(b"\\n")], 2)
     b'3 bc\\n120 a!\\n'
     """
+    tables = [_table(f) if isinstance(f, Choice) else None for f in fields]
+    widths = [_width(f, t) for f, t in zip(fields, tables)]
+    edges = np.concatenate([[0], np.cumsum(widths)]).astype(int)
     parts = []
     for start in range(0, n_rows, chunk_rows):
         rows = slice(start, min(start + chunk_rows, n_rows))
-        n = rows.stop - rows.start
-        matrix = np.concatenate([_slot(f, rows, n) for f in fields], axis=1)
+        matrix = np.empty((rows.stop - rows.start, int(edges[-1])), dtype=np.uint8)
+        for field, table, a, b in zip(fields, tables, edges[:-1], edges[1:]):
+            _fill(matrix[:, a:b], field, rows, table)
         flat = matrix.ravel()
         parts.append(flat[flat != PAD].tobytes())
     return b"".join(parts)
