@@ -44,7 +44,8 @@ MaxStatesOption = Annotated[int, typer.Option(help="Refuse games with more reach
 @export_app.command("dot")
 def export_dot(
     spec: SpecArgument = None,
-    what: Annotated[DotWhat, typer.Option(help="Which automaton to draw.")] = DotWhat("game"),
+    what: Annotated[DotWhat, typer.Option(help="Which automaton to draw (the strategy: the part of Attr(F) a "
+                                                "winning play visits; game: all of it).")] = DotWhat("strategy"),
     output: OutputOption = Path("-"),
     output_format: Annotated[DotFormat, typer.Option("--format", help="dot text, or svg/png rendered by Graphviz's dot.")] = DotFormat("dot"),
     max_states: Annotated[int, typer.Option(help="Refuse to draw more states than this.", min=1)] = 2_000,

@@ -57,9 +57,20 @@ class DotEdge:
     attributes: Attributes = field(default_factory=dict)
 
 
+@dataclass(frozen=True)
+class DotCluster:
+    """A boxed subgraph (Graphviz draws ``cluster_*`` subgraphs together, framed): a legend."""
+
+    name: str
+    nodes: Sequence[DotNode]
+    edges: Sequence[DotEdge] = ()
+    attributes: Attributes = field(default_factory=dict)
+
+
 def render_dot(name: str, nodes: Iterable[DotNode], edges: Iterable[DotEdge], *,
                directed: bool = True, graph: Attributes | None = None,
-               node_defaults: Attributes | None = None, edge_defaults: Attributes | None = None) -> str:
+               node_defaults: Attributes | None = None, edge_defaults: Attributes | None = None,
+               clusters: Sequence[DotCluster] = ()) -> str:
     """DOT source for one graph; statements appear in the order given.
 
     >>> print(render_dot("g", [DotNode("x", {"label": "x"})], [DotEdge("x", "x")]), end="")
@@ -75,6 +86,13 @@ def render_dot(name: str, nodes: Iterable[DotNode], edges: Iterable[DotEdge], *,
             lines.append(f"  {keyword}{_attributes(attributes)};")
     lines.extend(f"  {quote(node.id)}{_attributes(node.attributes)};" for node in nodes)
     lines.extend(f"  {quote(e.source)} {arrow} {quote(e.target)}{_attributes(e.attributes)};" for e in edges)
+    for cluster in clusters:
+        lines.append(f"  subgraph {quote('cluster_' + cluster.name)} {{")
+        if cluster.attributes:
+            lines.append(f"    graph{_attributes(cluster.attributes)};")
+        lines.extend(f"    {quote(node.id)}{_attributes(node.attributes)};" for node in cluster.nodes)
+        lines.extend(f"    {quote(e.source)} {arrow} {quote(e.target)}{_attributes(e.attributes)};" for e in cluster.edges)
+        lines.append("  }")
     lines.append("}")
     return "\n".join(lines) + "\n"
 

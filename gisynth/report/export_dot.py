@@ -9,9 +9,15 @@ The conventions (docs/export.md, "DOT"):
 * agent states (and game states where the agent moves, c = 1) are boxes, environment states
   (c = 0) ellipses; initial states get an arrow from a small start point; final states (F, and
   F_s of the task) a double border;
-* the game is filled by attractor rank with ``RANK_COLOURS`` (rank 0 = F first; ranks past the
-  palette share its last colour) and ``OUTSIDE_COLOUR`` outside Attr(F); WS1* (eq. shortestws)
-  is drawn bold in ``STRATEGY_COLOUR``;
+* the game is filled by attractor rank along ``RANK_COLOURS`` stretched over the game's own ranks
+  (rank 0 = F green, the maximum rank red, every rank its own shade) and ``OUTSIDE_COLOUR``
+  outside Attr(F); WS1* (eq. shortestws) is drawn bold in ``STRATEGY_COLOUR``; a framed legend
+  says what ranks, shapes and edge styles mean;
+* resources (the paper's interaction): an agent move that uses a resource says so in its label
+  (``4 [uses e]``), and a state whose environment (or agent) state blocks resources says which
+  (``blocks a, d``);
+* ``gisynth export dot`` draws the strategy by default: the whole game is rarely readable (327
+  states for the door game, about a minute in Graphviz);
 * ``strategy`` is the part of Attr(F) a play can visit from the winning initial states when the
   agent follows WS1* and the environment does anything, up to F: WS1* moves and every
   environment move (all stay in the attractor), its delaying best replies solid, the others
@@ -31,6 +37,7 @@ import subprocess
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -38,10 +45,13 @@ from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
 from gisynth.errors import GisynthError
 from gisynth.game.compiled import AGENT, Game
-from gisynth.report.dot import DotEdge, DotNode, render_dot
+from gisynth.report.dot import DotCluster, DotEdge, DotNode, render_dot
 from gisynth.solve.attractor import Region
 from gisynth.solve.strategy import environment_replies, optimal_strategy
 from gisynth.spec.models import Spec
+
+if TYPE_CHECKING:
+    from gisynth.pipeline import Model
 
 WHATS = ("agent", "environment", "task", "product", "game", "strategy")
 RANK_COLOURS = ("#1a9850", "#66bd63", "#a6d96a", "#d9ef8b", "#fee08b", "#fdae61", "#f46d43", "#d73027")
@@ -65,6 +75,8 @@ class Drawing:
     attributes: Attributes
     nodes: tuple[tuple[str, Attributes], ...]
     edges: tuple[tuple[str, str, Attributes], ...]
+    legend_nodes: tuple[tuple[str, Attributes], ...] = ()
+    legend_edges: tuple[tuple[str, str, Attributes], ...] = ()
 
 
 def _node_id(q: int) -> str:
@@ -96,13 +108,25 @@ def _check_size(count: int, what: str, max_states: int) -> None:
                           hint="raise --max-states, draw --what strategy, or export json instead")
 
 
+def _uses(label: str, resources: frozenset[str]) -> str:
+    """A move's label with the resources it uses: ``4 [uses e]``."""
+    return f"{label} [uses {', '.join(sorted(resources))}]" if resources else label
+
+
+def _blocks(resources: frozenset[str]) -> str:
+    return f"\nblocks {', '.join(sorted(resources))}" if resources else ""
+
+
 def player_drawing(player: Semiautomaton, role: str, max_states: int) -> Drawing:
-    """A player's semiautomaton: states, moves (silent one left out), legitimate initial states."""
+    """A player's semiautomaton: states (with the resources they block), moves (with the
+    resources they use; the silent one left out), legitimate initial states."""
     _check_size(player.n_states, f"{role}'s semiautomaton", max_states)
     shape = "box" if role == "agent" else "ellipse"
     nodes, edges = _start_edges(player.initial)
-    nodes += [(_node_id(q), (("label", name), ("shape", shape))) for q, name in enumerate(player.states)]
-    moves = ((q, int(player.next[q, a]), player.actions[a]) for q in range(player.n_states)
+    nodes += [(_node_id(q), (("label", name + _blocks(player.blocks[q])), ("shape", shape)))
+              for q, name in enumerate(player.states)]
+    moves = ((q, int(player.next[q, a]), _uses(player.actions[a], player.uses.get((q, a), frozenset())))
+             for q in range(player.n_states)
              for a in range(len(player.actions)) if player.next[q, a] >= 0 and a != player.silent)
     edges += [(_node_id(t), _node_id(h), (("label", ", ".join(labels)),)) for (t, h), labels in _merge(moves).items()]
     title = f"{role}: {player.n_states} states"
@@ -163,22 +187,34 @@ def product_drawing(game: Game, max_states: int) -> Drawing:
     return Drawing("product", (("label", title), ("rankdir", "LR")), tuple(nodes), tuple(edges))
 
 
-def rank_colour(rank: int) -> str:
-    """The fill colour of a state of rank ``rank`` (-1: outside the attractor).
+def rank_colour(rank: int, max_rank: int = len(RANK_COLOURS) - 1) -> str:
+    """The fill colour of a state of rank ``rank`` (-1: outside the attractor): the palette
+    stretched over ranks 0 .. ``max_rank``, so that every rank of the game gets its own shade.
 
-    >>> rank_colour(0), rank_colour(99), rank_colour(-1)
+    >>> rank_colour(0, 20), rank_colour(20, 20), rank_colour(-1, 20)
     ('#1a9850', '#d73027', '#d9d9d9')
+    >>> len({rank_colour(r, 20) for r in range(21)})
+    21
     """
     if rank < 0:
         return OUTSIDE_COLOUR
-    return RANK_COLOURS[min(rank, len(RANK_COLOURS) - 1)]
+    position = min(rank / max(max_rank, 1), 1.0) * (len(RANK_COLOURS) - 1)
+    low = int(position)
+    high = min(low + 1, len(RANK_COLOURS) - 1)
+    weight = position - low
+    mixed = [round((1 - weight) * int(RANK_COLOURS[low][i:i + 2], 16) + weight * int(RANK_COLOURS[high][i:i + 2], 16))
+             for i in (1, 3, 5)]
+    return "#" + "".join(f"{c:02x}" for c in mixed)
 
 
-def _game_node(game: Game, region: Region, q: int) -> tuple[str, Attributes]:
+def _game_node(game: Game, region: Region, q: int, model: Model | None) -> tuple[str, Attributes]:
     rank = int(region.rank[q])
     label = game.label(q) + (f"\nrank {rank}" if rank >= 0 else "")
+    if model is not None:
+        a, e = int(game.components[q, 0]), int(game.components[q, 1])
+        label += _blocks(model.environment.blocks[e] | model.agent.blocks[a])
     attributes: Attributes = (("label", label), ("shape", "box" if game.turn[q] == AGENT else "ellipse"),
-                              ("style", "filled"), ("fillcolor", rank_colour(rank)))
+                              ("style", "filled"), ("fillcolor", rank_colour(rank, region.max_rank)))
     if game.final[q]:
         attributes += (("peripheries", "2"),)
     return _node_id(q), attributes
@@ -208,23 +244,48 @@ def strategy_states(game: Game, region: Region, optimal: np.ndarray) -> np.ndarr
     return seen
 
 
-def game_drawing(game: Game, region: Region, max_states: int, strategy_only: bool = False) -> Drawing:
+def legend(max_rank: int, strategy_only: bool) -> tuple[tuple, tuple]:
+    """Legend nodes and edges: the rank colours, the shapes of the two players, the edge styles."""
+    ranks = sorted({0, max_rank, *range(0, max_rank + 1, max(1, max_rank // 6))})
+    nodes: list[tuple[str, Attributes]] = [
+        (f"legend_rank_{r}", (("label", "rank 0 (F)" if r == 0 else f"rank {r}"), ("shape", "box"),
+                              ("style", "filled"), ("fillcolor", rank_colour(r, max_rank)))) for r in ranks]
+    nodes += [("legend_outside", (("label", "outside Attr(F)"), ("shape", "box"), ("style", "filled"),
+                                  ("fillcolor", OUTSIDE_COLOUR))),
+              ("legend_agent", (("label", "agent moves"), ("shape", "box"))),
+              ("legend_environment", (("label", "environment moves"), ("shape", "ellipse"))),
+              ("legend_final", (("label", "final (F)"), ("shape", "box"), ("peripheries", "2")))]
+    edges: list[tuple[str, str, Attributes]] = [
+        ("legend_agent", "legend_environment", (("label", "WS1* (fastest win)"), ("color", STRATEGY_COLOUR),
+                                                ("penwidth", "2.5"), ("fontcolor", STRATEGY_COLOUR)))]
+    if strategy_only:
+        edges += [("legend_environment", "legend_final", (("label", "best reply (delays most)"),)),
+                  ("legend_environment", "legend_agent", (("label", "other reply"), ("style", "dashed"),
+                                                          ("color", "#737373")))]
+    else:
+        edges += [("legend_environment", "legend_final", (("label", "other move"),))]
+    return tuple(nodes), tuple(edges)
+
+
+def game_drawing(game: Game, region: Region, max_states: int, strategy_only: bool = False,
+                 model: Model | None = None) -> Drawing:
     """The game automaton coloured by rank with WS1* highlighted; with ``strategy_only``, only
-    ``strategy_states`` with WS1* and the environment's moves (module docstring)."""
+    ``strategy_states`` with WS1* and the environment's moves (module docstring). With the
+    ``model`` it came from, moves and states name the resources they use and block."""
     optimal = optimal_strategy(game, region)
     replies = environment_replies(game, region)
     keep = strategy_states(game, region, optimal) if strategy_only else np.ones(game.n_states, dtype=bool)
     what = "strategy (WS1* inside Attr(F))" if strategy_only else "game"
     _check_size(int(keep.sum()), what, max_states)
     nodes, edges = _start_edges([q for q in game.initial if keep[q]])
-    nodes += [_game_node(game, region, q) for q in range(game.n_states) if keep[q]]
+    nodes += [_game_node(game, region, q, model) for q in range(game.n_states) if keep[q]]
     src = game.source
     for e in range(game.n_transitions):
         tail, head = int(src[e]), int(game.targets[e])
         if not (keep[tail] and keep[head]) or (strategy_only and region.rank[tail] == 0):
             continue
-        attributes: Attributes = (("label", game.action_names[game.actions[e]]),)
         agent_move = game.turn[tail] == AGENT
+        attributes: Attributes = (("label", _move_label(game, model, e, agent_move)),)
         if optimal[e]:
             attributes += (("color", STRATEGY_COLOUR), ("penwidth", "2.5"), ("fontcolor", STRATEGY_COLOUR))
         elif strategy_only and agent_move:
@@ -235,17 +296,33 @@ def game_drawing(game: Game, region: Region, max_states: int, strategy_only: boo
     won = int(region.winning[game.initial].sum())
     title = (f"{what}: {int(keep.sum())} states, attractor {int(region.winning.sum())}, max rank {region.max_rank}, "
              f"{won} of {len(game.initial)} initial states winning; boxes: agent moves, ellipses: environment")
+    legend_nodes, legend_edges = legend(region.max_rank, strategy_only)
     return Drawing("strategy" if strategy_only else "game", (("label", title), ("rankdir", "LR")),
-                   tuple(nodes), tuple(edges))
+                   tuple(nodes), tuple(edges), legend_nodes, legend_edges)
+
+
+def _move_label(game: Game, model: Model | None, e: int, agent_move: bool) -> str:
+    """The action's name, with the resources the move uses when the model is known."""
+    action = int(game.actions[e])
+    label = game.action_names[action]
+    if model is None:
+        return label
+    q = int(game.source[e])
+    player, local = ((model.agent, action) if agent_move else (model.environment, action - game.n_agent_actions))
+    state = int(game.components[q, 0 if agent_move else 1])
+    return _uses(label, player.uses.get((state, local), frozenset()))
 
 
 def drawing_dot(drawing: Drawing) -> str:
     """The DOT text of a drawing, written by ``gisynth.report.dot`` (every ID and value quoted)."""
     nodes = [DotNode(node, dict(attributes)) for node, attributes in drawing.nodes]
     edges = [DotEdge(tail, head, dict(attributes)) for tail, head, attributes in drawing.edges]
+    clusters = [DotCluster("legend", [DotNode(n, dict(a)) for n, a in drawing.legend_nodes],
+                           [DotEdge(t, h, dict(a)) for t, h, a in drawing.legend_edges],
+                           {"label": "legend", "style": "rounded", "color": "#bdbdbd"})] if drawing.legend_nodes else []
     return render_dot(drawing.name, nodes, edges, graph={"fontname": "Helvetica", **dict(drawing.attributes)},
                       node_defaults={"fontname": "Helvetica", "fontsize": "11"},
-                      edge_defaults={"fontname": "Helvetica", "fontsize": "10"})
+                      edge_defaults={"fontname": "Helvetica", "fontsize": "10"}, clusters=clusters)
 
 
 def spec_dot(spec: Spec | Path | str, what: str, max_states: int) -> str:
@@ -264,7 +341,8 @@ def spec_dot(spec: Spec | Path | str, what: str, max_states: int) -> str:
     game = pipeline.compile_game(model)
     if what == "product":
         return drawing_dot(product_drawing(game, max_states))
-    return drawing_dot(game_drawing(game, pipeline.solve(game), max_states, strategy_only=what == "strategy"))
+    return drawing_dot(game_drawing(game, pipeline.solve(game), max_states, strategy_only=what == "strategy",
+                                    model=model))
 
 
 def render(dot_text: str, output_format: str) -> bytes:

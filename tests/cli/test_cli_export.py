@@ -35,11 +35,11 @@ def test_dot_without_spec_draws_the_builtin_door_game(tmp_path):
     result = run("dot", "-o", str(target))
     assert result.exit_code == 0, result.output
     assert pydot.graph_from_dot_data(target.read_text(encoding="utf-8"))
-    assert "327 states" in target.read_text(encoding="utf-8")
+    assert "strategy (WS1* inside Attr(F)): 99 states" in target.read_text(encoding="utf-8")  # the default view
 
 
 def test_dot_refuses_large_drawings():
-    result = run("dot", str(DOOR_SPECS / "opposite.yaml"), "--max-states", "50")
+    result = run("dot", str(DOOR_SPECS / "opposite.yaml"), "--what", "game", "--max-states", "50")
     assert result.exit_code == 2, result.output
     assert "the game has 327 states, more than --max-states 50 to draw" in one_line(result)
 

@@ -24,6 +24,7 @@ from gisynth.report.export_dot import (
     STRATEGY_COLOUR,
     WHATS,
     ExportError,
+    rank_colour,
     render,
     spec_dot,
     strategy_states,
@@ -99,22 +100,36 @@ def statements(text):
 
 def test_the_game_drawing_matches_the_game():
     spec = gisynth.load_spec(DOOR_SPECS / "opposite.yaml")
+    model = gisynth.build_model(spec)
     game = gisynth.compile_game(spec)
     region = gisynth.solve_game(game)
     found = statements(spec_dot(DOOR_SPECS / "opposite.yaml", "game", 2000))
-    nodes = {tail: a for tail, head, a in found if head is None and tail != "start"}
-    edges = [(tail, head, a) for tail, head, a in found if head is not None]
+    nodes = {tail: a for tail, head, a in found if head is None and tail.startswith("q")}
+    edges = [(tail, head, a) for tail, head, a in found if head is not None and not tail.startswith("legend_")]
     assert len(nodes) == game.n_states and len(edges) == game.n_transitions + len(game.initial)
     for q in range(game.n_states):
         node = nodes[f"q{q}"]
         rank = int(region.rank[q])
-        assert node["fillcolor"] == (RANK_COLOURS[min(rank, 7)] if rank >= 0 else OUTSIDE_COLOUR)
+        assert node["fillcolor"] == (rank_colour(rank, region.max_rank) if rank >= 0 else OUTSIDE_COLOUR)
         assert node["shape"] == ("box" if game.turn[q] == 1 else "ellipse")
-        assert node["label"] == game.label(q) + (f"\nrank {rank}" if rank >= 0 else "")
+        blocked = sorted(model.environment.blocks[int(game.components[q, 1])])
+        assert node["label"] == game.label(q) + (f"\nrank {rank}" if rank >= 0 else "") + f"\nblocks {', '.join(blocked)}"
         assert ("peripheries" in node) == bool(game.final[q])
+    agent_moves = [(t, a["label"]) for t, h, a in edges if t != "start" and game.turn[int(t[1:])] == 1]
+    assert all(re.fullmatch(r"[1-4] \[uses [a-f]\]", label) for _, label in agent_moves)  # each move uses its door
     strategy = [e for e in edges if e[2].get("color") == STRATEGY_COLOUR]
     assert len(strategy) == int(optimal_strategy(game, region).sum())
     assert sorted(head for tail, head, _ in edges if tail == "start") == sorted(f"q{q}" for q in game.initial)
+
+
+def test_the_palette_spans_the_game_ranks_and_the_legend_lists_them():
+    text = spec_dot(DOOR_SPECS / "opposite.yaml", "game", 2000)
+    colours = {a["fillcolor"] for tail, head, a in statements(text) if head is None and tail.startswith("q")}
+    assert len(colours) == 7 + 1 + 1  # ranks 0..7 each its own shade, and the grey outside Attr(F)
+    legend = set(re.findall(r'^    "(legend_\w+)" \[', text, flags=re.M))  # inside the legend's cluster
+    assert {"legend_rank_0", "legend_rank_7", "legend_outside", "legend_agent", "legend_environment"} <= legend
+    assert rank_colour(7, 7) == RANK_COLOURS[-1] and rank_colour(0, 7) == RANK_COLOURS[0]
+    assert rank_colour(30, 40) != rank_colour(31, 40)  # past the palette's 8 stops, ranks still differ
 
 
 def test_strategy_drawing_stays_in_the_attractor_and_lowers_the_rank():
