@@ -173,14 +173,19 @@ def find_initial_state(rows: InitialStates, name: str) -> InitialState:
 
 
 def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
-               max_states: int = DEFAULT_MAX_STATES) -> Solution:
+               max_states: int = DEFAULT_MAX_STATES, on_stage: Callable[[str], None] | None = None) -> Solution:
     """Load (if needed), compile and solve a spec; the play starts at ``start`` or at the first
-    winning initial state."""
+    winning initial state. ``on_stage`` hears each stage as it begins (``compiling the game``,
+    ``solving``, ``finding a fastest play``), for a progress display."""
+    stage = on_stage or (lambda name: None)
     if not isinstance(spec, Model):
         spec = spec if isinstance(spec, Spec) else load_spec(spec)
+    stage("compiling the game")
     game = compile_game(spec, max_states)
     spec = spec.spec if isinstance(spec, Model) else spec
+    stage("solving")
     region = solve(game)
+    stage("finding a fastest play")
     rows = initial_states(game, region)
     if start is not None:
         chosen = find_initial_state(rows, start)

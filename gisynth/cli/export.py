@@ -13,7 +13,7 @@ from typing import Annotated
 
 import typer
 
-from gisynth.cli.app import app, read_spec, user_errors
+from gisynth.cli.app import app, progress, read_spec, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.report.files import write_atomic
 
@@ -54,8 +54,10 @@ def export_dot(
     from gisynth.report.export_dot import render, spec_dot
 
     with user_errors():
-        text = spec_dot(read_spec(spec), what.value, max_states)
-        data: str | bytes = text if output_format.value == "dot" else render(text, output_format.value)
+        with progress("building the drawing") as advance:
+            text = spec_dot(read_spec(spec), what.value, max_states)
+            advance(0, "laying it out with Graphviz")
+            data: str | bytes = text if output_format.value == "dot" else render(text, output_format.value)
         write_atomic(output, data)
 
 

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from gisynth.cli.app import app, console, err_console, quiet, read_spec, user_errors
+from gisynth.cli.app import app, console, progress, quiet, read_spec, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
 
@@ -36,8 +36,6 @@ def learn(
     max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
 ) -> None:
     """Play repeated games and compare how often each agent wins (the paper's Sec. VI-B)."""
-    from rich.progress import Progress
-
     from gisynth.learn.experiment import Experiment, prepare
     from gisynth.learn.model_file import load_model as read_model
     from gisynth.learn.model_file import save_model as write_model
@@ -70,13 +68,12 @@ def learn(
     experiments: list[Experiment] = []
     silent = quiet() or (json_out is not None and str(json_out) == "-")
     try:
-        with Progress(console=err_console, transient=True, disable=silent) as progress:
-            task = progress.add_task("playing", total=games * len(agents) * repeat)
+        with progress("playing", total=games * len(agents) * repeat) as advance:
             for offset in range(repeat):
                 experiment = Experiment(setup, agents, seed + offset, adversary.value, max_turns_per_game, initial)
                 experiments.append(experiment)
                 experiment.run(games, max_turns,
-                               on_game=lambda who, n, outcome: progress.update(task, advance=1, description=f"seed {seed + offset}: {who}"))
+                               on_game=lambda who, n, outcome: advance(1, f"seed {seed + offset}: {who}"))
     except KeyboardInterrupt:
         experiments[-1].interrupted = True
     reports = [e.report() for e in experiments]

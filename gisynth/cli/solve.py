@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from gisynth.cli.app import app, console, quiet, read_spec, user_errors
+from gisynth.cli.app import app, console, progress, quiet, read_spec, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
 
 class RequireChoice(str, Enum):
@@ -32,7 +32,9 @@ def solve(
     from gisynth.report.solution import show_solution, solution_json
 
     with user_errors():
-        solution = pipeline.solve_spec(read_spec(spec), start=start, max_states=max_states)
+        with progress("reading the spec") as advance:
+            solution = pipeline.solve_spec(read_spec(spec), start=start, max_states=max_states,
+                                           on_stage=lambda name: advance(0, name))
         if json_out is not None:
             write_atomic(json_out, solution_json(solution))
     if not (quiet() or (json_out is not None and str(json_out) == "-")):
