@@ -177,7 +177,7 @@ def game_json(game: Game, region: Region, name: str | None = None) -> str:
             parts.append("  },")
         else:
             parts.append(f"  {json.dumps(key)}: {_line(value)},")
-    text = "\n".join(parts) + "\n"
-    nodes = '  "nodes": [\n' + _node_lines(game, region).decode() + "  ],\n" if game.n_states else '  "nodes": [],\n'
-    edges = '  "edges": [\n' + _edge_lines(game, region).decode() + "  ]\n" if game.n_transitions else '  "edges": []\n'
-    return text + nodes + edges + "}\n"
+    head_text = ("\n".join(parts) + "\n").encode()
+    nodes = [b'  "nodes": [\n', _node_lines(game, region), b"  ],\n"] if game.n_states else [b'  "nodes": [],\n']
+    edges = [b'  "edges": [\n', _edge_lines(game, region), b"  ]\n"] if game.n_transitions else [b'  "edges": []\n']
+    return b"".join([head_text, *nodes, *edges, b"}\n"]).decode()  # one copy into the text
