@@ -81,15 +81,14 @@ def _fill(out: np.ndarray, field: Field, rows: slice, table: np.ndarray | None) 
         assert table is not None
         out[:] = table[np.asarray(field.codes[rows])]
     else:
-        values = _values(field, rows)
+        rest = _values(field, rows)
         width = out.shape[1]
-        digits = np.ones(len(values), dtype=np.int64)
-        for power in range(1, width):
-            digits += values >= 10 ** power
-        for k in range(width):  # column k holds the digit of 10^(width-1-k)
-            exponent = width - 1 - k
-            digit = (values // 10 ** exponent) % 10 + ord("0")
-            out[:, k] = np.where(digits > exponent, digit, PAD)
+        for k in range(width - 1, -1, -1):  # from the units digit leftwards, one divmod per digit
+            rest, digit = np.divmod(rest, 10)
+            column = (digit + ord("0")).astype(np.uint8)
+            if k < width - 1:
+                column[(rest == 0) & (digit == 0)] = PAD  # a leading zero: nothing left to write
+            out[:, k] = column
     if field.where is not None:
         out[~np.asarray(field.where[rows], dtype=bool)] = PAD
 

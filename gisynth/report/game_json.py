@@ -143,17 +143,19 @@ def _node_lines(game: Game, region: Region) -> bytes:
 
 
 def _edge_lines(game: Game, region: Region) -> bytes:
-    """``game_edges`` as text, one edge per line."""
+    """``game_edges`` as text, one edge per line. Everything after the target depends only on
+    (action, player, optimal, best reply): one pick from a table of those tails."""
     m = game.n_transitions
-    actions = _escaped(game.action_names)
     player = (game.turn[game.source] == AGENT).astype(np.int64)
+    optimal = optimal_strategy(game, region).astype(np.int64)
+    replies = environment_replies(game, region).astype(np.int64)
+    tails = [f', "key": "{action}", "action": "{action}", "player": "{who}", "optimal": {o}, "best_reply": {r}}}'.encode()
+             for action in (a.decode() for a in _escaped(game.action_names))
+             for who in ("environment", "agent") for o in ("false", "true") for r in ("false", "true")]
+    tail = ((game.actions.astype(np.int64) * 2 + player) * 2 + optimal) * 2 + replies
     return text_rows([
         Const(b'    {"source": '), Ints(game.source), Const(b', "target": '), Ints(game.targets),
-        Const(b', "key": "'), Choice(game.actions, actions), Const(b'", "action": "'), Choice(game.actions, actions),
-        Const(b'", "player": '), Choice(player, [b'"environment"', b'"agent"']),
-        Const(b', "optimal": '), Choice(optimal_strategy(game, region).astype(np.int64), _BOOL),
-        Const(b', "best_reply": '), Choice(environment_replies(game, region).astype(np.int64), _BOOL),
-        Const(b"}"), _separators(m), Const(b"\n"),
+        Choice(tail, tails), _separators(m), Const(b"\n"),
     ], m)
 
 

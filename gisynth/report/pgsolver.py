@@ -76,12 +76,12 @@ def pgsolver_text(game: Game) -> str:
     first[1:] = node[1:] != node[:-1]
     last = np.ones(len(node), dtype=bool)
     last[:-1] = first[1:]
-    priority = np.where(game.final, WINNING, LOSING)[node]
-    owner = np.where(agent, EVEN, ODD)[node]
+    # " priority owner " of the node: one of four, picked per line
+    kind = (game.final.astype(np.int64) * 2 + np.where(agent, EVEN, ODD))[node]
+    kinds = [f" {p} {o} ".encode() for p in (LOSING, WINNING) for o in (EVEN, ODD)]
     components = game.components[node]
     rows = text_rows([
-        Ints(node, first), Const(b" ", first), Ints(priority, first), Const(b" ", first), Ints(owner, first),
-        Const(b" ", first), Ints(target), Const(b",", ~last),
+        Ints(node, first), Choice(kind, kinds, first), Ints(target), Const(b",", ~last),
         Const(b' "(', last), Choice(components[:, 0], [_clean(s) for s in game.agent_states], last),
         Const(b", ", last), Choice(components[:, 1], [_clean(s) for s in game.environment_states], last),
         Const(b", ", last), Ints(components[:, 2], last), Const(b", ", last),
