@@ -42,6 +42,7 @@ err_console = Console(stderr=True, highlight=False, soft_wrap=True)
 # Wide enough that no table column of a report is ever cut; tables only take the room they need.
 PIPE_WIDTH = 100_000
 STDIN = "-"
+STDIN_NAME = "<stdin>"  # how messages name a spec read from stdin
 
 
 @contextlib.contextmanager
@@ -67,7 +68,7 @@ def read_spec(spec: Path | None) -> Spec:
     if spec is None:
         return pipeline.load_spec(pipeline.builtin_spec_path())
     if str(spec) == STDIN:
-        return loads_spec(sys.stdin.read(), "<stdin>")
+        return loads_spec(sys.stdin.read(), STDIN_NAME)
     return pipeline.load_spec(spec)
 
 

@@ -9,7 +9,7 @@ from typing import Annotated
 
 import typer
 
-from gisynth.cli.app import STDIN, app, quiet
+from gisynth.cli.app import STDIN, STDIN_NAME, app, quiet
 from gisynth.game.product import DEFAULT_MAX_STATES
 
 class FormatChoice(str, Enum):
@@ -41,7 +41,8 @@ def check(
     from gisynth.check import check_spec, exit_code, github_line, text_line
     from gisynth.report.findings import findings_json, findings_sarif
 
-    results = [check_spec(p, max_states, sys.stdin.read() if str(p) == STDIN else None) for p in specs]
+    results = [check_spec(STDIN_NAME, max_states, sys.stdin.read()) if str(p) == STDIN else check_spec(p, max_states)
+               for p in specs]
     findings = [f for result in results for f in result.findings]
     shown = [f for f in findings if f.at_least(level.value)]
     if not quiet():

@@ -12,6 +12,8 @@ the bytes written, not a Python call per row.
 
 from __future__ import annotations
 
+import json
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -50,14 +52,35 @@ Field = Const | Ints | Choice
 
 
 def _table(field: Choice) -> np.ndarray:
-    """The choices as a [choices, width] uint8 matrix, NUL-padded."""
-    width = max((len(t) for t in field.table), default=0)
+    """The choices as a [choices, width] uint8 matrix, NUL-padded (built in one scatter: a game
+    can have a name per state)."""
+    lengths = np.fromiter(map(len, field.table), dtype=np.int64, count=len(field.table))
+    joined = np.frombuffer(b"".join(field.table), dtype=np.uint8)
+    if (joined == PAD).any():
+        raise ValueError("a table entry contains NUL")
+    width = int(lengths.max()) if len(lengths) else 0
     matrix = np.zeros((len(field.table), width), dtype=np.uint8)
-    for i, text in enumerate(field.table):
-        if PAD in text:
-            raise ValueError(f"a table entry contains NUL: {text!r}")
-        matrix[i, :len(text)] = np.frombuffer(text, dtype=np.uint8)
+    row = np.repeat(np.arange(len(lengths)), lengths)
+    column = np.arange(len(joined)) - np.repeat(np.cumsum(lengths) - lengths, lengths)
+    matrix[row, column] = joined
     return matrix
+
+
+_JSON_SAFE = re.compile(r'[^"\\\x00-\x1f\x7f-\x9f\u2028\u2029]*')
+
+
+def json_strings(names: Sequence[str], quoted: bool = True) -> list[bytes]:
+    """Each name as a JSON string (``"a\\"b"``), or its inside when not ``quoted``; names that need
+    no escaping (the usual case, checked once for all) are not passed to ``json.dumps`` one by one.
+
+    >>> json_strings(["a", 'b"c'], quoted=False)
+    [b'a', b'b\\\\"c']
+    """
+    if _JSON_SAFE.fullmatch("".join(names)):
+        inside = [name.encode() for name in names]
+    else:
+        inside = [json.dumps(name, ensure_ascii=False)[1:-1].encode() for name in names]
+    return [b'"' + text + b'"' for text in inside] if quoted else inside
 
 
 def _values(field: Ints, rows: slice) -> np.ndarray:

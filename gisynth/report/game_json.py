@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
-from gisynth.report.columns import Choice, Const, Ints, text_rows
+from gisynth.report.columns import Choice, Const, Ints, json_strings, text_rows
 from gisynth.solve.attractor import Region
 from gisynth.solve.strategy import environment_replies, optimal_strategy
 
@@ -107,7 +107,7 @@ def _line(value: Any) -> str:
 
 def _escaped(names: Sequence[str]) -> list[bytes]:
     """Each name as the inside of a JSON string (escaping is per character, so pieces concatenate)."""
-    return [json.dumps(name, ensure_ascii=False)[1:-1].encode() for name in names]
+    return json_strings(names, quoted=False)
 
 
 _BOOL = [b"false", b"true"]

@@ -15,7 +15,7 @@ from rich.table import Table
 
 from gisynth.game.compiled import AGENT
 from gisynth.pipeline import Solution
-from gisynth.report.columns import Choice, Const, Ints, text_rows
+from gisynth.report.columns import Choice, Const, Ints, json_strings, text_rows
 from gisynth.report.wording import counted
 
 REPORT_VERSION = 1
@@ -46,8 +46,7 @@ def _initial_states_json(solution: Solution) -> str:
     q = game.initial
     c = game.components[q]
     win = np.asarray(solution.region.winning[q], dtype=bool)
-    escaped = [[json.dumps(name, ensure_ascii=False).encode() for name in names]
-               for names in (game.agent_states, game.environment_states, game.task_states)]
+    escaped = [json_strings(names) for names in (game.agent_states, game.environment_states, game.task_states)]
     last = np.zeros(len(q), dtype=bool)
     last[-1] = True
     text = text_rows([

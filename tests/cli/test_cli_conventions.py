@@ -73,7 +73,7 @@ def test_a_spec_is_read_from_stdin():
     assert solved.exit_code == 0, solved.output
     assert json.loads(solved.stdout)["winning_fraction"] == 0.25
     checked = runner.invoke(app, ["check", "-"], input=text)
-    assert checked.exit_code == 0 and checked.stdout.startswith("-:"), checked.output
+    assert checked.exit_code == 0 and checked.stdout.startswith("<stdin>:"), checked.output
     broken = runner.invoke(app, ["solve", "-"], input="agent: [")
     assert broken.exit_code == 2 and broken.stderr.startswith("<stdin>:"), broken.output
 

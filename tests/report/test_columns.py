@@ -46,3 +46,14 @@ def test_rows_equal_the_per_row_reference(case, chunk_rows):
 def test_a_nul_in_a_name_is_a_bug_not_silent_loss():
     with pytest.raises(ValueError, match="NUL"):
         text_rows([Choice(np.array([0]), [b"a\0b"])], 1)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.text(max_size=5), max_size=6))
+def test_json_strings_equal_json_dumps(names):
+    import json
+
+    from gisynth.report.columns import json_strings
+
+    assert json_strings(names) == [json.dumps(n, ensure_ascii=False).encode() for n in names]
+    assert json_strings(names, quoted=False) == [json.dumps(n, ensure_ascii=False)[1:-1].encode() for n in names]
