@@ -5,18 +5,19 @@ This is what the CLI calls and what notebooks import (re-exported by ``gisynth``
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from functools import cached_property
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, overload
 
 import numpy as np
 
 from gisynth.automata.interaction import Interaction, build_interaction
 from gisynth.automata.semiautomaton import Semiautomaton, build_player
 from gisynth.automata.task import TaskAutomaton, build_task
-from gisynth.errors import SolveError, did_you_mean
+from gisynth.errors import Location, SolveError, did_you_mean
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.product import compile_game as _compile
@@ -24,7 +25,7 @@ from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
 from gisynth.solve.dead_ends import won_by_dead_ends
 from gisynth.solve.strategy import Play, fastest_play
 from gisynth.spec.load import load_spec
-from gisynth.spec.models import Spec
+from gisynth.spec.models import GridSpec, Spec
 
 if TYPE_CHECKING:
     from gisynth.hybrid.execution import Execution
@@ -96,68 +97,142 @@ class InitialState:
 
 
 @dataclass(frozen=True, eq=False)
+class InitialStates(Sequence[InitialState]):
+    """Q0 in compile order with verdicts: arrays for the whole set (``states``, ``winning``,
+    ``rank``), an ``InitialState`` made on demand per item, so millions of starts cost arrays."""
+
+    game: Game
+    region: Region
+
+    @property
+    def states(self) -> np.ndarray:
+        return self.game.initial
+
+    @property
+    def winning(self) -> np.ndarray:
+        return np.asarray(self.region.winning[self.game.initial], dtype=bool)
+
+    @property
+    def rank(self) -> np.ndarray:
+        """Ranks of the winning ones (-1 for the others)."""
+        return np.where(self.winning, self.region.rank[self.game.initial], -1)
+
+    def __len__(self) -> int:
+        return len(self.game.initial)
+
+    def __eq__(self, other: object) -> bool:
+        """Equal to any sequence of the same initial states (as the tuple it once was)."""
+        if not isinstance(other, Sequence) or isinstance(other, str):
+            return NotImplemented
+        return len(other) == len(self) and all(a == b for a, b in zip(self, other))
+
+    __hash__ = None  # type: ignore[assignment]
+
+    @overload
+    def __getitem__(self, index: int) -> InitialState: ...
+    @overload
+    def __getitem__(self, index: slice) -> tuple[InitialState, ...]: ...
+
+    def __getitem__(self, index: int | slice) -> InitialState | tuple[InitialState, ...]:
+        if isinstance(index, slice):
+            return tuple(self[i] for i in range(*index.indices(len(self))))
+        q = int(self.game.initial[index])
+        d = self.game.describe(q)
+        win = bool(self.region.winning[q])
+        return InitialState(q, str(d["agent"]), str(d["environment"]), str(d["task"]), win,
+                            int(self.region.rank[q]) if win else None, bool(self._by_dead_end[q]))
+
+    @cached_property
+    def _by_dead_end(self) -> np.ndarray:
+        return won_by_dead_ends(self.game, self.region)
+
+    def find(self, name: str) -> int | None:
+        """The position of the best initial state named ``agent,environment[,task]``, or None:
+        the winning one of lowest rank, then the first in compile order.
+
+        Names may hold commas themselves (a parametric player's ``x=0,y=0``), so every way of
+        cutting ``name`` into two or three known names is tried.
+        """
+        parts = [part.strip() for part in name.split(",")]
+        tables = (self.game.agent_states, self.game.environment_states, self.game.task_states)
+        c = self.game.components[self.game.initial]
+        match = np.zeros(len(self), dtype=bool)
+        for i in range(1, len(parts)):
+            agent, rest = ",".join(parts[:i]), parts[i:]
+            cuts = [(",".join(rest), None)] + [(",".join(rest[:j]), ",".join(rest[j:])) for j in range(1, len(rest))]
+            for environment, task in cuts:
+                pieces = (agent, environment) if task is None else (agent, environment, task)
+                if not all(piece in table for piece, table in zip(pieces, tables)):
+                    continue
+                hit = np.ones(len(self), dtype=bool)
+                for column, table, piece in zip((0, 1, 3), tables, pieces):  # components: a, e, turn, task
+                    hit &= c[:, column] == table.index(piece)
+                match |= hit
+        hits = np.flatnonzero(match)
+        if not len(hits):
+            return None
+        rank = self.rank[hits].astype(np.int64)  # int64 before the sentinel, which int32 would wrap
+        best = np.lexsort((hits, np.where(rank >= 0, rank, np.iinfo(np.int64).max)))
+        return int(hits[best[0]])
+
+
+@dataclass(frozen=True, eq=False)
 class Solution:
     """Everything ``gisynth solve`` reports."""
 
     spec: Spec
     game: Game
     region: Region
-    initial_states: tuple[InitialState, ...]
+    initial_states: Sequence[InitialState]
     play: Play | None
 
     @property
     def winning_fraction(self) -> float:
-        if not self.initial_states:
+        if not len(self.initial_states):
             return 0.0
-        return sum(s.winning for s in self.initial_states) / len(self.initial_states)
+        return float(np.count_nonzero(self.region.winning[self.game.initial])) / len(self.initial_states)
 
 
-def initial_states(game: Game, region: Region) -> tuple[InitialState, ...]:
+def initial_states(game: Game, region: Region) -> InitialStates:
     """Q0 in compile order with won/lost and ranks."""
-    rows = []
-    by_dead_end = won_by_dead_ends(game, region)
-    for q in game.initial:
-        d = game.describe(int(q))
-        win = bool(region.winning[q])
-        rows.append(InitialState(int(q), str(d["agent"]), str(d["environment"]), str(d["task"]), win,
-                                 int(region.rank[q]) if win else None, bool(by_dead_end[q])))
-    return tuple(rows)
+    return InitialStates(game, region)
 
 
-def find_initial_state(rows: tuple[InitialState, ...], name: str) -> InitialState:
+def find_initial_state(rows: InitialStates, name: str) -> InitialState:
     """The initial state named ``agent,environment`` or ``agent,environment,task``.
 
     ``agent,environment`` may name several initial states (one per task start, the paper's I_s):
     then the winning one of lowest rank, the first in compile order among equals, else the first.
     """
-    wanted = [part.strip() for part in name.split(",")]
-    # Parametric players' names hold commas themselves (x=0,y=0,ox=4,oy=4): whole names first.
-    exact = [row for row in rows
-             if name.strip() in (f"{row.agent},{row.environment}", f"{row.agent},{row.environment},{row.task}")]
-    matches = exact or [row for row in rows
-                        if len(wanted) >= 2 and wanted == [row.agent, row.environment, row.task][:len(wanted)]]
-    if matches:
-        return min(matches, key=lambda row: (not row.winning, row.rank or 0))
-    names = [f"{r.agent},{r.environment}" for r in rows]
-    raise SolveError(f"--from {name!r} is not an initial state (write agent,environment)", hint=did_you_mean(name, names))
+    found = rows.find(name)
+    if found is not None:
+        return rows[found]
+    names = [f"{r.agent},{r.environment}" for r in rows[:1000]]
+    raise SolveError(f"{name!r} is not an initial state (write agent,environment)", Location(path="start"),
+                     did_you_mean(name, names))
 
 
 def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
-               max_states: int = DEFAULT_MAX_STATES) -> Solution:
+               max_states: int = DEFAULT_MAX_STATES, on_stage: Callable[[str], None] | None = None) -> Solution:
     """Load (if needed), compile and solve a spec; the play starts at ``start`` or at the first
-    winning initial state."""
+    winning initial state. ``on_stage`` hears each stage as it begins (``compiling the game``,
+    ``solving``, ``finding a fastest play``), for a progress display."""
+    stage = on_stage or (lambda name: None)
     if not isinstance(spec, Model):
         spec = spec if isinstance(spec, Spec) else load_spec(spec)
+    stage("compiling the game")
     game = compile_game(spec, max_states)
     spec = spec.spec if isinstance(spec, Model) else spec
+    stage("solving")
     region = solve(game, dead_ends=spec.task.dead_ends)
+    stage("finding a fastest play")
     rows = initial_states(game, region)
     if start is not None:
         chosen = find_initial_state(rows, start)
         play = fastest_play(game, region, chosen.state) if chosen.winning else None
     else:
-        first = next((r for r in rows if r.winning), None)
-        play = fastest_play(game, region, first.state) if first else None
+        won = np.flatnonzero(rows.winning)
+        play = fastest_play(game, region, int(rows.states[won[0]])) if len(won) else None
     return Solution(spec, game, region, rows, play)
 
 
@@ -171,11 +246,18 @@ def world_of(model: Model) -> World:
     if spec.world is not None:
         world = compile_world(spec.world, spec.source.locate_path, spec.source.file)
     else:
-        world = grid_world(spec.agent.grid) if spec.agent.grid is not None else default_door_world()
+        grid = agent_grid(spec)
+        world = grid_world(grid) if grid is not None else default_door_world()
     agent = model.agent
     moves = [(agent.states[q], agent.states[int(agent.next[q, a])]) for q in range(agent.n_states) for a in agent.enabled(q)]
     check_moves(world, moves, path="agent", locate=spec.source.locate_path)
     return world
+
+
+def agent_grid(spec: Spec) -> GridSpec | None:
+    """The agent's ``grid:`` map, if it has one (a map written alone is read as ``{map: ...}``)."""
+    grid = spec.agent.grid
+    return GridSpec(map=grid) if isinstance(grid, str) else grid
 
 
 def closed_doors_of(model: Model, world: World) -> Callable[[str], frozenset[str]]:
@@ -190,7 +272,8 @@ def blocked_places_of(model: Model, world: World) -> BlockedPlaces:
     from gisynth.hybrid.obstacles import blocked_places
 
     spec = model.spec
-    places = cell_places(spec.agent.grid) if spec.world is None and spec.agent.grid is not None else None
+    grid = agent_grid(spec)
+    places = cell_places(grid) if spec.world is None and grid is not None else None
     return blocked_places(model.environment, world, places)
 
 
@@ -224,8 +307,9 @@ def spec_plan(spec: Spec | Path | str, start_room: str | None = None) -> tuple[W
 
 
 def simulate_spec(spec: Spec | Path | str, start_room: str | None = None, seed: int = 0,
-                  **options: float) -> Execution:
+                  **options: Any) -> Execution:
     """Drive the hybrid robot through the spec's fastest winning play (see ``spec_plan``)."""
     from gisynth.hybrid.execution import simulate_plan
 
-    return simulate_plan(*spec_plan(spec, start_room), seed, **options)
+    world, plan = spec_plan(spec, start_room)
+    return simulate_plan(world, plan, seed, **options)

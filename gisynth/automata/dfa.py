@@ -89,12 +89,13 @@ class DFA:
 
 
 def determinize(alphabet: Sequence[str], next_table: np.ndarray, initial_states: Iterable[int],
-                final: np.ndarray | None = None) -> DFA:
+                final: np.ndarray | None = None, max_states: int | None = None) -> DFA:
     """Subset construction for a deterministic table started from a *set* of initial states.
 
     A semiautomaton with several initial states reads the union of the languages of its initial
     states; the reachable subsets ``T(I, w)`` are the states of an equivalent DFA. ``final``
     defaults to all states (a semiautomaton's language is the set of words it can read).
+    ``max_states`` bounds the subsets built (there can be 2**n): past it, a ``CompileError``.
 
     >>> determinize(("a",), np.array([[1], [-1]]), [0, 1]).accepts(("a", "a"))
     False
@@ -118,6 +119,8 @@ def determinize(alphabet: Sequence[str], next_table: np.ndarray, initial_states:
                 row.append(-1)
                 continue
             if image not in index:
+                if max_states is not None and len(order) >= max_states:
+                    raise CompileError(f"the subset construction passed {max_states:,} states")
                 index[image] = len(order)
                 order.append(image)
             row.append(index[image])

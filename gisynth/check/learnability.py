@@ -22,7 +22,7 @@ import numpy as np
 from gisynth.automata.acceptors import Acceptor, forbids
 from gisynth.automata.environment_product import announced, environment_product
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
-from gisynth.errors import GisynthError
+from gisynth.errors import CompileError, GisynthError
 from gisynth.learn.rule import adversary_symbols, spec_acceptor, true_environment
 from gisynth.pipeline import Model
 from gisynth.spec.models import Spec
@@ -82,14 +82,25 @@ def moves_follow_acceptor(table: np.ndarray, initial: np.ndarray, first: list[st
     return all(not set(f) <= grammar for f in absent)
 
 
+# The exact SL decision builds the pair graph of the language's DFA, quadratic in its states.
+SL_DECISION_MAX_STATES = 2_000
+
+
 def class_fit(spec: Spec, model: Model) -> list[Finding]:
     """Whether the declared class fits the true adversary, and its smallest k."""
     from gisynth.inference.sl_class import sl_class_of_semiautomaton
 
     adversary = spec.adversary
     symbols, table, initial, first = adversary_language(model)
+    if adversary is None or adversary.language_class == "sl":
+        try:
+            verdict = sl_class_of_semiautomaton(len(table), symbols, table, initial, SL_DECISION_MAX_STATES)
+        except CompileError:  # its DFA is too large for the quadratic pair graph: say so, decide nothing
+            where = spec.source.locate(()) if adversary is None else spec.source.locate(("adversary", "k"))
+            what = "the environment's language class" if adversary is None else f"whether SL_{adversary.k} fits"
+            return [Finding(INFO, f"{what} is not decided: the language's DFA has more than "
+                            f"{SL_DECISION_MAX_STATES:,} states", where)]
     if adversary is None:
-        verdict = sl_class_of_semiautomaton(len(table), symbols, table, initial)
         found = f"SL_{verdict.k}" if verdict.is_sl else "not Strictly Local"
         hint = f"adversary: {{class: sl, k: {verdict.k}}} would fit" if verdict.is_sl else None
         return [Finding(INFO, f"no adversary class declared; the environment's language is {found}",
@@ -97,7 +108,6 @@ def class_fit(spec: Spec, model: Model) -> list[Finding]:
     where = spec.source.locate(("adversary", "k"))
     k, name = adversary.k, adversary.language_class.upper()
     if adversary.language_class == "sl":
-        verdict = sl_class_of_semiautomaton(len(table), symbols, table, initial)
         smallest = verdict.k if verdict.is_sl else None
         if not verdict.is_sl:
             return [Finding(ERROR, f"declared SL_{k}, but the environment's language is not Strictly Local "

@@ -93,8 +93,11 @@ def repeated_targets(spec: Spec) -> list[Finding]:
     """A warning for each repeat in ``task.reach`` or ``task.visit_all`` (sets: the repeat is one)."""
     findings = []
     for key in ("reach", "visit_all"):
+        targets = getattr(spec.task, key)
+        if isinstance(targets, str):  # a condition on a parametric agent's variables, not a list
+            continue
         seen: set[str] = set()
-        for i, q in enumerate(getattr(spec.task, key) or ()):
+        for i, q in enumerate(targets or ()):
             if q in seen:
                 findings.append(Finding(WARNING, f"agent state {q!r} is listed twice: the targets are a set",
                                         spec.source.locate(("task", key, i)), "remove the repeat"))

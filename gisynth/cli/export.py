@@ -13,7 +13,7 @@ from typing import Annotated
 
 import typer
 
-from gisynth.cli.app import app, user_errors
+from gisynth.cli.app import app, progress, read_spec, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.report.files import write_atomic
 
@@ -21,25 +21,31 @@ export_app = typer.Typer(name="export", help="Write automata and games as DOT, J
                          no_args_is_help=True)
 app.add_typer(export_app)
 
-DotWhat = Enum("DotWhat", {w: w for w in ("agent", "environment", "task", "product", "game", "strategy")}, type=str)
-DotFormat = Enum("DotFormat", {f: f for f in ("dot", "svg", "png")}, type=str)
+class DotWhat(str, Enum):
+    agent = "agent"
+    environment = "environment"
+    task = "task"
+    product = "product"
+    game = "game"
+    strategy = "strategy"
+
+
+class DotFormat(str, Enum):
+    dot = "dot"
+    svg = "svg"
+    png = "png"
 HoaWhat = Enum("HoaWhat", {"task": "task"}, type=str)
 
-SpecArgument = Annotated[Path | None, typer.Argument(help="Game spec (YAML); default: the built-in door-robot Opposite game.")]
+SpecArgument = Annotated[Path | None, typer.Argument(help="Game spec (YAML, '-' for stdin); default: the built-in door-robot Opposite game.")]
 OutputOption = Annotated[Path, typer.Option("--output", "-o", help="Where to write ('-' for stdout).")]
 MaxStatesOption = Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)]
-
-
-def _spec_path(spec: Path | None) -> Path:
-    from gisynth import pipeline
-
-    return spec or pipeline.builtin_spec_path()
 
 
 @export_app.command("dot")
 def export_dot(
     spec: SpecArgument = None,
-    what: Annotated[DotWhat, typer.Option(help="Which automaton to draw.")] = DotWhat("game"),
+    what: Annotated[DotWhat, typer.Option(help="Which automaton to draw (the strategy: the part of Attr(F) a "
+                                                "winning play visits; game: all of it).")] = DotWhat("strategy"),
     output: OutputOption = Path("-"),
     output_format: Annotated[DotFormat, typer.Option("--format", help="dot text, or svg/png rendered by Graphviz's dot.")] = DotFormat("dot"),
     max_states: Annotated[int, typer.Option(help="Refuse to draw more states than this.", min=1)] = 2_000,
@@ -48,8 +54,10 @@ def export_dot(
     from gisynth.report.export_dot import render, spec_dot
 
     with user_errors():
-        text = spec_dot(_spec_path(spec), what.value, max_states)
-        data: str | bytes = text if output_format.value == "dot" else render(text, output_format.value)
+        with progress("building the drawing") as advance:
+            text = spec_dot(read_spec(spec), what.value, max_states)
+            advance(0, "laying it out with Graphviz")
+            data: str | bytes = text if output_format.value == "dot" else render(text, output_format.value)
         write_atomic(output, data)
 
 
@@ -61,7 +69,7 @@ def export_json(spec: SpecArgument = None, output: OutputOption = Path("-"),
     from gisynth.report.game_json import game_json
 
     with user_errors():
-        loaded = pipeline.load_spec(_spec_path(spec))
+        loaded = read_spec(spec)
         game = pipeline.compile_game(loaded, max_states)
         write_atomic(output, game_json(game, pipeline.solve(game, dead_ends=loaded.task.dead_ends), loaded.name))
 
@@ -74,7 +82,7 @@ def export_pgsolver(spec: SpecArgument = None, output: OutputOption = Path("-"),
     from gisynth.report.pgsolver import pgsolver_text
 
     with user_errors():
-        loaded = pipeline.load_spec(_spec_path(spec))
+        loaded = read_spec(spec)
         game = pipeline.compile_game(loaded, max_states)
         write_atomic(output, pgsolver_text(game, dead_ends=loaded.task.dead_ends))
 
@@ -88,11 +96,14 @@ def export_hoa(spec: SpecArgument = None,
     from gisynth.report.hoa import task_hoa
 
     with user_errors():
-        model = pipeline.build_model(pipeline.load_spec(_spec_path(spec)))
+        model = pipeline.build_model(read_spec(spec))
         write_atomic(output, task_hoa(model.task, model.agent.states, model.spec.name))
 
 
-StrategyFormat = Enum("StrategyFormat", {f: f for f in ("json", "python", "mealy")}, type=str)
+class StrategyFormat(str, Enum):
+    json = "json"
+    python = "python"
+    mealy = "mealy"
 
 
 @export_app.command("strategy")
@@ -107,6 +118,6 @@ def export_strategy(spec: SpecArgument = None,
 
     render = {"json": strategy_json, "python": strategy_python, "mealy": strategy_mealy}[output_format.value]
     with user_errors():
-        loaded = pipeline.load_spec(_spec_path(spec))
+        loaded = read_spec(spec)
         game = pipeline.compile_game(loaded, max_states)
-        write_atomic(output, render(strategy_table(game, pipeline.solve(game)), loaded.name))
+        write_atomic(output, render(strategy_table(game, pipeline.solve(game, dead_ends=loaded.task.dead_ends)), loaded.name))

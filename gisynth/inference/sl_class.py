@@ -131,7 +131,7 @@ def is_sl_k(dfa: DFA, k: int) -> bool:
 
 
 def semiautomaton_dfa(n_states: int, alphabet: Sequence[str], next_table: np.ndarray,
-                      initial_states: Sequence[int]) -> DFA:
+                      initial_states: Sequence[int], max_states: int | None = None) -> DFA:
     """The DFA of a semiautomaton's language: the words readable from some initial state.
 
     Raises ``CompileError`` if the table does not have ``n_states`` rows and one column per
@@ -144,16 +144,17 @@ def semiautomaton_dfa(n_states: int, alphabet: Sequence[str], next_table: np.nda
         raise CompileError(f"next table refers to a state outside 0..{n_states - 1}")
     if len(initial_states) == 0:
         raise CompileError("a semiautomaton needs at least one initial state")
-    return determinize(tuple(alphabet), table, initial_states)
+    return determinize(tuple(alphabet), table, initial_states, max_states=max_states)
 
 
 def sl_class_of_semiautomaton(n_states: int, alphabet: Sequence[str], next_table: np.ndarray,
-                              initial_states: Sequence[int]) -> SLVerdict:
-    """``sl_class`` for a semiautomaton (all states final, several initial states allowed).
+                              initial_states: Sequence[int], max_states: int | None = None) -> SLVerdict:
+    """``sl_class`` for a semiautomaton (all states final, several initial states allowed);
+    ``max_states`` bounds its DFA (the pair graph is quadratic in it): past it, a ``CompileError``.
 
     ``next_table[q, a]`` is the successor of state ``q`` on ``alphabet[a]`` or -1.
 
     >>> sl_class_of_semiautomaton(3, ("a", "b"), np.array([[1, -1], [2, 0], [-1, 2]]), [0])
     SLVerdict(is_sl=True, k=4, k_max=3)
     """
-    return sl_class(semiautomaton_dfa(n_states, alphabet, next_table, initial_states))
+    return sl_class(semiautomaton_dfa(n_states, alphabet, next_table, initial_states, max_states))

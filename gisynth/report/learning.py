@@ -19,6 +19,7 @@ from rich.table import Table
 
 from gisynth.learn.experiment import ExperimentReport
 from gisynth.learn.session import AgentReport
+from gisynth.report.wording import number
 
 REPORT_VERSION = 1
 _COUNTS = ("games", "wins", "resigned", "timeouts", "turns", "winning_starts", "wins_from_winning_starts",
@@ -46,7 +47,7 @@ def medians(reports: Sequence[ExperimentReport]) -> dict[str, dict[str, float | 
         row: dict[str, float | None] = {}
         for name in _COUNTS:
             values = [getattr(r.agents[agent], name) for r in reports if agent in r.agents]
-            row[name] = None if any(v is None for v in values) else statistics.median(values)
+            row[name] = None if any(v is None for v in values) else number(statistics.median(values))
         out[agent] = row
     return out
 
@@ -102,13 +103,15 @@ def show_learning(console: Console, reports: Sequence[ExperimentReport]) -> None
 
 
 def plot_convergence(reports: Sequence[ExperimentReport], path: Path) -> None:
-    """Fraction of the adversary's transitions identified against turns, one line per seed."""
+    """Fraction of the adversary's transitions identified against turns, one line per seed, as
+    the file ``path`` names (PNG, SVG or PDF)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from gisynth.report.files import write_atomic
+    from gisynth.report.figures import figure_bytes, plot_format
 
     figure, axis = plt.subplots(figsize=(7, 4), dpi=120)
     for report in reports:
@@ -118,8 +121,8 @@ def plot_convergence(reports: Sequence[ExperimentReport], path: Path) -> None:
         turns = [t for t, _, _ in learning.curve]
         fractions = [a for _, a, _ in learning.curve]
         axis.step(turns, fractions, where="post", alpha=0.8, label=f"seed {report.seed}")
-    identified = [r.agents["learning"].identified_at_turn for r in reports if "learning" in r.agents]
-    identified = [t for t in identified if t is not None]
+    turns_at = [r.agents["learning"].identified_at_turn for r in reports if "learning" in r.agents]
+    identified = [t for t in turns_at if t is not None]
     if identified:
         axis.axvline(statistics.median(identified), color="black", linestyle="--", linewidth=1,
                      label=f"median identification: {statistics.median(identified):g} turns")
@@ -130,7 +133,6 @@ def plot_convergence(reports: Sequence[ExperimentReport], path: Path) -> None:
     if len(reports) <= 12:
         axis.legend(fontsize=7, loc="lower right")
     figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", metadata={"Software": None})
+    data = figure_bytes(figure, plot_format(path))
     plt.close(figure)
-    write_atomic(path, buffer.getvalue())
+    write_atomic(path, data)

@@ -113,7 +113,7 @@ EXPECTED = [
         'task_never_done.yaml:9:3: warning: task: no initial state is winning: the agent cannot force the task from any of its 2 initial states',
     ]),
     ('unknown_field', 1, [
-        "unknown_field.yaml:5:11: error: agent.intial: unknown field 'intial' (did you mean 'initial', 'final', 'visit_all'?)",
+        "unknown_field.yaml:5:11: error: agent.intial: unknown field 'intial' (did you mean 'initial', 'silent'?)",
     ]),
     ('unknown_state', 1, [
         "unknown_state.yaml:5:17: error: agent.transitions[0].to: unknown state '3' (known: 1, 2)",
@@ -122,7 +122,7 @@ EXPECTED = [
         "unreachable_agent_state.yaml:4:18: warning: agent.states[2]: state '3' is not reachable from the initial states (remove it or add a move into it)",
         'unreachable_agent_state.yaml:11:27: info: adversary.k: declared SL_1 fits and is the smallest k',
         'unreachable_agent_state.yaml:11:12: info: adversary: gisynth learn can run (A2^(0): 1 states, G^(0): 5 states)',
-        'unreachable_agent_state.yaml:10:3: info: task: 1 of 1 initial states are winning',
+        'unreachable_agent_state.yaml:10:3: info: task: the initial state is winning',
     ]),
     ('unreachable_environment_state', 0, [
         "unreachable_environment_state.yaml:7:18: warning: environment.states[2]: state 'z' is not reachable from the initial states (remove it or add a move into it)",
@@ -172,3 +172,16 @@ def test_levels_order_and_exit_codes():
     assert error.level == ERROR and error.at_least(WARNING) and not info.at_least(WARNING)
     assert exit_code([info], unreadable=False) == 0 and exit_code([error], unreadable=False) == 1
     assert exit_code([], unreadable=True) == 2
+
+
+def test_the_sl_decision_is_bounded_and_says_when_it_does_not_decide(monkeypatch):
+    """The exact SL test is quadratic in the language's DFA: past its budget check says it did not
+    decide (TuLiP's N = 40 obstacle once took 24 GiB here)."""
+    from gisynth.check import learnability
+
+    spec = DOOR_SPECS / "opposite.yaml"
+    decided = [f.message for f in check_spec(spec).findings]
+    assert "declared SL_2 fits and is the smallest k" in decided
+    monkeypatch.setattr(learnability, "SL_DECISION_MAX_STATES", 3)
+    bounded = [f.message for f in check_spec(spec).findings]
+    assert "whether SL_2 fits is not decided: the language's DFA has more than 3 states" in bounded

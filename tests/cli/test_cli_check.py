@@ -68,7 +68,7 @@ def test_github_annotations():
         "::notice file=unreachable_agent_state.yaml,line=11,col=27::adversary.k: declared SL_1 fits and is the smallest k",
         "::notice file=unreachable_agent_state.yaml,line=11,col=12::adversary: gisynth learn can run (A2^(0): 1 states, "
         "G^(0): 5 states)",
-        "::notice file=unreachable_agent_state.yaml,line=10,col=3::task: 1 of 1 initial states are winning",
+        "::notice file=unreachable_agent_state.yaml,line=10,col=3::task: the initial state is winning",
         "::error file=k_too_small.yaml,line=11,col=27::adversary.k: declared SL_1 does not fit: the environment's "
         "language is SL_2 and not SL_1 (use k: 2)",
         "::notice file=k_too_small.yaml,line=11,col=12::adversary: gisynth learn can run (A2^(0): 2 states, "

@@ -23,7 +23,7 @@ def learn(spec: Path, *options: str):
 
 def one_line_error(result) -> bool:
     lines = result.output.strip().splitlines()
-    return result.exit_code == 2 and len(lines) == 1 and lines[0].startswith("error:")
+    return result.exit_code == 2 and len(lines) == 1 and (": error: " in lines[0] or lines[0].startswith("gisynth: error:"))
 
 
 def refusals(spec: Path) -> tuple[list[str], bool]:

@@ -39,15 +39,15 @@ def test_static_hypothesis_switches_on_only_epsilon(opposite_model):
 def test_with_the_true_switching_the_hypothesis_game_wins_where_the_truth_does(opposite_model):
     h = build_hypothesis(opposite_model)
     true_game = gisynth.compile_game(opposite_model)
-    truth = gisynth.solve(true_game)
-    hyp = gisynth.solve(h.game, h.game.switch_mask(h.truth))
+    truth = gisynth.solve_game(true_game)
+    hyp = gisynth.solve_game(h.game, h.game.switch_mask(h.truth))
 
     def won(game, region):
         return {(game.agent_states[a], game.environment_states[e]) for q in game.initial
                 for a, e, _, _ in [game.components[q]] if region.winning[q]}
 
     assert won(h.game, hyp) == won(true_game, truth)
-    static = gisynth.solve(h.game, h.game.switch_mask(h.static_switching()))
+    static = gisynth.solve_game(h.game, h.game.switch_mask(h.static_switching()))
     assert static.winning[h.game.initial].sum() > 6  # the naive agent is over-confident
 
 
@@ -88,7 +88,7 @@ def test_knowing_the_truth_the_hypothesis_wins_exactly_where_the_true_game_does(
     # game compiled on its own: same verdict from every initial state.
     setup = prepare(gisynth.load_spec(path))
     h, true = setup.hypothesis, setup.true_game
-    hyp_region = gisynth.solve(h.game, h.game.switch_mask(h.truth))
+    hyp_region = gisynth.solve_game(h.game, h.game.switch_mask(h.truth))
     start_of = {tuple(int(x) for x in h.game.components[p]): int(p) for p in h.game.initial}
     for q in true.initial:
         q1, q2, c, qs = (int(x) for x in true.components[q])
@@ -130,7 +130,7 @@ def random_adversaries(draw):
 def test_on_random_rules_the_hypothesis_with_the_true_moves_agrees_with_the_true_game(data):
     setup = prepare(to_spec(data))
     h, true = setup.hypothesis, setup.true_game
-    hyp_region = gisynth.solve(h.game, h.game.switch_mask(h.truth))
+    hyp_region = gisynth.solve_game(h.game, h.game.switch_mask(h.truth))
     start_of = {tuple(int(x) for x in h.game.components[p]): int(p) for p in h.game.initial}
     for q in true.initial:
         q1, q2, c, qs = (int(x) for x in true.components[q])

@@ -16,10 +16,30 @@ from hypothesis import strategies as st
 
 import gisynth
 from gisynth.game.build import game_from_edges
+from gisynth.game.compiled import AGENT
 from gisynth.report.pgsolver import pgsolver_text
 from gisynth.solve.attractor import DEAD_END_RULES
 
 LINE = re.compile(r'^(\d+) (\d+) ([01]) (\d+(?:,\d+)*)(?: "([^"]*)")?;$')
+
+
+def reference_pgsolver(game, dead_ends="agent-wins"):
+    """The encoding written the plain way, one state at a time (the vectorised writer must agree)."""
+    def name(text):
+        return '"' + text.replace('"', "'").replace("\\", "/").replace("\n", " ").replace("\r", " ").replace("\0", " ") + '"'
+
+    n = game.n_states
+    lines = [f"parity {n + 1};"]
+    for q in range(n):
+        agent = game.turn[q] == AGENT
+        succ = list(dict.fromkeys(int(t) for t in game.targets[game.indptr[q]:game.indptr[q + 1]]))
+        if game.final[q]:
+            priority, succ = 2, [q]
+        else:
+            priority, succ = 1, succ or [n if agent or dead_ends == "agent-loses" else n + 1]
+        lines.append(f"{q} {priority} {0 if agent else 1} {','.join(map(str, succ))} {name(game.label(q))};")
+    lines += [f'{n} 1 1 {n} "lose";', f'{n + 1} 2 0 {n + 1} "win";']
+    return "\n".join(lines) + "\n"
 
 
 def parse_pgsolver(text):
@@ -84,7 +104,8 @@ def even_region(text):
 @pytest.mark.parametrize("name", ["opposite", "adjacent", "general"])
 def test_door_games_agree_with_gisynth_solve(name):
     game = gisynth.compile_game(gisynth.load_spec(DOOR_SPECS / f"{name}.yaml"))
-    region = gisynth.solve(game)
+    region = gisynth.solve_game(game)
+    assert pgsolver_text(game) == reference_pgsolver(game)
     even = even_region(pgsolver_text(game))
     assert sorted(q for q in even if q < game.n_states) == np.flatnonzero(region.winning).tolist()
 
@@ -102,8 +123,10 @@ def games(draw):
 @settings(max_examples=150, deadline=None)
 @given(games(), st.sampled_from(DEAD_END_RULES))
 def test_random_games_agree_with_the_attractor(game, dead_ends):
-    region = gisynth.solve(game, dead_ends=dead_ends)
-    even = even_region(pgsolver_text(game, dead_ends=dead_ends))
+    region = gisynth.solve_game(game, dead_ends=dead_ends)
+    text = pgsolver_text(game, dead_ends=dead_ends)
+    assert text == reference_pgsolver(game, dead_ends)
+    even = even_region(text)
     assert sorted(q for q in even if q < game.n_states) == np.flatnonzero(region.winning).tolist()
 
 
@@ -121,5 +144,6 @@ def test_names_cannot_break_the_line():
     spec = gisynth.load_spec(Path(__file__).parent.parent / "data" / "export" / "evil.yaml")
     text = pgsolver_text(gisynth.compile_game(spec))
     parse_pgsolver(text)  # every line still matches the strict grammar
+    assert text == reference_pgsolver(gisynth.compile_game(spec))
     assert "\"(']; evil [, {x|y}, 1, not reached)\";" in text
     assert "\"(new line, {x|y}, 0, reached)\";" in text
