@@ -7,6 +7,7 @@ a ``GisynthError`` is a bug and keeps its traceback.
 from __future__ import annotations
 
 import difflib
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
@@ -43,15 +44,28 @@ class GisynthError(ValueError):
     exit_code = 2
 
     def __init__(self, message: str, location: Location | None = None, hint: str | None = None):
-        self.message = message
+        self.message = one_line(message)
         self.location = location or Location()
-        self.hint = hint
+        self.hint = one_line(hint) if hint is not None else None
         super().__init__(str(self))
 
     def __str__(self) -> str:
         where = str(self.location)
         text = f"{where}: {self.message}" if where else self.message
         return f"{text} ({self.hint})" if self.hint else text
+
+
+_LINE_BREAKING = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")
+
+
+def one_line(text: str) -> str:
+    r"""``text`` with line breaks and other control characters escaped, so that a message that
+    quotes a name with a newline in it stays on one line.
+
+    >>> print(one_line("move a -> new\nline"))
+    move a -> new\nline
+    """
+    return _LINE_BREAKING.sub(lambda m: repr(m.group())[1:-1], text)
 
 
 class SpecError(GisynthError):

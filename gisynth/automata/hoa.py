@@ -25,15 +25,19 @@ Every problem is a ``SpecError`` naming the HOA file, line and column. The conve
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from gisynth import limits
 from gisynth.errors import Location, SpecError, did_you_mean
 from gisynth.spec.source import read_input
 
 STATE_PREFIX = "at_"
 READS_HEADER = "gisynth-reads"
 INITIAL_HEADER = "gisynth-initial"
+# Depth of a label's tree once aliases are expanded and chains balanced; the evaluators recurse.
+MAX_LABEL_DEPTH = 4 * limits.MAX_NESTING
 
 # A label is a small tree: ("t",), ("f",), ("ap", i), ("not", x), ("and", x, y), ("or", x, y),
 # or ("val", i) for the i-th implicit label (exactly the propositions of bitset i hold).
@@ -98,6 +102,8 @@ _TOKEN = re.compile(r"""
   | (?P<punct>[\[\]{}()!&|])
 """, re.VERBOSE)
 
+_COMMENT_DELIMITER = re.compile(r"/\*|\*/")
+
 _ESCAPES = {"n": "\n", "t": "\t", "r": "\r", "\\": "\\", '"': '"'}
 
 
@@ -111,7 +117,11 @@ def tokenize(text: str, file: Path | None = None) -> list[Token]:
     >>> [t.value for t in tokenize('HOA: v1 /* a /* nested */ comment */ States: 2')]
     ['HOA', 'v1', 'States', '2', '']
     """
-    tokens: list[Token] = []
+    return list(iter_tokens(text, file))
+
+
+def iter_tokens(text: str, file: Path | None = None) -> Iterator[Token]:
+    """The tokens of ``tokenize`` one at a time, so that the parser holds one token, not the file's."""
     pos, line, line_start = 0, 1, 0
     kinds = {"string": "STRING", "header": "HEADER", "int": "INT", "aname": "ANAME", "punct": "PUNCT"}
     while pos < len(text):
@@ -121,47 +131,52 @@ def tokenize(text: str, file: Path | None = None) -> list[Token]:
             raise SpecError(f"HOA: unexpected character {text[pos]!r}", Location(file, line, column))
         kind, value, end = match.lastgroup, match.group(), match.end()
         if kind == "comment":
-            depth, end = 1, pos + 2
-            while depth:  # each step passes one "/*" or "*/", so this ends
-                opening, closing = text.find("/*", end), text.find("*/", end)
-                if closing < 0:
-                    raise SpecError("HOA: unterminated comment", Location(file, line, column))
-                if 0 <= opening < closing:
-                    depth, end = depth + 1, opening + 2
-                else:
-                    depth, end = depth - 1, closing + 2
-        elif kind == "int" and int(value) >= 2**31:
-            raise SpecError(f"HOA: integer {value} is not below 2^31", Location(file, line, column))
+            depth = 0
+            for delimiter in _COMMENT_DELIMITER.finditer(text, pos):  # one pass, however deep
+                depth += 1 if delimiter.group() == "/*" else -1
+                if depth == 0:
+                    end = delimiter.end()
+                    break
+            else:
+                raise SpecError("HOA: unterminated comment", Location(file, line, column))
+        elif kind == "int" and (len(value) > 10 or int(value) >= 2**31):
+            shown = value if len(value) <= 12 else f"of {len(value):,} digits"
+            raise SpecError(f"HOA: integer {shown} is not below 2^31", Location(file, line, column))
         elif kind == "word":
-            tokens.append(Token("BOOL" if value in ("t", "f") else "IDENT", value, line, column))
+            yield Token("BOOL" if value in ("t", "f") else "IDENT", value, line, column)
         elif kind == "marker":
-            tokens.append(Token(value.strip("-"), value, line, column))
+            yield Token(value.strip("-"), value, line, column)
         elif kind == "string":
-            tokens.append(Token("STRING", _unescape(value[1:-1]), line, column))
+            yield Token("STRING", _unescape(value[1:-1]), line, column)
         elif kind == "header":
-            tokens.append(Token("HEADER", value[:-1], line, column))
+            yield Token("HEADER", value[:-1], line, column)
         if kind in kinds and kind not in ("string", "header"):
-            tokens.append(Token(kinds[kind], value, line, column))
+            yield Token(kinds[kind], value, line, column)
         newlines = text.count("\n", pos, end)
         if newlines:
             line += newlines
             line_start = text.rfind("\n", pos, end) + 1
         pos = end
-    tokens.append(Token("EOF", "", line, pos - line_start + 1))
-    return tokens
+    yield Token("EOF", "", line, pos - line_start + 1)
 
 
 class _Parser:
-    def __init__(self, tokens: list[Token], file: Path | None):
+    def __init__(self, tokens: Iterator[Token], file: Path | None):
         self.tokens = tokens
-        self.i = 0
+        self.current = next(tokens)
         self.file = file
-        self.aliases: dict[str, Label] = {}
+        self.aliases: dict[str, tuple[Label, int, int]] = {}   # name -> (label, depth, nodes)
         self.n_aps = 0
+        self.depth = 0          # parentheses and negations open around the current token
+        self.label_nodes = 0    # nodes of all labels so far, aliases expanded
 
     @property
     def token(self) -> Token:
-        return self.tokens[self.i]
+        return self.current
+
+    def advance(self) -> None:
+        if self.current.kind != "EOF":
+            self.current = next(self.tokens)
 
     def fail(self, message: str, token: Token | None = None, hint: str | None = None) -> SpecError:
         token = token or self.token
@@ -173,7 +188,7 @@ class _Parser:
             wanted = what or (repr(value) if value else kind.lower())
             found = "end of file" if token.kind == "EOF" else repr(token.value)
             raise self.fail(f"expected {wanted}, found {found}")
-        self.i += 1
+        self.advance()
         return token
 
     def at(self, kind: str, value: str | None = None) -> bool:
@@ -182,92 +197,117 @@ class _Parser:
     def integer(self, what: str) -> int:
         return int(self.take("INT", what=what).value)
 
-    # label-expr ::= or-expr; "!" binds tighter than "&", which binds tighter than "|".
+    # label-expr ::= or-expr; "!" binds tighter than "&", which binds tighter than "|". A chain
+    # of one operator becomes a balanced tree, so that a long flat conjunction stays shallow for
+    # the evaluators, which recurse; each sub-expression is parsed with its tree depth.
     def label(self) -> Label:
-        left = self.conjunction()
-        while self.at("PUNCT", "|"):
-            self.i += 1
-            left = ("or", left, self.conjunction())
-        return left
-
-    def conjunction(self) -> Label:
-        left = self.atom()
-        while self.at("PUNCT", "&"):
-            self.i += 1
-            left = ("and", left, self.atom())
-        return left
-
-    def atom(self) -> Label:
-        token = self.token
-        if self.at("PUNCT", "!"):
-            self.i += 1
-            return ("not", self.atom())
-        if self.at("PUNCT", "("):
-            self.i += 1
-            inner = self.label()
-            self.take("PUNCT", ")")
-            return inner
-        if token.kind == "BOOL":
-            self.i += 1
-            return (token.value,)
-        if token.kind == "INT":
-            self.i += 1
-            if int(token.value) >= self.n_aps:
-                raise self.fail(f"atomic proposition {token.value} is not declared (AP: has {self.n_aps})", token)
-            return ("ap", int(token.value))
-        if token.kind == "ANAME":
-            self.i += 1
-            if token.value not in self.aliases:
-                raise self.fail(f"unknown alias {token.value}", token, did_you_mean(token.value, self.aliases))
-            return self.aliases[token.value]
-        raise self.fail(f"expected a label expression, found {token.value!r}")
+        return self.expression(self.atom)[0]
 
     def acceptance(self) -> Label:
-        left = self.acc_conjunction()
+        return self.expression(self.acc_atom)[0]
+
+    def expression(self, atom: Callable[[], tuple[Label, int]]) -> tuple[Label, int]:
+        disjuncts = [self.chain("and", "&", atom)]
         while self.at("PUNCT", "|"):
-            self.i += 1
-            left = ("or", left, self.acc_conjunction())
-        return left
+            self.advance()
+            disjuncts.append(self.chain("and", "&", atom))
+        return self.balanced("or", disjuncts)
 
-    def acc_conjunction(self) -> Label:
-        left = self.acc_atom()
-        while self.at("PUNCT", "&"):
-            self.i += 1
-            left = ("and", left, self.acc_atom())
-        return left
+    def chain(self, kind: str, operator: str, atom: Callable[[], tuple[Label, int]]) -> tuple[Label, int]:
+        parts = [atom()]
+        while self.at("PUNCT", operator):
+            self.advance()
+            parts.append(atom())
+        return self.balanced(kind, parts)
 
-    def acc_atom(self) -> Label:
+    def balanced(self, kind: str, parts: list[tuple[Label, int]]) -> tuple[Label, int]:
+        token = self.token
+        while len(parts) > 1:
+            paired = [((kind, a, b), max(da, db) + 1) for (a, da), (b, db) in zip(parts[::2], parts[1::2])]
+            parts = paired + parts[len(paired) * 2:]
+            self.count(len(paired), token)
+        tree, depth = parts[0]
+        if depth > MAX_LABEL_DEPTH:
+            raise self.fail(f"expression nested more than {MAX_LABEL_DEPTH} deep once aliases are expanded", token)
+        return tree, depth
+
+    def count(self, nodes: int, token: Token) -> None:
+        self.label_nodes += nodes
+        if self.label_nodes > limits.MAX_HOA_LABEL_NODES:
+            raise self.fail(f"label expressions have more than {limits.MAX_HOA_LABEL_NODES:,} nodes once aliases "
+                            "are expanded", token)
+
+    def nested(self, atom: Callable[[], tuple[Label, int]]) -> tuple[Label, int]:
+        """The parenthesized expression at the current token, its nesting checked first."""
+        self.depth += 1
+        if self.depth > limits.MAX_NESTING:
+            raise self.fail(f"parentheses and negations nested more than {limits.MAX_NESTING} deep")
+        self.advance()
+        inner = self.expression(atom)
+        self.take("PUNCT", ")")
+        self.depth -= 1
+        return inner
+
+    def atom(self) -> tuple[Label, int]:
+        token = self.token
+        if self.at("PUNCT", "!"):
+            self.depth += 1
+            if self.depth > limits.MAX_NESTING:
+                raise self.fail(f"parentheses and negations nested more than {limits.MAX_NESTING} deep")
+            self.advance()
+            inner, depth = self.atom()
+            self.depth -= 1
+            self.count(1, token)
+            return ("not", inner), depth + 1
+        if self.at("PUNCT", "("):
+            return self.nested(self.atom)
+        self.count(1, token)
+        if token.kind == "BOOL":
+            self.advance()
+            return (token.value,), 1
+        if token.kind == "INT":
+            self.advance()
+            if int(token.value) >= self.n_aps:
+                raise self.fail(f"atomic proposition {token.value} is not declared (AP: has {self.n_aps})", token)
+            return ("ap", int(token.value)), 1
+        if token.kind == "ANAME":
+            self.advance()
+            if token.value not in self.aliases:
+                raise self.fail(f"unknown alias {token.value}", token, did_you_mean(token.value, self.aliases))
+            label, depth, nodes = self.aliases[token.value]
+            self.count(nodes - 1, token)
+            return label, depth
+        raise self.fail(f"expected a label expression, found {token.value!r}")
+
+    def acc_atom(self) -> tuple[Label, int]:
         token = self.token
         if self.at("PUNCT", "("):
-            self.i += 1
-            inner = self.acceptance()
-            self.take("PUNCT", ")")
-            return inner
+            return self.nested(self.acc_atom)
         if token.kind == "BOOL":
-            self.i += 1
-            return (token.value,)
+            self.advance()
+            return (token.value,), 1
         if token.kind == "IDENT" and token.value in ("Inf", "Fin"):
-            self.i += 1
+            self.advance()
             self.take("PUNCT", "(")
             negated = self.at("PUNCT", "!")
             if negated:
-                self.i += 1
+                self.advance()
             number = self.integer("an acceptance set number")
             self.take("PUNCT", ")")
-            return (token.value, number, negated)
+            return (token.value, number, negated), 1
         raise self.fail(f"expected Inf(n), Fin(n), t or f in the acceptance condition, found {token.value!r}")
 
     def state_conjunction(self) -> tuple[int, ...]:
         states = [self.integer("a state number")]
         while self.at("PUNCT", "&"):
-            self.i += 1
+            self.advance()
             states.append(self.integer("a state number"))
         return tuple(states)
 
     def acc_signature(self) -> tuple[int, ...]:
         if not self.at("PUNCT", "{"):
             return ()
-        self.i += 1
+        self.advance()
         sets = []
         while self.at("INT"):
             sets.append(self.integer("an acceptance set number"))
@@ -278,7 +318,7 @@ class _Parser:
         out = []
         while self.token.kind in ("STRING", "INT", "BOOL", "IDENT"):
             out.append(self.token)
-            self.i += 1
+            self.advance()
         return tuple(out)
 
     def automaton(self) -> HoaAutomaton:
@@ -299,6 +339,8 @@ class _Parser:
                 raise self.fail(f"header {key.value}: given twice", key)
             if key.value == "States":
                 n_states = self.integer("the number of states")
+                if n_states > limits.MAX_HOA_STATES:
+                    raise self.fail(f"States: {n_states:,} is over the limit of {limits.MAX_HOA_STATES:,} states", key)
                 values: tuple[Token, ...] = (key,)
             elif key.value == "Start":
                 start.append(self.state_conjunction())
@@ -319,7 +361,9 @@ class _Parser:
                 alias = self.take("ANAME", what="an alias name (@name)")
                 if alias.value in self.aliases:
                     raise self.fail(f"alias {alias.value} is defined twice", alias)
-                self.aliases[alias.value] = self.label()
+                before = self.label_nodes
+                label, depth = self.expression(self.atom)
+                self.aliases[alias.value] = (label, depth, self.label_nodes - before)
                 values = (key,)
             elif key.value == "Acceptance":
                 n_sets = self.integer("the number of acceptance sets")
@@ -342,7 +386,7 @@ class _Parser:
             key = self.take("HEADER")
             label = None
             if self.at("PUNCT", "["):
-                self.i += 1
+                self.advance()
                 label = self.label()
                 self.take("PUNCT", "]")
             number_token = self.token
@@ -356,7 +400,7 @@ class _Parser:
                 edge_token = self.token
                 edge_label = None
                 if self.at("PUNCT", "["):
-                    self.i += 1
+                    self.advance()
                     edge_label = self.label()
                     self.take("PUNCT", "]")
                 targets = self.state_conjunction()
@@ -371,6 +415,8 @@ class _Parser:
                       + [t for s in states.values() for e in s.edges for t in e.targets], default=-1)
         if n_states is None:
             n_states = highest + 1
+            if n_states > limits.MAX_HOA_STATES:
+                raise self.fail(f"state {highest:,} is over the limit of {limits.MAX_HOA_STATES:,} states")
         return self.finish(n_states, start, aps, n_sets, acceptance, states, name, headers)
 
     def finish(self, n_states: int, start: list[tuple[int, ...]], aps: tuple[str, ...], n_sets: int,
@@ -416,7 +462,7 @@ def parse_hoa(text: str, file: Path | None = None) -> HoaAutomaton:
     >>> a.n_states, a.propositions, a.states[0].acceptance
     (1, ('x',), (0,))
     """
-    return _Parser(tokenize(text, file), file).automaton()
+    return _Parser(iter_tokens(text, file), file).automaton()
 
 
 def read_hoa(path: Path | str) -> HoaAutomaton:

@@ -8,7 +8,6 @@ option text) and a :class:`~gisynth.hybrid.world.World`; produces a :class:`Plan
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -16,6 +15,7 @@ from typing import Any
 
 from gisynth.errors import Location, SpecError, did_you_mean
 from gisynth.hybrid.world import World
+from gisynth.spec.source import read_json
 
 #: Maps an environment state name (e.g. ``ad``) to the names of the doors it keeps closed.
 ClosedDoorsOf = Callable[[str], Iterable[str]]
@@ -162,6 +162,9 @@ def plan_from_report(report: Any, world: World, closed_doors_of: ClosedDoorsOf |
         if not isinstance(step, Mapping) or "player" not in step:
             raise _error(path, "a move needs 'player', 'action' and 'state'", source)
         state = step.get("state")
+        if str(step["player"]) not in ("1", "2"):
+            raise _error(f"{path}.player", f"unknown player {step['player']!r} (1 is the agent, 2 the environment)",
+                         source)
         if str(step["player"]) == "1":
             room = state_field(state, f"{path}.state", "agent") if state is not None else str(step.get("action"))
             moves.append(room)
@@ -175,13 +178,7 @@ def plan_from_report(report: Any, world: World, closed_doors_of: ClosedDoorsOf |
 def load_play(path: Path | str, world: World, closed_doors_of: ClosedDoorsOf | None = None) -> Plan:
     """Read a ``gisynth solve --json`` report from ``path`` and take its play."""
     path = Path(path)
-    try:
-        report = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise PlayError(f"cannot read the play: {exc.strerror}", Location(file=path)) from None
-    except json.JSONDecodeError as exc:
-        raise PlayError(f"not valid JSON: {exc.msg}", Location(path, exc.lineno, exc.colno)) from None
-    return plan_from_report(report, world, closed_doors_of, path)
+    return plan_from_report(read_json(path, "play file", PlayError), world, closed_doors_of, path)
 
 
 def parse_moves(text: str) -> tuple[str, ...]:

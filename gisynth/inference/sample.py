@@ -21,7 +21,7 @@ from pathlib import Path
 
 from gisynth.automata.slk import BOUNDARIES
 from gisynth.errors import Location, SpecError
-from gisynth.spec.source import read_input
+from gisynth.spec.source import editor_lines, read_input
 
 EMPTY_WORD = "λ"
 COMMENT = "#"
@@ -79,6 +79,10 @@ def parse_word(text: str, chars: bool = False, where: Location | None = None) ->
             raise SampleError(f"{EMPTY_WORD} stands for the empty word, alone on its line", at)
         if symbol in BOUNDARIES:
             raise SampleError(f"the boundary symbol {symbol!r} cannot occur in a word", at)
+        if not symbol.isprintable():
+            bad = next(ch for ch in symbol if not ch.isprintable())
+            at = Location(where.file, where.line, match.start() + symbol.index(bad) + 1) if where else None
+            raise SampleError(f"control character {bad!r} in a word", at)
         word.append(symbol)
     return tuple(word)
 
@@ -88,7 +92,7 @@ def read_sample(path: Path | str, chars: bool = False) -> Sample:
     path = Path(path)
     text = read_input(path, "file of words", SampleError)
     lines = []
-    for number, text in enumerate(text.splitlines(), start=1):
+    for number, text in enumerate(editor_lines(text), start=1):
         word = parse_word(text, chars, Location(path, number))
         if word is not None:
             lines.append(SampleLine(number, text.strip(), word))

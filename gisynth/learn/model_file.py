@@ -11,6 +11,7 @@ import numpy as np
 from gisynth.errors import LearnError, Location
 from gisynth.learn.hypothesis import Hypothesis
 from gisynth.report.files import write_atomic
+from gisynth.spec.source import read_json
 
 MODEL_VERSION = 1
 
@@ -38,25 +39,23 @@ def load_model(path: Path, hypothesis: Hypothesis) -> np.ndarray:
         If the file is missing, not a model, or made for another k or alphabet.
     """
     where = Location(Path(path))
-    try:
-        document = json.loads(Path(path).read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise LearnError("no such model file", where) from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
-        raise LearnError(f"not a model file ({error})", where) from None
+    document = read_json(path, "model file", LearnError)
     env = hypothesis.environment
     if not isinstance(document, dict) or document.get("version") != MODEL_VERSION:
         raise LearnError(f"not a gisynth model (version {MODEL_VERSION} expected)", where)
     alphabet = [a for i, a in enumerate(env.actions) if i != env.silent]
     if document.get("k") != hypothesis.k or document.get("alphabet") != alphabet:
-        raise LearnError(f"model is for k={document.get('k')} over {document.get('alphabet')}, "
+        raise LearnError(f"model is for k={document.get('k')!r} over {document.get('alphabet')!r}, "
                          f"this game needs k={hypothesis.k} over {alphabet}", where)
+    pairs = document.get("switched_on", [])
+    if not isinstance(pairs, list):
+        raise LearnError("switched_on must be a list of [state, action] pairs", where)
     switching = hypothesis.static_switching()
     state_index = {q: i for i, q in enumerate(env.states)}
     action_index = {a: i for i, a in enumerate(env.actions)}
-    for n, pair in enumerate(document.get("switched_on", [])):
-        if (not isinstance(pair, list) or len(pair) != 2 or pair[0] not in state_index
-                or pair[1] not in action_index):
+    for n, pair in enumerate(pairs):
+        if (not isinstance(pair, list) or len(pair) != 2 or not all(isinstance(x, str) for x in pair)
+                or pair[0] not in state_index or pair[1] not in action_index):
             raise LearnError(f"switched_on[{n}]: {pair!r} is not a [state, action] of this hypothesis", where)
         switching[state_index[pair[0]], action_index[pair[1]]] = True
     return switching

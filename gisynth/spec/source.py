@@ -7,27 +7,32 @@ budget (no "billion laughs"), and oversize files are refused before they are par
 
 from __future__ import annotations
 
+import bisect
+import json
+import os
+import re
+import stat
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
+from yaml.resolver import Resolver
 
-from gisynth.errors import Location, SpecError
+from gisynth import limits
+from gisynth.errors import GisynthError, Location, SpecError, one_line
 
-MAX_SPEC_BYTES = 8 * 1024 * 1024
-# libyaml's composer when PyYAML was built with it (several times faster on large specs); it gives
-# the same node graph with the same marks. Nothing is constructed by it: values are built below.
-# A syntax error is composed again in pure Python, so messages are the same on every machine.
+MAX_SPEC_BYTES = limits.MAX_INPUT_BYTES
+MAX_SPEC_NODES = limits.MAX_SPEC_NODES
+# libyaml's parser when PyYAML was built with it (several times faster on large specs); it gives
+# the same events with the same marks. A syntax error is parsed again in pure Python, so messages
+# are the same on every machine.
 _FAST_COMPOSER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-
-
-def _compose(text: str) -> yaml.Node | None:
-    try:
-        return yaml.compose(text, Loader=_FAST_COMPOSER)
-    except yaml.YAMLError:
-        return yaml.compose(text, Loader=yaml.SafeLoader)
-MAX_SPEC_NODES = 2_000_000
+# What YAML 1.1 allows in a stream (its "printable" set), plus the lone surrogates it forbids.
+_NOT_PRINTABLE = re.compile("[^\x09\x0A\x0D\x20-\x7E\x85\xA0-\uD7FF\uE000-\uFFFD\U00010000-\U0010FFFF]")
+_SURROGATE = re.compile("[\ud800-\udfff]")
+# YAML also breaks lines at U+0085, U+2028 and U+2029; editors break only at these.
+_EDITOR_BREAK = re.compile(r"\r\n|\r|\n")
 
 _STANDARD_TAGS = {
     "tag:yaml.org,2002:str",
@@ -51,7 +56,7 @@ def format_path(loc: tuple[str | int, ...]) -> str:
         if isinstance(part, int):
             out += f"[{part}]"
         else:
-            out += ("." if out else "") + str(part)
+            out += ("." if out else "") + one_line(str(part))
     return out
 
 
@@ -91,25 +96,64 @@ class SourceMap:
         return self.locate(parse_path(path))
 
 
+class TextPositions:
+    r"""1-based (line, column) of a character index, counting lines as editors do (at ``\n``,
+    ``\r\n`` and ``\r``; YAML also counts U+0085, U+2028 and U+2029, which would shift every
+    later line)."""
+
+    def __init__(self, text: str):
+        self.starts = [0] + [m.end() for m in _EDITOR_BREAK.finditer(text)]
+        self.same_as_yaml = not any(ch in text for ch in "\x85\u2028\u2029")
+
+    def at(self, index: int) -> tuple[int, int]:
+        line = bisect.bisect_right(self.starts, index)
+        return line, index - self.starts[line - 1] + 1
+
+    def of_mark(self, mark: yaml.Mark) -> tuple[int, int]:
+        return (mark.line + 1, mark.column + 1) if self.same_as_yaml else self.at(mark.index)
+
+
+def editor_lines(text: str) -> list[str]:
+    r"""The lines of ``text`` as an editor numbers them (see ``TextPositions``).
+
+    >>> editor_lines("a\r\nb\u2028c\n")
+    ['a', 'b\u2028c']
+    """
+    lines = _EDITOR_BREAK.split(text)
+    return lines[:-1] if lines and lines[-1] == "" else lines
+
+
+def check_printable(text: str, file: Path | None, what: str = "file") -> None:
+    """Refuse a control character, NUL or lone surrogate at its line and column."""
+    bad = _NOT_PRINTABLE.search(text)
+    if bad:
+        line, column = TextPositions(text).at(bad.start())
+        raise SpecError(f"control character {bad.group()!r} in the {what}", Location(file, line, column),
+                        "only tabs and line breaks may appear; write others as escapes in quoted strings")
+
+
 class _Builder:
     """Turns a composed YAML node graph into Python data, recording marks and counting nodes."""
 
-    def __init__(self, file: Path | None):
+    def __init__(self, file: Path | None, positions: TextPositions):
         self.file = file
+        self.positions = positions
         self.marks: dict[tuple[str | int, ...], tuple[int, int]] = {}
         self.nodes = 0
         self.constructor = yaml.SafeLoader("")
 
     def fail(self, node: yaml.Node, message: str, loc: tuple, hint: str | None = None) -> SpecError:
-        mark = node.start_mark
-        return SpecError(message, Location(self.file, mark.line + 1, mark.column + 1, format_path(loc) or None), hint)
+        line, column = self.positions.of_mark(node.start_mark)
+        return SpecError(message, Location(self.file, line, column, format_path(loc) or None), hint)
 
     def build(self, node: yaml.Node, loc: tuple[str | int, ...]) -> Any:
         self.nodes += 1
         if self.nodes > MAX_SPEC_NODES:
             raise self.fail(node, f"spec expands to more than {MAX_SPEC_NODES:,} YAML nodes", loc,
                             "anchors and aliases are expanded; is this an alias bomb?")
-        self.marks.setdefault(loc, (node.start_mark.line + 1, node.start_mark.column + 1))
+        if len(loc) > limits.MAX_NESTING:  # aliases can nest what the text does not
+            raise self.fail(node, f"values nested more than {limits.MAX_NESTING} deep", loc)
+        self.marks.setdefault(loc, self.positions.of_mark(node.start_mark))
         if node.tag not in _STANDARD_TAGS:
             raise self.fail(node, f"YAML tag {node.tag!r} is not allowed", loc,
                             "specs are data: only plain YAML values are read")
@@ -128,28 +172,115 @@ class _Builder:
             return result
         if isinstance(node, yaml.SequenceNode):
             return [self.build(item, loc + (index,)) for index, item in enumerate(node.value)]
+        if node.tag == "tag:yaml.org,2002:int" and len(node.value.lstrip("+-").replace("_", "")) > limits.MAX_INTEGER_DIGITS:
+            raise self.fail(node, f"integer of more than {limits.MAX_INTEGER_DIGITS} digits", loc)
+        if _SURROGATE.search(node.value):
+            raise self.fail(node, "a lone UTF-16 surrogate is not a character", loc, "write the character itself")
         return self.constructor.construct_object(node, deep=True)
 
 
-def read_input(path: Path | str, what: str = "spec file", error: type[SpecError] = SpecError) -> str:
-    """The text of an input file, or one ``error`` saying why not (missing, a folder, over
-    ``MAX_SPEC_BYTES``, unreadable, not UTF-8 with the line and column of the bad byte).
+def _compose(text: str, loader: type | None = None) -> yaml.Node | None:
+    """``yaml.compose`` without recursion: nodes from the event stream, nesting limited to
+    ``MAX_NESTING`` (PyYAML's own composer recurses once per level)."""
+    resolver = Resolver()
+    anchors: dict[str, yaml.Node] = {}
+    stack: list[tuple[yaml.CollectionNode, list]] = []   # open collections, pending mapping key
+    root: yaml.Node | None = None
+    documents = 0
 
-    A UTF-8 byte-order mark is dropped.
+    def attach(node: yaml.Node) -> None:
+        nonlocal root
+        if not stack:
+            root = node
+            return
+        parent, key = stack[-1]
+        if isinstance(parent, yaml.SequenceNode):
+            parent.value.append(node)
+        elif key:
+            parent.value.append((key.pop(), node))
+        else:
+            key.append(node)
+
+    def tag_of(event: Any, kind: type, value: str | None) -> str:
+        if event.tag is None or event.tag == "!":
+            return resolver.resolve(kind, value, event.implicit if kind is yaml.ScalarNode else True)
+        return event.tag
+
+    def anchor(event: Any, node: yaml.Node) -> None:
+        if event.anchor is not None:
+            anchors[event.anchor] = node
+
+    for event in yaml.parse(text, Loader=loader or _FAST_COMPOSER):
+        if isinstance(event, yaml.DocumentStartEvent):
+            documents += 1
+            if documents > 1:
+                raise yaml.composer.ComposerError("expected a single document in the stream", None,
+                                                  "but found another document", event.start_mark)
+        elif isinstance(event, yaml.AliasEvent):
+            if event.anchor not in anchors:
+                raise yaml.composer.ComposerError(None, None, f"found undefined alias {event.anchor!r}",
+                                                  event.start_mark)
+            attach(anchors[event.anchor])
+        elif isinstance(event, yaml.ScalarEvent):
+            node = yaml.ScalarNode(tag_of(event, yaml.ScalarNode, event.value), event.value,
+                                   event.start_mark, event.end_mark, style=event.style)
+            anchor(event, node)
+            attach(node)
+        elif isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
+            if len(stack) >= limits.MAX_NESTING:
+                raise yaml.composer.ComposerError(None, None, f"collections nested more than {limits.MAX_NESTING} deep",
+                                                  event.start_mark)
+            kind = yaml.SequenceNode if isinstance(event, yaml.SequenceStartEvent) else yaml.MappingNode
+            collection = kind(tag_of(event, kind, None), [], event.start_mark, event.end_mark,
+                              flow_style=event.flow_style)
+            anchor(event, collection)
+            attach(collection)
+            stack.append((collection, []))
+        elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
+            stack.pop()[0].end_mark = event.end_mark
+    return root
+
+
+def read_input(path: Path | str, what: str = "spec file", error: type[GisynthError] = SpecError) -> str:
+    """The text of an input file, or one ``error`` saying why not (missing, a folder, a FIFO or
+    device, over ``MAX_SPEC_BYTES``, unreadable, not UTF-8 with the line and column of the bad
+    byte).
+
+    Whatever the file is, at most the limit plus one byte is read, and nothing blocks: the file
+    is opened without waiting (a FIFO with no writer) and the open descriptor is checked to be a
+    regular file before anything is read. A UTF-8 byte-order mark is dropped.
     """
     path = Path(path)
     limit = MAX_SPEC_BYTES
-    if path.is_dir():
-        raise error(f"is a folder, not a {what}", Location(path))
     try:
-        size = path.stat().st_size
-        if size > limit:
-            raise error(f"{what} is {size:,} bytes, over the limit of {limit:,}", Location(path))
-        data = path.read_bytes()
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
     except FileNotFoundError:
         raise error("no such file", Location(path)) from None
+    except IsADirectoryError:
+        raise error(f"is a folder, not a {what}", Location(path)) from None
     except OSError as exc:
-        raise error(f"cannot read: {exc.strerror}", Location(path)) from None
+        raise error(f"cannot read: {exc.strerror or exc}", Location(path)) from None
+    try:
+        mode = os.fstat(fd).st_mode
+        if stat.S_ISDIR(mode):
+            raise error(f"is a folder, not a {what}", Location(path))
+        if not stat.S_ISREG(mode):
+            raise error(f"is not a regular file (a pipe, socket or device), so it is not read as a {what}",
+                        Location(path), "save the input to a file first")
+        chunks, size = [], 0
+        while size <= limit:
+            chunk = os.read(fd, min(1 << 20, limit + 1 - size))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+    except OSError as exc:
+        raise error(f"cannot read: {exc.strerror or exc}", Location(path)) from None
+    finally:
+        os.close(fd)
+    if size > limit:
+        raise error(f"{what} is over the limit of {limit:,} bytes", Location(path))
+    data = b"".join(chunks)
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
@@ -172,22 +303,62 @@ def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
 
 def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:
     """Parse spec text (see ``read_yaml``); ``file`` only names it in messages."""
+    check_printable(text, file, "spec")
+    positions = TextPositions(text)
     try:
-        root = _compose(text)
+        try:
+            root = _compose(text)
+        except yaml.YAMLError:
+            root = _compose(text, yaml.SafeLoader)
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark or error.context_mark
-        line, column = (mark.line + 1, mark.column + 1) if mark else (None, None)
+        line, column = positions.of_mark(mark) if mark else (None, None)
         problem = error.problem or error.context or "invalid YAML"
         raise SpecError(f"YAML syntax error: {problem}", Location(file, line, column)) from None
     except yaml.YAMLError as error:
-        raise SpecError(f"YAML error: {error}", Location(file)) from None
+        raise SpecError(f"YAML error: {' '.join(str(error).split())}", Location(file)) from None
     if root is None:
         raise SpecError("spec file is empty", Location(file))
-    builder = _Builder(file)
+    builder = _Builder(file, positions)
     try:
         data = builder.build(root, ())
     except yaml.constructor.ConstructorError as error:
         mark = error.problem_mark
-        raise SpecError(f"cannot read value: {error.problem}",
-                        Location(file, mark.line + 1 if mark else None, mark.column + 1 if mark else None)) from None
+        line, column = positions.of_mark(mark) if mark else (None, None)
+        raise SpecError(f"cannot read value: {error.problem}", Location(file, line, column)) from None
+    except ValueError as error:  # a value the constructor cannot convert (a bad timestamp)
+        raise SpecError(f"cannot read value: {' '.join(str(error).split())}", Location(file)) from None
     return data, SourceMap(file, builder.marks)
+
+
+# A JSON string, a bracket, or an integer part too long (not the digits of a fraction or exponent).
+_JSON_SCAN = re.compile(r'"(?:[^"\\]|\\.)*"|[\[\]{}]|(?<![.\deE+\-])\d{%d,}' % (limits.MAX_INTEGER_DIGITS + 1))
+
+
+def parse_json(text: str, file: Path | None, error: type[GisynthError] = SpecError) -> Any:
+    """JSON data from ``text``, refusing before parsing what would make the parser recurse too
+    deep or build a huge integer; every problem is one ``error`` at its line and column."""
+    depth = 0
+    for match in _JSON_SCAN.finditer(text):
+        token = match.group()
+        if token in "[{":
+            depth += 1
+            if depth > limits.MAX_NESTING:
+                raise error(f"arrays and objects nested more than {limits.MAX_NESTING} deep",
+                            Location(file, *TextPositions(text).at(match.start())))
+        elif token in "]}":
+            depth -= 1
+        elif token[0] != '"':
+            raise error(f"integer of more than {limits.MAX_INTEGER_DIGITS} digits",
+                        Location(file, *TextPositions(text).at(match.start())))
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise error(f"not valid JSON: {exc.msg}", Location(file, *TextPositions(text).at(exc.pos))) from None
+    except ValueError as exc:  # what the scan let through and the parser still refuses
+        raise error(f"not valid JSON: {' '.join(str(exc).split())}", Location(file)) from None
+
+
+def read_json(path: Path | str, what: str, error: type[GisynthError] = SpecError) -> Any:
+    """``read_input`` then ``parse_json``: the data of a JSON input file (model or play file)."""
+    return parse_json(read_input(path, what, error), Path(path), error)

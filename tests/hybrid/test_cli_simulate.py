@@ -84,7 +84,7 @@ def test_option_errors():
         (["--moves", "4", "--start", "1", "--play", "x.json"], "error: give either --play or --moves, not both"),
         (["--closed", "ad"], "error: --closed goes with --moves (a --play names its closed doors itself)"),
         (["--moves", "4,7", "--start", "1"], "error: moves[1]: unknown room '7' (known: 1, 2, 3, 4)"),
-        (["--play", "missing.json"], "error: missing.json: cannot read the play: No such file or directory"),
+        (["--play", "missing.json"], "error: missing.json: no such file"),
     ]
     for args, message in cases:
         result = runner.invoke(app, ["simulate", *args])

@@ -108,9 +108,9 @@ def test_bad_model_files_are_refused(setup, tmp_path):
     with pytest.raises(gisynth.LearnError, match="model is for k=3"):
         load_model(bad, setup.hypothesis)
     bad.write_text("{not json")
-    with pytest.raises(gisynth.LearnError, match="not a model file"):
+    with pytest.raises(gisynth.LearnError, match="not valid JSON"):
         load_model(bad, setup.hypothesis)
-    with pytest.raises(gisynth.LearnError, match="no such model file"):
+    with pytest.raises(gisynth.LearnError, match="none.json: no such file"):
         load_model(tmp_path / "none.json", setup.hypothesis)
 
 

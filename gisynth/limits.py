@@ -1,0 +1,30 @@
+"""The limits gisynth puts on its inputs, in one table (docs/spec.md, "Errors").
+
+Every reader and builder checks its limit before it takes the memory or time the input asks
+for, so that a small hostile file (``States: 2000000000``, ``/dev/zero``, an alias bomb) is one
+located error instead of a hang or an out-of-memory kill. ``--max-states`` (solve, check, learn,
+export) bounds the game; the limits here bound everything read or built before the game.
+"""
+
+from __future__ import annotations
+
+#: Bytes read from any one input file (spec, world, HOA, word, model or play file).
+MAX_INPUT_BYTES = 8 * 1024 * 1024
+#: YAML nodes a spec may expand to once aliases are followed (the "billion laughs" budget).
+MAX_SPEC_NODES = 2_000_000
+#: Nesting depth of YAML collections, JSON arrays and objects, and HOA label expressions.
+MAX_NESTING = 64
+#: Decimal digits of an integer in a spec, HOA, model or play file.
+MAX_INTEGER_DIGITS = 18
+#: Nodes of all HOA label expressions once aliases (``@name``) are expanded.
+MAX_HOA_LABEL_NODES = 250_000
+#: States of a HOA automaton (``States:`` and the state numbers used).
+MAX_HOA_STATES = 1_000_000
+#: Cells of a task table (task states x symbols), for every kind of task.
+MAX_TASK_CELLS = 1 << 26
+#: States of a player written with ``moves: complete`` or ``swap-one`` (n states make up to
+#: n(n-1) moves, generated before any game is built).
+MAX_MOVES_STATES = 1_000
+#: Vertices of one room polygon and rooms of one world (the geometry checks are pairwise).
+MAX_ROOM_VERTICES = 256
+MAX_WORLD_ROOMS = 512
