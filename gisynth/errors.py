@@ -6,10 +6,11 @@ a ``GisynthError`` is a bug and keeps its traceback.
 
 from __future__ import annotations
 
+import contextlib
 import difflib
 import re
-from collections.abc import Iterable
-from dataclasses import dataclass
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 
@@ -82,6 +83,19 @@ class SolveError(GisynthError):
 
 class LearnError(GisynthError):
     """A learning session cannot run as asked (bad model file, spec without adversary class)."""
+
+
+@contextlib.contextmanager
+def in_file(file: Path | str | None) -> Iterator[None]:
+    """Name ``file`` in any ``GisynthError`` raised inside that names no file yet, so that an
+    error found while compiling a spec ("Q0 is empty") still says which spec."""
+    try:
+        yield
+    except GisynthError as error:
+        if error.location.file is None and file is not None:
+            error.location = replace(error.location, file=Path(file))
+            error.args = (str(error),)
+        raise
 
 
 def did_you_mean(word: str, choices: Iterable[str], limit: int = 8) -> str:

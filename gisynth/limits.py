@@ -20,11 +20,14 @@ MAX_INTEGER_DIGITS = 18
 MAX_HOA_LABEL_NODES = 250_000
 #: States of a HOA automaton (``States:`` and the state numbers used).
 MAX_HOA_STATES = 1_000_000
+#: Cells of a player's transition table (states x actions).
+MAX_PLAYER_CELLS = 1 << 24
 #: Cells of a task table (task states x symbols), for every kind of task.
-MAX_TASK_CELLS = 1 << 26
+MAX_TASK_CELLS = 1 << 24
 #: States of a player written with ``moves: complete`` or ``swap-one`` (n states make up to
 #: n(n-1) moves, generated before any game is built).
 MAX_MOVES_STATES = 1_000
-#: Vertices of one room polygon and rooms of one world (the geometry checks are pairwise).
-MAX_ROOM_VERTICES = 256
-MAX_WORLD_ROOMS = 512
+#: Vertices of one room polygon (a room that is not convex is checked edge against edge).
+MAX_ROOM_VERTICES = 100
+#: Rooms of one world.
+MAX_WORLD_ROOMS = 4096

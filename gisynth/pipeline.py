@@ -16,7 +16,7 @@ import numpy as np
 from gisynth.automata.interaction import Interaction, build_interaction
 from gisynth.automata.semiautomaton import Semiautomaton, build_semiautomaton
 from gisynth.automata.task import TaskAutomaton, build_task
-from gisynth.errors import SolveError, did_you_mean
+from gisynth.errors import SolveError, did_you_mean, in_file
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.product import compile_game as _compile
@@ -60,7 +60,8 @@ def build_model(spec: Spec) -> Model:
 def compile_game(spec: Spec | Model, max_states: int = DEFAULT_MAX_STATES) -> Game:
     """The reachable game automaton G = (A1 ∘ A2) x A_s of a spec."""
     model = spec if isinstance(spec, Model) else build_model(spec)
-    return _compile(model.agent, model.environment, model.interaction, model.task, max_states)
+    with in_file(model.spec.source.file):
+        return _compile(model.agent, model.environment, model.interaction, model.task, max_states)
 
 
 def solve(game: Game, edge_mask: np.ndarray | None = None) -> Region:

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gisynth import limits
 from gisynth.arrays import readonly
 from gisynth.errors import SpecError
 from gisynth.spec.expand import blocked_resources, expand_transitions, player_actions
@@ -53,6 +54,10 @@ def build_semiautomaton(player: PlayerSpec, section: str, source: SourceMap) -> 
     index = {q: i for i, q in enumerate(states)}
     actions = tuple(player_actions(player, section))
     action_index = {a: i for i, a in enumerate(actions)}
+    if len(states) * len(actions) > limits.MAX_PLAYER_CELLS:  # before the dense table is taken
+        raise SpecError(f"{section}: {len(states):,} states x {len(actions):,} actions is over the limit of "
+                        f"{limits.MAX_PLAYER_CELLS:,} table cells", source.locate((section,)),
+                        "use fewer action names (adjacency and moves name each move by its target)")
     table = np.full((len(states), len(actions)), -1, dtype=np.int32)
     uses: dict[tuple[int, int], frozenset[str]] = {}
     origin: dict[tuple[int, int], tuple] = {}

@@ -12,12 +12,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gisynth.arrays import readonly
+from gisynth import limits
+from gisynth.arrays import csr_positions, readonly
 from gisynth.automata.semiautomaton import Semiautomaton
-from gisynth.errors import SpecError
+from gisynth.errors import Location, SpecError
 from gisynth.spec.models import Spec
 
-MAX_VISIT_ALL = 20
+MAX_VISIT_ALL = 62  # the visited set is an int64 bitmask
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,24 +43,57 @@ def _join(names: list[str]) -> str:
     return sep.join(names) if names else "∅"
 
 
-def _visit_all(agent: Semiautomaton, targets: tuple[str, ...]) -> TaskAutomaton:
+def _visit_all(agent: Semiautomaton, targets: tuple[str, ...], where: Location) -> TaskAutomaton:
     # Union of shuffle ideals of the permutations of the targets: a state is the set visited so
-    # far (a bitmask over ``targets``); the starting state counts as visited.
+    # far (a bitmask over ``targets``); the starting state counts as visited. Only the sets the
+    # agent can reach are built, by a search over (agent state, visited set) from I1: a path of
+    # 20 targets makes 21 task states, not 2^20.
     order = sorted(targets, key=agent.states.index)
-    bit = {q: 1 << i for i, q in enumerate(order)}
-    n = 1 << len(order)
-    masks = sorted(range(n), key=lambda m: (bin(m).count("1"), [i for i in range(len(order)) if m >> i & 1]))
+    n = agent.n_states
+    bit_of = np.zeros(n, dtype=np.int64)
+    bit_of[[agent.states.index(q) for q in order]] = 1 << np.arange(len(order), dtype=np.int64)
+    state, action = np.nonzero(agent.next >= 0)
+    indptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(state, minlength=n), out=indptr[1:])
+    successor = agent.next[state, action].astype(np.int64)
+    reached: dict[int, np.ndarray] = {}      # visited set -> agent states reached with it
+    starts = np.unique(agent.initial).astype(np.int64)
+    frontier = {int(m): starts[bit_of[starts] == m] for m in np.unique(bit_of[starts])}
+    while frontier:
+        layer: dict[int, list[np.ndarray]] = {}
+        for mask, qs in frontier.items():
+            seen = reached.setdefault(mask, np.zeros(n, dtype=bool))
+            qs = qs[~seen[qs]]
+            seen[qs] = True
+            if len(qs) == 0:
+                continue
+            nxt = successor[csr_positions(indptr, qs)]
+            masks = mask | bit_of[nxt]
+            for m in np.unique(masks):
+                layer.setdefault(int(m), []).append(nxt[masks == m])
+        if len(reached) * n > limits.MAX_TASK_CELLS:
+            raise SpecError(f"visit_all reaches more than {len(reached):,} sets of visited targets, over the "
+                            f"limit of {limits.MAX_TASK_CELLS:,} task table cells", where,
+                            "split the task, or visit fewer targets")
+        frontier = {m: np.unique(np.concatenate(parts)) for m, parts in layer.items()}
+        frontier = {m: qs for m, qs in frontier.items() if m not in reached or not reached[m][qs].all()}
+    masks = sorted(reached, key=lambda m: (bin(m).count("1"), [i for i in range(len(order)) if m >> i & 1]))
     position = {m: i for i, m in enumerate(masks)}
-    names = tuple(_join([q for q in order if m & bit[q]]) for m in masks)
-    table = np.empty((n, agent.n_states), dtype=np.int32)
-    for m in masks:
-        for j, q in enumerate(agent.states):
-            table[position[m], j] = position[m | bit.get(q, 0)]
-    initial = np.zeros((agent.n_states, n), dtype=bool)
-    for j, q in enumerate(agent.states):
-        initial[j, position[bit.get(q, 0)]] = True
-    final = np.zeros(n, dtype=bool)
-    final[position[n - 1]] = True
+    names = tuple(_join([q for i, q in enumerate(order) if m >> i & 1]) for m in masks)
+    values = np.array(masks, dtype=np.int64)
+    by_value = np.argsort(values)
+    table = np.empty((len(masks), n), dtype=np.int32)
+    for row in range(0, len(masks), 1024):  # bounded temporaries
+        wanted = values[row:row + 1024, None] | bit_of[None, :]
+        at = np.minimum(np.searchsorted(values, wanted, sorter=by_value), len(values) - 1)
+        found = by_value[at]
+        table[row:row + 1024] = np.where(values[found] == wanted, found, -1)
+    initial = np.zeros((n, len(masks)), dtype=bool)
+    initial[starts, [position[int(m)] for m in bit_of[starts]]] = True
+    final = np.zeros(len(masks), dtype=bool)
+    full = (1 << len(order)) - 1
+    if full in position:
+        final[position[full]] = True
     return TaskAutomaton(names, agent.states, "states", table, initial, final)
 
 
@@ -122,10 +156,10 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
     """The task automaton of ``spec`` over the built players' names."""
     task = spec.task
     if task.visit_all is not None:
+        where = spec.source.locate(("task", "visit_all"))
         if len(task.visit_all) > MAX_VISIT_ALL:
-            raise SpecError(f"visit_all of {len(task.visit_all)} states needs 2^{len(task.visit_all)} task states",
-                            spec.source.locate(("task", "visit_all")), f"at most {MAX_VISIT_ALL}")
-        built = _visit_all(agent, task.visit_all)
+            raise SpecError(f"visit_all of {len(task.visit_all)} states: at most {MAX_VISIT_ALL} targets", where)
+        built = _visit_all(agent, task.visit_all, where)
     elif task.visit_in_order is not None:
         built = _visit_in_order(agent, task.visit_in_order)
     elif task.reach is not None:

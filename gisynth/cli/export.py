@@ -14,6 +14,7 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, user_errors
+from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.report.files import write_atomic
 
@@ -47,7 +48,7 @@ def export_dot(
     """Draw an automaton of the pipeline: a player, the task, the product P, the game or the strategy."""
     from gisynth.report.export_dot import render, spec_dot
 
-    with user_errors():
+    with user_errors(), in_file(_spec_path(spec)):
         text = spec_dot(_spec_path(spec), what.value, max_states)
         data: str | bytes = text if output_format.value == "dot" else render(text, output_format.value)
         write_atomic(output, data)

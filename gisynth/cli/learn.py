@@ -9,6 +9,7 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, console, err_console, user_errors
+from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
 
@@ -53,7 +54,8 @@ def learn(
     agents = AGENTS if agent.value == "all" else (agent.value,)
     with user_errors():
         loaded = pipeline.load_spec(spec or pipeline.builtin_spec_path())
-        setup = prepare(loaded, max_states)
+        with in_file(loaded.source.file):
+            setup = prepare(loaded, max_states)
         hypothesis = setup.hypothesis
         if load_model is not None:
             initial = read_model(load_model, hypothesis)

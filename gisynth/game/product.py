@@ -182,14 +182,16 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
     if space > MAX_PRODUCT_SPACE:
         raise CompileError(f"the product space has {space:,} states (|Q1|={n1}, |Q2|={n2}, |Qs|={ns}), "
                            f"more than the 2^62 this compiler can key")
+    # |Q0| is counted before Q0 is built: I1 x I2 x I_s can be far larger than the file.
+    n_start = int(task.initial[np.unique(agent.initial)].sum()) * len(np.unique(env.initial))
+    if n_start > max_states:
+        raise CompileError(f"Q0 alone has {n_start:,} states, over --max-states {max_states:,}",
+                           hint="raise --max-states, or shrink the spec")
     start = _initial_keys(agent, env, task)
     if len(start) == 0:
         raise CompileError("no initial state: Q0 = I1 x I2 x I_s is empty")
     ids: _DenseIds | _HashIds = _DenseIds(space) if space <= DENSE_MAX_SPACE else _HashIds()
     keys = ids.distinct(((start[:, 0] * n2 + start[:, 1]) * ns + start[:, 3]) * 2 + AGENT)
-    if len(keys) > max_states:
-        raise CompileError(f"Q0 alone has {len(keys):,} states, over --max-states {max_states:,}",
-                           hint="raise --max-states, or shrink the spec")
     ids.add(keys, 0)
     n_found = len(keys)
     moves = {AGENT: _Moves.of(agent, interaction.agent), ENVIRONMENT: _Moves.of(env, interaction.environment)}

@@ -88,6 +88,19 @@ def segments_touch(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, t
             or _on_segment(a, c, d, tol) or _on_segment(b, c, d, tol))
 
 
+def _strictly_convex(p: np.ndarray, tol: float) -> bool:
+    """Every turn strictly the same way and the turns add up to one full turn (so the boundary
+    winds once and cannot cross itself)."""
+    edges = np.roll(p, -1, axis=0) - p
+    following = np.roll(edges, -1, axis=0)
+    turns = edges[:, 0] * following[:, 1] - edges[:, 1] * following[:, 0]
+    lengths = np.hypot(edges[:, 0], edges[:, 1]) * np.hypot(following[:, 0], following[:, 1])
+    if not ((turns > tol * lengths).all() or (turns < -tol * lengths).all()):
+        return False
+    angles = np.arctan2(turns, (edges * following).sum(axis=1))
+    return bool(abs(abs(angles.sum()) - 2 * np.pi) < 1e-6)
+
+
 def simplicity_defect(polygon: np.ndarray) -> str | None:
     """Why ``polygon`` is not a simple polygon with positive area, or ``None`` if it is.
 
@@ -103,6 +116,8 @@ def simplicity_defect(polygon: np.ndarray) -> str | None:
     for i in range(n):
         if np.hypot(*(p[i] - p[(i + 1) % n])) <= tol:
             return f"vertices {i + 1} and {(i + 1) % n + 1} coincide"
+    if _strictly_convex(p, tol) and abs(signed_area(p)) > tol * scale(p):
+        return None  # turning one way, once around: simple, without the pairwise test
     for i in range(n):
         a, b = p[i], p[(i + 1) % n]
         for j in range(i + 1, n):

@@ -81,10 +81,14 @@ class World:
     spec: WorldSpec
     _room_index: dict[str, int] = field(repr=False, default_factory=dict)
     _door_index: dict[str, int] = field(repr=False, default_factory=dict)
+    _doors_by_room: dict[str, list[Door]] = field(repr=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         self._room_index.update({r.name: i for i, r in enumerate(self.rooms)})
         self._door_index.update({d.name: i for i, d in enumerate(self.doors)})
+        for door in self.doors:  # so that checking every move of a large agent stays linear
+            for room in dict.fromkeys(door.rooms):
+                self._doors_by_room.setdefault(room, []).append(door)
 
     @property
     def room_names(self) -> tuple[str, ...]:
@@ -108,10 +112,10 @@ class World:
 
     def doors_between(self, a: str, b: str) -> tuple[Door, ...]:
         """The doors joining rooms ``a`` and ``b``, in spec order."""
-        return tuple(d for d in self.doors if set(d.rooms) == {a, b} and a != b)
+        return tuple(d for d in self._doors_by_room.get(a, ()) if set(d.rooms) == {a, b} and a != b)
 
     def doors_of(self, room: str) -> tuple[Door, ...]:
-        return tuple(d for d in self.doors if room in d.rooms)
+        return tuple(self._doors_by_room.get(room, ()))
 
     def membership(self, points: np.ndarray) -> np.ndarray:
         """``(N, n_rooms)`` mask: which (closed) rooms contain each point."""
@@ -186,10 +190,14 @@ def compile_world(spec: WorldSpec, locate: Callable[[str], Location] | None = No
             raise error(f"{path}.centre", f"the centre {tuple(centre.tolist())} of room {name} is not inside it")
         rooms.append(Room(name, _readonly_floats(polygon), _readonly_floats(centre)))
 
+    # Only rooms whose bounding boxes meet can overlap: the exact test runs for those pairs.
+    low = np.array([r.polygon.min(axis=0) for r in rooms])
+    high = np.array([r.polygon.max(axis=0) for r in rooms])
     for i, a in enumerate(rooms):
-        for b in rooms[i + 1:]:
-            if geo.convex_interiors_overlap(a.polygon, b.polygon):
-                raise error(f"{prefix}.rooms.{b.name}", f"rooms {a.name} and {b.name} overlap")
+        near = np.flatnonzero((low[i + 1:] < high[i]).all(axis=1) & (high[i + 1:] > low[i]).all(axis=1)) + i + 1
+        for j in near:
+            if geo.convex_interiors_overlap(a.polygon, rooms[j].polygon):
+                raise error(f"{prefix}.rooms.{rooms[j].name}", f"rooms {a.name} and {rooms[j].name} overlap")
 
     by_name = {r.name: r for r in rooms}
     doors: list[Door] = []

@@ -17,6 +17,7 @@ from pydantic import (
     model_validator,
 )
 
+from gisynth import limits
 from gisynth.spec.names import Name
 
 Point = tuple[FiniteFloat, FiniteFloat]
@@ -33,7 +34,7 @@ class RoomSpec(_Frozen):
     Compact form: the vertex list alone, ``1: [[0, 0], [3, 0], [2.1, 0.52], [0.9, 0.52]]``.
     """
 
-    polygon: tuple[Point, ...] = Field(min_length=3)
+    polygon: tuple[Point, ...] = Field(min_length=3, max_length=limits.MAX_ROOM_VERTICES)
     centre: Point | None = None
 
     @model_validator(mode="before")
@@ -75,6 +76,6 @@ class RobotSpec(_Frozen):
 class WorldSpec(_Frozen):
     """The ``world:`` section of a spec."""
 
-    rooms: dict[Name, RoomSpec] = Field(min_length=1)
+    rooms: dict[Name, RoomSpec] = Field(min_length=1, max_length=limits.MAX_WORLD_ROOMS)
     doors: dict[Name, DoorSpec] = Field(default_factory=dict)
     robot: RobotSpec = RobotSpec()

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from gisynth import limits
 from gisynth.errors import SpecError, did_you_mean
 from gisynth.spec.expand import expand_transitions, player_actions
 from gisynth.spec.models import PlayerSpec, Spec
@@ -19,9 +20,10 @@ class _Checker:
     def fail(self, loc: tuple, message: str, hint: str | None = None) -> None:
         raise SpecError(message, self.spec.source.locate(loc), hint)
 
-    def known(self, name: str, choices: Iterable[str], what: str, loc: tuple) -> None:
-        choices = list(choices)
-        if name not in set(choices):
+    def known(self, name: str, choices: dict[str, None], what: str, loc: tuple) -> None:
+        """``choices`` is an ordered dict (``dict.fromkeys``): membership in O(1), so checking a
+        spec is linear in its size, and hints in spec order."""
+        if name not in choices:
             self.fail(loc, f"unknown {what} {name!r}", did_you_mean(name, choices))
 
     def unique(self, names: Iterable[str], what: str, loc: tuple) -> None:
@@ -32,8 +34,8 @@ class _Checker:
             seen.add(name)
 
     def player(self, player: PlayerSpec, section: str) -> None:
-        states = player.states
-        self.unique(states, "state", (section, "states"))
+        states = dict.fromkeys(player.states)
+        self.unique(player.states, "state", (section, "states"))
         if player.initial != "all":
             if not player.initial:
                 self.fail((section, "initial"), "no initial state", "list at least one, or write 'all'")
@@ -42,10 +44,6 @@ class _Checker:
         for i, t in enumerate(player.transitions):
             self.known(t.source, states, "state", (section, "transitions", i, "from"))
             self.known(t.target, states, "state", (section, "transitions", i, "to"))
-            if player.silent is not None and t.action == player.silent:
-                self.fail((section, "transitions", i, "action"),
-                          f"the silent action {player.silent!r} is a self-loop everywhere already",
-                          "remove this transition")
         for link, ends in player.links.items():
             for j, q in enumerate(ends):
                 self.known(q, states, "state", (section, "links", link, j))
@@ -61,22 +59,36 @@ class _Checker:
         if player.moves == "swap-one" and player.blocks is None:
             self.fail((section, "moves"), "moves: swap-one needs 'blocks' (the set each state holds)",
                       "add blocks: by-name, or a mapping state -> resources")
-        if not expand_transitions(player, section) and player.silent is None:
+        if player.moves is not None and len(states) > limits.MAX_MOVES_STATES:
+            self.fail((section, "moves"), f"moves: {player.moves} over {len(states):,} states, over the limit of "
+                      f"{limits.MAX_MOVES_STATES:,}", "write the moves as adjacency or transitions")
+        expanded = expand_transitions(player, section)
+        for t in expanded:
+            if player.silent is not None and t.action == player.silent:
+                # A move with the silent action's name would be read as the self-loop.
+                explicit = t.loc[1] == "transitions"
+                self.fail(t.loc + (("action",) if explicit else ()),
+                          f"the silent action {player.silent!r} is a self-loop everywhere already"
+                          + ("" if explicit else f", but this names a move {t.source} -> {t.target} by it"),
+                          "remove this transition" if explicit else "rename the silent action")
+        if not expanded and player.silent is None:
             self.fail((section,), "empty alphabet: no transitions and no silent action")
 
     def interaction(self, agent_actions: list[str], env_actions: list[str]) -> None:
         spec = self.spec
-        tables = (("agent_blocked", agent_actions, "agent action"), ("environment_blocked", env_actions, "environment action"))
+        agent_states, env_states = dict.fromkeys(spec.agent.states), dict.fromkeys(spec.environment.states)
+        tables = (("agent_blocked", dict.fromkeys(agent_actions), "agent action"),
+                  ("environment_blocked", dict.fromkeys(env_actions), "environment action"))
         for key, actions, what in tables:
             for i, row in enumerate(getattr(spec.interaction, key)):
                 loc = ("interaction", key, i)
-                self.known(row.agent, spec.agent.states, "agent state", loc + ("agent",))
-                self.known(row.environment, spec.environment.states, "environment state", loc + ("environment",))
+                self.known(row.agent, agent_states, "agent state", loc + ("agent",))
+                self.known(row.environment, env_states, "environment state", loc + ("environment",))
                 for j, action in enumerate(row.actions):
                     self.known(action, actions, what, loc + ("actions", j))
 
     def task(self, symbols: list[str]) -> None:
-        task, agent_states = self.spec.task, self.spec.agent.states
+        task, agent_states = self.spec.task, dict.fromkeys(self.spec.agent.states)
         for key in ("visit_all", "visit_in_order", "reach"):
             names = getattr(task, key)
             if names is not None:
@@ -89,19 +101,20 @@ class _Checker:
             return
         loc = ("task", "fsa")
         self.unique(fsa.states, "task state", loc + ("states",))
+        task_states = dict.fromkeys(fsa.states)
         if isinstance(fsa.initial, dict):
             for q1, qs in fsa.initial.items():
                 self.known(q1, agent_states, "agent state", loc + ("initial", q1))
-                self.known(qs, fsa.states, "task state", loc + ("initial", q1))
+                self.known(qs, task_states, "task state", loc + ("initial", q1))
         else:
             for i, qs in enumerate(fsa.initial):
-                self.known(qs, fsa.states, "task state", loc + ("initial", i))
+                self.known(qs, task_states, "task state", loc + ("initial", i))
         for i, qs in enumerate(fsa.final):
-            self.known(qs, fsa.states, "task state", loc + ("final", i))
-        alphabet = agent_states if fsa.reads == "states" else symbols
+            self.known(qs, task_states, "task state", loc + ("final", i))
+        alphabet = agent_states if fsa.reads == "states" else dict.fromkeys(symbols)
         for i, t in enumerate(fsa.transitions):
-            self.known(t.source, fsa.states, "task state", loc + ("transitions", i, "from"))
-            self.known(t.target, fsa.states, "task state", loc + ("transitions", i, "to"))
+            self.known(t.source, task_states, "task state", loc + ("transitions", i, "from"))
+            self.known(t.target, task_states, "task state", loc + ("transitions", i, "to"))
             self.known(t.symbol, alphabet, "symbol", loc + ("transitions", i, "symbol"))
 
     def adversary(self, env_actions: list[str]) -> None:
@@ -109,7 +122,7 @@ class _Checker:
         if adversary is None:
             return
         silent = self.spec.environment.silent
-        observable = [a for a in env_actions if a != silent]
+        observable = dict.fromkeys(a for a in env_actions if a != silent)
         for key in ("alphabet", "tier"):
             names = getattr(adversary, key)
             for i, a in enumerate(names or ()):

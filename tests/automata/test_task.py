@@ -23,7 +23,7 @@ def run(task, start, rooms):
 
 def test_visit_all_is_the_union_of_shuffle_ideals_with_the_start_visited():
     task = model_with_task("  visit_all: [1, 2, 3, 4]").task
-    assert len(task.states) == 16 and task.reads == "states"
+    assert len(task.states) == 15 and task.reads == "states"  # every start visits its room: no ∅
     assert run(task, "1", []) == ("1", False)
     assert run(task, "1", ["4", "2"]) == ("124", False)
     assert run(task, "1", ["4", "1", "2", "1", "3"]) == ("1234", True)
@@ -69,7 +69,7 @@ def test_nondeterministic_task_is_located():
 
 
 def test_visit_all_size_is_bounded(monkeypatch):
-    from gisynth.automata import task as task_module
-    monkeypatch.setattr(task_module, "MAX_VISIT_ALL", 3)
-    with pytest.raises(gisynth.SpecError, match=r"visit_all of 4 states needs 2\^4 task states"):
+    from gisynth import limits
+    monkeypatch.setattr(limits, "MAX_TASK_CELLS", 20)
+    with pytest.raises(gisynth.SpecError, match=r"t.yaml:\d+:\d+: task.visit_all: visit_all reaches more than \d+ sets"):
         model_with_task("  visit_all: [1, 2, 3, 4]")

@@ -57,7 +57,7 @@ def test_a_task_reading_actions_round_trips():
 def test_visit_all_keeps_its_agent_dependent_start():
     model = gisynth.build_model(gisynth.load_spec(DOOR_SPECS / "opposite.yaml"))
     text, back = round_trip(model)
-    assert 'gisynth-initial: "1" 1 "2" 2 "3" 3 "4" 4' in text
+    assert 'gisynth-initial: "1" 0 "2" 1 "3" 2 "4" 3' in text  # only reachable visited sets: no ∅
     assert np.array_equal(back.initial, model.task.initial)
 
 
