@@ -31,3 +31,5 @@ MAX_MOVES_STATES = 1_000
 MAX_ROOM_VERTICES = 100
 #: Rooms of one world.
 MAX_WORLD_ROOMS = 4096
+#: Integration steps per move in ``simulate`` (``--time-limit`` / ``--dt``).
+MAX_STEPS_PER_MOVE = 1_000_000

@@ -9,6 +9,8 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, console, err_console, user_errors
+from gisynth.cli.outputs import write_each
+from gisynth.errors import GisynthError
 
 
 class GrammarClass(str, Enum):
@@ -36,13 +38,15 @@ def infer(
     from gisynth.report.grammar import inference_dot, inference_json, render_inference
 
     with user_errors():
+        if str(json_out) == "-" and str(dot) == "-":
+            raise GisynthError("--json - and --dot - would both write to stdout: send one of them to a file")
         tier_symbols = parse_tier(tier, chars) if tier is not None else None
         result = infer_file(file, grammar_class.value, k, tier_symbols, test, chars)
         dot_text = inference_dot(result) if dot is not None else None
-        if json_out is not None:
-            write_atomic(json_out, inference_json(result))
-        if dot_text is not None:
-            write_atomic(dot, dot_text)
+    write_each([
+        (json_out, lambda: write_atomic(json_out, inference_json(result))),
+        (dot, lambda: write_atomic(dot, dot_text)),
+    ])
     # keep stdout machine-readable when a report goes there
     to_stdout = "-" in (str(json_out), str(dot))
     render_inference(err_console if to_stdout else console, result)

@@ -9,6 +9,7 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, console, err_console, user_errors
+from gisynth.cli.outputs import write_each
 from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
@@ -22,7 +23,7 @@ HypothesisChoice = Enum("HypothesisChoice", {name: name for name in ("static", "
 def learn(
     spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML) with an adversary class; default: the built-in door-robot Opposite game.")] = None,
     games: Annotated[int, typer.Option(help="Games per agent (and per seed).", min=1)] = 300,
-    seed: Annotated[int, typer.Option(help="Seed of the random choices (starts and ties).")] = 0,
+    seed: Annotated[int, typer.Option(help="Seed of the random choices (starts and ties).", min=0)] = 0,
     repeat: Annotated[int, typer.Option(help="Run seeds SEED .. SEED+REPEAT-1 and report medians.", min=1)] = 1,
     agent: Annotated[AgentChoice, typer.Option(help="Which agent plays.")] = AgentChoice("all"),
     adversary: Annotated[AdversaryChoice, typer.Option(help="How the adversary plays the true game.")] = AdversaryChoice("optimal"),
@@ -77,15 +78,12 @@ def learn(
         experiments[-1].interrupted = True
     reports = [e.report() for e in experiments]
     learned = experiments[-1].learned
-    with user_errors():
-        if save_model is not None and learned is not None:
-            write_model(save_model, hypothesis, learned, loaded.name)
-        if csv_out is not None:
-            write_atomic(csv_out, learning_csv(reports))
-        if plot is not None:
-            plot_convergence(reports, plot)
-        if json_out is not None:
-            write_atomic(json_out, learning_json(reports, loaded.name))
+    write_each([
+        (save_model if learned is not None else None, lambda: write_model(save_model, hypothesis, learned, loaded.name)),
+        (csv_out, lambda: write_atomic(csv_out, learning_csv(reports))),
+        (plot, lambda: plot_convergence(reports, plot)),
+        (json_out, lambda: write_atomic(json_out, learning_json(reports, loaded.name))),
+    ])
     if not quiet:
         show_learning(console, reports)
     if reports[-1].interrupted:

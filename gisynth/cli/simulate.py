@@ -7,7 +7,9 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
+from gisynth import limits
 from gisynth.cli.app import app, console, user_errors
+from gisynth.cli.outputs import finite, write_each
 from gisynth.errors import GisynthError
 
 if TYPE_CHECKING:
@@ -28,9 +30,9 @@ def simulate(
                                                "ad,ae,ce,ef (one group per move or one for all; '-' for none; "
                                                "join longer door names with +). Default: all open.")] = None,
     start: Annotated[str | None, typer.Option("--start", help="The starting room (needed with --moves; with a SPEC, the play starts from a winning initial state in this room).")] = None,
-    seed: Annotated[int, typer.Option(help="Seed of the random starting pose.")] = 0,
-    dt: Annotated[float, typer.Option(help="RK4 step in seconds.", min=1e-5)] = _DEFAULT_DT,
-    time_limit: Annotated[float, typer.Option(help="Seconds allowed per move to reach Post.", min=0.1)] = _DEFAULT_TIME_LIMIT,
+    seed: Annotated[int, typer.Option(help="Seed of the random starting pose.", min=0)] = 0,
+    dt: Annotated[float, typer.Option(help="RK4 step in seconds.", min=1e-5, callback=finite)] = _DEFAULT_DT,
+    time_limit: Annotated[float, typer.Option(help="Seconds allowed per move to reach Post.", min=0.1, callback=finite)] = _DEFAULT_TIME_LIMIT,
     plot: Annotated[Path | None, typer.Option("--plot", help="Write a PNG of the apartment and the trajectory.")] = None,
     gif: Annotated[Path | None, typer.Option("--gif", help="Write an animated GIF (needs Pillow).")] = None,
     csv_out: Annotated[Path | None, typer.Option("--csv", help="Write the trajectory as CSV ('-' for stdout).")] = None,
@@ -51,16 +53,17 @@ def simulate(
     )
 
     with user_errors():
+        if time_limit / dt > limits.MAX_STEPS_PER_MOVE:
+            raise GisynthError(f"--time-limit {time_limit:g} / --dt {dt:g} allows {time_limit / dt:,.0f} steps per move, "
+                               f"over the limit of {limits.MAX_STEPS_PER_MOVE:,}")
         world, plan = _inputs(spec, play, moves, closed, start)
         execution = simulate_plan(world, plan, seed, dt=dt, time_limit=time_limit)
-        if csv_out is not None:
-            write_atomic(csv_out, trajectory_csv(execution))
-        if json_out is not None:
-            write_atomic(json_out, trajectory_json(execution))
-        if plot is not None:
-            write_atomic(plot, plot_execution(execution))
-        if gif is not None:
-            write_atomic(gif, animate_execution(execution))
+    write_each([
+        (csv_out, lambda: write_atomic(csv_out, trajectory_csv(execution))),
+        (json_out, lambda: write_atomic(json_out, trajectory_json(execution))),
+        (plot, lambda: write_atomic(plot, plot_execution(execution))),
+        (gif, lambda: write_atomic(gif, animate_execution(execution))),
+    ])
     if "-" not in (str(csv_out), str(json_out)):
         show_execution(console, execution)
     if not execution.realized:
