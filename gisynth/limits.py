@@ -33,3 +33,5 @@ MAX_ROOM_VERTICES = 100
 MAX_WORLD_ROOMS = 4096
 #: Integration steps per move in ``simulate`` (``--time-limit`` / ``--dt``).
 MAX_STEPS_PER_MOVE = 1_000_000
+#: Largest world coordinate or robot size, in metres, either sign.
+MAX_COORDINATE = 1e6

@@ -6,21 +6,22 @@ Stage: spec. The top-level spec model embeds ``WorldSpec``.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Annotated, Any
 
 from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
-    FiniteFloat,
-    PositiveFloat,
     model_validator,
 )
 
 from gisynth import limits
 from gisynth.spec.names import Name
 
-Point = tuple[FiniteFloat, FiniteFloat]
+# Bounded so that the geometry's products of coordinates cannot overflow (docs/spec.md, "Errors").
+Coordinate = Annotated[float, Field(ge=-limits.MAX_COORDINATE, le=limits.MAX_COORDINATE, allow_inf_nan=False)]
+Size = Annotated[float, Field(gt=0, le=limits.MAX_COORDINATE, allow_inf_nan=False)]
+Point = tuple[Coordinate, Coordinate]
 
 
 class _Frozen(BaseModel):
@@ -60,11 +61,11 @@ class RobotSpec(_Frozen):
     a Khepera II sized robot (radius 3.5 cm).
     """
 
-    offset: PositiveFloat = 0.04
-    speed: PositiveFloat = 0.1
-    gain: PositiveFloat = 10.0
-    epsilon: PositiveFloat = 0.03
-    margin: PositiveFloat = 0.03
+    offset: Size = 0.04
+    speed: Size = 0.1
+    gain: Size = 10.0
+    epsilon: Size = 0.03
+    margin: Size = 0.03
 
     @property
     def clearance(self) -> float:

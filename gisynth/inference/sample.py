@@ -109,8 +109,8 @@ def parse_tier(text: str, chars: bool = False) -> tuple[str, ...]:
     pattern = r"[^\s,]" if chars else r"[^\s,]+"
     symbols = tuple(sorted(set(re.findall(pattern, text))))
     if not symbols:
-        raise SampleError(f"the tier {text!r} names no symbol")
+        raise SampleError(f"--tier {text!r} names no symbol")
     bad = [s for s in symbols if s in BOUNDARIES or s == EMPTY_WORD]
     if bad:
-        raise SampleError(f"the tier cannot contain {bad[0]!r}")
+        raise SampleError(f"--tier cannot contain {bad[0]!r}")
     return symbols

@@ -27,6 +27,8 @@ def _new_file_mode() -> int:
 
 
 def _write_stdout(data: str | bytes) -> None:
+    if sys.stdout is None:  # the process was started with its stdout closed
+        raise GisynthError("cannot write to stdout: it is closed")
     try:
         if isinstance(data, bytes):
             sys.stdout.buffer.write(data)

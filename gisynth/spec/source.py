@@ -176,7 +176,10 @@ class _Builder:
             raise self.fail(node, f"integer of more than {limits.MAX_INTEGER_DIGITS} digits", loc)
         if _SURROGATE.search(node.value):
             raise self.fail(node, "a lone UTF-16 surrogate is not a character", loc, "write the character itself")
-        return self.constructor.construct_object(node, deep=True)
+        try:
+            return self.constructor.construct_object(node, deep=True)
+        except ValueError as error:  # a value the constructor cannot convert (a bad timestamp)
+            raise self.fail(node, f"cannot read value: {' '.join(str(error).split())}", loc) from None
 
 
 def _compose(text: str, loader: type | None = None) -> yaml.Node | None:
@@ -326,8 +329,6 @@ def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:
         mark = error.problem_mark
         line, column = positions.of_mark(mark) if mark else (None, None)
         raise SpecError(f"cannot read value: {error.problem}", Location(file, line, column)) from None
-    except ValueError as error:  # a value the constructor cannot convert (a bad timestamp)
-        raise SpecError(f"cannot read value: {' '.join(str(error).split())}", Location(file)) from None
     return data, SourceMap(file, builder.marks)
 
 

@@ -61,7 +61,7 @@ def test_missing_file_and_folder(tmp_path):
 def test_parse_tier():
     assert parse_tier("s,S  x") == ("S", "s", "x")
     assert parse_tier("sSs", chars=True) == ("S", "s")
-    with pytest.raises(SampleError, match="the tier ' , ' names no symbol"):
+    with pytest.raises(SampleError, match="--tier ' , ' names no symbol"):
         parse_tier(" , ")
-    with pytest.raises(SampleError, match="the tier cannot contain '⋊'"):
+    with pytest.raises(SampleError, match="--tier cannot contain '⋊'"):
         parse_tier("a ⋊")
