@@ -16,7 +16,7 @@ import numpy as np
 from gisynth.automata.interaction import Interaction, build_interaction
 from gisynth.automata.semiautomaton import Semiautomaton, build_semiautomaton
 from gisynth.automata.task import TaskAutomaton, build_task
-from gisynth.errors import SolveError, did_you_mean, in_file
+from gisynth.errors import Location, SolveError, did_you_mean, in_file
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.product import compile_game as _compile
@@ -171,7 +171,7 @@ def plan_of(solution: Solution, world: World, model: Model) -> Plan:
     from gisynth.report.solution import play_steps
 
     if solution.play is None:
-        raise SolveError("the spec has no winning play to simulate")
+        raise SolveError("the spec has no winning play to simulate", Location(model.spec.source.file))
     report = {"start": solution.game.describe(solution.play.states[0]), "play": play_steps(solution)}
     return plan_from_report(report, world, closed_doors_of(model, world), model.spec.source.file)
 
@@ -185,7 +185,7 @@ def spec_plan(spec: Spec | Path | str, start_room: str | None = None) -> tuple[W
     if start_room is not None:
         row = next((s for s in solution.initial_states if s.agent == start_room and s.winning), None)
         if row is None:
-            raise SolveError(f"no winning initial state has the agent in {start_room!r}")
+            raise SolveError(f"no winning initial state has the agent in {start_room!r}", Location(model.spec.source.file))
         solution = replace(solution, play=fastest_play(solution.game, solution.region, row.state))
     return world, plan_of(solution, world, model)
 

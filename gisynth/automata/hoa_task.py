@@ -160,10 +160,11 @@ def task_from_hoa(automaton: HoaAutomaton, agent: Semiautomaton, environment: Se
         At the HOA line of the first problem: unknown propositions, transition-based acceptance,
         universal branching, or two edges that read one symbol into different states.
     """
-    from gisynth.automata.task import TaskAutomaton  # late: task.py imports this module
+    from gisynth.automata.task import TaskAutomaton, check_table_size  # late: task.py imports this module
 
     reads = _reads(automaton)
     symbols = agent.states if reads == "states" else agent.actions + environment.actions
+    check_table_size(automaton.n_states, len(symbols), _header_line(automaton, "States"))
     bits = _symbol_bits(automaton, reads, tuple(symbols))
     final_sets = accepting_sets(automaton)
     table = np.full((automaton.n_states, len(symbols)), -1, dtype=np.int32)

@@ -37,6 +37,13 @@ class TaskAutomaton:
         return len(self.states)
 
 
+def check_table_size(n_states: int, n_symbols: int, where: Location) -> None:
+    """Refuse a task table over ``MAX_TASK_CELLS`` before it is allocated."""
+    if n_states * n_symbols > limits.MAX_TASK_CELLS:
+        raise SpecError(f"a task of {n_states:,} states over {n_symbols:,} symbols is over the limit of "
+                        f"{limits.MAX_TASK_CELLS:,} task table cells", where)
+
+
 def _join(names: list[str]) -> str:
     """Name a set or sequence of states compactly, as the paper does ('124')."""
     sep = "" if all(len(n) == 1 for n in names) else ","
@@ -129,6 +136,7 @@ def _written_out(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -
     index = {q: i for i, q in enumerate(states)}
     symbols = agent.states if fsa.reads == "states" else agent.actions + environment.actions
     symbol_index = {s: i for i, s in enumerate(symbols)}
+    check_table_size(len(states), len(symbols), spec.source.locate(("task", "fsa", "states")))
     table = np.full((len(states), len(symbols)), -1, dtype=np.int32)
     if fsa.missing == "stay":
         table[:] = np.arange(len(states), dtype=np.int32)[:, None]

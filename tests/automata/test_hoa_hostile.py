@@ -47,3 +47,16 @@ def test_a_long_flat_acceptance_parses():
 def test_nested_comments_are_read_in_one_pass():
     with pytest.raises(SpecError, match="missing header 'Acceptance:'"):
         parse_hoa("HOA: v1 " + "/*" * 200_000 + "*/" * 200_000 + " States: 1")
+
+
+def test_a_hoa_task_table_over_the_limit_is_refused_before_allocation(tmp_path, monkeypatch):
+    import gisynth
+    from gisynth import limits
+    from conftest import DOOR_SPECS
+
+    monkeypatch.setattr(limits, "MAX_TASK_CELLS", 1000)
+    (tmp_path / "task.hoa").write_text("HOA: v1\nStates: 999999\nStart: 0\nAP: 0\nAcceptance: 0 t\n--BODY--\n--END--\n")
+    text = (DOOR_SPECS / "opposite.yaml").read_text().replace("  visit_all: [1, 2, 3, 4]", "  hoa: task.hoa")
+    (tmp_path / "spec.yaml").write_text(text)
+    with pytest.raises(SpecError, match=r"task.hoa:2:1: a task of 999,999 states over \d+ symbols is over the limit"):
+        gisynth.build_model(gisynth.load_spec(tmp_path / "spec.yaml"))

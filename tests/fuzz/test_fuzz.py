@@ -46,6 +46,9 @@ def _problems(case: Case, code: int, stdout: str, stderr: str) -> list[str]:
     if "Traceback" in stdout + stderr:
         problems.append("traceback")
     file_names = {f.name for f in case.files}
+    usage = "Usage:" in stderr
+    if usage and case.usage_errors_allowed:  # click's usage box: its format is the CLI's (issue 13)
+        return problems + ([] if code == 2 else [f"a usage error with exit code {code}"])
     if case.args[0] == "check":  # check reports findings on stdout, file:line:col: level: message
         findings = [line for line in stdout.splitlines() if line.strip()]
         if code == 2 and not any(": error: " in line for line in findings):
@@ -55,8 +58,7 @@ def _problems(case: Case, code: int, stdout: str, stderr: str) -> list[str]:
         return problems
     lines = [line for line in stderr.splitlines() if line.strip()]
     errors = [line for line in lines if line.startswith("error:")]
-    usage = "Usage:" in stderr
-    if code == 2 and not errors and not (usage and case.usage_errors_allowed):
+    if code == 2 and not errors:
         problems.append("exit 2 without an error line")
     if errors and not usage and len(lines) != len(errors):
         problems.append("an error over several lines")
@@ -121,4 +123,6 @@ def test_hostile_inputs_to_every_command(seeds, tmp_path, monkeypatch):
         problems = _problems(case, code, stdout, stderr)
         if problems:
             failures.append(f"case {index} ({case.kind}) {case.args}: {problems}\n{stderr[-2000:]}")
-    assert not failures, f"{len(failures)} of {len(cases)} cases misbehaved (seed {SEED}):\n" + "\n".join(failures[:10])
+    summary = "\n".join(f.splitlines()[0] for f in failures)
+    assert not failures, (f"{len(failures)} of {len(cases)} cases misbehaved (seed {SEED}):\n{summary}\n\n"
+                          + "\n".join(failures[:10]))
