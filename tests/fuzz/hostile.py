@@ -10,6 +10,7 @@ reproduced from its seed and index.
 
 from __future__ import annotations
 
+import copy
 import json
 import os
 import random
@@ -122,7 +123,7 @@ def mutate_json(rng: random.Random, text: str) -> str:
             node = child
         if target is not None:
             parent, key = target
-            parent[key] = rng.choice(JSON_VALUES)
+            parent[key] = copy.deepcopy(rng.choice(JSON_VALUES))  # a shared [] could end up inside itself
     return json.dumps(document, ensure_ascii=rng.random() < 0.5)
 
 
