@@ -22,8 +22,6 @@ from yaml.resolver import Resolver
 from gisynth import limits
 from gisynth.errors import GisynthError, Location, SpecError, one_line
 
-MAX_SPEC_BYTES = limits.MAX_INPUT_BYTES
-MAX_SPEC_NODES = limits.MAX_SPEC_NODES
 # libyaml's parser when PyYAML was built with it (several times faster on large specs); it gives
 # the same events with the same marks. A syntax error is parsed again in pure Python, so messages
 # are the same on every machine.
@@ -148,8 +146,8 @@ class _Builder:
 
     def build(self, node: yaml.Node, loc: tuple[str | int, ...]) -> Any:
         self.nodes += 1
-        if self.nodes > MAX_SPEC_NODES:
-            raise self.fail(node, f"spec expands to more than {MAX_SPEC_NODES:,} YAML nodes", loc,
+        if self.nodes > limits.MAX_SPEC_NODES:
+            raise self.fail(node, f"spec expands to more than {limits.MAX_SPEC_NODES:,} YAML nodes", loc,
                             "anchors and aliases are expanded; is this an alias bomb?")
         if len(loc) > limits.MAX_NESTING:  # aliases can nest what the text does not
             raise self.fail(node, f"values nested more than {limits.MAX_NESTING} deep", loc)
@@ -246,7 +244,7 @@ def _compose(text: str, loader: type | None = None) -> yaml.Node | None:
 
 def read_input(path: Path | str, what: str = "spec file", error: type[GisynthError] = SpecError) -> str:
     """The text of an input file, or one ``error`` saying why not (missing, a folder, a FIFO or
-    device, over ``MAX_SPEC_BYTES``, unreadable, not UTF-8 with the line and column of the bad
+    device, over ``limits.MAX_INPUT_BYTES``, unreadable, not UTF-8 with the line and column of the bad
     byte).
 
     Whatever the file is, at most the limit plus one byte is read, and nothing blocks: the file
@@ -254,7 +252,7 @@ def read_input(path: Path | str, what: str = "spec file", error: type[GisynthErr
     regular file before anything is read. A UTF-8 byte-order mark is dropped.
     """
     path = Path(path)
-    limit = MAX_SPEC_BYTES
+    limit = limits.MAX_INPUT_BYTES
     try:
         fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
     except FileNotFoundError:

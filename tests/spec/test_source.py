@@ -4,6 +4,7 @@ from pathlib import Path
 
 import pytest
 
+from gisynth import limits
 from gisynth.errors import SpecError
 from gisynth.spec import source
 from gisynth.spec.source import format_path, parse_yaml, read_yaml
@@ -43,7 +44,7 @@ def test_duplicate_keys_are_refused():
 
 
 def test_alias_bomb_is_refused_with_the_limit_named(monkeypatch):
-    monkeypatch.setattr(source, "MAX_SPEC_NODES", 1000)
+    monkeypatch.setattr(limits, "MAX_SPEC_NODES", 1000)
     levels = ["a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
     for i in range(1, 6):
         levels.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i-1}"] * 10) + "]")
@@ -59,7 +60,7 @@ def test_missing_file_and_folder(tmp_path):
 
 
 def test_oversize_file_is_refused_before_parsing(tmp_path, monkeypatch):
-    monkeypatch.setattr(source, "MAX_SPEC_BYTES", 100)
+    monkeypatch.setattr(limits, "MAX_INPUT_BYTES", 100)
     big = tmp_path / "big.yaml"
     big.write_text("a: " + "x" * 200 + "\n")
     with pytest.raises(SpecError, match=r"over the limit of 100"):

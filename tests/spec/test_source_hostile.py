@@ -37,7 +37,7 @@ def test_devices_are_refused():
 
 
 def test_reading_stops_at_the_limit_whatever_stat_says(tmp_path, monkeypatch):
-    monkeypatch.setattr(source, "MAX_SPEC_BYTES", 10)
+    monkeypatch.setattr(limits, "MAX_INPUT_BYTES", 10)
     big = tmp_path / "big.yaml"
     big.write_text("a: " + "x" * 100)
     calls = []
