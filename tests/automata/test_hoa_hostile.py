@@ -1,6 +1,10 @@
 """Hostile HOA files: every one is a located error (or parses) quickly and without recursion."""
 
+import re
+
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from gisynth.automata.hoa import parse_hoa
 from gisynth.automata.hoa_task import evaluate
@@ -60,3 +64,18 @@ def test_a_hoa_task_table_over_the_limit_is_refused_before_allocation(tmp_path, 
     (tmp_path / "spec.yaml").write_text(text)
     with pytest.raises(SpecError, match=r"task.hoa:2:1: a task of 999,999 states over \d+ symbols is over the limit"):
         gisynth.build_model(gisynth.load_spec(tmp_path / "spec.yaml"))
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.recursive(st.sampled_from(["0", "1", "2", "t", "f"]),
+                    lambda inner: st.one_of(st.builds(lambda x: f"!{x}", inner),
+                                            st.builds(lambda xs, op: "(" + f" {op} ".join(xs) + ")",
+                                                      st.lists(inner, min_size=2, max_size=6), st.sampled_from("&|"))),
+                    max_leaves=30),
+       st.integers(0, 7))
+def test_balanced_labels_mean_what_the_text_says(label, bits):
+    automaton = parse_hoa('HOA: v1 States: 1 Start: 0 AP: 3 "a" "b" "c" Acceptance: 1 Inf(0) --BODY-- State: 0 {0} '
+                          f"[{label}] 0 --END--")
+    words = {"!": " not ", "&": " and ", "|": " or ", "t": " True ", "f": " False "}
+    python = re.sub(r"[012tf!&|]", lambda m: words.get(m.group(), f" bool(bits >> {m.group()} & 1) "), label)
+    assert evaluate(automaton.states[0].edges[0].label, bits) == eval(python, {"bits": bits})  # generated text
