@@ -6,6 +6,7 @@ Stage: a ``task: {hoa: FILE}`` spec entry -> ``TaskAutomaton``.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -210,7 +211,7 @@ def spec_hoa_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) 
     path = Path(spec.task.hoa)
     if not path.is_absolute() and spec.source.file is not None:
         path = spec.source.file.parent / path
-    if not path.is_file():
+    if not os.path.lexists(path):  # a folder, a FIFO or a name too long: the reader says what it is
         raise SpecError(f"no such HOA file {str(path)!r}", spec.source.locate(("task", "hoa")),
                         "a relative path is read from the spec's folder")
     return load_hoa_task(path, agent, environment)
