@@ -60,9 +60,9 @@ def test_a_player_table_over_the_limit_is_refused_before_allocation(monkeypatch)
 
 
 def test_initial_states_are_counted_before_they_are_built():
-    text = yaml.safe_dump({"agent": ring(6000), "environment": ring(6000, "turn"), "task": {"reach": ["s1"]}}, sort_keys=False)
+    text = yaml.safe_dump({"agent": ring(3000), "environment": ring(3000, "turn"), "task": {"reach": ["s1"]}}, sort_keys=False)
     spec = gisynth.loads_spec(text, "t.yaml")
-    with pytest.raises(CompileError, match=r"^t.yaml: Q0 alone has 36,000,000 states, over --max-states 1,000"):
+    with pytest.raises(CompileError, match=r"^t.yaml: Q0 alone has 9,000,000 states, over --max-states 1,000"):
         gisynth.compile_game(spec, max_states=1000)
 
 
