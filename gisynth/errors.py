@@ -8,9 +8,11 @@ traceback.
 
 from __future__ import annotations
 
+import contextlib
 import difflib
-from collections.abc import Iterable
-from dataclasses import dataclass
+import re
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 
@@ -74,9 +76,9 @@ class GisynthError(ValueError):
     exit_code = 2
 
     def __init__(self, message: str, location: Location | None = None, hint: str | None = None):
-        self.message = message
+        self.message = one_line(message)
         self.location = location or Location()
-        self.hint = hint
+        self.hint = one_line(hint) if hint is not None else None
         super().__init__(str(self))
 
     def diagnostic(self) -> str:
@@ -87,6 +89,19 @@ class GisynthError(ValueError):
         where = str(self.location)
         text = f"{where}: {self.message}" if where else self.message
         return f"{text} ({self.hint})" if self.hint else text
+
+
+_LINE_BREAKING = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\ud800-\udfff]")
+
+
+def one_line(text: str) -> str:
+    r"""``text`` with line breaks and other control characters escaped, so that a message that
+    quotes a name with a newline in it stays on one line.
+
+    >>> print(one_line("move a -> new\nline"))
+    move a -> new\nline
+    """
+    return _LINE_BREAKING.sub(lambda m: repr(m.group())[1:-1], text)
 
 
 class SpecError(GisynthError):
@@ -103,6 +118,19 @@ class SolveError(GisynthError):
 
 class LearnError(GisynthError):
     """A learning session cannot run as asked (bad model file, spec without adversary class)."""
+
+
+@contextlib.contextmanager
+def in_file(file: Path | str | None) -> Iterator[None]:
+    """Name ``file`` in any ``GisynthError`` raised inside that names no file yet, so that an
+    error found while compiling a spec ("Q0 is empty") still says which spec."""
+    try:
+        yield
+    except GisynthError as error:
+        if error.location.file is None and file is not None:
+            error.location = replace(error.location, file=Path(file))
+            error.args = (str(error),)
+        raise
 
 
 def did_you_mean(word: str, choices: Iterable[str], limit: int = 8) -> str:

@@ -17,7 +17,7 @@ import numpy as np
 from gisynth.automata.interaction import Interaction, build_interaction
 from gisynth.automata.semiautomaton import Semiautomaton, build_player
 from gisynth.automata.task import TaskAutomaton, build_task
-from gisynth.errors import Location, SolveError, did_you_mean
+from gisynth.errors import Location, SolveError, did_you_mean, in_file
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.product import compile_game as _compile
@@ -70,10 +70,11 @@ def compile_game(spec: Spec | Model, max_states: int = DEFAULT_MAX_STATES) -> Ga
 
     model = spec if isinstance(spec, Model) else build_model(spec)
     truth = true_environment(model.spec, model.environment)
-    if truth is not None:
-        return _compile(model.agent, truth.environment, model.interaction, model.task, max_states,
-                        environment_projection=truth.projection)
-    return _compile(model.agent, model.environment, model.interaction, model.task, max_states)
+    with in_file(model.spec.source.file):
+        if truth is not None:
+            return _compile(model.agent, truth.environment, model.interaction, model.task, max_states,
+                            environment_projection=truth.projection)
+        return _compile(model.agent, model.environment, model.interaction, model.task, max_states)
 
 
 def solve(game: Game, edge_mask: np.ndarray | None = None, *, dead_ends: DeadEnds = PAPERS_RULE) -> Region:
@@ -283,7 +284,7 @@ def plan_of(solution: Solution, world: World, model: Model) -> Plan:
     from gisynth.report.solution import play_end, play_steps
 
     if solution.play is None:
-        raise SolveError("the spec has no winning play to simulate")
+        raise SolveError("the spec has no winning play to simulate", Location(model.spec.source.file))
     spec = model.spec
     blocked = blocked_places_of(model, world)
     report = {"start": solution.game.describe(solution.play.states[0]), "play": play_steps(solution),
@@ -301,7 +302,7 @@ def spec_plan(spec: Spec | Path | str, start_room: str | None = None) -> tuple[W
     if start_room is not None:
         row = next((s for s in solution.initial_states if s.agent == start_room and s.winning), None)
         if row is None:
-            raise SolveError(f"no winning initial state has the agent in {start_room!r}")
+            raise SolveError(f"no winning initial state has the agent in {start_room!r}", Location(model.spec.source.file))
         solution = replace(solution, play=fastest_play(solution.game, solution.region, row.state))
     return world, plan_of(solution, world, model)
 

@@ -6,6 +6,7 @@ Stage: a ``task: {hoa: FILE}`` spec entry -> ``TaskAutomaton``.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -161,10 +162,11 @@ def task_from_hoa(automaton: HoaAutomaton, agent: Semiautomaton, environment: Se
         At the HOA line of the first problem: unknown propositions, transition-based acceptance,
         universal branching, or two edges that read one symbol into different states.
     """
-    from gisynth.automata.task import TaskAutomaton  # late: task.py imports this module
+    from gisynth.automata.task import TaskAutomaton, check_table_size  # late: task.py imports this module
 
     reads = _reads(automaton)
     symbols = agent.states if reads == "states" else agent.actions + environment.actions
+    check_table_size(automaton.n_states, len(symbols), _header_line(automaton, "States"))
     bits = _symbol_bits(automaton, reads, tuple(symbols))
     final_sets = accepting_sets(automaton)
     table = np.full((automaton.n_states, len(symbols)), -1, dtype=np.int32)
@@ -210,7 +212,7 @@ def spec_hoa_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) 
     path = Path(spec.task.hoa)
     if not path.is_absolute() and spec.source.file is not None:
         path = spec.source.file.parent / path
-    if not path.is_file():
+    if not os.path.lexists(path):  # a folder, a FIFO or a name too long: the reader says what it is
         raise SpecError(f"no such HOA file {str(path)!r}", spec.source.locate(("task", "hoa")),
                         "a relative path is read from the spec's folder")
     return load_hoa_task(path, agent, environment)

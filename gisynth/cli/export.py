@@ -14,6 +14,7 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, progress, read_spec, user_errors
+from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.report.files import write_atomic
 
@@ -53,7 +54,7 @@ def export_dot(
     """Draw an automaton of the pipeline: a player, the task, the product P, the game or the strategy."""
     from gisynth.report.export_dot import render, spec_dot
 
-    with user_errors():
+    with user_errors(), in_file(spec or "<built-in>"):
         with progress("building the drawing") as advance:
             text = spec_dot(read_spec(spec), what.value, max_states)
             advance(0, "laying it out with Graphviz")

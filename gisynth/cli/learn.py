@@ -9,6 +9,8 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, console, progress, quiet, read_spec, user_errors
+from gisynth.cli.outputs import write_each
+from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME, NO_LEARNING
 
@@ -23,7 +25,7 @@ NoLearningChoice = Enum("NoLearningChoice", {name: name for name in NO_LEARNING}
 def learn(
     spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML, '-' for stdin) with an adversary class; default: the built-in door-robot Opposite game.")] = None,
     games: Annotated[int, typer.Option(help="Games per agent (and per seed).", min=1)] = 300,
-    seed: Annotated[int, typer.Option(help="Seed of the random choices (starts and ties).")] = 0,
+    seed: Annotated[int, typer.Option(help="Seed of the random choices (starts and ties).", min=0)] = 0,
     repeat: Annotated[int, typer.Option(help="Run seeds SEED .. SEED+REPEAT-1 and report medians.", min=1)] = 1,
     agent: Annotated[AgentChoice, typer.Option(help="Which agent plays.")] = AgentChoice("all"),
     adversary: Annotated[AdversaryChoice, typer.Option(help="How the adversary plays the true game.")] = AdversaryChoice("optimal"),
@@ -63,6 +65,7 @@ def learn(
         if plot is not None:
             plot_format(plot)
         loaded = read_spec(spec)
+    with user_errors(), in_file(loaded.source.file):
         tiers = tuple(t.strip() for t in tier.split(",") if t.strip()) if tier is not None else None
         setup = prepare(loaded, max_states, language_class.value if language_class else None, k, tiers)
         check_policy(loaded, setup, adversary.value, no_learning.value if agent.value in ("no-learning", "all") else "replan")
@@ -87,15 +90,12 @@ def learn(
         experiments[-1].interrupted = True
     reports = [e.report() for e in experiments]
     learned = experiments[-1].learned
-    with user_errors():
-        if save_model is not None and learned is not None:
-            write_model(save_model, hypothesis, learned, loaded.name)
-        if csv_out is not None:
-            write_atomic(csv_out, learning_csv(reports))
-        if plot is not None:
-            plot_convergence(reports, plot)
-        if json_out is not None:
-            write_atomic(json_out, learning_json(reports, loaded.name))
+    write_each([
+        (save_model if learned is not None else None, lambda path: write_model(path, hypothesis, learned, loaded.name)),
+        (csv_out, lambda path: write_atomic(path, learning_csv(reports))),
+        (plot, lambda path: plot_convergence(reports, path)),
+        (json_out, lambda path: write_atomic(path, learning_json(reports, loaded.name))),
+    ])
     if not silent:
         show_learning(console, reports)
     if reports[-1].interrupted:

@@ -6,7 +6,7 @@ Stage: spec. The top-level spec model embeds ``WorldSpec``.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Annotated, Any
 
 from pydantic import (
     BaseModel,
@@ -15,10 +15,15 @@ from pydantic import (
     model_validator,
 )
 
+from gisynth import limits
 from gisynth.spec.names import Name
-from gisynth.spec.scalars import FiniteNumber, PositiveNumber
+from gisynth.spec.scalars import NUMBERS_ONLY
 
-Point = tuple[FiniteNumber, FiniteNumber]
+# Bounded so that the geometry's products of coordinates cannot overflow (docs/spec.md, "Errors");
+# numbers only, as the schema says (spec.scalars).
+Coordinate = Annotated[float, Field(ge=-limits.MAX_COORDINATE, le=limits.MAX_COORDINATE, allow_inf_nan=False), NUMBERS_ONLY]
+Size = Annotated[float, Field(gt=0, le=limits.MAX_COORDINATE, allow_inf_nan=False), NUMBERS_ONLY]
+Point = tuple[Coordinate, Coordinate]
 
 
 class _Frozen(BaseModel):
@@ -32,7 +37,7 @@ class RoomSpec(_Frozen):
     Compact form: the vertex list alone, ``1: [[0, 0], [3, 0], [2.1, 0.52], [0.9, 0.52]]``.
     """
 
-    polygon: tuple[Point, ...] = Field(min_length=3)
+    polygon: tuple[Point, ...] = Field(min_length=3, max_length=limits.MAX_ROOM_VERTICES)
     centre: Point | None = None
 
     @model_validator(mode="before")
@@ -58,11 +63,11 @@ class RobotSpec(_Frozen):
     a Khepera II sized robot (radius 3.5 cm).
     """
 
-    offset: PositiveNumber = 0.04
-    speed: PositiveNumber = 0.1
-    gain: PositiveNumber = 10.0
-    epsilon: PositiveNumber = 0.03
-    margin: PositiveNumber = 0.03
+    offset: Size = 0.04
+    speed: Size = 0.1
+    gain: Size = 10.0
+    epsilon: Size = 0.03
+    margin: Size = 0.03
 
     @property
     def clearance(self) -> float:
@@ -74,6 +79,6 @@ class RobotSpec(_Frozen):
 class WorldSpec(_Frozen):
     """The ``world:`` section of a spec."""
 
-    rooms: dict[Name, RoomSpec] = Field(min_length=1)
+    rooms: dict[Name, RoomSpec] = Field(min_length=1, max_length=limits.MAX_WORLD_ROOMS)
     doors: dict[Name, DoorSpec] = Field(default_factory=dict)
     robot: RobotSpec = RobotSpec()
