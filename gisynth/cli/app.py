@@ -64,11 +64,12 @@ def read_spec(spec: Path | None) -> Spec:
     """Load a spec argument: a file, ``-`` for stdin, or None for the built-in door game."""
     from gisynth import pipeline
     from gisynth.spec.load import loads_spec
+    from gisynth.spec.source import read_stream
 
     if spec is None:
         return pipeline.load_spec(pipeline.builtin_spec_path())
     if str(spec) == STDIN:
-        return loads_spec(sys.stdin.read(), STDIN_NAME)
+        return loads_spec(read_stream(sys.stdin.buffer, Path(STDIN_NAME)), STDIN_NAME)
     return pipeline.load_spec(spec)
 
 

@@ -9,8 +9,9 @@ from typing import Annotated
 
 import typer
 
-from gisynth.cli.app import STDIN, STDIN_NAME, app, quiet
+from gisynth.cli.app import STDIN, STDIN_NAME, app, quiet, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.spec.source import read_stream
 
 class FormatChoice(str, Enum):
     text = "text"
@@ -41,7 +42,9 @@ def check(
     from gisynth.check import check_spec, exit_code, github_line, text_line
     from gisynth.report.findings import findings_json, findings_sarif
 
-    results = [check_spec(STDIN_NAME, max_states, sys.stdin.read()) if str(p) == STDIN else check_spec(p, max_states)
+    with user_errors():  # stdin that cannot be read at all (over the size limit, not UTF-8)
+        stdin = read_stream(sys.stdin.buffer, Path(STDIN_NAME)) if any(str(p) == STDIN for p in specs) else ""
+    results = [check_spec(STDIN_NAME, max_states, stdin) if str(p) == STDIN else check_spec(p, max_states)
                for p in specs]
     findings = [f for result in results for f in result.findings]
     shown = [f for f in findings if f.at_least(level.value)]

@@ -14,7 +14,7 @@ import re
 import stat
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, BinaryIO
 
 import yaml
 from yaml.resolver import Resolver
@@ -284,9 +284,23 @@ def read_input(path: Path | str, what: str = "spec file", error: type[GisynthErr
         raise error(f"cannot read: {exc.strerror or exc}", Location(path)) from None
     finally:
         os.close(fd)
-    if size > limit:
+    return _text(b"".join(chunks), path, what, error)
+
+
+def read_stream(stream: BinaryIO, name: Path, what: str = "spec file", error: type[GisynthError] = SpecError) -> str:
+    """``read_input`` for an open stream (stdin): at most the limit plus one byte is read."""
+    try:
+        data = stream.read(limits.MAX_INPUT_BYTES + 1)
+    except OSError as exc:
+        raise error(f"cannot read: {exc.strerror or exc}", Location(name)) from None
+    return _text(data, name, what, error)
+
+
+def _text(data: bytes, path: Path, what: str, error: type[GisynthError]) -> str:
+    """The UTF-8 text of an input's bytes (a byte-order mark dropped), or the located error."""
+    limit = limits.MAX_INPUT_BYTES
+    if len(data) > limit:
         raise error(f"{what} is over the limit of {limit:,} bytes", Location(path))
-    data = b"".join(chunks)
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
