@@ -63,16 +63,23 @@ def _distinct(items: np.ndarray, scratch: np.ndarray) -> np.ndarray:
 
 
 def _numpy_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None) -> np.ndarray:
+    return layered_ranks(game, target, enabled, game.turn == AGENT)
+
+
+def layered_ranks(game: Game, target: np.ndarray, enabled: np.ndarray | None, is_agent: np.ndarray,
+                  stuck_join: bool = True) -> np.ndarray:
+    """The numpy attractor's ranks for the player moving where ``is_agent`` holds (the agent, or
+    the environment when the solvers of infinite objectives ask); ``stuck_join=False`` leaves
+    the opponent's states without enabled moves out of W_1."""
     n = game.n_states
     rank = np.full(n, -1, dtype=np.int32)
     src = game.source
     counter = np.diff(game.indptr) if enabled is None else np.bincount(src[enabled], minlength=n)
-    is_agent = game.turn == AGENT
     rindptr, redges = game.reverse
     scratch = np.empty(n, dtype=np.int32)
     layer = np.flatnonzero(target)
     rank[layer] = 0
-    stuck = np.flatnonzero(~is_agent & (counter == 0) & ~target)
+    stuck = np.flatnonzero(~is_agent & (counter == 0) & ~target) if stuck_join else layer[:0]
     r = 0
     while len(layer) or (r == 0 and len(stuck)):
         edges = _gather(rindptr, redges, layer)

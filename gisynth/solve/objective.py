@@ -1,0 +1,155 @@
+"""Solve a game for any objective: one entry point, the winning region, a strategy, a lasso.
+
+Stage: ``Game`` + ``Acceptance`` (from the task automaton) + optional edge mask -> ``Outcome``.
+``solve_objective(game, acceptance, edge_mask)`` is what a caller re-runs under a new mask (a
+learner's switching function, eq. extendsw), whatever the objective.
+
+Reachability is the attractor (``solve.attractor``). For the other objectives the acceptance is
+lifted to game states through the task component (``automata.acceptance``), and:
+
+* safety is ``solve.safety``;
+* Büchi, co-Büchi and parity first settle the dead ends: a player who cannot move loses, as in
+  the attractor's reading of eq. (attractor), so Attr_agent(environment dead ends) is won and
+  Attr_env(agent dead ends) is lost. What is left is a total subgame, a trap for both players,
+  on which ``solve.buchi`` and ``solve.parity`` run.
+
+The strategy is memoryless on the product (its memory is the task state): ``strategy[q]`` is the
+edge q's owner plays when it wins from q, -1 where it loses. A play of both strategies (the
+environment, losing, taking its first move) from a winning state is a lasso: a prefix, then a
+cycle repeated forever (or a prefix into an environment dead end).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from gisynth.arrays import readonly
+from gisynth.automata.acceptance import Acceptance
+from gisynth.errors import SolveError
+from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
+from gisynth.solve.attractor import Region, attractor
+from gisynth.solve.buchi import buchi, cobuchi
+from gisynth.solve.parity import zielonka
+from gisynth.solve.safety import safety
+from gisynth.solve.strategy import Play, environment_replies, optimal_strategy
+from gisynth.solve.subgame import Subgame
+
+
+@dataclass(frozen=True, eq=False)
+class Outcome:
+    """The agent's winning states and both players' memoryless strategies (module docstring);
+    ``region`` is the attractor with its ranks when the objective is reachability."""
+
+    acceptance: Acceptance
+    winning: np.ndarray
+    strategy: np.ndarray
+    edge_mask: np.ndarray | None
+    region: Region | None = None
+
+
+@dataclass(frozen=True)
+class Lasso:
+    """A play ``states[0] -edges[0]-> states[1] ...``; when ``cycle_start`` is set, the last
+    state equals ``states[cycle_start]`` and the play repeats from there forever."""
+
+    play: Play
+    cycle_start: int | None
+
+
+def reach_acceptance(game: Game) -> Acceptance:
+    """The paper's objective, reach F, when a task carries no other."""
+    return Acceptance("reach", np.asarray(game.final))
+
+
+def on_states(game: Game, values: np.ndarray) -> np.ndarray:
+    """A per-task-state array lifted to game states (the task component of each state)."""
+    return np.asarray(values)[game.components[:, 3]]
+
+
+def _first_per_source(game: Game, mask: np.ndarray) -> np.ndarray:
+    strategy = np.full(game.n_states, -1, dtype=np.int32)
+    edges = np.flatnonzero(mask)
+    src = game.source[edges]
+    first = np.unique(src, return_index=True)[1]
+    strategy[src[first]] = edges[first]
+    return strategy
+
+
+def _reach(game: Game, acceptance: Acceptance, edge_mask: np.ndarray | None, backend: str | None) -> Outcome:
+    region = attractor(game, edge_mask=edge_mask, backend=backend)
+    strategy = _first_per_source(game, optimal_strategy(game, region) | environment_replies(game, region))
+    return Outcome(acceptance, region.winning, readonly(strategy), region.edge_mask, region)
+
+
+def _settle_dead_ends(sub: Subgame) -> np.ndarray:
+    """Remove the dead ends' attractors from ``sub``; return the agent's wins among them."""
+    stuck = sub.stuck()
+    won = sub.attract(AGENT, stuck[sub.turn[stuck] == ENVIRONMENT])
+    sub.alive[won] = False
+    lost = sub.attract(ENVIRONMENT, stuck[sub.turn[stuck] == AGENT])
+    sub.alive[lost] = False
+    winning = np.zeros(sub.game.n_states, dtype=bool)
+    winning[won] = True
+    return winning
+
+
+def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask: np.ndarray | None = None,
+                    *, backend: str | None = None) -> Outcome:
+    """The agent's winning region and strategies for ``acceptance`` (default: reach F).
+
+    >>> from gisynth.game.build import game_from_edges
+    >>> g = game_from_edges([1, 0], [(0, 1), (1, 0), (1, 1)], [False, True])
+    >>> solve_objective(g, Acceptance("buchi", np.array([True]))).winning.tolist()
+    [True, True]
+    """
+    acceptance = acceptance or reach_acceptance(game)
+    if acceptance.kind == "reach":
+        return _reach(game, acceptance, edge_mask, backend)
+    sub = Subgame(game, edge_mask, backend)
+    marks = on_states(game, acceptance.marks)
+    if acceptance.kind == "safety":
+        winning = safety(sub, marks)
+    else:
+        winning = _settle_dead_ends(sub)
+        if acceptance.kind == "buchi":
+            winning |= buchi(sub, AGENT, marks).winning
+        elif acceptance.kind == "cobuchi":
+            winning |= cobuchi(sub, AGENT, marks)
+        else:
+            winning |= zielonka(sub, on_states(game, acceptance.priorities()))
+    strategy = sub.strategy
+    owner_wins = np.where(game.turn == AGENT, winning, ~winning)
+    strategy[~owner_wins] = -1
+    mask = None if edge_mask is None else readonly(sub.enabled.copy())
+    return Outcome(acceptance, readonly(winning), readonly(strategy), mask)
+
+
+def lasso(game: Game, outcome: Outcome, start: int) -> Lasso:
+    """The play of both strategies from ``start``: the agent's winning moves, the environment's
+    first enabled move, until a state repeats (the cycle) or the environment is stuck.
+
+    Raises
+    ------
+    SolveError
+        If ``start`` is not winning for the agent.
+    """
+    if not outcome.winning[start]:
+        raise SolveError(f"state {game.label(start)} is not winning for the agent: no winning play")
+    enabled = outcome.edge_mask
+    seen: dict[int, int] = {}
+    states, edges = [start], []
+    q = start
+    while q not in seen:
+        seen[q] = len(states) - 1
+        e = int(outcome.strategy[q])
+        if e < 0:
+            options = [f for f in game.edges(q) if enabled is None or enabled[f]]
+            if not options:
+                return Lasso(Play(tuple(states), tuple(edges)), None)
+            e = options[0]
+        edges.append(e)
+        q = int(game.targets[e])
+        states.append(q)
+    return Lasso(Play(tuple(states), tuple(edges)), seen[q])

@@ -1,0 +1,72 @@
+"""Parity games by Zielonka's recursive algorithm, on attractors of shrinking subgames.
+
+Stage: ``Subgame`` (total; ``solve.objective`` removes dead ends first) + priorities per state
+-> the agent's winning states, strategies for both players in ``Subgame.strategy``.
+Max-parity: a play is won by the agent (Even) when the highest priority it sees infinitely
+often is even, by the environment (Odd) otherwise, as in PGSolver and oink.
+
+Zielonka, "Infinite games on finitely coloured graphs with applications to automata on
+infinite trees", TCS 200 (1998); the formulation with the second recursive call as a loop is
+the one of oink's ``--zlk`` (van Dijk, "Oink: an implementation and evaluation of modern
+parity game solvers", TACAS 2018). With d the top priority and p its player: A = Attr_p(d);
+solve G \\ A; if the opponent o wins nothing there, p wins all of G (attract to d, then to any
+alive successor from d; play the subgame's strategy elsewhere); otherwise o wins B =
+Attr_o(W_o(G \\ A)) in G as well, which is removed, and the loop goes on in G \\ B. Recursion
+depth is at most the number of distinct priorities. Attractors cost the subgame's edges only
+(``solve.subgame``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gisynth.game.compiled import AGENT, ENVIRONMENT
+from gisynth.solve.subgame import Subgame, opponent
+
+
+def _owner_of(priority: int) -> int:
+    return AGENT if priority % 2 == 0 else ENVIRONMENT
+
+
+def _solve(sub: Subgame, priority: np.ndarray, states: np.ndarray, won: dict[int, list[np.ndarray]]) -> None:
+    # On entry and on return ``sub.alive`` holds exactly ``states`` (of the subgames seen from here).
+    removed = []
+    while len(states):
+        levels = priority[states]
+        top = int(levels.max())
+        p = _owner_of(top)
+        o = opponent(p)
+        attracted = sub.attract(p, states[levels == top])
+        sub.alive[attracted] = False
+        inner: dict[int, list[np.ndarray]] = {AGENT: [], ENVIRONMENT: []}
+        _solve(sub, priority, states[sub.alive[states]], inner)
+        sub.alive[attracted] = True
+        lost = [s for s in inner[o] if len(s)]
+        if not lost:
+            tops = states[(levels == top) & (sub.turn[states] == p)]
+            sub.keep_inside(tops, sub.alive)
+            won[p].append(states)
+            break
+        escaped = sub.attract(o, np.concatenate(lost))
+        won[o].append(escaped)
+        sub.alive[escaped] = False
+        removed.append(escaped)
+        states = states[sub.alive[states]]
+    for escaped in removed:
+        sub.alive[escaped] = True
+
+
+def zielonka(sub: Subgame, priority: np.ndarray) -> np.ndarray:
+    """The alive states won by the agent (Even) in the max-parity game with ``priority``.
+
+    >>> from gisynth.game.build import game_from_edges
+    >>> g = game_from_edges([1, 0], [(0, 0), (0, 1), (1, 1), (1, 0)], [False] * 2)
+    >>> zielonka(Subgame(g), np.array([1, 2])).tolist()
+    [True, True]
+    """
+    won: dict[int, list[np.ndarray]] = {AGENT: [], ENVIRONMENT: []}
+    _solve(sub, np.asarray(priority), sub.states(), won)
+    winning = np.zeros(sub.game.n_states, dtype=bool)
+    for states in won[AGENT]:
+        winning[states] = True
+    return winning

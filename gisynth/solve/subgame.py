@@ -1,0 +1,161 @@
+"""Attractors inside a subgame, for either player, with the edges that realise them.
+
+Stage: ``Game`` + edge mask -> ``Subgame``, the workspace of the solvers of infinite objectives
+(``solve.safety``, ``solve.buchi``, ``solve.parity``). Those solvers remove attractors from the
+game again and again (Zielonka's recursion, the Büchi loop), so the subgame is a mask of alive
+states and an attractor costs the edges of the states it looks at, not the whole game: an
+opponent state's counter of alive enabled successors is computed when the propagation first
+reaches it. Each attracted state of the attracting player records the edge that let it in,
+which is its attractor strategy; ``strategy`` is shared by the solvers, one edge per state.
+
+Backends as for the attractor (``game.kernels.backend``): a numba FIFO kernel, or the
+layer-by-layer numpy attractor of ``solve.attractor`` on the subgame's edge mask.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gisynth.arrays import csr_positions
+from gisynth.game.compiled import Game
+from gisynth.game.kernels import backend as resolve_backend
+from gisynth.game.kernels import jit
+from gisynth.solve.attractor import layered_ranks
+
+
+def _attract_kernel(indptr: np.ndarray, targets: np.ndarray, rindptr: np.ndarray, redges: np.ndarray,
+                    source: np.ndarray, turn: np.ndarray, enabled: np.ndarray, alive: np.ndarray,
+                    player: int, seeds: np.ndarray, member: np.ndarray, counter: np.ndarray,
+                    touched: np.ndarray, out: np.ndarray, strategy: np.ndarray) -> int:
+    # member is all False and counter all -1 on entry; counter is restored before returning.
+    tail = 0
+    for i in range(len(seeds)):
+        q = seeds[i]
+        if alive[q] and not member[q]:
+            member[q] = True
+            out[tail] = q
+            tail += 1
+    n_touched = 0
+    head = 0
+    while head < tail:
+        v = out[head]
+        head += 1
+        for k in range(rindptr[v], rindptr[v + 1]):
+            e = redges[k]
+            if not enabled[e]:
+                continue
+            u = source[e]
+            if member[u] or not alive[u]:
+                continue
+            if turn[u] != player:
+                c = counter[u]
+                if c < 0:  # first visit: count u's alive enabled successors
+                    c = 0
+                    for f in range(indptr[u], indptr[u + 1]):
+                        if enabled[f] and alive[targets[f]]:
+                            c += 1
+                    touched[n_touched] = u
+                    n_touched += 1
+                c -= 1
+                counter[u] = c
+                if c > 0:
+                    continue
+            else:
+                strategy[u] = e
+            member[u] = True
+            out[tail] = u
+            tail += 1
+    for i in range(n_touched):
+        counter[touched[i]] = -1
+    return tail
+
+
+class Subgame:
+    """A game with an edge mask and a mutable set of alive states (module docstring).
+
+    ``alive`` may be changed by the solvers between calls; ``strategy[q]`` is the edge state q's
+    owner plays, -1 where none was chosen.
+    """
+
+    def __init__(self, game: Game, edge_mask: np.ndarray | None = None, backend: str | None = None):
+        n = game.n_states
+        self.game = game
+        self.enabled = (np.ones(game.n_transitions, dtype=bool) if edge_mask is None
+                        else np.ascontiguousarray(edge_mask, dtype=bool))
+        self.alive = np.ones(n, dtype=bool)
+        self.strategy = np.full(n, -1, dtype=np.int32)
+        self.turn = game.turn
+        self.backend = resolve_backend(backend, game.n_transitions)
+        if self.backend == "numba":
+            self._rindptr, self._redges = game.reverse
+            self._member = np.zeros(n, dtype=bool)
+            self._counter = np.full(n, -1, dtype=np.int32)
+            self._touched = np.empty(n, dtype=np.int32)
+            self._out = np.empty(n, dtype=np.int32)
+
+    def attract(self, player: int, seeds: np.ndarray) -> np.ndarray:
+        """Attr_player(seeds) inside the alive states, as state ids (seeds first); records the
+        attracting edge of each attracted state of ``player`` in ``strategy``.
+
+        Opponent states without alive enabled moves join only if they are seeds (the solvers
+        hand over total subgames, or name the dead ends they mean).
+        """
+        seeds = np.asarray(seeds, dtype=np.int32)
+        game = self.game
+        if self.backend == "numba":
+            count = jit(_attract_kernel)(game.indptr, game.targets, self._rindptr, self._redges, game.source,
+                                         self.turn, self.enabled, self.alive, player, seeds, self._member,
+                                         self._counter, self._touched, self._out, self.strategy)
+            found = self._out[:count].copy()
+            self._member[found] = False
+            return found
+        return self._numpy_attract(player, seeds)
+
+    def _numpy_attract(self, player: int, seeds: np.ndarray) -> np.ndarray:
+        game, alive = self.game, self.alive
+        edges = self.enabled & alive[game.source] & alive[game.targets]
+        target = np.zeros(game.n_states, dtype=bool)
+        target[seeds] = True
+        target &= alive
+        mover = self.turn == player
+        # The layered attractor adds stuck opponent states; exclude them as the kernel does.
+        rank = layered_ranks(game, target, edges, mover, stuck_join=False)
+        joined = (rank > 0) & mover
+        candidates = np.flatnonzero(edges & joined[game.source])
+        src = game.source[candidates]
+        step = rank[game.targets[candidates]] == rank[src] - 1
+        candidates, src = candidates[step], src[step]
+        first = np.unique(src, return_index=True)[1]
+        self.strategy[src[first]] = candidates[first]
+        order = np.argsort(rank, kind="stable")
+        return order[rank[order] >= 0].astype(np.int32)
+
+    def states(self) -> np.ndarray:
+        """The alive states, ascending."""
+        return np.flatnonzero(self.alive).astype(np.int32)
+
+    def keep_inside(self, states: np.ndarray, inside: np.ndarray) -> None:
+        """Set the strategy of ``states`` to their first enabled edge into ``inside`` (a mask);
+        states without one keep what they had."""
+        game = self.game
+        states = np.asarray(states, dtype=np.int64)
+        if len(states) == 0:
+            return
+        positions = csr_positions(game.indptr, states)
+        ok = self.enabled[positions] & inside[game.targets[positions]]
+        positions = positions[ok]
+        src = game.source[positions]
+        first = np.unique(src, return_index=True)[1]
+        self.strategy[src[first]] = positions[first]
+
+    def stuck(self) -> np.ndarray:
+        """Alive states without an enabled move to an alive state (their owner cannot move)."""
+        game = self.game
+        live = self.enabled & self.alive[game.targets] & self.alive[game.source]
+        degree = np.bincount(game.source[live], minlength=game.n_states)
+        return np.flatnonzero(self.alive & (degree == 0)).astype(np.int32)
+
+
+def opponent(player: int) -> int:
+    """The other player (turn values: ``AGENT`` = 1, the environment = 0)."""
+    return 1 - player

@@ -1,0 +1,132 @@
+"""Plain reference solvers for the infinite objectives: fixed points of the controllable
+predecessor on Python sets, written from the mu-calculus formulas, with no attractor code.
+
+CPre(X): agent states with some successor in X, environment states with all successors in X
+(so an environment dead end is in every CPre, an agent dead end in none: a player who cannot
+move loses, the convention of eq. (attractor)).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gisynth.game.compiled import AGENT, Game
+
+
+def successors(game: Game, mask: np.ndarray | None = None) -> list[list[int]]:
+    out: list[list[int]] = [[] for _ in range(game.n_states)]
+    for e in range(game.n_transitions):
+        if mask is None or mask[e]:
+            out[int(game.source[e])].append(int(game.targets[e]))
+    return out
+
+
+def cpre(game: Game, succ: list[list[int]], region: set[int], player: int = AGENT) -> set[int]:
+    out = set()
+    for q in range(game.n_states):
+        mine = int(game.turn[q]) == player
+        if (mine and any(t in region for t in succ[q])) or (not mine and all(t in region for t in succ[q])):
+            out.add(q)
+    return out
+
+
+def safety_reference(game: Game, unsafe: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
+    """nu Z. safe ∩ CPre(Z)."""
+    succ = successors(game, mask)
+    safe = {q for q in range(game.n_states) if not unsafe[q]}
+    z = set(range(game.n_states))
+    while True:
+        new = safe & cpre(game, succ, z)
+        if new == z:
+            break
+        z = new
+    return _mask(game, z)
+
+
+def buchi_reference(game: Game, accepting: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
+    """nu Z. mu Y. (B ∩ CPre(Z)) ∪ CPre(Y)."""
+    succ = successors(game, mask)
+    b = {q for q in range(game.n_states) if accepting[q]}
+    z = set(range(game.n_states))
+    while True:
+        target = b & cpre(game, succ, z)
+        y: set[int] = set()
+        while True:
+            new_y = target | cpre(game, succ, y)
+            if new_y == y:
+                break
+            y = new_y
+        if y == z:
+            break
+        z = y
+    return _mask(game, z)
+
+
+def cobuchi_reference(game: Game, stay: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
+    """mu Z. nu Y. CPre(Z) ∪ (P ∩ CPre(Y))."""
+    succ = successors(game, mask)
+    p = {q for q in range(game.n_states) if stay[q]}
+    z: set[int] = set()
+    while True:
+        reach = cpre(game, succ, z)
+        y = set(range(game.n_states))
+        while True:
+            new_y = reach | (p & cpre(game, succ, y))
+            if new_y == y:
+                break
+            y = new_y
+        if y == z:
+            break
+        z = y
+    return _mask(game, z)
+
+
+def parity_reference(game: Game, priority: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
+    """Max-parity by the plain recursive Zielonka on sets, after the dead ends are settled
+    with the same CPre convention (a stuck player loses)."""
+    succ = successors(game, mask)
+    owner = [int(game.turn[q]) for q in range(game.n_states)]
+    nodes = set(range(game.n_states))
+
+    def attract(target: set[int], player: int, inside: set[int]) -> set[int]:
+        region = set(target) & inside
+        changed = True
+        while changed:
+            changed = False
+            for v in inside - region:
+                moves = [t for t in succ[v] if t in inside]
+                if (owner[v] == player and any(t in region for t in moves)) or \
+                   (owner[v] != player and moves and all(t in region for t in moves)):
+                    region.add(v)
+                    changed = True
+        return region
+
+    stuck_env = {q for q in nodes if not succ[q] and owner[q] != AGENT}
+    stuck_agent = {q for q in nodes if not succ[q] and owner[q] == AGENT}
+    won = attract(stuck_env, AGENT, nodes) | stuck_env
+    lost = attract(stuck_agent, 1 - AGENT, nodes) | stuck_agent
+    rest = nodes - won - lost
+
+    def solve(g: set[int]) -> tuple[set[int], set[int]]:  # (agent's, environment's)
+        if not g:
+            return set(), set()
+        d = max(int(priority[v]) for v in g)
+        p = AGENT if d % 2 == 0 else 1 - AGENT
+        a = attract({v for v in g if priority[v] == d}, p, g)
+        w = solve(g - a)
+        w_p, w_o = (w[0], w[1]) if p == AGENT else (w[1], w[0])
+        if not w_o:
+            return (g, set()) if p == AGENT else (set(), g)
+        b = attract(w_o, 1 - p, g)
+        w2 = solve(g - b)
+        if p == AGENT:
+            return w2[0], w2[1] | b
+        return w2[0] | b, w2[1]
+
+    return _mask(game, won | solve(rest)[0])
+
+
+def _mask(game: Game, states: set[int]) -> np.ndarray:
+    out = np.zeros(game.n_states, dtype=bool)
+    out[list(states)] = True
+    return out
