@@ -34,6 +34,7 @@ from gisynth.spec.source import read_input
 STATE_PREFIX = "at_"
 READS_HEADER = "gisynth-reads"
 INITIAL_HEADER = "gisynth-initial"
+WORDS_HEADER = "gisynth-words"
 
 # A label is a small tree: ("t",), ("f",), ("ap", i), ("not", x), ("and", x, y), ("or", x, y),
 # or ("val", i) for the i-th implicit label (exactly the propositions of bitset i hold).

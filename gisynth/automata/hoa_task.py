@@ -15,11 +15,13 @@ from gisynth.automata.hoa import (
     INITIAL_HEADER,
     READS_HEADER,
     STATE_PREFIX,
+    WORDS_HEADER,
     HoaAutomaton,
     HoaEdge,
     Label,
     read_hoa,
 )
+from gisynth.automata.acceptance import Acceptance, degeneralize
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.errors import Location, SpecError, did_you_mean
 from gisynth.spec.models import Spec
@@ -50,28 +52,109 @@ def evaluate(label: Label, bits: int) -> bool:
     return evaluate(label[1], bits) or evaluate(label[2], bits)
 
 
-def accepting_sets(automaton: HoaAutomaton) -> frozenset[int] | bool:
-    """The sets whose states are final, or ``True``/``False`` for the conditions ``t``/``f``.
+SUPPORTED = ("supported: t, f, Inf(i) | Inf(j) ... (reach, or Büchi), Inf(i) & Inf(j) ... (generalized "
+             "Büchi), Fin(i) (co-Büchi), parity min/max even/odd")
 
-    Only ``t``, ``f`` and disjunctions of ``Inf(n)`` have a finite-word reading (module docstring).
+
+def parity_condition(n_sets: int, maximum: bool, even: bool) -> Label:
+    """The acceptance tree HOA writes for ``parity max|min even|odd n_sets``: the most
+    significant set first, ``Inf`` for a good set (its parity is ``even``'s), ``Fin`` for a bad one.
+
+    >>> parity_condition(3, True, True)
+    ('or', ('Inf', 2, False), ('and', ('Fin', 1, False), ('Inf', 0, False)))
     """
-    def sets(condition: Label) -> frozenset[int] | bool:
-        kind = condition[0]
-        if kind in ("t", "f"):
-            return kind == "t"
-        if kind == "Inf" and not condition[2]:
-            return frozenset([condition[1]])
-        if kind == "or":
-            left, right = sets(condition[1]), sets(condition[2])
-            if left is True or right is True:
-                return True
-            return (left or frozenset()) | (right or frozenset())
-        raise SpecError("HOA: gisynth reads finite-word tasks with state-based Büchi acceptance; this "
-                        "acceptance condition has no such reading",
-                        _header_line(automaton, "Acceptance"),
-                        "use 'Acceptance: 1 Inf(0)', e.g. from ltl2tgba -B -D or autfilt -B -D")
+    indices = list(range(n_sets - 1, -1, -1) if maximum else range(n_sets))
+    tree: Label | None = None
+    for i in reversed(indices):
+        good = (i % 2 == 0) == even
+        atom = ("Inf" if good else "Fin", i, False)
+        tree = atom if tree is None else (("or" if good else "and"), atom, tree)
+    assert tree is not None
+    return tree
 
-    return sets(automaton.acceptance)
+
+def _flatten(condition: Label, kind: str) -> list[Label]:
+    if condition[0] == kind:
+        return _flatten(condition[1], kind) + _flatten(condition[2], kind)
+    return [condition]
+
+
+def read_condition(automaton: HoaAutomaton) -> tuple[str, object]:
+    """Classify the acceptance condition: ``("reach", sets | True | False)`` (finite words, the
+    run ends in a state of one of ``sets``), ``("buchi", sets)`` (one of the sets infinitely
+    often), ``("generalized", sets)`` (each of them infinitely often), ``("cobuchi", set)`` or
+    ``("parity", (maximum, even))``. A Büchi condition is read on finite words when the header
+    ``gisynth-words: finite`` says so or when its accepting states are closed under the
+    transitions (then both readings agree: the task is done once they are entered).
+
+    Raises
+    ------
+    SpecError
+        At the ``Acceptance:`` header, naming the supported conditions.
+    """
+    condition = automaton.acceptance
+    where = _header_line(automaton, "Acceptance")
+    if condition[0] in ("t", "f"):
+        return "reach", condition[0] == "t"
+    atoms_or = _flatten(condition, "or")
+    if all(a[0] == "Inf" and not a[2] for a in atoms_or):
+        sets = frozenset(a[1] for a in atoms_or)
+        return ("reach" if _finite_words(automaton, sets) else "buchi"), sets
+    atoms_and = _flatten(condition, "and")
+    if len(atoms_and) > 1 and all(a[0] == "Inf" and not a[2] for a in atoms_and):
+        return "generalized", tuple(dict.fromkeys(a[1] for a in atoms_and))
+    if condition[0] == "Fin" and not condition[2]:
+        return "cobuchi", condition[1]
+    for maximum in (True, False):
+        for even in (True, False):
+            if automaton.n_sets >= 2 and condition == parity_condition(automaton.n_sets, maximum, even):
+                return "parity", (maximum, even)
+    raise SpecError("HOA: this acceptance condition is not supported", where,
+                    SUPPORTED + "; e.g. ltl2tgba -D -S -B (Büchi) or ltl2tgba -D -S -P (parity)")
+
+
+def _finite_words(automaton: HoaAutomaton, sets: frozenset[int]) -> bool:
+    items = automaton.headers.get(WORDS_HEADER)
+    if items:
+        values = items[0][1:]
+        if len(values) != 1 or values[0].value not in ("finite", "infinite"):
+            raise SpecError(f"HOA: {WORDS_HEADER}: must be 'finite' or 'infinite'", _header_line(automaton, WORDS_HEADER))
+        return values[0].value == "finite"
+    accepting = {s.index for s in automaton.states if set(s.acceptance) & sets}
+    return all(t in accepting for s in automaton.states if s.index in accepting for e in s.edges for t in e.targets)
+
+
+def _members(automaton: HoaAutomaton) -> np.ndarray:
+    """[set, state]: whether the state is in the acceptance set."""
+    member = np.zeros((max(automaton.n_sets, 1), automaton.n_states), dtype=bool)
+    for state in automaton.states:
+        member[list(state.acceptance), state.index] = True
+    return member
+
+
+def _acceptance(automaton: HoaAutomaton, kind: str, data: object) -> tuple[np.ndarray, Acceptance | None]:
+    """(final states, the infinite condition or None for reach) over the HOA states."""
+    n = automaton.n_states
+    member = _members(automaton)
+    if kind == "reach":
+        final = np.full(n, data) if isinstance(data, bool) else member[sorted(data)].any(axis=0)
+        return final, None
+    none = np.zeros(n, dtype=bool)
+    if kind == "buchi":
+        return none, Acceptance("buchi", member[sorted(data)].any(axis=0))
+    if kind == "cobuchi":
+        return none, Acceptance("cobuchi", ~member[data])
+    maximum, even = data
+    m = automaton.n_sets
+    colour = np.full(n, -1 if maximum else m, dtype=np.int64)  # a state without a set: least significant
+    for state in automaton.states:
+        if state.acceptance:
+            colour[state.index] = max(state.acceptance) if maximum else min(state.acceptance)
+    good = 0 if even else 1
+    if not maximum:  # min-parity as max-parity: reverse the order, which moves the good parity
+        colour, good = m - colour, (m - good) % 2
+    priority = colour + (2 if good == 0 else 1)  # max-even, all priorities >= 0
+    return none, Acceptance("parity", none, priority.astype(np.int32))
 
 
 def _header_line(automaton: HoaAutomaton, name: str) -> Location:
@@ -165,21 +248,18 @@ def task_from_hoa(automaton: HoaAutomaton, agent: Semiautomaton, environment: Se
     reads = _reads(automaton)
     symbols = agent.states if reads == "states" else agent.actions + environment.actions
     bits = _symbol_bits(automaton, reads, tuple(symbols))
-    final_sets = accepting_sets(automaton)
+    kind, data = read_condition(automaton)
     table = np.full((automaton.n_states, len(symbols)), -1, dtype=np.int32)
-    final = np.zeros(automaton.n_states, dtype=bool)
     for state in automaton.states:
-        if final_sets is True or (final_sets is not False and set(state.acceptance) & final_sets):
-            final[state.index] = True
         implicit = state.label is None and all(e.label is None for e in state.edges)
         chosen_at: dict[int, HoaEdge] = {}
         for i, edge in enumerate(state.edges):
             where = automaton.where(edge.line, edge.column)
             if len(edge.targets) > 1:
                 raise SpecError("HOA: universal branching ('&' between targets) is not supported", where)
-            if final_sets is not True and final_sets is not False and set(edge.acceptance) & final_sets:
-                raise SpecError("HOA: transition-based acceptance has no finite-word reading here", where,
-                                "give acceptance on states, e.g. with autfilt -S or ltl2tgba -B")
+            if edge.acceptance and not (kind == "reach" and isinstance(data, bool)):
+                raise SpecError("HOA: transition-based acceptance is not supported (gisynth marks task states)",
+                                where, "give acceptance on states, e.g. with autfilt -S or ltl2tgba -S")
             label = state.label if state.label is not None else (("val", i) if implicit else edge.label)
             target = edge.targets[0]
             for a, letter in enumerate(bits):
@@ -194,7 +274,14 @@ def task_from_hoa(automaton: HoaAutomaton, agent: Semiautomaton, environment: Se
                 table[state.index, a] = target
                 chosen_at[a] = edge
     initial = _initial(automaton, agent)
-    return TaskAutomaton(_state_names(automaton), tuple(symbols), reads, table, initial, final)
+    names = _state_names(automaton)
+    if kind == "generalized":
+        sets = [_members(automaton)[i] for i in data]
+        table, initial, marks, names = degeneralize(table, initial, sets, names)
+        return TaskAutomaton(names, tuple(symbols), reads, table, initial, np.zeros(len(names), dtype=bool),
+                             Acceptance("buchi", marks))
+    final, condition = _acceptance(automaton, kind, data)
+    return TaskAutomaton(names, tuple(symbols), reads, table, initial, final, condition)
 
 
 def load_hoa_task(path: Path, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gisynth.arrays import readonly
+from gisynth.automata.acceptance import Acceptance
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.errors import SpecError
 from gisynth.spec.models import Spec
@@ -22,7 +23,8 @@ MAX_VISIT_ALL = 20
 
 @dataclass(frozen=True, eq=False)
 class TaskAutomaton:
-    """``next[qs, symbol] == -1`` rejects; symbols index ``symbols`` (actions or agent states)."""
+    """``next[qs, symbol] == -1`` rejects; symbols index ``symbols`` (actions or agent states).
+    ``acceptance`` is the winning condition over task states; None means reach ``final``."""
 
     states: tuple[str, ...]
     symbols: tuple[str, ...]
@@ -30,10 +32,15 @@ class TaskAutomaton:
     next: np.ndarray
     initial: np.ndarray
     final: np.ndarray
+    acceptance: Acceptance | None = None
 
     @property
     def n_states(self) -> int:
         return len(self.states)
+
+    def condition(self) -> Acceptance:
+        """The winning condition: ``acceptance``, or reach ``final``."""
+        return self.acceptance or Acceptance("reach", self.final)
 
 
 def _join(names: list[str]) -> str:
@@ -120,6 +127,9 @@ def _written_out(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -
 
 def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
     """The task automaton of ``spec`` over the built players' names."""
+    # late: these builders make TaskAutomaton objects, as hoa_task does
+    from gisynth.automata.objective_tasks import patrol_task, persist_task, safe_task, with_avoid
+
     task = spec.task
     if task.visit_all is not None:
         if len(task.visit_all) > MAX_VISIT_ALL:
@@ -132,12 +142,27 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
         built = _reach(agent, task.reach)
     elif task.fsa is not None:
         built = _written_out(spec, agent, environment)
+    elif task.patrol is not None:
+        built = patrol_task(agent, task.patrol)
+    elif task.persist is not None:
+        built = persist_task(agent, task.persist)
+    elif task.ltlf is not None:
+        from gisynth.automata.ltlf import spec_ltlf_task
+
+        built = spec_ltlf_task(spec, agent, environment)
+    elif task.hoa is None:
+        built = safe_task(agent)
     else:
         from gisynth.automata.hoa_task import (
             spec_hoa_task,  # late: hoa_task.py builds a TaskAutomaton
         )
 
         built = spec_hoa_task(spec, agent, environment)
+    if task.avoid is not None:
+        if built.reads != "states":
+            raise SpecError("avoid names agent states, but this task reads actions",
+                            spec.source.locate(("task", "avoid")), "write the task over agent states, or drop avoid")
+        built = with_avoid(built, agent, task.avoid)
     for array in (built.next, built.initial, built.final):
         readonly(array)
     return built

@@ -1,16 +1,21 @@
 """The task automaton A_s as a HOA v1 file: ``gisynth export hoa --what task``.
 
 Stage: ``TaskAutomaton`` -> text. The conventions are the ones ``gisynth.automata.hoa`` reads
-(docs/export.md, "HOA"), so ``export`` then ``task: {hoa: FILE}`` gives back the same language:
+(docs/export.md, "HOA"), so ``export`` then ``task: {hoa: FILE}`` gives back the same task:
 
 * one atomic proposition per symbol: the action's name, or ``at_q`` for "the agent enters
   agent state q" when the task reads states (``gisynth-reads:`` says which);
-* one edge per defined transition, labelled with the conjunction that selects exactly its
-  symbol (``0&!1&!2``), so the automaton stays deterministic for tools that read letters as
-  sets of propositions; an undefined transition has no edge (the word is rejected, as in the
-  standard product);
-* finite-word acceptance as state-based Büchi: ``acc-name: Buchi``, ``Acceptance: 1 Inf(0)``,
-  the final states in set 0, and a comment that says the reading is "ends in set 0";
+* compact edge labels: a state's symbols are grouped by target, one edge per group, labelled
+  with the disjunction of its propositions and the negations of the groups written before it
+  (``(0|3)&!1``); the largest group of a complete state comes last as "none of the others"
+  (``!0&!1&!3``). A gisynth letter makes one proposition true, and for any letter at most one
+  edge matches, so the automaton stays deterministic for tools that read letters as sets of
+  propositions. An undefined transition has no edge (the word is rejected, as in the product);
+* the acceptance of the task's condition (``automata.acceptance``), state-based: reach as
+  ``Inf(0)`` with ``gisynth-words: finite`` (a word is accepted when its run ends in set 0),
+  Büchi as ``Inf(0)``, co-Büchi as ``Fin(0)`` (set 0: the states outside the persist set),
+  safety as ``Fin(0)`` (set 0: the unsafe states, which the task builders make absorbing),
+  parity as ``parity max even``;
 * every task initial state on a ``Start:`` line; when the start depends on the agent's initial
   state (I_s, as for ``visit_all``) the ignorable header ``gisynth-initial:`` maps each agent
   state to its start.
@@ -20,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gisynth.automata.hoa import INITIAL_HEADER, READS_HEADER, STATE_PREFIX
+from gisynth.automata.hoa import INITIAL_HEADER, READS_HEADER, STATE_PREFIX, WORDS_HEADER
 from gisynth.automata.task import TaskAutomaton
 
 
@@ -34,8 +39,64 @@ def quote(text: str) -> str:
     return f'"{escaped}"'
 
 
-def _selector(a: int, n: int) -> str:
-    return "&".join(str(j) if j == a else f"!{j}" for j in range(n))
+def _disjunction(props: list[int]) -> str:
+    return str(props[0]) if len(props) == 1 else "(" + "|".join(map(str, props)) + ")"
+
+
+def compact_labels(row: np.ndarray) -> list[tuple[str, int]]:
+    """(label, target) edges for one task state's row (module docstring); proposition j is
+    symbol j.
+
+    >>> compact_labels(np.array([1, 0, 0, 0]))
+    [('0', 1), ('!0', 0)]
+    >>> compact_labels(np.array([2, -1, 2, 1]))
+    [('3', 1), ('(0|2)&!3', 2)]
+    """
+    groups: dict[int, list[int]] = {}
+    for a, target in enumerate(row.tolist()):
+        if target >= 0:
+            groups.setdefault(target, []).append(a)
+    complete = len(row) == sum(len(g) for g in groups.values())
+    order = sorted(groups, key=lambda t: (len(groups[t]), t))  # the largest group last
+    edges, earlier = [], []
+    for i, target in enumerate(order):
+        if complete and i == len(order) - 1:
+            label = "&".join(f"!{a}" for a in sorted(earlier)) or "t"
+        else:
+            label = "&".join([_disjunction(groups[target])] + [f"!{a}" for a in sorted(earlier)])
+        edges.append((label, target))
+        earlier += groups[target]
+    return edges
+
+
+def _sets(task: TaskAutomaton) -> tuple[list[str], list[tuple[int, ...]]]:
+    """The acceptance header lines and each state's acceptance sets."""
+    condition = task.condition()
+    n = task.n_states
+    if condition.kind == "parity":
+        priority = condition.priorities()
+        top = int(priority.max(initial=0)) + 1
+        return ([f"acc-name: parity max even {top}", f"Acceptance: {top} {_parity_max_even(top)}"],
+                [(int(p),) for p in priority])
+    marks = condition.marks
+    if condition.kind == "reach":
+        head = ["acc-name: Buchi", "Acceptance: 1 Inf(0)", f"{WORDS_HEADER}: finite"]
+    elif condition.kind == "buchi":
+        head = ["acc-name: Buchi", "Acceptance: 1 Inf(0)", f"{WORDS_HEADER}: infinite"]
+    elif condition.kind == "cobuchi":
+        head, marks = ["acc-name: co-Buchi", "Acceptance: 1 Fin(0)"], ~marks
+    else:  # safety: the unsafe states are visited finitely often, i.e. never (they absorb)
+        head = ["acc-name: co-Buchi", "Acceptance: 1 Fin(0)"]
+    return head, [(0,) if marks[q] else () for q in range(n)]
+
+
+def _parity_max_even(n_sets: int) -> str:
+    text = ""
+    for i in range(n_sets):
+        atom = f"Inf({i})" if i % 2 == 0 else f"Fin({i})"
+        inner = f"({text})" if " " in text else text
+        text = atom if not text else f"{atom} {'|' if i % 2 == 0 else '&'} {inner}"
+    return text
 
 
 def task_hoa(task: TaskAutomaton, agent_states: tuple[str, ...], name: str | None = None) -> str:
@@ -57,22 +118,23 @@ def task_hoa(task: TaskAutomaton, agent_states: tuple[str, ...], name: str | Non
     lines.extend(f"Start: {s}" for s in starts)
     propositions = [STATE_PREFIX + s if task.reads == "states" else s for s in task.symbols]
     lines.append(f"AP: {k}" + "".join(f" {quote(p)}" for p in propositions))
-    lines.append("acc-name: Buchi")
-    lines.append("Acceptance: 1 Inf(0)")
+    acceptance, sets = _sets(task)
+    words = [line for line in acceptance if line.startswith(WORDS_HEADER)]
+    lines.extend(line for line in acceptance if line not in words)
     properties = "trans-labels explicit-labels state-acc" + (" deterministic" if len(starts) <= 1 else "")
     lines.append(f"properties: {properties}")
     lines.append(f"{READS_HEADER}: {task.reads}")
+    lines.extend(words)
     rows = task.initial
     if not all(np.array_equal(rows[j], rows[0]) for j in range(len(rows))):
         pairs = [f"{quote(q1)} {s}" for j, q1 in enumerate(agent_states) for s in np.flatnonzero(rows[j])]
         lines.append(f"{INITIAL_HEADER}: " + " ".join(pairs))
-    lines.append("/* finite words: a word is accepted when its run ends in a state of set 0 */")
+    if words == [f"{WORDS_HEADER}: finite"]:
+        lines.append("/* finite words: a word is accepted when its run ends in a state of set 0 */")
     lines.append("--BODY--")
     for q in range(n):
-        lines.append(f"State: {q} {quote(task.states[q])}" + (" {0}" if task.final[q] else ""))
-        for a in range(k):
-            target = int(task.next[q, a])
-            if target >= 0:
-                lines.append(f"[{_selector(a, k)}] {target}")
+        marks = "".join(f" {{{' '.join(map(str, sets[q]))}}}" for _ in [0] if sets[q])
+        lines.append(f"State: {q} {quote(task.states[q])}{marks}")
+        lines.extend(f"[{label}] {target}" for label, target in compact_labels(task.next[q]))
     lines.append("--END--")
     return "\n".join(lines) + "\n"

@@ -156,9 +156,20 @@ class TaskFSASpec(Frozen):
     """'reject' (an undefined transition blocks the move) or 'stay' (a self-loop)."""
 
 
+class LtlfSpec(Frozen):
+    """An LTLf formula with what its propositions name (docs/objectives.md, "LTLf")."""
+
+    formula: str
+    """The formula: X, WX, F, G, U, R, !, &, |, ->, <->, true, false, propositions."""
+    reads: Literal["actions", "states"] = "states"
+    """'states' (a proposition is an agent state, or at_q for state q) or 'actions'."""
+
+
 class TaskSpec(Frozen):
     """Exactly one of: ``visit_all`` (any order; the starting state counts as visited),
-    ``visit_in_order``, ``reach`` (agent states), ``fsa`` (written out) or ``hoa`` (a file)."""
+    ``visit_in_order``, ``reach`` (agent states), ``fsa`` (written out), ``hoa`` (a file),
+    ``patrol``, ``persist`` or ``ltlf``; ``avoid`` alone (safety) or beside any of them that
+    reads agent states (reach-avoid, patrol-avoid, ...)."""
 
     visit_all: Names | None = Field(default=None, min_length=1)
     """Visit all these agent states in any order (the starting state counts)."""
@@ -170,12 +181,21 @@ class TaskSpec(Frozen):
     """A task automaton written out."""
     hoa: str | None = None
     """A task automaton in a HOA v1 file (path relative to this spec), e.g. from Spot or Owl."""
+    patrol: Names | None = Field(default=None, min_length=1)
+    """Visit each of these agent states infinitely often (generalized Büchi)."""
+    persist: Names | None = Field(default=None, min_length=1)
+    """Eventually stay inside these agent states forever (co-Büchi)."""
+    ltlf: str | LtlfSpec | None = None
+    """An LTLf formula over finite traces (a string: propositions are agent states)."""
+    avoid: Names | None = Field(default=None, min_length=1)
+    """Never enter these agent states: safety alone, or beside a task that reads agent states."""
 
     @model_validator(mode="after")
     def _exactly_one(self) -> TaskSpec:
-        given = [k for k in ("visit_all", "visit_in_order", "reach", "fsa", "hoa") if getattr(self, k) is not None]
-        if len(given) != 1:
-            raise ValueError("give exactly one of visit_all, visit_in_order, reach, fsa, hoa"
+        forms = ("visit_all", "visit_in_order", "reach", "fsa", "hoa", "patrol", "persist", "ltlf")
+        given = [k for k in forms if getattr(self, k) is not None]
+        if len(given) > 1 or (not given and self.avoid is None):
+            raise ValueError(f"give exactly one of {', '.join(forms)} (or avoid alone)"
                              + (f" (got {', '.join(given)})" if given else ""))
         return self
 

@@ -77,7 +77,7 @@ class _Checker:
 
     def task(self, symbols: list[str]) -> None:
         task, agent_states = self.spec.task, self.spec.agent.states
-        for key in ("visit_all", "visit_in_order", "reach"):
+        for key in ("visit_all", "visit_in_order", "reach", "patrol", "persist", "avoid"):
             names = getattr(task, key)
             if names is not None:
                 for i, q in enumerate(names):

@@ -150,8 +150,8 @@ GOOD = 'HOA: v1\nStates: 2\nStart: 0\nAP: 1 "at_1"\nAcceptance: 1 Inf(0)\n--BODY
 @pytest.mark.parametrize("old, new, message", [
     ("HOA: v1", "HOA: v2", r"t.hoa:1:6: HOA: format version 'v2' is not supported"),
     ("Acceptance: 1 Inf(0)\n", "", r"t.hoa:5:1: HOA: missing header 'Acceptance:'"),
-    ("Acceptance: 1 Inf(0)", "Acceptance: 1 Fin(0)", r"t.hoa:5:1: HOA: gisynth reads finite-word tasks .* \(use 'Acceptance: 1 Inf\(0\)', e.g. from ltl2tgba"),
-    ("[0] 1", "[0] 1 {0}", r"t.hoa:8:1: HOA: transition-based acceptance has no finite-word reading"),
+    ("Acceptance: 1 Inf(0)", "Acceptance: 2 Fin(0) | Fin(1)", r"t.hoa:5:1: HOA: this acceptance condition is not supported \(supported: t, f, .*co-Büchi\), parity min/max even/odd"),
+    ("[0] 1", "[0] 1 {0}", r"t.hoa:8:1: HOA: transition-based acceptance is not supported"),
     ("[0] 1", "[0] 1\n[t] 0", r"t.hoa:9:1: HOA: nondeterministic: state 0 reads agent state '1' into both 1 \(line 8\) and 0"),
     ("[0] 1", "[0] 1&0", r"t.hoa:8:1: HOA: universal branching"),
     ("[0] 1", "[1] 1", r"t.hoa:8:2: HOA: atomic proposition 1 is not declared"),

@@ -1,0 +1,79 @@
+"""Task automata of the infinite and safety task forms: ``patrol``, ``persist``, ``avoid``.
+
+Stage: ``TaskSpec`` entries + the agent's semiautomaton -> ``TaskAutomaton`` with its
+``Acceptance`` (``automata.acceptance``). Like the built finite tasks they read the agent states
+entered, and the starting state counts as entered.
+
+* ``patrol: [r_0, ..., r_{k-1}]``: generalized Büchi (each r_j infinitely often) through a
+  counter: state j waits for r_j; entering it moves to j + 1, and the last one to the marked
+  state "round", which waits for r_0 again. A run is marked infinitely often exactly when it
+  enters every r_j infinitely often.
+* ``persist: [P...]``: co-Büchi: the task state says whether the agent is inside P.
+* ``avoid: [U...]``: every task gets one more state, "violated", entered (for good) by entering
+  a state of U. It is unsafe for safety and never accepting for the other objectives, so
+  reach-avoid is reachability on this product and patrol-avoid is Büchi on it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gisynth.automata.acceptance import Acceptance
+from gisynth.automata.semiautomaton import Semiautomaton
+from gisynth.automata.task import TaskAutomaton
+
+VIOLATED = "violated"
+
+
+def _starts(table: np.ndarray, agent: Semiautomaton, start: int) -> np.ndarray:
+    """I_s: the task state after the agent's starting state is read from ``start``."""
+    initial = np.zeros((agent.n_states, table.shape[0]), dtype=bool)
+    initial[np.arange(agent.n_states), table[start]] = True
+    return initial
+
+
+def patrol_task(agent: Semiautomaton, targets: tuple[str, ...]) -> TaskAutomaton:
+    """Visit each of ``targets`` infinitely often (module docstring)."""
+    k = len(targets)
+    index = [agent.states.index(t) for t in targets]
+    table = np.empty((k + 1, agent.n_states), dtype=np.int32)
+    for j in range(k + 1):
+        awaited = 0 if j == k else j
+        table[j] = awaited
+        table[j, index[awaited]] = awaited + 1
+    names = tuple(f"next {t}" for t in targets) + ("round",)
+    marks = np.zeros(k + 1, dtype=bool)
+    marks[k] = True
+    return TaskAutomaton(names, agent.states, "states", table, _starts(table, agent, 0),
+                         np.zeros(k + 1, dtype=bool), Acceptance("buchi", marks))
+
+
+def persist_task(agent: Semiautomaton, inside: tuple[str, ...]) -> TaskAutomaton:
+    """Eventually stay inside ``inside`` forever (module docstring)."""
+    hit = np.array([q in inside for q in agent.states])
+    table = np.vstack([hit, hit]).astype(np.int32)
+    return TaskAutomaton(("outside", "inside"), agent.states, "states", table, _starts(table, agent, 0),
+                         np.zeros(2, dtype=bool), Acceptance("cobuchi", np.array([False, True])))
+
+
+def safe_task(agent: Semiautomaton) -> TaskAutomaton:
+    """``avoid`` alone: one state, always safe, that ``with_avoid`` gives its unsafe sink."""
+    table = np.zeros((1, agent.n_states), dtype=np.int32)
+    return TaskAutomaton(("safe",), agent.states, "states", table, np.ones((agent.n_states, 1), dtype=bool),
+                         np.zeros(1, dtype=bool), Acceptance("safety", np.zeros(1, dtype=bool)))
+
+
+def with_avoid(task: TaskAutomaton, agent: Semiautomaton, avoid: tuple[str, ...]) -> TaskAutomaton:
+    """``task`` with the absorbing sink "violated", entered by entering a state of ``avoid``."""
+    n = task.n_states
+    bad = np.array([q in avoid for q in agent.states])
+    table = np.vstack([task.next, np.full((1, task.next.shape[1]), n, dtype=np.int32)])
+    table[:, bad] = n
+    initial = np.hstack([task.initial, np.zeros((agent.n_states, 1), dtype=bool)])
+    initial[bad] = False
+    initial[bad, n] = True
+    condition = task.condition()
+    marks = np.append(condition.marks, condition.kind == "safety")
+    priority = None if condition.priority is None else np.append(condition.priority, 1).astype(np.int32)
+    return TaskAutomaton(task.states + (VIOLATED,), task.symbols, task.reads, table, initial,
+                         np.append(task.final, False), Acceptance(condition.kind, marks, priority))
