@@ -13,6 +13,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from gisynth.arrays import readonly
+from gisynth.automata.acceptance import Acceptance
 from gisynth.automata.interaction import Interaction, build_interaction
 from gisynth.automata.semiautomaton import Semiautomaton, build_semiautomaton
 from gisynth.automata.task import TaskAutomaton, build_task
@@ -21,6 +23,7 @@ from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.product import compile_game as _compile
 from gisynth.solve.attractor import Region, attractor
+from gisynth.solve.objective import Outcome, lasso, solve_objective
 from gisynth.solve.strategy import Play, fastest_play
 from gisynth.spec.load import load_spec
 from gisynth.spec.models import Spec
@@ -82,13 +85,21 @@ class InitialState:
 
 @dataclass(frozen=True, eq=False)
 class Solution:
-    """Everything ``gisynth solve`` reports."""
+    """Everything ``gisynth solve`` reports. For an objective other than reachability
+    (``outcome.acceptance.kind``) ``region`` has rank 0 on the winning states, and the play is
+    a lasso: it repeats from ``play.states[cycle_start]`` (None: it ends, the environment stuck)."""
 
     spec: Spec
     game: Game
     region: Region
     initial_states: tuple[InitialState, ...]
     play: Play | None
+    outcome: Outcome | None = None
+    cycle_start: int | None = None
+
+    @property
+    def objective(self) -> str:
+        return "reach" if self.outcome is None else self.outcome.acceptance.kind
 
     @property
     def winning_fraction(self) -> float:
@@ -124,9 +135,12 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
     """Load (if needed), compile and solve a spec; the play starts at ``start`` or at the first
     winning initial state."""
     if not isinstance(spec, Model):
-        spec = spec if isinstance(spec, Spec) else load_spec(spec)
+        spec = build_model(spec if isinstance(spec, Spec) else load_spec(spec))
     game = compile_game(spec, max_states)
-    spec = spec.spec if isinstance(spec, Model) else spec
+    condition = spec.task.condition()
+    spec = spec.spec
+    if condition.kind != "reach":
+        return _solve_objective_spec(spec, game, condition, start)
     region = solve(game)
     rows = initial_states(game, region)
     if start is not None:
@@ -136,6 +150,18 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
         first = next((r for r in rows if r.winning), None)
         play = fastest_play(game, region, first.state) if first else None
     return Solution(spec, game, region, rows, play)
+
+
+def _solve_objective_spec(spec: Spec, game: Game, condition: Acceptance, start: str | None) -> Solution:
+    """``solve_spec`` for safety, Büchi, co-Büchi and parity: the winning region and a lasso."""
+    outcome = solve_objective(game, condition)
+    region = Region(outcome.winning, readonly(np.where(outcome.winning, 0, -1).astype(np.int32)), None)
+    rows = tuple(replace(row, rank=None) for row in initial_states(game, region))
+    chosen = find_initial_state(rows, start) if start is not None else next((r for r in rows if r.winning), None)
+    if chosen is None or not chosen.winning:
+        return Solution(spec, game, region, rows, None, outcome)
+    found = lasso(game, outcome, chosen.state)
+    return Solution(spec, game, region, rows, found.play, outcome, found.cycle_start)
 
 
 def world_of(model: Model) -> World:

@@ -50,6 +50,16 @@ class Acceptance:
         """Whether plays are infinite (a winning play is a lasso) rather than ending in F."""
         return self.kind in INFINITE
 
+    def hopeful(self) -> np.ndarray:
+        """The task states a winning run must see (reach, Büchi, co-Büchi: the marks; safety:
+        the safe states; parity: the even priorities): none reachable, the task is hopeless."""
+        if self.kind == "safety":
+            return ~np.asarray(self.marks)
+        if self.kind == "parity":
+            assert self.priority is not None
+            return self.priority % 2 == 0
+        return np.asarray(self.marks)
+
     def priorities(self) -> np.ndarray:
         """The same condition as max-even priorities per task state (safety and reach have no
         such reading without absorbing states; ``report.pgsolver`` encodes those)."""

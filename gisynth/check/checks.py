@@ -21,7 +21,8 @@ from gisynth.automata.semiautomaton import Semiautomaton, observable_alphabet
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
 from gisynth.errors import GisynthError, Location, SpecError
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.pipeline import Model, build_model, compile_game, solve
+from gisynth.pipeline import Model, build_model, compile_game
+from gisynth.solve.objective import solve_objective
 from gisynth.spec.load import spec_from_data
 from gisynth.spec.models import Spec
 from gisynth.spec.source import read_yaml
@@ -64,7 +65,7 @@ def unreachable_task_states(spec: Spec, model: Model) -> list[Finding]:
         whole = spec.source.locate(("task", "hoa"))
     findings = [Finding(WARNING, f"task state {task.states[q]!r} is not reachable from the task's initial states",
                         where[q]) for q in np.flatnonzero(~seen)]
-    if not (seen & task.final).any():
+    if not (seen & task.condition().hopeful()).any():
         findings.append(Finding(WARNING, "no final task state is reachable: the task can never be done", whole))
     return findings
 
@@ -123,10 +124,9 @@ def adversary_fit(spec: Spec, model: Model) -> list[Finding]:
 
 
 def winning_start(spec: Spec, model: Model, max_states: int) -> list[Finding]:
-    """Whether some initial state is winning (Thm. win: Attr(F) ∩ Q0 ≠ ∅)."""
+    """Whether some initial state is winning (Thm. win: Attr(F) ∩ Q0 ≠ ∅, or the objective's region)."""
     game = compile_game(model, max_states)
-    region = solve(game)
-    won = int(region.winning[game.initial].sum())
+    won = int(solve_objective(game, model.task.condition()).winning[game.initial].sum())
     total = len(game.initial)
     where = spec.source.locate(("task",))
     if won == 0:

@@ -69,20 +69,21 @@ def export_json(spec: SpecArgument = None, output: OutputOption = Path("-"),
 @export_app.command("pgsolver")
 def export_pgsolver(spec: SpecArgument = None, output: OutputOption = Path("-"),
                     max_states: MaxStatesOption = DEFAULT_MAX_STATES) -> None:
-    """Write the game as a parity game (PGSolver format; Even's winning region is Attr(F))."""
+    """Write the game as a parity game (PGSolver format; Even's winning region is the agent's)."""
     from gisynth import pipeline
     from gisynth.report.pgsolver import pgsolver_text
 
     with user_errors():
-        game = pipeline.compile_game(pipeline.load_spec(_spec_path(spec)), max_states)
-        write_atomic(output, pgsolver_text(game))
+        model = pipeline.build_model(pipeline.load_spec(_spec_path(spec)))
+        game = pipeline.compile_game(model, max_states)
+        write_atomic(output, pgsolver_text(game, model.task.condition()))
 
 
 @export_app.command("hoa")
 def export_hoa(spec: SpecArgument = None,
                what: Annotated[HoaWhat, typer.Option(help="Which automaton to write.")] = HoaWhat("task"),
                output: OutputOption = Path("-")) -> None:
-    """Write the task automaton as HOA v1 (finite words as state-based Büchi; docs/export.md)."""
+    """Write the task automaton as HOA v1 with its acceptance, state-based (docs/export.md)."""
     from gisynth import pipeline
     from gisynth.report.hoa import task_hoa
 

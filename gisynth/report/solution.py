@@ -55,6 +55,9 @@ def solution_json(solution: Solution) -> str:
         "start": game.describe(solution.play.states[0]) if solution.play else None,
         "play": play_steps(solution),
     }
+    if solution.objective != "reach":  # a lasso: the play repeats from move cycle_start on
+        document["objective"] = solution.objective
+        document["cycle_start"] = solution.cycle_start
     return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
 
 
@@ -62,8 +65,12 @@ def show_solution(console: Console, solution: Solution) -> None:
     """Print the initial states (won or lost, with ranks), the winning fraction and a fastest play."""
     game = solution.game
     title = solution.spec.name or "game"
-    console.print(f"[bold]{title}[/]: {game.n_states:,} states, {game.n_transitions:,} transitions, "
-                  f"attractor {int(solution.region.winning.sum()):,} states, max rank {solution.region.max_rank}")
+    if solution.objective == "reach":
+        console.print(f"[bold]{title}[/]: {game.n_states:,} states, {game.n_transitions:,} transitions, "
+                      f"attractor {int(solution.region.winning.sum()):,} states, max rank {solution.region.max_rank}")
+    else:
+        console.print(f"[bold]{title}[/]: {game.n_states:,} states, {game.n_transitions:,} transitions, "
+                      f"{solution.objective} objective, winning region {int(solution.region.winning.sum()):,} states")
     table = Table(title="Initial states Q0", show_lines=False)
     for column in ("agent", "environment", "task", "winning", "rank"):
         table.add_column(column, justify="right" if column == "rank" else "left")
@@ -81,7 +88,33 @@ def show_solution(console: Console, solution: Solution) -> None:
         console.print("no winning play: the agent cannot force the task from any chosen initial state")
         return
     play = solution.play
+    if solution.objective != "reach":
+        _show_lasso(console, solution)
+        return
     path = game.label(play.states[0])
     for e, q in zip(play.edges, play.states[1:]):
         path += f" -{game.action_names[game.actions[e]]}-> {game.label(q)}"
     console.print(f"fastest winning play ({play.turns} turns): {path}", soft_wrap=True)
+
+
+def _path(solution: Solution, start: int, stop: int) -> str:
+    game, play = solution.game, solution.play
+    assert play is not None
+    text = game.label(play.states[start])
+    for e, q in zip(play.edges[start:stop], play.states[start + 1:stop + 1]):
+        text += f" -{game.action_names[game.actions[e]]}-> {game.label(q)}"
+    return text
+
+
+def _show_lasso(console: Console, solution: Solution) -> None:
+    """A winning play of an infinite objective: a prefix, then a cycle repeated forever."""
+    play = solution.play
+    assert play is not None
+    loop = solution.cycle_start
+    if loop is None:
+        console.print(f"winning play ({play.turns} turns, the environment is then stuck): "
+                      f"{_path(solution, 0, play.turns)}", soft_wrap=True)
+        return
+    console.print(f"winning play ({solution.objective}): prefix of {loop} turns: {_path(solution, 0, loop)}", soft_wrap=True)
+    console.print(f"then forever, a cycle of {play.turns - loop} turns: {_path(solution, loop, play.turns)}",
+                  soft_wrap=True)
