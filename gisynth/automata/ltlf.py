@@ -79,35 +79,82 @@ def nnf(formula: Formula, negated: bool = False) -> Formula:
 NOT_LAST = ("U", TRUE, TRUE)   # F true: there is a position still to come
 LAST = ("R", FALSE, FALSE)     # G false: there is none
 
+# An obligation is a formula in disjunctive normal form: a set of clauses, each a set of atoms
+# (NNF formulas whose top is not a junction), keeping only the minimal clauses. Atoms come from
+# a finite set (literals, U and R subformulas, the arguments of X and WX), so there are finitely
+# many obligations: this is what makes the construction end.
+Obligation = frozenset
 
-def progress(formula: Formula, letter: str) -> Formula:
-    """What the rest of the trace must meet after a position where exactly ``letter`` holds."""
+
+def _minimal(clauses: set[frozenset]) -> Obligation:
+    return frozenset(c for c in clauses if not any(d < c for d in clauses))
+
+
+def dnf(formula: Formula) -> Obligation:
+    """``formula`` (NNF) as an obligation."""
     kind = formula[0]
-    if kind in ("true", "false"):
-        return formula
+    if kind == "true":
+        return frozenset([frozenset()])
+    if kind == "false":
+        return frozenset()
+    if kind == "or":
+        return _minimal(set().union(*(dnf(part) for part in formula[1])))
+    if kind == "and":
+        clauses: set[frozenset] = {frozenset()}
+        for part in formula[1]:
+            clauses = set(_minimal({c | d for c in clauses for d in dnf(part)}))
+        return _minimal(clauses)
+    return frozenset([frozenset([formula])])
+
+
+def _step(atom: Formula, letter: str) -> Formula:
+    """Progression of one atom through a position where exactly ``letter`` holds."""
+    kind = atom[0]
     if kind == "ap":
-        return TRUE if formula[1] == letter else FALSE
+        return TRUE if atom[1] == letter else FALSE
     if kind == "nap":
-        return FALSE if formula[1] == letter else TRUE
-    if kind in ("and", "or"):
-        return _junction(kind, [progress(part, letter) for part in formula[1]])
+        return FALSE if atom[1] == letter else TRUE
     if kind == "X":
-        return _junction("and", [formula[1], NOT_LAST])
+        return _junction("and", [atom[1], NOT_LAST])
     if kind == "WX":
-        return _junction("or", [formula[1], LAST])
-    left, right = progress(formula[1], letter), progress(formula[2], letter)
+        return _junction("or", [atom[1], LAST])
+    left, right = _progress_formula(atom[1], letter), _progress_formula(atom[2], letter)
     if kind == "U":
-        return _junction("or", [right, _junction("and", [left, formula])])
-    return _junction("and", [right, _junction("or", [left, formula])])
+        return _junction("or", [right, _junction("and", [left, atom])])
+    return _junction("and", [right, _junction("or", [left, atom])])
 
 
-def accepts_empty(formula: Formula) -> bool:
-    """Whether the empty rest of a trace meets ``formula`` (the trace may end here)."""
-    kind = formula[0]
-    if kind in ("and", "or"):
-        results = [accepts_empty(part) for part in formula[1]]
-        return all(results) if kind == "and" else any(results)
-    return kind in ("true", "WX", "R")
+def _progress_formula(formula: Formula, letter: str) -> Formula:
+    if formula[0] in ("true", "false"):
+        return formula
+    if formula[0] in ("and", "or"):
+        return _junction(formula[0], [_progress_formula(part, letter) for part in formula[1]])
+    return _step(formula, letter)
+
+
+def progress(obligation: Obligation, letter: str) -> Obligation:
+    """What the rest of the trace must meet after a position where exactly ``letter`` holds."""
+    clauses = [_junction("and", [_step(atom, letter) for atom in clause]) for clause in obligation]
+    return dnf(_junction("or", clauses))
+
+
+def _accepts_empty_atom(atom: Formula) -> bool:
+    return atom[0] in ("WX", "R")
+
+
+def accepts_empty(obligation: Obligation) -> bool:
+    """Whether the empty rest of a trace meets the obligation (the trace may end here)."""
+    return any(all(_accepts_empty_atom(a) for a in clause) for clause in obligation)
+
+
+def obligation_text(obligation: Obligation) -> str:
+    """A readable, stable name for an obligation."""
+    if not obligation:
+        return "false"
+    clauses = sorted(" & ".join(sorted(text(a) for a in clause)) or "true" for clause in obligation)
+    if len(clauses) == 1:
+        return clauses[0]
+    return " | ".join(f"({c})" if " & " in c else c for c in clauses)
 
 
 def text(formula: Formula) -> str:
@@ -121,7 +168,7 @@ def text(formula: Formula) -> str:
         return "!" + formula[1]
     if kind in ("and", "or"):
         joint = " & " if kind == "and" else " | "
-        return joint.join(sorted(f"({text(p)})" if p[0] in ("and", "or", "U", "R") else text(p) for p in formula[1]))
+        return "(" + joint.join(sorted(text(p) for p in formula[1])) + ")"
     if formula == NOT_LAST:
         return "X true"
     if formula == LAST:
@@ -132,7 +179,7 @@ def text(formula: Formula) -> str:
         return f"F {text(formula[2])}"
     if kind == "R" and formula[1] == FALSE:
         return f"G {text(formula[2])}"
-    return f"({text(formula[1])}) {kind} ({text(formula[2])})"
+    return f"({text(formula[1])} {kind} {text(formula[2])})"
 
 
 def propositions(formula: Formula) -> set[str]:
@@ -148,9 +195,9 @@ def ltlf_dfa(formula: Formula, letters: tuple[str, ...]) -> tuple[DFA, tuple[str
 
     >>> dfa, names = ltlf_dfa(parse_ltlf("F a & F b"), ("a", "b", "c"))
     >>> dfa.n_states, names[0]
-    (4, '(F a) & (F b)')
+    (4, 'F a & F b')
     """
-    start = nnf(formula)
+    start = dnf(nnf(formula))
     index = {start: 0}
     order = [start]
     rows: list[list[int]] = []
@@ -179,7 +226,7 @@ def ltlf_dfa(formula: Formula, letters: tuple[str, ...]) -> tuple[DFA, tuple[str
     while pairs:
         q, m = pairs.popleft()
         if not names[m]:
-            names[m] = text(order[q])
+            names[m] = obligation_text(order[q])
         for a in range(len(letters)):
             r, s = int(raw.next[q, a]), int(small.next[m, a])
             if s >= 0 and (r, s) not in seen:
