@@ -122,3 +122,17 @@ def test_names_cannot_break_the_line():
     parse_pgsolver(text)  # every line still matches the strict grammar
     assert "\"(']; evil [, {x|y}, 1, not reached)\";" in text
     assert "\"(new line, {x|y}, 0, reached)\";" in text
+
+
+OBJECTIVE_SPECS = sorted((Path(__file__).parent.parent.parent / "specs" / "objectives").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", OBJECTIVE_SPECS, ids=lambda p: p.stem)
+def test_objective_priorities_agree_with_the_objective_solvers(path):
+    from gisynth.solve.objective import solve_objective
+
+    model = gisynth.build_model(gisynth.load_spec(path))
+    game = gisynth.compile_game(model)
+    condition = model.task.condition()
+    even = even_region(pgsolver_text(game, condition))
+    assert sorted(q for q in even if q < game.n_states) == np.flatnonzero(solve_objective(game, condition).winning).tolist()

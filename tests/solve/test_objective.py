@@ -65,7 +65,7 @@ def check_strategy(game: Game, outcome, mask) -> None:
 
 @pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("kind", list(REFERENCES))
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=500, deadline=None)  # 1,000 random games per objective over both backends
 @given(case=objective_games())
 def test_solver_matches_reference(kind, backend, case):
     game, values, mask = case
