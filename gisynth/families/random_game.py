@@ -17,10 +17,11 @@ from gisynth.game.compiled import Game
 
 
 def random_game(n_states: int, mean_degree: float = 4.0, final_fraction: float = 0.01,
-                seed: int = 0) -> Game:
+                seed: int = 0, min_degree: int = 0) -> Game:
     """A random game: each state's owner is a fair coin, its out-degree uniform in
-    ``0 .. 2 * mean_degree`` (so some states are dead ends), its targets uniform over all states,
-    and each state is final with probability ``final_fraction``.
+    ``min_degree .. 2 * mean_degree - min_degree`` (with the default 0 some states are dead
+    ends; 1 gives a total game, as parity game benchmarks use), its targets uniform over all
+    states, and each state is final with probability ``final_fraction``.
 
     >>> g = random_game(1000, seed=1)
     >>> g.n_states, 3000 < g.n_transitions < 5000
@@ -28,7 +29,7 @@ def random_game(n_states: int, mean_degree: float = 4.0, final_fraction: float =
     """
     rng = np.random.default_rng(seed)
     turn = rng.integers(0, 2, n_states)
-    degree = rng.integers(0, int(round(2 * mean_degree)) + 1, n_states)
+    degree = rng.integers(min_degree, int(round(2 * mean_degree)) - min_degree + 1, n_states)
     indptr = np.zeros(n_states + 1, dtype=np.int64)
     np.cumsum(degree, out=indptr[1:])
     targets = rng.integers(0, n_states, int(indptr[-1]), dtype=np.int32)

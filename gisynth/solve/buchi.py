@@ -66,7 +66,8 @@ def buchi(sub: Subgame, player: int, accepting: np.ndarray) -> BuchiResult:
     return BuchiResult(winning, iterations)
 
 
-def cobuchi(sub: Subgame, player: int, stay: np.ndarray) -> np.ndarray:
+def cobuchi(sub: Subgame, player: int, stay: np.ndarray) -> BuchiResult:
     """Where ``player`` eventually stays inside ``stay`` forever: the complement, in the alive
     states, of the opponent's Büchi region for the states outside ``stay``."""
-    return sub.alive & ~buchi(sub, opponent(player), ~stay).winning
+    result = buchi(sub, opponent(player), ~stay)
+    return BuchiResult(sub.alive & ~result.winning, result.iterations)

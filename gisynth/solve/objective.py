@@ -47,6 +47,7 @@ class Outcome:
     strategy: np.ndarray
     edge_mask: np.ndarray | None
     region: Region | None = None
+    iterations: int | None = None  # Büchi and co-Büchi: rounds of the nested-attractor loop
 
 
 @dataclass(frozen=True)
@@ -109,21 +110,26 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
         return _reach(game, acceptance, edge_mask, backend)
     sub = Subgame(game, edge_mask, backend)
     marks = on_states(game, acceptance.marks)
+    iterations = None
     if acceptance.kind == "safety":
         winning = safety(sub, marks)
     else:
         winning = _settle_dead_ends(sub)
         if acceptance.kind == "buchi":
-            winning |= buchi(sub, AGENT, marks).winning
+            result = buchi(sub, AGENT, marks)
+            winning |= result.winning
+            iterations = result.iterations
         elif acceptance.kind == "cobuchi":
-            winning |= cobuchi(sub, AGENT, marks)
+            result = cobuchi(sub, AGENT, marks)
+            winning |= result.winning
+            iterations = result.iterations
         else:
             winning |= zielonka(sub, on_states(game, acceptance.priorities()))
     strategy = sub.strategy
     owner_wins = np.where(game.turn == AGENT, winning, ~winning)
     strategy[~owner_wins] = -1
     mask = None if edge_mask is None else readonly(sub.enabled.copy())
-    return Outcome(acceptance, readonly(winning), readonly(strategy), mask)
+    return Outcome(acceptance, readonly(winning), readonly(strategy), mask, iterations=iterations)
 
 
 def lasso(game: Game, outcome: Outcome, start: int) -> Lasso:

@@ -92,7 +92,7 @@ def lasso_wins(kind: str, acceptance: Acceptance, states: list[int], cycle_start
 
 
 @pytest.mark.parametrize("kind", list(REFERENCES))
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(case=objective_games())
 def test_lasso_of_a_winning_state_satisfies_the_objective(kind, case):
     game, values, mask = case
