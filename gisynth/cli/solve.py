@@ -1,4 +1,4 @@
-"""``gisynth solve``: compile a spec, solve its reachability game, show the winning initial states."""
+"""``gisynth solve``: compile a spec, solve its game for the task's objective, show the winning initial states."""
 
 from __future__ import annotations
 
@@ -18,7 +18,8 @@ def solve(
     json_out: Annotated[Path | None, typer.Option("--json", help="Write the report as JSON ('-' for stdout).")] = None,
     max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
 ) -> None:
-    """Compile SPEC, solve the reachability game, show the winning initial states and a fastest play."""
+    """Compile SPEC, solve its game (reach, safety, Büchi, co-Büchi or parity, as the task says),
+    show the winning initial states and a winning play (fastest for reach, a lasso otherwise)."""
     from gisynth import pipeline
     from gisynth.report.files import write_atomic
     from gisynth.report.solution import show_solution, solution_json

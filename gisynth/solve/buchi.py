@@ -57,12 +57,12 @@ def buchi(sub: Subgame, player: int, accepting: np.ndarray) -> BuchiResult:
         inside[trap] = True
         sub.keep_inside(trap[sub.turn[trap] == other], inside)
         lost = sub.attract(other, trap)
-        sub.alive[lost] = False
+        sub.remove(lost)
         removed.append(lost)
     winning = sub.alive.copy()
     sub.keep_inside(np.flatnonzero(winning & accepting & (sub.turn == player)), winning)
     for states in removed:
-        sub.alive[states] = True
+        sub.restore(states)
     return BuchiResult(winning, iterations)
 
 

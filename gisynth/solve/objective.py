@@ -88,9 +88,9 @@ def _settle_dead_ends(sub: Subgame) -> np.ndarray:
     """Remove the dead ends' attractors from ``sub``; return the agent's wins among them."""
     stuck = sub.stuck()
     won = sub.attract(AGENT, stuck[sub.turn[stuck] == ENVIRONMENT])
-    sub.alive[won] = False
+    sub.remove(won)
     lost = sub.attract(ENVIRONMENT, stuck[sub.turn[stuck] == AGENT])
-    sub.alive[lost] = False
+    sub.remove(lost)
     winning = np.zeros(sub.game.n_states, dtype=bool)
     winning[won] = True
     return winning

@@ -37,10 +37,10 @@ def _solve(sub: Subgame, priority: np.ndarray, states: np.ndarray, won: dict[int
         p = _owner_of(top)
         o = opponent(p)
         attracted = sub.attract(p, states[levels == top])
-        sub.alive[attracted] = False
+        sub.remove(attracted)
         inner: dict[int, list[np.ndarray]] = {AGENT: [], ENVIRONMENT: []}
         _solve(sub, priority, states[sub.alive[states]], inner)
-        sub.alive[attracted] = True
+        sub.restore(attracted)
         lost = [s for s in inner[o] if len(s)]
         if not lost:
             tops = states[(levels == top) & (sub.turn[states] == p)]
@@ -49,11 +49,11 @@ def _solve(sub: Subgame, priority: np.ndarray, states: np.ndarray, won: dict[int
             break
         escaped = sub.attract(o, np.concatenate(lost))
         won[o].append(escaped)
-        sub.alive[escaped] = False
+        sub.remove(escaped)
         removed.append(escaped)
         states = states[sub.alive[states]]
     for escaped in removed:
-        sub.alive[escaped] = True
+        sub.restore(escaped)
 
 
 def zielonka(sub: Subgame, priority: np.ndarray) -> np.ndarray:

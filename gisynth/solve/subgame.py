@@ -3,10 +3,12 @@
 Stage: ``Game`` + edge mask -> ``Subgame``, the workspace of the solvers of infinite objectives
 (``solve.safety``, ``solve.buchi``, ``solve.parity``). Those solvers remove attractors from the
 game again and again (Zielonka's recursion, the Büchi loop), so the subgame is a mask of alive
-states and an attractor costs the edges of the states it looks at, not the whole game: an
-opponent state's counter of alive enabled successors is computed when the propagation first
-reaches it. Each attracted state of the attracting player records the edge that let it in,
-which is its attractor strategy; ``strategy`` is shared by the solvers, one edge per state.
+states and an attractor costs the edges of the states it looks at, not the whole game: each
+state's number of enabled moves to alive states (``live_degree``) is kept up to date as states
+are removed and restored, at the cost of the reverse edges of what moves, and an opponent
+state's counter starts from it when the propagation first reaches the state. Each attracted
+state of the attracting player records the edge that let it in, which is its attractor
+strategy; ``strategy`` is shared by the solvers, one edge per state.
 
 Backends as for the attractor (``game.kernels.backend``): a numba FIFO kernel, or the
 layer-by-layer numpy attractor of ``solve.attractor`` on the subgame's edge mask.
@@ -23,7 +25,18 @@ from gisynth.game.kernels import jit
 from gisynth.solve.attractor import layered_ranks
 
 
-def _attract_kernel(indptr: np.ndarray, targets: np.ndarray, rindptr: np.ndarray, redges: np.ndarray,
+def _shift_kernel(rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray, enabled: np.ndarray,
+                  states: np.ndarray, delta: int, live_degree: np.ndarray) -> None:
+    # The states' predecessors gain (delta = 1) or lose (-1) one live successor per enabled edge.
+    for i in range(len(states)):
+        v = states[i]
+        for k in range(rindptr[v], rindptr[v + 1]):
+            e = redges[k]
+            if enabled[e]:
+                live_degree[source[e]] += delta
+
+
+def _attract_kernel(live_degree: np.ndarray, rindptr: np.ndarray, redges: np.ndarray,
                     source: np.ndarray, turn: np.ndarray, enabled: np.ndarray, alive: np.ndarray,
                     player: int, seeds: np.ndarray, member: np.ndarray, counter: np.ndarray,
                     touched: np.ndarray, out: np.ndarray, strategy: np.ndarray) -> int:
@@ -49,11 +62,8 @@ def _attract_kernel(indptr: np.ndarray, targets: np.ndarray, rindptr: np.ndarray
                 continue
             if turn[u] != player:
                 c = counter[u]
-                if c < 0:  # first visit: count u's alive enabled successors
-                    c = 0
-                    for f in range(indptr[u], indptr[u + 1]):
-                        if enabled[f] and alive[targets[f]]:
-                            c += 1
+                if c < 0:  # first visit: u's enabled moves to alive states
+                    c = live_degree[u]
                     touched[n_touched] = u
                     n_touched += 1
                 c -= 1
@@ -73,7 +83,7 @@ def _attract_kernel(indptr: np.ndarray, targets: np.ndarray, rindptr: np.ndarray
 class Subgame:
     """A game with an edge mask and a mutable set of alive states (module docstring).
 
-    ``alive`` may be changed by the solvers between calls; ``strategy[q]`` is the edge state q's
+    ``alive`` changes through ``remove`` and ``restore`` only; ``strategy[q]`` is the edge state q's
     owner plays, -1 where none was chosen.
     """
 
@@ -87,6 +97,8 @@ class Subgame:
         self.turn = game.turn
         self.backend = resolve_backend(backend, game.n_transitions)
         if self.backend == "numba":
+            self.live_degree = (np.diff(game.indptr).astype(np.int32) if edge_mask is None
+                                else np.bincount(game.source[self.enabled], minlength=n).astype(np.int32))
             self._rindptr, self._redges = game.reverse
             self._member = np.zeros(n, dtype=bool)
             self._counter = np.full(n, -1, dtype=np.int32)
@@ -103,13 +115,27 @@ class Subgame:
         seeds = np.asarray(seeds, dtype=np.int32)
         game = self.game
         if self.backend == "numba":
-            count = jit(_attract_kernel)(game.indptr, game.targets, self._rindptr, self._redges, game.source,
+            count = jit(_attract_kernel)(self.live_degree, self._rindptr, self._redges, game.source,
                                          self.turn, self.enabled, self.alive, player, seeds, self._member,
                                          self._counter, self._touched, self._out, self.strategy)
             found = self._out[:count].copy()
             self._member[found] = False
             return found
         return self._numpy_attract(player, seeds)
+
+    def remove(self, states: np.ndarray) -> None:
+        """Take ``states`` out of the subgame."""
+        self._shift(states, False)
+
+    def restore(self, states: np.ndarray) -> None:
+        """Put removed ``states`` back."""
+        self._shift(states, True)
+
+    def _shift(self, states: np.ndarray, alive: bool) -> None:
+        self.alive[states] = alive
+        if self.backend == "numba" and len(states):
+            jit(_shift_kernel)(self._rindptr, self._redges, self.game.source, self.enabled,
+                               np.asarray(states, dtype=np.int32), 1 if alive else -1, self.live_degree)
 
     def _numpy_attract(self, player: int, seeds: np.ndarray) -> np.ndarray:
         game, alive = self.game, self.alive
@@ -150,6 +176,8 @@ class Subgame:
 
     def stuck(self) -> np.ndarray:
         """Alive states without an enabled move to an alive state (their owner cannot move)."""
+        if self.backend == "numba":
+            return np.flatnonzero(self.alive & (self.live_degree == 0)).astype(np.int32)
         game = self.game
         live = self.enabled & self.alive[game.targets] & self.alive[game.source]
         degree = np.bincount(game.source[live], minlength=game.n_states)
