@@ -34,7 +34,7 @@ GRAMMAR = r"""
 ?unary: atom | "!" unary -> not_ | "X" unary -> next | "WX" unary -> weak_next
       | "F" unary -> eventually | "G" unary -> always
 ?atom: "true" -> true | "false" -> false | NAME -> ap | STRING -> quoted | "(" equiv ")"
-NAME: /[A-Za-z0-9_]+/
+NAME: /(?!(?:X|WX|F|G|U|R|true|false)(?![A-Za-z0-9_]))[A-Za-z0-9_]+/
 STRING: /"[^"]*"/
 %ignore /[ \t\r\n]+/
 """

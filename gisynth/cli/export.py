@@ -62,8 +62,8 @@ def export_json(spec: SpecArgument = None, output: OutputOption = Path("-"),
 
     with user_errors():
         loaded = pipeline.load_spec(_spec_path(spec))
-        game = pipeline.compile_game(loaded, max_states)
-        write_atomic(output, game_json(game, pipeline.solve(game), loaded.name))
+        solution = pipeline.solve_spec(loaded, max_states=max_states)  # the task's objective
+        write_atomic(output, game_json(solution.game, solution.region, loaded.name))
 
 
 @export_app.command("pgsolver")

@@ -81,6 +81,7 @@ def _first_per_source(game: Game, mask: np.ndarray) -> np.ndarray:
 def _reach(game: Game, acceptance: Acceptance, edge_mask: np.ndarray | None, backend: str | None) -> Outcome:
     region = attractor(game, edge_mask=edge_mask, backend=backend)
     strategy = _first_per_source(game, optimal_strategy(game, region) | environment_replies(game, region))
+    strategy[np.where(game.turn == AGENT, ~region.winning, region.winning)] = -1
     return Outcome(acceptance, region.winning, readonly(strategy), region.edge_mask, region)
 
 

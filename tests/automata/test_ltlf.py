@@ -105,7 +105,8 @@ def test_precedence_and_grouping():
     assert parse_ltlf('"F" & "room 1"') == ("and", ("ap", "F"), ("ap", "room 1"))
 
 
-@pytest.mark.parametrize("text, column", [("a &", 4), ("a & & b", 5), ("(a", 3), ("a $ b", 3), ("G", 2)])
+@pytest.mark.parametrize("text, column", [("a &", 4), ("a & & b", 5), ("(a", 3), ("a $ b", 3), ("G", 2),
+                                          ("F U a", 3), ("G X", 4)])  # keywords are never names
 def test_syntax_errors_name_the_column(text, column):
     with pytest.raises(LtlfSyntaxError) as error:
         parse_ltlf(text)
