@@ -109,7 +109,7 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
     acceptance = acceptance or reach_acceptance(game)
     if acceptance.kind == "reach":
         return _reach(game, acceptance, edge_mask, backend)
-    sub = Subgame(game, edge_mask, backend)
+    sub = Subgame(game, edge_mask, backend, track_degrees=acceptance.kind != "parity")
     marks = on_states(game, acceptance.marks)
     iterations = None
     if acceptance.kind == "safety":

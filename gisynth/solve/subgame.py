@@ -6,7 +6,9 @@ game again and again (Zielonka's recursion, the Büchi loop), so the subgame is 
 states and an attractor costs the edges of the states it looks at, not the whole game: each
 state's number of enabled moves to alive states (``live_degree``) is kept up to date as states
 are removed and restored, at the cost of the reverse edges of what moves, and an opponent
-state's counter starts from it when the propagation first reaches the state. Each attracted
+state's counter starts from it when the propagation first reaches the state. Zielonka removes
+and restores most of the game at every level, so there (``track_degrees=False``) the counter
+is counted over the state's moves instead, when the propagation first reaches it. Each attracted
 state of the attracting player records the edge that let it in, which is its attractor
 strategy; ``strategy`` is shared by the solvers, one edge per state.
 
@@ -36,7 +38,8 @@ def _shift_kernel(rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray, e
                 live_degree[source[e]] += delta
 
 
-def _attract_kernel(live_degree: np.ndarray, rindptr: np.ndarray, redges: np.ndarray,
+def _attract_kernel(tracked: bool, live_degree: np.ndarray, indptr: np.ndarray, targets: np.ndarray,
+                    rindptr: np.ndarray, redges: np.ndarray,
                     source: np.ndarray, turn: np.ndarray, enabled: np.ndarray, alive: np.ndarray,
                     player: int, seeds: np.ndarray, member: np.ndarray, counter: np.ndarray,
                     touched: np.ndarray, out: np.ndarray, strategy: np.ndarray) -> int:
@@ -63,7 +66,13 @@ def _attract_kernel(live_degree: np.ndarray, rindptr: np.ndarray, redges: np.nda
             if turn[u] != player:
                 c = counter[u]
                 if c < 0:  # first visit: u's enabled moves to alive states
-                    c = live_degree[u]
+                    if tracked:
+                        c = live_degree[u]
+                    else:
+                        c = 0
+                        for f in range(indptr[u], indptr[u + 1]):
+                            if enabled[f] and alive[targets[f]]:
+                                c += 1
                     touched[n_touched] = u
                     n_touched += 1
                 c -= 1
@@ -87,7 +96,8 @@ class Subgame:
     owner plays, -1 where none was chosen.
     """
 
-    def __init__(self, game: Game, edge_mask: np.ndarray | None = None, backend: str | None = None):
+    def __init__(self, game: Game, edge_mask: np.ndarray | None = None, backend: str | None = None,
+                 track_degrees: bool = True):
         n = game.n_states
         self.game = game
         self.enabled = (np.ones(game.n_transitions, dtype=bool) if edge_mask is None
@@ -96,6 +106,7 @@ class Subgame:
         self.strategy = np.full(n, -1, dtype=np.int32)
         self.turn = game.turn
         self.backend = resolve_backend(backend, game.n_transitions)
+        self.tracked = track_degrees and self.backend == "numba"
         if self.backend == "numba":
             self.live_degree = (np.diff(game.indptr).astype(np.int32) if edge_mask is None
                                 else np.bincount(game.source[self.enabled], minlength=n).astype(np.int32))
@@ -115,7 +126,8 @@ class Subgame:
         seeds = np.asarray(seeds, dtype=np.int32)
         game = self.game
         if self.backend == "numba":
-            count = jit(_attract_kernel)(self.live_degree, self._rindptr, self._redges, game.source,
+            count = jit(_attract_kernel)(self.tracked, self.live_degree, game.indptr, game.targets,
+                                         self._rindptr, self._redges, game.source,
                                          self.turn, self.enabled, self.alive, player, seeds, self._member,
                                          self._counter, self._touched, self._out, self.strategy)
             found = self._out[:count].copy()
@@ -133,7 +145,7 @@ class Subgame:
 
     def _shift(self, states: np.ndarray, alive: bool) -> None:
         self.alive[states] = alive
-        if self.backend == "numba" and len(states):
+        if self.tracked and len(states):
             jit(_shift_kernel)(self._rindptr, self._redges, self.game.source, self.enabled,
                                np.asarray(states, dtype=np.int32), 1 if alive else -1, self.live_degree)
 
@@ -176,7 +188,7 @@ class Subgame:
 
     def stuck(self) -> np.ndarray:
         """Alive states without an enabled move to an alive state (their owner cannot move)."""
-        if self.backend == "numba":
+        if self.tracked:
             return np.flatnonzero(self.alive & (self.live_degree == 0)).astype(np.int32)
         game = self.game
         live = self.enabled & self.alive[game.targets] & self.alive[game.source]
