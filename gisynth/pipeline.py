@@ -14,6 +14,8 @@ from typing import TYPE_CHECKING, Any, overload
 
 import numpy as np
 
+from gisynth.arrays import readonly
+from gisynth.automata.acceptance import Acceptance
 from gisynth.automata.interaction import Interaction, build_interaction
 from gisynth.automata.semiautomaton import Semiautomaton, build_player
 from gisynth.automata.task import TaskAutomaton, build_task
@@ -23,6 +25,7 @@ from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.product import compile_game as _compile
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
 from gisynth.solve.dead_ends import won_by_dead_ends
+from gisynth.solve.objective import Outcome, lasso, solve_objective
 from gisynth.solve.strategy import Play, fastest_play
 from gisynth.spec.load import load_spec
 from gisynth.spec.models import GridSpec, Spec
@@ -140,8 +143,9 @@ class InitialStates(Sequence[InitialState]):
         q = int(self.game.initial[index])
         d = self.game.describe(q)
         win = bool(self.region.winning[q])
+        rank = int(self.region.rank[q])
         return InitialState(q, str(d["agent"]), str(d["environment"]), str(d["task"]), win,
-                            int(self.region.rank[q]) if win else None, bool(self._by_dead_end[q]))
+                            rank if win and rank >= 0 else None, bool(self._by_dead_end[q]))
 
     @cached_property
     def _by_dead_end(self) -> np.ndarray:
@@ -172,20 +176,30 @@ class InitialStates(Sequence[InitialState]):
         hits = np.flatnonzero(match)
         if not len(hits):
             return None
-        rank = self.rank[hits].astype(np.int64)  # int64 before the sentinel, which int32 would wrap
-        best = np.lexsort((hits, np.where(rank >= 0, rank, np.iinfo(np.int64).max)))
+        # int64 before the sentinels, which int32 would wrap: winning (lowest rank first), then the rest
+        rank, won = self.rank[hits].astype(np.int64), self.winning[hits]
+        big = np.iinfo(np.int64).max
+        best = np.lexsort((hits, np.where(won, np.where(rank >= 0, rank, big - 1), big)))
         return int(hits[best[0]])
 
 
 @dataclass(frozen=True, eq=False)
 class Solution:
-    """Everything ``gisynth solve`` reports."""
+    """Everything ``gisynth solve`` reports. For an objective other than reachability
+    (``outcome.acceptance.kind``) ``region`` has rank 0 on the winning states, and the play is
+    a lasso: it repeats from ``play.states[cycle_start]`` (None: it ends, the environment stuck)."""
 
     spec: Spec
     game: Game
     region: Region
     initial_states: Sequence[InitialState]
     play: Play | None
+    outcome: Outcome | None = None
+    cycle_start: int | None = None
+
+    @property
+    def objective(self) -> str:
+        return "reach" if self.outcome is None else self.outcome.acceptance.kind
 
     @property
     def winning_fraction(self) -> float:
@@ -220,10 +234,14 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
     ``solving``, ``finding a fastest play``), for a progress display."""
     stage = on_stage or (lambda name: None)
     if not isinstance(spec, Model):
-        spec = spec if isinstance(spec, Spec) else load_spec(spec)
+        spec = build_model(spec if isinstance(spec, Spec) else load_spec(spec))
     stage("compiling the game")
     game = compile_game(spec, max_states)
-    spec = spec.spec if isinstance(spec, Model) else spec
+    condition = spec.task.condition()
+    spec = spec.spec
+    if condition.kind != "reach":
+        stage("solving")
+        return _solve_objective_spec(spec, game, condition, start)
     stage("solving")
     region = solve(game, dead_ends=spec.task.dead_ends)
     stage("finding a fastest play")
@@ -235,6 +253,19 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
         won = np.flatnonzero(rows.winning)
         play = fastest_play(game, region, int(rows.states[won[0]])) if len(won) else None
     return Solution(spec, game, region, rows, play)
+
+
+def _solve_objective_spec(spec: Spec, game: Game, condition: Acceptance, start: str | None) -> Solution:
+    """``solve_spec`` for safety, Büchi, co-Büchi and parity: the winning region and a lasso."""
+    outcome = solve_objective(game, condition)
+    # No ranks: an infinite objective is won by a cycle, not within a number of turns.
+    region = Region(outcome.winning, readonly(np.full(game.n_states, -1, dtype=np.int32)), None)
+    rows = initial_states(game, region)
+    chosen = find_initial_state(rows, start) if start is not None else next((r for r in rows if r.winning), None)
+    if chosen is None or not chosen.winning:
+        return Solution(spec, game, region, rows, None, outcome)
+    found = lasso(game, outcome, chosen.state)
+    return Solution(spec, game, region, rows, found.play, outcome, found.cycle_start)
 
 
 def world_of(model: Model) -> World:

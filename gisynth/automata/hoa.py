@@ -39,6 +39,8 @@ INITIAL_HEADER = "gisynth-initial"
 # Depth of a label's tree once aliases are expanded and chains balanced; the evaluators recurse.
 MAX_LABEL_DEPTH = 4 * limits.MAX_NESTING
 
+WORDS_HEADER = "gisynth-words"
+
 # A label is a small tree: ("t",), ("f",), ("ap", i), ("not", x), ("and", x, y), ("or", x, y),
 # or ("val", i) for the i-th implicit label (exactly the propositions of bitset i hold).
 Label = tuple

@@ -27,8 +27,9 @@ from gisynth.errors import GisynthError, Location, SpecError
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.pipeline import Model, build_model, compile_game, solve
-from gisynth.solve.dead_ends import won_by_dead_ends
 from gisynth.report.wording import is_are
+from gisynth.solve.dead_ends import won_by_dead_ends
+from gisynth.solve.objective import solve_objective
 from gisynth.spec.load import spec_from_data
 from gisynth.spec.models import Spec
 from gisynth.spec.source import parse_yaml, read_yaml
@@ -86,7 +87,7 @@ def unreachable_task_states(spec: Spec, model: Model) -> list[Finding]:
         whole = spec.source.locate(("task", "hoa"))
     findings = [Finding(WARNING, f"task state {task.states[q]!r} is not reachable from the task's initial states",
                         where[q]) for q in np.flatnonzero(~seen)]
-    if not (seen & task.final).any():
+    if not (seen & task.condition().hopeful()).any():
         findings.append(Finding(WARNING, "no final task state is reachable: the task can never be done", whole))
     return findings
 
@@ -104,16 +105,18 @@ def _hoa_state_locations(spec: Spec, n_states: int) -> list[Location]:
 
 
 def winning_start(spec: Spec, model: Model, max_states: int, game: Game | None = None) -> list[Finding]:
-    """Whether some initial state is winning (Thm. win: Attr(F) ∩ Q0 ≠ ∅)."""
+    """Whether some initial state is winning (Thm. win: Attr(F) ∩ Q0 ≠ ∅, or the objective's region)."""
     game = compile_game(model, max_states) if game is None else game
-    region = solve(game, dead_ends=spec.task.dead_ends)
-    won = int(region.winning[game.initial].sum())
+    condition = model.task.condition()
+    region = solve(game, dead_ends=spec.task.dead_ends) if condition.kind == "reach" else None
+    winning = region.winning if region is not None else solve_objective(game, condition).winning
+    won = int(winning[game.initial].sum())
     total = len(game.initial)
     where = spec.source.locate(("task",))
     if won == 0:
         starts = "its initial state" if total == 1 else f"any of its {total} initial states"
         return [Finding(WARNING, f"no initial state is winning: the agent cannot force the task from {starts}", where)]
-    stuck = int(won_by_dead_ends(game, region)[game.initial].sum())
+    stuck = int(won_by_dead_ends(game, region)[game.initial].sum()) if region is not None else 0
     because = f" ({stuck} only because the environment can get stuck)" if stuck else ""
     verdict = "the initial state is winning" if total == 1 else f"{won} of {total} initial states {is_are(won)} winning"
     return [Finding(INFO, verdict + because, where)]

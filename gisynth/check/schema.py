@@ -9,7 +9,7 @@ what pydantic cannot see from the types:
   models read it as its digits, so the schema accepts strings and integers there;
 * a transition may be written compactly as ``[from, action, to]`` and a room as its vertex
   list (model validators accept them), so the schema offers those array forms beside the mapping;
-* the rules the model validators enforce across fields: exactly one task form, ``tier`` exactly
+* the rules the model validators enforce across fields: exactly one task form (or ``avoid`` alone), ``tier`` exactly
   with class ``tsl``, no ``silent`` action for the agent, a player written in one of its three
   forms (listed ``states``, parametric ``vars``, a ``grid`` map);
 * (each field's description, for hover help in editors, is its docstring in the models.)
@@ -68,9 +68,9 @@ class _SpecSchema(GenerateJsonSchema):
         if cls is models.AgentSpec:
             generated["properties"]["silent"] = {"type": "null", "default": None,
                                                  "description": "The agent may not give up its turn: no silent action."}
-        if cls is models.TaskSpec:
-            generated["oneOf"] = [{"required": [form], "properties": {form: {"not": {"type": "null"}}}}
-                                  for form in _TASK_FORMS]
+        if cls is models.TaskSpec:  # exactly one form, or avoid alone (TaskSpec._exactly_one)
+            alone = {"allOf": [_present("avoid"), {"not": {"anyOf": [_present(form) for form in _TASK_FORMS]}}]}
+            generated["oneOf"] = [_present(form) for form in _TASK_FORMS] + [alone]
         if cls is models.AdversarySpec:
             generated["if"] = {"properties": {"class": {"const": "tsl"}}}
             generated["then"] = {"required": ["tier"], "properties": {"tier": {"type": "array"}}}
@@ -78,7 +78,12 @@ class _SpecSchema(GenerateJsonSchema):
         return generated
 
 
-_TASK_FORMS = ("visit_all", "visit_in_order", "reach", "fsa", "hoa")
+_TASK_FORMS = ("visit_all", "visit_in_order", "reach", "fsa", "hoa", "patrol", "persist", "ltlf")
+
+
+def _present(field: str) -> dict[str, Any]:
+    """``field`` is given and not null."""
+    return {"required": [field], "properties": {field: {"not": {"type": "null"}}}}
 
 _NULL = {"type": "null"}
 _EMPTY = {"anyOf": [_NULL, {"type": "array", "maxItems": 0}, {"type": "object", "maxProperties": 0}]}

@@ -71,28 +71,28 @@ def export_json(spec: SpecArgument = None, output: OutputOption = Path("-"),
 
     with user_errors():
         loaded = read_spec(spec)
-        game = pipeline.compile_game(loaded, max_states)
-        write_atomic(output, game_json(game, pipeline.solve(game, dead_ends=loaded.task.dead_ends), loaded.name))
+        solution = pipeline.solve_spec(loaded, max_states=max_states)  # the task's objective and dead-end rule
+        write_atomic(output, game_json(solution.game, solution.region, loaded.name))
 
 
 @export_app.command("pgsolver")
 def export_pgsolver(spec: SpecArgument = None, output: OutputOption = Path("-"),
                     max_states: MaxStatesOption = DEFAULT_MAX_STATES) -> None:
-    """Write the game as a parity game (PGSolver format; Even's winning region is Attr(F))."""
+    """Write the game as a parity game (PGSolver format; Even's winning region is the agent's)."""
     from gisynth import pipeline
     from gisynth.report.pgsolver import pgsolver_text
 
     with user_errors():
-        loaded = read_spec(spec)
-        game = pipeline.compile_game(loaded, max_states)
-        write_atomic(output, pgsolver_text(game, dead_ends=loaded.task.dead_ends))
+        model = pipeline.build_model(read_spec(spec))
+        game = pipeline.compile_game(model, max_states)
+        write_atomic(output, pgsolver_text(game, model.task.condition(), dead_ends=model.spec.task.dead_ends))
 
 
 @export_app.command("hoa")
 def export_hoa(spec: SpecArgument = None,
                what: Annotated[HoaWhat, typer.Option(help="Which automaton to write.")] = HoaWhat("task"),
                output: OutputOption = Path("-")) -> None:
-    """Write the task automaton as HOA v1 (finite words as state-based Büchi; docs/export.md)."""
+    """Write the task automaton as HOA v1 with its acceptance, state-based (docs/export.md)."""
     from gisynth import pipeline
     from gisynth.report.hoa import task_hoa
 

@@ -50,7 +50,7 @@ def game_nodes(game: Game, region: Region) -> list[dict[str, Any]]:
             "task": d["task"],
             "owner": _owner(int(d["turn"])),
             "winning": win,
-            "rank": int(region.rank[q]) if win else None,
+            "rank": int(region.rank[q]) if win and region.rank[q] >= 0 else None,
             "initial": bool(initial[q]),
             "final": bool(game.final[q]),
         })
@@ -128,6 +128,7 @@ def _node_lines(game: Game, region: Region) -> bytes:
     initial = np.zeros(n, dtype=bool)
     initial[game.initial] = True
     win = np.asarray(region.winning, dtype=bool)
+    ranked = win & (region.rank >= 0)  # an infinite objective's winners have no rank
     agent, environment, task = (_escaped(names) for names in (game.agent_states, game.environment_states, game.task_states))
     owner = (game.turn == AGENT).astype(np.int64)
     return text_rows([
@@ -136,7 +137,7 @@ def _node_lines(game: Game, region: Region) -> bytes:
         Const(b')", "agent": "'), Choice(c[:, 0], agent), Const(b'", "environment": "'), Choice(c[:, 1], environment),
         Const(b'", "turn": '), Ints(c[:, 2]), Const(b', "task": "'), Choice(c[:, 3], task), Const(b'", "owner": '),
         Choice(owner, [b'"environment"', b'"agent"']), Const(b', "winning": '), Choice(win.astype(np.int64), _BOOL),
-        Const(b', "rank": '), Ints(region.rank, win), Const(b"null", ~win), Const(b', "initial": '),
+        Const(b', "rank": '), Ints(region.rank, ranked), Const(b"null", ~ranked), Const(b', "initial": '),
         Choice(initial.astype(np.int64), _BOOL), Const(b', "final": '), Choice(game.final.astype(np.int64), _BOOL),
         Const(b"}"), _separators(n), Const(b"\n"),
     ], n)

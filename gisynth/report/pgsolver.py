@@ -1,23 +1,26 @@
-"""The game as a parity game in PGSolver format, so PGSolver or oink can check Attr(F) on their own.
+"""The game as a parity game in PGSolver format, so PGSolver or oink can check it on their own.
 
-Stage: ``Game`` -> text (``gisynth export pgsolver``). Reachability is encoded with two
-priorities and absorbing targets (docs/export.md, "PGSolver"):
+Stage: ``Game`` (+ the task's ``Acceptance``) -> text (``gisynth export pgsolver``). The agent
+(player 1) is Even (owner 0), the environment Odd (owner 1); max-parity (docs/export.md,
+"PGSolver"). Node ``q`` is game state ``q``.
 
-* the agent (player 1) is Even (owner 0), the environment Odd (owner 1);
-* every state of F has priority 2 and, instead of its moves, a single self-loop: once F is
-  reached the play stays there and Even wins, whatever happens after (the game ends in F);
-* every other state has priority 1, so a play that never reaches F sees only 1 and Odd wins;
-* a state without moves would end the play, which a parity game does not allow. Following the
-  attractor's literal reading of eq. (attractor), an agent dead end is lost for the agent (there
-  is no move to exist) and moves to the losing sink ``n`` (priority 1, self-loop), and an
-  environment dead end is won by the agent (the "for all" holds vacuously) and moves to the
-  winning sink ``n + 1`` (priority 2, self-loop); under ``task.dead_ends: agent-loses`` it moves
-  to the losing sink too. Both sinks are always written.
+* **Reach** (the paper's objective) with two priorities and absorbing targets: every state of F
+  has priority 2 and, instead of its moves, a single self-loop (once F is reached the play
+  stays there and Even wins); every other state has priority 1, so a play that never reaches F
+  sees only 1 and Odd wins. With max- and min-parity alike Even's region is Attr(F).
+* **Safety**: unsafe states have priority 1 and a self-loop, the others priority 0.
+* **Büchi, co-Büchi, parity**: each state has its task state's priority
+  (``Acceptance.priorities``: Büchi marks 2, others 1; co-Büchi persist states 0, others 1;
+  parity as given) and its moves.
+* A state without moves would end the play, which a parity game does not allow. As in the
+  solvers (a player who cannot move loses), an agent dead end moves to the losing sink ``n``
+  (priority 1, self-loop) and an environment dead end to the winning sink ``n + 1``
+  (priority 0, or 2 for reach), or to the losing one under ``task.dead_ends: agent-loses``.
+  Both sinks are always written.
 
-With max-parity (PGSolver's convention) and min-parity alike, the plays won by Even are exactly
-those that reach F or a winning sink, so Even's winning region restricted to ``0 .. n-1`` is
-Attr(F). Node ``q`` is game state ``q``; names are the state labels with ``"`` replaced by ``'``
-(PGSolver names cannot escape quotes).
+Parallel edges (two actions to one state) are one successor. Names are the state labels with
+``"`` replaced by ``'`` (PGSolver names cannot escape quotes); ``names=False`` leaves them out
+(large games for benchmarks).
 
 Lines are written from the game's arrays in a few numpy passes (``report.columns``): a game of
 10^7 transitions is written in seconds, not minutes.
@@ -27,6 +30,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from gisynth.automata.acceptance import Acceptance
 from gisynth.game.compiled import AGENT, Game
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds
 from gisynth.report.columns import Choice, Const, Ints, text_rows
@@ -50,9 +54,23 @@ def first_successors(game: Game) -> np.ndarray:
     return first
 
 
-def pgsolver_text(game: Game, *, dead_ends: DeadEnds = PAPERS_RULE) -> str:
-    """The parity game encoding reachability of F on ``game`` (module docstring); under
-    ``dead_ends="agent-loses"`` an environment dead end moves to the losing sink as well.
+def node_priorities(game: Game, acceptance: Acceptance | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(priority per state, absorbing per state): the encoding of the module docstring."""
+    kind = "reach" if acceptance is None else acceptance.kind
+    if kind == "reach":
+        return np.where(game.final, WINNING, LOSING).astype(np.int64), np.asarray(game.final)
+    assert acceptance is not None
+    marks = np.asarray(acceptance.marks)[game.components[:, 3]]
+    if kind == "safety":
+        return np.where(marks, LOSING, 0).astype(np.int64), marks
+    priority = np.asarray(acceptance.priorities(), dtype=np.int64)[game.components[:, 3]]
+    return priority, np.zeros(game.n_states, dtype=bool)
+
+
+def pgsolver_text(game: Game, acceptance: Acceptance | None = None, names: bool = True, *,
+                  dead_ends: DeadEnds = PAPERS_RULE) -> str:
+    """The parity game of ``game`` under ``acceptance`` (default: reach F; module docstring);
+    under ``dead_ends="agent-loses"`` an environment dead end moves to the losing sink as well.
 
     >>> from gisynth.game.build import game_from_edges
     >>> print(pgsolver_text(game_from_edges([1, 0], [(0, 1)], [False, True])), end="")
@@ -66,12 +84,14 @@ def pgsolver_text(game: Game, *, dead_ends: DeadEnds = PAPERS_RULE) -> str:
     lose, win = n, n + 1
     agent = game.turn == AGENT
     degree = np.diff(game.indptr)
-    moving = ~game.final & (degree > 0)
+    priority, absorbing = node_priorities(game, acceptance)
+    win_priority = WINNING if acceptance is None or acceptance.kind == "reach" else 0
+    moving = ~absorbing & (degree > 0)
     kept = first_successors(game) & moving[game.source]
-    # One entry (node, successor) per line element: the kept moves, F's self-loops, dead ends' sinks.
+    # One entry (node, successor) per line element: the kept moves, absorbing self-loops, dead ends' sinks.
     special = np.flatnonzero(~moving)
     # A dead end goes to a sink: the losing one for the agent, for the environment as the rule says.
-    special_target = np.where(game.final[special], special,
+    special_target = np.where(absorbing[special], special,
                               np.where(agent[special] | (dead_ends != PAPERS_RULE), lose, win))
     node = np.concatenate([game.source[kept], special]).astype(np.int64)
     order = np.argsort(node, kind="stable")
@@ -81,17 +101,20 @@ def pgsolver_text(game: Game, *, dead_ends: DeadEnds = PAPERS_RULE) -> str:
     first[1:] = node[1:] != node[:-1]
     last = np.ones(len(node), dtype=bool)
     last[:-1] = first[1:]
-    # " priority owner " of the node: one of four, picked per line
-    kind = (game.final.astype(np.int64) * 2 + np.where(agent, EVEN, ODD))[node]
-    kinds = [f" {p} {o} ".encode() for p in (LOSING, WINNING) for o in (EVEN, ODD)]
-    components = game.components[node]
-    rows = text_rows([
-        Ints(node, first), Choice(kind, kinds, first), Ints(target), Const(b",", ~last),
-        Const(b' "(', last), Choice(components[:, 0], [_clean(s) for s in game.agent_states], last),
-        Const(b", ", last), Choice(components[:, 1], [_clean(s) for s in game.environment_states], last),
-        Const(b", ", last), Ints(components[:, 2], last), Const(b", ", last),
-        Choice(components[:, 3], [_clean(s) for s in game.task_states], last), Const(b')";\n', last),
-    ], len(node))
+    owner = np.where(agent, EVEN, ODD)[node]
+    columns: list[Const | Ints | Choice] = [Ints(node, first), Const(b" ", first), Ints(priority[node], first), Const(b" ", first),
+               Ints(owner, first), Const(b" ", first), Ints(target), Const(b",", ~last)]
+    if names:
+        components = game.components[node]
+        columns += [
+            Const(b' "(', last), Choice(components[:, 0], [_clean(s) for s in game.agent_states], last),
+            Const(b", ", last), Choice(components[:, 1], [_clean(s) for s in game.environment_states], last),
+            Const(b", ", last), Ints(components[:, 2], last), Const(b", ", last),
+            Choice(components[:, 3], [_clean(s) for s in game.task_states], last), Const(b')";\n', last)]
+    else:
+        columns.append(Const(b";\n", last))
+    rows = text_rows(columns, len(node))
     header = f"parity {win};\n".encode()
-    sinks = f'{lose} {LOSING} {ODD} {lose} "lose";\n{win} {WINNING} {EVEN} {win} "win";\n'.encode()
+    sinks = (f"{lose} {LOSING} {ODD} {lose}" + (' "lose";\n' if names else ";\n")
+             + f"{win} {win_priority} {EVEN} {win}" + (' "win";\n' if names else ";\n")).encode()
     return (header + rows + sinks).decode()

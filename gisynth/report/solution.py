@@ -62,6 +62,7 @@ def _initial_states_json(solution: Solution) -> str:
     q = game.initial
     c = game.components[q]
     win = np.asarray(solution.region.winning[q], dtype=bool)
+    ranked = win & (solution.region.rank[q] >= 0)  # an infinite objective's winners have no rank
     escaped = [json_strings(names) for names in (game.agent_states, game.environment_states, game.task_states)]
     last = np.zeros(len(q), dtype=bool)
     last[-1] = True
@@ -69,7 +70,7 @@ def _initial_states_json(solution: Solution) -> str:
         Const(b'    {\n      "agent": '), Choice(c[:, 0], escaped[0]), Const(b',\n      "environment": '),
         Choice(c[:, 1], escaped[1]), Const(b',\n      "task": '), Choice(c[:, 3], escaped[2]),
         Const(b',\n      "winning": '), Choice(win.astype(np.int64), [b"false", b"true"]), Const(b',\n      "rank": '),
-        Ints(solution.region.rank[q], win), Const(b"null", ~win), Const(b',\n      "by_dead_end": '),
+        Ints(solution.region.rank[q], ranked), Const(b"null", ~ranked), Const(b',\n      "by_dead_end": '),
         Choice(won_by_dead_ends(game, solution.region)[q].astype(np.int64), [b"false", b"true"]),
         Const(b"\n    },\n", ~last), Const(b"\n    }\n", last),
     ], len(q))
@@ -103,6 +104,9 @@ def solution_json(solution: Solution) -> str:
         "play": play_steps(solution),
         "play_end": play_end(solution),
     }
+    if solution.objective != "reach":  # a lasso: the play repeats from move cycle_start on
+        after["objective"] = solution.objective
+        after["cycle_start"] = solution.cycle_start
     return ("{\n" + _members(before) + ',\n  "initial_states": ' + _initial_states_json(solution) + ",\n"
             + _members(after) + "\n}\n")
 
@@ -111,8 +115,12 @@ def show_solution(console: Console, solution: Solution) -> None:
     """Print the initial states (won or lost, with ranks), the winning fraction and a fastest play."""
     game = solution.game
     title = solution.spec.name or "game"
-    console.print(f"[bold]{title}[/]: {game.n_states:,} states, {game.n_transitions:,} transitions, "
-                  f"attractor {int(solution.region.winning.sum()):,} states, max rank {solution.region.max_rank}")
+    if solution.objective == "reach":
+        console.print(f"[bold]{title}[/]: {game.n_states:,} states, {game.n_transitions:,} transitions, "
+                      f"attractor {int(solution.region.winning.sum()):,} states, max rank {solution.region.max_rank}")
+    else:
+        console.print(f"[bold]{title}[/]: {game.n_states:,} states, {game.n_transitions:,} transitions, "
+                      f"{solution.objective} objective, winning region {int(solution.region.winning.sum()):,} states")
     table = Table(title="Initial states Q0", show_lines=False)
     for column in ("agent", "environment", "task", "winning", "rank"):
         table.add_column(column, justify="right" if column == "rank" else "left")
@@ -134,6 +142,9 @@ def show_solution(console: Console, solution: Solution) -> None:
         console.print("no winning play: the agent cannot force the task from any chosen initial state")
         return
     play = solution.play
+    if solution.objective != "reach":
+        _show_lasso(console, solution)
+        return
     path = game.label(play.states[0])
     for e, q in zip(play.edges, play.states[1:]):
         path += f" -{game.action_names[game.actions[e]]}-> {game.label(q)}"
@@ -156,3 +167,26 @@ def show_dead_ends(console: Console, solution: Solution) -> None:
 
 def _states(count: int, player: str) -> str:
     return f"{count:,} {player} state" + ("" if count == 1 else "s")
+
+
+def _path(solution: Solution, start: int, stop: int) -> str:
+    game, play = solution.game, solution.play
+    assert play is not None
+    text = game.label(play.states[start])
+    for e, q in zip(play.edges[start:stop], play.states[start + 1:stop + 1]):
+        text += f" -{game.action_names[game.actions[e]]}-> {game.label(q)}"
+    return text
+
+
+def _show_lasso(console: Console, solution: Solution) -> None:
+    """A winning play of an infinite objective: a prefix, then a cycle repeated forever."""
+    play = solution.play
+    assert play is not None
+    loop = solution.cycle_start
+    if loop is None:
+        console.print(f"winning play ({play.turns} turns, the environment is then stuck): "
+                      f"{_path(solution, 0, play.turns)}", soft_wrap=True)
+        return
+    console.print(f"winning play ({solution.objective}): prefix of {loop} turns: {_path(solution, 0, loop)}", soft_wrap=True)
+    console.print(f"then forever, a cycle of {play.turns - loop} turns: {_path(solution, loop, play.turns)}",
+                  soft_wrap=True)

@@ -96,7 +96,7 @@ class _Checker:
         task, agent_states = self.spec.task, dict.fromkeys(self.spec.agent.states)
         if isinstance(task.reach, str):
             self.reach_condition(task.reach)
-        for key in ("visit_all", "visit_in_order", "reach"):
+        for key in ("visit_all", "visit_in_order", "reach", "patrol", "persist", "avoid"):
             names = getattr(task, key)
             if names is not None and not isinstance(names, str):
                 for i, q in enumerate(names):
