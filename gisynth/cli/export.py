@@ -14,7 +14,7 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, progress, read_spec, user_errors
-from gisynth.errors import in_file
+from gisynth.errors import GisynthError, Location, in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.report.files import write_atomic
 
@@ -120,5 +120,10 @@ def export_strategy(spec: SpecArgument = None,
     render = {"json": strategy_json, "python": strategy_python, "mealy": strategy_mealy}[output_format.value]
     with user_errors():
         loaded = read_spec(spec)
-        game = pipeline.compile_game(loaded, max_states)
+        model = pipeline.build_model(loaded)
+        kind = model.task.condition().kind
+        if kind != "reach":
+            raise GisynthError(f"export strategy writes reachability controllers; this task's objective is {kind}",
+                               Location(loaded.source.file, path="task"), "gisynth solve shows its winning play (a lasso)")
+        game = pipeline.compile_game(model, max_states)
         write_atomic(output, render(strategy_table(game, pipeline.solve(game, dead_ends=loaded.task.dead_ends)), loaded.name))

@@ -123,3 +123,9 @@ def test_cli_writes_each_form_and_refuses_a_game_without_a_winning_start(tmp_pat
     result = runner.invoke(app, ["export", "strategy", str(SPECS / "door_robot" / "adjacent.yaml")])
     assert result.exit_code == 2
     assert "no initial state is winning" in result.output
+
+
+def test_an_infinite_objective_is_refused_not_exported_as_reachability():
+    result = CliRunner().invoke(app, ["export", "strategy", str(SPECS / "objectives" / "patrol.yaml")])
+    assert result.exit_code == 2
+    assert "patrol.yaml: error: task: export strategy writes reachability controllers" in result.output
