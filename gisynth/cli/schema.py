@@ -13,10 +13,16 @@ from gisynth.cli.app import app, user_errors
 @app.command()
 def schema(
     output: Annotated[Path, typer.Option("--output", "-o", help="Where to write the schema ('-' for stdout).")] = Path("-"),
+    plan: Annotated[bool, typer.Option("--plan", help="The schema of sweep plans instead (docs/sweep.schema.json).")] = False,
 ) -> None:
     """Write the JSON Schema of gisynth specs (regenerate docs/spec.schema.json with -o)."""
     from gisynth.check.schema import spec_schema_json
     from gisynth.report.files import write_atomic
 
     with user_errors():
+        if plan:
+            from gisynth.sweep.plan import plan_schema_json
+
+            write_atomic(output, plan_schema_json())
+            return
         write_atomic(output, spec_schema_json())

@@ -22,7 +22,8 @@ from gisynth.check.schema import (
 
 ROOT = Path(__file__).resolve().parent.parent.parent
 SCHEMA_FILE = ROOT / "docs" / "spec.schema.json"
-SHIPPED = [*sorted((ROOT / "specs").rglob("*.yaml")), builtin_spec_path()]
+SPECS = [p for p in sorted((ROOT / "specs").rglob("*.yaml")) if p.parent.name != "sweeps"]  # sweeps: plans (tests/sweep)
+SHIPPED = [*SPECS, builtin_spec_path()]
 GOOD_TEST_SPECS = [ROOT / "tests" / "data" / "two_rooms.yaml", *sorted((ROOT / "tests" / "data" / "export").glob("*.yaml"))]
 
 
@@ -59,7 +60,7 @@ def test_every_shipped_spec_validates(validator, path):
     assert errors == []
 
 
-@pytest.mark.parametrize("path", sorted((ROOT / "specs").rglob("*.yaml")), ids=lambda p: p.name)
+@pytest.mark.parametrize("path", SPECS, ids=lambda p: p.name)
 def test_every_spec_in_specs_points_editors_at_the_schema(path):
     relative = Path(os.path.relpath(SCHEMA_FILE, path.parent)).as_posix()
     assert path.read_text(encoding="utf-8").splitlines()[0] == f"# yaml-language-server: $schema={relative}"

@@ -1,0 +1,165 @@
+"""The sweep plan: which specs, and which values of each axis, to cross into learning sessions.
+
+Stage: plan YAML -> validated, frozen ``Plan`` (read with the spec reader, so every problem is one
+located ``SpecError``). The plan only names values; ``gisynth.sweep.cells`` crosses them. Each
+axis is a list of values, and a single value stands for a list of one. Axes whose value is
+``null`` (class, k, max_turns) mean "what the spec, or ``gisynth learn``, does by default".
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError, model_validator
+
+from gisynth.errors import SpecError, did_you_mean
+from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.learn.session import ADVERSARIES, AGENTS, DEFAULT_MAX_TURNS_PER_GAME
+from gisynth.spec.load import _data_path, _describe
+from gisynth.spec.models import AdversarySpec
+from gisynth.spec.source import SourceMap, read_yaml
+
+SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
+SCHEMA_ID = "urn:gisynth:sweep-plan:1"
+INITIAL_HYPOTHESES = ("static", "full")  # gisynth learn --initial-hypothesis
+MAX_CELLS = 1_000_000
+
+LanguageClass = AdversarySpec.model_fields["language_class"].annotation
+
+
+def _one_or_many(value: Any) -> Any:
+    """A single value is a list of one (``games: 300`` is ``games: [300]``)."""
+    return value if isinstance(value, (list, tuple)) else [value]
+
+
+def axis(value_type: Any) -> Any:
+    """The type of an axis: a non-empty list of ``value_type``, or one value."""
+    return Annotated[tuple[value_type, ...], Field(min_length=1),
+                     BeforeValidator(_one_or_many, json_schema_input_type=value_type | Annotated[list[value_type], Field(min_length=1)])]
+
+
+PositiveInt = Annotated[int, Field(ge=1)]
+
+
+class PlanModel(BaseModel):
+    # Field docstrings become the JSON Schema's descriptions (``gisynth schema --plan``).
+    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True, use_attribute_docstrings=True)
+
+
+class SeedRange(PlanModel):
+    """Consecutive seeds ``first`` .. ``last``, both included."""
+
+    first: Annotated[int, Field(ge=0)]
+    """The first seed."""
+    last: Annotated[int, Field(ge=0)]
+    """The last seed (included)."""
+
+    @model_validator(mode="after")
+    def _ordered(self) -> SeedRange:
+        if self.last < self.first:
+            raise ValueError(f"last ({self.last}) is before first ({self.first})")
+        return self
+
+
+class Plan(PlanModel):
+    """A sweep: every combination of the axes' values, for every spec, is one learning session."""
+
+    name: str | None = None
+    """Shown in the summary."""
+    description: str | None = None
+    """Free text about the sweep."""
+    specs: axis(str)
+    """Spec files or globs (``specs/*.yaml``), relative to the plan file."""
+    seeds: SeedRange | axis(Annotated[int, Field(ge=0)]) = (0,)
+    """Seeds as a range ``{first: 0, last: 99}`` or a list; each seed is one session per agent."""
+    agents: axis(Literal[AGENTS]) = AGENTS
+    """The agents that play (as ``gisynth learn --agent``)."""
+    adversaries: axis(Literal[ADVERSARIES]) = ("optimal",)
+    """How the adversary plays the true game (as ``gisynth learn --adversary``)."""
+    classes: axis(LanguageClass | None) = (None,)
+    """The class the agent assumes of its adversary; null: the spec's ``adversary.class``."""
+    k: axis(Annotated[int, Field(ge=1, le=12)] | None) = (None,)
+    """The k of that class; null: the spec's ``adversary.k``."""
+    games: axis(PositiveInt) = (300,)
+    """Games per session."""
+    max_turns_per_game: axis(PositiveInt) = (DEFAULT_MAX_TURNS_PER_GAME,)
+    """Cut a game after this many turns (both players)."""
+    max_turns: axis(PositiveInt | None) = (None,)
+    """Stop a session after this many turns in all; null: no limit."""
+    initial_hypotheses: axis(Literal[INITIAL_HYPOTHESES]) = ("static",)
+    """The learner's first hypothesis (as ``gisynth learn --initial-hypothesis``)."""
+    objectives: axis(dict[str, Any]) = ({},)
+    """Mappings laid over each spec's ``task`` section: a key replaces the spec's, null removes it."""
+    max_states: PositiveInt = DEFAULT_MAX_STATES
+    """Refuse games with more reachable states (a cell error)."""
+
+    @property
+    def seed_values(self) -> tuple[int, ...]:
+        seeds = self.seeds
+        return tuple(range(seeds.first, seeds.last + 1)) if isinstance(seeds, SeedRange) else seeds
+
+
+PLAN_AXES = ("objectives", "classes", "k", "initial_hypotheses", "adversaries", "games",
+             "max_turns_per_game", "max_turns", "seeds", "agents")
+
+
+def _field_names() -> list[str]:
+    return sorted({name for model in (Plan, SeedRange) for name in model.model_fields})
+
+
+def plan_from_data(data: Any, source: SourceMap) -> Plan:
+    """Validate plain data as a ``Plan``; one located ``SpecError`` for the deepest problem."""
+    if not isinstance(data, dict):
+        raise SpecError("a sweep plan is a mapping with at least 'specs'", source.locate(()))
+    try:
+        plan = Plan.model_validate(data)
+    except ValidationError as exc:
+        best = max(exc.errors(), key=lambda e: len(_data_path(data, e["loc"])))
+        path = _data_path(data, best["loc"])
+        message, hint = _describe(best, path)
+        if best["type"] == "extra_forbidden":
+            hint = did_you_mean(str(path[-1]), _field_names())
+        raise SpecError(message, source.locate(path), hint) from None
+    cells = len(plan.specs) * len(plan.seed_values) * _product(plan)
+    if cells > MAX_CELLS:
+        raise SpecError(f"the plan crosses into more than {MAX_CELLS:,} cells per spec pattern", source.locate(()))
+    return plan
+
+
+def _product(plan: Plan) -> int:
+    count = 1
+    for axis in PLAN_AXES:
+        if axis != "seeds":
+            count *= len(getattr(plan, axis))
+    return count
+
+
+def load_plan(path: Path | str) -> tuple[Plan, SourceMap]:
+    """Read and validate the plan at ``path``; its ``SourceMap`` locates later (cell) errors.
+
+    Raises
+    ------
+    SpecError
+        With file, line, column and plan path for any problem.
+    """
+    data, source = read_yaml(path)
+    return plan_from_data(data, source), source
+
+
+def plan_schema() -> dict[str, Any]:
+    """The JSON Schema of a sweep plan, as plain data."""
+    generated = Plan.model_json_schema(by_alias=True)
+    return {
+        "$schema": SCHEMA_DIALECT,
+        "$id": SCHEMA_ID,
+        "title": "gisynth sweep plan",
+        "description": "Specs and axes crossed into learning sessions by gisynth sweep (docs/sweep.md).",
+        **{k: v for k, v in generated.items() if k not in ("title", "description")},
+    }
+
+
+def plan_schema_json() -> str:
+    """``plan_schema()`` as the bytes of docs/sweep.schema.json."""
+    return json.dumps(plan_schema(), indent=2, ensure_ascii=False) + "\n"
