@@ -1,0 +1,86 @@
+"""Resume: an interrupted sweep, started again, runs only the missing cells and gives the same bytes."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from gisynth.errors import GisynthError
+from gisynth.sweep.cells import CellResult, run_cell
+from gisynth.sweep.resume import RESULTS, ResultStore
+from gisynth.sweep.run import plan_cells, run_sweep
+from sweep_fixtures import OPPOSITE, door_plan, reference_csv  # noqa: F401  (fixtures)
+
+
+class InterruptedEngine:
+    """Runs the cells in a shuffled order and presses Ctrl-C after ``stop_after`` of them."""
+
+    def __init__(self, stop_after: int, order_seed: int):
+        self.stop_after, self.order_seed = stop_after, order_seed
+
+    def run(self, cells, on_result):
+        cells = list(cells)
+        random.Random(self.order_seed).shuffle(cells)
+        for n, cell in enumerate(cells):
+            if n == self.stop_after:
+                raise KeyboardInterrupt
+            on_result(run_cell(cell))
+
+
+@pytest.fixture
+def small_plan(door_plan):
+    return door_plan(seeds={"first": 0, "last": 3}, games=6, k=[2, 1])
+
+
+def test_interrupted_then_resumed_gives_the_bytes_of_an_uninterrupted_run(small_plan, tmp_path, reference_csv):
+    expected = reference_csv(small_plan, tmp_path / "whole")
+    out = tmp_path / "out"
+    first = run_sweep(small_plan, out, InterruptedEngine(7, 0), flush_every=0)
+    assert first.interrupted and first.ran == 7
+    assert len((out / RESULTS).read_text().splitlines()) == 1 + 7
+    second = run_sweep(small_plan, out, InterruptedEngine(10**6, 1))
+    assert not second.interrupted and second.resumed == 7 and second.ran == first.cells - 7
+    assert (out / RESULTS).read_text() == expected
+
+
+@settings(max_examples=8, deadline=None)
+@given(st.lists(st.integers(0, 30), min_size=1, max_size=3), st.integers(0, 10**6))
+def test_any_sequence_of_interruptions_ends_in_the_same_table(small_plan_path_and_expected, stops, seed):
+    plan, expected, scratch = small_plan_path_and_expected
+    out = scratch / f"out-{seed}-{'-'.join(map(str, stops))}"
+    for i, stop in enumerate(stops):
+        run_sweep(plan, out, InterruptedEngine(stop, seed + i), flush_every=0)
+    run_sweep(plan, out, InterruptedEngine(10**6, seed))
+    assert (out / RESULTS).read_text() == expected
+
+
+@pytest.fixture(scope="module")
+def small_plan_path_and_expected(tmp_path_factory, reference_csv):
+    root = tmp_path_factory.mktemp("resume")
+    (root / "opposite.yaml").write_text(OPPOSITE.read_text())
+    plan = root / "plan.yaml"
+    plan.write_text("specs: opposite.yaml\nseeds: {first: 0, last: 3}\ngames: 6\nk: [2, 1]\n")
+    return plan, reference_csv(plan, root / "whole"), root
+
+
+def test_a_cell_is_recorded_once(small_plan, tmp_path):
+    _, cells = plan_cells(small_plan)
+    store = ResultStore.open(tmp_path / "out", cells)
+    result = run_cell(cells[0])
+    assert store.add(result) is True
+    assert store.add(CellResult(0, {**result.counts, "wins": 999}, None, 1.0)) is False
+    assert store.rows[0]["wins"] == result.counts["wins"]
+
+
+def test_another_plan_on_the_same_folder_is_refused(small_plan, door_plan, tmp_path):
+    out = tmp_path / "out"
+    run_sweep(small_plan, out, InterruptedEngine(2, 0))
+    other = door_plan("other.yaml", seeds=[9], games=6)
+    with pytest.raises(GisynthError, match=r"out: holds the results of another plan"):
+        run_sweep(other, out, InterruptedEngine(0, 0))
+    (out / RESULTS).write_text("not,a,table\n")
+    with pytest.raises(GisynthError, match=r"results\.csv: cannot resume from it"):
+        run_sweep(small_plan, out, InterruptedEngine(0, 0))
