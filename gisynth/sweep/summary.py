@@ -1,0 +1,138 @@
+"""What a sweep's rows say: medians per axis value (a rich table) and wins against an axis (PNG).
+
+Stage: result rows -> text / PNG. Medians follow ``gisynth learn --repeat``: a count that some
+session of the group never reached (identification) has no median ("never"). Cells that failed
+are counted apart, not in the medians. Groups: each agent, then each value of every other axis that
+varies, for each agent.
+"""
+
+from __future__ import annotations
+
+import io
+import statistics
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+from rich import box
+from rich.console import Console
+from rich.table import Table
+
+from gisynth.errors import GisynthError
+from gisynth.report.files import write_atomic
+from gisynth.sweep.results import Row
+
+# The axes a summary can group by (result column names); seeds are what medians run over.
+SUMMARY_AXES = ("agent", "spec", "objective", "class", "k", "initial_hypothesis", "adversary", "games",
+                "max_turns_per_game", "max_turns")
+MEDIANS = ("wins", "resigned", "timeouts", "identified_at_turn", "identified_at_game", "solves")
+SHOWN = MEDIANS[:-1]  # the table is for a terminal: solves stay in the CSV
+PLOT_AXES = SUMMARY_AXES + ("seed",)
+
+
+def varying_axes(rows: Sequence[Row]) -> list[str]:
+    """The axes with more than one value among the rows, and ``agent`` always."""
+    return [axis for axis in SUMMARY_AXES if axis == "agent" or len({row[axis] for row in rows}) > 1]
+
+
+def _median(values: list) -> float | None:
+    return None if not values or any(v is None for v in values) else statistics.median(values)
+
+
+def _label(value: object) -> str:
+    return "-" if value is None else str(value)
+
+
+def summary_groups(rows: Sequence[Row]) -> list[tuple[str, str, list[Row]]]:
+    """The groups the summary shows: each agent, then each value of every other varying axis for
+    each agent (the agents differ too much for a median across them to say anything)."""
+    agents = list(dict.fromkeys(row["agent"] for row in rows))
+    groups = [("", agent, [row for row in rows if row["agent"] == agent]) for agent in agents]
+    for axis in varying_axes(rows):
+        if axis == "agent":
+            continue
+        for value in dict.fromkeys(row[axis] for row in rows):
+            for agent in agents:
+                group = [row for row in rows if row[axis] == value and row["agent"] == agent]
+                groups.append((f"{axis}={_label(value)}", agent, group))
+    return groups
+
+
+def group_medians(group: Sequence[Row], seconds: Mapping[int, float]) -> dict[str, float | int | None]:
+    """cells, failed, the median of each count over the cells that ran, and compute seconds."""
+    good = [row for row in group if not row["error"]]
+    entry: dict[str, float | int | None] = {"cells": len(group), "failed": len(group) - len(good)}
+    for name in MEDIANS:
+        entry[name] = _median([row[name] for row in good])
+    times = [seconds[row["cell"]] for row in good if row["cell"] in seconds]
+    entry["seconds"] = statistics.median(times) if times else None
+    return entry
+
+
+def show_summary(console: Console, rows: Sequence[Row], seconds: Mapping[int, float], title: str) -> None:
+    """The medians table: one line per group of ``summary_groups``; ``cells`` says ran/all when
+    some failed."""
+    entries = [(label, agent, group_medians(group, seconds)) for label, agent, group in summary_groups(rows)]
+    columns = ("group", "agent", "cells", "wins", "resign", "timeout", "id. turn", "id. game", "s/cell")
+    table = Table(title=title, box=box.SIMPLE_HEAD, pad_edge=False)
+    for column in columns:
+        text = column in ("group", "agent")
+        table.add_column(column, justify="left" if text else "right", no_wrap=text)
+
+    def fmt(value: float | None, ran: bool) -> str:
+        return "-" if not ran else "never" if value is None else f"{value:g}"
+
+    for label, agent, entry in entries:
+        ran = entry["cells"] > entry["failed"]
+        cells = f"{entry['cells'] - entry['failed']}/{entry['cells']}" if entry["failed"] else str(entry["cells"])
+        table.add_row(label, agent, cells, *(fmt(entry[name], ran) for name in SHOWN),
+                      "-" if entry["seconds"] is None else f"{entry['seconds']:.3f}")
+    console.print(table)
+
+
+def _quartiles(values: list[int]) -> tuple[float, float, float]:
+    """Lower quartile, median, upper quartile (NaN for no values: a gap in the plot)."""
+    if len(values) < 2:
+        value = float(values[0]) if values else float("nan")
+        return value, value, value
+    low, _, high = statistics.quantiles(values, n=4)
+    return low, float(statistics.median(values)), high
+
+
+def plot_wins(rows: Sequence[Row], axis: str, path: Path) -> None:
+    """Wins per session against ``axis``: the median and the quartiles, one line per agent
+    (or one box per agent when the axis is the agent)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    if axis not in PLOT_AXES:
+        raise GisynthError(f"cannot plot against {axis!r} (axes: {', '.join(PLOT_AXES)})")
+    good = [row for row in rows if not row["error"]]
+    values = sorted({row[axis] for row in good}, key=lambda v: (v is None, v if isinstance(v, int) else str(v)))
+    series = ["all"] if axis == "agent" else list(dict.fromkeys(row["agent"] for row in good))
+    figure, plot = plt.subplots(figsize=(7, 4), dpi=120)
+    positions = range(len(values))
+    for agent in series:
+        medians, low, high = [], [], []
+        for value in values:
+            wins = [row["wins"] for row in good if row[axis] == value and agent in ("all", row["agent"])]
+            quartiles = _quartiles(wins)
+            low.append(quartiles[0])
+            medians.append(quartiles[1])
+            high.append(quartiles[2])
+        label = None if agent == "all" else agent
+        plot.plot(positions, medians, marker="o", label=label)
+        plot.fill_between(positions, low, high, alpha=0.2)
+    plot.set_xticks(list(positions), ["-" if v is None else str(v) for v in values],
+                    rotation=45 if len(values) > 12 else 0, fontsize=7 if len(values) > 12 else 9)
+    plot.set_xlabel(axis)
+    plot.set_ylabel("wins per session (median, quartiles shaded)")
+    plot.grid(alpha=0.3)
+    if len(series) > 1:
+        plot.legend(fontsize=8)
+    figure.tight_layout()
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", metadata={"Software": None})
+    plt.close(figure)
+    write_atomic(path, buffer.getvalue())

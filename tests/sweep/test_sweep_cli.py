@@ -1,0 +1,69 @@
+"""``gisynth sweep`` at the edge, and the acceptance: a sweep gives the numbers of separate
+``gisynth learn`` runs."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+from typer.testing import CliRunner
+
+from gisynth.cli import app
+from sweep_fixtures import door_plan, reference_csv  # noqa: F401  (fixtures)
+
+runner = CliRunner()
+LEARN_COUNTS = ("games", "wins", "resigned", "timeouts", "turns", "winning_starts", "wins_from_winning_starts",
+                "identified_at_turn", "identified_at_game", "solves")
+
+
+def rows_of(folder):
+    with open(folder / "results.csv", newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def test_the_paper_comparison_on_two_workers_equals_separate_learn_runs(door_plan, tmp_path):
+    plan = door_plan(seeds={"first": 0, "last": 4}, agents=["learning", "no-learning", "full-knowledge"], games=300)
+    result = runner.invoke(app, ["sweep", str(plan), "-o", str(tmp_path / "out"), "--workers", "2"])
+    assert result.exit_code == 0, result.output
+    assert "full-knowledge" in result.stdout and "15 cells run now" in result.stderr
+    rows = rows_of(tmp_path / "out")
+    assert len(rows) == 15
+    for seed in range(5):
+        learned = runner.invoke(app, ["learn", str(tmp_path / "opposite.yaml"), "--games", "300", "--seed", str(seed),
+                                      "--json", "-"])
+        assert learned.exit_code == 0, learned.output
+        for agent, report in json.loads(learned.stdout)["agents"].items():
+            row = next(r for r in rows if r["seed"] == str(seed) and r["agent"] == agent)
+            swept = {name: row["games_played" if name == "games" else name] for name in LEARN_COUNTS}
+            assert swept == {name: "" if report[name] is None else str(report[name]) for name in LEARN_COUNTS}
+
+
+def test_a_second_run_resumes_and_plots(door_plan, tmp_path):
+    plan = door_plan(seeds=[0, 1], agents="learning", games=20)
+    out = tmp_path / "out"
+    assert runner.invoke(app, ["sweep", str(plan), "-o", str(out), "--workers", "1"]).exit_code == 0
+    again = runner.invoke(app, ["sweep", str(plan), "-o", str(out), "--workers", "1", "--plot", str(tmp_path / "w.png"),
+                                "--plot-axis", "seed"])
+    assert again.exit_code == 0, again.output
+    assert "0 cells run now, 2 from an earlier run" in again.stderr
+    assert (tmp_path / "w.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_bad_plans_and_options_are_one_line_and_exit_2(door_plan, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("specs: opposite.yaml\nagents: [learning, robot]\n")
+    result = runner.invoke(app, ["sweep", str(bad), "-o", str(tmp_path / "out")])
+    assert result.exit_code == 2
+    assert result.stderr.strip().startswith(f"error: {bad}:2:20: agents[1]: input should be")
+    assert len(result.stderr.strip().splitlines()) == 1
+    both = runner.invoke(app, ["sweep", str(door_plan()), "--workers", "2", "--scheduler", "tcp://127.0.0.1:9"])
+    assert both.exit_code == 2 and "give --workers or --scheduler, not both" in both.stderr
+
+
+def test_cells_the_learner_cannot_run_are_reported_and_exit_2(door_plan, tmp_path):
+    plan = door_plan(k=[2, 1], agents="learning", games=5)
+    result = runner.invoke(app, ["sweep", str(plan), "-o", str(tmp_path / "out"), "--workers", "1"])
+    assert result.exit_code == 2
+    assert f"error: {plan}:" in result.stderr and "k[1]: learning needs k >= 2" in result.stderr
+    rows = rows_of(tmp_path / "out")
+    assert [row["error"] == "" for row in rows] == [True, False]
