@@ -42,18 +42,18 @@ def _label(value: object) -> str:
     return "-" if value is None else str(value)
 
 
-def summary_groups(rows: Sequence[Row]) -> list[tuple[str, str, list[Row]]]:
-    """The groups the summary shows: each agent, then each value of every other varying axis for
-    each agent (the agents differ too much for a median across them to say anything)."""
+def summary_groups(rows: Sequence[Row]) -> list[tuple[str | None, object, str, list[Row]]]:
+    """(axis, value, agent, rows): each agent (axis None), then each value of every other varying
+    axis for each agent (the agents differ too much for a median across them to say anything)."""
     agents = list(dict.fromkeys(row["agent"] for row in rows))
-    groups = [("", agent, [row for row in rows if row["agent"] == agent]) for agent in agents]
+    groups: list[tuple[str | None, object, str, list[Row]]] = [
+        (None, None, agent, [row for row in rows if row["agent"] == agent]) for agent in agents]
     for axis in varying_axes(rows):
         if axis == "agent":
             continue
         for value in dict.fromkeys(row[axis] for row in rows):
             for agent in agents:
-                group = [row for row in rows if row[axis] == value and row["agent"] == agent]
-                groups.append((f"{axis}={_label(value)}", agent, group))
+                groups.append((axis, value, agent, [row for row in rows if row[axis] == value and row["agent"] == agent]))
     return groups
 
 
@@ -69,24 +69,31 @@ def group_medians(group: Sequence[Row], seconds: Mapping[int, float]) -> dict[st
 
 
 def show_summary(console: Console, rows: Sequence[Row], seconds: Mapping[int, float], title: str) -> None:
-    """The medians table: one line per group of ``summary_groups``; ``cells`` says ran/all when
-    some failed."""
-    entries = [(label, agent, group_medians(group, seconds)) for label, agent, group in summary_groups(rows)]
-    columns = ("group", "agent", "cells", "wins", "resign", "timeout", "id. turn", "id. game", "s/cell")
-    table = Table(title=title, box=box.SIMPLE_HEAD, pad_edge=False)
-    for column in columns:
-        text = column in ("group", "agent")
-        table.add_column(column, justify="left" if text else "right", no_wrap=text)
-
-    def fmt(value: float | None, ran: bool) -> str:
-        return "-" if not ran else "never" if value is None else f"{value:g}"
-
-    for label, agent, entry in entries:
+    """One medians table by agent (with compute seconds per cell), then one per other varying
+    axis, by its value and agent; ``cells`` says ran/all when some failed."""
+    tables: dict[str | None, Table] = {}
+    for axis, value, agent, group in summary_groups(rows):
+        if axis not in tables:
+            tables[axis] = _table(title if axis is None else f"by {axis}", axis)
+        entry = group_medians(group, seconds)
         ran = entry["cells"] > entry["failed"]
         cells = f"{entry['cells'] - entry['failed']}/{entry['cells']}" if entry["failed"] else str(entry["cells"])
-        table.add_row(label, agent, cells, *(fmt(entry[name], ran) for name in SHOWN),
-                      "-" if entry["seconds"] is None else f"{entry['seconds']:.3f}")
-    console.print(table)
+        numbers = [("-" if not ran else "never" if entry[name] is None else f"{entry[name]:g}") for name in SHOWN]
+        head = [agent] if axis is None else [_label(value), agent]
+        tail = ["-" if entry["seconds"] is None else f"{entry['seconds']:.3f}"] if axis is None else []
+        tables[axis].add_row(*head, cells, *numbers, *tail)
+    for table in tables.values():
+        console.print(table)
+
+
+def _table(title: str, axis: str | None) -> Table:
+    table = Table(title=title, box=box.SIMPLE_HEAD, pad_edge=False)
+    if axis is not None:
+        table.add_column(axis, overflow="fold")
+    table.add_column("agent", no_wrap=True)
+    for column in ("cells", "wins", "resigned", "timeouts", "id. turn", "id. game", *(("s/cell",) if axis is None else ())):
+        table.add_column(column, justify="right", min_width=5 if column.startswith("id.") else len(column))
+    return table
 
 
 def _quartiles(values: list[int]) -> tuple[float, float, float]:

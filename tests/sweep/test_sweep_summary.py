@@ -16,8 +16,8 @@ def test_agent_medians_are_those_of_learn_repeat(door_plan, tmp_path):
     setup = prepare(load_spec(OPPOSITE))
     expected = medians([Experiment(setup, seed=seed).run(60) for seed in range(5)])
     groups = summary_groups(outcome.rows)
-    assert [(label, agent) for label, agent, _ in groups] == [("", a) for a in expected]
-    for _, agent, rows in groups:
+    assert [(axis, agent) for axis, _, agent, _ in groups] == [(None, a) for a in expected]
+    for _, _, agent, rows in groups:
         entry = group_medians(rows, outcome.seconds)
         assert {name: entry[name] for name in MEDIANS} == {name: expected[agent][name] for name in MEDIANS}
         assert entry["cells"] == 5 and entry["failed"] == 0 and entry["seconds"] > 0
@@ -26,8 +26,8 @@ def test_agent_medians_are_those_of_learn_repeat(door_plan, tmp_path):
 def test_other_axes_are_split_by_agent_and_failures_left_out(door_plan, tmp_path):
     outcome = run_sweep(door_plan(k=[2, 1], agents=["learning", "full-knowledge"], games=5), tmp_path / "out",
                         LocalEngine(1))
-    labels = [(label, agent) for label, agent, _ in summary_groups(outcome.rows)]
-    assert labels == [("", "learning"), ("", "full-knowledge"), ("k=2", "learning"), ("k=2", "full-knowledge"),
-                      ("k=1", "learning"), ("k=1", "full-knowledge")]
-    failed = group_medians(summary_groups(outcome.rows)[-1][2], outcome.seconds)
+    labels = [(axis, value, agent) for axis, value, agent, _ in summary_groups(outcome.rows)]
+    assert labels == [(None, None, "learning"), (None, None, "full-knowledge"), ("k", 2, "learning"),
+                      ("k", 2, "full-knowledge"), ("k", 1, "learning"), ("k", 1, "full-knowledge")]
+    failed = group_medians(summary_groups(outcome.rows)[-1][3], outcome.seconds)
     assert failed["failed"] == 1 and failed["wins"] is None
