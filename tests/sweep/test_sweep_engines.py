@@ -12,13 +12,14 @@ import pytest
 from gisynth.sweep.engines import DaskEngine, LocalEngine, SweepError
 from gisynth.sweep.resume import RESULTS
 from gisynth.sweep.run import run_sweep
-from sweep_fixtures import door_plan, reference_csv  # noqa: F401  (fixtures)
+from sweep_fixtures import plan_writer, reference_csv  # noqa: F401  (fixtures)
 
 
-@pytest.fixture
-def busy_plan(door_plan):
+@pytest.fixture(scope="module")
+def busy_plan(tmp_path_factory):
     """Cells of about 0.1-0.3 s (the non-learning agent plays 300 games, most cut at 60 turns)."""
-    return door_plan(seeds={"first": 0, "last": 5}, agents=["no-learning", "learning"], games=300)
+    write = plan_writer(tmp_path_factory.mktemp("busy"))
+    return write(seeds={"first": 0, "last": 5}, agents=["no-learning", "learning"], games=300)
 
 
 def test_two_local_workers_give_the_in_process_table(busy_plan, tmp_path, reference_csv):
