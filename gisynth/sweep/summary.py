@@ -106,8 +106,8 @@ def _quartiles(values: list[int]) -> tuple[float, float, float]:
 
 
 def plot_wins(rows: Sequence[Row], axis: str, path: Path) -> None:
-    """Wins per session against ``axis``: the median and the quartiles, one line per agent
-    (or one box per agent when the axis is the agent)."""
+    """Wins per session against ``axis``, one series per agent: the median with the quartiles,
+    as a line over a numeric axis and as markers with bars over a categorical one."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -116,25 +116,29 @@ def plot_wins(rows: Sequence[Row], axis: str, path: Path) -> None:
     if axis not in PLOT_AXES:
         raise GisynthError(f"cannot plot against {axis!r} (axes: {', '.join(PLOT_AXES)})")
     good = [row for row in rows if not row["error"]]
-    values = sorted({row[axis] for row in good}, key=lambda v: (v is None, v if isinstance(v, int) else str(v)))
+    values = list(dict.fromkeys(row[axis] for row in good))  # cell order
+    numeric = all(isinstance(v, int) for v in values)
+    if numeric:
+        values.sort()
     series = ["all"] if axis == "agent" else list(dict.fromkeys(row["agent"] for row in good))
     figure, plot = plt.subplots(figsize=(7, 4), dpi=120)
-    positions = range(len(values))
-    for agent in series:
-        medians, low, high = [], [], []
-        for value in values:
-            wins = [row["wins"] for row in good if row[axis] == value and agent in ("all", row["agent"])]
-            quartiles = _quartiles(wins)
-            low.append(quartiles[0])
-            medians.append(quartiles[1])
-            high.append(quartiles[2])
+    for i, agent in enumerate(series):
+        low, middle, high = zip(*(_quartiles([row["wins"] for row in good if row[axis] == value
+                                              and agent in ("all", row["agent"])]) for value in values)) \
+            if values else ((), (), ())
         label = None if agent == "all" else agent
-        plot.plot(positions, medians, marker="o", label=label)
-        plot.fill_between(positions, low, high, alpha=0.2)
-    plot.set_xticks(list(positions), ["-" if v is None else str(v) for v in values],
-                    rotation=45 if len(values) > 12 else 0, fontsize=7 if len(values) > 12 else 9)
+        if numeric:
+            plot.plot(values, middle, marker="o", label=label)
+            plot.fill_between(values, low, high, alpha=0.2)
+        else:
+            offset = (i - (len(series) - 1) / 2) * 0.12
+            bars = [[m - lo for m, lo in zip(middle, low)], [hi - m for m, hi in zip(middle, high)]]
+            plot.errorbar([x + offset for x in range(len(values))], middle, yerr=bars, fmt="o", capsize=4, label=label)
+    if not numeric:
+        plot.set_xticks(list(range(len(values))), ["-" if v is None else str(v) for v in values],
+                        rotation=45 if len(values) > 12 else 0, fontsize=7 if len(values) > 12 else 9)
     plot.set_xlabel(axis)
-    plot.set_ylabel("wins per session (median, quartiles shaded)")
+    plot.set_ylabel("wins per session (median, quartiles)")
     plot.grid(alpha=0.3)
     if len(series) > 1:
         plot.legend(fontsize=8)
