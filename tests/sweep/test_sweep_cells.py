@@ -11,7 +11,7 @@ from gisynth.learn.experiment import Experiment, prepare
 from gisynth.pipeline import load_spec
 from gisynth.sweep.cells import COUNTS, SetupCache, expand, run_cell
 from gisynth.sweep.plan import load_plan
-from sweep_fixtures import door_plan, reference_csv  # noqa: F401  (fixtures)
+from sweep_fixtures import door_plan  # noqa: F401  (a fixture)
 
 
 def cells_of(path):

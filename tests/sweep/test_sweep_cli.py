@@ -9,7 +9,7 @@ import json
 from typer.testing import CliRunner
 
 from gisynth.cli import app
-from sweep_fixtures import door_plan, reference_csv  # noqa: F401  (fixtures)
+from sweep_fixtures import door_plan  # noqa: F401  (a fixture)
 
 runner = CliRunner()
 LEARN_COUNTS = ("games", "wins", "resigned", "timeouts", "turns", "winning_starts", "wins_from_winning_starts",
@@ -47,6 +47,8 @@ def test_a_second_run_resumes_and_plots(door_plan, tmp_path):
     assert again.exit_code == 0, again.output
     assert "0 cells run now, 2 from an earlier run" in again.stderr
     assert (tmp_path / "w.png").read_bytes()[:4] == b"\x89PNG"
+    by_agent = runner.invoke(app, ["sweep", str(plan), "-o", str(out), "--plot", str(tmp_path / "a.png")])
+    assert by_agent.exit_code == 0 and (tmp_path / "a.png").read_bytes()[:4] == b"\x89PNG"
 
 
 def test_bad_plans_and_options_are_one_line_and_exit_2(door_plan, tmp_path):
