@@ -73,7 +73,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as scratch:
         folder = Path(scratch)
         plan = folder / "plan.yaml"
-        plan.write_text(f"specs: {json.dumps(str(SPEC))}\nseeds: {{first: 0, last: {args.seeds - 1}}}\n"
+        plan.write_text(f"specs: {json.dumps(str(SPEC))}\nseeds: {{first: 0, count: {args.seeds}}}\n"
                         f"games: {args.games}\n")
         baseline, expected = shell_loop(args.seeds, args.games, folder)
         rows = [("shell loop of gisynth learn (baseline)", baseline)]

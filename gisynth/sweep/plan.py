@@ -12,7 +12,7 @@ import json
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError, model_validator
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, StrictInt, ValidationError
 
 from gisynth.errors import SpecError, did_you_mean
 from gisynth.game.product import DEFAULT_MAX_STATES
@@ -34,13 +34,25 @@ def _one_or_many(value: Any) -> Any:
     return value if isinstance(value, (list, tuple)) else [value]
 
 
+def _distinct(values: tuple) -> tuple:
+    """An axis lists each value once (a value listed twice would count its sessions twice)."""
+    seen: set[str] = set()
+    for value in values:
+        key = json.dumps(value, sort_keys=True)
+        if key in seen:
+            raise ValueError(f"{key} is listed twice")
+        seen.add(key)
+    return values
+
+
 def axis(value_type: Any) -> Any:
-    """The type of an axis: a non-empty list of ``value_type``, or one value."""
-    return Annotated[tuple[value_type, ...], Field(min_length=1),
-                     BeforeValidator(_one_or_many, json_schema_input_type=value_type | Annotated[list[value_type], Field(min_length=1)])]
+    """The type of an axis: a non-empty list of distinct ``value_type``, or one value."""
+    listed = Annotated[list[value_type], Field(min_length=1, json_schema_extra={"uniqueItems": True})]
+    return Annotated[tuple[value_type, ...], Field(min_length=1), AfterValidator(_distinct),
+                     BeforeValidator(_one_or_many, json_schema_input_type=value_type | listed)]
 
 
-PositiveInt = Annotated[int, Field(ge=1)]
+PositiveInt = Annotated[StrictInt, Field(ge=1)]  # strict: YAML true, 2.0 or "3" is no count
 
 
 class PlanModel(BaseModel):
@@ -49,18 +61,13 @@ class PlanModel(BaseModel):
 
 
 class SeedRange(PlanModel):
-    """Consecutive seeds ``first`` .. ``last``, both included."""
+    """``count`` consecutive seeds from ``first`` (a count, not a last seed, so that the JSON
+    Schema can say everything the loader checks)."""
 
-    first: Annotated[int, Field(ge=0)]
+    first: Annotated[StrictInt, Field(ge=0)] = 0
     """The first seed."""
-    last: Annotated[int, Field(ge=0)]
-    """The last seed (included)."""
-
-    @model_validator(mode="after")
-    def _ordered(self) -> SeedRange:
-        if self.last < self.first:
-            raise ValueError(f"last ({self.last}) is before first ({self.first})")
-        return self
+    count: Annotated[StrictInt, Field(ge=1)]
+    """How many seeds: first, first + 1, ..., first + count - 1."""
 
 
 class Plan(PlanModel):
@@ -72,15 +79,15 @@ class Plan(PlanModel):
     """Free text about the sweep."""
     specs: axis(str)
     """Spec files or globs (``specs/*.yaml``), relative to the plan file."""
-    seeds: SeedRange | axis(Annotated[int, Field(ge=0)]) = (0,)
-    """Seeds as a range ``{first: 0, last: 99}`` or a list; each seed is one session per agent."""
+    seeds: SeedRange | axis(Annotated[StrictInt, Field(ge=0)]) = (0,)
+    """Seeds as a range ``{first: 0, count: 100}`` or a list; each seed is one session per agent."""
     agents: axis(Literal[AGENTS]) = AGENTS
     """The agents that play (as ``gisynth learn --agent``)."""
     adversaries: axis(Literal[ADVERSARIES]) = ("optimal",)
     """How the adversary plays the true game (as ``gisynth learn --adversary``)."""
     classes: axis(LanguageClass | None) = (None,)
     """The class the agent assumes of its adversary; null: the spec's ``adversary.class``."""
-    k: axis(Annotated[int, Field(ge=1, le=12)] | None) = (None,)
+    k: axis(Annotated[StrictInt, Field(ge=1, le=12)] | None) = (None,)
     """The k of that class; null: the spec's ``adversary.k``."""
     games: axis(PositiveInt) = (300,)
     """Games per session."""
@@ -98,7 +105,7 @@ class Plan(PlanModel):
     @property
     def seed_values(self) -> tuple[int, ...]:
         seeds = self.seeds
-        return tuple(range(seeds.first, seeds.last + 1)) if isinstance(seeds, SeedRange) else seeds
+        return tuple(range(seeds.first, seeds.first + seeds.count)) if isinstance(seeds, SeedRange) else seeds
 
 
 PLAN_AXES = ("objectives", "classes", "k", "initial_hypotheses", "adversaries", "games",
@@ -116,7 +123,10 @@ def plan_from_data(data: Any, source: SourceMap) -> Plan:
     try:
         plan = Plan.model_validate(data)
     except ValidationError as exc:
-        best = max(exc.errors(), key=lambda e: len(_data_path(data, e["loc"])))
+        # The deepest error (union tags dropped); at equal depth, not the union branch of the
+        # other shape (a list of seeds is not a mistaken range).
+        errors = [{**e, "loc": tuple(part for part in e["loc"] if part != SeedRange.__name__)} for e in exc.errors()]
+        best = max(errors, key=lambda e: (len(_data_path(data, e["loc"])), e["type"] != "model_type"))
         path = _data_path(data, best["loc"])
         message, hint = _describe(best, path)
         if best["type"] == "extra_forbidden":

@@ -19,7 +19,7 @@ def cells_of(path):
 
 
 def test_cells_cross_every_axis_in_order(door_plan):
-    plan = door_plan(seeds={"first": 0, "last": 2}, agents=["learning", "no-learning"], games=[5, 7],
+    plan = door_plan(seeds={"first": 0, "count": 3}, agents=["learning", "no-learning"], games=[5, 7],
                      adversaries=["optimal", "random"], k=[2, 3])
     cells = cells_of(plan)
     reference = [(k, adversary, games, seed, agent) for k, adversary, games, seed, agent
@@ -63,7 +63,7 @@ def test_a_cell_is_the_session_gisynth_learn_runs(door_plan, opposite_spec, agen
 
 def test_a_spec_is_compiled_once_per_worker(door_plan):
     cache = SetupCache()
-    cells = cells_of(door_plan(seeds={"first": 0, "last": 3}, games=3, k=[2, 3]))
+    cells = cells_of(door_plan(seeds={"first": 0, "count": 4}, games=3, k=[2, 3]))
     for cell in cells:
         assert run_cell(cell, cache).error is None
     assert cache.builds == 1 and len(cells) == 24

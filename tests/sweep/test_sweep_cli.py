@@ -22,7 +22,7 @@ def rows_of(folder):
 
 
 def test_the_paper_comparison_on_two_workers_equals_separate_learn_runs(door_plan, tmp_path):
-    plan = door_plan(seeds={"first": 0, "last": 4}, agents=["learning", "no-learning", "full-knowledge"], games=300)
+    plan = door_plan(seeds={"first": 0, "count": 5}, agents=["learning", "no-learning", "full-knowledge"], games=300)
     result = runner.invoke(app, ["sweep", str(plan), "-o", str(tmp_path / "out"), "--workers", "2"])
     assert result.exit_code == 0, result.output
     assert "full-knowledge" in result.stdout and "15 cells run now" in result.stderr

@@ -19,7 +19,7 @@ from sweep_fixtures import plan_writer, reference_csv  # noqa: F401  (fixtures)
 def busy_plan(tmp_path_factory):
     """Cells of about 0.1-0.3 s (the non-learning agent plays 300 games, most cut at 60 turns)."""
     write = plan_writer(tmp_path_factory.mktemp("busy"))
-    return write(seeds={"first": 0, "last": 5}, agents=["no-learning", "learning"], games=300)
+    return write(seeds={"first": 0, "count": 6}, agents=["no-learning", "learning"], games=300)
 
 
 def test_two_local_workers_give_the_in_process_table(busy_plan, tmp_path, reference_csv):

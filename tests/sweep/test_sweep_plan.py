@@ -45,7 +45,7 @@ def test_example_plans_point_editors_at_the_plan_schema(path):
 
 
 def test_one_value_is_a_list_of_one_and_seeds_are_a_range():
-    plan = plan_of("specs: a.yaml\nseeds: {first: 3, last: 5}\nagents: learning\ngames: 10\n")
+    plan = plan_of("specs: a.yaml\nseeds: {first: 3, count: 3}\nagents: learning\ngames: 10\n")
     assert plan.specs == ("a.yaml",) and plan.agents == ("learning",) and plan.games == (10,)
     assert plan.seed_values == (3, 4, 5)
     assert plan_of("specs: a.yaml\nseeds: [7, 2]\n").seed_values == (7, 2)
@@ -54,10 +54,12 @@ def test_one_value_is_a_list_of_one_and_seeds_are_a_range():
 @pytest.mark.parametrize("text, message", [
     ("specs: a\nagents: [learning, lerning]\n", r"p\.yaml:2:20: agents\[1\]: input should be 'learning'"),
     ("specs: a\nseed: 3\n", r"p\.yaml:2:7: seed: unknown field 'seed' \(did you mean 'seeds'"),
-    ("specs: a\nseeds: {first: 3, last: 1}\n", r"p\.yaml:2:8: seeds: last \(1\) is before first \(3\)"),
+    ("specs: a\nseeds: {first: 3, count: 0}\n", r"p\.yaml:2:26: seeds\.count: input should be greater than or equal to 1"),
     ("specs: a\nk: [2, 13]\n", r"p\.yaml:2:8: k\[1\]: input should be less than or equal to 12"),
     ("agents: learning\n", r"p\.yaml:1:1: specs: missing required field 'specs'"),
     ("specs: []\n", r"p\.yaml:1:8: specs: "),
+    ("specs: a\nseeds: [1, 2, 1]\n", r"p\.yaml:2:8: seeds: 1 is listed twice"),
+    ("specs: a\ngames: true\n", r"p\.yaml:2:8: games: input should be a valid integer"),
     ("- specs\n", r"p\.yaml:1:1: a sweep plan is a mapping"),
 ])
 def test_errors_are_located(text, message):
@@ -68,12 +70,12 @@ def test_errors_are_located(text, message):
 VALUES = {
     "specs": st.one_of(st.just("a.yaml"), st.lists(st.sampled_from(["a.yaml", "b/*.yaml"]), max_size=2), st.just(3)),
     "seeds": st.one_of(st.integers(-1, 3), st.lists(st.integers(-1, 3), max_size=2),
-                       st.fixed_dictionaries({"first": st.integers(-1, 3), "last": st.integers(0, 3)})),
+                       st.fixed_dictionaries({"first": st.integers(-1, 3), "count": st.integers(0, 3)})),
     "agents": st.one_of(st.sampled_from(["learning", "full-knowledge", "nobody"]),
                         st.lists(st.sampled_from(["learning", "no-learning", "x"]), max_size=2)),
     "classes": st.lists(st.sampled_from(["sl", "sp", None, "regular"]), max_size=2),
-    "k": st.one_of(st.integers(0, 13), st.none(), st.lists(st.one_of(st.integers(0, 13), st.none()), max_size=2)),
-    "games": st.one_of(st.integers(0, 3), st.just("many")),
+    "k": st.one_of(st.integers(0, 13), st.none(), st.lists(st.one_of(st.integers(0, 13), st.none()), max_size=3)),
+    "games": st.one_of(st.integers(0, 3), st.sampled_from(["many", "3", True, 2.0]), st.lists(st.integers(1, 2), max_size=3)),
     "max_turns": st.one_of(st.none(), st.integers(0, 2)),
     "objectives": st.one_of(st.just({}), st.lists(st.dictionaries(st.sampled_from(["reach"]), st.just([4])), max_size=2),
                             st.just("reach")),

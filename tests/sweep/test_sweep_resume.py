@@ -32,7 +32,7 @@ class InterruptedEngine:
 
 @pytest.fixture
 def small_plan(door_plan):
-    return door_plan(seeds={"first": 0, "last": 3}, games=6, k=[2, 1])
+    return door_plan(seeds={"first": 0, "count": 4}, games=6, k=[2, 1])
 
 
 def test_interrupted_then_resumed_gives_the_bytes_of_an_uninterrupted_run(small_plan, tmp_path, reference_csv):
@@ -62,7 +62,7 @@ def small_plan_path_and_expected(tmp_path_factory, reference_csv):
     root = tmp_path_factory.mktemp("resume")
     (root / "opposite.yaml").write_text(OPPOSITE.read_text())
     plan = root / "plan.yaml"
-    plan.write_text("specs: opposite.yaml\nseeds: {first: 0, last: 3}\ngames: 6\nk: [2, 1]\n")
+    plan.write_text("specs: opposite.yaml\nseeds: {first: 0, count: 4}\ngames: 6\nk: [2, 1]\n")
     return plan, reference_csv(plan, root / "whole"), root
 
 

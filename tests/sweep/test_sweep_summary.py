@@ -12,7 +12,7 @@ from sweep_fixtures import OPPOSITE, door_plan  # noqa: F401  (fixtures)
 
 
 def test_agent_medians_are_those_of_learn_repeat(door_plan, tmp_path):
-    outcome = run_sweep(door_plan(seeds={"first": 0, "last": 4}, games=60), tmp_path / "out", LocalEngine(1))
+    outcome = run_sweep(door_plan(seeds={"first": 0, "count": 5}, games=60), tmp_path / "out", LocalEngine(1))
     setup = prepare(load_spec(OPPOSITE))
     expected = medians([Experiment(setup, seed=seed).run(60) for seed in range(5)])
     groups = summary_groups(outcome.rows)
