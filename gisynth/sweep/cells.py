@@ -272,7 +272,8 @@ def run_cell(cell: Cell, cache: SetupCache | None = None) -> CellResult:
     try:
         setup = cache.setup(cell)
         initial = setup.hypothesis.full_switching() if cell.initial_hypothesis == "full" else None
-        experiment = Experiment(setup, (cell.agent,), cell.seed, cell.adversary, cell.max_turns_per_game, initial)
+        experiment = Experiment(setup, agents=(cell.agent,), seed=cell.seed, adversary=cell.adversary,
+                                max_turns_per_game=cell.max_turns_per_game, initial_switching=initial)
         report = experiment.run(cell.games, cell.max_turns).agents[cell.agent]
     except GisynthError as error:
         if error.location.file is None:
