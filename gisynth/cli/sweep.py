@@ -27,6 +27,7 @@ def sweep(
     """Run every learning session of PLAN, write one row per session (CSV, Parquet), print medians."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
+    from gisynth.check.findings import text_line
     from gisynth.errors import GisynthError
     from gisynth.sweep.engines import DaskEngine, LocalEngine, default_workers
     from gisynth.sweep.resume import PARQUET, RESULTS, TIMINGS
@@ -45,6 +46,8 @@ def sweep(
                                 on_progress=lambda done, total: progress.update(task, completed=done, total=total))
         if plot is not None and outcome.rows:
             plot_wins(outcome.rows, plot_axis.value, plot)
+    for finding in outcome.warnings:
+        err_console.print(escape(text_line(finding)), soft_wrap=True, emoji=False)
     if outcome.interrupted:
         err_console.print(f"interrupted: {len(outcome.rows)} of {outcome.cells} cells done, written to {folder}; "
                           "run the same command again to run the rest", soft_wrap=True)

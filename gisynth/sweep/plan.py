@@ -14,6 +14,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, StrictInt, ValidationError
 
+from gisynth.check.findings import WARNING, Finding
 from gisynth.errors import SpecError, did_you_mean
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.session import ADVERSARIES, AGENTS, DEFAULT_MAX_TURNS_PER_GAME
@@ -144,6 +145,26 @@ def _product(plan: Plan) -> int:
         if axis != "seeds":
             count *= len(getattr(plan, axis))
     return count
+
+
+def plan_findings(plan: Plan, source: SourceMap) -> list[Finding]:
+    """Warnings for axis values that change no session (nothing in a plan is ignored silently)."""
+    found: list[Finding] = []
+    if "full" in plan.initial_hypotheses and "learning" not in plan.agents:
+        index = plan.initial_hypotheses.index("full")
+        found.append(Finding(WARNING, "'full' changes only the learning agent's sessions, and the plan has none",
+                             source.locate(("initial_hypotheses", index))))
+    if set(plan.agents) == {"full-knowledge"}:
+        for name in ("classes", "k"):
+            if len(getattr(plan, name)) > 1:
+                found.append(Finding(WARNING, "the full-knowledge agent plays the true game: its sessions are the "
+                                     "same for every value", source.locate((name,))))
+    longest = max(plan.games) * max(plan.max_turns_per_game)
+    for index, limit in enumerate(plan.max_turns):
+        if limit is not None and limit >= longest:
+            found.append(Finding(WARNING, f"{limit} turns is never reached ({max(plan.games)} games of at most "
+                                 f"{max(plan.max_turns_per_game)} turns)", source.locate(("max_turns", index))))
+    return found
 
 
 def load_plan(path: Path | str) -> tuple[Plan, SourceMap]:

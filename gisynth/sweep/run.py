@@ -13,7 +13,8 @@ from pathlib import Path
 from typing import Protocol
 
 from gisynth.sweep.cells import Cell, CellResult, expand
-from gisynth.sweep.plan import Plan, load_plan
+from gisynth.check.findings import Finding
+from gisynth.sweep.plan import Plan, load_plan, plan_findings
 from gisynth.sweep.results import Row
 from gisynth.sweep.resume import ResultStore
 
@@ -33,6 +34,7 @@ class SweepOutcome:
     rows: tuple[Row, ...]
     seconds: dict[int, float]
     interrupted: bool
+    warnings: tuple[Finding, ...] = ()
 
     @property
     def errors(self) -> tuple[str, ...]:
@@ -40,16 +42,17 @@ class SweepOutcome:
         return tuple(dict.fromkeys(row["error"] for row in self.rows if row["error"]))
 
 
-def plan_cells(plan_path: Path | str) -> tuple[Plan, list[Cell]]:
-    """Load the plan and cross it into cells (located ``SpecError`` for bad plans or specs)."""
+def plan_cells(plan_path: Path | str) -> tuple[Plan, list[Cell], list[Finding]]:
+    """Load the plan, cross it into cells (located ``SpecError`` for bad plans or specs), and
+    warn of values that change nothing."""
     plan, source = load_plan(plan_path)
-    return plan, expand(plan, source)
+    return plan, expand(plan, source), plan_findings(plan, source)
 
 
 def run_sweep(plan_path: Path | str, output: Path | str, engine: Engine,
               on_progress: Callable[[int, int], None] | None = None, flush_every: float = 2.0) -> SweepOutcome:
     """Run the plan's missing cells on ``engine``, writing ``output`` as they finish."""
-    plan, cells = plan_cells(plan_path)
+    plan, cells, warnings = plan_cells(plan_path)
     store = ResultStore.open(Path(output), cells, flush_every)
     missing = store.missing()
     total = len(cells)
@@ -71,4 +74,4 @@ def run_sweep(plan_path: Path | str, output: Path | str, engine: Engine,
     finally:
         store.flush()
     return SweepOutcome(plan, total, store.resumed, ran, tuple(store.sorted_rows()), dict(store.seconds),
-                        interrupted)
+                        interrupted, tuple(warnings))

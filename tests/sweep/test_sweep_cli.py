@@ -69,3 +69,10 @@ def test_cells_the_learner_cannot_run_are_reported_and_exit_2(door_plan, tmp_pat
     assert f"error: {plan}:" in result.stderr and "k[1]: learning needs k >= 2" in result.stderr
     rows = rows_of(tmp_path / "out")
     assert [row["error"] == "" for row in rows] == [True, False]
+
+
+def test_warnings_are_printed_and_the_sweep_runs(door_plan, tmp_path):
+    plan = door_plan(agents="full-knowledge", games=5, max_turns=1000)
+    result = runner.invoke(app, ["sweep", str(plan), "-o", str(tmp_path / "out"), "--workers", "1"])
+    assert result.exit_code == 0, result.output
+    assert f"{plan}:" in result.stderr and "warning: max_turns[0]: 1000 turns is never reached" in result.stderr

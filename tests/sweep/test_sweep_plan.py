@@ -14,7 +14,8 @@ from typer.testing import CliRunner
 from gisynth.cli import app
 from gisynth.errors import SpecError
 from gisynth.spec.source import parse_yaml
-from gisynth.sweep.plan import load_plan, plan_from_data, plan_schema
+from gisynth.check.findings import text_line
+from gisynth.sweep.plan import load_plan, plan_findings, plan_from_data, plan_schema
 
 ROOT = Path(__file__).resolve().parents[2]
 PLANS = sorted((ROOT / "specs" / "sweeps").glob("*.yaml"))
@@ -95,3 +96,17 @@ def test_the_schema_accepts_exactly_what_the_loader_accepts(data):
     except SpecError:
         loader_ok = False
     assert schema_ok == loader_ok, data
+
+
+def test_values_that_change_no_session_are_located_warnings():
+    text = ("specs: a\nagents: full-knowledge\nk: [2, 3]\ninitial_hypotheses: [static, full]\n"
+            "games: 10\nmax_turns: [5, 600]\n")
+    data, source = parse_yaml(text, Path("p.yaml"))
+    lines = [text_line(finding) for finding in plan_findings(plan_from_data(data, source), source)]
+    assert lines == [
+        "p.yaml:4:30: warning: initial_hypotheses[1]: 'full' changes only the learning agent's sessions, and the plan has none",
+        "p.yaml:3:4: warning: k: the full-knowledge agent plays the true game: its sessions are the same for every value",
+        "p.yaml:6:16: warning: max_turns[1]: 600 turns is never reached (10 games of at most 60 turns)",
+    ]
+    assert plan_findings(plan_of("specs: a\nk: [2, 3]\ninitial_hypotheses: full\nmax_turns: 5\n"),
+                         parse_yaml("{}")[1]) == []

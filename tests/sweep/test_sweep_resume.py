@@ -67,7 +67,7 @@ def small_plan_path_and_expected(tmp_path_factory, reference_csv):
 
 
 def test_a_cell_is_recorded_once(small_plan, tmp_path):
-    _, cells = plan_cells(small_plan)
+    _, cells, _ = plan_cells(small_plan)
     store = ResultStore.open(tmp_path / "out", cells)
     result = run_cell(cells[0])
     assert store.add(result) is True
