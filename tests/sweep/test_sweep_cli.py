@@ -60,6 +60,10 @@ def test_bad_plans_and_options_are_one_line_and_exit_2(door_plan, tmp_path):
     assert len(result.stderr.strip().splitlines()) == 1
     both = runner.invoke(app, ["sweep", str(door_plan()), "--workers", "2", "--scheduler", "tcp://127.0.0.1:9"])
     assert both.exit_code == 2 and "give --workers or --scheduler, not both" in both.stderr
+    (tmp_path / "a-file").write_text("")
+    onto_file = runner.invoke(app, ["sweep", str(door_plan()), "-o", str(tmp_path / "a-file")])
+    assert onto_file.exit_code == 2
+    assert f"error: {tmp_path / 'a-file'}: is not a folder" in " ".join(onto_file.stderr.split())
 
 
 def test_cells_the_learner_cannot_run_are_reported_and_exit_2(door_plan, tmp_path):
