@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import random
+import subprocess
+import sys
+import time
 
 import pytest
 from hypothesis import given, settings
@@ -84,3 +87,23 @@ def test_another_plan_on_the_same_folder_is_refused(small_plan, door_plan, tmp_p
     (out / RESULTS).write_text("not,a,table\n")
     with pytest.raises(GisynthError, match=r"results\.csv: cannot resume from it"):
         run_sweep(small_plan, out, InterruptedEngine(0, 0))
+
+
+def test_a_killed_sweep_process_resumes_to_the_same_bytes(door_plan, tmp_path, reference_csv):
+    plan = door_plan(seeds={"first": 0, "count": 10}, agents="no-learning", games=150)
+    out = tmp_path / "out"
+    process = subprocess.Popen([sys.executable, "-m", "gisynth", "sweep", str(plan), "-o", str(out), "--workers", "1"],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    results = out / RESULTS
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and process.poll() is None:
+        if results.is_file():  # the first cell is written at once, the next ones every 2 s
+            break
+        time.sleep(0.05)
+    process.kill()
+    process.wait()
+    done = len(results.read_text().splitlines()) - 1
+    assert 1 <= done < 10, "the sweep finished before it could be killed"
+    resumed = run_sweep(plan, out, InterruptedEngine(10**6, 0))
+    assert resumed.resumed == done and resumed.ran == 10 - done
+    assert results.read_text() == reference_csv(plan, tmp_path / "whole")
