@@ -40,10 +40,13 @@ def sweep(
             raise GisynthError("give --workers or --scheduler, not both")
         engine = DaskEngine(scheduler) if scheduler else LocalEngine(workers or default_workers())
         columns = (TextColumn("cells"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
-        with Progress(*columns, console=err_console, transient=True, disable=not err_console.is_terminal) as progress:
+        # Refreshed on each cell, not by a thread, so that local workers can be forked.
+        with Progress(*columns, console=err_console, transient=True, auto_refresh=False,
+                      disable=not err_console.is_terminal) as progress:
             task = progress.add_task("cells", total=None)
             outcome = run_sweep(plan, folder, engine,
-                                on_progress=lambda done, total: progress.update(task, completed=done, total=total))
+                                on_progress=lambda done, total: progress.update(task, completed=done, total=total,
+                                                                                refresh=True))
         if plot is not None and outcome.rows:
             plot_wins(outcome.rows, plot_axis.value, plot)
     for finding in outcome.warnings:

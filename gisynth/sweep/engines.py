@@ -16,6 +16,7 @@ import logging
 import multiprocessing
 import os
 import signal
+import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -45,6 +46,17 @@ def _ignore_interrupts() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
+def _worker_context() -> multiprocessing.context.BaseContext:
+    """Fork this process when it runs no other thread (the workers start with gisynth imported,
+    in milliseconds); else a fork server that imports gisynth once (about a second), since
+    forking a process with threads can deadlock the child."""
+    if threading.active_count() == 1 and "fork" in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("fork")
+    context = multiprocessing.get_context("forkserver")
+    context.set_forkserver_preload(["gisynth.sweep.cells"])
+    return context
+
+
 @dataclass(frozen=True)
 class LocalEngine:
     """``workers`` processes on this machine (1: the cells run in this process)."""
@@ -71,8 +83,7 @@ class LocalEngine:
 
     def _run_pool(self, pending: dict[int, Cell], on_result: OnResult) -> None:
         """One pool for the pending cells; ``pending`` loses each cell as its result arrives."""
-        context = multiprocessing.get_context("forkserver")
-        context.set_forkserver_preload(["gisynth.sweep.cells"])
+        context = _worker_context()
         pool = ProcessPoolExecutor(min(self.workers, len(pending)), mp_context=context,
                                    initializer=_ignore_interrupts)
         try:
