@@ -8,6 +8,8 @@ move loses, the convention of eq. (attractor)).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
@@ -30,55 +32,44 @@ def cpre(game: Game, succ: list[list[int]], region: set[int], player: int = AGEN
     return out
 
 
+def _fixpoint(step: Callable[[set[int]], set[int]], start: set[int]) -> set[int]:
+    """Apply ``step`` from ``start`` until nothing changes: the least fixed point from the empty
+    set, the greatest from all states (the step is monotone, so either ends)."""
+    x = start
+    while (new := step(x)) != x:
+        x = new
+    return x
+
+
 def safety_reference(game: Game, unsafe: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
     """nu Z. safe ∩ CPre(Z)."""
     succ = successors(game, mask)
     safe = {q for q in range(game.n_states) if not unsafe[q]}
-    z = set(range(game.n_states))
-    while True:
-        new = safe & cpre(game, succ, z)
-        if new == z:
-            break
-        z = new
-    return _mask(game, z)
+    return _mask(game, _fixpoint(lambda z: safe & cpre(game, succ, z), set(range(game.n_states))))
 
 
 def buchi_reference(game: Game, accepting: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
     """nu Z. mu Y. (B ∩ CPre(Z)) ∪ CPre(Y)."""
     succ = successors(game, mask)
     b = {q for q in range(game.n_states) if accepting[q]}
-    z = set(range(game.n_states))
-    while True:
+
+    def mu_y(z: set[int]) -> set[int]:
         target = b & cpre(game, succ, z)
-        y: set[int] = set()
-        while True:
-            new_y = target | cpre(game, succ, y)
-            if new_y == y:
-                break
-            y = new_y
-        if y == z:
-            break
-        z = y
-    return _mask(game, z)
+        return _fixpoint(lambda y: target | cpre(game, succ, y), set())
+
+    return _mask(game, _fixpoint(mu_y, set(range(game.n_states))))
 
 
 def cobuchi_reference(game: Game, stay: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
     """mu Z. nu Y. CPre(Z) ∪ (P ∩ CPre(Y))."""
     succ = successors(game, mask)
     p = {q for q in range(game.n_states) if stay[q]}
-    z: set[int] = set()
-    while True:
+
+    def nu_y(z: set[int]) -> set[int]:
         reach = cpre(game, succ, z)
-        y = set(range(game.n_states))
-        while True:
-            new_y = reach | (p & cpre(game, succ, y))
-            if new_y == y:
-                break
-            y = new_y
-        if y == z:
-            break
-        z = y
-    return _mask(game, z)
+        return _fixpoint(lambda y: reach | (p & cpre(game, succ, y)), set(range(game.n_states)))
+
+    return _mask(game, _fixpoint(nu_y, set()))
 
 
 def parity_reference(game: Game, priority: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
