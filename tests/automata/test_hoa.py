@@ -12,7 +12,8 @@ from conftest import DOOR_SPECS
 
 import gisynth
 from gisynth.automata.dfa import DFA, determinize, equivalent
-from gisynth.automata.hoa import parse_hoa, tokenize
+from gisynth.automata.hoa import parse_hoa
+from gisynth.automata.hoa_tokens import tokenize
 from gisynth.automata.hoa_task import evaluate, task_from_hoa
 from gisynth.errors import SpecError
 
