@@ -29,7 +29,9 @@ from pydantic_core import core_schema
 
 from gisynth.hybrid.world_spec import RoomSpec
 from gisynth.spec import models
+from gisynth.spec.grid_map import NOT_WITH_GRID
 from gisynth.spec.names import as_name
+from gisynth.spec.parametric import LISTED_ONLY
 
 SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
 SCHEMA_ID = "urn:gisynth:spec:1"
@@ -96,10 +98,9 @@ _PLAYER_FORMS = (
     {"title": "parametric (vars)", "required": ["vars"],
      "properties": {"vars": {"type": "object", "minProperties": 1}, "grid": _NULL,
                     "moves": {"not": {"type": "string"}},
-                    **{key: _EMPTY for key in ("states", "transitions", "links", "adjacency", "blocks")}}},
+                    **{key: _EMPTY for key in LISTED_ONLY}}},
     {"title": "grid map", "required": ["grid"], "properties": {"grid": {"not": _NULL}},
-     "not": {"anyOf": [{"required": [key]} for key in
-                       ("states", "transitions", "links", "adjacency", "moves", "blocks", "vars")]}},
+     "not": {"anyOf": [{"required": [key]} for key in NOT_WITH_GRID]}},
 )
 
 

@@ -76,6 +76,10 @@ def parse_map(text: str) -> GridMap:
     return GridMap(len(lines), width, tuple(cells), tuple(names))
 
 
+# A map gives the player its states and moves: none of these fields may stand beside ``grid``.
+NOT_WITH_GRID = ("states", "transitions", "links", "adjacency", "moves", "blocks", "vars")
+
+
 def expand_grid_player(value: Any, default_prefix: str) -> Any:
     """A player's data with ``grid`` expanded into states, transitions and blocks (else unchanged)."""
     if not isinstance(value, dict) or value.get("grid") is None:
@@ -85,7 +89,7 @@ def expand_grid_player(value: Any, default_prefix: str) -> Any:
         grid = {"map": grid}
     if not isinstance(grid, dict) or "map" not in grid:
         return value  # the model's own validation names what is wrong
-    given = [key for key in ("states", "transitions", "links", "adjacency", "moves", "blocks", "vars") if key in value]
+    given = [key for key in NOT_WITH_GRID if key in value]
     if given:
         raise ValueError(f"a grid player has no '{given[0]}': the map gives its states and moves")
     world = parse_map(grid["map"])

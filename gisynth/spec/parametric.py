@@ -25,7 +25,8 @@ from gisynth.spec.models import PlayerSpec, Spec
 from gisynth.spec.source import SourceMap
 
 Loc = tuple[str | int, ...]
-_LISTED_ONLY = ("states", "transitions", "links", "adjacency", "blocks")
+# The fields of a listed player that a parametric one (whose states are the valuations) may not have.
+LISTED_ONLY = ("states", "transitions", "links", "adjacency", "blocks")
 
 
 def check_player_forms(player: PlayerSpec) -> None:
@@ -41,7 +42,7 @@ def check_player_forms(player: PlayerSpec) -> None:
         if isinstance(player.initial, (dict, str)) and player.initial != "all":
             raise ValueError("initial is a list of states or 'all' (a valuation or condition needs 'vars')")
         return
-    given = [key for key in _LISTED_ONLY if getattr(player, key)]
+    given = [key for key in LISTED_ONLY if getattr(player, key)]
     if given:
         raise ValueError(f"a parametric player (vars) has no '{given[0]}': its states are the valuations")
     if not player.vars:
