@@ -21,11 +21,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
-from gisynth.game.kernels import group_by
 from gisynth.learn.hypothesis import Hypothesis
+from gisynth.learn.planner import Planner
 from gisynth.learn.switching import FactorSwitching
-from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
-from gisynth.solve.incremental import resolve_after_switch_on
+from gisynth.solve.attractor import Region
 from gisynth.solve.strategy import best_moves, environment_replies
 
 AGENTS = ("learning", "no-learning", "full-knowledge")
@@ -91,58 +90,6 @@ def edge_with_action(game: Game, q: int, action: int) -> int:
 
 
 @dataclass
-class _Planner:
-    """The agent's model: the game it plans on, the switching function and its attractor.
-
-    After the first solve, switching adversary moves on re-solves incrementally
-    (``resolve_after_switch_on``: cost in proportion to the states whose rank may change)
-    unless ``incremental`` is off, when each change costs a full solve.
-    """
-
-    game: Game
-    switching: np.ndarray | None
-    learner: FactorSwitching | None
-    region: Region | None = None
-    incremental: bool = True
-    dead_ends: DeadEnds = PAPERS_RULE
-    solves: int = 0
-    _pending: list[int] = field(default_factory=list)
-    _by_pair: tuple[np.ndarray, np.ndarray] | None = None
-
-    def solve(self) -> Region:
-        if self.region is not None and not self._pending:
-            return self.region
-        self.solves += 1
-        if self.region is None or not self.incremental:
-            mask = None if self.switching is None else self.game.switch_mask(self.switching)
-            self.region = attractor(self.game, edge_mask=mask, dead_ends=self.dead_ends)
-        else:
-            self.region = resolve_after_switch_on(self.game, self.region, self._edges_of(self._pending))
-        self._pending.clear()
-        return self.region
-
-    def _edges_of(self, pairs: list[int]) -> np.ndarray:
-        """The game edges whose switch pair is one of ``pairs`` (eq. extendsw, inverted)."""
-        if self._by_pair is None:
-            env = np.flatnonzero(self.game.switch >= 0)
-            indptr, order = group_by(self.game.switch[env], self.switching.size)
-            self._by_pair = (indptr, env[order])
-        indptr, edges = self._by_pair
-        return np.concatenate([edges[indptr[k]:indptr[k + 1]] for k in pairs])
-
-    def observe(self, p: int, action: int) -> list[tuple[int, int]]:
-        """eq. (updatesw): switch on (q2, action), the move just seen, if it was off, and every
-        move whose factors are now all known; return them, the move seen first."""
-        if self.learner is None:
-            return []
-        u = int(self.game.components[p, 1])
-        m = self.switching.shape[1]
-        switched = self.learner.learn(u * m + action - self.game.n_agent_actions)
-        self._pending.extend(switched)
-        return [divmod(s, m) for s in switched]
-
-
-@dataclass
 class Session:
     """One agent against the true adversary; ``run`` may be interrupted and ``report`` still works."""
 
@@ -175,11 +122,11 @@ class Session:
             raise ValueError(f"unknown no-learning reading {self.no_learning!r}")
         h = self.hypothesis
         if self.agent == "full-knowledge":
-            self.planner = _Planner(self.true_game, None, None, self.true_region, self.incremental)
+            self.planner = Planner(self.true_game, None, None, self.true_region, self.incremental)
         else:
             sw = h.static_switching() if self.switching is None or self.agent == "no-learning" else self.switching.copy()
             learner = FactorSwitching(h, sw) if self.agent == "learning" else None
-            self.planner = _Planner(h.game, sw, learner, incremental=self.incremental,
+            self.planner = Planner(h.game, sw, learner, incremental=self.incremental,
                                     dead_ends=self.true_region.dead_ends)
         # The blind reading does not track the adversary: its model stays where the silent
         # action would leave it (``experiment.check_policy`` refuses it without one).

@@ -1,0 +1,69 @@
+"""The agent's model of the game: the game it plans on, its switching function and its attractor.
+
+Stage: hypothesised ``Game`` + switching function -> ``Region``, re-solved when learning switches
+adversary moves on (eq. updatesw, then eq. extendsw).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from gisynth.game.compiled import Game
+from gisynth.game.kernels import group_by
+from gisynth.learn.switching import FactorSwitching
+from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
+from gisynth.solve.incremental import resolve_after_switch_on
+
+
+@dataclass
+class Planner:
+    """The agent's model: the game it plans on, the switching function and its attractor.
+
+    After the first solve, switching adversary moves on re-solves incrementally
+    (``resolve_after_switch_on``: cost in proportion to the states whose rank may change)
+    unless ``incremental`` is off, when each change costs a full solve.
+    """
+
+    game: Game
+    switching: np.ndarray | None
+    learner: FactorSwitching | None
+    region: Region | None = None
+    incremental: bool = True
+    dead_ends: DeadEnds = PAPERS_RULE
+    solves: int = 0
+    _pending: list[int] = field(default_factory=list)
+    _by_pair: tuple[np.ndarray, np.ndarray] | None = None
+
+    def solve(self) -> Region:
+        if self.region is not None and not self._pending:
+            return self.region
+        self.solves += 1
+        if self.region is None or not self.incremental:
+            mask = None if self.switching is None else self.game.switch_mask(self.switching)
+            self.region = attractor(self.game, edge_mask=mask, dead_ends=self.dead_ends)
+        else:
+            self.region = resolve_after_switch_on(self.game, self.region, self._edges_of(self._pending))
+        self._pending.clear()
+        return self.region
+
+    def _edges_of(self, pairs: list[int]) -> np.ndarray:
+        """The game edges whose switch pair is one of ``pairs`` (eq. extendsw, inverted)."""
+        if self._by_pair is None:
+            env = np.flatnonzero(self.game.switch >= 0)
+            indptr, order = group_by(self.game.switch[env], self.switching.size)
+            self._by_pair = (indptr, env[order])
+        indptr, edges = self._by_pair
+        return np.concatenate([edges[indptr[k]:indptr[k + 1]] for k in pairs])
+
+    def observe(self, p: int, action: int) -> list[tuple[int, int]]:
+        """eq. (updatesw): switch on (q2, action), the move just seen, if it was off, and every
+        move whose factors are now all known; return them, the move seen first."""
+        if self.learner is None:
+            return []
+        u = int(self.game.components[p, 1])
+        m = self.switching.shape[1]
+        switched = self.learner.learn(u * m + action - self.game.n_agent_actions)
+        self._pending.extend(switched)
+        return [divmod(s, m) for s in switched]
