@@ -15,6 +15,7 @@ from gisynth.game.kernels import group_by
 from gisynth.learn.switching import FactorSwitching
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
 from gisynth.solve.incremental import resolve_after_switch_on
+from gisynth.solve.strategy import best_moves
 
 
 @dataclass
@@ -47,6 +48,19 @@ class Planner:
             self.region = resolve_after_switch_on(self.game, self.region, self._edges_of(self._pending))
         self._pending.clear()
         return self.region
+
+    def wins(self, p: int) -> bool:
+        """Whether ``p`` is in the hypothesised winning region (outside it the agent resigns)."""
+        return bool(self.solve().winning[p])
+
+    def rank(self, p: int) -> int:
+        """Turns to the task's end from ``p`` under WS1* and the most delaying replies (-1 outside)."""
+        return int(self.solve().rank[p])
+
+    def choose(self, p: int, rng: np.random.Generator) -> int:
+        """A move of WS1* at agent state ``p`` (an edge of ``game``), ties broken by ``rng``."""
+        options = best_moves(self.game, self.solve(), p)
+        return int(options[rng.integers(len(options))])
 
     def _edges_of(self, pairs: list[int]) -> np.ndarray:
         """The game edges whose switch pair is one of ``pairs`` (eq. extendsw, inverted)."""

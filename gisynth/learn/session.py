@@ -25,7 +25,7 @@ from gisynth.learn.hypothesis import Hypothesis
 from gisynth.learn.planner import Planner
 from gisynth.learn.switching import FactorSwitching
 from gisynth.solve.attractor import Region
-from gisynth.solve.strategy import best_moves, environment_replies
+from gisynth.solve.strategy import environment_replies
 
 AGENTS = ("learning", "no-learning", "full-knowledge")
 ADVERSARIES = ("optimal", "random", "static")
@@ -205,13 +205,12 @@ class Session:
                 outcome = AGENT_STUCK if true.turn[q] == AGENT else ENVIRONMENT_STUCK
                 break
             if true.turn[q] == AGENT:
-                region = plan.solve()
-                if not region.winning[p]:
+                if not plan.wins(p):
                     outcome = RESIGNED
                     if self.on_move is not None:
                         self.on_move(Resignation(q, p))
                     break
-                e = self._choose(best_moves(plan.game, region, p))  # a move of WS1*
+                e = plan.choose(p, self._rng)  # a move of WS1*
                 action = int(plan.game.actions[e])
                 if edge_with_action(true, q, action) < 0:  # only a blind model plans this
                     outcome = BLOCKED
