@@ -37,9 +37,7 @@ def test_gallery_spec_end_to_end(path, tmp_path):
     solution = solve_spec(path)
     assert (sum(s.winning for s in solution.initial_states), len(solution.initial_states)) == (winning, initial)
     assert solution.game.n_states == states
-    if "tulip" not in path.stem:  # check decides the obstacle's SL class by determinizing its 63
-        # initial states, about a minute: measured in docs/gallery.md, not run here
-        assert not [f for f in check_spec(path).findings if f.level == ERROR]
+    assert not [f for f in check_spec(path).findings if f.level == ERROR]
     out = tmp_path / "game.json"
     result = CliRunner().invoke(app, ["export", "json", str(path), "-o", str(out)])
     assert result.exit_code == 0, result.output
