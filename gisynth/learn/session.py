@@ -89,6 +89,22 @@ def edge_with_action(game: Game, q: int, action: int) -> int:
     return lo + int(hits[0]) if len(hits) else -1
 
 
+def start_stream(seed: int) -> np.random.Generator:
+    """Where each game starts: one stream per seed, shared by every agent (they meet the same starts)."""
+    return np.random.default_rng([seed, 0])
+
+
+def agent_stream(seed: int, agent: str) -> np.random.Generator:
+    """The agent's tie-breaks among WS1* moves, apart from the adversary's replies, so that an
+    online controller (``gisynth control --seed``) makes the choices ``gisynth learn`` makes."""
+    return np.random.default_rng([seed, 1, AGENTS.index(agent)])
+
+
+def adversary_stream(seed: int, agent: str) -> np.random.Generator:
+    """The adversary's choices among its replies in the session of ``agent``."""
+    return np.random.default_rng([seed, 2, AGENTS.index(agent)])
+
+
 @dataclass
 class Session:
     """One agent against the true adversary; ``run`` may be interrupted and ``report`` still works."""
@@ -131,8 +147,9 @@ class Session:
         # The blind reading does not track the adversary: its model stays where the silent
         # action would leave it (``experiment.check_policy`` refuses it without one).
         self._blind = self.agent == "no-learning" and self.no_learning == "blind"
-        self._starts = np.random.default_rng([self.seed, 0])
-        self._rng = np.random.default_rng([self.seed, 1, AGENTS.index(self.agent)])
+        self._starts = start_stream(self.seed)
+        self._rng = agent_stream(self.seed, self.agent)
+        self._adversary_rng = adversary_stream(self.seed, self.agent)
         game = self.true_game
         if self.adversary == "optimal":
             self._replies = environment_replies(game, self.true_region)
@@ -188,7 +205,7 @@ class Session:
             self._identified = (self._turns, len(self._outcomes) + (1 if self._turns else 0))
 
     def _choose(self, options: np.ndarray) -> int:
-        return int(options[self._rng.integers(len(options))])
+        return int(options[self._adversary_rng.integers(len(options))])
 
     def play_game(self, max_turns: int | None = None) -> str:
         """Play one game from a random q0; return its outcome (one of ``OUTCOMES``)."""

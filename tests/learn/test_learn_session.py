@@ -163,4 +163,4 @@ def test_the_blind_no_learning_agent_is_trapped_at_a_closed_door_as_in_the_paper
     blind = Session(setup.true_game, setup.true_region, setup.hypothesis, "no-learning", no_learning="blind").run(300)
     replan = Session(setup.true_game, setup.true_region, setup.hypothesis, "no-learning").run(300)
     assert (blind.wins, blind.blocked) == (0, 300)
-    assert replan.wins == 27 and replan.blocked == 0
+    assert replan.wins == 18 and replan.blocked == 0
