@@ -1,6 +1,7 @@
 """Command-line interface: ``gisynth COMMAND``; each command is a thin layer over ``gisynth.pipeline``."""
 
 from gisynth.cli import check as _check  # noqa: F401  (each import registers its command)
+from gisynth.cli import control as _control  # noqa: F401
 from gisynth.cli import export as _export  # noqa: F401
 from gisynth.cli import infer as _infer  # noqa: F401
 from gisynth.cli import learn as _learn  # noqa: F401

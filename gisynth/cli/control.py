@@ -1,0 +1,74 @@
+"""``gisynth control``: the learning agent online, over JSON lines on stdin/stdout or TCP."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from gisynth.cli.app import app, err_console, read_spec, user_errors
+from gisynth.cli.learn import ClassChoice
+from gisynth.control.protocol import DEFAULT_MAX_LINE_BYTES
+from gisynth.control.server import DEFAULT_MAX_CLIENTS
+from gisynth.errors import GisynthError, in_file
+from gisynth.game.product import DEFAULT_MAX_STATES
+
+
+def _address(value: str | None) -> tuple[str, int] | None:
+    if value is None:
+        return None
+    host, sep, port = value.rpartition(":")
+    if not sep or not host or not port.isdigit() or int(port) > 65535:
+        raise typer.BadParameter(f"{value!r} is not HOST:PORT (e.g. 127.0.0.1:7000; port 0 picks a free one)")
+    return host.strip("[]"), int(port)
+
+
+@app.command()
+def control(
+    spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML) with an adversary class; default: the built-in door-robot Opposite game.")] = None,
+    seed: Annotated[int, typer.Option(help="Seed of the agent's tie-breaks: the stream of learn --agent learning --seed.", min=0)] = 0,
+    model: Annotated[Path | None, typer.Option(help="The learned model (JSON): loaded at start-up if it exists, rewritten after every update.")] = None,
+    listen: Annotated[str | None, typer.Option(help="Serve TCP clients at HOST:PORT instead of stdin/stdout (port 0: any free port).", callback=_address)] = None,
+    max_clients: Annotated[int, typer.Option(help="TCP clients served at a time; one more gets an error line and is closed.", min=1)] = DEFAULT_MAX_CLIENTS,
+    max_line_bytes: Annotated[int, typer.Option(help="Longest request line; a longer one gets an error reply.", min=64)] = DEFAULT_MAX_LINE_BYTES,
+    max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
+    language_class: Annotated[ClassChoice | None, typer.Option("--class", help="The class the agent assumes (overrides adversary.class).")] = None,
+    k: Annotated[int | None, typer.Option("--k", help="The k the agent assumes (overrides adversary.k).", min=1, max=12)] = None,
+    tier: Annotated[str | None, typer.Option(help="The tier of a tsl class, comma-separated (overrides adversary.tier).")] = None,
+) -> None:
+    """Play the learning agent online: one JSON request per line in, one reply per line out (docs/control.md)."""
+    from gisynth.control.controller import Controller, Play
+    from gisynth.control.lines import bounded_lines
+    from gisynth.control.protocol import respond
+    from gisynth.control.server import ControlServer
+    from gisynth.learn.model_file import save_model
+
+    with user_errors():
+        loaded = read_spec(spec)
+    with user_errors(), in_file(loaded.source.file):
+        tiers = tuple(t.strip() for t in tier.split(",") if t.strip()) if tier is not None else None
+        controller = Controller(loaded, seed, model, language_class.value if language_class else None, k, tiers,
+                                max_states)
+        if model is not None and not controller.resumed:  # fail now, not at the first thing learned
+            save_model(model, controller.hypothesis, controller.planner.switching, loaded.name)
+    if listen is not None:
+        with user_errors():
+            try:
+                server = ControlServer(listen, controller, max_clients, max_line_bytes)
+            except OSError as error:
+                raise GisynthError(f"cannot listen on {listen[0]}:{listen[1]}: {error.strerror or error}") from None
+        server.serve(lambda host, port: err_console.print(f"gisynth: listening on {host}:{port}", markup=False,
+                                                          highlight=False, soft_wrap=True))
+        return
+    play = Play()
+    out = sys.stdout.buffer
+    try:
+        for line in bounded_lines(sys.stdin.buffer, max_line_bytes):
+            out.write(respond(controller, play, line, max_line_bytes))
+            out.flush()
+    except BrokenPipeError:  # the client stopped reading: nothing more to say to it
+        sys.stdout = None  # type: ignore[assignment]
+    except KeyboardInterrupt:
+        raise typer.Exit(130) from None

@@ -1,0 +1,229 @@
+"""The online learning agent: ``gisynth learn``'s learning agent, driven one message at a time.
+
+Stage: ``Spec`` -> ``Controller`` (consumed by ``control.protocol``). The controller builds the
+learner's hypothesis A2^(0) and G^(0) as ``learn.experiment.prepare`` does (the spec's adversary
+class, or the class, k and tier given), plans with ``learn.planner.Planner`` and learns with
+``Planner.observe`` (eq. updatesw). A ``Play`` is one game's position in G^(0); several plays (one
+per TCP client) share one controller, so what any of them sees updates the one hypothesis.
+
+The agent's tie-breaks come from ``learn.session.agent_stream``: with the same seed, the same
+start and the same adversary replies, the controller makes the moves ``gisynth learn --agent
+learning`` makes. The controller never sees the true game: the client reports what the
+environment did, and a report G^(0) cannot have (no such action there, or a move the
+interaction blocks) is refused with a ``ControlError`` that leaves the play as it was.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from gisynth.errors import GisynthError, did_you_mean
+from gisynth.game.compiled import AGENT
+from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
+from gisynth.learn.model_file import load_model, save_model
+from gisynth.learn.planner import Planner
+from gisynth.learn.rule import true_environment
+from gisynth.learn.session import AGENT_STUCK, ENVIRONMENT_STUCK, RESIGNED, WIN, agent_stream, edge_with_action
+from gisynth.learn.switching import FactorSwitching
+from gisynth.pipeline import build_model
+from gisynth.spec.models import Spec
+
+StateName = str | Mapping[str, int | bool]
+
+
+class ControlError(GisynthError):
+    """A message the controller cannot act on; the reply names why, and the play is unchanged."""
+
+
+@dataclass
+class Play:
+    """One game: the state of G^(0) it is at (None before a start), its turns and how it ended."""
+
+    state: int | None = None
+    turns: int = 0
+    outcome: str | None = None
+
+
+def _valuation_name(values: Mapping[str, int | bool]) -> dict[str, str]:
+    """A parametric state given by its variables, written as ``automata.parametric`` names them."""
+    return {k: ("true" if v else "false") if isinstance(v, bool) else str(v) for k, v in values.items()}
+
+
+def _parse_valuation(name: str) -> dict[str, str] | None:
+    """``x=0,y=1`` -> {x: 0, y: 1} (as strings); None for a name that is not a valuation."""
+    pairs = [part.partition("=") for part in name.split(",")]
+    return {k: v for k, _, v in pairs} if all(sep for _, sep, _ in pairs) else None
+
+
+def _resolve(given: StateName, names: tuple[str, ...], what: str) -> str:
+    """The state name ``given`` stands for: a name, or a parametric player's variable values."""
+    if isinstance(given, str):
+        if given not in names:
+            raise ControlError(f"unknown {what} state {given!r}", hint=did_you_mean(given, names))
+        return given
+    wanted = _valuation_name(given)
+    for name in names:
+        if _parse_valuation(name) == wanted:
+            return name
+    text = ",".join(f"{k}={v}" for k, v in wanted.items())
+    raise ControlError(f"no {what} state has the values {text}", hint=did_you_mean(text, names))
+
+
+class Controller:
+    """The learning agent of ``gisynth learn``, shared by every play of one process.
+
+    ``model_path``: where the learned switching function is written (atomically) after every
+    update, and read from at start-up when it exists.
+    """
+
+    def __init__(self, spec: Spec, seed: int = 0, model_path: Path | None = None,
+                 language_class: str | None = None, k: int | None = None, tier: tuple[str, ...] | None = None,
+                 max_states: int = DEFAULT_MAX_STATES):
+        model = build_model(spec)
+        self.spec = spec
+        self.physical = model.environment
+        self.hypothesis: Hypothesis = build_hypothesis(model, true_environment(spec, model.environment),
+                                                       language_class, k, tier, max_states)
+        h = self.hypothesis
+        self.model_path = model_path
+        loaded = model_path is not None and Path(model_path).exists()
+        switching = load_model(model_path, h) if loaded else h.static_switching()
+        self.resumed = loaded
+        self.planner = Planner(h.game, switching, FactorSwitching(h, switching), dead_ends=spec.task.dead_ends)
+        self.rng: np.random.Generator = agent_stream(seed, "learning")
+        self.games = 0
+        game = h.game
+        self._env_names = tuple(self.physical.states[int(u)] for u in h.stands_for)
+        self._starts: dict[tuple[str, str], list[int]] = {}
+        for p in game.initial:
+            a, u = (int(x) for x in game.components[p, :2])
+            self._starts.setdefault((game.agent_states[a], self._env_names[u]), []).append(int(p))
+
+    @property
+    def game(self):
+        return self.hypothesis.game
+
+    def describe(self, p: int) -> dict[str, str]:
+        """A state of G^(0) by names: the agent's, the environment's (physical) and the task's."""
+        a, u, c, s = (int(x) for x in self.game.components[p])
+        return {"agent": self.game.agent_states[a], "environment": self._env_names[u],
+                "task": self.game.task_states[s], "turn": "agent" if c == AGENT else "environment"}
+
+    def switched_on(self) -> list[list[str]]:
+        """The switched-on moves of A2^(i) as [state, action] names, in table order."""
+        env = self.hypothesis.environment
+        return [[env.states[u], env.actions[b]] for u, b in zip(*np.nonzero(self.planner.switching))]
+
+    def start(self, play: Play, agent: StateName, environment: StateName, task: str | None = None) -> dict:
+        """Start ``play`` at the initial state of G^(0) with these names (the task state may be left out)."""
+        game = self.game
+        a = _resolve(agent, game.agent_states, "agent")
+        e = _resolve(environment, tuple(self.physical.states), "environment")
+        candidates = self._starts.get((a, e), [])
+        if task is not None:
+            candidates = [p for p in candidates if game.task_states[game.components[p, 3]] == task]
+        if len(candidates) != 1:
+            known = sorted({f"({n[0]}, {n[1]})" for n in self._starts})
+            what = f"({a}, {e}" + (f", task {task})" if task is not None else ")")
+            if not candidates:
+                raise ControlError(f"{what} is not an initial state", hint=did_you_mean(f"({a}, {e})", known))
+            tasks = ", ".join(game.task_states[game.components[p, 3]] for p in candidates)
+            raise ControlError(f"{what} is the start of several games: give the task state ({tasks})")
+        self.games += 1
+        play.state, play.turns, play.outcome = candidates[0], 0, None
+        return {"state": self.describe(play.state), "winning": self.planner.wins(play.state),
+                "rank": self.planner.rank(play.state), **self._ending(play)}
+
+    def _at(self, play: Play, turn: int) -> int:
+        if play.state is None:
+            raise ControlError("no game is running: send a start first")
+        if play.outcome is not None:
+            raise ControlError(f"the game is over ({play.outcome}): send a start for the next one")
+        if int(self.game.turn[play.state]) != turn:
+            raise ControlError("it is the environment's turn: report its action" if turn == AGENT
+                               else "it is the agent's turn: ask for its move")
+        return play.state
+
+    def _ending(self, play: Play) -> dict:
+        """Whether the game is over at the play's state: the task done, or a dead end in G^(0)."""
+        p = play.state
+        game = self.game
+        if play.outcome is None and game.final[p]:
+            play.outcome = WIN
+        elif play.outcome is None and game.indptr[p] == game.indptr[p + 1]:
+            play.outcome = AGENT_STUCK if game.turn[p] == AGENT else ENVIRONMENT_STUCK
+        won = play.outcome == WIN or (play.outcome in (AGENT_STUCK, ENVIRONMENT_STUCK)
+                                       and self.planner.wins(p))
+        return {"won": won, "over": play.outcome is not None, "outcome": play.outcome}
+
+    def move(self, play: Play) -> dict:
+        """The agent's move at ``play``'s state (a move of WS1*), or its resignation outside the
+        hypothesised attractor (condition termination)."""
+        p = self._at(play, AGENT)
+        plan = self.planner
+        if not plan.wins(p):
+            play.outcome = RESIGNED
+            return {"move": None, "rank": -1, "resign": True, "state": self.describe(p), **self._ending(play)}
+        rank = plan.rank(p)
+        e = plan.choose(p, self.rng)
+        play.state = int(self.game.targets[e])
+        play.turns += 1
+        return {"move": self.game.action_names[int(self.game.actions[e])], "rank": rank, "resign": False,
+                "state": self.describe(play.state), **self._ending(play)}
+
+    def _action_reaching(self, p: int, state: StateName) -> int:
+        """The environment action from ``p`` whose move enters the physical state ``state``."""
+        game = self.game
+        name = _resolve(state, tuple(self.physical.states), "environment")
+        actions = [int(game.actions[e]) for e in game.edges(p)
+                   if self._env_names[int(game.components[game.targets[e], 1])] == name]
+        if not actions:
+            raise ControlError(f"the environment cannot reach {name} from {self.describe(p)['environment']}")
+        if len(actions) > 1:
+            names = ", ".join(game.action_names[b] for b in actions)
+            raise ControlError(f"several actions reach {name} from {self.describe(p)['environment']}: {names}; "
+                               "report the action")
+        return actions[0]
+
+    def observe(self, play: Play, action: str | None = None, state: StateName | None = None) -> dict:
+        """Take the environment's move (its action, or the state it reached) and learn from it."""
+        p = self._at(play, 1 - AGENT)
+        game = self.game
+        if action is None:
+            b = self._action_reaching(p, state)
+        else:
+            env_actions = game.action_names[game.n_agent_actions:]
+            if action not in env_actions:
+                raise ControlError(f"unknown environment action {action!r}", hint=did_you_mean(action, env_actions))
+            b = game.n_agent_actions + env_actions.index(action)
+        where = self.describe(p)
+        if edge_with_action(game, p, b) < 0:
+            u = int(self.hypothesis.stands_for[game.components[p, 1]])
+            if self.physical.next[u, b - game.n_agent_actions] < 0:
+                raise ControlError(f"the environment has no action {game.action_names[b]} from {where['environment']}")
+            raise ControlError(f"{game.action_names[b]} is blocked at (agent {where['agent']}, environment "
+                               f"{where['environment']}): the interaction allows no such move")
+        env = self.hypothesis.environment
+        switched = self.planner.observe(p, b)
+        play.state = int(game.targets[edge_with_action(game, p, b)])
+        play.turns += 1
+        if switched and self.model_path is not None:
+            try:
+                save_model(self.model_path, self.hypothesis, self.planner.switching, self.spec.name)
+            except GisynthError as error:
+                raise ControlError(f"{game.action_names[b]} taken and learned, but the model was not saved: "
+                                   f"{error}") from None
+        return {"action": game.action_names[b], "switched_on": [[env.states[u], env.actions[c]] for u, c in switched],
+                "state": self.describe(play.state), **self._ending(play)}
+
+    def end(self, play: Play) -> dict:
+        """End ``play`` (the client's decision: a timeout, a win it saw, a new task)."""
+        outcome = play.outcome
+        turns = play.turns
+        play.state, play.turns, play.outcome = None, 0, None
+        return {"outcome": outcome, "turns": turns, "games": self.games}

@@ -1,0 +1,94 @@
+"""A client of the control protocol that plays ``gisynth learn``'s side of a session.
+
+It draws the starts and the adversary's replies from the session's own streams
+(``learn.session.start_stream``, ``adversary_stream``), moves on the true game and cuts a game
+after ``max_turns_per_game`` turns, exactly as ``Session.play_game`` does, and asks the
+controller for the agent's moves. Against a controller with the same seed, the games it plays
+are the games ``gisynth learn --agent learning`` plays.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from gisynth.game.compiled import AGENT
+from gisynth.learn.experiment import LearningSetup
+from gisynth.learn.session import (
+    AGENT_STUCK,
+    DEFAULT_MAX_TURNS_PER_GAME,
+    ENVIRONMENT_STUCK,
+    RESIGNED,
+    TIMEOUT,
+    WIN,
+    adversary_stream,
+    edge_with_action,
+    start_stream,
+)
+from gisynth.pipeline import build_model
+from gisynth.solve.strategy import environment_replies
+
+Send = Callable[[dict[str, Any]], dict[str, Any]]
+
+
+def pipe_sender(process) -> Send:
+    """Requests to a ``gisynth control`` subprocess's stdin, replies from its stdout."""
+
+    def send(request: dict[str, Any]) -> dict[str, Any]:
+        process.stdin.write((json.dumps(request) + "\n").encode())
+        process.stdin.flush()
+        return json.loads(process.stdout.readline())
+
+    return send
+
+
+def play_session(send: Send, setup: LearningSetup, seed: int, games: int, adversary: str = "optimal",
+                 max_turns_per_game: int = DEFAULT_MAX_TURNS_PER_GAME) -> list[tuple[str, int, bool]]:
+    """Play ``games`` games; return each one's (outcome, turns, won) as the session counts them."""
+    true, region = setup.true_game, setup.true_region
+    starts, rng = start_stream(seed), adversary_stream(seed, "learning")
+    replies = environment_replies(true, region) if adversary == "optimal" else true.turn[true.source] != AGENT
+    h = setup.hypothesis
+    physical = build_model(setup.spec).environment.states  # a rule's true game names its states by history
+    results = []
+    for _ in range(games):
+        q = int(true.initial[starts.integers(len(true.initial))])
+        a, e = (int(x) for x in true.components[q, :2])
+        environment = physical[int(h.stands_for[h.start[e]])]
+        reply = send({"type": "start", "agent": true.agent_states[a], "environment": environment})
+        assert reply["type"] == "started", reply
+        turns, outcome = 0, TIMEOUT
+        while turns < max_turns_per_game:
+            if true.indptr[q] == true.indptr[q + 1]:
+                outcome = AGENT_STUCK if true.turn[q] == AGENT else ENVIRONMENT_STUCK
+                break
+            if true.turn[q] == AGENT:
+                reply = send({"type": "move"})
+                assert reply["type"] == "move", reply
+                if reply["resign"]:
+                    outcome = RESIGNED
+                    break
+                action = true.action_names.index(reply["move"])
+            else:
+                lo, hi = int(true.indptr[q]), int(true.indptr[q + 1])
+                options = np.flatnonzero(replies[lo:hi]) + lo
+                if len(options) == 0:
+                    outcome = ENVIRONMENT_STUCK
+                    break
+                action = int(true.actions[options[rng.integers(len(options))]])
+                reply = send({"type": "environment", "action": true.action_names[action]})
+                assert reply["type"] == "observed", reply
+            q = int(true.targets[edge_with_action(true, q, action)])
+            turns += 1
+            assert reply["won"] == bool(true.final[q]), (reply, true.label(q))
+            if true.final[q]:
+                outcome = WIN
+                break
+        ended = send({"type": "end"})
+        assert ended["type"] == "ended", ended
+        won = outcome == WIN or (outcome in (AGENT_STUCK, ENVIRONMENT_STUCK) and bool(region.winning[q]))
+        results.append((outcome, turns, won))
+    return results

@@ -1,0 +1,135 @@
+"""The online controller against its reference, the learning agent of ``learn.session``: driven
+by a client that plays the session's adversary, it plays the session's games and learns its model."""
+
+from __future__ import annotations
+
+import json
+from functools import cache
+
+import numpy as np
+import pytest
+from conftest import ROOT
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from learn_adversary import play_session
+
+import gisynth
+from gisynth.control.controller import ControlError, Controller, Play
+from gisynth.control.protocol import respond
+from gisynth.learn.experiment import prepare
+from gisynth.learn.model_file import save_model
+from gisynth.learn.session import Session
+from gisynth.pipeline import builtin_spec_path
+
+SPECS = (builtin_spec_path(), ROOT / "specs" / "door_robot" / "adjacent.yaml",
+         *sorted((ROOT / "specs" / "learning").glob("*.yaml")))
+
+
+@cache
+def setup_of(path):
+    return prepare(gisynth.load_spec(path))
+
+
+def in_process(controller: Controller):
+    play = Play()
+
+    def send(request):
+        return json.loads(respond(controller, play, json.dumps(request).encode(), 65536))
+
+    return send
+
+
+@settings(max_examples=25, deadline=None)
+@given(spec=st.sampled_from(SPECS), seed=st.integers(0, 10_000), games=st.integers(1, 25),
+       adversary=st.sampled_from(["optimal", "random"]), max_turns=st.integers(2, 60))
+def test_the_controller_plays_the_sessions_games(spec, seed, games, adversary, max_turns):
+    setup = setup_of(spec)
+    controller = Controller(setup.spec, seed)
+    got = play_session(in_process(controller), setup, seed, games, adversary, max_turns)
+    session = Session(setup.true_game, setup.true_region, setup.hypothesis, "learning", adversary, seed, max_turns)
+    report = session.run(games)
+    assert [g[0] for g in got] == list(report.outcomes)
+    assert [g[1] for g in got] == list(report.game_turns)
+    assert sum(g[2] for g in got) == report.wins
+    assert np.array_equal(controller.planner.switching, session.learned)
+
+
+@pytest.fixture
+def door():
+    return Controller(gisynth.load_spec(builtin_spec_path()))
+
+
+def test_a_move_the_hypothesis_did_not_allow_is_learned_and_named(door):
+    play = Play()
+    door.start(play, "1", "ad")
+    door.move(play)
+    reply = door.observe(play, action="ae")
+    assert reply["switched_on"] == [["ad", "ae"]]
+    assert ["ad", "ae"] in door.switched_on()
+
+
+def test_the_environment_can_be_reported_by_the_state_it_reached(door):
+    play = Play()
+    door.start(play, "1", "ad")
+    door.move(play)
+    assert door.observe(play, state="ae")["action"] == "ae"
+
+
+def test_an_impossible_move_is_refused_and_the_play_is_unchanged(door):
+    play = Play()
+    door.start(play, "1", "ad")
+    door.move(play)
+    before = play.state
+    with pytest.raises(ControlError, match="no action bf from ad"):
+        door.observe(play, action="bf")
+    with pytest.raises(ControlError, match="unknown environment action 'zz'"):
+        door.observe(play, action="zz")
+    with pytest.raises(ControlError, match="cannot reach bf from ad"):
+        door.observe(play, state="bf")
+    assert play.state == before
+
+
+def test_a_move_the_interaction_blocks_is_refused():
+    controller = Controller(gisynth.load_spec(ROOT / "tests" / "data" / "control" / "blocked_door.yaml"))
+    play = Play()
+    controller.start(play, "1", "ad")
+    assert controller.move(play)["move"] == "4"
+    with pytest.raises(ControlError, match=r"ae is blocked at \(agent 4, environment ad\)"):
+        controller.observe(play, action="ae")
+    assert controller.observe(play, action="af")["state"]["environment"] == "af"
+
+
+def test_turns_and_games_are_checked(door):
+    play = Play()
+    with pytest.raises(ControlError, match="no game is running"):
+        door.move(play)
+    door.start(play, "1", "ad")
+    with pytest.raises(ControlError, match="the agent's turn"):
+        door.observe(play, action="ae")
+    door.move(play)
+    with pytest.raises(ControlError, match="the environment's turn"):
+        door.move(play)
+
+
+def test_a_start_must_be_an_initial_state(door):
+    with pytest.raises(ControlError, match=r"unknown agent state '9' \(known: 1, 2, 3, 4\)"):
+        door.start(Play(), "9", "ad")
+    with pytest.raises(ControlError, match="no environment state has the values x=1"):
+        door.start(Play(), "1", {"x": 1})
+
+
+def test_the_agent_resigns_outside_its_hypothesised_region(tmp_path):
+    # With every move switched on, the agent assumes the worst: some starts are lost.
+    spec = gisynth.load_spec(builtin_spec_path())
+    hypothesis = prepare(spec).hypothesis
+    save_model(tmp_path / "full.json", hypothesis, hypothesis.full_switching(), spec.name)
+    door = Controller(spec, model_path=tmp_path / "full.json")
+    resigned = []
+    for agent in "1234":
+        for environment in door.physical.states:
+            play = Play()
+            door.start(play, agent, environment)
+            if not door.planner.wins(play.state):
+                reply = door.move(play)
+                resigned.append((reply["resign"], reply["over"], reply["outcome"]))
+    assert resigned and set(resigned) == {(True, True, "resigned")}
