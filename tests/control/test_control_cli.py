@@ -86,3 +86,60 @@ def test_a_model_survives_sigkill_mid_game(door_setup, tmp_path):
     process.send_signal(signal.SIGKILL)
     process.wait(timeout=10)
     assert (load_model(model, h) >= expected).all()
+
+
+def malformed_lines(count: int, seed: int, limit: int) -> list[bytes]:
+    """``count`` lines no controller can act on before a game starts: broken bytes, broken JSON,
+    wrong fields and values, requests out of turn, starts at states that do not exist, lines
+    over ``limit``; none holds a newline."""
+    rng = random.Random(seed)
+    valid = [b'{"type": "start", "agent": "1", "environment": "ad"}', b'{"type": "move"}',
+             b'{"type": "environment", "action": "ae"}', b'{"type": "end", "id": 3}']
+    junk = ["null", "1.5", '"x"', "[]", "{}", "true", '{"a": 1}', "-0", "1e999", '"\\ud800"']
+    kinds = [
+        lambda: bytes(rng.choice(range(256)) for _ in range(rng.randint(1, 40))).replace(b"\n", b"\xff") + b"\xff",
+        lambda: (line := rng.choice(valid))[:rng.randint(0, len(line) - 1)],
+        lambda: rng.choice(valid)[:-1] + b', "' + rng.choice([b"x", b"type", b"agent"]) + b'": ' +
+                rng.choice(junk).encode() + b"}",
+        lambda: json.dumps({"type": rng.choice(["start", "environment", "fly", 7, None]),
+                            rng.choice(["agent", "action", "state", "task"]): rng.choice([1, [], {}, True, ""])}).encode(),
+        lambda: json.dumps({"type": "start", "agent": rng.choice(["0", "5", "ad", {"x": 1}]),
+                            "environment": rng.choice(["ad", "zz", "1", {"y": True}])}).encode(),
+        lambda: rng.choice([b'{"type": "move"}', b'{"type": "environment", "action": "ae"}',
+                            b'{"type": "environment", "state": "bf"}']),
+        lambda: rng.choice(junk).encode(),
+        lambda: b"[" * rng.randint(1, 3000),
+        lambda: b'{"type": "move", "id": "' + b"x" * rng.randint(limit, 2 * limit) + b'"}',
+        lambda: b"",
+    ]
+    return [rng.choice(kinds)() for _ in range(count)]
+
+
+def test_10000_malformed_lines_each_get_an_error_and_the_controller_goes_on():
+    lines = malformed_lines(10_000, seed=14, limit=512)
+    assert not any(b"\n" in line for line in lines)
+    payload = b"\n".join(lines) + b'\n{"type": "start", "agent": "1", "environment": "ad"}\n'
+    result = subprocess.run([*GISYNTH, "control", "--max-line-bytes", "512"], input=payload, capture_output=True,
+                            timeout=120)
+    assert result.returncode == 0, result.stderr
+    replies = [json.loads(line) for line in result.stdout.splitlines()]
+    assert len(replies) == len(lines) + 1
+    assert all(r["type"] == "error" and r["version"] == 1 for r in replies[:-1])
+    assert replies[-1]["type"] == "started" and replies[-1]["state"]["agent"] == "1"
+    assert sum("longer than the limit of 512 bytes" in r["error"] for r in replies[:-1]) > 500
+
+
+def test_a_bad_spec_is_one_line_and_exit_2(tmp_path):
+    spec = tmp_path / "bad.yaml"
+    spec.write_text("agent:\n  states: [1]\n  bogus: 2\n")
+    result = subprocess.run([*GISYNTH, "control", str(spec)], input=b"", capture_output=True, timeout=60)
+    assert result.returncode == 2
+    assert result.stderr.decode().count("\n") == 1 and result.stderr.startswith(str(spec).encode() + b":")
+
+
+def test_a_model_for_another_k_is_refused_at_start_up(tmp_path):
+    model = tmp_path / "m.json"
+    subprocess.run([*GISYNTH, "control", "--k", "3", "--model", str(model)], input=b"", check=True, timeout=60)
+    result = subprocess.run([*GISYNTH, "control", "--model", str(model)], input=b"", capture_output=True, timeout=60)
+    assert result.returncode == 2
+    assert b"error: model is for class sl, k=3" in result.stderr

@@ -1,0 +1,111 @@
+"""``gisynth control --listen``: one game per client, one shared model, the client and line limits,
+a slot freed by a client that leaves mid-game, and a clean stop on SIGTERM."""
+
+from __future__ import annotations
+
+import json
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import pytest
+
+
+@pytest.fixture
+def serve():
+    started = []
+
+    def start(*options: str) -> tuple[str, int]:
+        process = subprocess.Popen([sys.executable, "-m", "gisynth", "control", "--listen", "127.0.0.1:0", *options],
+                                   stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        started.append(process)
+        line = process.stderr.readline().decode()
+        assert line.startswith("gisynth: listening on 127.0.0.1:"), line
+        return process, int(line.rsplit(":", 1)[1])
+
+    yield start
+    for process in started:
+        if process.poll() is None:
+            process.kill()
+        process.wait(timeout=10)
+
+
+class Client:
+    def __init__(self, port: int):
+        self.socket = socket.create_connection(("127.0.0.1", port), timeout=10)
+        self.file = self.socket.makefile("rwb")
+
+    def send(self, request: dict | bytes) -> dict:
+        self.file.write(request if isinstance(request, bytes) else json.dumps(request).encode() + b"\n")
+        self.file.flush()
+        return self.receive()
+
+    def receive(self) -> dict:
+        line = self.file.readline()
+        return json.loads(line) if line else {}
+
+    def close(self) -> None:
+        self.file.close()
+        self.socket.close()
+
+
+START = {"type": "start", "agent": "1", "environment": "ad"}
+
+
+def test_clients_play_their_own_games_on_one_model(serve):
+    process, port = serve()
+    a, b = Client(port), Client(port)
+    assert a.send(START)["type"] == "started"
+    assert b.send({**START, "agent": "2", "environment": "bf"})["state"]["agent"] == "2"
+    assert a.send({"type": "move"})["move"] == "4"
+    assert a.send({"type": "environment", "action": "ae"})["switched_on"] == [["ad", "ae"]]
+    assert b.send(START)["type"] == "started" and b.send({"type": "move"})["move"] == "4"
+    assert b.send({"type": "environment", "action": "ae"})["switched_on"] == []  # learned from a's game
+    a.close()
+    b.close()
+    process.send_signal(signal.SIGTERM)
+    assert process.wait(timeout=10) == 0
+
+
+def test_the_client_limit_and_a_slot_freed_mid_game(serve):
+    process, port = serve("--max-clients", "1")
+    first = Client(port)
+    assert first.send(START)["type"] == "started" and first.send({"type": "move"})["move"] == "4"
+    second = Client(port)
+    refused = second.receive()
+    assert refused["type"] == "error" and "1 clients at a time" in refused["error"]
+    assert second.receive() == {}  # and closed
+    second.close()
+    first.close()  # mid-game
+    for _ in range(50):
+        third = Client(port)
+        reply = third.send(START)
+        if reply.get("type") == "started":
+            break
+        third.close()
+        time.sleep(0.1)
+    assert reply["type"] == "started"
+    third.close()
+    process.send_signal(signal.SIGINT)
+    assert process.wait(timeout=10) == 0
+
+
+def test_a_line_over_the_limit_gets_an_error_and_the_client_goes_on(serve):
+    process, port = serve("--max-line-bytes", "100")
+    client = Client(port)
+    reply = client.send(b'{"type": "start", "agent": "' + b"1" * 5000 + b'"}\n')
+    assert reply["type"] == "error" and reply["error"] == "the line is longer than the limit of 100 bytes"
+    assert client.send(b"\xff\n")["type"] == "error"
+    assert client.send(START)["type"] == "started"
+    client.close()
+
+
+def test_an_address_in_use_is_one_line(serve):
+    process, port = serve()
+    result = subprocess.run([sys.executable, "-m", "gisynth", "control", "--listen", f"127.0.0.1:{port}"],
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2
+    assert result.stderr.startswith(f"gisynth: error: cannot listen on 127.0.0.1:{port}: ")
+    assert result.stderr.count("\n") == 1
