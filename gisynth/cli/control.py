@@ -16,12 +16,10 @@ from gisynth.errors import GisynthError, in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
 
 
-def _address(value: str | None) -> tuple[str, int] | None:
-    if value is None:
-        return None
+def _address(value: str) -> tuple[str, int]:
     host, sep, port = value.rpartition(":")
     if not sep or not host or not port.isdigit() or int(port) > 65535:
-        raise typer.BadParameter(f"{value!r} is not HOST:PORT (e.g. 127.0.0.1:7000; port 0 picks a free one)")
+        raise GisynthError(f"--listen {value!r} is not HOST:PORT", hint="e.g. 127.0.0.1:7000; port 0 picks a free one")
     return host.strip("[]"), int(port)
 
 
@@ -30,7 +28,7 @@ def control(
     spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML) with an adversary class; default: the built-in door-robot Opposite game.")] = None,
     seed: Annotated[int, typer.Option(help="Seed of the agent's tie-breaks: the stream of learn --agent learning --seed.", min=0)] = 0,
     model: Annotated[Path | None, typer.Option(help="The learned model (JSON): loaded at start-up if it exists, rewritten after every update.")] = None,
-    listen: Annotated[str | None, typer.Option(help="Serve TCP clients at HOST:PORT instead of stdin/stdout (port 0: any free port).", callback=_address)] = None,
+    listen: Annotated[str | None, typer.Option(help="Serve TCP clients at HOST:PORT instead of stdin/stdout (port 0: any free port).")] = None,
     max_clients: Annotated[int, typer.Option(help="TCP clients served at a time; one more gets an error line and is closed.", min=1)] = DEFAULT_MAX_CLIENTS,
     max_line_bytes: Annotated[int, typer.Option(help="Longest request line; a longer one gets an error reply.", min=64)] = DEFAULT_MAX_LINE_BYTES,
     max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
@@ -46,19 +44,20 @@ def control(
     from gisynth.learn.model_file import save_model
 
     with user_errors():
+        address = _address(listen) if listen is not None else None
         loaded = read_spec(spec)
     with user_errors(), in_file(loaded.source.file):
         tiers = tuple(t.strip() for t in tier.split(",") if t.strip()) if tier is not None else None
         controller = Controller(loaded, seed, model, language_class.value if language_class else None, k, tiers,
                                 max_states)
         if model is not None and not controller.resumed:  # fail now, not at the first thing learned
-            save_model(model, controller.hypothesis, controller.planner.switching, loaded.name)
-    if listen is not None:
+            save_model(model, controller.hypothesis, controller.switching, loaded.name)
+    if address is not None:
         with user_errors():
             try:
-                server = ControlServer(listen, controller, max_clients, max_line_bytes)
+                server = ControlServer(address, controller, max_clients, max_line_bytes)
             except OSError as error:
-                raise GisynthError(f"cannot listen on {listen[0]}:{listen[1]}: {error.strerror or error}") from None
+                raise GisynthError(f"cannot listen on {listen}: {error.strerror or error}") from None
         server.serve(lambda host, port: err_console.print(f"gisynth: listening on {host}:{port}", markup=False,
                                                           highlight=False, soft_wrap=True))
         return

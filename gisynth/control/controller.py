@@ -91,9 +91,9 @@ class Controller:
                                                        language_class, k, tier, max_states)
         h = self.hypothesis
         self.model_path = model_path
-        loaded = model_path is not None and Path(model_path).exists()
-        switching = load_model(model_path, h) if loaded else h.static_switching()
-        self.resumed = loaded
+        self.resumed = model_path is not None and Path(model_path).exists()
+        switching = load_model(model_path, h) if model_path is not None and self.resumed else h.static_switching()
+        self.switching = switching  # the planner's own array: learning updates it in place
         self.planner = Planner(h.game, switching, FactorSwitching(h, switching), dead_ends=spec.task.dead_ends)
         self.rng: np.random.Generator = agent_stream(seed, "learning")
         self.games = 0
@@ -117,7 +117,7 @@ class Controller:
     def switched_on(self) -> list[list[str]]:
         """The switched-on moves of A2^(i) as [state, action] names, in table order."""
         env = self.hypothesis.environment
-        return [[env.states[u], env.actions[b]] for u, b in zip(*np.nonzero(self.planner.switching))]
+        return [[env.states[u], env.actions[b]] for u, b in zip(*np.nonzero(self.switching))]
 
     def start(self, play: Play, agent: StateName, environment: StateName, task: str | None = None) -> dict:
         """Start ``play`` at the initial state of G^(0) with these names (the task state may be left out)."""
@@ -136,8 +136,9 @@ class Controller:
             raise ControlError(f"{what} is the start of several games: give the task state ({tasks})")
         self.games += 1
         play.state, play.turns, play.outcome = candidates[0], 0, None
-        return {"state": self.describe(play.state), "winning": self.planner.wins(play.state),
-                "rank": self.planner.rank(play.state), **self._ending(play)}
+        p = candidates[0]
+        return {"state": self.describe(p), "winning": self.planner.wins(p), "rank": self.planner.rank(p),
+                **self._ending(play, p)}
 
     def _at(self, play: Play, turn: int) -> int:
         if play.state is None:
@@ -149,9 +150,8 @@ class Controller:
                                else "it is the agent's turn: ask for its move")
         return play.state
 
-    def _ending(self, play: Play) -> dict:
-        """Whether the game is over at the play's state: the task done, or a dead end in G^(0)."""
-        p = play.state
+    def _ending(self, play: Play, p: int) -> dict:
+        """Whether the game is over at ``p``, the play's state: the task done, or a dead end in G^(0)."""
         game = self.game
         if play.outcome is None and game.final[p]:
             play.outcome = WIN
@@ -168,13 +168,13 @@ class Controller:
         plan = self.planner
         if not plan.wins(p):
             play.outcome = RESIGNED
-            return {"move": None, "rank": -1, "resign": True, "state": self.describe(p), **self._ending(play)}
+            return {"move": None, "rank": -1, "resign": True, "state": self.describe(p), **self._ending(play, p)}
         rank = plan.rank(p)
         e = plan.choose(p, self.rng)
-        play.state = int(self.game.targets[e])
+        q = play.state = int(self.game.targets[e])
         play.turns += 1
         return {"move": self.game.action_names[int(self.game.actions[e])], "rank": rank, "resign": False,
-                "state": self.describe(play.state), **self._ending(play)}
+                "state": self.describe(q), **self._ending(play, q)}
 
     def _action_reaching(self, p: int, state: StateName) -> int:
         """The environment action from ``p`` whose move enters the physical state ``state``."""
@@ -195,6 +195,8 @@ class Controller:
         p = self._at(play, 1 - AGENT)
         game = self.game
         if action is None:
+            if state is None:
+                raise ControlError("give the environment's action or the state it reached")
             b = self._action_reaching(p, state)
         else:
             env_actions = game.action_names[game.n_agent_actions:]
@@ -210,16 +212,16 @@ class Controller:
                                f"{where['environment']}): the interaction allows no such move")
         env = self.hypothesis.environment
         switched = self.planner.observe(p, b)
-        play.state = int(game.targets[edge_with_action(game, p, b)])
+        q = play.state = int(game.targets[edge_with_action(game, p, b)])
         play.turns += 1
         if switched and self.model_path is not None:
             try:
-                save_model(self.model_path, self.hypothesis, self.planner.switching, self.spec.name)
+                save_model(self.model_path, self.hypothesis, self.switching, self.spec.name)
             except GisynthError as error:
                 raise ControlError(f"{game.action_names[b]} taken and learned, but the model was not saved: "
                                    f"{error}") from None
         return {"action": game.action_names[b], "switched_on": [[env.states[u], env.actions[c]] for u, c in switched],
-                "state": self.describe(play.state), **self._ending(play)}
+                "state": self.describe(q), **self._ending(play, q)}
 
     def end(self, play: Play) -> dict:
         """End ``play`` (the client's decision: a timeout, a win it saw, a new task)."""

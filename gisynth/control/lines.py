@@ -7,12 +7,16 @@ holds more than the limit of it in memory: the rest of the line is read and drop
 from __future__ import annotations
 
 from collections.abc import Iterator
-from typing import BinaryIO
+from typing import Protocol
 
 _CHUNK = 65536
 
 
-def bounded_lines(stream: BinaryIO, limit: int) -> Iterator[bytes | None]:
+class LineReader(Protocol):
+    def readline(self, size: int = -1, /) -> bytes: ...
+
+
+def bounded_lines(stream: LineReader, limit: int) -> Iterator[bytes | None]:
     """Each line of ``stream`` without its line ending, or None for a line over ``limit`` bytes;
     ends at end of input (a last line without a newline counts)."""
     while True:

@@ -96,7 +96,7 @@ class ControlServer(socketserver.ThreadingTCPServer):
         loop.start()
         try:
             host, port = self.server_address[:2]
-            on_listening(host, port)
+            on_listening(str(host), int(port))
             while not stop.wait(0.5):
                 pass
         finally:

@@ -5,17 +5,15 @@ from __future__ import annotations
 
 import csv
 import json
-import os
 import random
 import signal
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
-from learn_adversary import pipe_sender, play_session
 
 import gisynth
+from gisynth.control.session_client import pipe_sender, play_session
 from gisynth.learn.experiment import prepare
 from gisynth.learn.model_file import load_model
 from gisynth.pipeline import builtin_spec_path
@@ -36,7 +34,7 @@ def controller(*options: str) -> subprocess.Popen:
 def test_300_games_against_learns_adversary_are_learns_games(door_setup, tmp_path):
     seed = 4
     process = controller("--seed", str(seed), "--model", str(tmp_path / "control.json"))
-    got = play_session(pipe_sender(process), door_setup, seed, 300)
+    got = play_session(pipe_sender(process.stdin, process.stdout), door_setup, seed, 300)
     process.stdin.close()
     assert process.wait(timeout=30) == 0, process.stderr.read()
     learned = subprocess.run([*GISYNTH, "--quiet", "learn", "--agent", "learning", "--seed", str(seed), "--games", "300",
@@ -64,7 +62,7 @@ def test_a_model_survives_sigkill_mid_game(door_setup, tmp_path):
     h = door_setup.hypothesis
     states, actions = h.environment.states, h.environment.actions
     expected = h.static_switching()
-    raw = pipe_sender(process)
+    raw = pipe_sender(process.stdin, process.stdout)
 
     def send(request):
         return _learned(raw, expected, states, actions, request)
@@ -79,7 +77,7 @@ def test_a_model_survives_sigkill_mid_game(door_setup, tmp_path):
     assert (load_model(model, h) == expected).all()
     # Killed while it may be writing: the file is the last model or the next one, never half of one.
     process = controller("--seed", "1", "--model", str(model))
-    raw = pipe_sender(process)
+    raw = pipe_sender(process.stdin, process.stdout)
     send({"type": "start", "agent": "2", "environment": "bf"})
     process.stdin.write(b'{"type": "move"}\n{"type": "environment", "action": "ef"}\n')
     process.stdin.flush()

@@ -11,10 +11,10 @@ import pytest
 from conftest import ROOT
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from learn_adversary import play_session
 
 import gisynth
 from gisynth.control.controller import ControlError, Controller, Play
+from gisynth.control.session_client import play_session
 from gisynth.control.protocol import respond
 from gisynth.learn.experiment import prepare
 from gisynth.learn.model_file import save_model

@@ -1,7 +1,9 @@
-"""A client of the control protocol that plays ``gisynth learn``'s side of a session.
+"""A client of the control protocol that plays ``gisynth learn``'s side of a session: the
+reference client of the acceptance tests and of benchmarks/control.py.
 
-It draws the starts and the adversary's replies from the session's own streams
-(``learn.session.start_stream``, ``adversary_stream``), moves on the true game and cuts a game
+Stage: ``LearningSetup`` + a way to send requests -> each game's outcome. It draws the starts
+and the adversary's replies from the session's own streams (``learn.session.start_stream``,
+``adversary_stream``), moves on the true game and cuts a game
 after ``max_turns_per_game`` turns, exactly as ``Session.play_game`` does, and asks the
 controller for the agent's moves. Against a controller with the same seed, the games it plays
 are the games ``gisynth learn --agent learning`` plays.
@@ -11,10 +13,11 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
-from typing import Any
+from typing import IO, Any
 
 import numpy as np
 
+from gisynth.control.controller import ControlError
 from gisynth.game.compiled import AGENT
 from gisynth.learn.experiment import LearningSetup
 from gisynth.learn.session import (
@@ -34,15 +37,22 @@ from gisynth.solve.strategy import environment_replies
 Send = Callable[[dict[str, Any]], dict[str, Any]]
 
 
-def pipe_sender(process) -> Send:
-    """Requests to a ``gisynth control`` subprocess's stdin, replies from its stdout."""
+def pipe_sender(requests: IO[bytes], replies: IO[bytes]) -> Send:
+    """Requests written to ``requests`` (a ``gisynth control`` process's stdin), replies read from
+    ``replies`` (its stdout)."""
 
     def send(request: dict[str, Any]) -> dict[str, Any]:
-        process.stdin.write((json.dumps(request) + "\n").encode())
-        process.stdin.flush()
-        return json.loads(process.stdout.readline())
+        requests.write((json.dumps(request) + "\n").encode())
+        requests.flush()
+        return json.loads(replies.readline())
 
     return send
+
+
+def _expect(reply: dict[str, Any], kind: str) -> dict[str, Any]:
+    if reply.get("type") != kind:
+        raise ControlError(f"expected a reply of type {kind}, got {json.dumps(reply)}")
+    return reply
 
 
 def play_session(send: Send, setup: LearningSetup, seed: int, games: int, adversary: str = "optimal",
@@ -58,16 +68,14 @@ def play_session(send: Send, setup: LearningSetup, seed: int, games: int, advers
         q = int(true.initial[starts.integers(len(true.initial))])
         a, e = (int(x) for x in true.components[q, :2])
         environment = physical[int(h.stands_for[h.start[e]])]
-        reply = send({"type": "start", "agent": true.agent_states[a], "environment": environment})
-        assert reply["type"] == "started", reply
+        _expect(send({"type": "start", "agent": true.agent_states[a], "environment": environment}), "started")
         turns, outcome = 0, TIMEOUT
         while turns < max_turns_per_game:
             if true.indptr[q] == true.indptr[q + 1]:
                 outcome = AGENT_STUCK if true.turn[q] == AGENT else ENVIRONMENT_STUCK
                 break
             if true.turn[q] == AGENT:
-                reply = send({"type": "move"})
-                assert reply["type"] == "move", reply
+                reply = _expect(send({"type": "move"}), "move")
                 if reply["resign"]:
                     outcome = RESIGNED
                     break
@@ -79,16 +87,15 @@ def play_session(send: Send, setup: LearningSetup, seed: int, games: int, advers
                     outcome = ENVIRONMENT_STUCK
                     break
                 action = int(true.actions[options[rng.integers(len(options))]])
-                reply = send({"type": "environment", "action": true.action_names[action]})
-                assert reply["type"] == "observed", reply
+                reply = _expect(send({"type": "environment", "action": true.action_names[action]}), "observed")
             q = int(true.targets[edge_with_action(true, q, action)])
             turns += 1
-            assert reply["won"] == bool(true.final[q]), (reply, true.label(q))
+            if reply["won"] != bool(true.final[q]):
+                raise ControlError(f"the controller says won={reply['won']} at {true.label(q)}")
             if true.final[q]:
                 outcome = WIN
                 break
-        ended = send({"type": "end"})
-        assert ended["type"] == "ended", ended
+        _expect(send({"type": "end"}), "ended")
         won = outcome == WIN or (outcome in (AGENT_STUCK, ENVIRONMENT_STUCK) and bool(region.winning[q]))
         results.append((outcome, turns, won))
     return results
