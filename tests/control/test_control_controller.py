@@ -14,8 +14,9 @@ from hypothesis import strategies as st
 
 import gisynth
 from gisynth.control.controller import ControlError, Controller, Play
-from gisynth.control.session_client import play_session
 from gisynth.control.protocol import respond
+from gisynth.control.session_client import play_session
+from gisynth.families import parametric_grid_spec, to_yaml
 from gisynth.learn.experiment import prepare
 from gisynth.learn.model_file import save_model
 from gisynth.learn.session import Session
@@ -133,3 +134,19 @@ def test_the_agent_resigns_outside_its_hypothesised_region(tmp_path):
                 reply = door.move(play)
                 resigned.append((reply["resign"], reply["over"], reply["outcome"]))
     assert resigned and set(resigned) == {(True, True, "resigned")}
+
+
+def test_a_parametric_game_is_played_by_variable_values(tmp_path):
+    data = parametric_grid_spec(3)
+    data["adversary"] = {"class": "sl", "k": 2}
+    path = tmp_path / "grid.yaml"
+    path.write_text(to_yaml(data), encoding="utf-8")
+    controller = Controller(gisynth.load_spec(path))
+    play = Play()
+    started = controller.start(play, {"c": 0, "r": 0}, {"i": 2, "j": 2})
+    assert started["state"]["agent"] == "r=0,c=0" and started["state"]["environment"] == "i=2,j=2"
+    moved = controller.move(play)
+    assert moved["state"]["agent"] in ("r=0,c=1", "r=1,c=0")
+    assert controller.observe(play, state={"i": 1, "j": 2})["action"] == "o1N"
+    with pytest.raises(ControlError, match="no environment state has the values i=7,j=2"):
+        controller.start(Play(), {"r": 0, "c": 0}, {"i": 7, "j": 2})
