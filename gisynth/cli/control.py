@@ -12,7 +12,7 @@ from gisynth.cli.app import app, err_console, read_spec, user_errors
 from gisynth.cli.learn import ClassChoice
 from gisynth.control.protocol import DEFAULT_MAX_LINE_BYTES
 from gisynth.control.server import DEFAULT_MAX_CLIENTS
-from gisynth.errors import GisynthError, in_file
+from gisynth.errors import GisynthError, Location, diagnostic, in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
 
 
@@ -25,6 +25,7 @@ def _address(value: str) -> tuple[str, int]:
 
 @app.command()
 def control(
+    ctx: typer.Context,
     spec: Annotated[Path | None, typer.Argument(help="Game spec (YAML) with an adversary class; default: the built-in door-robot Opposite game.")] = None,
     seed: Annotated[int, typer.Option(help="Seed of the agent's tie-breaks: the stream of learn --agent learning --seed.", min=0)] = 0,
     model: Annotated[Path | None, typer.Option(help="The learned model (JSON): loaded at start-up if it exists, rewritten after every update.")] = None,
@@ -43,6 +44,11 @@ def control(
     from gisynth.control.server import ControlServer
     from gisynth.learn.model_file import save_model
 
+    if listen is None:
+        given = ctx.get_parameter_source("max_clients")
+        if given is not None and given.name != "DEFAULT":
+            err_console.print(diagnostic("warning", "--max-clients has no effect without --listen", Location()),
+                              markup=False, highlight=False, soft_wrap=True)
     with user_errors():
         address = _address(listen) if listen is not None else None
         loaded = read_spec(spec)

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from gisynth.errors import GisynthError, did_you_mean
-from gisynth.game.compiled import AGENT
+from gisynth.game.compiled import AGENT, Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
 from gisynth.learn.model_file import load_model, save_model
@@ -105,7 +105,8 @@ class Controller:
             self._starts.setdefault((game.agent_states[a], self._env_names[u]), []).append(int(p))
 
     @property
-    def game(self):
+    def game(self) -> Game:
+        """G^(0), the game the controller plans on."""
         return self.hypothesis.game
 
     def describe(self, p: int) -> dict[str, str]:

@@ -141,3 +141,9 @@ def test_a_model_for_another_k_is_refused_at_start_up(tmp_path):
     result = subprocess.run([*GISYNTH, "control", "--model", str(model)], input=b"", capture_output=True, timeout=60)
     assert result.returncode == 2
     assert b"error: model is for class sl, k=3" in result.stderr
+
+
+def test_a_tcp_limit_without_listen_is_a_warning():
+    result = subprocess.run([*GISYNTH, "control", "--max-clients", "3"], input=b"", capture_output=True, timeout=60)
+    assert result.returncode == 0
+    assert result.stderr == b"gisynth: warning: --max-clients has no effect without --listen\n"
