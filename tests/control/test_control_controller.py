@@ -150,3 +150,13 @@ def test_a_parametric_game_is_played_by_variable_values(tmp_path):
     assert controller.observe(play, state={"i": 1, "j": 2})["action"] == "o1N"
     with pytest.raises(ControlError, match="no environment state has the values i=7,j=2"):
         controller.start(Play(), {"r": 0, "c": 0}, {"i": 7, "j": 2})
+
+
+def test_a_state_two_actions_reach_is_ambiguous():
+    controller = Controller(gisynth.load_spec(ROOT / "tests" / "data" / "control" / "two_ways.yaml"))
+    play = Play()
+    controller.start(play, "1", "x")
+    assert controller.move(play)["move"] == "go"
+    with pytest.raises(ControlError, match="several actions reach y from x: flip, slide; report the action"):
+        controller.observe(play, state="y")
+    assert controller.observe(play, action="slide")["switched_on"][0][1] == "slide"
