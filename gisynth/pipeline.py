@@ -151,6 +151,12 @@ class InitialStates(Sequence[InitialState]):
     def _by_dead_end(self) -> np.ndarray:
         return won_by_dead_ends(self.game, self.region)
 
+    @property
+    def by_dead_end(self) -> np.ndarray:
+        """Per initial state, whether it is won only because the environment can get stuck
+        (computed once for the whole of Q0: each report asks)."""
+        return self._by_dead_end[self.game.initial]
+
     def find(self, name: str) -> int | None:
         """The position of the best initial state named ``agent,environment[,task]``, or None:
         the winning one of lowest rank, then the first in compile order.

@@ -67,12 +67,12 @@ def export_json(spec: SpecArgument = None, output: OutputOption = Path("-"),
                 max_states: MaxStatesOption = DEFAULT_MAX_STATES) -> None:
     """Write the solved game as JSON (format gisynth-game v1, networkx node-link compatible)."""
     from gisynth import pipeline
-    from gisynth.report.game_json import game_json
+    from gisynth.report.game_json import game_json_chunks
 
     with user_errors():
         loaded = read_spec(spec)
         solution = pipeline.solve_spec(loaded, max_states=max_states)  # the task's objective and dead-end rule
-        write_atomic(output, game_json(solution.game, solution.region, loaded.name))
+        write_atomic(output, game_json_chunks(solution.game, solution.region, loaded.name))
 
 
 @export_app.command("pgsolver")
@@ -80,12 +80,12 @@ def export_pgsolver(spec: SpecArgument = None, output: OutputOption = Path("-"),
                     max_states: MaxStatesOption = DEFAULT_MAX_STATES) -> None:
     """Write the game as a parity game (PGSolver format; Even's winning region is the agent's)."""
     from gisynth import pipeline
-    from gisynth.report.pgsolver import pgsolver_text
+    from gisynth.report.pgsolver import pgsolver_chunks
 
     with user_errors():
         model = pipeline.build_model(read_spec(spec))
         game = pipeline.compile_game(model, max_states)
-        write_atomic(output, pgsolver_text(game, model.task.condition(), dead_ends=model.spec.task.dead_ends))
+        write_atomic(output, pgsolver_chunks(game, model.task.condition(), dead_ends=model.spec.task.dead_ends))
 
 
 @export_app.command("hoa")

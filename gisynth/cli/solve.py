@@ -30,14 +30,14 @@ def solve(
     show the winning initial states and a winning play (fastest for reach, a lasso otherwise)."""
     from gisynth import pipeline
     from gisynth.report.files import write_atomic
-    from gisynth.report.solution import show_solution, solution_json
+    from gisynth.report.solution import show_solution, solution_json_chunks
 
     with user_errors():
         with progress("reading the spec") as advance:
             solution = pipeline.solve_spec(read_spec(spec), start=start, max_states=max_states,
                                            on_stage=lambda name: advance(0, name))
         if json_out is not None:
-            write_atomic(json_out, solution_json(solution))
+            write_atomic(json_out, solution_json_chunks(solution))
     if not (quiet() or (json_out is not None and str(json_out) == "-")):
         show_solution(console, solution)
     if require is not None and not realized(solution.winning_fraction, require.value):

@@ -14,13 +14,13 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 PAD = 0
-CHUNK_ROWS = 1 << 19
+CHUNK_BYTES = 1 << 22  # the layout of one chunk of rows: small enough to stay in cache
 
 
 @dataclass(frozen=True)
@@ -52,18 +52,14 @@ Field = Const | Ints | Choice
 
 
 def _table(field: Choice) -> np.ndarray:
-    """The choices as a [choices, width] uint8 matrix, NUL-padded (built in one scatter: a game
-    can have a name per state)."""
-    lengths = np.fromiter(map(len, field.table), dtype=np.int64, count=len(field.table))
-    joined = np.frombuffer(b"".join(field.table), dtype=np.uint8)
-    if (joined == PAD).any():
+    """The choices as a [choices, width] uint8 matrix, NUL-padded (numpy's fixed-width bytes
+    pad with NUL in one C pass: a game can have a name per state)."""
+    if b"".join(field.table).find(bytes([PAD])) >= 0:
         raise ValueError("a table entry contains NUL")
-    width = int(lengths.max()) if len(lengths) else 0
-    matrix = np.zeros((len(field.table), width), dtype=np.uint8)
-    row = np.repeat(np.arange(len(lengths)), lengths)
-    column = np.arange(len(joined)) - np.repeat(np.cumsum(lengths) - lengths, lengths)
-    matrix[row, column] = joined
-    return matrix
+    width = max(map(len, field.table), default=0)
+    if width == 0:
+        return np.zeros((len(field.table), 0), dtype=np.uint8)
+    return np.array(field.table, dtype=f"S{width}").view(np.uint8).reshape(len(field.table), width)
 
 
 _JSON_SAFE = re.compile(r'[^"\\\x00-\x1f\x7f-\x9f\u2028\u2029]*')
@@ -126,7 +122,28 @@ def _width(field: Field, table: np.ndarray | None) -> int:
     return len(str(int(values.max()))) if values.size else 1
 
 
-def text_rows(fields: Sequence[Field], n_rows: int, chunk_rows: int = CHUNK_ROWS) -> bytes:
+def text_chunks(fields: Sequence[Field], n_rows: int, chunk_bytes: int = CHUNK_BYTES) -> Iterator[bytes | bytearray]:
+    """The rows, about ``chunk_bytes`` of layout at a time: a writer can stream them to a file
+    instead of holding the whole text (gigabytes for 10^7 edges) at once. One layout buffer is
+    reused for every chunk, so memory stays at a chunk whatever the row count."""
+    tables = [_table(f) if isinstance(f, Choice) else None for f in fields]
+    widths = [_width(f, t) for f, t in zip(fields, tables)]
+    edges = np.concatenate([[0], np.cumsum(widths)]).astype(int)
+    width = max(int(edges[-1]), 1)
+    chunk_rows = max(1, chunk_bytes // width)
+    layout = bytearray(min(chunk_rows, n_rows) * width)
+    for start in range(0, n_rows, chunk_rows):
+        rows = slice(start, min(start + chunk_rows, n_rows))
+        size = (rows.stop - rows.start) * width
+        buffer = layout if size == len(layout) else bytearray(size)
+        matrix = np.frombuffer(buffer, dtype=np.uint8).reshape(-1, width)[:, :int(edges[-1])]
+        for field, table, a, b in zip(fields, tables, edges[:-1], edges[1:]):
+            _fill(matrix[:, a:b], field, rows, table)
+        # Deleting the padding byte is one C loop over the bytes (a numpy mask is several passes).
+        yield buffer.translate(None, bytes([PAD]))
+
+
+def text_rows(fields: Sequence[Field], n_rows: int, chunk_bytes: int = CHUNK_BYTES) -> bytes:
     """The rows as one byte string: each row the concatenation of its present fields.
 
     >>> import numpy as np
@@ -134,15 +151,4 @@ def text_rows(fields: Sequence[Field], n_rows: int, chunk_rows: int = CHUNK_ROWS
     ...            Const(b"!", where=np.array([False, True])), Const(b"\\n")], 2)
     b'3 bc\\n120 a!\\n'
     """
-    tables = [_table(f) if isinstance(f, Choice) else None for f in fields]
-    widths = [_width(f, t) for f, t in zip(fields, tables)]
-    edges = np.concatenate([[0], np.cumsum(widths)]).astype(int)
-    parts = []
-    for start in range(0, n_rows, chunk_rows):
-        rows = slice(start, min(start + chunk_rows, n_rows))
-        matrix = np.empty((rows.stop - rows.start, int(edges[-1])), dtype=np.uint8)
-        for field, table, a, b in zip(fields, tables, edges[:-1], edges[1:]):
-            _fill(matrix[:, a:b], field, rows, table)
-        flat = matrix.ravel()
-        parts.append(flat[flat != PAD].tobytes())
-    return b"".join(parts)
+    return b"".join(text_chunks(fields, n_rows, chunk_bytes))

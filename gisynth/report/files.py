@@ -5,6 +5,10 @@ usual mode: an existing file keeps its own, a new one gets 0666 minus the umask 
 file's 0600 is never left behind). Anything else at the path is never renamed over: a FIFO or a
 character device (``/dev/null``, ``/dev/stdout``, a terminal) is written into directly, opened
 without waiting for a reader; a folder, a block device or a socket is refused.
+
+The data is text, bytes, or an iterable of byte chunks (a large export streamed as it is made,
+never held whole): chunks go into the temporary file one by one, and the rename comes after the
+last, so a streamed file is still all or nothing.
 """
 
 from __future__ import annotations
@@ -15,9 +19,22 @@ import os
 import stat
 import sys
 import tempfile
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 
 from gisynth.errors import GisynthError, Location
+
+
+Data = str | bytes | bytearray | Iterable[bytes | bytearray]
+
+
+def _chunks(data: Data) -> Iterator[bytes | bytearray]:
+    if isinstance(data, str):
+        yield data.encode("utf-8")
+    elif isinstance(data, (bytes, bytearray)):
+        yield data
+    else:
+        yield from data
 
 
 def _new_file_mode() -> int:
@@ -26,21 +43,23 @@ def _new_file_mode() -> int:
     return 0o666 & ~umask
 
 
-def _write_stdout(data: str | bytes) -> None:
+def _write_stdout(data: Data) -> None:
     if sys.stdout is None:  # the process was started with its stdout closed
         raise GisynthError("cannot write to stdout: it is closed")
     try:
-        if isinstance(data, bytes):
-            sys.stdout.buffer.write(data)
-        else:
+        if isinstance(data, str):
             sys.stdout.write(data)
+        else:
+            sys.stdout.flush()  # text written before goes first
+            for chunk in _chunks(data):
+                sys.stdout.buffer.write(chunk)
         sys.stdout.flush()
     except (OSError, ValueError) as error:  # a closed stdout is a ValueError, a gone reader EPIPE
         reason = getattr(error, "strerror", None) or "it is closed"
         raise GisynthError(f"cannot write to stdout: {reason}") from None
 
 
-def _write_into(path: Path, payload: bytes) -> None:
+def _write_into(path: Path, data: Data) -> None:
     """Write into a FIFO or character device in place, without blocking on a missing reader."""
     try:
         fd = os.open(path, os.O_WRONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
@@ -49,16 +68,17 @@ def _write_into(path: Path, payload: bytes) -> None:
         raise GisynthError(f"cannot write: {reason}", Location(path)) from None
     try:
         fcntl.fcntl(fd, fcntl.F_SETFL, fcntl.fcntl(fd, fcntl.F_GETFL) & ~os.O_NONBLOCK)
-        view = memoryview(payload)
-        while view:
-            view = view[os.write(fd, view):]
+        for chunk in _chunks(data):
+            view = memoryview(chunk)
+            while view:
+                view = view[os.write(fd, view):]
     except OSError as error:
         raise GisynthError(f"cannot write: {error.strerror or error}", Location(path)) from None
     finally:
         os.close(fd)
 
 
-def write_atomic(path: Path | str, data: str | bytes) -> None:
+def write_atomic(path: Path | str, data: Data) -> None:
     """Write ``data`` to ``path`` through a temporary file and a rename; ``-`` means stdout.
 
     A crash or Ctrl-C midway leaves any earlier file at ``path`` untouched. A path that cannot
@@ -69,7 +89,6 @@ def write_atomic(path: Path | str, data: str | bytes) -> None:
         _write_stdout(data)
         return
     path = Path(path)
-    payload = data.encode("utf-8") if isinstance(data, str) else data
     try:
         existing = os.stat(path).st_mode
     except FileNotFoundError:
@@ -78,7 +97,7 @@ def write_atomic(path: Path | str, data: str | bytes) -> None:
         raise GisynthError(f"cannot write: {error.strerror or error}", Location(path)) from None
     if existing is not None and not stat.S_ISREG(existing):
         if stat.S_ISFIFO(existing) or stat.S_ISCHR(existing):
-            _write_into(path, payload)
+            _write_into(path, data)
             return
         what = "a folder" if stat.S_ISDIR(existing) else "not a regular file"
         raise GisynthError(f"cannot write: {what} is in the way (it is never replaced)", Location(path))
@@ -89,7 +108,8 @@ def write_atomic(path: Path | str, data: str | bytes) -> None:
         raise GisynthError(f"cannot write: {error.strerror or error}", Location(path)) from None
     try:
         with os.fdopen(fd, "wb") as handle:
-            handle.write(payload)
+            for chunk in _chunks(data):
+                handle.write(chunk)
             handle.flush()
             os.fchmod(handle.fileno(), mode)
             os.fsync(handle.fileno())

@@ -15,13 +15,13 @@ same document as plain data, one dict per node and edge; the tests hold the two 
 from __future__ import annotations
 
 import json
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from typing import Any
 
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
-from gisynth.report.columns import Choice, Const, Ints, json_strings, text_rows
+from gisynth.report.columns import Choice, Const, Ints, json_strings, text_chunks
 from gisynth.solve.attractor import Region
 from gisynth.solve.strategy import environment_replies, optimal_strategy
 
@@ -121,7 +121,7 @@ def _separators(n: int) -> Const:
     return Const(b",", where)
 
 
-def _node_lines(game: Game, region: Region) -> bytes:
+def _node_lines(game: Game, region: Region) -> Iterator[bytes | bytearray]:
     """``game_nodes`` as text, one node per line, written from the arrays (``report.columns``)."""
     n = game.n_states
     c = game.components
@@ -131,7 +131,7 @@ def _node_lines(game: Game, region: Region) -> bytes:
     ranked = win & (region.rank >= 0)  # an infinite objective's winners have no rank
     agent, environment, task = (_escaped(names) for names in (game.agent_states, game.environment_states, game.task_states))
     owner = (game.turn == AGENT).astype(np.int64)
-    return text_rows([
+    return text_chunks([
         Const(b'    {"id": '), Ints(np.arange(n)), Const(b', "label": "('), Choice(c[:, 0], agent), Const(b", "),
         Choice(c[:, 1], environment), Const(b", "), Ints(c[:, 2]), Const(b", "), Choice(c[:, 3], task),
         Const(b')", "agent": "'), Choice(c[:, 0], agent), Const(b'", "environment": "'), Choice(c[:, 1], environment),
@@ -143,7 +143,7 @@ def _node_lines(game: Game, region: Region) -> bytes:
     ], n)
 
 
-def _edge_lines(game: Game, region: Region) -> bytes:
+def _edge_lines(game: Game, region: Region) -> Iterator[bytes | bytearray]:
     """``game_edges`` as text, one edge per line. Everything after the target depends only on
     (action, player, optimal, best reply): one pick from a table of those tails."""
     m = game.n_transitions
@@ -154,23 +154,17 @@ def _edge_lines(game: Game, region: Region) -> bytes:
              for action in (a.decode() for a in _escaped(game.action_names))
              for who in ("environment", "agent") for o in ("false", "true") for r in ("false", "true")]
     tail = ((game.actions.astype(np.int64) * 2 + player) * 2 + optimal) * 2 + replies
-    return text_rows([
+    return text_chunks([
         Const(b'    {"source": '), Ints(game.source), Const(b', "target": '), Ints(game.targets),
         Choice(tail, tails), _separators(m), Const(b"\n"),
     ], m)
 
 
-def game_json(game: Game, region: Region, name: str | None = None) -> str:
-    """The document (``game_document``) as JSON text: the header indented, one node or edge per
-    line. Nodes and edges are written straight from the arrays, so 10^7 edges take seconds.
-
-    >>> from gisynth.game.build import game_from_edges
-    >>> from gisynth.solve.attractor import attractor
-    >>> g = game_from_edges([1, 0], [(0, 1)], [False, True])
-    >>> json.loads(game_json(g, attractor(g)))["nodes"][0]["rank"]
-    1
-    """
-    head = {k: v for k, v in game_document(game, region, name, items=False).items()}
+def game_json_chunks(game: Game, region: Region, name: str | None = None) -> Iterator[bytes | bytearray]:
+    """The document (``game_document``) as UTF-8 JSON, in chunks: the header indented, one node
+    or edge per line. Nodes and edges are written straight from the arrays and streamed, so
+    10^7 edges take seconds and a chunk of memory."""
+    head = game_document(game, region, name, items=False)
     parts = ["{"]
     for key, value in head.items():
         if isinstance(value, dict):  # the graph attributes: one per line, lists kept on it
@@ -180,7 +174,29 @@ def game_json(game: Game, region: Region, name: str | None = None) -> str:
             parts.append("  },")
         else:
             parts.append(f"  {json.dumps(key)}: {_line(value)},")
-    head_text = ("\n".join(parts) + "\n").encode()
-    nodes = [b'  "nodes": [\n', _node_lines(game, region), b"  ],\n"] if game.n_states else [b'  "nodes": [],\n']
-    edges = [b'  "edges": [\n', _edge_lines(game, region), b"  ]\n"] if game.n_transitions else [b'  "edges": []\n']
-    return b"".join([head_text, *nodes, *edges, b"}\n"]).decode()  # one copy into the text
+    yield ("\n".join(parts) + "\n").encode()
+    if game.n_states:
+        yield b'  "nodes": [\n'
+        yield from _node_lines(game, region)
+        yield b"  ],\n"
+    else:
+        yield b'  "nodes": [],\n'
+    if game.n_transitions:
+        yield b'  "edges": [\n'
+        yield from _edge_lines(game, region)
+        yield b"  ]\n"
+    else:
+        yield b'  "edges": []\n'
+    yield b"}\n"
+
+
+def game_json(game: Game, region: Region, name: str | None = None) -> str:
+    """The document (``game_document``) as JSON text (``game_json_chunks``, joined).
+
+    >>> from gisynth.game.build import game_from_edges
+    >>> from gisynth.solve.attractor import attractor
+    >>> g = game_from_edges([1, 0], [(0, 1)], [False, True])
+    >>> json.loads(game_json(g, attractor(g)))["nodes"][0]["rank"]
+    1
+    """
+    return b"".join(game_json_chunks(game, region, name)).decode()

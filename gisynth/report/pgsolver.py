@@ -28,12 +28,14 @@ Lines are written from the game's arrays in a few numpy passes (``report.columns
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 import numpy as np
 
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.compiled import AGENT, Game
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds
-from gisynth.report.columns import Choice, Const, Ints, text_rows
+from gisynth.report.columns import Choice, Const, Ints, text_chunks
 
 EVEN, ODD = 0, 1
 LOSING, WINNING = 1, 2
@@ -71,6 +73,7 @@ def pgsolver_text(game: Game, acceptance: Acceptance | None = None, names: bool 
                   dead_ends: DeadEnds = PAPERS_RULE) -> str:
     """The parity game of ``game`` under ``acceptance`` (default: reach F; module docstring);
     under ``dead_ends="agent-loses"`` an environment dead end moves to the losing sink as well.
+    ``pgsolver_chunks``, joined.
 
     >>> from gisynth.game.build import game_from_edges
     >>> print(pgsolver_text(game_from_edges([1, 0], [(0, 1)], [False, True])), end="")
@@ -80,6 +83,13 @@ def pgsolver_text(game: Game, acceptance: Acceptance | None = None, names: bool 
     2 1 1 2 "lose";
     3 2 0 3 "win";
     """
+    return b"".join(pgsolver_chunks(game, acceptance, names, dead_ends=dead_ends)).decode()
+
+
+def pgsolver_chunks(game: Game, acceptance: Acceptance | None = None, names: bool = True, *,
+                    dead_ends: DeadEnds = PAPERS_RULE) -> Iterator[bytes | bytearray]:
+    """``pgsolver_text`` as UTF-8 chunks, streamed from the arrays (a file of 10^7 edges is
+    never held whole)."""
     n = game.n_states
     lose, win = n, n + 1
     agent = game.turn == AGENT
@@ -113,8 +123,7 @@ def pgsolver_text(game: Game, acceptance: Acceptance | None = None, names: bool 
             Choice(components[:, 3], [_clean(s) for s in game.task_states], last), Const(b')";\n', last)]
     else:
         columns.append(Const(b";\n", last))
-    rows = text_rows(columns, len(node))
-    header = f"parity {win};\n".encode()
-    sinks = (f"{lose} {LOSING} {ODD} {lose}" + (' "lose";\n' if names else ";\n")
-             + f"{win} {win_priority} {EVEN} {win}" + (' "win";\n' if names else ";\n")).encode()
-    return (header + rows + sinks).decode()
+    yield f"parity {win};\n".encode()
+    yield from text_chunks(columns, len(node))
+    yield (f"{lose} {LOSING} {ODD} {lose}" + (' "lose";\n' if names else ";\n")
+           + f"{win} {win_priority} {EVEN} {win}" + (' "win";\n' if names else ";\n")).encode()

@@ -7,6 +7,7 @@ turn order), so the same spec gives the same bytes.
 from __future__ import annotations
 
 import json
+from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
@@ -14,8 +15,8 @@ from rich.console import Console
 from rich.table import Table
 
 from gisynth.game.compiled import AGENT
-from gisynth.pipeline import Solution
-from gisynth.report.columns import Choice, Const, Ints, json_strings, text_rows
+from gisynth.pipeline import InitialStates, Solution
+from gisynth.report.columns import Choice, Const, Ints, json_strings, text_chunks
 from gisynth.report.wording import counted
 from gisynth.solve.dead_ends import dead_end_states, won_by_dead_ends
 
@@ -53,12 +54,23 @@ def dead_end_counts(solution: Solution) -> dict[str, int]:
     return {"agent": agent, "environment": int(stuck.sum()) - agent}
 
 
-def _initial_states_json(solution: Solution) -> str:
+def by_dead_end(solution: Solution) -> np.ndarray:
+    """Per initial state, whether it is won only because the environment can get stuck: one
+    extra attractor, made once however many reports ask (``InitialStates.by_dead_end``)."""
+    rows = solution.initial_states
+    if isinstance(rows, InitialStates):
+        return rows.by_dead_end
+    return won_by_dead_ends(solution.game, solution.region)[solution.game.initial]
+
+
+def _initial_states_json(solution: Solution) -> Iterator[bytes | bytearray]:
     """The ``initial_states`` list as ``json.dumps(indent=2)`` lays it out inside the report,
-    written from the arrays (``report.columns``): millions of starts take a second, not minutes."""
+    written from the arrays and streamed (``report.columns``): millions of starts take a second,
+    not minutes."""
     game, rows = solution.game, solution.initial_states
     if not len(rows):
-        return "[]"
+        yield b"[]"
+        return
     q = game.initial
     c = game.components[q]
     win = np.asarray(solution.region.winning[q], dtype=bool)
@@ -66,15 +78,16 @@ def _initial_states_json(solution: Solution) -> str:
     escaped = [json_strings(names) for names in (game.agent_states, game.environment_states, game.task_states)]
     last = np.zeros(len(q), dtype=bool)
     last[-1] = True
-    text = text_rows([
+    yield b"[\n"
+    yield from text_chunks([
         Const(b'    {\n      "agent": '), Choice(c[:, 0], escaped[0]), Const(b',\n      "environment": '),
         Choice(c[:, 1], escaped[1]), Const(b',\n      "task": '), Choice(c[:, 3], escaped[2]),
         Const(b',\n      "winning": '), Choice(win.astype(np.int64), [b"false", b"true"]), Const(b',\n      "rank": '),
         Ints(solution.region.rank[q], ranked), Const(b"null", ~ranked), Const(b',\n      "by_dead_end": '),
-        Choice(won_by_dead_ends(game, solution.region)[q].astype(np.int64), [b"false", b"true"]),
+        Choice(by_dead_end(solution).astype(np.int64), [b"false", b"true"]),
         Const(b"\n    },\n", ~last), Const(b"\n    }\n", last),
     ], len(q))
-    return "[\n" + text.decode() + "  ]"
+    yield b"  ]"
 
 
 def _members(document: dict[str, Any]) -> str:
@@ -83,7 +96,12 @@ def _members(document: dict[str, Any]) -> str:
 
 
 def solution_json(solution: Solution) -> str:
-    """The ``gisynth solve --json`` document (see docs/spec.md, "Reports")."""
+    """The ``gisynth solve --json`` document (see docs/spec.md, "Reports"): ``solution_json_chunks``, joined."""
+    return b"".join(solution_json_chunks(solution)).decode()
+
+
+def solution_json_chunks(solution: Solution) -> Iterator[bytes | bytearray]:
+    """The ``gisynth solve --json`` document as UTF-8 chunks (Q0 streamed from the arrays)."""
     game, region = solution.game, solution.region
     before = {
         "version": REPORT_VERSION,
@@ -107,8 +125,9 @@ def solution_json(solution: Solution) -> str:
     if solution.objective != "reach":  # a lasso: the play repeats from move cycle_start on
         after["objective"] = solution.objective
         after["cycle_start"] = solution.cycle_start
-    return ("{\n" + _members(before) + ',\n  "initial_states": ' + _initial_states_json(solution) + ",\n"
-            + _members(after) + "\n}\n")
+    yield ("{\n" + _members(before) + ',\n  "initial_states": ').encode()
+    yield from _initial_states_json(solution)
+    yield (",\n" + _members(after) + "\n}\n").encode()
 
 
 def show_solution(console: Console, solution: Solution) -> None:
@@ -133,10 +152,10 @@ def show_solution(console: Console, solution: Solution) -> None:
     if hidden > 0:
         console.print(f"... and {hidden:,} more initial states (all of them are in the --json report)")
     wins = int(np.count_nonzero(solution.region.winning[game.initial]))
-    by_dead_end = int(np.count_nonzero(won_by_dead_ends(game, solution.region)[game.initial]))
+    by_dead_end_count = int(np.count_nonzero(by_dead_end(solution)))
     console.print(f"winning initial states: {wins} of {len(solution.initial_states)} "
                   f"({solution.winning_fraction:.0%})"
-                  + (f", {by_dead_end} of them only because the environment can get stuck" if by_dead_end else ""))
+                  + (f", {by_dead_end_count} of them only because the environment can get stuck" if by_dead_end_count else ""))
     show_dead_ends(console, solution)
     if solution.play is None:
         console.print("no winning play: the agent cannot force the task from any chosen initial state")

@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from gisynth.report.columns import Choice, Const, Ints, text_rows
+from gisynth.report.columns import Choice, Const, Ints, text_chunks, text_rows
 
 names = st.binary(max_size=6).filter(lambda b: b"\0" not in b)
 
@@ -37,10 +37,11 @@ def tables(draw):
 
 
 @settings(max_examples=200, deadline=None)
-@given(tables(), st.integers(1, 7))
-def test_rows_equal_the_per_row_reference(case, chunk_rows):
-    fields, n, expected = case
-    assert text_rows(fields, n, chunk_rows) == expected
+@given(tables(), st.integers(1, 64))
+def test_rows_equal_the_per_row_reference(case, chunk_bytes):
+    fields, n, expected = case  # small chunks: many of them, the last one short, the buffer reused
+    assert text_rows(fields, n, chunk_bytes) == expected
+    assert b"".join(text_chunks(fields, n, chunk_bytes)) == expected
 
 
 def test_a_nul_in_a_name_is_a_bug_not_silent_loss():

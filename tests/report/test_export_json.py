@@ -12,9 +12,12 @@ import networkx as nx
 import numpy as np
 import pytest
 from conftest import DOOR_SPECS
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import gisynth
-from gisynth.report.game_json import FORMAT, VERSION, game_document, game_json
+from gisynth.game.build import game_from_edges
+from gisynth.report.game_json import FORMAT, VERSION, game_document, game_json, game_json_chunks
 
 EXPORT = Path(__file__).parent.parent / "data" / "export"
 
@@ -75,3 +78,41 @@ def test_evil_names_round_trip_as_data():
     names = {node["agent"] for node in json.loads(text)["nodes"]}
     assert names == {'"]; evil [', "<b>bold</b>", "back\\slash", "new\nline"}
     assert np.array_equal(game.initial, [0])
+
+
+def plain_game_json(game, region, name):
+    """The layout written the plain way: ``json.dumps`` of the header's values and of each node
+    and edge of ``game_document``, one per line."""
+    document = game_document(game, region, name)
+    dumps = lambda value: json.dumps(value, ensure_ascii=False, separators=(", ", ": "))  # noqa: E731
+    lines = ["{"] + [f"  {json.dumps(key)}: {dumps(document[key])}," for key in ("format", "version", "directed", "multigraph")]
+    lines += ['  "graph": {', ",\n".join(f"    {json.dumps(k)}: {dumps(v)}" for k, v in document["graph"].items()), "  },"]
+    for key, end in (("nodes", ","), ("edges", "")):
+        items = ",\n".join("    " + dumps(item) for item in document[key])
+        lines.append(f'  "{key}": [\n{items}\n  ]{end}' if items else f'  "{key}": []{end}')
+    return "\n".join(lines) + "\n}\n"
+
+
+@st.composite
+def games(draw):
+    """Random games with dead ends of both players, self-loops and parallel edges."""
+    n = draw(st.integers(1, 12))
+    turn = draw(st.lists(st.integers(0, 1), min_size=n, max_size=n))
+    edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, 2), st.integers(0, n - 1)), max_size=30))
+    final = draw(st.lists(st.booleans(), min_size=n, max_size=n))
+    initial = draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=n, unique=True))
+    return game_from_edges(turn, [(s, t) for s, _, t in sorted(set(edges))], final, initial=initial)
+
+
+@settings(max_examples=100, deadline=None)
+@given(games(), st.sampled_from(["agent-wins", "agent-loses"]), st.sampled_from([None, "g", 'a "quoted"\nname']))
+def test_random_games_are_written_as_the_plain_writer_writes_them(game, dead_ends, name):
+    region = gisynth.solve_game(game, dead_ends=dead_ends)
+    assert game_json(game, region, name) == plain_game_json(game, region, name)
+    assert b"".join(game_json_chunks(game, region, name)).decode() == plain_game_json(game, region, name)
+
+
+@pytest.mark.parametrize("name", ["corridor", "evil"])
+def test_golden_is_the_plain_writers(name):
+    game, region, text = exported(name)
+    assert text == plain_game_json(game, region, gisynth.load_spec(EXPORT / f"{name}.yaml").name)

@@ -94,3 +94,24 @@ def test_a_closed_stdout_is_one_error(monkeypatch):
     monkeypatch.setattr(sys, "stdout", closed)
     with pytest.raises(GisynthError, match=r"^cannot write to stdout: it is closed$"):
         write_atomic("-", "x")
+
+
+def test_streamed_chunks_are_written_in_order(tmp_path, capsysbinary):
+    write_atomic(tmp_path / "s.txt", (part for part in (b"ab", bytearray(b"cd"), b"")))
+    assert (tmp_path / "s.txt").read_bytes() == b"abcd"
+    write_atomic("-", iter([b"x", bytearray(b"y")]))
+    assert capsysbinary.readouterr().out == b"xy"
+
+
+def test_a_stream_that_fails_midway_keeps_the_old_file(tmp_path):
+    target = tmp_path / "game.json"
+    target.write_text("old")
+
+    def failing():
+        yield b"new, half"
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        write_atomic(target, failing())
+    assert target.read_text() == "old"
+    assert [p.name for p in tmp_path.iterdir()] == ["game.json"]  # the temporary file is gone
