@@ -5,12 +5,15 @@ Run: ``.venv/bin/python -m benchmarks.outputs [--sizes 1e6,1e7] [--baseline 1e6]
 For each size, two games: the grid family (``grid_spec``, names from a spec) and a random game
 whose every state is initial (millions of starts, the worst case of the ``solve`` report). On
 each: the solve (the attractor; not an output, the reference the report is measured beyond), then
-each output written to a file in a temporary folder: ``export pgsolver``, ``export json`` and the
-``solve`` report (Q0 with verdicts, the JSON report and the console table). At the ``--baseline``
-size the same outputs are also written the plain way, one Python string per state or edge (the
-writers gisynth had before, kept in the tests as references), and the ratio is printed. Targets
-(issue 13): at 10^7 transitions each export under 10 s and the solve report under 2 s beyond the
-solve. Peak RSS is the process's ``ru_maxrss`` after each size.
+each output written to a file in a temporary folder as the command writes it (streamed through
+``write_atomic``): ``export pgsolver``, ``export json``, ``export strategy`` in its three formats
+and the ``solve`` report (Q0 with verdicts, the JSON report and the console table). Baselines
+measured in the same run: "bytes s" is the time to write the same bytes, already made, through
+``write_atomic`` (the disk's share, fsync included), and "/ bytes" the output's time over it; at
+the ``--baseline`` size the outputs are also written the plain way, one Python string per state
+or edge (the writers gisynth had before, kept in the tests as references), and "plain /" is how
+many times slower that is. Targets (issue 13): at 10^7 transitions each export under 10 s and the
+solve report under 2 s beyond the solve. Peak RSS is the process's ``ru_maxrss`` after each size.
 """
 
 from __future__ import annotations
@@ -85,17 +88,20 @@ def games(tier: str):
     yield f"random {tier}, Q0 = Q", replace(game, initial=np.arange(game.n_states, dtype=np.int32))
 
 
-def measure(name: str, game, folder: Path, baseline: bool) -> list[tuple[str, float, float | None]]:
-    """(output, seconds, baseline seconds or None) for every output of one game."""
+def measure(name: str, game, folder: Path, baseline: bool) -> list[tuple[str, float, float, float | None]]:
+    """(output, seconds, seconds to write the same bytes, plain writer's seconds or None) for
+    every output of one game, each written as the command writes it (chunks streamed through
+    ``write_atomic``). The solve's row has the solve itself in the bytes column."""
     from rich.console import Console
 
-    from gisynth.pipeline import Solution, initial_states, solve
+    from gisynth.control.strategy_table import strategy_table
+    from gisynth.pipeline import Solution, builtin_spec_path, initial_states, load_spec, solve
+    from gisynth.report.controller import strategy_json, strategy_mealy, strategy_python
     from gisynth.report.files import write_atomic
-    from gisynth.report.game_json import game_json
-    from gisynth.report.pgsolver import pgsolver_text
-    from gisynth.report.solution import show_solution, solution_json
+    from gisynth.report.game_json import game_json_chunks
+    from gisynth.report.pgsolver import pgsolver_chunks
+    from gisynth.report.solution import show_solution, solution_json_chunks
     from gisynth.solve.strategy import fastest_play
-    from gisynth.pipeline import builtin_spec_path, load_spec
 
     spec = load_spec(builtin_spec_path())  # the report only takes the spec's name from it
     solve_s, region = _timed(lambda: solve(game))
@@ -104,22 +110,37 @@ def measure(name: str, game, folder: Path, baseline: bool) -> list[tuple[str, fl
     play = fastest_play(game, region, int(rows.states[won[0]])) if len(won) else None
     solution = Solution(spec, game, region, rows, play)
 
-    def report() -> None:
+    def report() -> None:  # a fresh Q0: nothing computed for one report is reused by the next
         fresh = Solution(spec, game, region, initial_states(game, region), play)
-        write_atomic(folder / "report.json", solution_json(fresh))
+        write_atomic(folder / "report.json", solution_json_chunks(fresh))
         show_solution(Console(file=io.StringIO(), width=120), fresh)
 
-    results = [("solve (attractor)", solve_s, None)]
-    for output, ours, plain in (
-        ("export pgsolver", lambda: write_atomic(folder / "g.pg", pgsolver_text(game)),
+    def strategy(render: Callable) -> Callable[[], None] | None:
+        if name.startswith("random"):  # a controller alternates agent and environment, as a spec's game does
+            return None
+        return lambda: write_atomic(folder / "strategy", render(strategy_table(game, region), name))
+
+    results: list[tuple[str, float, float, float | None]] = [("solve (attractor)", solve_s, solve_s, None)]
+    for output, path, ours, plain in (
+        ("export pgsolver", "g.pg", lambda: write_atomic(folder / "g.pg", pgsolver_chunks(game)),
          lambda: write_atomic(folder / "plain.pg", plain_pgsolver(game))),
-        ("export json", lambda: write_atomic(folder / "g.json", game_json(game, region, name)),
+        ("export json", "g.json", lambda: write_atomic(folder / "g.json", game_json_chunks(game, region, name)),
          lambda: write_atomic(folder / "plain.json", plain_game_json(game, region))),
-        ("solve report", report, lambda: write_atomic(folder / "plain.report.json", plain_report(solution))),
+        ("strategy json", "strategy", strategy(strategy_json), None),
+        ("strategy python", "strategy", strategy(strategy_python), None),
+        ("strategy mealy", "strategy", strategy(strategy_mealy), None),
+        ("solve report", "report.json", report, lambda: write_atomic(folder / "plain.report.json", plain_report(solution))),
     ):
+        if ours is None:
+            continue
         seconds, _ = _timed(ours)
-        plain_s = _timed(plain)[0] if baseline else None
-        results.append((output, seconds, plain_s))
+        data = (folder / path).read_bytes()
+        raw_s, _ = _timed(lambda: write_atomic(folder / "raw", data))  # the disk's share: the same bytes, written
+        del data
+        plain_s = _timed(plain)[0] if baseline and plain is not None else None
+        results.append((output, seconds, raw_s, plain_s))
+        for leftover in folder.iterdir():
+            leftover.unlink()
     return results
 
 
@@ -130,15 +151,17 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     tiers = [t for t in args.sizes.split(",") if t]
     print(f"gisynth output benchmark: {os.cpu_count()} cores, Python {sys.version.split()[0]}")
-    print(f"{'game':24} {'states':>11} {'transitions':>12} {'output':18} {'seconds':>8} {'plain s':>8} {'ratio':>7}")
+    print(f"{'game':24} {'states':>11} {'transitions':>12} {'output':18} {'seconds':>8} {'bytes s':>8} "
+          f"{'/ bytes':>7} {'plain s':>8} {'plain /':>7}")
     verdicts = []
     with tempfile.TemporaryDirectory() as tmp:
         for tier in tiers:
             for name, game in games(tier):
-                for output, seconds, plain in measure(name, game, Path(tmp), tier == args.baseline):
-                    ratio = f"{plain / seconds:6.1f}x" if plain and plain >= 0.01 else ""
+                for output, seconds, raw, plain in measure(name, game, Path(tmp), tier == args.baseline):
+                    over = f"{seconds / raw:6.1f}x" if raw >= 0.01 else ""
+                    ratio = f"{plain / seconds:6.1f}x" if plain and seconds >= 0.01 else ""
                     print(f"{name:24} {game.n_states:>11,} {game.n_transitions:>12,} {output:18} {seconds:8.2f} "
-                          f"{'' if plain is None else f'{plain:8.2f}':>8} {ratio:>7}", flush=True)
+                          f"{raw:8.2f} {over:>7} {'' if plain is None else f'{plain:8.2f}':>8} {ratio:>7}", flush=True)
                     if tier == "1e7" and output != "solve (attractor)":
                         target = REPORT_TARGET_S if output == "solve report" else EXPORT_TARGET_S
                         verdicts.append(f"{name}, {output}: {seconds:.2f} s, target < {target:g} s: "

@@ -101,13 +101,18 @@ def _fill(out: np.ndarray, field: Field, rows: slice, table: np.ndarray | None) 
         out[:] = table[np.asarray(field.codes[rows])]
     else:
         rest = _values(field, rows)
+        if rest.size and rest.max() < 1 << 32:
+            rest = rest.astype(np.uint32)  # a 32-bit division is several times faster than a 64-bit one
+        ten = rest.dtype.type(10)
         width = out.shape[1]
         for k in range(width - 1, -1, -1):  # from the units digit leftwards, one divmod per digit
-            rest, digit = np.divmod(rest, 10)
-            column = (digit + ord("0")).astype(np.uint8)
+            left, digit = np.divmod(rest, ten)
+            column = digit.astype(np.uint8)
+            column += ord("0")
             if k < width - 1:
-                column[(rest == 0) & (digit == 0)] = PAD  # a leading zero: nothing left to write
+                column *= rest != 0  # a leading zero (nothing left to write) becomes PAD
             out[:, k] = column
+            rest = left
     if field.where is not None:
         out[~np.asarray(field.where[rows], dtype=bool)] = PAD
 
