@@ -2,15 +2,17 @@
 and peak memory against the baseline measured in the same run (``gisynth check`` on the door
 spec: the interpreter, the imports and a small spec).
 
-Run: ``.venv/bin/python benchmarks/hostile.py``.
+Run: ``.venv/bin/python benchmarks/hostile.py [--repeat 3]``.
 
-Each row is one subprocess (its own peak RSS, from ``os.wait4``); "extra" is its time and memory
-beyond the baseline. The acceptance of issue 16 is one located error line (or the documented
+Each row is one subprocess per repeat (its own peak RSS, from ``os.wait4``), the fastest repeat
+shown, so that a busy machine's noise does not land on one row or the baseline; "extra" is its
+time and memory beyond the baseline. The acceptance of issue 16 is one located error line (or the documented
 behaviour) within a second and under 200 MiB beyond the interpreter.
 """
 
 from __future__ import annotations
 
+import argparse
 import math
 import os
 import subprocess
@@ -85,10 +87,18 @@ def run(args: list[str]) -> tuple[int, float, float, str]:
     return os.waitstatus_to_exitcode(status), seconds, usage.ru_maxrss / 1024, lines[-1] if lines else ""
 
 
-def main() -> None:
+def fastest(args: list[str], repeat: int) -> tuple[int, float, float, str]:
+    """``run`` ``repeat`` times: the exit code, time and memory of the fastest, its message."""
+    return min((run(args) for _ in range(repeat)), key=lambda result: result[1])
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=3, help="runs per case; the fastest is shown")
+    repeat = parser.parse_args(argv).repeat
     with tempfile.TemporaryDirectory() as folder:
         cases = inputs(Path(folder))
-        rows = [(name, *run(args)) for name, args in cases]
+        rows = [(name, *fastest(args, repeat)) for name, args in cases]
     _, _, base_s, base_mib, _ = rows[0]
     print(f"{'case':40} {'exit':>4} {'s':>6} {'extra s':>8} {'MiB':>6} {'extra MiB':>9}  message")
     for name, code, seconds, mib, message in rows:

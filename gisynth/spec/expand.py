@@ -7,13 +7,15 @@ nondeterminism error point at the line that caused it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from gisynth.spec.models import PlayerSpec
 
 
-@dataclass(frozen=True)
-class ExpandedTransition:
+class ExpandedTransition(NamedTuple):
+    """One transition by name (a tuple: tens of thousands are made per spec, a frozen dataclass
+    costs several times more to build)."""
+
     source: str
     action: str
     target: str

@@ -14,7 +14,7 @@ from pydantic_core import ErrorDetails
 from gisynth.errors import SpecError, did_you_mean
 from gisynth.spec import models
 from gisynth.spec.references import check_references
-from gisynth.spec.source import SourceMap, format_path, parse_yaml, read_yaml
+from gisynth.spec.source import SourceMap, format_path, parse_yaml, paused_gc, read_yaml
 
 
 def _models_in(annotation: Any) -> list[type[BaseModel]]:
@@ -97,7 +97,8 @@ def spec_from_data(data: Any, source: SourceMap) -> models.Spec:
     if not isinstance(data, dict):
         raise SpecError("a spec is a mapping with agent, environment and task sections", source.locate(()))
     try:
-        spec = models.Spec.model_validate(data)
+        with paused_gc():  # thousands of frozen models, none of them garbage (source.paused_gc)
+            spec = models.Spec.model_validate(data)
     except ValidationError as exc:
         errors = exc.errors()
         # Report the most specific error: the one whose path reaches deepest into the data.
@@ -109,7 +110,8 @@ def spec_from_data(data: Any, source: SourceMap) -> models.Spec:
             message += f" (and {_listed(others, data)})"
         raise SpecError(message, source.locate(path), hint) from None
     spec._source = source
-    check_references(spec)
+    with paused_gc():
+        check_references(spec)
     if spec.world is not None:  # every command refuses a world that simulate would refuse
         from gisynth.hybrid.world import compile_world  # late: geometry is not needed otherwise
 

@@ -8,10 +8,13 @@ budget (no "billion laughs"), and oversize files are refused before they are par
 from __future__ import annotations
 
 import bisect
+import gc
 import json
 import os
 import re
 import stat
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, BinaryIO
@@ -32,8 +35,9 @@ _SURROGATE = re.compile("[\ud800-\udfff]")
 # YAML also breaks lines at U+0085, U+2028 and U+2029; editors break only at these.
 _EDITOR_BREAK = re.compile(r"\r\n|\r|\n")
 
+_STR = "tag:yaml.org,2002:str"
 _STANDARD_TAGS = {
-    "tag:yaml.org,2002:str",
+    _STR,
     "tag:yaml.org,2002:int",
     "tag:yaml.org,2002:float",
     "tag:yaml.org,2002:bool",
@@ -175,75 +179,95 @@ class _Builder:
             return [self.build(item, loc + (index,)) for index, item in enumerate(node.value)]
         if node.style in ("'", '"'):
             self.quoted.add(loc)
+            # check_printable refused lone surrogates in the text: only a "\ud800" escape makes one
+            if node.style == '"' and _SURROGATE.search(node.value):
+                raise self.fail(node, "a lone UTF-16 surrogate is not a character", loc, "write the character itself")
+        if node.tag == _STR:
+            return node.value  # what the constructor returns for a string, without its call chain
         if node.tag == "tag:yaml.org,2002:int" and len(node.value.lstrip("+-").replace("_", "")) > limits.MAX_INTEGER_DIGITS:
             raise self.fail(node, f"integer of more than {limits.MAX_INTEGER_DIGITS} digits", loc)
-        if _SURROGATE.search(node.value):
-            raise self.fail(node, "a lone UTF-16 surrogate is not a character", loc, "write the character itself")
         try:
             return self.constructor.construct_object(node, deep=True)
         except ValueError as error:  # a value the constructor cannot convert (a bad timestamp)
             raise self.fail(node, f"cannot read value: {' '.join(str(error).split())}", loc) from None
 
 
+@contextmanager
+def paused_gc() -> Iterator[None]:
+    """The cyclic garbage collector off while a reader builds many objects that are no garbage
+    (a large spec's nodes: each collection pass would rescan them all, which made composing
+    three times slower); back on afterwards if it was on."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
 def _compose(text: str, loader: type | None = None) -> yaml.Node | None:
     """``yaml.compose`` without recursion: nodes from the event stream, nesting limited to
-    ``MAX_NESTING`` (PyYAML's own composer recurses once per level)."""
-    resolver = Resolver()
+    ``MAX_NESTING`` (PyYAML's own composer recurses once per level). One tight loop dispatching
+    on the event's type: a large spec has hundreds of thousands of events."""
+    resolve = Resolver().resolve
+    resolved: dict[tuple[str, tuple[bool, bool]], str] = {}  # names repeat: resolve each once
     anchors: dict[str, yaml.Node] = {}
-    stack: list[tuple[yaml.CollectionNode, list]] = []   # open collections, pending mapping key
+    stack: list[tuple[yaml.CollectionNode, list | None]] = []  # open collections; a mapping's pending key
     root: yaml.Node | None = None
     documents = 0
-
-    def attach(node: yaml.Node) -> None:
-        nonlocal root
-        if not stack:
-            root = node
-            return
-        parent, key = stack[-1]
-        if isinstance(parent, yaml.SequenceNode):
-            parent.value.append(node)
-        elif key:
-            parent.value.append((key.pop(), node))
-        else:
-            key.append(node)
-
-    def tag_of(event: Any, kind: type, value: str | None) -> str:
-        if event.tag is None or event.tag == "!":
-            return resolver.resolve(kind, value, event.implicit if kind is yaml.ScalarNode else True)
-        return event.tag
-
-    def anchor(event: Any, node: yaml.Node) -> None:
-        if event.anchor is not None:
-            anchors[event.anchor] = node
-
+    scalar_node, sequence_node, mapping_node = yaml.ScalarNode, yaml.SequenceNode, yaml.MappingNode
     for event in yaml.parse(text, Loader=loader or _FAST_COMPOSER):
-        if isinstance(event, yaml.DocumentStartEvent):
-            documents += 1
-            if documents > 1:
-                raise yaml.composer.ComposerError("expected a single document in the stream", None,
-                                                  "but found another document", event.start_mark)
-        elif isinstance(event, yaml.AliasEvent):
-            if event.anchor not in anchors:
-                raise yaml.composer.ComposerError(None, None, f"found undefined alias {event.anchor!r}",
-                                                  event.start_mark)
-            attach(anchors[event.anchor])
-        elif isinstance(event, yaml.ScalarEvent):
-            node = yaml.ScalarNode(tag_of(event, yaml.ScalarNode, event.value), event.value,
-                                   event.start_mark, event.end_mark, style=event.style)
-            anchor(event, node)
-            attach(node)
-        elif isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
+        kind = type(event)
+        node: yaml.Node
+        if kind is yaml.ScalarEvent:
+            tag = event.tag
+            if tag is None or tag == "!":
+                key = (event.value, event.implicit)
+                tag = resolved.get(key)
+                if tag is None:
+                    tag = resolved[key] = resolve(scalar_node, event.value, event.implicit)
+            node = scalar_node(tag, event.value, event.start_mark, event.end_mark, style=event.style)
+        elif kind is yaml.SequenceStartEvent or kind is yaml.MappingStartEvent:
             if len(stack) >= limits.MAX_NESTING:
                 raise yaml.composer.ComposerError(None, None, f"collections nested more than {limits.MAX_NESTING} deep",
                                                   event.start_mark)
-            kind = yaml.SequenceNode if isinstance(event, yaml.SequenceStartEvent) else yaml.MappingNode
-            collection = kind(tag_of(event, kind, None), [], event.start_mark, event.end_mark,
-                              flow_style=event.flow_style)
-            anchor(event, collection)
-            attach(collection)
-            stack.append((collection, []))
-        elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
+            collection = sequence_node if kind is yaml.SequenceStartEvent else mapping_node
+            tag = event.tag
+            if tag is None or tag == "!":
+                tag = resolve(collection, None, True)
+            node = collection(tag, [], event.start_mark, event.end_mark, flow_style=event.flow_style)
+        elif kind is yaml.SequenceEndEvent or kind is yaml.MappingEndEvent:
             stack.pop()[0].end_mark = event.end_mark
+            continue
+        elif kind is yaml.AliasEvent:
+            if event.anchor not in anchors:
+                raise yaml.composer.ComposerError(None, None, f"found undefined alias {event.anchor!r}",
+                                                  event.start_mark)
+            node = anchors[event.anchor]
+        else:
+            if kind is yaml.DocumentStartEvent:
+                documents += 1
+                if documents > 1:
+                    raise yaml.composer.ComposerError("expected a single document in the stream", None,
+                                                      "but found another document", event.start_mark)
+            continue
+        if kind is not yaml.AliasEvent and event.anchor is not None:
+            anchors[event.anchor] = node
+        if not stack:
+            root = node
+        else:
+            parent, key = stack[-1]
+            if key is None:
+                parent.value.append(node)
+            elif key:
+                parent.value.append((key.pop(), node))
+            else:
+                key.append(node)
+        if kind is yaml.SequenceStartEvent:
+            stack.append((node, None))  # type: ignore[arg-type]
+        elif kind is yaml.MappingStartEvent:
+            stack.append((node, []))  # type: ignore[arg-type]
     return root
 
 
@@ -327,7 +351,8 @@ def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:
     positions = TextPositions(text)
     try:
         try:
-            root = _compose(text)
+            with paused_gc():
+                root = _compose(text)
         except yaml.YAMLError:
             root = _compose(text, yaml.SafeLoader)
     except yaml.MarkedYAMLError as error:
@@ -341,7 +366,8 @@ def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:
         raise SpecError("spec file is empty", Location(file))
     builder = _Builder(file, positions)
     try:
-        data = builder.build(root, ())
+        with paused_gc():
+            data = builder.build(root, ())
     except yaml.constructor.ConstructorError as error:
         mark = error.problem_mark
         line, column = positions.of_mark(mark) if mark else (None, None)
