@@ -6,7 +6,8 @@ Run: ``.venv/bin/python benchmarks/hostile.py [--repeat 3]``.
 
 Each row is one subprocess per repeat (its own peak RSS, from ``os.wait4``), the fastest repeat
 shown, so that a busy machine's noise does not land on one row or the baseline; "extra" is its
-time and memory beyond the baseline. The acceptance of issue 16 is one located error line (or the documented
+time and memory beyond the baseline. CPU seconds (user + system, from the same ``wait4``) are
+shown too: on a shared machine they vary less than wall time. The acceptance of issue 16 is one located error line (or the documented
 behaviour) within a second and under 200 MiB beyond the interpreter.
 """
 
@@ -74,8 +75,9 @@ def inputs(folder: Path) -> list[tuple[str, list[str]]]:
     ]
 
 
-def run(args: list[str]) -> tuple[int, float, float, str]:
-    """Exit code, wall seconds, peak RSS in MiB and the last stderr line of ``gisynth ARGS``."""
+def run(args: list[str]) -> tuple[int, float, float, float, str]:
+    """Exit code, wall seconds, CPU seconds (user + system), peak RSS in MiB and the last stderr
+    line of ``gisynth ARGS``."""
     started = time.perf_counter()
     with tempfile.TemporaryFile() as err:
         process = subprocess.Popen([sys.executable, "-m", "gisynth", *args], stdout=subprocess.DEVNULL,
@@ -84,10 +86,11 @@ def run(args: list[str]) -> tuple[int, float, float, str]:
         seconds = time.perf_counter() - started
         err.seek(0)
         lines = err.read().decode("utf-8", "replace").strip().splitlines()
-    return os.waitstatus_to_exitcode(status), seconds, usage.ru_maxrss / 1024, lines[-1] if lines else ""
+    cpu = usage.ru_utime + usage.ru_stime
+    return os.waitstatus_to_exitcode(status), seconds, cpu, usage.ru_maxrss / 1024, lines[-1] if lines else ""
 
 
-def fastest(args: list[str], repeat: int) -> tuple[int, float, float, str]:
+def fastest(args: list[str], repeat: int) -> tuple[int, float, float, float, str]:
     """``run`` ``repeat`` times: the exit code, time and memory of the fastest, its message."""
     return min((run(args) for _ in range(repeat)), key=lambda result: result[1])
 
@@ -99,11 +102,11 @@ def main(argv: list[str] | None = None) -> None:
     with tempfile.TemporaryDirectory() as folder:
         cases = inputs(Path(folder))
         rows = [(name, *fastest(args, repeat)) for name, args in cases]
-    _, _, base_s, base_mib, _ = rows[0]
-    print(f"{'case':40} {'exit':>4} {'s':>6} {'extra s':>8} {'MiB':>6} {'extra MiB':>9}  message")
-    for name, code, seconds, mib, message in rows:
-        print(f"{name:40} {code:>4} {seconds:6.2f} {seconds - base_s:8.2f} {mib:6.0f} {mib - base_mib:9.0f}  "
-              f"{message[:110].replace(folder, '')}")
+    _, _, base_s, base_cpu, base_mib, _ = rows[0]
+    print(f"{'case':40} {'exit':>4} {'s':>6} {'extra s':>8} {'CPU s':>6} {'extra':>6} {'MiB':>6} {'extra MiB':>9}  message")
+    for name, code, seconds, cpu, mib, message in rows:
+        print(f"{name:40} {code:>4} {seconds:6.2f} {seconds - base_s:8.2f} {cpu:6.2f} {cpu - base_cpu:6.2f} {mib:6.0f} "
+              f"{mib - base_mib:9.0f}  {message[:100].replace(folder, '')}")
 
 
 if __name__ == "__main__":

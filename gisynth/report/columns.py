@@ -98,6 +98,10 @@ def _fill(out: np.ndarray, field: Field, rows: slice, table: np.ndarray | None) 
         out[:] = np.frombuffer(field.text, dtype=np.uint8)
     elif isinstance(field, Choice):
         assert table is not None
+        if not len(table):  # nothing to choose from: fine only where no row is present
+            if field.where is None or np.asarray(field.where[rows], dtype=bool).any():
+                raise ValueError("a Choice without entries in a row where it is present")
+            return
         out[:] = table[np.asarray(field.codes[rows])]
     else:
         rest = _values(field, rows)

@@ -17,9 +17,14 @@ order, so the same spec gives the same bytes.
 from __future__ import annotations
 
 import json
-from typing import Any
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
+import numpy as np
+
+from gisynth.arrays import csr_positions
 from gisynth.control.strategy_table import StrategyTable
+from gisynth.report.columns import Choice, Const, Field, Ints, json_strings, text_rows
 
 FORMAT = "gisynth-strategy"
 VERSION = 1
@@ -27,55 +32,136 @@ GUARANTEE = ("from every start listed, every play in which the agent follows the
              "the task's final states within the start's rank in turns, whatever the environment does")
 
 
-def _names(table: StrategyTable, q: int) -> tuple[str, str, str]:
-    d = table.game.describe(q)
-    return str(d["agent"]), str(d["environment"]), str(d["task"])
+@dataclass(frozen=True)
+class _Rows:
+    """The table as the arrays every form writes from (rows in state-id order, numpy only:
+    a controller can cover millions of states).
+
+    ``moves`` are the covered agent states with a move, ``replies`` the covered environment
+    states; ``after[i]`` is the reply row move i leads to, ``starts`` index ``moves``. Each
+    entry of a reply's ``next`` (its enabled moves, in edge order; none once the play is done)
+    is one element of ``entry_reply`` (its reply row), ``entry_action`` and ``entry_move`` (the
+    move row it leads to, -1 when it enters F: null)."""
+
+    table: StrategyTable
+    moves: np.ndarray
+    replies: np.ndarray
+    after: np.ndarray
+    starts: np.ndarray
+    entry_reply: np.ndarray
+    entry_action: np.ndarray
+    entry_move: np.ndarray
 
 
-def _action(table: StrategyTable, edge: int) -> str:
-    return table.game.action_names[int(table.game.actions[edge])]
-
-
-def _replies(table: StrategyTable, q: int) -> list[tuple[str, int]]:
-    """(environment action, next agent state) of each enabled move of covered environment state q."""
-    game, mask = table.game, table.region.edge_mask
-    return [(_action(table, e), int(game.targets[e])) for e in game.edges(q) if mask is None or mask[e]]
-
-
-def _content(table: StrategyTable, spec_name: str | None) -> dict[str, Any]:
+def _rows(table: StrategyTable) -> _Rows:
     game = table.game
-    agent_rows = [int(q) for q in table.agent_states]
-    env_rows = [int(q) for q in table.environment_states]
-    move_index = {q: i for i, q in enumerate(agent_rows)}
-    reply_index = {q: i for i, q in enumerate(env_rows)}
-    rank = table.region.rank
-    return {
-        "format": FORMAT,
-        "version": VERSION,
-        "spec": spec_name,
-        "objective": {"kind": "reach", "guarantee": GUARANTEE},
-        "covers": {"agent_states": len(agent_rows), "environment_states": len(env_rows),
-                   "game_states": game.n_states},
-        "starts": [move_index[int(q)] for q in table.starts if int(q) in move_index],
-        "moves": [dict(zip(("agent", "environment", "task"), _names(table, q)),
-                       rank=int(rank[q]), move=_action(table, int(table.move[q])),
-                       after=reply_index[int(game.targets[table.move[q]])]) for q in agent_rows],
-        "replies": [dict(zip(("agent", "environment", "task"), _names(table, q)),
-                         done=bool(table.ends[q]),
-                         next={} if table.ends[q] else {a: move_index.get(t) for a, t in _replies(table, q)})
-                    for q in env_rows],
-    }
+    moves, replies = table.agent_states, table.environment_states
+    move_row = np.full(game.n_states, -1, dtype=np.int64)
+    move_row[moves] = np.arange(len(moves))
+    reply_row = np.full(game.n_states, -1, dtype=np.int64)
+    reply_row[replies] = np.arange(len(replies))
+    after = reply_row[game.targets[table.move[moves]]]
+    starts = move_row[table.starts]
+    live = replies[~table.ends[replies]]
+    edges = csr_positions(game.indptr, live)
+    if table.region.edge_mask is not None:
+        edges = edges[table.region.edge_mask[edges]]
+    return _Rows(table, moves, replies, after, starts[starts >= 0], reply_row[game.source[edges]],
+                 game.actions[edges].astype(np.int64), move_row[game.targets[edges]])
+
+
+def _covers(rows: _Rows) -> dict[str, int]:
+    return {"agent_states": len(rows.moves), "environment_states": len(rows.replies),
+            "game_states": rows.table.game.n_states}
+
+
+def _name_columns(rows: _Rows, states: np.ndarray, quote: Callable[[Sequence[str]], list[bytes]],
+                  between: bytes, labels: tuple[bytes, bytes, bytes] = (b"", b"", b""),
+                  where: np.ndarray | None = None) -> list[Field]:
+    """The (agent, environment, task) names of ``states``, quoted, each after its label and
+    separated by ``between``."""
+    game = rows.table.game
+    c = game.components[states]
+    columns: list[Field] = []
+    for i, (column, names) in enumerate(zip((0, 1, 3), (game.agent_states, game.environment_states, game.task_states))):
+        columns += [Const((between if i else b"") + labels[i], where), Choice(c[:, column], quote(names), where)]
+    return columns
+
+
+def _ends(n: int, last: bytes, other: bytes, where: np.ndarray | None = None) -> list[Field]:
+    """``other`` after every row but the last (of those ``where`` marks), ``last`` after it."""
+    marked = np.ones(n, dtype=bool) if where is None else np.asarray(where, dtype=bool)
+    final = np.zeros(n, dtype=bool)
+    if marked.any():
+        final[np.flatnonzero(marked)[-1]] = True
+    return [Const(other, marked & ~final), Const(last, final)]
+
+
+def _reply_elements(rows: _Rows) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """One element per entry of every reply's ``next``, and one for a reply without entries:
+    (reply row, entry index or -1, first of its reply, last of its reply), in reply order."""
+    n = len(rows.replies)
+    count = np.bincount(rows.entry_reply, minlength=n)
+    placeholder = np.flatnonzero(count == 0)
+    reply = np.concatenate([rows.entry_reply, placeholder])
+    entry = np.concatenate([np.arange(len(rows.entry_reply)), np.full(len(placeholder), -1)])
+    order = np.argsort(reply, kind="stable")  # entries are already in reply order, edge order within
+    reply, entry = reply[order], entry[order]
+    first = np.ones(len(reply), dtype=bool)
+    first[1:] = reply[1:] != reply[:-1]
+    last = np.ones(len(reply), dtype=bool)
+    last[:-1] = first[1:]
+    return reply, entry, first, last
+
+
+def _at(values: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """``values[index]``, with any valid value where ``index`` is -1 (cells a ``where`` leaves out)."""
+    if not len(values):
+        return np.zeros(len(index), dtype=np.int64)
+    return values[np.maximum(index, 0)]
+
+
+def _quoted_json(names: Sequence[str]) -> list[bytes]:
+    return json_strings(names)
+
+
+def _action_json(rows: _Rows) -> list[bytes]:
+    return json_strings(rows.table.game.action_names)
+
+
+def _move_actions(rows: _Rows) -> np.ndarray:
+    game = rows.table.game
+    return game.actions[rows.table.move[rows.moves]].astype(np.int64)
 
 
 def strategy_json(table: StrategyTable, spec_name: str | None = None) -> str:
     """The table as JSON: ``starts`` and ``after``/``next`` are indices into ``moves``/``replies``
     (a ``next`` of null: that reply enters F, and the play is won)."""
-    content = _content(table, spec_name)
-    rows = {key: content.pop(key) for key in ("moves", "replies")}
-    head = json.dumps(content, ensure_ascii=False)[:-1]
-    body = ",\n".join(f'"{key}": [\n' + ",\n".join(json.dumps(r, ensure_ascii=False) for r in value) + "\n]"
-                      for key, value in rows.items())
-    return f"{head},\n{body}}}\n"
+    rows = _rows(table)
+    head = json.dumps({"format": FORMAT, "version": VERSION, "spec": spec_name,
+                       "objective": {"kind": "reach", "guarantee": GUARANTEE}, "covers": _covers(rows),
+                       "starts": rows.starts.tolist()}, ensure_ascii=False)[:-1]
+    rank = table.region.rank[rows.moves]
+    n = len(rows.moves)
+    moves = text_rows([
+        Const(b"{"), *_name_columns(rows, rows.moves, _quoted_json, b", ", (b'"agent": ', b'"environment": ', b'"task": ')),
+        Const(b', "rank": '), Ints(rank), Const(b', "move": '), Choice(_move_actions(rows), _action_json(rows)),
+        Const(b', "after": '), Ints(rows.after), *_ends(n, b"}", b"},\n"),
+    ], n)
+    reply, entry, first, last = _reply_elements(rows)
+    real = entry >= 0
+    target = np.where(real, _at(rows.entry_move, entry), -1)
+    states = rows.replies[reply]
+    replies = text_rows([
+        Const(b"{", first),
+        *_name_columns(rows, states, _quoted_json, b", ", (b'"agent": ', b'"environment": ', b'"task": '), first),
+        Const(b', "done": ', first), Choice(table.ends[states].astype(np.int64), [b"false", b"true"], first),
+        Const(b', "next": {', first), Const(b", ", real & ~first),
+        Choice(_at(rows.entry_action, entry), _action_json(rows), real), Const(b": ", real),
+        Ints(target, real & (target >= 0)), Const(b"null", real & (target < 0)),
+        *_ends(len(reply), b"}}", b"}},\n", last),
+    ], len(reply))
+    return (f'{head},\n"moves": [\n' + moves.decode() + '\n],\n"replies": [\n' + replies.decode() + "\n]}\n")
 
 
 _PYTHON_RUNTIME = '''
@@ -122,27 +208,51 @@ class Controller:
 '''
 
 
+def _python_strings(names: Sequence[str]) -> list[bytes]:
+    return [repr(name).encode() for name in names]
+
+
+def _python_bools(values: np.ndarray) -> Choice:
+    return Choice(values.astype(np.int64), [b"False", b"True"])
+
+
 def strategy_python(table: StrategyTable, spec_name: str | None = None) -> str:
     """A dependency-free Python module playing the strategy (``move(state)``, ``Controller``)."""
-    content = _content(table, spec_name)
+    rows = _rows(table)
+    covers = _covers(rows)
     lines = [f'"""Controller for {spec_name or "a gisynth game"}, generated by gisynth export strategy.',
              "",
              f"Objective: reach. Guarantee: {GUARANTEE}.",
-             f"Covers {content['covers']['agent_states']} agent states and "
-             f"{content['covers']['environment_states']} environment states of a game of "
-             f"{content['covers']['game_states']}. Needs only the standard library.",
+             f"Covers {covers['agent_states']} agent states and "
+             f"{covers['environment_states']} environment states of a game of "
+             f"{covers['game_states']}. Needs only the standard library.",
              '"""', "",
              f"FORMAT = {FORMAT!r}", f"VERSION = {VERSION}", 'OBJECTIVE = "reach"', f"GUARANTEE = {GUARANTEE!r}",
              "",
              "# (agent, environment, task, rank, move, index into REPLIES of the state the move leads to)",
              "MOVES = ["]
-    lines += [f"    {(m['agent'], m['environment'], m['task'], m['rank'], m['move'], m['after'])!r}," for m in content["moves"]]
-    lines += ["]", "# (agent, environment, task, done, {environment action: index into MOVES, None: task done})",
-              "REPLIES = ["]
-    lines += [f"    {(r['agent'], r['environment'], r['task'], r['done'], r['next'])!r}," for r in content["replies"]]
-    lines += ["]", "# the winning initial states, as indices into MOVES", f"STARTS = {content['starts']!r}",
-              "_BY_STATE = {row[:3]: i for i, row in enumerate(MOVES)}"]
-    return "\n".join(lines) + _PYTHON_RUNTIME
+    actions = _python_strings(table.game.action_names)
+    moves = text_rows([
+        Const(b"    ("), *_name_columns(rows, rows.moves, _python_strings, b", "), Const(b", "),
+        Ints(table.region.rank[rows.moves]), Const(b", "), Choice(_move_actions(rows), actions), Const(b", "),
+        Ints(rows.after), Const(b"),\n"),
+    ], len(rows.moves))
+    reply, entry, first, last = _reply_elements(rows)
+    real = entry >= 0
+    target = np.where(real, _at(rows.entry_move, entry), -1)
+    states = rows.replies[reply]
+    done = _python_bools(table.ends[states])
+    replies = text_rows([
+        Const(b"    (", first), *_name_columns(rows, states, _python_strings, b", ", where=first), Const(b", ", first),
+        Choice(done.codes, done.table, first), Const(b", {", first), Const(b", ", real & ~first),
+        Choice(_at(rows.entry_action, entry), actions, real), Const(b": ", real),
+        Ints(target, real & (target >= 0)), Const(b"None", real & (target < 0)), Const(b"}),\n", last),
+    ], len(reply))
+    tail = ["]", "# the winning initial states, as indices into MOVES", f"STARTS = {rows.starts.tolist()!r}",
+            "_BY_STATE = {row[:3]: i for i, row in enumerate(MOVES)}"]
+    return ("\n".join(lines) + "\n" + moves.decode()
+            + "\n".join(["]", "# (agent, environment, task, done, {environment action: index into MOVES, None: task done})",
+                         "REPLIES = ["]) + "\n" + replies.decode() + "\n".join(tail) + _PYTHON_RUNTIME)
 
 
 def strategy_mealy(table: StrategyTable, spec_name: str | None = None) -> str:
@@ -157,17 +267,33 @@ def strategy_mealy(table: StrategyTable, spec_name: str | None = None) -> str:
 
     Names are JSON strings, so any name is one token.
     """
-    content = _content(table, spec_name)
+    rows = _rows(table)
     q = json.dumps
-    moves, replies = content["moves"], content["replies"]
-    lines = [f"gisynth-mealy {VERSION}", f"spec {q(spec_name)}", "objective reach", f"guarantee {q(GUARANTEE)}",
-             "inputs environment-actions", "outputs agent-actions", f"states {len(moves)}"]
-    lines += [f"state {i} {q(m['agent'])} {q(m['environment'])} {q(m['task'])}" for i, m in enumerate(moves)]
-    lines += [f"start {s} {q(moves[s]['move'])}" for s in content["starts"]]
-    for i, m in enumerate(moves):
-        reply = replies[m["after"]]
-        if reply["done"]:
-            lines.append(f"done {i}")
-        for action, j in reply["next"].items():
-            lines.append(f"edge {i} {q(action)} done" if j is None else f"edge {i} {q(action)} {q(moves[j]['move'])} {j}")
-    return "\n".join(lines) + "\n"
+    ascii_names = lambda names: [q(name).encode() for name in names]  # noqa: E731  (json.dumps: ASCII escapes)
+    actions = ascii_names(table.game.action_names)
+    head = [f"gisynth-mealy {VERSION}", f"spec {q(spec_name)}", "objective reach", f"guarantee {q(GUARANTEE)}",
+            "inputs environment-actions", "outputs agent-actions", f"states {len(rows.moves)}"]
+    n = len(rows.moves)
+    states = text_rows([Const(b"state "), Ints(np.arange(n)), Const(b" "),
+                        *_name_columns(rows, rows.moves, ascii_names, b" "), Const(b"\n")], n)
+    move_action = _move_actions(rows)
+    starts = text_rows([Const(b"start "), Ints(rows.starts), Const(b" "), Choice(move_action[rows.starts], actions),
+                        Const(b"\n")], len(rows.starts))
+    # Per move i: "done i" when its reply ends the play, else one edge line per entry of that reply's next.
+    count = np.bincount(rows.entry_reply, minlength=len(rows.replies))
+    done = table.ends[rows.replies[rows.after]] if n else np.zeros(0, dtype=bool)
+    lines = np.where(done, 1, count[rows.after])
+    move = np.repeat(np.arange(n), lines)
+    entry = csr_positions(np.concatenate([[0], np.cumsum(count)]), rows.after[~done]) if n else np.zeros(0, dtype=np.int64)
+    is_done = done[move]
+    entry_of = np.full(len(move), -1, dtype=np.int64)
+    entry_of[~is_done] = entry
+    target = np.where(entry_of >= 0, _at(rows.entry_move, entry_of), -1)
+    has_target = ~is_done & (target >= 0)
+    edges = text_rows([
+        Const(b"done ", is_done), Const(b"edge ", ~is_done), Ints(move), Const(b" ", ~is_done),
+        Choice(_at(rows.entry_action, entry_of), actions, ~is_done), Const(b" done", ~is_done & (target < 0)),
+        Const(b" ", has_target), Choice(_at(move_action, target), actions, has_target), Const(b" ", has_target),
+        Ints(target, has_target), Const(b"\n"),
+    ], len(move))
+    return "\n".join(head) + "\n" + (states + starts + edges).decode()

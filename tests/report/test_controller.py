@@ -7,10 +7,16 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from plain_controller import plain_strategy_json, plain_strategy_mealy, plain_strategy_python
 from typer.testing import CliRunner
 
 from gisynth.cli import app
 from gisynth.control.strategy_table import strategy_table
+from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT
 from gisynth.pipeline import builtin_spec_path, compile_game, load_spec, solve
 from gisynth.report.controller import strategy_json, strategy_mealy, strategy_python
@@ -129,3 +135,47 @@ def test_an_infinite_objective_is_refused_not_exported_as_reachability():
     result = CliRunner().invoke(app, ["export", "strategy", str(SPECS / "objectives" / "patrol.yaml")])
     assert result.exit_code == 2
     assert "patrol.yaml: error: task: export strategy writes reachability controllers" in result.output
+
+
+@st.composite
+def alternating_games(draw):
+    """Random games whose moves alternate between the players, as a spec's game does, with dead
+    ends, several moves to one state and an edge mask (a learner's switched-off moves)."""
+    n = draw(st.integers(2, 12))
+    turn = [q % 2 for q in range(n)]
+    pairs = st.tuples(st.integers(0, n - 1), st.integers(0, n - 1)).filter(lambda e: turn[e[0]] != turn[e[1]])
+    edges = sorted(set(draw(st.lists(pairs, max_size=30))))
+    final = draw(st.lists(st.booleans(), min_size=n, max_size=n))
+    initial = draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=n, unique=True))
+    game = game_from_edges(turn, edges, final, initial=initial)
+    mask = draw(st.none() | st.lists(st.booleans(), min_size=len(edges), max_size=len(edges)))
+    return game, None if mask is None else np.array(mask, dtype=bool)
+
+
+WRITERS = [(strategy_json, plain_strategy_json), (strategy_python, plain_strategy_python),
+           (strategy_mealy, plain_strategy_mealy)]
+
+
+@settings(max_examples=150, deadline=None)
+@given(alternating_games(), st.sampled_from([None, "g", 'say "hi"\n']))
+def test_array_writers_equal_the_per_row_ones_on_random_games(case, name):
+    game, mask = case
+    region = solve(game, mask)
+    if not region.winning[game.initial].any():
+        return
+    table = strategy_table(game, region)
+    for ours, plain in WRITERS:
+        assert ours(table, name) == plain(table, name)
+
+
+@pytest.mark.parametrize("path", sorted((SPECS / "door_robot").glob("*.yaml")) + [SPECS.parent / "tests" / "data" / "export" / "evil.yaml"],
+                         ids=lambda p: p.stem)
+def test_array_writers_equal_the_per_row_ones_on_specs(path):
+    spec = load_spec(path)
+    game = compile_game(spec)
+    region = solve(game, dead_ends=spec.task.dead_ends)
+    if not region.winning[game.initial].any():
+        pytest.skip("no winning start: nothing to export")
+    table = strategy_table(game, region)
+    for ours, plain in WRITERS:
+        assert ours(table, spec.name) == plain(table, spec.name)
