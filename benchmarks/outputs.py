@@ -2,8 +2,10 @@
 
 Run: ``.venv/bin/python -m benchmarks.outputs [--sizes 1e6,1e7] [--baseline 1e6]``.
 
-For each size, two games: the grid family (``grid_spec``, names from a spec) and a random game
-whose every state is initial (millions of starts, the worst case of the ``solve`` report). On
+For each size, two games: the grid family (``grid_spec``, names from a spec) with every cell a
+start for both players (a strategy that covers most of the game, the worst case of ``export
+strategy``), and a random game whose every state is initial (millions of starts, the worst case of
+the ``solve`` report). On
 each: the solve (the attractor; not an output, the reference the report is measured beyond), then
 each output written to a file in a temporary folder as the command writes it (streamed through
 ``write_atomic``): ``export pgsolver``, ``export json``, ``export strategy`` in its three formats
@@ -83,7 +85,10 @@ def games(tier: str):
     from gisynth.families import grid_spec, random_game, to_spec
     from gisynth.pipeline import compile_game
 
-    yield f"grid {tier}", compile_game(to_spec(grid_spec(GRID[tier])), max_states=50_000_000)
+    grid = grid_spec(GRID[tier])
+    for player in ("agent", "environment"):  # every start: the strategy covers most of the game
+        grid[player]["initial"] = "all"
+    yield f"grid {tier}, Q0 = all", compile_game(to_spec(grid), max_states=50_000_000)
     game = random_game(RANDOM[tier], seed=0)
     yield f"random {tier}, Q0 = Q", replace(game, initial=np.arange(game.n_states, dtype=np.int32))
 
