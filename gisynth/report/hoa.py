@@ -39,10 +39,6 @@ def quote(text: str) -> str:
     return f'"{escaped}"'
 
 
-def _disjunction(props: list[int]) -> str:
-    return str(props[0]) if len(props) == 1 else "(" + "|".join(map(str, props)) + ")"
-
-
 def compact_labels(row: np.ndarray) -> list[tuple[str, int]]:
     """(label, target) edges for one task state's row (module docstring); proposition j is
     symbol j.
@@ -52,22 +48,50 @@ def compact_labels(row: np.ndarray) -> list[tuple[str, int]]:
     >>> compact_labels(np.array([2, -1, 2, 1]))
     [('3', 1), ('(0|2)&!3', 2)]
     """
-    groups: dict[int, list[int]] = {}
-    for a, target in enumerate(row.tolist()):
-        if target >= 0:
-            groups.setdefault(target, []).append(a)
-    complete = len(row) == sum(len(g) for g in groups.values())
-    order = sorted(groups, key=lambda t: (len(groups[t]), t))  # the largest group last
-    edges: list[tuple[str, int]] = []
-    earlier: list[int] = []
-    for i, target in enumerate(order):
-        if complete and i == len(order) - 1:
-            label = "&".join(f"!{a}" for a in sorted(earlier)) or "t"
-        else:
-            label = "&".join([_disjunction(groups[target])] + [f"!{a}" for a in sorted(earlier)])
-        edges.append((label, target))
-        earlier += groups[target]
-    return edges
+    return table_labels(np.asarray(row).reshape(1, -1))[0]
+
+
+def table_labels(table: np.ndarray) -> list[list[tuple[str, int]]]:
+    """``compact_labels`` of every row of a task table. The cells are grouped by (state,
+    target) and the groups ordered in a few numpy sorts over the whole table; Python only
+    writes each group's label, so a table of 10^7 cells costs its groups, not its cells."""
+    n, k = table.shape
+    q, a = np.nonzero(table >= 0)  # in (state, symbol) order
+    t = table[q, a].astype(np.int64)
+    order = np.argsort(q * max(n, 1) + t, kind="stable")  # by state, then target; symbols stay ascending
+    q, a, t = q[order], a[order], t[order]
+    new = np.ones(len(q), dtype=bool)
+    new[1:] = (q[1:] != q[:-1]) | (t[1:] != t[:-1])
+    starts = np.flatnonzero(new)
+    sizes = np.diff(np.append(starts, len(q)))
+    group_state, group_target = q[starts], t[starts]
+    # Within a state the smaller groups first, ties by target (the largest group last); the
+    # groups are in (state, target) order already, so a stable sort by (state, size) does it.
+    ranked = np.argsort(group_state.astype(np.int64) * (k + 1) + sizes, kind="stable").tolist()
+    per_state = np.bincount(group_state, minlength=n).tolist()
+    complete = (np.count_nonzero(table >= 0, axis=1) == k).tolist()
+    symbols, starts_, sizes_, targets = a.tolist(), starts.tolist(), sizes.tolist(), group_target.tolist()
+    props = [str(j) for j in range(k)]
+    negated = ["!" + p for p in props]
+    out: list[list[tuple[str, int]]] = []
+    position = 0
+    for state in range(n):
+        edges: list[tuple[str, int]] = []
+        earlier: list[int] = []
+        count = per_state[state]
+        for i, g in enumerate(ranked[position:position + count]):
+            members = symbols[starts_[g]:starts_[g] + sizes_[g]]  # ascending: sorted by symbol within a group
+            negations = [negated[x] for x in sorted(earlier)]
+            if complete[state] and i == count - 1:
+                label = "&".join(negations) or "t"
+            else:
+                first = props[members[0]] if len(members) == 1 else "(" + "|".join(props[x] for x in members) + ")"
+                label = "&".join([first] + negations)
+            edges.append((label, targets[g]))
+            earlier += members
+        position += count
+        out.append(edges)
+    return out
 
 
 def _sets(task: TaskAutomaton) -> tuple[list[str], list[tuple[int, ...]]]:
@@ -133,9 +157,9 @@ def task_hoa(task: TaskAutomaton, agent_states: tuple[str, ...], name: str | Non
     if words == [f"{WORDS_HEADER}: finite"]:
         lines.append("/* finite words: a word is accepted when its run ends in a state of set 0 */")
     lines.append("--BODY--")
-    for q in range(n):
+    for q, edges in enumerate(table_labels(task.next)):
         marks = "".join(f" {{{' '.join(map(str, sets[q]))}}}" for _ in [0] if sets[q])
         lines.append(f"State: {q} {quote(task.states[q])}{marks}")
-        lines.extend(f"[{label}] {target}" for label, target in compact_labels(task.next[q]))
+        lines.extend(f"[{label}] {target}" for label, target in edges)
     lines.append("--END--")
     return "\n".join(lines) + "\n"

@@ -19,7 +19,7 @@ from gisynth.automata.hoa import parse_hoa
 from gisynth.automata.hoa_task import task_from_hoa
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
-from gisynth.report.hoa import task_hoa
+from gisynth.report.hoa import table_labels, task_hoa
 
 EXPORT = DATA / "export"
 
@@ -123,3 +123,33 @@ def test_random_tasks_round_trip_table_for_table(case):
     assert back.symbols == task.symbols and back.states == task.states
     assert np.array_equal(back.next, task.next) and np.array_equal(back.final, task.final)
     assert np.array_equal(back.initial, task.initial)
+
+
+def plain_compact_labels(row):
+    """The rule of ``report.hoa`` written per symbol, as the exporter once did."""
+    groups = {}
+    for a, target in enumerate(row.tolist()):
+        if target >= 0:
+            groups.setdefault(target, []).append(a)
+    complete = len(row) == sum(len(g) for g in groups.values())
+    order = sorted(groups, key=lambda t: (len(groups[t]), t))
+    edges, earlier = [], []
+    for i, target in enumerate(order):
+        negations = [f"!{a}" for a in sorted(earlier)]
+        if complete and i == len(order) - 1:
+            label = "&".join(negations) or "t"
+        else:
+            members = groups[target]
+            first = str(members[0]) if len(members) == 1 else "(" + "|".join(map(str, members)) + ")"
+            label = "&".join([first] + negations)
+        edges.append((label, target))
+        earlier += groups[target]
+    return edges
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 6), st.integers(0, 7), st.data())
+def test_table_labels_equal_the_per_symbol_rule(n, k, data):
+    cells = data.draw(st.lists(st.integers(-1, max(n - 1, -1)), min_size=n * k, max_size=n * k))
+    table = np.array(cells, dtype=np.int32).reshape(n, k)
+    assert table_labels(table) == [plain_compact_labels(row) for row in table]
