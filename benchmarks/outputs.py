@@ -9,7 +9,9 @@ the ``solve`` report). On
 each: the solve (the attractor; not an output, the reference the report is measured beyond), then
 each output written to a file in a temporary folder as the command writes it (streamed through
 ``write_atomic``): ``export pgsolver``, ``export json``, ``export strategy`` in its three formats
-and the ``solve`` report (Q0 with verdicts, the JSON report and the console table). Baselines
+and the ``solve`` report (Q0 with verdicts, the JSON report and the console table); then
+``export hoa`` on task tables of the same number of cells (``task_tables``: HOA writes the task,
+whose size is not the game's; the transitions column holds the task's cells). Baselines
 measured in the same run: "bytes s" is the time to write the same bytes, already made, through
 ``write_atomic`` (the disk's share, fsync included), and "/ bytes" the output's time over it; at
 the ``--baseline`` size the outputs are also written the plain way, one Python string per state
@@ -93,6 +95,42 @@ def games(tier: str):
     yield f"random {tier}, Q0 = Q", replace(game, initial=np.arange(game.n_states, dtype=np.int32))
 
 
+def task_tables(tier: str):
+    """(name, task) pairs of task automata with about ``tier`` cells over 100 symbols, for
+    ``export hoa`` (a task, not a game): as the task builders make them (each state keeps most
+    symbols on itself, three lead elsewhere: ``visit_all`` and LTLf tasks), and dense random
+    tables (half the symbols to one of three states, half anywhere: labels of quadratic size,
+    written only up to 10^6 cells)."""
+    from gisynth.automata.task import TaskAutomaton
+
+    k = 100
+    n = int(float(tier)) // k
+    rng = np.random.default_rng(0)
+    names, symbols = tuple(f"t{i}" for i in range(n)), tuple(f"a{j}" for j in range(k))
+    initial, final = (np.arange(n) == 0)[None, :], np.arange(n) % 7 == 0
+    built = np.repeat(np.arange(n, dtype=np.int32)[:, None], k, axis=1)
+    for column in rng.integers(0, k, (3, n)):
+        built[np.arange(n), column] = rng.integers(0, n, n)
+    yield f"task {tier}, as built", TaskAutomaton(names, symbols, "actions", built, initial, final)
+    if float(tier) <= 1e6:
+        dense = rng.integers(0, n, (n, k)).astype(np.int32)
+        dense[:, :k // 2] = rng.integers(0, 3, (n, k // 2))
+        yield f"task {tier}, dense", TaskAutomaton(names, symbols, "actions", dense, initial, final)
+
+
+def measure_hoa(task, folder: Path) -> tuple[float, float]:
+    """Seconds of ``export hoa`` for ``task`` and seconds to write its bytes."""
+    from gisynth.report.files import write_atomic
+    from gisynth.report.hoa import task_hoa
+
+    seconds, _ = _timed(lambda: write_atomic(folder / "t.hoa", task_hoa(task, ("q",), "bench")))
+    data = (folder / "t.hoa").read_bytes()
+    raw, _ = _timed(lambda: write_atomic(folder / "raw", data))
+    for leftover in folder.iterdir():
+        leftover.unlink()
+    return seconds, raw
+
+
 def measure(name: str, game, folder: Path, baseline: bool) -> list[tuple[str, float, float, float | None]]:
     """(output, seconds, seconds to write the same bytes, plain writer's seconds or None) for
     every output of one game, each written as the command writes it (chunks streamed through
@@ -171,6 +209,14 @@ def main(argv: list[str] | None = None) -> int:
                         target = REPORT_TARGET_S if output == "solve report" else EXPORT_TARGET_S
                         verdicts.append(f"{name}, {output}: {seconds:.2f} s, target < {target:g} s: "
                                         f"{'met' if seconds < target else 'MISSED'}")
+            for name, task in task_tables(tier):
+                seconds, raw = measure_hoa(task, Path(tmp))
+                cells = task.next.size
+                print(f"{name:24} {task.n_states:>11,} {cells:>12,} {'export hoa':18} {seconds:8.2f} {raw:8.2f} "
+                      f"{f'{seconds / raw:6.1f}x' if raw >= 0.01 else '':>7}", flush=True)
+                if tier == "1e7":
+                    verdicts.append(f"{name}, export hoa: {seconds:.2f} s, target < {EXPORT_TARGET_S:g} s: "
+                                    f"{'met' if seconds < EXPORT_TARGET_S else 'MISSED'}")
             print(f"  peak RSS after {tier}: {_peak_mib():,.0f} MiB", flush=True)
     for line in verdicts:
         print(line)
