@@ -11,8 +11,9 @@ each output written to a file in a temporary folder as the command writes it (st
 ``write_atomic``): ``export pgsolver``, ``export json``, ``export strategy`` in its three formats
 and the ``solve`` report (Q0 with verdicts, the JSON report and the console table); then
 ``export hoa`` on task tables of the same number of cells (``task_tables``: HOA writes the task,
-whose size is not the game's; the transitions column holds the task's cells). Baselines
-measured in the same run: "bytes s" is the time to write the same bytes, already made, through
+whose size is not the game's; the transitions column holds the task's cells). "CPU s" is
+the process's CPU time for the output (user + system): on a shared machine it is what the output
+costs, the wall seconds an upper bound. Baselines measured in the same run: "bytes s" is the time to write the same bytes, already made, through
 ``write_atomic`` (the disk's share, fsync included), and "/ bytes" the output's time over it; at
 the ``--baseline`` size the outputs are also written the plain way, one Python string per state
 or edge (the writers gisynth had before, kept in the tests as references), and "plain /" is how
@@ -45,10 +46,27 @@ def _peak_mib() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
+def _cpu_timed(work: Callable[[], object]) -> tuple[float, float]:
+    """Wall and CPU seconds (this process, user + system) of ``work``: on a shared machine the
+    CPU seconds are what the output itself costs, the wall seconds an upper bound."""
+    start, cpu = time.perf_counter(), time.process_time()
+    work()
+    return time.perf_counter() - start, time.process_time() - cpu
+
+
 def _timed(work: Callable[[], object]) -> tuple[float, object]:
     start = time.perf_counter()
     value = work()
     return time.perf_counter() - start, value
+
+
+def rewrite_seconds(written: Path, target: Path) -> float:
+    """Seconds to write the bytes of ``written`` again, already made, through ``write_atomic``:
+    the disk's share of an output (fsync included)."""
+    from gisynth.report.files import write_atomic
+
+    data = written.read_bytes()
+    return _timed(lambda: write_atomic(target, data))[0]
 
 
 def plain_pgsolver(game) -> str:
@@ -118,21 +136,20 @@ def task_tables(tier: str):
         yield f"task {tier}, dense", TaskAutomaton(names, symbols, "actions", dense, initial, final)
 
 
-def measure_hoa(task, folder: Path) -> tuple[float, float]:
-    """Seconds of ``export hoa`` for ``task`` and seconds to write its bytes."""
+def measure_hoa(task, folder: Path) -> tuple[float, float, float]:
+    """Wall and CPU seconds of ``export hoa`` for ``task``, and seconds to write its bytes."""
     from gisynth.report.files import write_atomic
     from gisynth.report.hoa import task_hoa
 
-    seconds, _ = _timed(lambda: write_atomic(folder / "t.hoa", task_hoa(task, ("q",), "bench")))
-    data = (folder / "t.hoa").read_bytes()
-    raw, _ = _timed(lambda: write_atomic(folder / "raw", data))
+    seconds, cpu = _cpu_timed(lambda: write_atomic(folder / "t.hoa", task_hoa(task, ("q",), "bench")))
+    raw = rewrite_seconds(folder / "t.hoa", folder / "raw")
     for leftover in folder.iterdir():
         leftover.unlink()
-    return seconds, raw
+    return seconds, cpu, raw
 
 
-def measure(name: str, game, folder: Path, baseline: bool) -> list[tuple[str, float, float, float | None]]:
-    """(output, seconds, seconds to write the same bytes, plain writer's seconds or None) for
+def measure(name: str, game, folder: Path, baseline: bool) -> list[tuple[str, float, float, float, float | None]]:
+    """(output, seconds, CPU seconds, seconds to write the same bytes, plain writer's seconds or None) for
     every output of one game, each written as the command writes it (chunks streamed through
     ``write_atomic``). The solve's row has the solve itself in the bytes column."""
     from rich.console import Console
@@ -163,7 +180,8 @@ def measure(name: str, game, folder: Path, baseline: bool) -> list[tuple[str, fl
             return None
         return lambda: write_atomic(folder / "strategy", render(strategy_table(game, region), name))
 
-    results: list[tuple[str, float, float, float | None]] = [("solve (attractor)", solve_s, solve_s, None)]
+    solve_s, solve_cpu = _cpu_timed(lambda: solve(game))  # again, timed as the outputs are
+    results: list[tuple[str, float, float, float, float | None]] = [("solve (attractor)", solve_s, solve_cpu, solve_s, None)]
     for output, path, ours, plain in (
         ("export pgsolver", "g.pg", lambda: write_atomic(folder / "g.pg", pgsolver_chunks(game)),
          lambda: write_atomic(folder / "plain.pg", plain_pgsolver(game))),
@@ -176,12 +194,10 @@ def measure(name: str, game, folder: Path, baseline: bool) -> list[tuple[str, fl
     ):
         if ours is None:
             continue
-        seconds, _ = _timed(ours)
-        data = (folder / path).read_bytes()
-        raw_s, _ = _timed(lambda: write_atomic(folder / "raw", data))  # the disk's share: the same bytes, written
-        del data
+        seconds, cpu = _cpu_timed(ours)
+        raw_s = rewrite_seconds(folder / path, folder / "raw")
         plain_s = _timed(plain)[0] if baseline and plain is not None else None
-        results.append((output, seconds, raw_s, plain_s))
+        results.append((output, seconds, cpu, raw_s, plain_s))
         for leftover in folder.iterdir():
             leftover.unlink()
     return results
@@ -194,25 +210,25 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     tiers = [t for t in args.sizes.split(",") if t]
     print(f"gisynth output benchmark: {os.cpu_count()} cores, Python {sys.version.split()[0]}")
-    print(f"{'game':24} {'states':>11} {'transitions':>12} {'output':18} {'seconds':>8} {'bytes s':>8} "
+    print(f"{'game':24} {'states':>11} {'transitions':>12} {'output':18} {'seconds':>8} {'CPU s':>7} {'bytes s':>8} "
           f"{'/ bytes':>7} {'plain s':>8} {'plain /':>7}")
     verdicts = []
     with tempfile.TemporaryDirectory() as tmp:
         for tier in tiers:
             for name, game in games(tier):
-                for output, seconds, raw, plain in measure(name, game, Path(tmp), tier == args.baseline):
+                for output, seconds, cpu, raw, plain in measure(name, game, Path(tmp), tier == args.baseline):
                     over = f"{seconds / raw:6.1f}x" if raw >= 0.01 else ""
                     ratio = f"{plain / seconds:6.1f}x" if plain and seconds >= 0.01 else ""
                     print(f"{name:24} {game.n_states:>11,} {game.n_transitions:>12,} {output:18} {seconds:8.2f} "
-                          f"{raw:8.2f} {over:>7} {'' if plain is None else f'{plain:8.2f}':>8} {ratio:>7}", flush=True)
+                          f"{cpu:7.2f} {raw:8.2f} {over:>7} {'' if plain is None else f'{plain:8.2f}':>8} {ratio:>7}", flush=True)
                     if tier == "1e7" and output != "solve (attractor)":
                         target = REPORT_TARGET_S if output == "solve report" else EXPORT_TARGET_S
                         verdicts.append(f"{name}, {output}: {seconds:.2f} s, target < {target:g} s: "
                                         f"{'met' if seconds < target else 'MISSED'}")
             for name, task in task_tables(tier):
-                seconds, raw = measure_hoa(task, Path(tmp))
+                seconds, cpu, raw = measure_hoa(task, Path(tmp))
                 cells = task.next.size
-                print(f"{name:24} {task.n_states:>11,} {cells:>12,} {'export hoa':18} {seconds:8.2f} {raw:8.2f} "
+                print(f"{name:24} {task.n_states:>11,} {cells:>12,} {'export hoa':18} {seconds:8.2f} {cpu:7.2f} {raw:8.2f} "
                       f"{f'{seconds / raw:6.1f}x' if raw >= 0.01 else '':>7}", flush=True)
                 if tier == "1e7":
                     verdicts.append(f"{name}, export hoa: {seconds:.2f} s, target < {EXPORT_TARGET_S:g} s: "
