@@ -61,9 +61,9 @@ def build_semiautomaton(player: PlayerSpec, section: str, source: SourceMap) -> 
     actions = tuple(player_actions(player, section))
     action_index = {a: i for i, a in enumerate(actions)}
     if len(states) * len(actions) > limits.MAX_PLAYER_CELLS:  # before the dense table is taken
-        raise SpecError(f"{section}: {len(states):,} states x {len(actions):,} actions is over the limit of "
+        raise SpecError(f"{len(states):,} states x {len(actions):,} actions is over the limit of "
                         f"{limits.MAX_PLAYER_CELLS:,} table cells", source.locate((section,)),
-                        "use fewer action names (adjacency and moves name each move by its target)")
+                        "use fewer action names: adjacency and moves name each move by its target")
     table = np.full((len(states), len(actions)), -1, dtype=np.int32)
     uses: dict[tuple[int, int], frozenset[str]] = {}
     origin: dict[tuple[int, int], tuple] = {}

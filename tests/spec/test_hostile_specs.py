@@ -55,7 +55,7 @@ def test_moves_complete_over_too_many_states_is_refused_before_expansion():
 
 def test_a_player_table_over_the_limit_is_refused_before_allocation(monkeypatch):
     monkeypatch.setattr(limits, "MAX_PLAYER_CELLS", 10)
-    with pytest.raises(SpecError, match=r"t.yaml:\d+:\d+: agent: agent: 4 states x 4 actions is over the limit of 10"):
+    with pytest.raises(SpecError, match=r"t.yaml:\d+:\d+: agent: 4 states x 4 actions is over the limit of 10"):
         gisynth.build_model(gisynth.loads_spec(OPPOSITE, "t.yaml"))
 
 
