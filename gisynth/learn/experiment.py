@@ -4,7 +4,8 @@
 Stage: ``Spec`` -> ``ExperimentReport``. The true game and the hypothesis are compiled once and
 shared by every session and every seed. The true game is the physical environment, or, when the
 spec writes the adversary's rule, the product the rule allows (``learn.rule``), compiled with the
-interaction evaluated on its physical states.
+interaction evaluated on its physical states. The true game is solved for the task's objective
+(``learn.objective``): the attractor for reachability, ``solve_objective`` for the others.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from gisynth.errors import LearnError
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
+from gisynth.learn.objective import solve_truth
 from gisynth.learn.rule import true_environment
 from gisynth.learn.session import (
     AGENTS,
@@ -25,19 +27,23 @@ from gisynth.learn.session import (
     AgentReport,
     Session,
 )
-from gisynth.pipeline import build_model, compile_game, solve
+from gisynth.pipeline import build_model, compile_game
 from gisynth.solve.attractor import Region
+from gisynth.solve.objective import Outcome
 from gisynth.spec.models import Spec
 
 
 @dataclass(frozen=True, eq=False)
 class LearningSetup:
-    """The true game with its attractor and the agent's precompiled hypothesis."""
+    """The true game with its winning region (the attractor, for reach) and the agent's
+    precompiled hypothesis; ``true_outcome`` is the true game solved for an objective other
+    than reach (None for reach)."""
 
     spec: Spec
     true_game: Game
     true_region: Region
     hypothesis: Hypothesis
+    true_outcome: Outcome | None = None
 
 
 def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: str | None = None,
@@ -46,7 +52,8 @@ def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: st
     model = build_model(spec)
     game = compile_game(model, max_states)
     hypothesis = build_hypothesis(model, true_environment(spec, model.environment), language_class, k, tier, max_states)
-    return LearningSetup(spec, game, solve(game, dead_ends=spec.task.dead_ends), hypothesis)
+    region, outcome = solve_truth(game, model.task.condition(), spec.task.dead_ends)
+    return LearningSetup(spec, game, region, hypothesis, outcome)
 
 
 def check_policy(spec: Spec, setup: LearningSetup, adversary: str, no_learning: str = "replan") -> None:
@@ -100,7 +107,8 @@ class Experiment:
         s = self.setup
         for agent in self.agents:
             session = Session(s.true_game, s.true_region, s.hypothesis, agent, self.adversary, self.seed,
-                              self.max_turns_per_game, self.initial_switching, no_learning=self.no_learning)
+                              self.max_turns_per_game, self.initial_switching, no_learning=self.no_learning,
+                              true_outcome=s.true_outcome)
             self.sessions.append(session)
             session.run(games, max_turns, on_game)
         return self.report()

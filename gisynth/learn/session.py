@@ -11,6 +11,11 @@ A play can also end at a dead end, where the player to move has no move in the t
 (``environment-stuck``, ``agent-stuck``), or, for the blind non-learning agent, at a move the true
 game does not allow (``blocked``: a closed door it did not see close). A dead end counts as won
 exactly when the solved true game says so (``Region.winning`` at that state).
+
+For an objective other than reachability (``true_outcome``) the planner plays its objective, the
+optimal adversary follows ``learn.objective``, and ``learn.judge`` decides: entering an unsafe
+state loses at once (``violated``), and a play cut at the turn cap is won exactly when the
+agent's strategy then wins from there against every true adversary move (else ``timeout``).
 """
 
 from __future__ import annotations
@@ -22,10 +27,12 @@ import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
 from gisynth.learn.hypothesis import Hypothesis
+from gisynth.learn.judge import Judge
+from gisynth.learn.objective import optimal_replies
 from gisynth.learn.planner import Planner
 from gisynth.learn.switching import FactorSwitching
 from gisynth.solve.attractor import Region
-from gisynth.solve.strategy import environment_replies
+from gisynth.solve.objective import Outcome
 
 AGENTS = ("learning", "no-learning", "full-knowledge")
 ADVERSARIES = ("optimal", "random", "static")
@@ -33,7 +40,8 @@ NO_LEARNING = ("replan", "blind")
 DEFAULT_MAX_TURNS_PER_GAME = 60
 WIN, RESIGNED, TIMEOUT = "win", "resigned", "timeout"
 ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED = "environment-stuck", "agent-stuck", "blocked"
-OUTCOMES = (WIN, RESIGNED, TIMEOUT, ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED)
+VIOLATED = "violated"  # safety: an unsafe state was entered
+OUTCOMES = (WIN, RESIGNED, TIMEOUT, ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED, VIOLATED)
 
 
 @dataclass(frozen=True)
@@ -58,6 +66,7 @@ class AgentReport:
     outcomes: tuple[str, ...]
     game_turns: tuple[int, ...]
     solves: int
+    violated: int = 0
 
 
 @dataclass(frozen=True)
@@ -104,6 +113,7 @@ class Session:
     on_move: Callable[[Move | Resignation], None] | None = None
     incremental: bool = True
     no_learning: str = "replan"
+    true_outcome: Outcome | None = None  # the true game solved for an objective other than reach
     _outcomes: list[str] = field(default_factory=list)
     _won: list[bool] = field(default_factory=list)
     _game_turns: list[int] = field(default_factory=list)
@@ -121,13 +131,16 @@ class Session:
         if self.no_learning not in NO_LEARNING:
             raise ValueError(f"unknown no-learning reading {self.no_learning!r}")
         h = self.hypothesis
+        acceptance = None if self.true_outcome is None else self.true_outcome.acceptance
+        self._judge = Judge(self.true_game, self.true_outcome)
         if self.agent == "full-knowledge":
-            self.planner = Planner(self.true_game, None, None, self.true_region, self.incremental)
+            self.planner = Planner(self.true_game, None, None, self.true_region, self.incremental,
+                                   acceptance=acceptance, outcome=self.true_outcome)
         else:
             sw = h.static_switching() if self.switching is None or self.agent == "no-learning" else self.switching.copy()
             learner = FactorSwitching(h, sw) if self.agent == "learning" else None
             self.planner = Planner(h.game, sw, learner, incremental=self.incremental,
-                                    dead_ends=self.true_region.dead_ends)
+                                    dead_ends=self.true_region.dead_ends, acceptance=acceptance)
         # The blind reading does not track the adversary: its model stays where the silent
         # action would leave it (``experiment.check_policy`` refuses it without one).
         self._blind = self.agent == "no-learning" and self.no_learning == "blind"
@@ -135,7 +148,7 @@ class Session:
         self._rng = np.random.default_rng([self.seed, 1, AGENTS.index(self.agent)])
         game = self.true_game
         if self.adversary == "optimal":
-            self._replies = environment_replies(game, self.true_region)
+            self._replies = optimal_replies(game, self.true_region, self.true_outcome)
         elif self.adversary == "random":
             self._replies = game.turn[game.source] != AGENT
         else:
@@ -236,9 +249,12 @@ class Session:
             turns += 1
             self._turns += 1
             self._record()
-            if true.final[q]:
-                outcome = WIN
+            ended = self._judge.after_move(q)
+            if ended is not None:
+                outcome = WIN if ended else VIOLATED
                 break
+        if outcome == TIMEOUT and self._judge.won_when_cut(q, p, plan, self._silent_action if self._blind else None):
+            outcome = WIN
         won = outcome == WIN or (outcome in (AGENT_STUCK, ENVIRONMENT_STUCK) and bool(self.true_region.winning[q]))
         self._outcomes.append(outcome)
         self._won.append(won)
@@ -271,6 +287,7 @@ class Session:
             environment_stuck=self._outcomes.count(ENVIRONMENT_STUCK),
             agent_stuck=self._outcomes.count(AGENT_STUCK),
             blocked=self._outcomes.count(BLOCKED),
+            violated=self._outcomes.count(VIOLATED),
             turns=self._turns,
             winning_starts=self._winning_starts,
             wins_from_winning_starts=self._wins_from_winning_starts,

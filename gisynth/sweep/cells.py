@@ -29,7 +29,8 @@ from gisynth.errors import GisynthError, LearnError, Location, SpecError
 from gisynth.learn.experiment import Experiment, LearningSetup
 from gisynth.learn.hypothesis import build_hypothesis
 from gisynth.learn.rule import true_environment
-from gisynth.pipeline import Model, build_model, compile_game, solve
+from gisynth.learn.objective import solve_truth
+from gisynth.pipeline import Model, build_model, compile_game
 from gisynth.spec.load import spec_from_data
 from gisynth.spec.models import AdversarySpec, Spec
 from gisynth.spec.source import SourceMap, parse_yaml, read_input
@@ -212,13 +213,13 @@ class SetupCache:
         if game_key not in self._models:
             model = build_model(load_cell_spec(cell.spec, cell.objective))
             game = compile_game(model, cell.max_states)
-            self._models[game_key] = (model, game, solve(game, dead_ends=model.spec.task.dead_ends))
+            self._models[game_key] = (model, game, solve_truth(game, model.task.condition(), model.spec.task.dead_ends))
             self.builds += 1
             _trim(self._models, self.size)
-        model, game, region = self._models[game_key]
+        model, game, (region, outcome) = self._models[game_key]
         truth = true_environment(model.spec, model.environment)  # the spec's rule, as learn's prepare reads it
         hypothesis = build_hypothesis(_with_class(model, cell), truth, k=cell.k, max_states=cell.max_states)
-        return LearningSetup(model.spec, game, region, hypothesis)
+        return LearningSetup(model.spec, game, region, hypothesis, outcome)
 
 
 def _trim(cache: OrderedDict, size: int) -> None:

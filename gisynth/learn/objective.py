@@ -1,0 +1,58 @@
+"""The objective a learning session plays for: the true game's solution and the optimal adversary.
+
+Stage: true ``Game`` + the task's ``Acceptance`` -> ``Region`` (+ ``Outcome``) and the optimal
+adversary's replies (an edge mask). Reachability, including the tasks that are reachability on
+their automaton (reach-avoid, ``visit_*``, ``fsa``, LTLf, a HOA of finite words), is the
+paper's: the attractor with ranks, and replies that delay inside it (``solve.strategy``). Every
+other objective (safety, Büchi, co-Büchi, parity) is solved by ``solve_objective``; its
+``Region`` carries the winning states and no ranks (-1: such an objective is won by a cycle,
+not within a number of turns), and the optimal adversary plays its winning strategy where it
+wins and any of its moves, at random, where it cannot win (it shows its rules there).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gisynth.arrays import readonly
+from gisynth.automata.acceptance import Acceptance
+from gisynth.game.compiled import AGENT, Game
+from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
+from gisynth.solve.objective import Outcome, solve_objective
+from gisynth.solve.strategy import environment_replies
+
+
+def solve_truth(game: Game, acceptance: Acceptance, dead_ends: DeadEnds = PAPERS_RULE) -> tuple[Region, Outcome | None]:
+    """The true game's winning region, and its ``Outcome`` for an objective other than reach
+    (None for reach: the attractor under the spec's dead-end rule is all a session needs)."""
+    if acceptance.kind == "reach":
+        return attractor(game, dead_ends=dead_ends), None
+    outcome = solve_objective(game, acceptance)
+    return region_of(outcome, dead_ends), outcome
+
+
+def region_of(outcome: Outcome, dead_ends: DeadEnds = PAPERS_RULE) -> Region:
+    """An ``Outcome``'s winning states as a ``Region`` without ranks."""
+    ranks = readonly(np.full(len(outcome.winning), -1, dtype=np.int32))
+    return Region(outcome.winning, ranks, outcome.edge_mask, dead_ends)
+
+
+def optimal_replies(game: Game, region: Region, outcome: Outcome | None) -> np.ndarray:
+    """The optimal adversary's moves as an edge mask (module docstring).
+
+    >>> from gisynth.game.build import game_from_edges
+    >>> g = game_from_edges([0, 1, 1], [(0, 1), (0, 2), (1, 1)], [False] * 3)  # 2: the agent is stuck
+    >>> o = solve_objective(g, Acceptance("safety", np.array([False])))
+    >>> optimal_replies(g, region_of(o), o).tolist()
+    [False, True, False]
+    """
+    if outcome is None:
+        return environment_replies(game, region)
+    src = game.source
+    replies = game.turn[src] != AGENT
+    # Where the environment wins, only its strategy's edge (it has one there unless stuck).
+    strategy = outcome.strategy
+    wins = (game.turn != AGENT) & ~outcome.winning & (strategy >= 0)
+    replies &= ~wins[src]
+    replies[strategy[wins]] = True
+    return replies
