@@ -3,9 +3,12 @@ other than reachability").
 
 Stage: the true ``Game`` + its ``Outcome`` (None: reachability) + the agent's ``Planner`` ->
 verdicts the session turns into outcomes. A reachability game is won when a final state is
-entered, as in the paper. A safety game is lost at once when an unsafe state is entered. A play
-of an infinite objective (and a safe play) never ends by itself, so when it is cut (at the turn
-cap, or at the session's) it is judged by a certificate:
+entered, as in the paper. A safety game is lost as soon as the agent would have to enter an
+avoided state: it resigns there, since such a state is outside its hypothesised winning region
+whatever it has learned (``avoid`` reads the agent's own moves, so the task component of its
+model is the true one), and it never enters one of its own accord. A play of an infinite
+objective, and a safe play, never ends by itself, so when it is cut (at the turn cap, or at the
+session's) it is judged by a certificate:
 
     won  <=>  from the state where the play was cut, the agent's strategy of that moment
               (frozen: it learns nothing more) wins against every move the true adversary can make.
@@ -41,19 +44,12 @@ class Judge:
     def __init__(self, game: Game, outcome: Outcome | None):
         self.game = game
         self.acceptance = None if outcome is None else outcome.acceptance
-        safety = self.acceptance is not None and self.acceptance.kind == "safety"
-        self._unsafe = on_states(game, self.acceptance.marks) if safety else None
         self._verdicts: dict[tuple[int, int], bool] = {}
         self._version = -1
 
-    def after_move(self, q: int) -> bool | None:
-        """True: the game is won on entering ``q`` (a final state, reach); False: lost (an unsafe
-        state, safety); None: it goes on."""
-        if self.acceptance is None:
-            return True if self.game.final[q] else None
-        if self._unsafe is not None and self._unsafe[q]:
-            return False
-        return None
+    def won_on_entering(self, q: int) -> bool:
+        """Whether the game ends won on entering ``q``: a final state of a reachability task."""
+        return self.acceptance is None and bool(self.game.final[q])
 
     def won_when_cut(self, q: int, p: int, planner: Planner, silent: int | None = None) -> bool:
         """Whether a play cut at true state ``q`` (the agent at ``p`` of ``planner.game``) is won:

@@ -13,9 +13,9 @@ game does not allow (``blocked``: a closed door it did not see close). A dead en
 exactly when the solved true game says so (``Region.winning`` at that state).
 
 For an objective other than reachability (``true_outcome``) the planner plays its objective, the
-optimal adversary follows ``learn.objective``, and ``learn.judge`` decides: entering an unsafe
-state loses at once (``violated``), and a play cut at the turn cap is won exactly when the
-agent's strategy then wins from there against every true adversary move (else ``timeout``).
+optimal adversary follows ``learn.objective``, and ``learn.judge`` decides: a play cut at the turn
+cap is won exactly when the agent's strategy then wins from there against every true adversary
+move (else ``timeout``).
 """
 
 from __future__ import annotations
@@ -40,8 +40,7 @@ NO_LEARNING = ("replan", "blind")
 DEFAULT_MAX_TURNS_PER_GAME = 60
 WIN, RESIGNED, TIMEOUT = "win", "resigned", "timeout"
 ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED = "environment-stuck", "agent-stuck", "blocked"
-VIOLATED = "violated"  # safety: an unsafe state was entered
-OUTCOMES = (WIN, RESIGNED, TIMEOUT, ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED, VIOLATED)
+OUTCOMES = (WIN, RESIGNED, TIMEOUT, ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED)
 
 
 @dataclass(frozen=True)
@@ -66,7 +65,6 @@ class AgentReport:
     outcomes: tuple[str, ...]
     game_turns: tuple[int, ...]
     solves: int
-    violated: int = 0
 
 
 @dataclass(frozen=True)
@@ -249,9 +247,8 @@ class Session:
             turns += 1
             self._turns += 1
             self._record()
-            ended = self._judge.after_move(q)
-            if ended is not None:
-                outcome = WIN if ended else VIOLATED
+            if self._judge.won_on_entering(q):
+                outcome = WIN
                 break
         if outcome == TIMEOUT and self._judge.won_when_cut(q, p, plan, self._silent_action if self._blind else None):
             outcome = WIN
@@ -287,7 +284,6 @@ class Session:
             environment_stuck=self._outcomes.count(ENVIRONMENT_STUCK),
             agent_stuck=self._outcomes.count(AGENT_STUCK),
             blocked=self._outcomes.count(BLOCKED),
-            violated=self._outcomes.count(VIOLATED),
             turns=self._turns,
             winning_starts=self._winning_starts,
             wins_from_winning_starts=self._wins_from_winning_starts,

@@ -23,8 +23,7 @@ from gisynth.report.wording import number
 
 REPORT_VERSION = 1
 _COUNTS = ("games", "wins", "resigned", "timeouts", "turns", "winning_starts", "wins_from_winning_starts",
-           "identified_at_turn", "identified_at_game", "solves", "environment_stuck", "agent_stuck", "blocked",
-           "violated")
+           "identified_at_turn", "identified_at_game", "solves", "environment_stuck", "agent_stuck", "blocked")
 
 
 def _agent_json(report: AgentReport) -> dict[str, Any]:
@@ -95,8 +94,7 @@ def show_learning(console: Console, reports: Sequence[ExperimentReport]) -> None
     ended = {name: sum(row[key] or 0 for row in rows.values())
              for name, key in (("the environment could not move", "environment_stuck"),
                                ("the agent could not move", "agent_stuck"),
-                               ("the agent's move was blocked", "blocked"),
-                               ("an unsafe state was entered", "violated"))}
+                               ("the agent's move was blocked", "blocked"))}
     for name, count in ended.items():
         if count:
             console.print(f"games that ended because {name}: {count:g} (median over seeds, all agents)")

@@ -11,6 +11,7 @@ from gisynth.families import to_spec
 from gisynth.errors import LearnError
 from gisynth.learn.experiment import prepare
 from gisynth.learn.hypothesis import build_hypothesis
+from gisynth.solve.objective import solve_objective
 
 
 @pytest.fixture(scope="module")
@@ -88,7 +89,10 @@ def test_knowing_the_truth_the_hypothesis_wins_exactly_where_the_true_game_does(
     # game compiled on its own: same verdict from every initial state.
     setup = prepare(gisynth.load_spec(path))
     h, true = setup.hypothesis, setup.true_game
-    hyp_region = gisynth.solve_game(h.game, h.game.switch_mask(h.truth))
+    if setup.true_outcome is None:
+        hyp_region = gisynth.solve_game(h.game, h.game.switch_mask(h.truth))
+    else:  # the task's own objective (safety, Büchi, ...)
+        hyp_region = solve_objective(h.game, setup.true_outcome.acceptance, h.game.switch_mask(h.truth))
     start_of = {tuple(int(x) for x in h.game.components[p]): int(p) for p in h.game.initial}
     for q in true.initial:
         q1, q2, c, qs = (int(x) for x in true.components[q])
