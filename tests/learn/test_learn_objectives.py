@@ -7,6 +7,7 @@ from __future__ import annotations
 import networkx as nx
 import numpy as np
 import pytest
+import yaml
 from conftest import ROOT
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -218,3 +219,21 @@ def test_the_certificate_agrees_with_the_reference_where_a_model_is_partial(name
         assert not verdicts[-1] or outcome.winning[q]  # sound: a certified start is truly won
     if name == "patrol" and agent == "no-learning":
         assert not any(verdicts) and outcome.winning[true.initial].any()
+
+
+def test_a_sweep_cell_of_an_objective_is_the_session_learn_runs(tmp_path):
+    from gisynth.sweep.cells import COUNTS, SetupCache, expand, run_cell
+    from gisynth.sweep.plan import load_plan
+
+    spec = ROOT / "specs" / "learning" / "keeper_patrol.yaml"
+    (tmp_path / "keeper_patrol.yaml").write_text(spec.read_text())
+    plan = tmp_path / "plan.yaml"
+    plan.write_text("specs: [keeper_patrol.yaml]\nobjectives: [{}, {patrol: null, avoid: ['4']}]\n"
+                    "agents: learning\ngames: 40\nseeds: [1]\n")
+    cells = expand(*load_plan(plan))
+    assert len(cells) == 2
+    for cell, task in zip(cells, ({"patrol": ["1", "4"]}, {"avoid": ["4"]})):
+        data = yaml.safe_load(spec.read_text()) | {"task": task}
+        expected = Experiment(prepare(to_spec(data)), agents=("learning",), seed=1).run(40).agents["learning"]
+        assert run_cell(cell, SetupCache()).counts == {name: getattr(expected, name) for name in COUNTS}
+        assert expected.wins > 0
