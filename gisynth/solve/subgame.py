@@ -38,17 +38,25 @@ def _shift_kernel(rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray, e
                 live_degree[source[e]] += delta
 
 
+# One int32 per state tells the attractor kernel all it asks of a predecessor in one read (as
+# oink's zlk ``region`` array): out of the subgame, attracted in this call, not yet reached, or
+# an opponent state's count of alive moves not yet into the attractor (> 0).
+FREE, DEAD, MEMBER = -1, -2, -3
+
+
 def _attract_kernel(tracked: bool, live_degree: np.ndarray, indptr: np.ndarray, targets: np.ndarray,
-                    rindptr: np.ndarray, redges: np.ndarray,
-                    source: np.ndarray, turn: np.ndarray, enabled: np.ndarray, alive: np.ndarray,
-                    player: int, seeds: np.ndarray, member: np.ndarray, counter: np.ndarray,
-                    touched: np.ndarray, out: np.ndarray, strategy: np.ndarray) -> int:
-    # member is all False and counter all -1 on entry; counter is restored before returning.
+                    rindptr: np.ndarray, redges: np.ndarray, rsource: np.ndarray, masked: bool,
+                    turn: np.ndarray, enabled: np.ndarray, mark: np.ndarray,
+                    player: int, seeds: np.ndarray, touched: np.ndarray, out: np.ndarray,
+                    strategy: np.ndarray) -> int:
+    # mark is FREE or DEAD everywhere on entry and on return. rsource[k] = source[redges[k]] is
+    # read in order, not gathered, and an unmasked game skips ``enabled``: the propagation is
+    # bound by random reads, so each one saved counts.
     tail = 0
     for i in range(len(seeds)):
         q = seeds[i]
-        if alive[q] and not member[q]:
-            member[q] = True
+        if mark[q] == FREE:
+            mark[q] = MEMBER
             out[tail] = q
             tail += 1
     n_touched = 0
@@ -57,35 +65,37 @@ def _attract_kernel(tracked: bool, live_degree: np.ndarray, indptr: np.ndarray, 
         v = out[head]
         head += 1
         for k in range(rindptr[v], rindptr[v + 1]):
-            e = redges[k]
-            if not enabled[e]:
+            if masked and not enabled[redges[k]]:
                 continue
-            u = source[e]
-            if member[u] or not alive[u]:
+            u = rsource[k]
+            c = mark[u]
+            if c == DEAD or c == MEMBER:
                 continue
             if turn[u] != player:
-                c = counter[u]
-                if c < 0:  # first visit: u's enabled moves to alive states
+                if c == FREE:  # first visit: u's enabled moves to alive states
                     if tracked:
                         c = live_degree[u]
                     else:
                         c = 0
                         for f in range(indptr[u], indptr[u + 1]):
-                            if enabled[f] and alive[targets[f]]:
+                            if mark[targets[f]] != DEAD and (not masked or enabled[f]):
                                 c += 1
                     touched[n_touched] = u
                     n_touched += 1
                 c -= 1
-                counter[u] = c
                 if c > 0:
+                    mark[u] = c
                     continue
             else:
-                strategy[u] = e
-            member[u] = True
+                strategy[u] = redges[k]
+            mark[u] = MEMBER
             out[tail] = u
             tail += 1
     for i in range(n_touched):
-        counter[touched[i]] = -1
+        if mark[touched[i]] > 0:
+            mark[touched[i]] = FREE
+    for i in range(tail):
+        mark[out[i]] = FREE
     return tail
 
 
@@ -103,6 +113,7 @@ class Subgame:
         self.enabled = (np.ones(game.n_transitions, dtype=bool) if edge_mask is None
                         else np.ascontiguousarray(edge_mask, dtype=bool))
         self.alive = np.ones(n, dtype=bool)
+        self._intact = True  # nothing removed yet
         self.strategy = np.full(n, -1, dtype=np.int32)
         self.turn = game.turn
         self.backend = resolve_backend(backend, game.n_transitions)
@@ -111,8 +122,9 @@ class Subgame:
             self.live_degree = (np.diff(game.indptr).astype(np.int32) if edge_mask is None
                                 else np.bincount(game.source[self.enabled], minlength=n).astype(np.int32))
             self._rindptr, self._redges = game.reverse
-            self._member = np.zeros(n, dtype=bool)
-            self._counter = np.full(n, -1, dtype=np.int32)
+            self._rsource = game.source[self._redges]
+            self._masked = edge_mask is not None
+            self._mark = np.full(n, FREE, dtype=np.int32)
             self._touched = np.empty(n, dtype=np.int32)
             self._out = np.empty(n, dtype=np.int32)
 
@@ -127,12 +139,10 @@ class Subgame:
         game = self.game
         if self.backend == "numba":
             count = jit(_attract_kernel)(self.tracked, self.live_degree, game.indptr, game.targets,
-                                         self._rindptr, self._redges, game.source,
-                                         self.turn, self.enabled, self.alive, player, seeds, self._member,
-                                         self._counter, self._touched, self._out, self.strategy)
-            found = self._out[:count].copy()
-            self._member[found] = False
-            return found
+                                         self._rindptr, self._redges, self._rsource, self._masked,
+                                         self.turn, self.enabled, self._mark, player, seeds,
+                                         self._touched, self._out, self.strategy)
+            return self._out[:count].copy()
         return self._numpy_attract(player, seeds)
 
     def remove(self, states: np.ndarray) -> None:
@@ -144,7 +154,10 @@ class Subgame:
         self._shift(states, True)
 
     def _shift(self, states: np.ndarray, alive: bool) -> None:
+        self._intact = False
         self.alive[states] = alive
+        if self.backend == "numba":
+            self._mark[states] = FREE if alive else DEAD
         if self.tracked and len(states):
             jit(_shift_kernel)(self._rindptr, self._redges, self.game.source, self.enabled,
                                np.asarray(states, dtype=np.int32), 1 if alive else -1, self.live_degree)
@@ -188,7 +201,7 @@ class Subgame:
 
     def stuck(self) -> np.ndarray:
         """Alive states without an enabled move to an alive state (their owner cannot move)."""
-        if self.tracked:
+        if self.tracked or (self.backend == "numba" and self._intact):  # live_degree is exact
             return np.flatnonzero(self.alive & (self.live_degree == 0)).astype(np.int32)
         game = self.game
         live = self.enabled & self.alive[game.targets] & self.alive[game.source]

@@ -21,7 +21,7 @@ from gisynth.solve.objective import solve_objective
 OINK = oink()
 needs_oink = pytest.mark.skipif(OINK is None, reason="oink not found: set OINK to its binary "
                                 "(bash /work/shared/tools/oink/build.sh | tail -1)")
-SPECS = sorted(ROOT.glob("specs/**/*.yaml"))
+SPECS = sorted(p for p in ROOT.glob("specs/**/*.yaml") if p.parent.name != "sweeps")  # sweeps/ holds plans
 
 
 def test_vb004_from_oinks_test_games_has_its_known_regions():
