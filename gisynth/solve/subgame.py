@@ -18,9 +18,11 @@ layer-by-layer numpy attractor of ``solve.attractor`` on the subgame's edge mask
 
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 
-from gisynth.arrays import csr_positions
+from gisynth.arrays import csr_positions, readonly
 from gisynth.game.compiled import Game
 from gisynth.game.kernels import backend as resolve_backend
 from gisynth.game.kernels import jit
@@ -99,6 +101,25 @@ def _attract_kernel(tracked: bool, live_degree: np.ndarray, indptr: np.ndarray, 
     return tail
 
 
+_LAYOUTS: weakref.WeakKeyDictionary[Game, tuple[np.ndarray, ...]] = weakref.WeakKeyDictionary()
+
+
+def kernel_layout(game: Game) -> tuple[np.ndarray, ...]:
+    """(indptr, reverse indptr, the source of each reverse edge, owner per state) as the attractor
+    kernel reads them: narrow copies (int32 offsets below 2^31 edges, int8 owners) for a smaller
+    cache footprint, sources in reverse order so they are read in order. Built once per game
+    (a learner re-solves one game many times), like ``Game.reverse``."""
+    layout = _LAYOUTS.get(game)
+    if layout is None:
+        rindptr, redges = game.reverse
+        small = game.n_transitions < 2**31
+        layout = (readonly(game.indptr.astype(np.int32)) if small else game.indptr,
+                  readonly(rindptr.astype(np.int32)) if small else rindptr,
+                  readonly(game.source[redges]), readonly(game.turn.astype(np.int8)))
+        _LAYOUTS[game] = layout
+    return layout
+
+
 class Subgame:
     """A game with an edge mask and a mutable set of alive states (module docstring).
 
@@ -122,7 +143,7 @@ class Subgame:
             self.live_degree = (np.diff(game.indptr).astype(np.int32) if edge_mask is None
                                 else np.bincount(game.source[self.enabled], minlength=n).astype(np.int32))
             self._rindptr, self._redges = game.reverse
-            self._rsource = game.source[self._redges]
+            self._indptr, self._rstart, self._rsource, self._owner = kernel_layout(game)
             self._masked = edge_mask is not None
             self._mark = np.full(n, FREE, dtype=np.int32)
             self._touched = np.empty(n, dtype=np.int32)
@@ -138,9 +159,9 @@ class Subgame:
         seeds = np.asarray(seeds, dtype=np.int32)
         game = self.game
         if self.backend == "numba":
-            count = jit(_attract_kernel)(self.tracked, self.live_degree, game.indptr, game.targets,
-                                         self._rindptr, self._redges, self._rsource, self._masked,
-                                         self.turn, self.enabled, self._mark, player, seeds,
+            count = jit(_attract_kernel)(self.tracked, self.live_degree, self._indptr, game.targets,
+                                         self._rstart, self._redges, self._rsource, self._masked,
+                                         self._owner, self.enabled, self._mark, player, seeds,
                                          self._touched, self._out, self.strategy)
             return self._out[:count].copy()
         return self._numpy_attract(player, seeds)
