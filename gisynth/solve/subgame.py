@@ -217,7 +217,8 @@ class Subgame:
         ok = self.enabled[positions] & inside[game.targets[positions]]
         positions = positions[ok]
         src = game.source[positions]
-        first = np.unique(src, return_index=True)[1]
+        # Rows come out whole and in order: a row's first edge is where the source changes.
+        first = np.flatnonzero(np.r_[True, src[1:] != src[:-1]])
         self.strategy[src[first]] = positions[first]
 
     def stuck(self) -> np.ndarray:
