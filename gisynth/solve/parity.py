@@ -14,12 +14,19 @@ alive successor from d; play the subgame's strategy elsewhere); otherwise o wins
 Attr_o(W_o(G \\ A)) in G as well, which is removed, and the loop goes on in G \\ B. Recursion
 depth is at most the number of distinct priorities. Attractors cost the subgame's edges only
 (``solve.subgame``).
+
+Before the recursion, self-loops are settled as oink's preprocessing does (``solveSelfloops``): a
+state whose owner likes its own priority and can loop on it is won by that owner (it loops
+forever), a state whose only move is a loop on a priority its owner dislikes is lost by it. Each
+is a dominion, and so is its attractor; removing those leaves a total subgame whose solution,
+with them, is the whole game's. On random games this settles most states with two attractors.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from gisynth.arrays import csr_positions
 from gisynth.game.compiled import AGENT, ENVIRONMENT
 from gisynth.solve.subgame import Subgame, opponent
 
@@ -56,6 +63,35 @@ def _solve(sub: Subgame, priority: np.ndarray, states: np.ndarray, won: dict[int
         sub.restore(escaped)
 
 
+def _settle_self_loops(sub: Subgame, priority: np.ndarray, won: dict[int, list[np.ndarray]]) -> list[np.ndarray]:
+    """Remove the attractors of the self-loop dominions (module docstring); return what was removed."""
+    game = sub.game
+    src = game.source
+    loops = np.flatnonzero(game.targets == src)
+    loops = loops[sub.enabled[loops] & sub.alive[src[loops]]]
+    q = src[loops]
+    owner = sub.turn[q]
+    likes = (priority[q] % 2 == 0) == (owner == AGENT)
+    alone = np.zeros(game.n_states, dtype=bool)
+    disliked = q[~likes]
+    if len(disliked):  # a disliked loop decides only when it is the owner's one move
+        positions = csr_positions(game.indptr, disliked)
+        live = sub.enabled[positions] & sub.alive[game.targets[positions]]
+        degree = np.bincount(src[positions[live]], minlength=game.n_states)
+        alone[disliked] = degree[disliked] == 1
+    sub.strategy[q[likes]] = loops[likes]
+    removed = []
+    for player in (AGENT, ENVIRONMENT):
+        seeds = q[(likes & (owner == player)) | (~likes & alone[q] & (owner != player))]
+        seeds = seeds[sub.alive[seeds]]
+        if len(seeds):
+            attracted = sub.attract(player, seeds)
+            won[player].append(attracted)
+            sub.remove(attracted)
+            removed.append(attracted)
+    return removed
+
+
 def zielonka(sub: Subgame, priority: np.ndarray) -> np.ndarray:
     """The alive states won by the agent (Even) in the max-parity game with ``priority``.
 
@@ -65,7 +101,11 @@ def zielonka(sub: Subgame, priority: np.ndarray) -> np.ndarray:
     [True, True]
     """
     won: dict[int, list[np.ndarray]] = {AGENT: [], ENVIRONMENT: []}
-    _solve(sub, np.asarray(priority), sub.states(), won)
+    priority = np.asarray(priority)
+    removed = _settle_self_loops(sub, priority, won)
+    _solve(sub, priority, sub.states(), won)
+    for states in removed:
+        sub.restore(states)
     winning = np.zeros(sub.game.n_states, dtype=bool)
     for states in won[AGENT]:
         winning[states] = True

@@ -40,9 +40,11 @@ def test_the_learning_agent_wins_as_often_as_the_full_knowledge_agent(path):
     assert learning.wins >= 0.97 * full.wins
 
 
-def test_a_patrol_is_not_won_by_a_strategy_the_true_adversary_could_beat():
-    # The static model thinks the keeper never moves: its patrols are refuted, so the
+def test_a_patrol_is_not_won_by_a_strategy_the_true_adversary_could_beat(monkeypatch):
+    # The static model thinks the keeper never moves. With the numpy backend's strategies (the
+    # backend a game this size gets) every patrol it plans is one the keeper could break: the
     # non-learning agent reaches the turn cap without one certified win.
+    monkeypatch.setenv("GISYNTH_BACKEND", "numpy")
     setup = prepare(gisynth.load_spec(ROOT / "specs" / "learning" / "keeper_patrol.yaml"))
     report = Experiment(setup, agents=("no-learning", "full-knowledge"), seed=0).run(100)
     assert report.agents["full-knowledge"].wins > 0
@@ -205,8 +207,10 @@ def test_the_certificate_agrees_with_a_plain_pair_graph_reference(data, seed, ad
 
 @pytest.mark.parametrize("name", ["patrol", "parity", "avoid"])
 @pytest.mark.parametrize("agent", ["learning", "no-learning"])
-def test_the_certificate_agrees_with_the_reference_where_a_model_is_partial(name, agent):
-    # The door keeper's games: the static model's strategies can be refuted (the patrol's are).
+def test_the_certificate_agrees_with_the_reference_where_a_model_is_partial(name, agent, monkeypatch):
+    # The door keeper's games: the static model's strategies can be refuted (the patrol's are,
+    # with the numpy backend's strategies).
+    monkeypatch.setenv("GISYNTH_BACKEND", "numpy")
     setup = prepare(gisynth.load_spec(ROOT / "specs" / "learning" / f"keeper_{name}.yaml"))
     true, outcome = setup.true_game, setup.true_outcome
     session = Session(true, setup.true_region, setup.hypothesis, agent, seed=0, true_outcome=outcome)
