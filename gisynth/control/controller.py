@@ -94,7 +94,8 @@ class Controller:
         self.resumed = model_path is not None and Path(model_path).exists()
         switching = load_model(model_path, h) if model_path is not None and self.resumed else h.static_switching()
         self.switching = switching  # the planner's own array: learning updates it in place
-        self.planner = Planner(h.game, switching, FactorSwitching(h, switching), dead_ends=spec.task.dead_ends)
+        self.planner = Planner(h.game, switching, FactorSwitching(h, switching), dead_ends=spec.task.dead_ends,
+                               acceptance=model.task.condition())
         self.rng: np.random.Generator = agent_stream(seed, "learning")
         self.games = 0
         game = h.game
@@ -152,9 +153,10 @@ class Controller:
         return play.state
 
     def _ending(self, play: Play, p: int) -> dict:
-        """Whether the game is over at ``p``, the play's state: the task done, or a dead end in G^(0)."""
+        """Whether the game is over at ``p``, the play's state: a reachability task done, or a dead
+        end in G^(0). A play of any other objective goes on until the client ends it."""
         game = self.game
-        if play.outcome is None and game.final[p]:
+        if play.outcome is None and self.planner.reach and game.final[p]:
             play.outcome = WIN
         elif play.outcome is None and game.indptr[p] == game.indptr[p + 1]:
             play.outcome = AGENT_STUCK if game.turn[p] == AGENT else ENVIRONMENT_STUCK

@@ -6,7 +6,9 @@ and the adversary's replies from the session's own streams (``learn.session.star
 ``adversary_stream``), moves on the true game and cuts a game
 after ``max_turns_per_game`` turns, exactly as ``Session.play_game`` does, and asks the
 controller for the agent's moves. Against a controller with the same seed, the games it plays
-are the games ``gisynth learn --agent learning`` plays.
+are the games ``gisynth learn --agent learning`` plays. One difference: for an objective other
+than reachability a game cut at the turn cap stays a ``timeout`` here, since judging it
+(``learn.judge``) needs the agent's strategy, which the controller keeps to itself.
 """
 
 from __future__ import annotations
@@ -20,6 +22,8 @@ import numpy as np
 from gisynth.control.controller import ControlError
 from gisynth.game.compiled import AGENT
 from gisynth.learn.experiment import LearningSetup
+from gisynth.learn.judge import Judge
+from gisynth.learn.objective import optimal_replies
 from gisynth.learn.session import (
     AGENT_STUCK,
     DEFAULT_MAX_TURNS_PER_GAME,
@@ -32,7 +36,6 @@ from gisynth.learn.session import (
     start_stream,
 )
 from gisynth.pipeline import build_model
-from gisynth.solve.strategy import environment_replies
 
 Send = Callable[[dict[str, Any]], dict[str, Any]]
 
@@ -60,7 +63,9 @@ def play_session(send: Send, setup: LearningSetup, seed: int, games: int, advers
     """Play ``games`` games; return each one's (outcome, turns, won) as the session counts them."""
     true, region = setup.true_game, setup.true_region
     starts, rng = start_stream(seed), adversary_stream(seed, "learning")
-    replies = environment_replies(true, region) if adversary == "optimal" else true.turn[true.source] != AGENT
+    replies = (optimal_replies(true, region, setup.true_outcome) if adversary == "optimal"
+               else true.turn[true.source] != AGENT)
+    judge = Judge(true, setup.true_outcome)
     h = setup.hypothesis
     physical = build_model(setup.spec).environment.states  # a rule's true game names its states by history
     results = []
@@ -90,9 +95,9 @@ def play_session(send: Send, setup: LearningSetup, seed: int, games: int, advers
                 reply = _expect(send({"type": "environment", "action": true.action_names[action]}), "observed")
             q = int(true.targets[edge_with_action(true, q, action)])
             turns += 1
-            if reply["won"] != bool(true.final[q]):
+            if reply["won"] != judge.won_on_entering(q):
                 raise ControlError(f"the controller says won={reply['won']} at {true.label(q)}")
-            if true.final[q]:
+            if judge.won_on_entering(q):
                 outcome = WIN
                 break
         _expect(send({"type": "end"}), "ended")

@@ -159,7 +159,7 @@ class Session:
         # action would leave it (``experiment.check_policy`` refuses it without one).
         self._blind = self.agent == "no-learning" and self.no_learning == "blind"
         self._starts = start_stream(self.seed)
-        self._rng = agent_stream(self.seed, self.agent)
+        self._agent_rng = agent_stream(self.seed, self.agent)
         self._adversary_rng = adversary_stream(self.seed, self.agent)
         game = self.true_game
         if self.adversary == "optimal":
@@ -238,7 +238,7 @@ class Session:
                     if self.on_move is not None:
                         self.on_move(Resignation(q, p))
                     break
-                e = plan.choose(p, self._rng)  # a move of WS1*
+                e = plan.choose(p, self._agent_rng)  # a move of WS1*
                 action = int(plan.game.actions[e])
                 if edge_with_action(true, q, action) < 0:  # only a blind model plans this
                     outcome = BLOCKED

@@ -19,7 +19,7 @@ from gisynth.control.session_client import play_session
 from gisynth.families import parametric_grid_spec, to_yaml
 from gisynth.learn.experiment import prepare
 from gisynth.learn.model_file import save_model
-from gisynth.learn.session import Session
+from gisynth.learn.session import TIMEOUT, WIN, Session
 from gisynth.pipeline import builtin_spec_path
 
 SPECS = (builtin_spec_path(), ROOT / "specs" / "door_robot" / "adjacent.yaml",
@@ -44,14 +44,28 @@ def in_process(controller: Controller):
 @given(spec=st.sampled_from(SPECS), seed=st.integers(0, 10_000), games=st.integers(1, 25),
        adversary=st.sampled_from(["optimal", "random"]), max_turns=st.integers(2, 60))
 def test_the_controller_plays_the_sessions_games(spec, seed, games, adversary, max_turns):
+    assert_same_games(spec, seed, games, adversary, max_turns)
+
+
+@pytest.mark.parametrize("spec", sorted((ROOT / "specs" / "learning").glob("keeper_*.yaml")), ids=lambda p: p.stem)
+def test_the_controller_plays_the_sessions_games_for_every_objective(spec):
+    assert_same_games(spec, seed=3, games=40, adversary="optimal", max_turns=60)
+
+
+def assert_same_games(spec, seed, games, adversary, max_turns):
     setup = setup_of(spec)
     controller = Controller(setup.spec, seed)
     got = play_session(in_process(controller), setup, seed, games, adversary, max_turns)
-    session = Session(setup.true_game, setup.true_region, setup.hypothesis, "learning", adversary, seed, max_turns)
+    session = Session(setup.true_game, setup.true_region, setup.hypothesis, "learning", adversary, seed, max_turns,
+                      true_outcome=setup.true_outcome)
     report = session.run(games)
-    assert [g[0] for g in got] == list(report.outcomes)
+    expected = list(report.outcomes)
+    if setup.true_outcome is not None:  # learn judges a cut game by the agent's strategy, which the client
+        expected = [TIMEOUT if o == WIN else o for o in expected]  # does not see: it stays a timeout there
+    assert [g[0] for g in got] == expected
     assert [g[1] for g in got] == list(report.game_turns)
-    assert sum(g[2] for g in got) == report.wins
+    if setup.true_outcome is None:
+        assert sum(g[2] for g in got) == report.wins
     assert np.array_equal(controller.planner.switching, session.learned)
 
 
