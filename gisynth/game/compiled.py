@@ -8,8 +8,9 @@ environment's); ``switch[e]`` is the environment pair ``q2 * |Sigma2| + b`` of a
 edge (-1 for the agent's), so a switching function over A2 is one boolean array (eq. extendsw).
 
 Memory is the arrays alone: 16 bytes per state (components) + 8 (indptr), 12 bytes per edge
-(targets, actions, switch), and, once a solver asks, 8 per edge for ``source`` and the reverse
-CSR (int32 edge ids while there are fewer than 2^31 edges).
+(targets, actions, switch), and, once a solver asks, 4 per edge (+ 4 per state) for the
+predecessor lists the attractor walks, or 8 per edge for ``source`` and the reverse CSR of edge
+ids that masked solves and the re-solve read (int32 while the sizes fit in 2^31).
 
 The hot loops over these arrays can run as numba kernels (``game.kernels``).
 """
@@ -22,7 +23,7 @@ from functools import cached_property
 import numpy as np
 
 from gisynth.arrays import readonly
-from gisynth.game.kernels import group_by
+from gisynth.game.kernels import group_by, predecessor_lists
 
 AGENT, ENVIRONMENT = 1, 0
 
@@ -72,6 +73,13 @@ class Game:
         """Reverse CSR: (rindptr, edge ids stably sorted by target) for backward propagation."""
         rindptr, order = group_by(self.targets, self.n_states)
         return readonly(rindptr), readonly(order)
+
+    @cached_property
+    def predecessors(self) -> tuple[np.ndarray, np.ndarray]:
+        """Reverse CSR of states: (rindptr, the source of every edge into each state, in edge
+        order; a state appears once per parallel edge), what an unmasked attractor walks."""
+        rindptr, preds = predecessor_lists(self.indptr, self.targets)
+        return readonly(rindptr), readonly(preds)
 
     def edges(self, q: int) -> range:
         """The edge ids leaving state ``q``."""

@@ -96,3 +96,45 @@ def group_by(keys: np.ndarray, n_keys: int, kernel: str | None = None) -> tuple[
         return indptr, order
     np.cumsum(np.bincount(keys, minlength=n_keys), out=indptr[1:])
     return indptr, np.argsort(keys, kind="stable").astype(dtype)
+
+
+def _predecessors_kernel(indptr: np.ndarray, targets: np.ndarray, rindptr: np.ndarray, preds: np.ndarray) -> None:
+    # Count edges into each state, prefix-sum, then fill in edge order (sources ascending, so each
+    # row keeps the order of the edge ids) using rindptr[t] as t's cursor and shifting it back.
+    n = len(rindptr) - 1
+    for e in range(len(targets)):
+        rindptr[targets[e] + 1] += 1
+    for t in range(n):
+        rindptr[t + 1] += rindptr[t]
+    for q in range(n):
+        for e in range(indptr[q], indptr[q + 1]):
+            t = targets[e]
+            preds[rindptr[t]] = q
+            rindptr[t] += 1
+    for t in range(n, 0, -1):
+        rindptr[t] = rindptr[t - 1]
+    rindptr[0] = 0
+
+
+def predecessor_lists(indptr: np.ndarray, targets: np.ndarray, kernel: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Reverse CSR by state: (rindptr [n + 1], the source state of every edge into each state,
+    in edge-id order), int32 while the sizes fit. Unlike ``group_by`` on targets it holds state
+    ids, not edge ids, so a backward pass reads one array instead of two at random.
+
+    >>> rindptr, preds = predecessor_lists(np.array([0, 2, 3, 3]), np.array([1, 2, 1]), kernel="numpy")
+    >>> rindptr.tolist(), preds.tolist()
+    ([0, 0, 2, 3], [0, 1, 0])
+    """
+    n = len(indptr) - 1
+    m = len(targets)
+    index = np.int32 if m < 2**31 else np.int64
+    state = np.int32 if n < 2**31 else np.int64
+    if backend(kernel, m) == "numba":
+        rindptr = np.zeros(n + 1, dtype=index)
+        preds = np.empty(m, dtype=state)
+        jit(_predecessors_kernel)(indptr, targets, rindptr, preds)
+        return rindptr, preds
+    rindptr = np.zeros(n + 1, dtype=index)
+    np.cumsum(np.bincount(targets, minlength=n), out=rindptr[1:])
+    source = np.repeat(np.arange(n, dtype=state), np.diff(indptr))
+    return rindptr, source[np.argsort(targets, kind="stable")]

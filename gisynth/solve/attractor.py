@@ -14,7 +14,10 @@ with no move is never added (there is no move to exist). With ``dead_ends="agent
 environment is not a win either: only F is, so a play must end in F (docs/spec.md, "Dead ends").
 
 Two implementations give identical results (the tests check it). ``numba``: a FIFO queue, each
-reverse edge looked at once, as a compiled kernel (~10-50 ns per transition). ``numpy``: one BFS
+reverse edge looked at once, as compiled kernels (~5-50 ns per transition). Unmasked, they walk
+the predecessor lists (``Game.predecessors``: state ids, one random read per reverse edge, of
+the predecessor's counter, which also says who owns it); under a mask, the reverse CSR of edge
+ids, to look the mask up. ``numpy``: one BFS
 layer per step, vectorised, with no sort (a scatter picks each layer's distinct states).
 ``backend=None`` lets ``gisynth.game.kernels.backend`` choose (``GISYNTH_BACKEND``).
 """
@@ -108,12 +111,12 @@ def layered_ranks(game: Game, target: np.ndarray, enabled: np.ndarray | None, is
     return rank
 
 
-def _attractor_kernel(indptr: np.ndarray, rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray,
-                      is_agent: np.ndarray, target: np.ndarray, enabled: np.ndarray, masked: bool,
-                      stuck_wins: bool, rank: np.ndarray) -> None:
-    n = len(is_agent)
-    counter = np.empty(n, dtype=np.int32)  # enabled edges not yet known to reach the attractor
-    queue = np.empty(n, dtype=np.int32)    # states in order of rank (FIFO)
+def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray, enabled: np.ndarray,
+                 masked: bool, stuck_wins: bool, rank: np.ndarray, counter: np.ndarray, queue: np.ndarray) -> int:
+    """Ranks 0 and 1 into ``queue`` (its length is returned) and one counter per state that says
+    owner and progress at once: the enabled moves still to be shown to reach the attractor, at
+    most 1 for the agent (one move suffices), all of them for the environment, 0 once in."""
+    n = len(rank)
     tail = 0
     for q in range(n):
         if masked:
@@ -121,20 +124,49 @@ def _attractor_kernel(indptr: np.ndarray, rindptr: np.ndarray, redges: np.ndarra
             for e in range(indptr[q], indptr[q + 1]):
                 if enabled[e]:
                     c += 1
-            counter[q] = c
         else:
-            counter[q] = indptr[q + 1] - indptr[q]
+            c = indptr[q + 1] - indptr[q]
+        if components[q, 2] == AGENT and c > 1:
+            c = 1
         if target[q]:
             rank[q] = 0
+            c = 0
             queue[tail] = q
             tail += 1
         else:
             rank[q] = -1
+        counter[q] = c
     for q in range(n):  # rank 1: stuck environment states, queued after all of rank 0
-        if stuck_wins and rank[q] < 0 and not is_agent[q] and counter[q] == 0:
+        if stuck_wins and rank[q] < 0 and counter[q] == 0 and components[q, 2] != AGENT:
             rank[q] = 1
             queue[tail] = q
             tail += 1
+    return tail
+
+
+def _propagate_kernel(rindptr: np.ndarray, preds: np.ndarray, rank: np.ndarray, counter: np.ndarray,
+                      queue: np.ndarray, tail: int) -> None:
+    # FIFO over the queue: each reverse edge costs one read of its predecessor's counter.
+    head = 0
+    while head < tail:
+        v = queue[head]
+        head += 1
+        r = rank[v] + 1
+        for k in range(rindptr[v], rindptr[v + 1]):
+            u = preds[k]
+            c = counter[u]
+            if c == 0:
+                continue
+            counter[u] = c - 1
+            if c == 1:
+                rank[u] = r
+                queue[tail] = u
+                tail += 1
+
+
+def _propagate_masked_kernel(rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray, enabled: np.ndarray,
+                             rank: np.ndarray, counter: np.ndarray, queue: np.ndarray, tail: int) -> None:
+    # As _propagate_kernel over the reverse CSR of edge ids, skipping the disabled edges.
     head = 0
     while head < tail:
         v = queue[head]
@@ -142,26 +174,33 @@ def _attractor_kernel(indptr: np.ndarray, rindptr: np.ndarray, redges: np.ndarra
         r = rank[v] + 1
         for k in range(rindptr[v], rindptr[v + 1]):
             e = redges[k]
-            if masked and not enabled[e]:
+            if not enabled[e]:
                 continue
             u = source[e]
-            if rank[u] >= 0:
+            c = counter[u]
+            if c == 0:
                 continue
-            if not is_agent[u]:
-                counter[u] -= 1
-                if counter[u] > 0:
-                    continue
-            rank[u] = r
-            queue[tail] = u
-            tail += 1
+            counter[u] = c - 1
+            if c == 1:
+                rank[u] = r
+                queue[tail] = u
+                tail += 1
 
 
 def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool) -> np.ndarray:
-    rank = np.empty(game.n_states, dtype=np.int32)
-    rindptr, redges = game.reverse
+    n = game.n_states
+    rank = np.empty(n, dtype=np.int32)
+    counter = np.empty(n, dtype=np.int32)
+    queue = np.empty(n, dtype=np.int32)  # states in order of rank (FIFO)
     mask = np.ones(1, dtype=bool) if enabled is None else enabled
-    jit(_attractor_kernel)(game.indptr, rindptr, redges, game.source, game.turn == AGENT, target, mask,
-                           enabled is not None, stuck_wins, rank)
+    tail = jit(_seed_kernel)(game.indptr, game.components, target, mask, enabled is not None, stuck_wins,
+                             rank, counter, queue)
+    if enabled is None:
+        rindptr, preds = game.predecessors
+        jit(_propagate_kernel)(rindptr, preds, rank, counter, queue, tail)
+    else:
+        rindptr, redges = game.reverse
+        jit(_propagate_masked_kernel)(rindptr, redges, game.source, enabled, rank, counter, queue, tail)
     return rank
 
 

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from gisynth.families import random_game
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT, Game
-from gisynth.game.kernels import group_by, numba_available
+from gisynth.game.kernels import group_by, numba_available, predecessor_lists
 from gisynth.solve.attractor import DEAD_END_RULES, attractor
 from gisynth.solve.dead_ends import dead_end_states
 from gisynth.solve.reference import counter_attractor, fixed_point_attractor
@@ -156,6 +156,33 @@ def test_group_by_kernels_agree(keys: list[int]) -> None:
     b = group_by(array, 10, kernel="numpy")
     assert a[0].tolist() == b[0].tolist() and a[1].tolist() == b[1].tolist()
     assert a[1].dtype == np.int32
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@settings(max_examples=80, deadline=None)
+@given(game=games())
+def test_predecessor_lists_are_the_sources_of_the_reverse_edges(backend: str, game: Game) -> None:
+    # Plain definition: for each state t, the source of every edge into t, in edge-id order, a
+    # source repeated once per parallel edge; states without in-edges get empty rows.
+    rindptr, preds = predecessor_lists(game.indptr, game.targets, kernel=backend)
+    for t in range(game.n_states):
+        expected = [int(game.source[e]) for e in range(game.n_transitions) if game.targets[e] == t]
+        assert preds[rindptr[t]:rindptr[t + 1]].tolist() == expected
+    assert rindptr[-1] == game.n_transitions
+    assert rindptr.dtype == preds.dtype == np.int32
+    rows, edges = game.reverse  # the same rows as the reverse CSR of edge ids
+    assert rows.tolist() == rindptr.tolist() and game.source[edges].tolist() == preds.tolist()
+
+
+def test_parallel_edges_count_once_each_for_the_environment() -> None:
+    # Environment state 0 has two moves to 1 (in F) and one to 2 (a trap): it must not join
+    # after the two reverse edges from 1; agent state 3 with two moves into F joins at rank 1.
+    game = game_from_edges([0, 1, 1, 1], [(0, 1), (0, 1), (0, 2), (1, 1), (2, 2), (3, 1), (3, 1)],
+                           [False, True, False, False])
+    for backend in ("numpy", "numba") if numba_available() else ("numpy",):
+        assert attractor(game, backend=backend).rank.tolist() == [-1, 0, -1, 1]
+        masked = attractor(game, edge_mask=[True, True, False, True, True, True, True], backend=backend)
+        assert masked.rank.tolist() == [1, 0, -1, 1]
 
 
 def test_backend_choice(monkeypatch: pytest.MonkeyPatch) -> None:
