@@ -1,21 +1,23 @@
 """Compile the game automaton G = (A1 ∘ A2) x A_s (Defs. "Turn-based product", "Game automaton").
 
 Stage: the built automata -> ``Game``. Only the part reachable from Q0 is built, breadth first,
-one whole BFS layer at a time with numpy: each player's enabled moves are a small CSR table over
+one BFS layer at a time with numpy, in chunks of ``CHUNK_STATES`` states: each player's enabled moves are a small CSR table over
 its own states, so a layer expands into exactly its (state, move) pairs, which are then filtered
 by the interaction (U1, U2) and stepped through the task automaton, all vectorised. No step costs
 Python per state or per transition, and there is no sort:
 
 * State ids follow discovery order and each layer's new states get consecutive ids, so the next
   frontier is an id range and the edges, generated in (frontier order, action order), are
-  already in CSR order.
+  already in CSR order: each array of the game is written once, front to back, into a
+  ``Growable`` (no per-layer pieces concatenated at the end), and every temporary is the size of
+  a chunk, so memory is reused instead of faulted in afresh for each layer.
 * Product states are keyed ``((q1 * |Q2| + q2) * |Qs| + qs) * 2 + c``. While the product space
   is at most ``DENSE_MAX_SPACE`` keys the key -> id map is one int32 array, allocated zeroed
   (untouched pages cost no memory); beyond that it is an open-addressing hash table of the
   reachable keys only, probed in vectorised rounds, so a huge sparse space costs memory in
   proportion to what is reached.
-* ``max_states`` is checked as each layer's new states are counted, before their edges are
-  stored or the next layer is expanded.
+* ``max_states`` is checked as each chunk's new states are counted, before their edges are
+  stored or the next chunk is expanded.
 """
 
 from __future__ import annotations
@@ -30,98 +32,16 @@ from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
 from gisynth.errors import CompileError
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
+from gisynth.game.growable import Growable
+from gisynth.game.kernels import backend as resolve_backend
+from gisynth.game.kernels import jit
+from gisynth.game.product_kernels import expand_chunk, number_keys
+from gisynth.game.state_ids import DenseIds, HashIds
 
 DEFAULT_MAX_STATES = 20_000_000
 DENSE_MAX_SPACE = 1 << 26       # a dense id map of at most 256 MiB (int32 per key of the space)
 MAX_PRODUCT_SPACE = 1 << 62     # keys are int64
-
-
-class _DenseIds:
-    """Key -> id over the whole product space: ``slot[key] = id + 1`` (0 = not seen)."""
-
-    def __init__(self, space: int):
-        self.slot = np.zeros(space, dtype=np.int32)  # calloc: pages are mapped when first written
-
-    def find(self, keys: np.ndarray) -> np.ndarray:
-        return self.slot[keys].astype(np.int64) - 1
-
-    def distinct(self, keys: np.ndarray) -> np.ndarray:
-        """The distinct ``keys`` (all unseen) in order of first occurrence, without sorting."""
-        # Every occurrence writes its -(position + 1); exactly one occurrence of each key finds
-        # its own position afterwards, whichever write won. Writing in reverse makes it the first
-        # occurrence when the last write wins, as numpy does.
-        positions = np.arange(1, len(keys) + 1, dtype=np.int32)
-        self.slot[keys[::-1]] = -positions[::-1]
-        return keys[self.slot[keys] == -positions]
-
-    def add(self, keys: np.ndarray, first_id: int) -> None:
-        self.slot[keys] = np.arange(first_id + 1, first_id + 1 + len(keys), dtype=np.int32)
-
-
-class _HashIds:
-    """Key -> id for the reachable keys only: open addressing with linear probing, load <= 1/2.
-
-    Probing is vectorised: each round moves every unresolved key one slot on, so the number of
-    rounds is the longest probe sequence, short at this load.
-    """
-
-    _EMPTY = -1
-
-    def __init__(self, bits: int = 16):
-        self._allocate(bits)
-        self.count = 0
-
-    def _allocate(self, bits: int) -> None:
-        self.bits = bits
-        self.mask = (1 << bits) - 1
-        self.keys = np.full(1 << bits, self._EMPTY, dtype=np.int64)
-        self.ids = np.zeros(1 << bits, dtype=np.int32)
-
-    def _home(self, keys: np.ndarray) -> np.ndarray:
-        # Fibonacci hashing: the top bits of key * 2^64 / phi.
-        mixed = keys.astype(np.uint64) * np.uint64(0x9E3779B97F4A7C15)
-        return (mixed >> np.uint64(64 - self.bits)).astype(np.int64)
-
-    def find(self, keys: np.ndarray) -> np.ndarray:
-        out = np.full(len(keys), -1, dtype=np.int64)
-        slot = self._home(keys)
-        pending = np.arange(len(keys))
-        while len(pending):
-            stored = self.keys[slot[pending]]
-            hit = stored == keys[pending]
-            out[pending[hit]] = self.ids[slot[pending[hit]]]
-            pending = pending[~hit & (stored != self._EMPTY)]
-            slot[pending] = (slot[pending] + 1) & self.mask
-        return out
-
-    def distinct(self, keys: np.ndarray) -> np.ndarray:
-        first = np.unique(keys, return_index=True)[1]
-        return keys[np.sort(first)]
-
-    def _insert(self, keys: np.ndarray, ids: np.ndarray) -> None:
-        slot = self._home(keys)
-        pending = np.arange(len(keys))
-        while len(pending):  # keys are distinct and absent: each round settles every free slot
-            s = slot[pending]
-            free = self.keys[s] == self._EMPTY
-            claim = pending[free]
-            self.keys[s[free]] = keys[claim]
-            won = self.keys[slot[claim]] == keys[claim]
-            self.ids[slot[claim[won]]] = ids[claim[won]]
-            pending = np.concatenate([claim[~won], pending[~free]])
-            slot[pending] = (slot[pending] + 1) & self.mask
-
-    def add(self, keys: np.ndarray, first_id: int) -> None:
-        if 2 * (self.count + len(keys)) > len(self.keys):
-            old_keys, old_ids = self.keys, self.ids
-            used = old_keys != self._EMPTY
-            bits = self.bits
-            while 2 * (self.count + len(keys)) > (1 << bits):
-                bits += 1
-            self._allocate(bits)
-            self._insert(old_keys[used], old_ids[used])
-        self._insert(keys, np.arange(first_id, first_id + len(keys), dtype=np.int32))
-        self.count += len(keys)
+CHUNK_STATES = 1 << 15          # states expanded at once: temporaries of a few MiB, reused, not faulted in afresh
 
 
 @dataclass(frozen=True, eq=False)
@@ -160,6 +80,169 @@ class _Moves:
         return pos, move
 
 
+@dataclass(frozen=True, eq=False)
+class _Product:
+    """Product keys ``((q1 * |Q2| + q2) * |Qs| + qs) * 2 + c`` and the moves out of them."""
+
+    n2: int
+    ns: int
+    m1: int
+    m2: int
+    moves: dict[int, _Moves]
+    task: TaskAutomaton
+    projection: np.ndarray | None
+
+    def decode(self, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(q1, q2, qs, c) of each key."""
+        c = keys % 2
+        rest = keys // 2
+        qs, rest = rest % self.ns, rest // self.ns
+        return rest // self.n2, rest % self.n2, qs, c
+
+    def edges(self, q1: np.ndarray, q2: np.ndarray, qs: np.ndarray,
+              c: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(position of the source, target key, action, switch pair) of every move out of the
+        decoded states, in (state order, action order)."""
+        projection, task, n2, ns, m1, m2 = self.projection, self.task, self.n2, self.ns, self.m1, self.m2
+        reads_states = task.reads == "states"
+        parts = []
+        for turn in (AGENT, ENVIRONMENT):
+            # Layers alternate turns (every move passes the turn), but nothing here relies on it.
+            who = np.flatnonzero(c == turn) if c.min() != c.max() else (np.arange(len(c)) if c[0] == turn else None)
+            if who is None or len(who) == 0:
+                continue
+            a1, a2, at = q1[who], q2[who], qs[who]
+            moves = self.moves[turn]
+            if turn == AGENT:
+                pos, move = moves.expand(a1, a2 if projection is None else projection[a2])
+                act = moves.action[move]
+                t1, t2 = moves.target[move], a2[pos]
+                symbol = t1 if reads_states else act
+                tq = task.next[at[pos], symbol].astype(np.int64)
+                sw = np.full(len(pos), -1, dtype=np.int64)
+            else:
+                pos, move = moves.expand(a2, a1, None if projection is None else projection[a2])
+                act = moves.action[move]
+                t1, t2 = a1[pos], moves.target[move]
+                # Reading agent states, the task does not move when the environment does.
+                tq = at[pos] if reads_states else task.next[at[pos], m1 + act].astype(np.int64)
+                sw = a2[pos] * m2 + act
+                act = act + m1
+            ok = tq >= 0
+            if not ok.all():
+                pos, act, t1, t2, tq, sw = pos[ok], act[ok], t1[ok], t2[ok], tq[ok], sw[ok]
+            parts.append((who[pos], ((t1 * n2 + t2) * ns + tq) * 2 + (1 - turn), act, sw))
+        if len(parts) == 2:  # mixed turns: restore (state order, action order)
+            pos = np.concatenate([parts[0][0], parts[1][0]])
+            order = np.argsort(pos, kind="stable")
+            return tuple(np.concatenate([parts[0][i], parts[1][i]])[order] for i in range(4))  # type: ignore[return-value]
+        if parts:
+            return parts[0]
+        empty = np.empty(0, dtype=np.int64)
+        return empty, empty, empty, empty
+
+
+def _too_many(max_states: int) -> CompileError:
+    return CompileError(f"the game has more than {max_states:,} reachable states",
+                        hint="raise --max-states, or shrink the spec")
+
+
+class _Output:
+    """The game's arrays as they are written, state by state in id order."""
+
+    def __init__(self) -> None:
+        self.components, self.final, self.indptr = Growable(np.int32, (4,)), Growable(bool), Growable(np.int64)
+        self.targets, self.actions, self.switches = Growable(np.int32), Growable(np.int32), Growable(np.int32)
+        self.indptr.append([0])
+        self.n_edges = 0
+
+    def add_edges(self, ends: np.ndarray, found: np.ndarray, act: np.ndarray, sw: np.ndarray) -> None:
+        """A chunk's edges; ``ends[i]``: edges of the chunk's states up to and including i."""
+        self.indptr.append_slots(len(ends))[...] = ends + self.n_edges
+        self.n_edges += len(found)
+        self.targets.append(found)
+        self.actions.append(act)
+        self.switches.append(sw)
+
+
+def _expand(product: _Product, ids: DenseIds | HashIds, chunk: np.ndarray, out: _Output,
+            n_found: int, max_states: int) -> np.ndarray:
+    """Expand ``chunk`` with numpy, any interaction; its new keys (numbered from ``n_found``)."""
+    q1, q2, qs, c = product.decode(chunk)
+    rows = out.components.append_slots(len(chunk))
+    rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3] = q1, q2, c, qs
+    del rows
+    out.final.append((c == ENVIRONMENT) & product.task.final[qs])
+    pos, dst, act, sw = product.edges(q1, q2, qs, c)
+    found, new = _number(ids, dst, n_found, max_states)
+    out.add_edges(np.cumsum(np.bincount(pos, minlength=len(chunk))), found, act, sw)
+    return new
+
+
+def _number(ids: DenseIds | HashIds, dst: np.ndarray, n_found: int, max_states: int) -> tuple[np.ndarray, np.ndarray]:
+    """(the id of every key of ``dst``, the keys first seen here, numbered from ``n_found`` on
+    in order of first occurrence)."""
+    found = ids.find(dst)
+    unseen = found < 0
+    if not unseen.any():
+        return found, dst[:0]
+    new = ids.distinct(dst[unseen])
+    if n_found + len(new) > max_states:
+        raise _too_many(max_states)
+    ids.add(new, n_found)
+    found[unseen] = ids.find(dst[unseen])
+    return found, new
+
+
+def _kernel_can_expand(interaction: Interaction) -> bool:
+    """Resources only: no explicit blocked table, no ``blocked_when`` guard."""
+    return all(len(b.table) == 0 and b.guard is None for b in (interaction.agent, interaction.environment))
+
+
+@dataclass(frozen=True, eq=False)
+class _CompiledExpansion:
+    """``_expand`` by the kernels of ``game.product_kernels``, with scratch buffers for a chunk."""
+
+    product: _Product
+    ids: DenseIds | HashIds
+    dst: np.ndarray
+    act: np.ndarray
+    sw: np.ndarray
+    found: np.ndarray
+    ends: np.ndarray
+    new: np.ndarray
+
+    @classmethod
+    def of(cls, product: _Product, ids: DenseIds | HashIds) -> _CompiledExpansion:
+        degree = max(int(np.diff(m.indptr).max(initial=0)) for m in product.moves.values())
+        room = CHUNK_STATES * degree
+        return cls(product, ids, np.empty(room, dtype=np.int64), np.empty(room, dtype=np.int32),
+                   np.empty(room, dtype=np.int32), np.empty(room, dtype=np.int32),
+                   np.empty(CHUNK_STATES, dtype=np.int64), np.empty(room, dtype=np.int64))
+
+    def expand(self, chunk: np.ndarray, out: _Output, n_found: int, max_states: int) -> np.ndarray:
+        p = self.product
+        a, e = p.moves[AGENT], p.moves[ENVIRONMENT]
+        projection = np.zeros(1, dtype=np.int64) if p.projection is None else p.projection
+        rows, final = out.components.append_slots(len(chunk)), out.final.append_slots(len(chunk))
+        ends = self.ends[:len(chunk)]
+        k = jit(expand_chunk)(chunk, p.n2, p.ns, p.m1, p.m2, a.indptr, a.action, a.target, a.uses, a.blocking.blocks,
+                              e.indptr, e.action, e.target, e.uses, e.blocking.blocks, projection,
+                              p.projection is not None, p.task.next, p.task.reads == "states", p.task.final,
+                              rows, final, ends, self.dst, self.act, self.sw)
+        del rows, final
+        dst = self.dst[:k]
+        if isinstance(self.ids, DenseIds):
+            n_new = jit(number_keys)(self.ids.slot, dst, n_found, max_states, self.found, self.new)
+            if n_new < 0:
+                raise _too_many(max_states)
+            found, new = self.found[:k], self.new[:n_new].copy()
+        else:
+            found, new = _number(self.ids, dst, n_found, max_states)
+        out.add_edges(ends, found, self.act[:k], self.sw[:k])
+        return new
+
+
 def _initial_keys(agent: Semiautomaton, env: Semiautomaton, task: TaskAutomaton) -> np.ndarray:
     """Q0 = {(q1, q2, 1, qs) | q1 in I1, q2 in I2, qs in I_s(q1)} as rows, in that nested order."""
     starts = task.initial[agent.initial]  # [|I1|, |Qs|]
@@ -170,8 +253,13 @@ def _initial_keys(agent: Semiautomaton, env: Semiautomaton, task: TaskAutomaton)
 
 
 def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interaction, task: TaskAutomaton,
-                 max_states: int = DEFAULT_MAX_STATES, environment_projection: np.ndarray | None = None) -> Game:
+                 max_states: int = DEFAULT_MAX_STATES, environment_projection: np.ndarray | None = None, *,
+                 backend: str | None = None) -> Game:
     """Build the reachable game automaton.
+
+    ``backend`` picks the inner loop as for the solvers (``game.kernels.backend``): with numba,
+    once the game has grown past a few hundred thousand edges, chunks whose interaction is
+    resources only are expanded by ``game.product_kernels``; the arrays are the same either way.
 
     ``environment_projection[q2]`` is the physical environment state that state q2 of ``env``
     stands for, when ``env`` is not the one ``interaction`` was built over (a learner's
@@ -182,7 +270,7 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
     ------
     CompileError
         When Q0 is empty, when more than ``max_states`` states are reachable (checked as each
-        layer is found, before its transitions are stored), or when the product space does not
+        chunk is found, before its transitions are stored), or when the product space does not
         fit int64 keys.
     """
     n1, n2, ns = agent.n_states, env.n_states, task.n_states
@@ -199,91 +287,39 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
     start = _initial_keys(agent, env, task)
     if len(start) == 0:
         raise CompileError("no initial state: Q0 = I1 x I2 x I_s is empty")
-    ids: _DenseIds | _HashIds = _DenseIds(space) if space <= DENSE_MAX_SPACE else _HashIds()
-    keys = ids.distinct(((start[:, 0] * n2 + start[:, 1]) * ns + start[:, 3]) * 2 + AGENT)
-    ids.add(keys, 0)
-    n_found = len(keys)
+    ids: DenseIds | HashIds = DenseIds(space) if space <= DENSE_MAX_SPACE else HashIds()
+    start_keys = ids.distinct(((start[:, 0] * n2 + start[:, 1]) * ns + start[:, 3]) * 2 + AGENT)
+    ids.add(start_keys, 0)
+    n_found = len(start_keys)
     projection = None if environment_projection is None else np.asarray(environment_projection, dtype=np.int64)
-    moves = {AGENT: _Moves.of(agent, interaction.agent),
-             ENVIRONMENT: _Moves.of(env, interaction.environment, projection)}
-    reads_states = task.reads == "states"
-    state_keys, counts, targets, actions, switches = [keys], [], [], [], []
-    frontier = keys
+    product = _Product(n2, ns, m1, m2, {AGENT: _Moves.of(agent, interaction.agent),
+                                        ENVIRONMENT: _Moves.of(env, interaction.environment, projection)},
+                       task, projection)
+    # State ids are expanded in order, so every array is written once, front to back.
+    out = _Output()
+    compiled = _CompiledExpansion.of(product, ids) if _kernel_can_expand(interaction) else None
+    frontier = start_keys
     while len(frontier):
-        # Layers alternate turns (every move passes the turn), but nothing here relies on it.
-        c = frontier % 2
-        rest = frontier // 2
-        qs, rest = rest % ns, rest // ns
-        q2, q1 = rest % n2, rest // n2
-        layer_pos, layer_dst, layer_act, layer_sw = [], [], [], []
-        for turn in (AGENT, ENVIRONMENT):
-            who = np.flatnonzero(c == turn) if c.min() != c.max() else (np.arange(len(c)) if c[0] == turn else None)
-            if who is None or len(who) == 0:
-                continue
-            a1, a2, at = q1[who], q2[who], qs[who]
-            if turn == AGENT:
-                pos, move = moves[AGENT].expand(a1, a2 if projection is None else projection[a2])
-                act = moves[AGENT].action[move]
-                t1, t2 = moves[AGENT].target[move], a2[pos]
-                symbol = t1 if reads_states else act
-                tq = task.next[at[pos], symbol].astype(np.int64)
-                sw = np.full(len(pos), -1, dtype=np.int64)
+        layer = []
+        for lo in range(0, len(frontier), CHUNK_STATES):
+            chunk = frontier[lo:lo + CHUNK_STATES]
+            if compiled is not None and resolve_backend(backend, out.n_edges) == "numba":
+                new = compiled.expand(chunk, out, n_found, max_states)
             else:
-                pos, move = moves[ENVIRONMENT].expand(a2, a1, None if projection is None else projection[a2])
-                act = moves[ENVIRONMENT].action[move]
-                t1, t2 = a1[pos], moves[ENVIRONMENT].target[move]
-                # Reading agent states, the task does not move when the environment does.
-                tq = at[pos] if reads_states else task.next[at[pos], m1 + act].astype(np.int64)
-                sw = a2[pos] * m2 + act
-                act = act + m1
-            ok = tq >= 0
-            if not ok.all():
-                pos, act, t1, t2, tq, sw = pos[ok], act[ok], t1[ok], t2[ok], tq[ok], sw[ok]
-            layer_pos.append(who[pos])
-            layer_dst.append(((t1 * n2 + t2) * ns + tq) * 2 + (1 - turn))
-            layer_act.append(act)
-            layer_sw.append(sw)
-        if len(layer_pos) == 2:  # mixed turns: restore (frontier order, action order)
-            order = np.argsort(np.concatenate(layer_pos), kind="stable")
-            pos = np.concatenate(layer_pos)[order]
-            dst, act, sw = (np.concatenate(x)[order] for x in (layer_dst, layer_act, layer_sw))
-        elif layer_pos:
-            pos, dst, act, sw = layer_pos[0], layer_dst[0], layer_act[0], layer_sw[0]
-        else:
-            pos = dst = act = sw = np.empty(0, dtype=np.int64)
-        found = ids.find(dst)
-        unseen = found < 0
-        new = ids.distinct(dst[unseen]) if unseen.any() else dst[:0]
-        if n_found + len(new) > max_states:
-            raise CompileError(f"the game has more than {max_states:,} reachable states",
-                               hint="raise --max-states, or shrink the spec")
-        if len(new):
-            ids.add(new, n_found)
-            found[unseen] = ids.find(dst[unseen])
+                new = _expand(product, ids, chunk, out, n_found, max_states)
             n_found += len(new)
-            state_keys.append(new)
-        counts.append(np.bincount(pos, minlength=len(frontier)))
-        targets.append(found.astype(np.int32))
-        actions.append(act.astype(np.int32))
-        switches.append(sw.astype(np.int32))
-        frontier = new
+            if len(new):
+                layer.append(new)
+        frontier = np.concatenate(layer) if layer else frontier[:0]
     del ids
-    all_keys = np.concatenate(state_keys)
-    indptr = np.zeros(n_found + 1, dtype=np.int64)
-    np.cumsum(np.concatenate(counts), out=indptr[1:])
-    c = all_keys % 2
-    rest = all_keys // 2
-    qs, rest = rest % ns, rest // ns
-    components = np.stack([rest // n2, rest % n2, c, qs], axis=1).astype(np.int32)
-    final = (c == ENVIRONMENT) & task.final[qs]
     return Game(
-        components=readonly(components),
-        indptr=readonly(indptr),
-        targets=readonly(np.concatenate(targets)),
-        actions=readonly(np.concatenate(actions)),
-        switch=readonly(np.concatenate(switches)),
-        initial=readonly(np.arange(len(keys), dtype=np.int32)),
-        final=readonly(final),
+        components=out.components.finish(),
+        indptr=out.indptr.finish(),
+        targets=out.targets.finish(),
+        actions=out.actions.finish(),
+        switch=out.switches.finish(),
+        initial=readonly(np.arange(len(start_keys), dtype=np.int32)),
+        final=out.final.finish(),
         agent_states=agent.states,
         environment_states=env.states,
         task_states=task.states,

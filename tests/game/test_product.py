@@ -10,6 +10,7 @@ state blocks, plus the explicit tables), not off ``Interaction``.
 from __future__ import annotations
 
 from collections import deque
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -21,6 +22,7 @@ from gisynth.errors import CompileError
 from gisynth.families import grid_spec, rooms_spec, to_spec
 from gisynth.game import product
 from gisynth.game.compiled import Game
+from gisynth.game.kernels import numba_available
 from gisynth.pipeline import Model, build_model, compile_game
 from gisynth.spec.models import Spec
 
@@ -190,6 +192,46 @@ def test_hash_map_gives_identical_arrays(spec: Spec) -> None:
         sparse = compile_game(model)
     for field in ("components", "indptr", "targets", "actions", "switch", "initial", "final"):
         assert np.array_equal(getattr(dense, field), getattr(sparse, field)), field
+
+
+FIELDS = ("components", "indptr", "targets", "actions", "switch", "initial", "final")
+
+
+@pytest.mark.skipif(not numba_available(), reason="no numba")
+@settings(max_examples=80, deadline=None)
+@given(spec=specs(), data=st.data())
+def test_compiled_expansion_gives_identical_arrays(spec: Spec, data: st.DataObject) -> None:
+    # The kernels of game.product_kernels against the numpy expansion, with and without an
+    # environment projection (the learner's hypotheses), on a dense and a hashed id map, and
+    # with chunks small enough that a layer spans several.
+    model = build_model(spec)
+    n2 = model.environment.n_states
+    projection = data.draw(st.one_of(st.none(), st.lists(st.integers(0, n2 - 1), min_size=n2, max_size=n2)))
+    interaction = model.interaction
+    if data.draw(st.booleans()):  # resources only: the interaction the kernels handle themselves
+        interaction = replace(interaction, agent=replace(interaction.agent, table=interaction.agent.table[:0]),
+                              environment=replace(interaction.environment, table=interaction.environment.table[:0]))
+    args = (model.agent, model.environment, interaction, model.task)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(product, "CHUNK_STATES", data.draw(st.sampled_from([1, 3, 1 << 15])))
+        patch.setattr(product, "DENSE_MAX_SPACE", data.draw(st.sampled_from([0, product.DENSE_MAX_SPACE])))
+        try:
+            plain = product.compile_game(*args, environment_projection=projection, backend="numpy")
+        except CompileError:
+            return
+        fast = product.compile_game(*args, environment_projection=projection, backend="numba")
+    for field in FIELDS:
+        assert np.array_equal(getattr(plain, field), getattr(fast, field)), field
+        assert getattr(plain, field).dtype == getattr(fast, field).dtype, field
+
+
+@pytest.mark.skipif(not numba_available(), reason="no numba")
+def test_compiled_expansion_stops_at_max_states() -> None:
+    model = build_model(to_spec(grid_spec(3)))
+    args = (model.agent, model.environment, model.interaction, model.task)
+    full = product.compile_game(*args, backend="numba").n_states
+    with pytest.raises(CompileError, match=f"more than {full - 1:,} reachable states"):
+        product.compile_game(*args, max_states=full - 1, backend="numba")
 
 
 @pytest.mark.parametrize("data", [grid_spec(3), grid_spec(3, 2, "visit"), rooms_spec(2, 3, 2), rooms_spec(2, 2, 1, "reach")],
