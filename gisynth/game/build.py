@@ -30,13 +30,11 @@ def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, fin
     actions = np.where(is_agent, local, m1 + local).astype(np.int32)
     q = np.arange(n, dtype=np.int64)
     components = np.stack([q % width, q // width, turn, np.zeros(n, dtype=np.int64)], axis=1).astype(np.int32)
-    switch = np.where(is_agent, -1, components[src, 1].astype(np.int64) * m2 + local).astype(np.int32)
     return Game(
         components=readonly(components),
         indptr=readonly(indptr.astype(np.int64)),
         targets=readonly(targets.astype(np.int32)),
         actions=readonly(actions),
-        switch=readonly(switch),
         initial=readonly(np.asarray(initial, dtype=np.int32)),
         final=readonly(np.asarray(final, dtype=bool).copy()),
         agent_states=tuple(str(i) for i in range(width)),

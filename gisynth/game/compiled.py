@@ -6,9 +6,11 @@ c: 1 = the agent (player 1) moves, 0 = the environment (player 2). Edge e goes f
 ``source[e]`` to ``targets[e]`` labelled ``actions[e]`` (agent actions first, then the
 environment's); ``switch[e]`` is the environment pair ``q2 * |Sigma2| + b`` of an environment
 edge (-1 for the agent's), so a switching function over A2 is one boolean array (eq. extendsw).
+It follows from the source's environment component and the action, so it is derived when asked
+for rather than stored.
 
-Memory is the arrays alone: 16 bytes per state (components) + 8 (indptr), 12 bytes per edge
-(targets, actions, switch), and, once a solver asks, 4 per edge (+ 4 per state) for the
+Memory is the arrays alone: 16 bytes per state (components) + 8 (indptr), 8 bytes per edge
+(targets, actions), 4 more per edge once ``switch`` is asked for, and, once a solver asks, 4 per edge (+ 4 per state) for the
 predecessor lists the attractor walks, or 8 per edge for ``source`` and the reverse CSR of edge
 ids that masked solves and the re-solve read (int32 while the sizes fit in 2^31).
 
@@ -37,7 +39,6 @@ class Game:
     indptr: np.ndarray       # [n + 1] int64
     targets: np.ndarray      # [m] int32
     actions: np.ndarray      # [m] int32
-    switch: np.ndarray       # [m] int32
     initial: np.ndarray      # Q0, int32 state ids
     final: np.ndarray        # F, [n] bool
     agent_states: tuple[str, ...]
@@ -62,6 +63,18 @@ class Game:
     def turn(self) -> np.ndarray:
         """1 where the agent moves, 0 where the environment does."""
         return readonly(self.components[:, 2].copy())
+
+    @cached_property
+    def switch(self) -> np.ndarray:
+        """[m] int32: the pair ``q2 * |Sigma2| + b`` of each environment edge, -1 for the agent's."""
+        m1, m2 = self.n_agent_actions, self.n_environment_actions
+        wide = np.int32 if (len(self.environment_states) + 1) * max(m2, 1) < 2**31 else np.int64
+        pair = np.repeat(self.components[:, 1].astype(wide), np.diff(self.indptr))
+        pair *= m2
+        pair += self.actions
+        pair -= m1
+        pair[self.actions < m1] = -1
+        return readonly(pair.astype(np.int32, copy=False))
 
     @cached_property
     def source(self) -> np.ndarray:

@@ -87,7 +87,6 @@ class _Product:
     n2: int
     ns: int
     m1: int
-    m2: int
     moves: dict[int, _Moves]
     task: TaskAutomaton
     projection: np.ndarray | None
@@ -100,10 +99,10 @@ class _Product:
         return rest // self.n2, rest % self.n2, qs, c
 
     def edges(self, q1: np.ndarray, q2: np.ndarray, qs: np.ndarray,
-              c: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """(position of the source, target key, action, switch pair) of every move out of the
+              c: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(position of the source, target key, action) of every move out of the
         decoded states, in (state order, action order)."""
-        projection, task, n2, ns, m1, m2 = self.projection, self.task, self.n2, self.ns, self.m1, self.m2
+        projection, task, n2, ns, m1 = self.projection, self.task, self.n2, self.ns, self.m1
         reads_states = task.reads == "states"
         parts = []
         for turn in (AGENT, ENVIRONMENT):
@@ -119,27 +118,25 @@ class _Product:
                 t1, t2 = moves.target[move], a2[pos]
                 symbol = t1 if reads_states else act
                 tq = task.next[at[pos], symbol].astype(np.int64)
-                sw = np.full(len(pos), -1, dtype=np.int64)
             else:
                 pos, move = moves.expand(a2, a1, None if projection is None else projection[a2])
                 act = moves.action[move]
                 t1, t2 = a1[pos], moves.target[move]
                 # Reading agent states, the task does not move when the environment does.
                 tq = at[pos] if reads_states else task.next[at[pos], m1 + act].astype(np.int64)
-                sw = a2[pos] * m2 + act
                 act = act + m1
             ok = tq >= 0
             if not ok.all():
-                pos, act, t1, t2, tq, sw = pos[ok], act[ok], t1[ok], t2[ok], tq[ok], sw[ok]
-            parts.append((who[pos], ((t1 * n2 + t2) * ns + tq) * 2 + (1 - turn), act, sw))
+                pos, act, t1, t2, tq = pos[ok], act[ok], t1[ok], t2[ok], tq[ok]
+            parts.append((who[pos], ((t1 * n2 + t2) * ns + tq) * 2 + (1 - turn), act))
         if len(parts) == 2:  # mixed turns: restore (state order, action order)
             pos = np.concatenate([parts[0][0], parts[1][0]])
             order = np.argsort(pos, kind="stable")
-            return tuple(np.concatenate([parts[0][i], parts[1][i]])[order] for i in range(4))  # type: ignore[return-value]
+            return tuple(np.concatenate([parts[0][i], parts[1][i]])[order] for i in range(3))  # type: ignore[return-value]
         if parts:
             return parts[0]
         empty = np.empty(0, dtype=np.int64)
-        return empty, empty, empty, empty
+        return empty, empty, empty
 
 
 def _too_many(max_states: int) -> CompileError:
@@ -152,17 +149,16 @@ class _Output:
 
     def __init__(self) -> None:
         self.components, self.final, self.indptr = Growable(np.int32, (4,)), Growable(bool), Growable(np.int64)
-        self.targets, self.actions, self.switches = Growable(np.int32), Growable(np.int32), Growable(np.int32)
+        self.targets, self.actions = Growable(np.int32), Growable(np.int32)
         self.indptr.append([0])
         self.n_edges = 0
 
-    def add_edges(self, ends: np.ndarray, found: np.ndarray, act: np.ndarray, sw: np.ndarray) -> None:
+    def add_edges(self, ends: np.ndarray, found: np.ndarray, act: np.ndarray) -> None:
         """A chunk's edges; ``ends[i]``: edges of the chunk's states up to and including i."""
         self.indptr.append_slots(len(ends))[...] = ends + self.n_edges
         self.n_edges += len(found)
         self.targets.append(found)
         self.actions.append(act)
-        self.switches.append(sw)
 
 
 def _expand(product: _Product, ids: DenseIds | HashIds, chunk: np.ndarray, out: _Output,
@@ -173,9 +169,9 @@ def _expand(product: _Product, ids: DenseIds | HashIds, chunk: np.ndarray, out: 
     rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3] = q1, q2, c, qs
     del rows
     out.final.append((c == ENVIRONMENT) & product.task.final[qs])
-    pos, dst, act, sw = product.edges(q1, q2, qs, c)
+    pos, dst, act = product.edges(q1, q2, qs, c)
     found, new = _number(ids, dst, n_found, max_states)
-    out.add_edges(np.cumsum(np.bincount(pos, minlength=len(chunk))), found, act, sw)
+    out.add_edges(np.cumsum(np.bincount(pos, minlength=len(chunk))), found, act)
     return new
 
 
@@ -207,7 +203,6 @@ class _CompiledExpansion:
     ids: DenseIds | HashIds
     dst: np.ndarray
     act: np.ndarray
-    sw: np.ndarray
     found: np.ndarray
     ends: np.ndarray
     new: np.ndarray
@@ -217,7 +212,7 @@ class _CompiledExpansion:
         degree = max(int(np.diff(m.indptr).max(initial=0)) for m in product.moves.values())
         room = CHUNK_STATES * degree
         return cls(product, ids, np.empty(room, dtype=np.int64), np.empty(room, dtype=np.int32),
-                   np.empty(room, dtype=np.int32), np.empty(room, dtype=np.int32),
+                   np.empty(room, dtype=np.int32),
                    np.empty(CHUNK_STATES, dtype=np.int64), np.empty(room, dtype=np.int64))
 
     def expand(self, chunk: np.ndarray, out: _Output, n_found: int, max_states: int) -> np.ndarray:
@@ -226,10 +221,10 @@ class _CompiledExpansion:
         projection = np.zeros(1, dtype=np.int64) if p.projection is None else p.projection
         rows, final = out.components.append_slots(len(chunk)), out.final.append_slots(len(chunk))
         ends = self.ends[:len(chunk)]
-        k = jit(expand_chunk)(chunk, p.n2, p.ns, p.m1, p.m2, a.indptr, a.action, a.target, a.uses, a.blocking.blocks,
+        k = jit(expand_chunk)(chunk, p.n2, p.ns, p.m1, a.indptr, a.action, a.target, a.uses, a.blocking.blocks,
                               e.indptr, e.action, e.target, e.uses, e.blocking.blocks, projection,
                               p.projection is not None, p.task.next, p.task.reads == "states", p.task.final,
-                              rows, final, ends, self.dst, self.act, self.sw)
+                              rows, final, ends, self.dst, self.act)
         del rows, final
         dst = self.dst[:k]
         if isinstance(self.ids, DenseIds):
@@ -239,7 +234,7 @@ class _CompiledExpansion:
             found, new = self.found[:k], self.new[:n_new].copy()
         else:
             found, new = _number(self.ids, dst, n_found, max_states)
-        out.add_edges(ends, found, self.act[:k], self.sw[:k])
+        out.add_edges(ends, found, self.act[:k])
         return new
 
 
@@ -274,7 +269,7 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
         fit int64 keys.
     """
     n1, n2, ns = agent.n_states, env.n_states, task.n_states
-    m1, m2 = len(agent.actions), len(env.actions)
+    m1 = len(agent.actions)
     space = n1 * n2 * ns * 2
     if space > MAX_PRODUCT_SPACE:
         raise CompileError(f"the product space has {space:,} states (|Q1|={n1}, |Q2|={n2}, |Qs|={ns}), "
@@ -292,7 +287,7 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
     ids.add(start_keys, 0)
     n_found = len(start_keys)
     projection = None if environment_projection is None else np.asarray(environment_projection, dtype=np.int64)
-    product = _Product(n2, ns, m1, m2, {AGENT: _Moves.of(agent, interaction.agent),
+    product = _Product(n2, ns, m1, {AGENT: _Moves.of(agent, interaction.agent),
                                         ENVIRONMENT: _Moves.of(env, interaction.environment, projection)},
                        task, projection)
     # State ids are expanded in order, so every array is written once, front to back.
@@ -317,7 +312,6 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
         indptr=out.indptr.finish(),
         targets=out.targets.finish(),
         actions=out.actions.finish(),
-        switch=out.switches.finish(),
         initial=readonly(np.arange(len(start_keys), dtype=np.int32)),
         final=out.final.finish(),
         agent_states=agent.states,

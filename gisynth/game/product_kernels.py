@@ -17,14 +17,14 @@ import numpy as np
 from gisynth.game.compiled import AGENT, ENVIRONMENT
 
 
-def expand_chunk(keys: np.ndarray, n2: int, ns: int, m1: int, m2: int,
+def expand_chunk(keys: np.ndarray, n2: int, ns: int, m1: int,
                    a_indptr: np.ndarray, a_action: np.ndarray, a_target: np.ndarray, a_uses: np.ndarray,
                    a_blocks: np.ndarray, e_indptr: np.ndarray, e_action: np.ndarray, e_target: np.ndarray,
                    e_uses: np.ndarray, e_blocks: np.ndarray, projection: np.ndarray, projected: bool,
                    task_next: np.ndarray, reads_states: bool, task_final: np.ndarray,
                    components: np.ndarray, final: np.ndarray, ends: np.ndarray,
-                   dst: np.ndarray, act: np.ndarray, sw: np.ndarray) -> int:
-    """Fill the rows of ``keys`` (components, final), their edges (dst key, action, switch) and
+                   dst: np.ndarray, act: np.ndarray) -> int:
+    """Fill the rows of ``keys`` (components, final), their edges (target key, action) and
     ``ends[i]``, the edge count after state i; the number of edges."""
     k = 0
     for i in range(len(keys)):
@@ -57,7 +57,6 @@ def expand_chunk(keys: np.ndarray, n2: int, ns: int, m1: int, m2: int,
                     continue
                 dst[k] = ((t1 * n2 + q2) * ns + tq) * 2 + ENVIRONMENT
                 act[k] = a
-                sw[k] = -1
                 k += 1
         else:
             for j in range(e_indptr[q2], e_indptr[q2 + 1]):
@@ -76,7 +75,6 @@ def expand_chunk(keys: np.ndarray, n2: int, ns: int, m1: int, m2: int,
                     continue
                 dst[k] = ((q1 * n2 + t2) * ns + tq) * 2 + AGENT
                 act[k] = m1 + b
-                sw[k] = q2 * m2 + b
                 k += 1
         ends[i] = k
     return k
