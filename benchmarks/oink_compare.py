@@ -12,6 +12,8 @@ gisynth's first solve with its reverse structure, is the time from the end of pa
 end of solving, read off oink's own log stamps (10 ms resolution): reindexing, building its
 solver's arrays, and the solve. Every run's winning region for Even (the agent) is compared
 with gisynth's.
+
+oink's peak memory is its own (``phases.run_with_peak``).
 """
 
 from __future__ import annotations
@@ -19,12 +21,13 @@ from __future__ import annotations
 import os
 import re
 import statistics
-import subprocess
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from benchmarks.phases import run_with_peak
 
 _STAMP = r"\[\s*([0-9.]+)\]"
 _PARSED = re.compile(_STAMP + r" parsing took ([0-9.eE+-]+) sec")
@@ -40,7 +43,7 @@ class OinkRun:
     cold_s: float      # end of parsing -> end of solving (stamps)
     pre_s: float       # "preprocessing took": the attractor on built structures
     solve_s: float     # "total solving time": preprocessing and the solver, if any
-    peak_mib: float    # ru_maxrss of the oink process (reading the file included)
+    peak_mib: float    # VmHWM of the oink process (reading the file included)
     runs: int
 
 
@@ -60,15 +63,12 @@ def _even_region(solution: Path, n: int) -> np.ndarray:
 
 
 def _run_once(oink: Path, game_file: Path, solution: Path) -> tuple[float, float, float, float, float]:
-    child = subprocess.Popen([str(oink), str(game_file), "-o", str(solution)],
-                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    log = child.stdout.read() if child.stdout else ""
-    _, status, usage = os.wait4(child.pid, 0)
+    log, status, peak = run_with_peak([str(oink), str(game_file), "-o", str(solution)])
     parsed, pre, solved = _PARSED.search(log), _PREPROCESSED.search(log), _SOLVED.search(log)
     if status != 0 or parsed is None or pre is None or solved is None:
         raise RuntimeError(f"oink did not solve {game_file} (status {status}):\n{log[-2000:]}")
     return (float(parsed.group(2)), float(solved.group(1)) - float(parsed.group(1)), float(pre.group(2)),
-            float(solved.group(2)), usage.ru_maxrss / 1024)
+            float(solved.group(2)), peak)
 
 
 def compare(oink: Path, game, winning: np.ndarray, repeat: int) -> OinkRun:

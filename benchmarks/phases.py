@@ -3,13 +3,20 @@
 A phase's peak is the process's resident high-water mark (``VmHWM``) over the phase alone:
 Linux resets it to the current resident size when ``5`` is written to ``/proc/self/clear_refs``,
 so one process measures its compile, its solve and its report each on its own. Where that file
-cannot be written (not Linux), the peak is the process's ``ru_maxrss`` so far, and says so.
+cannot be written (not Linux), the peak is the process's ``ru_maxrss`` so far.
+
+A child's peak is its own ``VmHWM``, polled from ``/proc/<pid>/status`` while it runs
+(``run_with_peak``): the ``ru_maxrss`` that ``wait4`` reports for a child forked from a large
+process counts that process's resident set at the fork as well.
 """
 
 from __future__ import annotations
 
+import os
 import re
 import resource
+import subprocess
+import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -53,6 +60,31 @@ def phase(peaks: dict[str, float], name: str) -> Iterator[None]:
     reset_peak()
     yield
     peaks[name] = peak_mib()
+
+
+def _poll_peak_kib(pid: int, done: threading.Event, peak: list[int]) -> None:
+    status = Path(f"/proc/{pid}/status")
+    while not done.is_set():
+        try:
+            match = re.search(r"^VmHWM:\s+(\d+) kB", status.read_text(), re.MULTILINE)
+        except OSError:
+            return
+        if match:
+            peak[0] = max(peak[0], int(match.group(1)))
+        done.wait(0.005)
+
+
+def run_with_peak(command: list[str]) -> tuple[str, int, float]:
+    """Run ``command``: (its stdout and stderr, its exit status, its own peak resident MiB)."""
+    child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    done, peak = threading.Event(), [0]
+    poller = threading.Thread(target=_poll_peak_kib, args=(child.pid, done, peak), daemon=True)
+    poller.start()
+    output = child.stdout.read() if child.stdout else ""
+    _, status, usage = os.wait4(child.pid, 0)
+    done.set()
+    poller.join()
+    return output, os.waitstatus_to_exitcode(status), (peak[0] or usage.ru_maxrss) / 1024
 
 
 def warm_up_kernels() -> None:

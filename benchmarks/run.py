@@ -38,6 +38,7 @@ from pathlib import Path
 
 from benchmarks import tables
 from benchmarks.oink_compare import binary as oink_binary
+from benchmarks.phases import run_with_peak
 
 # (family, size tier) -> generator parameters: grid N (k = 1 obstacle, reach), rooms
 # (rows, cols, closed doors; visit all rooms), random (states; 4 edges per state on average).
@@ -126,14 +127,14 @@ def run_case(family: str, tier: str, nx_cost: float, counter_cost: float, budget
            "iterations": region.max_rank + 2, "peaks": peaks, "winning": float(region.winning.mean())}
     out["networkx_s_estimate"] = nx_cost * m * out["iterations"]
     out["counter_s_estimate"] = counter_cost * m
-    if out["networkx_s_estimate"] <= budget:
+    if 0 < budget and out["networkx_s_estimate"] <= budget:
         graph = reference.to_networkx(game)
         t0 = time.perf_counter()
         ranks = reference.fixed_point(graph)
         out["networkx_s"] = time.perf_counter() - t0
         del graph
         assert ranks == region.rank.tolist(), "networkx fixed point disagrees"
-    if out["counter_s_estimate"] <= budget:
+    if 0 < budget and out["counter_s_estimate"] <= budget:
         lists = reference.to_lists(game)
         t0 = time.perf_counter()
         ranks = reference.counter_ranks(lists)
@@ -202,12 +203,10 @@ def run_e2e(size: int) -> dict:
         path.write_text(to_yaml(grid_spec(size)))
         for _ in range(REPEAT):
             t0 = time.perf_counter()
-            child = subprocess.Popen([sys.executable, "-m", "gisynth", "solve", str(path), "--max-states", str(MAX_STATES)],
-                                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-            output = child.stdout.read() if child.stdout else ""
-            _, status, usage = os.wait4(child.pid, 0)
+            output, status, peak = run_with_peak([sys.executable, "-m", "gisynth", "solve", str(path),
+                                                  "--max-states", str(MAX_STATES)])
             walls.append(time.perf_counter() - t0)
-            peaks.append(usage.ru_maxrss / 1024)
+            peaks.append(peak)
             if status != 0:
                 break
     first = output.splitlines()[0] if output else ""
@@ -257,7 +256,8 @@ def main() -> None:
     parser.add_argument("--sizes", default=",".join(DEFAULT_TIERS), help=f"comma-separated tiers from {', '.join(TIERS)} "
                         "(1e8 needs several GiB: rooms has no such tier)")
     parser.add_argument("--families", default=",".join(CASES), help=f"comma-separated, from {', '.join(CASES)} ('none': only the parametric block)")
-    parser.add_argument("--budget", type=float, default=60.0, help="skip a reference estimated to take longer (s)")
+    parser.add_argument("--budget", type=float, default=60.0,
+                        help="skip a reference estimated to take longer (s; a size's first is run unless this is 0)")
     parser.add_argument("--no-e2e", action="store_true", help="skip gisynth solve end to end")
     parser.add_argument("--compare-oink", action="store_true",
                         help="also solve each game with oink, found through the OINK environment variable")

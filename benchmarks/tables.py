@@ -43,7 +43,8 @@ def print_parametric(rows: list[dict], repeat: int) -> None:
 def _reference_cell(row: dict, key: str, ours: float) -> str:
     if key in row:
         return f"{row[key]:8.2f} s {row[key] / ours:7.0f}x"
-    return f"skipped (est. {row[key + '_estimate']:.0f} s)"
+    estimate = row[key + "_estimate"]
+    return f"skipped (est. {estimate:.0f} s)" if estimate else "skipped (--budget 0)"
 
 
 def print_table(rows: list[dict]) -> None:

@@ -3,7 +3,9 @@
 Stage: used by ``game.product`` to write the game's arrays as the layers are found. Growing is
 ``ndarray.resize``, which is ``realloc``: for large blocks glibc remaps the pages (mremap)
 instead of copying them, and pages never written are never faulted in, so each byte of the
-final arrays is written once, with no per-layer pieces to concatenate at the end.
+final arrays is written once, with no per-layer pieces to concatenate at the end. numpy zeroes
+the new part of a resized array only when the array is writeable, so the buffer is resized
+while marked read-only: the spare capacity stays untouched, costing address space, not memory.
 """
 
 from __future__ import annotations
@@ -37,7 +39,9 @@ class Growable:
             capacity = len(self._data)
             while capacity < needed:
                 capacity *= 2
+            self._data.setflags(write=False)  # resize then skips zeroing the new rows
             self._data.resize((capacity, *self._data.shape[1:]), refcheck=False)
+            self._data.setflags(write=True)
         view = self._data[self.size:needed]
         self.size = needed
         return view
