@@ -65,6 +65,11 @@ class Game:
         return readonly(self.components[:, 2].copy())
 
     @cached_property
+    def max_degree(self) -> int:
+        """The largest number of edges leaving one state."""
+        return int(np.diff(self.indptr).max(initial=0))
+
+    @cached_property
     def switch(self) -> np.ndarray:
         """[m] int32: the pair ``q2 * |Sigma2| + b`` of each environment edge, -1 for the agent's."""
         m1, m2 = self.n_agent_actions, self.n_environment_actions

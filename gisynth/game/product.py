@@ -228,7 +228,8 @@ class _CompiledExpansion:
         del rows, final
         dst = self.dst[:k]
         if isinstance(self.ids, DenseIds):
-            n_new = jit(number_keys)(self.ids.slot, dst, n_found, max_states, self.found, self.new)
+            limit = min(max_states, np.iinfo(np.int64).max)  # any larger limit is no limit
+            n_new = jit(number_keys)(self.ids.slot, dst, n_found, limit, self.found, self.new)
             if n_new < 0:
                 raise _too_many(max_states)
             found, new = self.found[:k], self.new[:n_new].copy()

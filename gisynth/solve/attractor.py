@@ -187,10 +187,18 @@ def _propagate_masked_kernel(rindptr: np.ndarray, redges: np.ndarray, source: np
                 tail += 1
 
 
+def _counter_type(max_degree: int) -> type:
+    """The narrowest unsigned type that holds every counter (at most a state's out-degree)."""
+    for kind in (np.uint8, np.uint16, np.uint32):
+        if max_degree <= np.iinfo(kind).max:
+            return kind
+    return np.int64
+
+
 def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool) -> np.ndarray:
     n = game.n_states
     rank = np.empty(n, dtype=np.int32)
-    counter = np.empty(n, dtype=np.int32)
+    counter = np.empty(n, dtype=_counter_type(game.max_degree))  # a byte per state on most games: cache-resident
     queue = np.empty(n, dtype=np.int32)  # states in order of rank (FIFO)
     mask = np.ones(1, dtype=bool) if enabled is None else enabled
     tail = jit(_seed_kernel)(game.indptr, game.components, target, mask, enabled is not None, stuck_wins,

@@ -232,6 +232,7 @@ def test_compiled_expansion_stops_at_max_states() -> None:
     full = product.compile_game(*args, backend="numba").n_states
     with pytest.raises(CompileError, match=f"more than {full - 1:,} reachable states"):
         product.compile_game(*args, max_states=full - 1, backend="numba")
+    assert product.compile_game(*args, max_states=10**30, backend="numba").n_states == full  # past int64: no limit
 
 
 @pytest.mark.parametrize("data", [grid_spec(3), grid_spec(3, 2, "visit"), rooms_spec(2, 3, 2), rooms_spec(2, 2, 1, "reach")],
