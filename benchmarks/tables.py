@@ -22,6 +22,10 @@ def _ns(seconds: float, m: int) -> float:
 
 
 def _peak(row: dict) -> float:
+    """gisynth's peak over its own work: compile and solve, or the solve alone for a game built
+    directly (a random game's generator is the benchmark's, not gisynth's)."""
+    if row["compile_s"] is None:
+        return row["peaks"]["solve"]
     return max(row["peaks"]["compile"], row["peaks"]["solve"])
 
 
@@ -115,7 +119,8 @@ def print_oink(rows: list[dict], oink: str) -> None:
           "of solving by its log stamps (10 ms resolution); gisynth warm: structures cached; oink_pre: its "
           "\"preprocessing took\" (the counter attractor, which solves grid and random reach games alone; rooms leaves "
           "a rest to its default solver). MiB: peak resident memory, gisynth's "
-          "over its compile and solve (spec families: from a validated spec; random: the arrays built directly), "
+          "over its compile and solve (spec families: from a validated spec; random: the solve alone, the game being "
+          "built directly by the benchmark), "
           "oink's over its whole process (reading the PGSolver file included).")
     for row in rows:
         if row["tier"] in ("1e7", "1e8") and row["family"] in ("grid", "random") and row["oink"]["cold_s"] > 0:
