@@ -9,10 +9,11 @@ edge (-1 for the agent's), so a switching function over A2 is one boolean array 
 It follows from the source's environment component and the action, so it is derived when asked
 for rather than stored.
 
-Memory is the arrays alone: 16 bytes per state (components) + 8 (indptr), 8 bytes per edge
-(targets, actions), 4 more per edge once ``switch`` is asked for, and, once a solver asks, 4 per edge (+ 4 per state) for the
-predecessor lists the attractor walks, or 8 per edge for ``source`` and the reverse CSR of edge
-ids that masked solves and the re-solve read (int32 while the sizes fit in 2^31).
+Memory is the arrays alone: 16 bytes per state (components) + 8 (indptr) + 1 (final), 8 bytes
+per edge (targets, actions), 4 more per edge once ``switch`` is asked for, and, once a solver
+asks, 4 per edge (+ 4 per state) for the predecessor lists the attractor walks, or 8 per edge for
+``source`` and the reverse CSR of edge ids that masked solves and the re-solve read (int32 while
+the sizes fit in 2^31).
 
 The hot loops over these arrays can run as numba kernels (``game.kernels``).
 """

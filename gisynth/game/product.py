@@ -293,13 +293,14 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
                        task, projection)
     # State ids are expanded in order, so every array is written once, front to back.
     out = _Output()
-    compiled = _CompiledExpansion.of(product, ids) if _kernel_can_expand(interaction) else None
+    compiled, kernel_can_expand = None, _kernel_can_expand(interaction)
     frontier = start_keys
     while len(frontier):
         layer = []
         for lo in range(0, len(frontier), CHUNK_STATES):
             chunk = frontier[lo:lo + CHUNK_STATES]
-            if compiled is not None and resolve_backend(backend, out.n_edges) == "numba":
+            if kernel_can_expand and resolve_backend(backend, out.n_edges) == "numba":
+                compiled = compiled or _CompiledExpansion.of(product, ids)  # its buffers only when used
                 new = compiled.expand(chunk, out, n_found, max_states)
             else:
                 new = _expand(product, ids, chunk, out, n_found, max_states)

@@ -198,7 +198,7 @@ def _counter_type(max_degree: int) -> type:
 def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool) -> np.ndarray:
     n = game.n_states
     rank = np.empty(n, dtype=np.int32)
-    counter = np.empty(n, dtype=_counter_type(game.max_degree))  # a byte per state on most games: cache-resident
+    counter: np.ndarray = np.empty(n, dtype=_counter_type(game.max_degree))  # mostly a byte per state
     queue = np.empty(n, dtype=np.int32)  # states in order of rank (FIFO)
     mask = np.ones(1, dtype=bool) if enabled is None else enabled
     tail = jit(_seed_kernel)(game.indptr, game.components, target, mask, enabled is not None, stuck_wins,
