@@ -6,10 +6,14 @@ c: 1 = the agent (player 1) moves, 0 = the environment (player 2). Edge e goes f
 ``source[e]`` to ``targets[e]`` labelled ``actions[e]`` (agent actions first, then the
 environment's); ``switch[e]`` is the environment pair ``q2 * |Sigma2| + b`` of an environment
 edge (-1 for the agent's), so a switching function over A2 is one boolean array (eq. extendsw).
+It follows from the source's environment component and the action, so it is derived when asked
+for rather than stored.
 
-Memory is the arrays alone: 16 bytes per state (components) + 8 (indptr), 12 bytes per edge
-(targets, actions, switch), and, once a solver asks, 8 per edge for ``source`` and the reverse
-CSR (int32 edge ids while there are fewer than 2^31 edges).
+Memory is the arrays alone: 16 bytes per state (components) + 8 (indptr) + 1 (final), 8 bytes
+per edge (targets, actions), 4 more per edge once ``switch`` is asked for, and, once a solver
+asks, 4 per edge (+ 4 per state) for the predecessor lists the attractor walks, or 8 per edge for
+``source`` and the reverse CSR of edge ids that masked solves and the re-solve read (int32 while
+the sizes fit in 2^31).
 
 The hot loops over these arrays can run as numba kernels (``game.kernels``).
 """
@@ -22,7 +26,7 @@ from functools import cached_property
 import numpy as np
 
 from gisynth.arrays import readonly
-from gisynth.game.kernels import group_by
+from gisynth.game.kernels import group_by, predecessor_lists
 
 AGENT, ENVIRONMENT = 1, 0
 
@@ -36,7 +40,6 @@ class Game:
     indptr: np.ndarray       # [n + 1] int64
     targets: np.ndarray      # [m] int32
     actions: np.ndarray      # [m] int32
-    switch: np.ndarray       # [m] int32
     initial: np.ndarray      # Q0, int32 state ids
     final: np.ndarray        # F, [n] bool
     agent_states: tuple[str, ...]
@@ -63,6 +66,23 @@ class Game:
         return readonly(self.components[:, 2].copy())
 
     @cached_property
+    def max_degree(self) -> int:
+        """The largest number of edges leaving one state."""
+        return int(np.diff(self.indptr).max(initial=0))
+
+    @cached_property
+    def switch(self) -> np.ndarray:
+        """[m] int32: the pair ``q2 * |Sigma2| + b`` of each environment edge, -1 for the agent's."""
+        m1, m2 = self.n_agent_actions, self.n_environment_actions
+        wide = np.int32 if (len(self.environment_states) + 1) * max(m2, 1) < 2**31 else np.int64
+        pair = np.repeat(self.components[:, 1].astype(wide), np.diff(self.indptr))
+        pair *= m2
+        pair += self.actions
+        pair -= m1
+        pair[self.actions < m1] = -1
+        return readonly(pair.astype(np.int32, copy=False))
+
+    @cached_property
     def source(self) -> np.ndarray:
         """The source state of every edge."""
         return readonly(np.repeat(np.arange(self.n_states, dtype=np.int32), np.diff(self.indptr)))
@@ -72,6 +92,13 @@ class Game:
         """Reverse CSR: (rindptr, edge ids stably sorted by target) for backward propagation."""
         rindptr, order = group_by(self.targets, self.n_states)
         return readonly(rindptr), readonly(order)
+
+    @cached_property
+    def predecessors(self) -> tuple[np.ndarray, np.ndarray]:
+        """Reverse CSR of states: (rindptr, the source of every edge into each state, in edge
+        order; a state appears once per parallel edge), what an unmasked attractor walks."""
+        rindptr, preds = predecessor_lists(self.indptr, self.targets)
+        return readonly(rindptr), readonly(preds)
 
     def edges(self, q: int) -> range:
         """The edge ids leaving state ``q``."""
