@@ -14,7 +14,6 @@ from typing import TYPE_CHECKING, Any, overload
 
 import numpy as np
 
-from gisynth.arrays import readonly
 from gisynth.automata.acceptance import Acceptance
 from gisynth.automata.interaction import Interaction, build_interaction
 from gisynth.automata.semiautomaton import Semiautomaton, build_player
@@ -25,7 +24,7 @@ from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.product import compile_game as _compile
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
 from gisynth.solve.dead_ends import won_by_dead_ends
-from gisynth.solve.objective import Outcome, lasso, solve_objective
+from gisynth.solve.objective import Outcome, lasso, region_of, solve_objective
 from gisynth.solve.strategy import Play, fastest_play
 from gisynth.spec.load import load_spec
 from gisynth.spec.models import GridSpec, Spec
@@ -263,9 +262,8 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
 
 def _solve_objective_spec(spec: Spec, game: Game, condition: Acceptance, start: str | None) -> Solution:
     """``solve_spec`` for safety, Büchi, co-Büchi and parity: the winning region and a lasso."""
-    outcome = solve_objective(game, condition)
-    # No ranks: an infinite objective is won by a cycle, not within a number of turns.
-    region = Region(outcome.winning, readonly(np.full(game.n_states, -1, dtype=np.int32)), None)
+    outcome = solve_objective(game, condition, dead_ends=spec.task.dead_ends)
+    region = region_of(outcome, spec.task.dead_ends)
     rows = initial_states(game, region)
     chosen = find_initial_state(rows, start) if start is not None else next((r for r in rows if r.winning), None)
     if chosen is None or not chosen.winning:

@@ -109,7 +109,7 @@ def winning_start(spec: Spec, model: Model, max_states: int, game: Game | None =
     game = compile_game(model, max_states) if game is None else game
     condition = model.task.condition()
     region = solve(game, dead_ends=spec.task.dead_ends) if condition.kind == "reach" else None
-    winning = region.winning if region is not None else solve_objective(game, condition).winning
+    winning = region.winning if region is not None else solve_objective(game, condition, dead_ends=spec.task.dead_ends).winning
     won = int(winning[game.initial].sum())
     total = len(game.initial)
     where = spec.source.locate(("task",))

@@ -106,4 +106,4 @@ def _certify(true: Game, acceptance: Acceptance, planner: Planner, root: tuple[i
     states = np.array([q for q, _ in pairs])
     priority = None if acceptance.priority is None else on_states(true, acceptance.priority)[states]
     lifted = Acceptance(acceptance.kind, on_states(true, acceptance.marks)[states], priority)
-    return pairs, solve_objective(graph, lifted).winning
+    return pairs, solve_objective(graph, lifted, dead_ends=planner.dead_ends).winning

@@ -20,12 +20,11 @@ import os
 
 import numpy as np
 
-from gisynth.arrays import readonly
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import AUTO_NUMBA_MIN_TRANSITIONS, numba_available
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
-from gisynth.solve.objective import Outcome, solve_objective
+from gisynth.solve.objective import Outcome, region_of, solve_objective
 from gisynth.solve.strategy import environment_replies
 
 
@@ -34,7 +33,7 @@ def solve_truth(game: Game, acceptance: Acceptance, dead_ends: DeadEnds = PAPERS
     (None for reach: the attractor under the spec's dead-end rule is all a session needs)."""
     if acceptance.kind == "reach":
         return attractor(game, dead_ends=dead_ends), None
-    outcome = solve_objective(game, acceptance, backend=solver_backend(game))
+    outcome = solve_objective(game, acceptance, backend=solver_backend(game), dead_ends=dead_ends)
     return region_of(outcome, dead_ends), outcome
 
 
@@ -43,12 +42,6 @@ def solver_backend(game: Game) -> str | None:
     if os.environ.get("GISYNTH_BACKEND", "auto").strip().lower() not in ("", "auto"):
         return None
     return "numba" if game.n_transitions >= AUTO_NUMBA_MIN_TRANSITIONS and numba_available() else "numpy"
-
-
-def region_of(outcome: Outcome, dead_ends: DeadEnds = PAPERS_RULE) -> Region:
-    """An ``Outcome``'s winning states as a ``Region`` without ranks."""
-    ranks = readonly(np.full(len(outcome.winning), -1, dtype=np.int32))
-    return Region(outcome.winning, ranks, outcome.edge_mask, dead_ends)
 
 
 def optimal_replies(game: Game, region: Region, outcome: Outcome | None) -> np.ndarray:

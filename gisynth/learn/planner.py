@@ -19,11 +19,11 @@ import numpy as np
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.compiled import Game
 from gisynth.game.kernels import group_by
-from gisynth.learn.objective import region_of, solver_backend
+from gisynth.learn.objective import solver_backend
 from gisynth.learn.switching import FactorSwitching
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
 from gisynth.solve.incremental import resolve_after_switch_on
-from gisynth.solve.objective import Outcome, solve_objective
+from gisynth.solve.objective import Outcome, region_of, solve_objective
 from gisynth.solve.strategy import best_moves
 
 
@@ -54,7 +54,8 @@ class Planner:
             return self.region
         self.solves += 1
         if not self.reach:
-            self.outcome = solve_objective(self.game, self.acceptance, self._mask(), backend=solver_backend(self.game))
+            self.outcome = solve_objective(self.game, self.acceptance, self._mask(), backend=solver_backend(self.game),
+                                           dead_ends=self.dead_ends)
             self.region = region_of(self.outcome, self.dead_ends)
         elif self.region is None or not self.incremental:
             self.region = attractor(self.game, edge_mask=self._mask(), dead_ends=self.dead_ends)

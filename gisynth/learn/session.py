@@ -149,7 +149,7 @@ class Session:
         self._judge = Judge(self.true_game, self.true_outcome)
         if self.agent == "full-knowledge":
             self.planner = Planner(self.true_game, None, None, self.true_region, self.incremental,
-                                   acceptance=acceptance, outcome=self.true_outcome)
+                                   dead_ends=self.true_region.dead_ends, acceptance=acceptance, outcome=self.true_outcome)
         else:
             sw = h.static_switching() if self.switching is None or self.agent == "no-learning" else self.switching.copy()
             learner = FactorSwitching(h, sw) if self.agent == "learning" else None

@@ -233,7 +233,7 @@ def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarra
     >>> attractor(g).rank.tolist()
     [2, 1, 0]
     """
-    stuck_wins = _stuck_wins(dead_ends)
+    stuck_wins = stuck_environment_won(dead_ends)
     target = game.final if target is None else np.asarray(target, dtype=bool)
     enabled = None if edge_mask is None else np.ascontiguousarray(edge_mask, dtype=bool)
     if resolve_backend(backend, game.n_transitions) == "numba":
@@ -244,7 +244,7 @@ def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarra
                   dead_ends)
 
 
-def _stuck_wins(dead_ends: str) -> bool:
+def stuck_environment_won(dead_ends: str) -> bool:
     """Whether a stuck environment state is won by the agent under the rule ``dead_ends``."""
     if dead_ends not in DEAD_END_RULES:
         raise ValueError(f"dead_ends must be one of {', '.join(DEAD_END_RULES)}, not {dead_ends!r}")

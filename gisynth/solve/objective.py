@@ -8,10 +8,11 @@ Reachability is the attractor (``solve.attractor``). For the other objectives th
 lifted to game states through the task component (``automata.acceptance``), and:
 
 * safety is ``solve.safety``;
-* Büchi, co-Büchi and parity first settle the dead ends: a player who cannot move loses, as in
-  the attractor's reading of eq. (attractor), so Attr_agent(environment dead ends) is won and
-  Attr_env(agent dead ends) is lost. What is left is a total subgame, a trap for both players,
-  on which ``solve.buchi`` and ``solve.parity`` run.
+* Büchi, co-Büchi and parity first settle the dead ends: an agent that cannot move loses, as in
+  the attractor's reading of eq. (attractor), so Attr_env(agent dead ends) is lost; a stuck
+  environment loses under the paper's rule (``dead_ends="agent-wins"``: Attr_agent(environment
+  dead ends) is won) and wins under ``"agent-loses"`` (they join the lost seeds). What is left
+  is a total subgame, a trap for both players, on which ``solve.buchi`` and ``solve.parity`` run.
 
 The strategy is memoryless on the product (its memory is the task state): ``strategy[q]`` is the
 edge q's owner plays when it wins from q, -1 where it loses. A play of both strategies (the
@@ -29,7 +30,7 @@ from gisynth.arrays import readonly
 from gisynth.automata.acceptance import Acceptance
 from gisynth.errors import SolveError
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
-from gisynth.solve.attractor import Region, attractor
+from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor, stuck_environment_won
 from gisynth.solve.buchi import buchi, cobuchi
 from gisynth.solve.parity import zielonka
 from gisynth.solve.safety import safety
@@ -78,19 +79,25 @@ def _first_per_source(game: Game, mask: np.ndarray) -> np.ndarray:
     return strategy
 
 
-def _reach(game: Game, acceptance: Acceptance, edge_mask: np.ndarray | None, backend: str | None) -> Outcome:
-    region = attractor(game, edge_mask=edge_mask, backend=backend)
+def _reach(game: Game, acceptance: Acceptance, edge_mask: np.ndarray | None, backend: str | None,
+           dead_ends: DeadEnds) -> Outcome:
+    region = attractor(game, edge_mask=edge_mask, backend=backend, dead_ends=dead_ends)
     strategy = _first_per_source(game, optimal_strategy(game, region) | environment_replies(game, region))
     strategy[np.where(game.turn == AGENT, ~region.winning, region.winning)] = -1
     return Outcome(acceptance, region.winning, readonly(strategy), region.edge_mask, region)
 
 
-def _settle_dead_ends(sub: Subgame) -> np.ndarray:
+def _settle_dead_ends(sub: Subgame, dead_ends: DeadEnds) -> np.ndarray:
     """Remove the dead ends' attractors from ``sub``; return the agent's wins among them."""
     stuck = sub.stuck()
-    won = sub.attract(AGENT, stuck[sub.turn[stuck] == ENVIRONMENT])
+    environment_stuck = sub.turn[stuck] == ENVIRONMENT
+    if stuck_environment_won(dead_ends):
+        won = sub.attract(AGENT, stuck[environment_stuck])
+        environment_stuck[:] = False
+    else:
+        won = np.zeros(0, dtype=np.int32)
     sub.remove(won)
-    lost = sub.attract(ENVIRONMENT, stuck[sub.turn[stuck] == AGENT])
+    lost = sub.attract(ENVIRONMENT, stuck[(sub.turn[stuck] == AGENT) | environment_stuck])
     sub.remove(lost)
     winning = np.zeros(sub.game.n_states, dtype=bool)
     winning[won] = True
@@ -98,8 +105,9 @@ def _settle_dead_ends(sub: Subgame) -> np.ndarray:
 
 
 def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask: np.ndarray | None = None,
-                    *, backend: str | None = None) -> Outcome:
-    """The agent's winning region and strategies for ``acceptance`` (default: reach F).
+                    *, backend: str | None = None, dead_ends: DeadEnds = PAPERS_RULE) -> Outcome:
+    """The agent's winning region and strategies for ``acceptance`` (default: reach F), with a
+    stuck environment won or lost as ``dead_ends`` says (``task.dead_ends``).
 
     >>> from gisynth.game.build import game_from_edges
     >>> g = game_from_edges([1, 0], [(0, 1), (1, 0), (1, 1)], [False, True])
@@ -108,14 +116,14 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
     """
     acceptance = acceptance or reach_acceptance(game)
     if acceptance.kind == "reach":
-        return _reach(game, acceptance, edge_mask, backend)
+        return _reach(game, acceptance, edge_mask, backend, dead_ends)
     sub = Subgame(game, edge_mask, backend, track_degrees=acceptance.kind != "parity")
     marks = on_states(game, acceptance.marks)
     iterations = None
     if acceptance.kind == "safety":
-        winning = safety(sub, marks)
+        winning = safety(sub, marks, stuck_environment_won(dead_ends))
     else:
-        winning = _settle_dead_ends(sub)
+        winning = _settle_dead_ends(sub, dead_ends)
         if acceptance.kind == "buchi":
             result = buchi(sub, AGENT, marks)
             winning |= result.winning
@@ -131,6 +139,13 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
     strategy[~owner_wins] = -1
     mask = None if edge_mask is None else readonly(sub.enabled.copy())
     return Outcome(acceptance, readonly(winning), readonly(strategy), mask, iterations=iterations)
+
+
+def region_of(outcome: Outcome, dead_ends: DeadEnds = PAPERS_RULE) -> Region:
+    """An ``Outcome``'s winning states as a ``Region`` without ranks (-1: an infinite objective
+    is won by a cycle, not within a number of turns)."""
+    ranks = readonly(np.full(len(outcome.winning), -1, dtype=np.int32))
+    return Region(outcome.winning, ranks, outcome.edge_mask, dead_ends)
 
 
 def lasso(game: Game, outcome: Outcome, start: int) -> Lasso:

@@ -5,7 +5,9 @@ The agent loses exactly from Attr_env(unsafe ∪ agent dead ends): from there th
 forces the play into an unsafe state, or to a state where the agent cannot move (the agent
 must move, as in the attractor's reading of eq. (attractor)). Everywhere else the agent keeps
 the play out of that attractor, whose complement is a trap for the environment; an environment
-dead end outside it is a win for the agent (the environment is stuck, nothing unsafe happened).
+dead end outside it is a win for the agent under the paper's rule (the environment is stuck,
+nothing unsafe happened), and joins the seeds when a stuck environment wins
+(``task.dead_ends: agent-loses``).
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from gisynth.game.compiled import AGENT, ENVIRONMENT
 from gisynth.solve.subgame import Subgame
 
 
-def safety(sub: Subgame, unsafe: np.ndarray) -> np.ndarray:
+def safety(sub: Subgame, unsafe: np.ndarray, stuck_environment_loses: bool = True) -> np.ndarray:
     """The alive states from which the agent keeps the play out of ``unsafe`` forever.
 
     >>> from gisynth.game.build import game_from_edges
@@ -26,7 +28,8 @@ def safety(sub: Subgame, unsafe: np.ndarray) -> np.ndarray:
     """
     states = sub.states()
     stuck = sub.stuck()
-    seeds = np.concatenate([states[unsafe[states]], stuck[sub.turn[stuck] == AGENT]])
+    stuck = stuck if not stuck_environment_loses else stuck[sub.turn[stuck] == AGENT]
+    seeds = np.concatenate([states[unsafe[states]], stuck])
     lost = np.zeros(sub.game.n_states, dtype=bool)
     lost[sub.attract(ENVIRONMENT, seeds)] = True
     win = sub.alive & ~lost

@@ -3,7 +3,8 @@ predecessor on Python sets, written from the mu-calculus formulas, with no attra
 
 CPre(X): agent states with some successor in X, environment states with all successors in X
 (so an environment dead end is in every CPre, an agent dead end in none: a player who cannot
-move loses, the convention of eq. (attractor)).
+move loses, the convention of eq. (attractor)). With ``stuck_wins=False`` (``task.dead_ends:
+agent-loses``) an environment dead end is in no CPre either.
 """
 
 from __future__ import annotations
@@ -23,11 +24,12 @@ def successors(game: Game, mask: np.ndarray | None = None) -> list[list[int]]:
     return out
 
 
-def cpre(game: Game, succ: list[list[int]], region: set[int], player: int = AGENT) -> set[int]:
+def cpre(game: Game, succ: list[list[int]], region: set[int], stuck_wins: bool = True) -> set[int]:
     out = set()
     for q in range(game.n_states):
-        mine = int(game.turn[q]) == player
-        if (mine and any(t in region for t in succ[q])) or (not mine and all(t in region for t in succ[q])):
+        mine = int(game.turn[q]) == AGENT
+        if (mine and any(t in region for t in succ[q])) or \
+           (not mine and (stuck_wins or succ[q]) and all(t in region for t in succ[q])):
             out.add(q)
     return out
 
@@ -41,38 +43,38 @@ def _fixpoint(step: Callable[[set[int]], set[int]], start: set[int]) -> set[int]
     return x
 
 
-def safety_reference(game: Game, unsafe: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
+def safety_reference(game: Game, unsafe: np.ndarray, mask: np.ndarray | None = None, stuck_wins: bool = True) -> np.ndarray:
     """nu Z. safe ∩ CPre(Z)."""
     succ = successors(game, mask)
     safe = {q for q in range(game.n_states) if not unsafe[q]}
-    return _mask(game, _fixpoint(lambda z: safe & cpre(game, succ, z), set(range(game.n_states))))
+    return _mask(game, _fixpoint(lambda z: safe & cpre(game, succ, z, stuck_wins), set(range(game.n_states))))
 
 
-def buchi_reference(game: Game, accepting: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
+def buchi_reference(game: Game, accepting: np.ndarray, mask: np.ndarray | None = None, stuck_wins: bool = True) -> np.ndarray:
     """nu Z. mu Y. (B ∩ CPre(Z)) ∪ CPre(Y)."""
     succ = successors(game, mask)
     b = {q for q in range(game.n_states) if accepting[q]}
 
     def mu_y(z: set[int]) -> set[int]:
-        target = b & cpre(game, succ, z)
-        return _fixpoint(lambda y: target | cpre(game, succ, y), set())
+        target = b & cpre(game, succ, z, stuck_wins)
+        return _fixpoint(lambda y: target | cpre(game, succ, y, stuck_wins), set())
 
     return _mask(game, _fixpoint(mu_y, set(range(game.n_states))))
 
 
-def cobuchi_reference(game: Game, stay: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
+def cobuchi_reference(game: Game, stay: np.ndarray, mask: np.ndarray | None = None, stuck_wins: bool = True) -> np.ndarray:
     """mu Z. nu Y. CPre(Z) ∪ (P ∩ CPre(Y))."""
     succ = successors(game, mask)
     p = {q for q in range(game.n_states) if stay[q]}
 
     def nu_y(z: set[int]) -> set[int]:
-        reach = cpre(game, succ, z)
-        return _fixpoint(lambda y: reach | (p & cpre(game, succ, y)), set(range(game.n_states)))
+        reach = cpre(game, succ, z, stuck_wins)
+        return _fixpoint(lambda y: reach | (p & cpre(game, succ, y, stuck_wins)), set(range(game.n_states)))
 
     return _mask(game, _fixpoint(nu_y, set()))
 
 
-def parity_reference(game: Game, priority: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
+def parity_reference(game: Game, priority: np.ndarray, mask: np.ndarray | None = None, stuck_wins: bool = True) -> np.ndarray:
     """Max-parity by the plain recursive Zielonka on sets, after the dead ends are settled
     with the same CPre convention (a stuck player loses)."""
     succ = successors(game, mask)
@@ -94,6 +96,8 @@ def parity_reference(game: Game, priority: np.ndarray, mask: np.ndarray | None =
 
     stuck_env = {q for q in nodes if not succ[q] and owner[q] != AGENT}
     stuck_agent = {q for q in nodes if not succ[q] and owner[q] == AGENT}
+    if not stuck_wins:
+        stuck_agent, stuck_env = stuck_agent | stuck_env, set()
     won = attract(stuck_env, AGENT, nodes) | stuck_env
     lost = attract(stuck_agent, 1 - AGENT, nodes) | stuck_agent
     rest = nodes - won - lost

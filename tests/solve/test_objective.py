@@ -16,6 +16,7 @@ from gisynth.automata.acceptance import Acceptance
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import numba_available
+from gisynth.solve.attractor import DEAD_END_RULES, PAPERS_RULE
 from gisynth.solve.objective import lasso, solve_objective
 
 BACKENDS = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(not numba_available(), reason="no numba"))]
@@ -66,13 +67,13 @@ def check_strategy(game: Game, outcome, mask) -> None:
 @pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("kind", list(REFERENCES))
 @settings(max_examples=500, deadline=None)  # 1,000 random games per objective over both backends
-@given(case=objective_games())
-def test_solver_matches_reference(kind, backend, case):
+@given(case=objective_games(), dead_ends=st.sampled_from(DEAD_END_RULES))
+def test_solver_matches_reference(kind, backend, case, dead_ends):
     game, values, mask = case
     acceptance = acceptance_of(kind, values)
-    outcome = solve_objective(game, acceptance, mask, backend=backend)
+    outcome = solve_objective(game, acceptance, mask, backend=backend, dead_ends=dead_ends)
     marks = acceptance.priority if kind == "parity" else acceptance.marks
-    expected = REFERENCES[kind](game, marks, mask)
+    expected = REFERENCES[kind](game, marks, mask, stuck_wins=dead_ends == PAPERS_RULE)
     assert outcome.winning.tolist() == expected.tolist()
     check_strategy(game, outcome, mask)
 
