@@ -31,7 +31,7 @@ from pathlib import Path
 from gisynth import limits
 from gisynth.automata.hoa_tokens import Token, iter_tokens
 from gisynth.errors import Location, SpecError, did_you_mean
-from gisynth.spec.source import read_input
+from gisynth.spec.input_files import read_input
 
 STATE_PREFIX = "at_"
 READS_HEADER = "gisynth-reads"

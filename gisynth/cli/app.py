@@ -63,8 +63,8 @@ def quiet() -> bool:
 def read_spec(spec: Path | None) -> Spec:
     """Load a spec argument: a file, ``-`` for stdin, or None for the built-in door game."""
     from gisynth import pipeline
+    from gisynth.spec.input_files import read_stream
     from gisynth.spec.load import loads_spec
-    from gisynth.spec.source import read_stream
 
     if spec is None:
         return pipeline.load_spec(pipeline.builtin_spec_path())

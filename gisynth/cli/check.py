@@ -11,7 +11,8 @@ import typer
 
 from gisynth.cli.app import STDIN, STDIN_NAME, app, quiet, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.spec.source import read_stream
+from gisynth.spec.input_files import read_stream
+
 
 class FormatChoice(str, Enum):
     text = "text"

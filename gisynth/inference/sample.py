@@ -21,7 +21,8 @@ from pathlib import Path
 
 from gisynth.automata.slk import BOUNDARIES
 from gisynth.errors import Location, SpecError
-from gisynth.spec.source import editor_lines, read_input
+from gisynth.spec.input_files import read_input
+from gisynth.spec.source import editor_lines
 
 EMPTY_WORD = "λ"
 COMMENT = "#"

@@ -31,9 +31,10 @@ from gisynth.learn.hypothesis import build_hypothesis
 from gisynth.learn.rule import true_environment
 from gisynth.learn.objective import solve_truth
 from gisynth.pipeline import Model, build_model, compile_game
+from gisynth.spec.input_files import read_input
 from gisynth.spec.load import spec_from_data
 from gisynth.spec.models import AdversarySpec, Spec
-from gisynth.spec.source import SourceMap, parse_yaml, read_input
+from gisynth.spec.source import SourceMap, parse_yaml
 from gisynth.sweep.plan import Plan
 
 

@@ -8,8 +8,9 @@ import pytest
 
 from gisynth import limits
 from gisynth.errors import SpecError
-from gisynth.spec import source
-from gisynth.spec.source import TextPositions, editor_lines, parse_json, parse_yaml, read_input
+from gisynth.spec import input_files
+from gisynth.spec.input_files import read_input
+from gisynth.spec.source import TextPositions, editor_lines, parse_json, parse_yaml
 
 
 def test_a_fifo_is_refused_without_blocking(tmp_path):
@@ -42,7 +43,7 @@ def test_reading_stops_at_the_limit_whatever_stat_says(tmp_path, monkeypatch):
     big.write_text("a: " + "x" * 100)
     calls = []
     real_read = os.read
-    monkeypatch.setattr(source.os, "read", lambda fd, n: calls.append(n) or real_read(fd, n))
+    monkeypatch.setattr(input_files.os, "read", lambda fd, n: calls.append(n) or real_read(fd, n))
     with pytest.raises(SpecError, match="over the limit of 10 bytes"):
         read_input(big)
     assert sum(calls) <= 11
