@@ -191,7 +191,7 @@ class InitialStates(Sequence[InitialState]):
 @dataclass(frozen=True, eq=False)
 class Solution:
     """Everything ``gisynth solve`` reports. For an objective other than reachability
-    (``outcome.acceptance.kind``) ``region`` has rank 0 on the winning states, and the play is
+    (``outcome.acceptance.kind``) ``region`` has no ranks (-1 everywhere: ``region_of``), and the play is
     a lasso: it repeats from ``play.states[cycle_start]`` (None: it ends, the environment stuck)."""
 
     spec: Spec
