@@ -13,52 +13,64 @@ state of the attracting player records the edge that let it in, which is its att
 strategy; ``strategy`` is shared by the solvers, one edge per state.
 
 Backends as for the attractor (``game.kernels.backend``): a numba FIFO kernel, or the
-layer-by-layer numpy attractor of ``solve.attractor`` on the subgame's edge mask.
+layer-by-layer numpy attractor of ``solve.attractor`` on the subgame's edge mask. The kernel
+walks the predecessor lists the plain attractor walks (``Game.predecessors``) and reads a
+reverse edge's id (``Game.reverse``) only to record a move or, under an edge mask, to look the
+mask up; each predecessor costs one random read, of its mark (below), a byte per state while
+no state has more than 127 moves.
 """
 
 from __future__ import annotations
 
-import weakref
-
 import numpy as np
 
-from gisynth.arrays import csr_positions, readonly
+from gisynth.arrays import csr_positions
 from gisynth.game.compiled import Game
 from gisynth.game.kernels import backend as resolve_backend
 from gisynth.game.kernels import jit
 from gisynth.solve.attractor import layered_ranks
 
 
-def _shift_kernel(rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray, enabled: np.ndarray,
+def _shift_kernel(rindptr: np.ndarray, preds: np.ndarray, redges: np.ndarray, masked: bool, enabled: np.ndarray,
                   states: np.ndarray, delta: int, live_degree: np.ndarray) -> None:
     # The states' predecessors gain (delta = 1) or lose (-1) one live successor per enabled edge.
     for i in range(len(states)):
         v = states[i]
         for k in range(rindptr[v], rindptr[v + 1]):
-            e = redges[k]
-            if enabled[e]:
-                live_degree[source[e]] += delta
+            if not masked or enabled[redges[k]]:
+                live_degree[preds[k]] += delta
 
 
-# One int32 per state tells the attractor kernel all it asks of a predecessor in one read (as
-# oink's zlk ``region`` array): out of the subgame, attracted in this call, not yet reached, or
-# an opponent state's count of alive moves not yet into the attractor (> 0).
-FREE, DEAD, MEMBER = -1, -2, -3
+# One small integer per state tells the attractor kernel all it asks of a predecessor in one
+# read (as oink's zlk ``region`` array, and the owner too, as the plain attractor's counter):
+# out of the subgame, attracted in this call (and by whom it is owned), not yet reached (and
+# owned by whom), or an opponent state's count of alive moves not yet into the attractor (> 0).
+# ``FREE - owner`` and ``MEMBER - owner`` name a state of owner 0 or 1; a member's mark minus
+# ``MEMBER - FREE`` is its free mark again.
+FREE, DEAD, MEMBER = -1, -3, -4
+
+
+def free_marks(turn: np.ndarray) -> np.ndarray:
+    """The marks of alive states not yet reached, owner by owner (``FREE - turn``)."""
+    return FREE - turn.astype(np.int8)
 
 
 def _attract_kernel(tracked: bool, live_degree: np.ndarray, indptr: np.ndarray, targets: np.ndarray,
-                    rindptr: np.ndarray, redges: np.ndarray, rsource: np.ndarray, masked: bool,
-                    turn: np.ndarray, enabled: np.ndarray, mark: np.ndarray,
-                    player: int, seeds: np.ndarray, touched: np.ndarray, out: np.ndarray,
-                    strategy: np.ndarray) -> int:
-    # mark is FREE or DEAD everywhere on entry and on return. rsource[k] = source[redges[k]] is
-    # read in order, not gathered, and an unmasked game skips ``enabled``: the propagation is
-    # bound by random reads, so each one saved counts.
+                    rindptr: np.ndarray, preds: np.ndarray, redges: np.ndarray, masked: bool,
+                    enabled: np.ndarray, mark: np.ndarray, player: int, seeds: np.ndarray,
+                    touched: np.ndarray, out: np.ndarray, strategy: np.ndarray) -> int:
+    # mark is free or DEAD everywhere on entry and on return. preds[k] (the source of the k-th
+    # reverse edge) is read in order, redges[k] only for the mask and a recorded move, and an
+    # unmasked game skips ``enabled``: the propagation is bound by random reads, so each one
+    # saved counts; here it is one per reverse edge, of the predecessor's mark.
+    free_player = FREE - player
+    lift = MEMBER - FREE
     tail = 0
     for i in range(len(seeds)):
         q = seeds[i]
-        if mark[q] == FREE:
-            mark[q] = MEMBER
+        c = mark[q]
+        if c == FREE or c == FREE - 1:
+            mark[q] = c + lift
             out[tail] = q
             tail += 1
     n_touched = 0
@@ -69,12 +81,14 @@ def _attract_kernel(tracked: bool, live_degree: np.ndarray, indptr: np.ndarray, 
         for k in range(rindptr[v], rindptr[v + 1]):
             if masked and not enabled[redges[k]]:
                 continue
-            u = rsource[k]
+            u = preds[k]
             c = mark[u]
-            if c == DEAD or c == MEMBER:
+            if c <= DEAD:  # out of the subgame or already in
                 continue
-            if turn[u] != player:
-                if c == FREE:  # first visit: u's enabled moves to alive states
+            if c == free_player:
+                strategy[u] = redges[k]
+            else:
+                if c < 0:  # first visit of an opponent state: its enabled moves to alive states
                     if tracked:
                         c = live_degree[u]
                     else:
@@ -88,36 +102,33 @@ def _attract_kernel(tracked: bool, live_degree: np.ndarray, indptr: np.ndarray, 
                 if c > 0:
                     mark[u] = c
                     continue
-            else:
-                strategy[u] = redges[k]
-            mark[u] = MEMBER
+            mark[u] = free_player + lift if c == free_player else FREE - (1 - player) + lift
             out[tail] = u
             tail += 1
     for i in range(n_touched):
         if mark[touched[i]] > 0:
-            mark[touched[i]] = FREE
+            mark[touched[i]] = FREE - (1 - player)
     for i in range(tail):
-        mark[out[i]] = FREE
+        mark[out[i]] -= lift
     return tail
 
 
-_LAYOUTS: weakref.WeakKeyDictionary[Game, tuple[np.ndarray, ...]] = weakref.WeakKeyDictionary()
+def _keep_inside_kernel(indptr: np.ndarray, targets: np.ndarray, masked: bool, enabled: np.ndarray,
+                        inside: np.ndarray, states: np.ndarray, strategy: np.ndarray) -> None:
+    for i in range(len(states)):
+        q = states[i]
+        for f in range(indptr[q], indptr[q + 1]):
+            if (not masked or enabled[f]) and inside[targets[f]]:
+                strategy[q] = f
+                break
 
 
-def kernel_layout(game: Game) -> tuple[np.ndarray, ...]:
-    """(indptr, reverse indptr, the source of each reverse edge, owner per state) as the attractor
-    kernel reads them: narrow copies (int32 offsets below 2^31 edges, int8 owners) for a smaller
-    cache footprint, sources in reverse order so they are read in order. Built once per game
-    (a learner re-solves one game many times), like ``Game.reverse``."""
-    layout = _LAYOUTS.get(game)
-    if layout is None:
-        rindptr, redges = game.reverse
-        small = game.n_transitions < 2**31
-        layout = (readonly(game.indptr.astype(np.int32)) if small else game.indptr,
-                  readonly(rindptr.astype(np.int32)) if small else rindptr,
-                  readonly(game.source[redges]), readonly(game.turn.astype(np.int8)))
-        _LAYOUTS[game] = layout
-    return layout
+def _mark_type(max_degree: int) -> type:
+    """The narrowest signed type that holds every mark (a counter is at most a state's degree)."""
+    for kind in (np.int8, np.int16, np.int32):
+        if max_degree <= np.iinfo(kind).max:
+            return kind
+    return np.int64
 
 
 class Subgame:
@@ -131,6 +142,7 @@ class Subgame:
                  track_degrees: bool = True):
         n = game.n_states
         self.game = game
+        self._masked = edge_mask is not None
         self.enabled = (np.ones(game.n_transitions, dtype=bool) if edge_mask is None
                         else np.ascontiguousarray(edge_mask, dtype=bool))
         self.alive = np.ones(n, dtype=bool)
@@ -142,10 +154,9 @@ class Subgame:
         if self.backend == "numba":
             self.live_degree = (np.diff(game.indptr).astype(np.int32) if edge_mask is None
                                 else np.bincount(game.source[self.enabled], minlength=n).astype(np.int32))
-            self._rindptr, self._redges = game.reverse
-            self._indptr, self._rstart, self._rsource, self._owner = kernel_layout(game)
-            self._masked = edge_mask is not None
-            self._mark = np.full(n, FREE, dtype=np.int32)
+            self._rindptr, self._preds = game.predecessors
+            self._redges = game.reverse[1]
+            self._mark = free_marks(game.turn).astype(_mark_type(game.max_degree))
             self._touched = np.empty(n, dtype=np.int32)
             self._out = np.empty(n, dtype=np.int32)
 
@@ -159,9 +170,9 @@ class Subgame:
         seeds = np.asarray(seeds, dtype=np.int32)
         game = self.game
         if self.backend == "numba":
-            count = jit(_attract_kernel)(self.tracked, self.live_degree, self._indptr, game.targets,
-                                         self._rstart, self._redges, self._rsource, self._masked,
-                                         self._owner, self.enabled, self._mark, player, seeds,
+            count = jit(_attract_kernel)(self.tracked, self.live_degree, game.indptr, game.targets,
+                                         self._rindptr, self._preds, self._redges, self._masked,
+                                         self.enabled, self._mark, player, seeds,
                                          self._touched, self._out, self.strategy)
             return self._out[:count].copy()
         return self._numpy_attract(player, seeds)
@@ -178,9 +189,9 @@ class Subgame:
         self._intact = False
         self.alive[states] = alive
         if self.backend == "numba":
-            self._mark[states] = FREE if alive else DEAD
+            self._mark[states] = free_marks(self.turn[states]) if alive else DEAD
         if self.tracked and len(states):
-            jit(_shift_kernel)(self._rindptr, self._redges, self.game.source, self.enabled,
+            jit(_shift_kernel)(self._rindptr, self._preds, self._redges, self._masked, self.enabled,
                                np.asarray(states, dtype=np.int32), 1 if alive else -1, self.live_degree)
 
     def _numpy_attract(self, player: int, seeds: np.ndarray) -> np.ndarray:
@@ -210,6 +221,10 @@ class Subgame:
         """Set the strategy of ``states`` to their first enabled edge into ``inside`` (a mask);
         states without one keep what they had."""
         game = self.game
+        if self.backend == "numba":
+            jit(_keep_inside_kernel)(game.indptr, game.targets, self._masked, self.enabled, inside,
+                                     np.asarray(states, dtype=np.int32), self.strategy)
+            return
         states = np.asarray(states, dtype=np.int64)
         if len(states) == 0:
             return
