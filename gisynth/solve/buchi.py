@@ -41,20 +41,16 @@ def buchi(sub: Subgame, player: int, accepting: np.ndarray) -> BuchiResult:
     >>> buchi(Subgame(g), AGENT, np.array([True, False, False])).winning.tolist()
     [False, False, False]
     """
-    n = sub.game.n_states
     other = opponent(player)
     removed = []
     iterations = 0
     while True:
         iterations += 1
-        states = sub.states()
-        reached = np.zeros(n, dtype=bool)
-        reached[sub.attract(player, states[accepting[states]])] = True
-        trap = states[~reached[states]]
+        inside = sub.alive.copy()  # becomes T: the alive states Attr_p(B) misses
+        inside[sub.attract(player, np.flatnonzero(inside & accepting))] = False
+        trap = np.flatnonzero(inside).astype(np.int32)
         if len(trap) == 0:
             break
-        inside = np.zeros(n, dtype=bool)
-        inside[trap] = True
         sub.keep_inside(trap[sub.turn[trap] == other], inside)
         lost = sub.attract(other, trap)
         sub.remove(lost)
