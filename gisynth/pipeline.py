@@ -249,6 +249,7 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
         return _solve_objective_spec(spec, game, condition, start)
     stage("solving")
     region = solve(game, dead_ends=spec.task.dead_ends)
+    game.drop_reverse()  # the play and the report walk forward: 4 bytes per edge freed
     stage("finding a fastest play")
     rows = initial_states(game, region)
     if start is not None:

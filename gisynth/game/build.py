@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from gisynth.arrays import readonly
+from gisynth.arrays import narrow_offsets, narrowest_int, readonly
 from gisynth.game.compiled import AGENT, Game
 
 
@@ -27,12 +27,12 @@ def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, fin
     is_agent = turn[src] == AGENT
     m1 = int(degree[turn == AGENT].max(initial=0))
     m2 = int(degree[turn != AGENT].max(initial=0))
-    actions = np.where(is_agent, local, m1 + local).astype(np.int32)
+    actions = np.where(is_agent, local, m1 + local).astype(narrowest_int(m1 + m2))
     q = np.arange(n, dtype=np.int64)
     components = np.stack([q % width, q // width, turn, np.zeros(n, dtype=np.int64)], axis=1).astype(np.int32)
     return Game(
         components=readonly(components),
-        indptr=readonly(indptr.astype(np.int64)),
+        indptr=narrow_offsets(indptr.astype(np.int64)),
         targets=readonly(targets.astype(np.int32)),
         actions=readonly(actions),
         initial=readonly(np.asarray(initial, dtype=np.int32)),

@@ -9,9 +9,10 @@ edge (-1 for the agent's), so a switching function over A2 is one boolean array 
 It follows from the source's environment component and the action, so it is derived when asked
 for rather than stored.
 
-Memory is the arrays alone: 16 bytes per state (components) + 8 (indptr) + 1 (final), 8 bytes
-per edge (targets, actions), 4 more per edge once ``switch`` is asked for, and, once a solver
-asks, 4 per edge (+ 4 per state) for the predecessor lists the attractor walks, or 8 per edge for
+Memory is the arrays alone: 16 bytes per state (components) + 4 (indptr, int32 below 2^31
+edges, else 8) + 1 (final), 5 bytes per edge (targets, and actions in the narrowest integer
+type the action count allows: int8 up to 128 actions), 4 more per edge once ``switch`` is asked
+for, and, once a solver asks, 4 per edge (+ 4 per state) for the predecessor lists the attractor walks, or 8 per edge for
 ``source`` and the reverse CSR of edge ids that masked solves and the re-solve read (int32 while
 the sizes fit in 2^31).
 
@@ -37,9 +38,9 @@ class Game:
     """A turn-based reachability game; see the module docstring for the layout."""
 
     components: np.ndarray   # [n, 4] int32: agent, environment, turn, task
-    indptr: np.ndarray       # [n + 1] int64
+    indptr: np.ndarray       # [n + 1] int32 (int64 from 2^31 edges on)
     targets: np.ndarray      # [m] int32
-    actions: np.ndarray      # [m] int32
+    actions: np.ndarray      # [m] int8, int16 or int32 (arrays.narrowest_int of the action count)
     initial: np.ndarray      # Q0, int32 state ids
     final: np.ndarray        # F, [n] bool
     agent_states: tuple[str, ...]
@@ -99,6 +100,13 @@ class Game:
         order; a state appears once per parallel edge), what an unmasked attractor walks."""
         rindptr, preds = predecessor_lists(self.indptr, self.targets)
         return readonly(rindptr), readonly(preds)
+
+    def drop_reverse(self) -> None:
+        """Free the cached reverse structures (``predecessors``, ``reverse``, ``source``): a
+        solver that needs them again rebuilds them. ``solve_spec`` drops them once the attractor
+        is done, so the report does not hold them on top of its own arrays."""
+        for name in ("predecessors", "reverse", "source"):
+            self.__dict__.pop(name, None)
 
     def edges(self, q: int) -> range:
         """The edge ids leaving state ``q``."""

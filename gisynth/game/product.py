@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gisynth.arrays import csr_positions, readonly
+from gisynth.arrays import csr_positions, narrow_offsets, narrowest_int, readonly
 from gisynth.automata.interaction import Interaction, _Blocking
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
@@ -147,9 +147,9 @@ def _too_many(max_states: int) -> CompileError:
 class _Output:
     """The game's arrays as they are written, state by state in id order."""
 
-    def __init__(self) -> None:
+    def __init__(self, n_actions: int) -> None:
         self.components, self.final, self.indptr = Growable(np.int32, (4,)), Growable(bool), Growable(np.int64)
-        self.targets, self.actions = Growable(np.int32), Growable(np.int32)
+        self.targets, self.actions = Growable(np.int32), Growable(narrowest_int(n_actions))
         self.indptr.append([0])
         self.n_edges = 0
 
@@ -292,7 +292,7 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
                                         ENVIRONMENT: _Moves.of(env, interaction.environment, projection)},
                        task, projection)
     # State ids are expanded in order, so every array is written once, front to back.
-    out = _Output()
+    out = _Output(m1 + len(env.actions))
     compiled, kernel_can_expand = None, _kernel_can_expand(interaction)
     frontier = start_keys
     while len(frontier):
@@ -311,7 +311,7 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
     del ids
     return Game(
         components=out.components.finish(),
-        indptr=out.indptr.finish(),
+        indptr=narrow_offsets(out.indptr.finish()),
         targets=out.targets.finish(),
         actions=out.actions.finish(),
         initial=readonly(np.arange(len(start_keys), dtype=np.int32)),

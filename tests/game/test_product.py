@@ -18,6 +18,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from gisynth.arrays import narrowest_int
 from gisynth.errors import CompileError
 from gisynth.families import grid_spec, rooms_spec, to_spec
 from gisynth.game import product
@@ -156,7 +157,8 @@ def canonical(game: Game) -> tuple[set, set, set, set]:
 
 def check_layout(game: Game) -> None:
     assert game.components.dtype == np.int32 and game.targets.dtype == np.int32
-    assert game.actions.dtype == np.int32 and game.switch.dtype == np.int32 and game.initial.dtype == np.int32
+    assert game.actions.dtype == narrowest_int(len(game.action_names)) and game.indptr.dtype == np.int32
+    assert game.switch.dtype == np.int32 and game.initial.dtype == np.int32
     assert game.indptr[0] == 0 and game.indptr[-1] == game.n_transitions and np.all(np.diff(game.indptr) >= 0)
     for q in range(game.n_states):  # each state's edges in action order, one per action
         assert np.all(np.diff(game.actions[game.indptr[q]:game.indptr[q + 1]]) > 0)
