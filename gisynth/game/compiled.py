@@ -9,12 +9,13 @@ edge (-1 for the agent's), so a switching function over A2 is one boolean array 
 It follows from the source's environment component and the action, so it is derived when asked
 for rather than stored.
 
-Memory is the arrays alone: 16 bytes per state (components) + 4 (indptr, int32 below 2^31
-edges, else 8) + 1 (final), 5 bytes per edge (targets, and actions in the narrowest integer
-type the action count allows: int8 up to 128 actions), 4 more per edge once ``switch`` is asked
-for, and, once a solver asks, 4 per edge (+ 4 per state) for the predecessor lists the attractor walks, or 8 per edge for
-``source`` and the reverse CSR of edge ids that masked solves and the re-solve read (int32 while
-the sizes fit in 2^31).
+Memory is the arrays alone: 4 to 16 bytes per state (components, in the narrowest integer
+type holding the largest component's state count: 8 while each has fewer than 2^15) + 4
+(indptr, int32 below 2^31 edges, else 8) + 1 (final), 5 bytes per edge (targets, and actions in
+the narrowest integer type the action count allows: int8 up to 128 actions), 4 more per edge
+once ``switch`` is asked for, and, once a solver asks, 4 per edge (+ 4 per state) for the
+predecessor lists the attractor walks, or 8 per edge for ``source`` and the reverse CSR of edge
+ids that masked solves and the re-solve read (int32 while the sizes fit in 2^31).
 
 The hot loops over these arrays can run as numba kernels (``game.kernels``).
 """
@@ -37,7 +38,7 @@ AGENT, ENVIRONMENT = 1, 0
 class Game:
     """A turn-based reachability game; see the module docstring for the layout."""
 
-    components: np.ndarray   # [n, 4] int32: agent, environment, turn, task
+    components: np.ndarray   # [n, 4] agent, environment, turn, task: int8, int16 or int32 (int32 from game.build)
     indptr: np.ndarray       # [n + 1] int32 (int64 from 2^31 edges on)
     targets: np.ndarray      # [m] int32
     actions: np.ndarray      # [m] int8, int16 or int32 (arrays.narrowest_int of the action count)

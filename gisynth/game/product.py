@@ -147,8 +147,10 @@ def _too_many(max_states: int) -> CompileError:
 class _Output:
     """The game's arrays as they are written, state by state in id order."""
 
-    def __init__(self, n_actions: int) -> None:
-        self.components, self.final, self.indptr = Growable(np.int32, (4,)), Growable(bool), Growable(np.int64)
+    def __init__(self, n_components: int, n_actions: int) -> None:
+        """``n_components``: the most states of one component (agent, environment or task)."""
+        self.components = Growable(narrowest_int(n_components), (4,))
+        self.final, self.indptr = Growable(bool), Growable(np.int64)
         self.targets, self.actions = Growable(np.int32), Growable(narrowest_int(n_actions))
         self.indptr.append([0])
         self.n_edges = 0
@@ -292,7 +294,7 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
                                         ENVIRONMENT: _Moves.of(env, interaction.environment, projection)},
                        task, projection)
     # State ids are expanded in order, so every array is written once, front to back.
-    out = _Output(m1 + len(env.actions))
+    out = _Output(max(n1, n2, ns, 2), m1 + len(env.actions))
     compiled, kernel_can_expand = None, _kernel_can_expand(interaction)
     frontier = start_keys
     while len(frontier):

@@ -156,7 +156,8 @@ def canonical(game: Game) -> tuple[set, set, set, set]:
 
 
 def check_layout(game: Game) -> None:
-    assert game.components.dtype == np.int32 and game.targets.dtype == np.int32
+    widest = max(len(game.agent_states), len(game.environment_states), len(game.task_states), 2)
+    assert game.components.dtype == narrowest_int(widest) and game.targets.dtype == np.int32
     assert game.actions.dtype == narrowest_int(len(game.action_names)) and game.indptr.dtype == np.int32
     assert game.switch.dtype == np.int32 and game.initial.dtype == np.int32
     assert game.indptr[0] == 0 and game.indptr[-1] == game.n_transitions and np.all(np.diff(game.indptr) >= 0)

@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from gisynth.families import random_game
+from gisynth.families import grid_spec, random_game, to_spec
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import group_by, numba_available, predecessor_lists
+from gisynth.pipeline import build_model, compile_game
 from gisynth.solve.attractor import DEAD_END_RULES, attractor
 from gisynth.solve.dead_ends import dead_end_states
 from gisynth.solve.reference import counter_attractor, fixed_point_attractor
@@ -196,3 +199,17 @@ def test_backend_choice(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.delenv("GISYNTH_BACKEND")
     assert backend(None, 10**9) == ("numba" if numba_available() else "numpy")
     assert backend("numpy", 10**9) == "numpy"
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_narrow_arrays_give_the_ranks_of_wide_ones(backend: str) -> None:
+    # grid_spec(12) has 144 agent states: int16 components, int8 actions, int32 indptr.
+    game = compile_game(build_model(to_spec(grid_spec(12))))
+    assert (game.components.dtype, game.actions.dtype, game.indptr.dtype) == (np.int16, np.int8, np.int32)
+    wide = replace(game, components=game.components.astype(np.int32), actions=game.actions.astype(np.int32),
+                   indptr=game.indptr.astype(np.int64))
+    mask = np.random.default_rng(0).random(game.n_transitions) < 0.9
+    for edge_mask in (None, mask):
+        narrow = attractor(game, edge_mask=edge_mask, backend=backend)
+        assert np.array_equal(narrow.rank, attractor(wide, edge_mask=edge_mask, backend=backend).rank)
+        assert np.array_equal(narrow.rank, counter_attractor(wide, edge_mask=edge_mask).rank)
