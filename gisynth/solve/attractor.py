@@ -101,7 +101,8 @@ def layered_ranks(game: Game, target: np.ndarray, enabled: np.ndarray | None, is
         preds = preds[rank[preds] < 0]
         mover = is_agent[preds]
         env_preds = preds[~mover]
-        np.subtract.at(counter, env_preds, 1)
+        # One of counter's own type: a Python 1 sends ufunc.at down its slow path for int32 (25x).
+        np.subtract.at(counter, env_preds, counter.dtype.type(1))
         found = [preds[mover], env_preds[counter[env_preds] == 0]]
         if r == 0:
             found.append(stuck)  # W_1 also holds the stuck environment states
