@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gisynth.arrays import csr_positions, readonly
+from gisynth.arrays import csr_positions, narrow_offsets, narrowest_int, readonly
 from gisynth.automata.interaction import Interaction, _Blocking
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
@@ -147,9 +147,11 @@ def _too_many(max_states: int) -> CompileError:
 class _Output:
     """The game's arrays as they are written, state by state in id order."""
 
-    def __init__(self) -> None:
-        self.components, self.final, self.indptr = Growable(np.int32, (4,)), Growable(bool), Growable(np.int64)
-        self.targets, self.actions = Growable(np.int32), Growable(np.int32)
+    def __init__(self, n_components: int, n_actions: int) -> None:
+        """``n_components``: the most states of one component (agent, environment or task)."""
+        self.components = Growable(narrowest_int(n_components), (4,))
+        self.final, self.indptr = Growable(bool), Growable(np.int64)
+        self.targets, self.actions = Growable(np.int32), Growable(narrowest_int(n_actions))
         self.indptr.append([0])
         self.n_edges = 0
 
@@ -292,7 +294,7 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
                                         ENVIRONMENT: _Moves.of(env, interaction.environment, projection)},
                        task, projection)
     # State ids are expanded in order, so every array is written once, front to back.
-    out = _Output()
+    out = _Output(max(n1, n2, ns, 2), m1 + len(env.actions))
     compiled, kernel_can_expand = None, _kernel_can_expand(interaction)
     frontier = start_keys
     while len(frontier):
@@ -311,7 +313,7 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
     del ids
     return Game(
         components=out.components.finish(),
-        indptr=out.indptr.finish(),
+        indptr=narrow_offsets(out.indptr.finish()),
         targets=out.targets.finish(),
         actions=out.actions.finish(),
         initial=readonly(np.arange(len(start_keys), dtype=np.int32)),

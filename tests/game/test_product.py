@@ -18,6 +18,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from gisynth.arrays import narrowest_int
 from gisynth.errors import CompileError
 from gisynth.families import grid_spec, rooms_spec, to_spec
 from gisynth.game import product
@@ -155,8 +156,10 @@ def canonical(game: Game) -> tuple[set, set, set, set]:
 
 
 def check_layout(game: Game) -> None:
-    assert game.components.dtype == np.int32 and game.targets.dtype == np.int32
-    assert game.actions.dtype == np.int32 and game.switch.dtype == np.int32 and game.initial.dtype == np.int32
+    widest = max(len(game.agent_states), len(game.environment_states), len(game.task_states), 2)
+    assert game.components.dtype == narrowest_int(widest) and game.targets.dtype == np.int32
+    assert game.actions.dtype == narrowest_int(len(game.action_names)) and game.indptr.dtype == np.int32
+    assert game.switch.dtype == np.int32 and game.initial.dtype == np.int32
     assert game.indptr[0] == 0 and game.indptr[-1] == game.n_transitions and np.all(np.diff(game.indptr) >= 0)
     for q in range(game.n_states):  # each state's edges in action order, one per action
         assert np.all(np.diff(game.actions[game.indptr[q]:game.indptr[q + 1]]) > 0)
