@@ -28,7 +28,7 @@ from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
 from gisynth.learn.model_file import load_model, save_model
 from gisynth.learn.planner import Planner
 from gisynth.learn.rule import true_environment
-from gisynth.learn.session import AGENT_STUCK, ENVIRONMENT_STUCK, RESIGNED, WIN, agent_stream, edge_with_action
+from gisynth.learn.session import DEAD_ENDS, RESIGNED, WIN, agent_stream, dead_end, edge_with_action
 from gisynth.learn.switching import FactorSwitching
 from gisynth.pipeline import build_model
 from gisynth.spec.models import Spec
@@ -158,10 +158,9 @@ class Controller:
         game = self.game
         if play.outcome is None and self.planner.reach and game.final[p]:
             play.outcome = WIN
-        elif play.outcome is None and game.indptr[p] == game.indptr[p + 1]:
-            play.outcome = AGENT_STUCK if game.turn[p] == AGENT else ENVIRONMENT_STUCK
-        won = play.outcome == WIN or (play.outcome in (AGENT_STUCK, ENVIRONMENT_STUCK)
-                                       and self.planner.wins(p))
+        elif play.outcome is None:
+            play.outcome = dead_end(game, p)
+        won = play.outcome == WIN or (play.outcome in DEAD_ENDS and self.planner.wins(p))
         return {"won": won, "over": play.outcome is not None, "outcome": play.outcome}
 
     def move(self, play: Play) -> dict:

@@ -25,13 +25,13 @@ from gisynth.learn.experiment import LearningSetup
 from gisynth.learn.judge import Judge
 from gisynth.learn.objective import optimal_replies
 from gisynth.learn.session import (
-    AGENT_STUCK,
+    DEAD_ENDS,
     DEFAULT_MAX_TURNS_PER_GAME,
-    ENVIRONMENT_STUCK,
     RESIGNED,
     TIMEOUT,
     WIN,
     adversary_stream,
+    dead_end,
     edge_with_action,
     start_stream,
 )
@@ -76,8 +76,9 @@ def play_session(send: Send, setup: LearningSetup, seed: int, games: int, advers
         _expect(send({"type": "start", "agent": true.agent_states[a], "environment": environment}), "started")
         turns, outcome = 0, TIMEOUT
         while turns < max_turns_per_game:
-            if true.indptr[q] == true.indptr[q + 1]:
-                outcome = AGENT_STUCK if true.turn[q] == AGENT else ENVIRONMENT_STUCK
+            stuck = dead_end(true, q)
+            if stuck is not None:
+                outcome = stuck
                 break
             if true.turn[q] == AGENT:
                 reply = _expect(send({"type": "move"}), "move")
@@ -101,6 +102,6 @@ def play_session(send: Send, setup: LearningSetup, seed: int, games: int, advers
                 outcome = WIN
                 break
         _expect(send({"type": "end"}), "ended")
-        won = outcome == WIN or (outcome in (AGENT_STUCK, ENVIRONMENT_STUCK) and bool(region.winning[q]))
+        won = outcome == WIN or (outcome in DEAD_ENDS and bool(region.winning[q]))
         results.append((outcome, turns, won))
     return results

@@ -41,6 +41,14 @@ DEFAULT_MAX_TURNS_PER_GAME = 60
 WIN, RESIGNED, TIMEOUT = "win", "resigned", "timeout"
 ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED = "environment-stuck", "agent-stuck", "blocked"
 OUTCOMES = (WIN, RESIGNED, TIMEOUT, ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED)
+DEAD_ENDS = (AGENT_STUCK, ENVIRONMENT_STUCK)
+
+
+def dead_end(game: Game, q: int) -> str | None:
+    """``agent-stuck`` or ``environment-stuck`` when the player to move at ``q`` has no move."""
+    if game.indptr[q] != game.indptr[q + 1]:
+        return None
+    return AGENT_STUCK if game.turn[q] == AGENT else ENVIRONMENT_STUCK
 
 
 @dataclass(frozen=True)
@@ -229,8 +237,9 @@ class Session:
         outcome = TIMEOUT
         while turns < self.max_turns_per_game and (max_turns is None or self._turns < max_turns):
             switched: list[tuple[int, int]] = []
-            if true.indptr[q] == true.indptr[q + 1]:  # a dead end: the player to move cannot
-                outcome = AGENT_STUCK if true.turn[q] == AGENT else ENVIRONMENT_STUCK
+            stuck = dead_end(true, q)
+            if stuck is not None:
+                outcome = stuck
                 break
             if true.turn[q] == AGENT:
                 if not plan.wins(p):
@@ -269,7 +278,7 @@ class Session:
                 break
         if outcome == TIMEOUT and self._judge.won_when_cut(q, p, plan, self._silent_action if self._blind else None):
             outcome = WIN
-        won = outcome == WIN or (outcome in (AGENT_STUCK, ENVIRONMENT_STUCK) and bool(self.true_region.winning[q]))
+        won = outcome == WIN or (outcome in DEAD_ENDS and bool(self.true_region.winning[q]))
         self._outcomes.append(outcome)
         self._won.append(won)
         self._game_turns.append(turns)
