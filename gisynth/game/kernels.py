@@ -50,8 +50,9 @@ def backend(requested: str | None, n_transitions: int) -> str:
 
     ``requested`` (a solver's ``backend`` argument) wins, then the ``GISYNTH_BACKEND``
     environment variable, then ``auto``: numba when it is installed and the game has at least
-    ``AUTO_NUMBA_MIN_TRANSITIONS`` transitions or numba is loaded already (a long-running
-    process that solved one large game solves its small ones with the kernels too).
+    ``AUTO_NUMBA_MIN_TRANSITIONS`` transitions. The choice depends on the game alone, never on
+    what the process ran before: the backends break ties between winning moves differently, and
+    the same spec must give the same strategy wherever it is solved.
 
     >>> backend("numpy", 10**9)
     'numpy'
@@ -60,8 +61,7 @@ def backend(requested: str | None, n_transitions: int) -> str:
     if choice not in BACKENDS:
         raise ValueError(f"unknown backend {choice!r} (choose from {', '.join(BACKENDS)})")
     if choice == "auto":
-        loaded = _numba_njit.cache_info().currsize > 0
-        choice = "numba" if (n_transitions >= AUTO_NUMBA_MIN_TRANSITIONS or loaded) and numba_available() else "numpy"
+        choice = "numba" if n_transitions >= AUTO_NUMBA_MIN_TRANSITIONS and numba_available() else "numpy"
     if choice == "numba" and not numba_available():
         raise ValueError("backend 'numba' was asked for but numba is not installed (pip install numba)")
     return choice

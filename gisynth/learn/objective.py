@@ -8,21 +8,14 @@ other objective (safety, Büchi, co-Büchi, parity) is solved by ``solve_objecti
 ``Region`` carries the winning states and no ranks (-1: such an objective is won by a cycle,
 not within a number of turns), and the optimal adversary plays its winning strategy where it
 wins and any of its moves, at random, where it cannot win (it shows its rules there).
-
-The two solver backends break ties between winning moves differently, so a session solves with
-the backend its game's size calls for (``solver_backend``), not the one a long-running process
-happens to have loaded: the same spec and seed give the same session wherever it runs.
 """
 
 from __future__ import annotations
-
-import os
 
 import numpy as np
 
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.compiled import AGENT, Game
-from gisynth.game.kernels import AUTO_NUMBA_MIN_TRANSITIONS, numba_available
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
 from gisynth.solve.objective import Outcome, region_of, solve_objective
 from gisynth.solve.strategy import environment_replies
@@ -33,15 +26,8 @@ def solve_truth(game: Game, acceptance: Acceptance, dead_ends: DeadEnds = PAPERS
     (None for reach: the attractor under the spec's dead-end rule is all a session needs)."""
     if acceptance.kind == "reach":
         return attractor(game, dead_ends=dead_ends), None
-    outcome = solve_objective(game, acceptance, backend=solver_backend(game), dead_ends=dead_ends)
+    outcome = solve_objective(game, acceptance, dead_ends=dead_ends)
     return region_of(outcome, dead_ends), outcome
-
-
-def solver_backend(game: Game) -> str | None:
-    """The backend for ``game`` by its size alone (module docstring); ``GISYNTH_BACKEND`` wins."""
-    if os.environ.get("GISYNTH_BACKEND", "auto").strip().lower() not in ("", "auto"):
-        return None
-    return "numba" if game.n_transitions >= AUTO_NUMBA_MIN_TRANSITIONS and numba_available() else "numpy"
 
 
 def optimal_replies(game: Game, region: Region, outcome: Outcome | None) -> np.ndarray:

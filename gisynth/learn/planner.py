@@ -19,7 +19,6 @@ import numpy as np
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.compiled import Game
 from gisynth.game.kernels import group_by
-from gisynth.learn.objective import solver_backend
 from gisynth.learn.switching import FactorSwitching
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
 from gisynth.solve.incremental import resolve_after_switch_on
@@ -54,8 +53,7 @@ class Planner:
             return self.region
         self.solves += 1
         if not self.reach:
-            self.outcome = solve_objective(self.game, self.acceptance, self._mask(), backend=solver_backend(self.game),
-                                           dead_ends=self.dead_ends)
+            self.outcome = solve_objective(self.game, self.acceptance, self._mask(), dead_ends=self.dead_ends)
             self.region = region_of(self.outcome, self.dead_ends)
         elif self.region is None or not self.incremental:
             self.region = attractor(self.game, edge_mask=self._mask(), dead_ends=self.dead_ends)
