@@ -28,7 +28,7 @@ from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
 from gisynth.learn.model_file import load_model, save_model
 from gisynth.learn.planner import Planner
 from gisynth.learn.rule import true_environment
-from gisynth.learn.session import DEAD_ENDS, RESIGNED, WIN, agent_stream, dead_end, edge_with_action
+from gisynth.learn.session import DEAD_ENDS, RESIGNED, WIN, agent_stream, dead_end
 from gisynth.learn.switching import FactorSwitching
 from gisynth.pipeline import build_model
 from gisynth.spec.models import Spec
@@ -206,7 +206,7 @@ class Controller:
                 raise ControlError(f"unknown environment action {action!r}", hint=did_you_mean(action, env_actions))
             b = game.n_agent_actions + env_actions.index(action)
         where = self.describe(p)
-        if edge_with_action(game, p, b) < 0:
+        if game.edge_labelled(p, b) < 0:
             u = int(self.hypothesis.stands_for[game.components[p, 1]])
             if self.physical.next[u, b - game.n_agent_actions] < 0:
                 raise ControlError(f"the environment has no action {game.action_names[b]} from {where['environment']}")
@@ -214,7 +214,7 @@ class Controller:
                                f"{where['environment']}): the interaction allows no such move")
         env = self.hypothesis.environment
         switched = self.planner.observe(p, b)
-        q = play.state = int(game.targets[edge_with_action(game, p, b)])
+        q = play.state = int(game.targets[game.edge_labelled(p, b)])
         play.turns += 1
         if switched and self.model_path is not None:
             try:

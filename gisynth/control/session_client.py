@@ -32,7 +32,6 @@ from gisynth.learn.session import (
     WIN,
     adversary_stream,
     dead_end,
-    edge_with_action,
     start_stream,
 )
 from gisynth.pipeline import build_model
@@ -94,7 +93,7 @@ def play_session(send: Send, setup: LearningSetup, seed: int, games: int, advers
                     break
                 action = int(true.actions[options[rng.integers(len(options))]])
                 reply = _expect(send({"type": "environment", "action": true.action_names[action]}), "observed")
-            q = int(true.targets[edge_with_action(true, q, action)])
+            q = int(true.targets[true.edge_labelled(q, action)])
             turns += 1
             if reply["won"] != judge.won_on_entering(q):
                 raise ControlError(f"the controller says won={reply['won']} at {true.label(q)}")

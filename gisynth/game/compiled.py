@@ -113,6 +113,12 @@ class Game:
         """The edge ids leaving state ``q``."""
         return range(int(self.indptr[q]), int(self.indptr[q + 1]))
 
+    def edge_labelled(self, q: int, action: int) -> int:
+        """The edge leaving ``q`` labelled ``action`` (-1 if none)."""
+        lo, hi = int(self.indptr[q]), int(self.indptr[q + 1])
+        hits = np.flatnonzero(self.actions[lo:hi] == action)
+        return lo + int(hits[0]) if len(hits) else -1
+
     def describe(self, q: int) -> dict[str, str | int]:
         """A state's components by name, for reports."""
         a, e, c, s = (int(x) for x in self.components[q])

@@ -71,7 +71,6 @@ class Judge:
 def _certify(true: Game, acceptance: Acceptance, planner: Planner, root: tuple[int, int],
              silent: int | None) -> tuple[list[tuple[int, int]], np.ndarray]:
     """The pairs the frozen strategy reaches from ``root`` and, for each, whether it wins there."""
-    from gisynth.learn.session import edge_with_action  # late: the session imports this module
 
     plan = planner.game
     index = {root: 0}
@@ -85,13 +84,13 @@ def _certify(true: Game, acceptance: Acceptance, planner: Planner, root: tuple[i
         after: list[tuple[int, int]] = []
         if true.turn[q] == AGENT:
             e = planner.move(p) if planner.wins(p) else -1
-            t = edge_with_action(true, q, int(plan.actions[e])) if e >= 0 else -1
+            t = true.edge_labelled(q, int(plan.actions[e])) if e >= 0 else -1
             if t >= 0:  # else the agent resigns or is blocked: no move, it loses
                 after.append((int(true.targets[t]), int(plan.targets[e])))
         else:
             for t in true.edges(q):
                 b = int(true.actions[t]) if silent is None else silent
-                after.append((int(true.targets[t]), int(plan.targets[edge_with_action(plan, p, b)])))
+                after.append((int(true.targets[t]), int(plan.targets[plan.edge_labelled(p, b)])))
         for pair in after:
             if pair not in index:
                 index[pair] = len(pairs)

@@ -97,13 +97,6 @@ class Resignation:
     plan_state: int
 
 
-def edge_with_action(game: Game, q: int, action: int) -> int:
-    """The edge leaving ``q`` labelled ``action`` (-1 if none)."""
-    lo, hi = int(game.indptr[q]), int(game.indptr[q + 1])
-    hits = np.flatnonzero(game.actions[lo:hi] == action)
-    return lo + int(hits[0]) if len(hits) else -1
-
-
 def start_stream(seed: int) -> np.random.Generator:
     """Where each game starts: one stream per seed, shared by every agent (they meet the same starts)."""
     return np.random.default_rng([seed, 0])
@@ -249,7 +242,7 @@ class Session:
                     break
                 e = plan.choose(p, self._agent_rng)  # a move of WS1*
                 action = int(plan.game.actions[e])
-                if edge_with_action(true, q, action) < 0:  # only a blind model plans this
+                if true.edge_labelled(q, action) < 0:  # only a blind model plans this
                     outcome = BLOCKED
                     break
             else:
@@ -268,8 +261,8 @@ class Session:
                 self.on_move(Move(1 if true.turn[q] == AGENT else 2, action, q, p,
                                   switched[0] if switched else None, tuple(switched[1:])))
             tracked = self._silent_action if self._blind and true.turn[q] != AGENT else action
-            q = int(true.targets[edge_with_action(true, q, action)])
-            p = int(plan.game.targets[edge_with_action(plan.game, p, tracked)])
+            q = int(true.targets[true.edge_labelled(q, action)])
+            p = int(plan.game.targets[plan.game.edge_labelled(p, tracked)])
             turns += 1
             self._turns += 1
             self._record()
