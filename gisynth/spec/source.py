@@ -13,21 +13,18 @@ import json
 import re
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
 import yaml
-from yaml.resolver import Resolver
 
 from gisynth import limits
 from gisynth.errors import GisynthError, Location, SpecError, one_line
+from gisynth.spec.compose import Mapping, Node, Scalar, Sequence, compose
 from gisynth.spec.input_files import read_input
 
-# libyaml's parser when PyYAML was built with it (several times faster on large specs); it gives
-# the same events with the same marks. A syntax error is parsed again in pure Python, so messages
-# are the same on every machine.
-_FAST_COMPOSER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 # What YAML 1.1 allows in a stream (its "printable" set), plus the lone surrogates it forbids.
 _NOT_PRINTABLE = re.compile("[^\x09\x0A\x0D\x20-\x7E\x85\xA0-\uD7FF\uE000-\uFFFD\U00010000-\U0010FFFF]")
 _SURROGATE = re.compile("[\ud800-\udfff]")
@@ -77,21 +74,47 @@ def parse_path(path: str) -> tuple[str | int, ...]:
     return tuple(parts)
 
 
+Marks = dict[tuple[str | int, ...], tuple[int, int]]
+
+
 @dataclass(frozen=True)
 class SourceMap:
-    """Positions of the values of one spec file, keyed by spec path tuples."""
+    """Positions of the values of one spec file, keyed by spec path tuples.
+
+    They are found by reading ``text`` again when first asked for: a spec that loads without a
+    problem to point at never holds them (7.6 MiB of tuples for a 10^7-transition grid spec)."""
 
     file: Path | None
-    marks: dict[tuple[str | int, ...], tuple[int, int]] = field(default_factory=dict)
-    quoted: frozenset[tuple[str | int, ...]] = frozenset()
-    """The paths of quoted scalars (an expression's first character is one column further on)."""
+    text: str | None = None
+    """The spec's text, as parsed (None: a spec built from data, with no positions)."""
+
+    @cached_property
+    def _positions(self) -> tuple[Marks, frozenset[tuple[str | int, ...]]]:
+        if self.text is None:
+            return {}, frozenset()
+        builder = _Builder(self.file, TextPositions(self.text), record=True)
+        root = _compose(self.text, builder.positions)
+        with paused_gc():
+            builder.build(root, ())
+        return builder.marks, frozenset(builder.quoted)
+
+    @property
+    def marks(self) -> Marks:
+        """Spec path -> (line, column) of every value the text holds."""
+        return self._positions[0]
+
+    @property
+    def quoted(self) -> frozenset[tuple[str | int, ...]]:
+        """The paths of quoted scalars (an expression's first character is one column further on)."""
+        return self._positions[1]
 
     def locate(self, loc: tuple[str | int, ...]) -> Location:
         """The location of ``loc``, or of its nearest ancestor that has a known position."""
+        marks = self.marks
         probe = tuple(loc)
-        while probe and probe not in self.marks:
+        while probe and probe not in marks:
             probe = probe[:-1]
-        line, column = self.marks.get(probe, (None, None))
+        line, column = marks.get(probe, (None, None))
         return Location(self.file, line, column, format_path(loc) or None)
 
     def locate_path(self, path: str) -> Location:
@@ -136,32 +159,34 @@ def check_printable(text: str, file: Path | None, what: str = "file") -> None:
 
 
 class _Builder:
-    """Turns a composed YAML node graph into Python data, recording marks and counting nodes."""
+    """Turns a composed node graph into Python data, counting nodes and, when ``record`` is set,
+    recording each value's position and which scalars were quoted."""
 
-    def __init__(self, file: Path | None, positions: TextPositions):
+    def __init__(self, file: Path | None, positions: TextPositions, record: bool = False):
         self.file = file
         self.positions = positions
-        self.marks: dict[tuple[str | int, ...], tuple[int, int]] = {}
+        self.record = record
+        self.marks: Marks = {}
         self.quoted: set[tuple[str | int, ...]] = set()
         self.nodes = 0
         self.constructor = yaml.SafeLoader("")
 
-    def fail(self, node: yaml.Node, message: str, loc: tuple, hint: str | None = None) -> SpecError:
-        line, column = self.positions.of_mark(node.start_mark)
-        return SpecError(message, Location(self.file, line, column, format_path(loc) or None), hint)
+    def fail(self, node: Node, message: str, loc: tuple, hint: str | None = None) -> SpecError:
+        return SpecError(message, Location(self.file, node.line, node.column, format_path(loc) or None), hint)
 
-    def build(self, node: yaml.Node, loc: tuple[str | int, ...]) -> Any:
+    def build(self, node: Node, loc: tuple[str | int, ...]) -> Any:
         self.nodes += 1
         if self.nodes > limits.MAX_SPEC_NODES:
             raise self.fail(node, f"spec expands to more than {limits.MAX_SPEC_NODES:,} YAML nodes", loc,
                             "anchors and aliases are expanded; is this an alias bomb?")
         if len(loc) > limits.MAX_NESTING:  # aliases can nest what the text does not
             raise self.fail(node, f"values nested more than {limits.MAX_NESTING} deep", loc)
-        self.marks.setdefault(loc, self.positions.of_mark(node.start_mark))
+        if self.record:
+            self.marks.setdefault(loc, (node.line, node.column))
         if node.tag not in _STANDARD_TAGS:
             raise self.fail(node, f"YAML tag {node.tag!r} is not allowed", loc,
                             "specs are data: only plain YAML values are read")
-        if isinstance(node, yaml.MappingNode):
+        if isinstance(node, Mapping):
             result: dict[Any, Any] = {}
             for key_node, value_node in node.value:
                 if key_node.tag == "tag:yaml.org,2002:merge":
@@ -174,10 +199,12 @@ class _Builder:
                     raise self.fail(key_node, f"duplicate key {key!r}", loc + (key,))
                 result[key] = self.build(value_node, loc + (key,))
             return result
-        if isinstance(node, yaml.SequenceNode):
+        if isinstance(node, Sequence):
             return [self.build(item, loc + (index,)) for index, item in enumerate(node.value)]
+        assert isinstance(node, Scalar)
         if node.style in ("'", '"'):
-            self.quoted.add(loc)
+            if self.record:
+                self.quoted.add(loc)
             # check_printable refused lone surrogates in the text: only a "\ud800" escape makes one
             if node.style == '"' and _SURROGATE.search(node.value):
                 raise self.fail(node, "a lone UTF-16 surrogate is not a character", loc, "write the character itself")
@@ -186,9 +213,10 @@ class _Builder:
         if node.tag == "tag:yaml.org,2002:int" and len(node.value.lstrip("+-").replace("_", "")) > limits.MAX_INTEGER_DIGITS:
             raise self.fail(node, f"integer of more than {limits.MAX_INTEGER_DIGITS} digits", loc)
         try:
-            return self.constructor.construct_object(node, deep=True)
-        except ValueError as error:  # a value the constructor cannot convert (a bad timestamp)
-            raise self.fail(node, f"cannot read value: {' '.join(str(error).split())}", loc) from None
+            return self.constructor.construct_object(yaml.ScalarNode(node.tag, node.value), deep=True)
+        except (ValueError, yaml.constructor.ConstructorError) as error:  # a value it cannot convert (a bad timestamp)
+            problem = getattr(error, "problem", None) or str(error)
+            raise self.fail(node, f"cannot read value: {' '.join(problem.split())}", loc) from None
 
 
 @contextmanager
@@ -205,71 +233,6 @@ def paused_gc() -> Iterator[None]:
             gc.enable()
 
 
-def _compose(text: str, loader: type | None = None) -> yaml.Node | None:
-    """``yaml.compose`` without recursion: nodes from the event stream, nesting limited to
-    ``MAX_NESTING`` (PyYAML's own composer recurses once per level). One tight loop dispatching
-    on the event's type: a large spec has hundreds of thousands of events."""
-    resolve = Resolver().resolve
-    resolved: dict[tuple[str, tuple[bool, bool]], str] = {}  # names repeat: resolve each once
-    anchors: dict[str, yaml.Node] = {}
-    stack: list[tuple[yaml.CollectionNode, list | None]] = []  # open collections; a mapping's pending key
-    root: yaml.Node | None = None
-    documents = 0
-    scalar_node, sequence_node, mapping_node = yaml.ScalarNode, yaml.SequenceNode, yaml.MappingNode
-    for event in yaml.parse(text, Loader=loader or _FAST_COMPOSER):
-        kind = type(event)
-        node: yaml.Node
-        if kind is yaml.ScalarEvent:
-            tag = event.tag
-            if tag is None or tag == "!":
-                key = (event.value, event.implicit)
-                tag = resolved.get(key)
-                if tag is None:
-                    tag = resolved[key] = resolve(scalar_node, event.value, event.implicit)
-            node = scalar_node(tag, event.value, event.start_mark, event.end_mark, style=event.style)
-        elif kind is yaml.SequenceStartEvent or kind is yaml.MappingStartEvent:
-            if len(stack) >= limits.MAX_NESTING:
-                raise yaml.composer.ComposerError(None, None, f"collections nested more than {limits.MAX_NESTING} deep",
-                                                  event.start_mark)
-            collection = sequence_node if kind is yaml.SequenceStartEvent else mapping_node
-            tag = event.tag
-            if tag is None or tag == "!":
-                tag = resolve(collection, None, True)
-            node = collection(tag, [], event.start_mark, event.end_mark, flow_style=event.flow_style)
-        elif kind is yaml.SequenceEndEvent or kind is yaml.MappingEndEvent:
-            stack.pop()[0].end_mark = event.end_mark
-            continue
-        elif kind is yaml.AliasEvent:
-            if event.anchor not in anchors:
-                raise yaml.composer.ComposerError(None, None, f"found undefined alias {event.anchor!r}",
-                                                  event.start_mark)
-            node = anchors[event.anchor]
-        else:
-            if kind is yaml.DocumentStartEvent:
-                documents += 1
-                if documents > 1:
-                    raise yaml.composer.ComposerError("expected a single document in the stream", None,
-                                                      "but found another document", event.start_mark)
-            continue
-        if kind is not yaml.AliasEvent and event.anchor is not None:
-            anchors[event.anchor] = node
-        if not stack:
-            root = node
-        else:
-            parent, key = stack[-1]
-            if key is None:
-                parent.value.append(node)
-            elif key:
-                parent.value.append((key.pop(), node))
-            else:
-                key.append(node)
-        if kind is yaml.SequenceStartEvent:
-            stack.append((node, None))  # type: ignore[arg-type]
-        elif kind is yaml.MappingStartEvent:
-            stack.append((node, []))  # type: ignore[arg-type]
-    return root
-
-
 def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
     """Read a spec file safely; return its data and where each value stands.
 
@@ -282,16 +245,22 @@ def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
     return parse_yaml(read_input(path), Path(path))
 
 
+def _compose(text: str, positions: TextPositions) -> Node | None:
+    """The node graph of ``text`` by libyaml, or by pure Python where libyaml finds an error, so
+    that the error and its message are the same on every machine."""
+    try:
+        with paused_gc():
+            return compose(text, positions.of_mark)
+    except yaml.YAMLError:
+        return compose(text, positions.of_mark, yaml.SafeLoader)
+
+
 def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:
     """Parse spec text (see ``read_yaml``); ``file`` only names it in messages."""
     check_printable(text, file, "spec")
     positions = TextPositions(text)
     try:
-        try:
-            with paused_gc():
-                root = _compose(text)
-        except yaml.YAMLError:
-            root = _compose(text, yaml.SafeLoader)
+        root = _compose(text, positions)
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark or error.context_mark
         line, column = positions.of_mark(mark) if mark else (None, None)
@@ -301,15 +270,9 @@ def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:
         raise SpecError(f"YAML error: {' '.join(str(error).split())}", Location(file)) from None
     if root is None:
         raise SpecError("spec file is empty", Location(file))
-    builder = _Builder(file, positions)
-    try:
-        with paused_gc():
-            data = builder.build(root, ())
-    except yaml.constructor.ConstructorError as error:
-        mark = error.problem_mark
-        line, column = positions.of_mark(mark) if mark else (None, None)
-        raise SpecError(f"cannot read value: {error.problem}", Location(file, line, column)) from None
-    return data, SourceMap(file, builder.marks, frozenset(builder.quoted))
+    with paused_gc():
+        data = _Builder(file, positions).build(root, ())
+    return data, SourceMap(file, text)
 
 
 # A JSON string, a bracket, or an integer part too long (not the digits of a fraction or exponent).

@@ -232,7 +232,7 @@ class _PlanOverrides(SourceMap):
     """A spec's source map that places the adversary values a plan overrode at the plan's lines."""
 
     def __init__(self, spec_source: SourceMap, overrides: dict[tuple, Location]):
-        super().__init__(spec_source.file, spec_source.marks)
+        super().__init__(spec_source.file, spec_source.text)
         object.__setattr__(self, "overrides", overrides)
 
     def locate(self, loc: tuple[str | int, ...]) -> Location:

@@ -6,7 +6,7 @@ import pytest
 
 from gisynth import limits
 from gisynth.errors import SpecError
-from gisynth.spec import source
+from gisynth.spec import compose, source
 from gisynth.spec.source import format_path, parse_yaml, read_yaml
 
 
@@ -80,6 +80,7 @@ def test_empty_and_undecodable_files(tmp_path):
 
 def test_fast_and_pure_python_composers_agree(monkeypatch):
     text = "agent:\n  states: [1, 2]\n  links: {a: [1, 2]}\nx: &v [1, {y: 2}]\nz: *v\n"
-    fast = parse_yaml(text, Path("s.yaml"))
-    monkeypatch.setattr(source, "_FAST_COMPOSER", source.yaml.SafeLoader)
-    assert parse_yaml(text, Path("s.yaml")) == fast
+    fast, fast_where = parse_yaml(text, Path("s.yaml"))
+    monkeypatch.setattr(compose, "FAST_LOADER", source.yaml.SafeLoader)
+    slow, slow_where = parse_yaml(text, Path("s.yaml"))
+    assert slow == fast and slow_where.marks == fast_where.marks and slow_where.quoted == fast_where.quoted

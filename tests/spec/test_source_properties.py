@@ -6,7 +6,7 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from gisynth.spec import source
+from gisynth.spec import compose, source
 
 scalars = st.one_of(st.none(), st.booleans(), st.integers(-10**12, 10**12), st.text(max_size=8),
                     st.floats(allow_nan=False, allow_infinity=False))
@@ -15,28 +15,65 @@ documents = st.recursive(scalars, lambda inner: st.one_of(st.lists(inner, max_si
                          max_leaves=25)
 
 
-def shape(node: yaml.Node) -> tuple:
-    """A node graph as comparable values: kind, tag, value or children, and start position."""
-    where = (node.start_mark.line, node.start_mark.column, node.start_mark.index)
-    if isinstance(node, yaml.ScalarNode):
-        return ("scalar", node.tag, node.value, where)
-    if isinstance(node, yaml.SequenceNode):
-        return ("seq", node.tag, tuple(shape(n) for n in node.value), where)
-    return ("map", node.tag, tuple((shape(k), shape(v)) for k, v in node.value), where)
+def shape(node: yaml.Node | compose.Node, text: str) -> tuple:
+    """A node graph as comparable values: kind, tag, value or children, style, and the editor's
+    line and column of its start (as ``compose`` keeps it)."""
+    if isinstance(node, yaml.Node):
+        where = source.TextPositions(text).of_mark(node.start_mark)
+        scalar, sequence = isinstance(node, yaml.ScalarNode), isinstance(node, yaml.SequenceNode)
+    else:
+        where = (node.line, node.column)
+        scalar, sequence = isinstance(node, compose.Scalar), isinstance(node, compose.Sequence)
+    if scalar:
+        return ("scalar", node.tag, node.value, node.style or None, where)  # libyaml: "" for plain
+    if sequence:
+        return ("seq", node.tag, tuple(shape(n, text) for n in node.value), where)
+    return ("map", node.tag, tuple((shape(k, text), shape(v, text)) for k, v in node.value), where)
+
+
+def compose_text(text: str, loader: type | None = None) -> compose.Node | None:
+    return compose.compose(text, source.TextPositions(text).of_mark, loader)
 
 
 @settings(max_examples=150, deadline=None)
-@given(documents, st.booleans(), st.sampled_from([yaml.SafeLoader, source._FAST_COMPOSER]))
+@given(documents, st.booleans(), st.sampled_from([yaml.SafeLoader, compose.FAST_LOADER]))
 def test_the_iterative_composer_matches_pyyaml(document, flow, loader):
     text = yaml.safe_dump({"root": document, "again": document}, default_flow_style=flow, allow_unicode=True)
-    assert shape(source._compose(text, loader)) == shape(yaml.compose(text, Loader=yaml.SafeLoader))
+    assert shape(compose_text(text, loader), text) == shape(yaml.compose(text, Loader=yaml.SafeLoader), text)
 
 
 def test_anchors_and_aliases_compose_to_the_same_node():
     text = "a: &x [1, {b: 2}]\nc: *x\n"
-    root = source._compose(text)
+    root = compose_text(text)
     assert root.value[0][1] is root.value[1][1]
-    assert shape(root) == shape(yaml.compose(text, Loader=yaml.SafeLoader))
+    assert shape(root, text) == shape(yaml.compose(text, Loader=yaml.SafeLoader), text)
+
+
+@settings(max_examples=100, deadline=None)
+@given(documents, st.booleans())
+def test_positions_found_again_on_demand_are_those_of_the_nodes(document, flow):
+    """The source map reads the text again for its marks: each value's mark is its node's start,
+    and the quoted scalars are those PyYAML composes with a quote style (keys are strings here)."""
+    text = yaml.safe_dump({"root": document}, default_flow_style=flow, allow_unicode=True)
+    data, where = source.parse_yaml(text)
+    positions = source.TextPositions(text)
+    expected: dict = {}
+    quoted: set = set()
+
+    def walk(node: yaml.Node, loc: tuple) -> None:
+        expected.setdefault(loc, positions.of_mark(node.start_mark))
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                walk(key, loc)
+                walk(value, loc + (key.value,))
+        elif isinstance(node, yaml.SequenceNode):
+            for index, item in enumerate(node.value):
+                walk(item, loc + (index,))
+        elif node.style in ("'", '"'):
+            quoted.add(loc)
+
+    walk(yaml.compose(text, Loader=yaml.SafeLoader), ())
+    assert where.marks == expected and where.quoted == quoted
 
 
 @settings(max_examples=150, deadline=None)
