@@ -79,10 +79,12 @@ def compile_game(spec: Spec | Model, max_states: int = DEFAULT_MAX_STATES) -> Ga
         return _compile(model.agent, model.environment, model.interaction, model.task, max_states)
 
 
-def solve(game: Game, edge_mask: np.ndarray | None = None, *, dead_ends: DeadEnds = PAPERS_RULE) -> Region:
+def solve(game: Game, edge_mask: np.ndarray | None = None, *, dead_ends: DeadEnds = PAPERS_RULE,
+          keep_reverse: bool = True) -> Region:
     """Attr(F) with ranks on ``game``, under an optional edge mask (a switching function) and the
-    spec's dead-end rule (``task.dead_ends``)."""
-    return attractor(game, edge_mask=edge_mask, dead_ends=dead_ends)
+    spec's dead-end rule (``task.dead_ends``); ``keep_reverse=False`` frees the reverse
+    structures the solve built (a report walks forward)."""
+    return attractor(game, edge_mask=edge_mask, dead_ends=dead_ends, keep_reverse=keep_reverse)
 
 
 @dataclass(frozen=True)
@@ -248,8 +250,7 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
         stage("solving")
         return _solve_objective_spec(spec, game, condition, start)
     stage("solving")
-    region = solve(game, dead_ends=spec.task.dead_ends)
-    game.drop_reverse()  # the play and the report walk forward: 4 bytes per edge freed
+    region = solve(game, dead_ends=spec.task.dead_ends, keep_reverse=False)  # the play and the report walk forward
     stage("finding a fastest play")
     rows = initial_states(game, region)
     if start is not None:

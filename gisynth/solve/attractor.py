@@ -113,11 +113,12 @@ def layered_ranks(game: Game, target: np.ndarray, enabled: np.ndarray | None, is
 
 
 def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray, enabled: np.ndarray,
-                 masked: bool, stuck_wins: bool, rank: np.ndarray, counter: np.ndarray, queue: np.ndarray) -> int:
-    """Ranks 0 and 1 into ``queue`` (its length is returned) and one counter per state that says
-    owner and progress at once: the enabled moves still to be shown to reach the attractor, at
-    most 1 for the agent (one move suffices), all of them for the environment, 0 once in."""
-    n = len(rank)
+                 masked: bool, stuck_wins: bool, counter: np.ndarray, queue: np.ndarray) -> tuple[int, int]:
+    """Ranks 0 and 1 into ``queue``: (how many of rank 0, its length), and one counter per state
+    that says owner and progress at once: the enabled moves still to be shown to reach the
+    attractor, at most 1 for the agent (one move suffices), all of them for the environment, 0
+    once in."""
+    n = len(counter)
     tail = 0
     for q in range(n):
         if masked:
@@ -130,29 +131,36 @@ def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray,
         if components[q, 2] == AGENT and c > 1:
             c = 1
         if target[q]:
-            rank[q] = 0
             c = 0
             queue[tail] = q
             tail += 1
-        else:
-            rank[q] = -1
         counter[q] = c
+    targets = tail
     for q in range(n):  # rank 1: stuck environment states, queued after all of rank 0
-        if stuck_wins and rank[q] < 0 and counter[q] == 0 and components[q, 2] != AGENT:
-            rank[q] = 1
+        if stuck_wins and not target[q] and counter[q] == 0 and components[q, 2] != AGENT:
             queue[tail] = q
             tail += 1
-    return tail
+    return targets, tail
 
 
-def _propagate_kernel(rindptr: np.ndarray, preds: np.ndarray, rank: np.ndarray, counter: np.ndarray,
-                      queue: np.ndarray, tail: int) -> None:
-    # FIFO over the queue: each reverse edge costs one read of its predecessor's counter.
+def _propagate_kernel(rindptr: np.ndarray, preds: np.ndarray, counter: np.ndarray, queue: np.ndarray,
+                      targets: int, tail: int, starts: np.ndarray) -> tuple[int, np.ndarray, int]:
+    # FIFO over the queue: each reverse edge costs one read of its predecessor's counter. The
+    # queue holds the states in rank order; ``starts`` gets the position where each rank begins.
     head = 0
+    levels = 1
+    level_end = targets
     while head < tail:
+        if head == level_end:  # rank ``levels`` begins here
+            if levels == len(starts):
+                grown = np.empty(2 * levels, dtype=starts.dtype)
+                grown[:levels] = starts
+                starts = grown
+            starts[levels] = head
+            levels += 1
+            level_end = tail
         v = queue[head]
         head += 1
-        r = rank[v] + 1
         for k in range(rindptr[v], rindptr[v + 1]):
             u = preds[k]
             c = counter[u]
@@ -160,19 +168,29 @@ def _propagate_kernel(rindptr: np.ndarray, preds: np.ndarray, rank: np.ndarray, 
                 continue
             counter[u] = c - 1
             if c == 1:
-                rank[u] = r
                 queue[tail] = u
                 tail += 1
+    return tail, starts, levels
 
 
 def _propagate_masked_kernel(rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray, enabled: np.ndarray,
-                             rank: np.ndarray, counter: np.ndarray, queue: np.ndarray, tail: int) -> None:
+                             counter: np.ndarray, queue: np.ndarray, targets: int, tail: int,
+                             starts: np.ndarray) -> tuple[int, np.ndarray, int]:
     # As _propagate_kernel over the reverse CSR of edge ids, skipping the disabled edges.
     head = 0
+    levels = 1
+    level_end = targets
     while head < tail:
+        if head == level_end:  # rank ``levels`` begins here
+            if levels == len(starts):
+                grown = np.empty(2 * levels, dtype=starts.dtype)
+                grown[:levels] = starts
+                starts = grown
+            starts[levels] = head
+            levels += 1
+            level_end = tail
         v = queue[head]
         head += 1
-        r = rank[v] + 1
         for k in range(rindptr[v], rindptr[v + 1]):
             e = redges[k]
             if not enabled[e]:
@@ -183,9 +201,18 @@ def _propagate_masked_kernel(rindptr: np.ndarray, redges: np.ndarray, source: np
                 continue
             counter[u] = c - 1
             if c == 1:
-                rank[u] = r
                 queue[tail] = u
                 tail += 1
+    return tail, starts, levels
+
+
+def _ranks_kernel(queue: np.ndarray, tail: int, starts: np.ndarray, rank: np.ndarray) -> None:
+    # rank[q] for every state of the queue, which holds rank k from position starts[k] on.
+    level = 0
+    for i in range(tail):
+        while level + 1 < len(starts) and starts[level + 1] <= i:
+            level += 1
+        rank[queue[i]] = level
 
 
 def _counter_type(max_degree: int) -> type:
@@ -196,25 +223,32 @@ def _counter_type(max_degree: int) -> type:
     return np.int64
 
 
-def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool) -> np.ndarray:
+def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool,
+                     keep_reverse: bool) -> np.ndarray:
     n = game.n_states
-    rank = np.empty(n, dtype=np.int32)
     counter: np.ndarray = np.empty(n, dtype=_counter_type(game.max_degree))  # mostly a byte per state
     queue = np.empty(n, dtype=np.int32)  # states in order of rank (FIFO)
+    starts = np.zeros(64, dtype=np.int64)  # where each rank begins in the queue
     mask = np.ones(1, dtype=bool) if enabled is None else enabled
-    tail = jit(_seed_kernel)(game.indptr, game.components, target, mask, enabled is not None, stuck_wins,
-                             rank, counter, queue)
+    targets, tail = jit(_seed_kernel)(game.indptr, game.components, target, mask, enabled is not None, stuck_wins,
+                                      counter, queue)
     if enabled is None:
-        rindptr, preds = game.predecessors
-        jit(_propagate_kernel)(rindptr, preds, rank, counter, queue, tail)
+        tail, starts, levels = jit(_propagate_kernel)(*game.predecessors, counter, queue, targets, tail, starts)
     else:
-        rindptr, redges = game.reverse
-        jit(_propagate_masked_kernel)(rindptr, redges, game.source, enabled, rank, counter, queue, tail)
+        tail, starts, levels = jit(_propagate_masked_kernel)(*game.reverse, game.source, enabled, counter, queue,
+                                                             targets, tail, starts)
+    # The ranks are written once the propagation is over and what it alone needed is freed, so
+    # that a solve never holds the rank array beside the reverse structure and the counters.
+    del counter
+    if not keep_reverse:
+        game.drop_reverse()
+    rank = np.full(n, -1, dtype=np.int32)
+    jit(_ranks_kernel)(queue, tail, starts[:levels], rank)
     return rank
 
 
 def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray | None = None, *,
-              backend: str | None = None, dead_ends: DeadEnds = PAPERS_RULE) -> Region:
+              backend: str | None = None, dead_ends: DeadEnds = PAPERS_RULE, keep_reverse: bool = True) -> Region:
     """Attr(target) for the agent (player 1) on ``game`` with the edges of ``edge_mask`` enabled.
 
     Parameters
@@ -228,6 +262,9 @@ def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarra
     dead_ends:
         Who wins where the environment cannot move: ``agent-wins`` (eq. attractor as written,
         the paper's rule) or ``agent-loses``. An agent that cannot move loses under both.
+    keep_reverse:
+        Keep the game's reverse structures cached for the next solve; ``False`` frees them
+        (``Game.drop_reverse``) before the ranks are written, which lowers the solve's peak.
 
     >>> from gisynth.game.build import game_from_edges
     >>> g = game_from_edges([1, 0, 1], [(0, 1), (1, 2), (2, 2)], [False, False, True])
@@ -238,9 +275,11 @@ def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarra
     target = game.final if target is None else np.asarray(target, dtype=bool)
     enabled = None if edge_mask is None else np.ascontiguousarray(edge_mask, dtype=bool)
     if resolve_backend(backend, game.n_transitions) == "numba":
-        rank = _numba_attractor(game, target, enabled, stuck_wins)
+        rank = _numba_attractor(game, target, enabled, stuck_wins, keep_reverse)
     else:
         rank = _numpy_attractor(game, target, enabled, stuck_wins)
+        if not keep_reverse:
+            game.drop_reverse()
     return Region(readonly(rank >= 0), readonly(rank), None if enabled is None else readonly(enabled.copy()),
                   dead_ends)
 

@@ -144,6 +144,32 @@ def test_backends_agree_on_larger_random_games(seed: int) -> None:
     assert np.array_equal(a.rank, counter_attractor(game, edge_mask=mask).rank)
 
 
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("length", [1, 63, 64, 65, 300])
+def test_long_chains_keep_every_rank(backend: str, length: int) -> None:
+    """More ranks than the kernel's first table of where each rank begins (64), with an
+    environment state stuck at rank 1 beside the chain, masked and not."""
+    n = length + 1  # states 0..length: i -> i + 1, the last final; then one stuck environment state
+    turn = [i % 2 for i in range(n)] + [0]
+    edges = [(i, i + 1) for i in range(length)] + [(length, length)]
+    game = game_from_edges(turn, edges, [False] * length + [True, False])
+    expected = counter_attractor(game).rank.tolist()
+    assert expected[0] == length and expected[-1] == 1
+    assert attractor(game, backend=backend).rank.tolist() == expected
+    assert attractor(game, np.ones(game.n_states, bool) & game.final, np.ones(game.n_transitions, bool),
+                     backend=backend).rank.tolist() == expected
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_keep_reverse_false_frees_the_reverse_structures_and_changes_nothing(backend: str) -> None:
+    game = random_game(3_000, mean_degree=2.0, final_fraction=0.02, seed=5)
+    kept = attractor(game, backend=backend)
+    assert "predecessors" in vars(game) or "reverse" in vars(game)
+    freed = attractor(game, backend=backend, keep_reverse=False)
+    assert not {"predecessors", "reverse", "source"} & set(vars(game))
+    assert np.array_equal(kept.rank, freed.rank)
+
+
 def test_result_arrays_are_read_only_and_tight() -> None:
     region = attractor(two_step_chain(), edge_mask=[True, True, True])
     assert region.rank.dtype == np.int32 and not region.rank.flags.writeable
