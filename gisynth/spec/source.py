@@ -22,8 +22,9 @@ import yaml
 
 from gisynth import limits
 from gisynth.errors import GisynthError, Location, SpecError, one_line
-from gisynth.spec.compose import Mapping, Node, Scalar, Sequence, compose
+from gisynth.spec.compose import COLUMN, KIND, LINE, MAPPING, SEQUENCE, STYLE, TAG, VALUE, Node, compose
 from gisynth.spec.input_files import read_input
+from gisynth.spec.marks import Marks, event_marks
 
 # What YAML 1.1 allows in a stream (its "printable" set), plus the lone surrogates it forbids.
 _NOT_PRINTABLE = re.compile("[^\x09\x0A\x0D\x20-\x7E\x85\xA0-\uD7FF\uE000-\uFFFD\U00010000-\U0010FFFF]")
@@ -74,9 +75,6 @@ def parse_path(path: str) -> tuple[str | int, ...]:
     return tuple(parts)
 
 
-Marks = dict[tuple[str | int, ...], tuple[int, int]]
-
-
 @dataclass(frozen=True)
 class SourceMap:
     """Positions of the values of one spec file, keyed by spec path tuples.
@@ -92,11 +90,16 @@ class SourceMap:
     def _positions(self) -> tuple[Marks, frozenset[tuple[str | int, ...]]]:
         if self.text is None:
             return {}, frozenset()
-        builder = _Builder(self.file, TextPositions(self.text), record=True)
-        root = _compose(self.text, builder.positions)
+        positions = TextPositions(self.text)
         with paused_gc():
-            builder.build(root, ())
-        return builder.marks, frozenset(builder.quoted)
+            found = event_marks(self.text, None if positions.same_as_yaml else positions.at)
+        if found is None:  # aliases: the builder expands them, recording each copy's positions
+            builder = _Builder(self.file, positions, record=True)
+            root = _compose(self.text, positions)
+            with paused_gc():
+                builder.build(root, ())
+            found = builder.marks, builder.quoted
+        return found[0], frozenset(found[1])
 
     @property
     def marks(self) -> Marks:
@@ -172,48 +175,48 @@ class _Builder:
         self.constructor = yaml.SafeLoader("")
 
     def fail(self, node: Node, message: str, loc: tuple, hint: str | None = None) -> SpecError:
-        return SpecError(message, Location(self.file, node.line, node.column, format_path(loc) or None), hint)
+        return SpecError(message, Location(self.file, node[LINE], node[COLUMN], format_path(loc) or None), hint)
 
-    def build(self, node: Node, loc: tuple[str | int, ...]) -> Any:
+    def build(self, node: Node, loc: tuple[str | int, ...], key: bool = False) -> Any:
         self.nodes += 1
         if self.nodes > limits.MAX_SPEC_NODES:
             raise self.fail(node, f"spec expands to more than {limits.MAX_SPEC_NODES:,} YAML nodes", loc,
                             "anchors and aliases are expanded; is this an alias bomb?")
         if len(loc) > limits.MAX_NESTING:  # aliases can nest what the text does not
             raise self.fail(node, f"values nested more than {limits.MAX_NESTING} deep", loc)
-        if self.record:
-            self.marks.setdefault(loc, (node.line, node.column))
-        if node.tag not in _STANDARD_TAGS:
-            raise self.fail(node, f"YAML tag {node.tag!r} is not allowed", loc,
-                            "specs are data: only plain YAML values are read")
-        if isinstance(node, Mapping):
+        if self.record and not key:  # a key stands at its mapping's path, which has its mark
+            self.marks[loc] = (node[LINE], node[COLUMN])
+        kind, tag, value = node[KIND], node[TAG], node[VALUE]
+        if tag not in _STANDARD_TAGS:
+            raise self.fail(node, f"YAML tag {tag!r} is not allowed", loc, "specs are data: only plain YAML values are read")
+        if kind == MAPPING:
             result: dict[Any, Any] = {}
-            for key_node, value_node in node.value:
-                if key_node.tag == "tag:yaml.org,2002:merge":
+            for key_node, value_node in value:
+                if key_node[TAG] == "tag:yaml.org,2002:merge":
                     raise self.fail(key_node, "YAML merge keys ('<<') are not supported", loc)
-                key = self.build(key_node, loc)
-                if isinstance(key, (dict, list)):
+                name = self.build(key_node, loc, key=True)
+                if isinstance(name, (dict, list)):
                     raise self.fail(key_node, "a mapping key must be a plain value", loc)
-                key = str(key) if not isinstance(key, str) else key
-                if key in result:
-                    raise self.fail(key_node, f"duplicate key {key!r}", loc + (key,))
-                result[key] = self.build(value_node, loc + (key,))
+                name = str(name) if not isinstance(name, str) else name
+                if name in result:
+                    raise self.fail(key_node, f"duplicate key {name!r}", loc + (name,))
+                result[name] = self.build(value_node, loc + (name,))
             return result
-        if isinstance(node, Sequence):
-            return [self.build(item, loc + (index,)) for index, item in enumerate(node.value)]
-        assert isinstance(node, Scalar)
-        if node.style in ("'", '"'):
-            if self.record:
+        if kind == SEQUENCE:
+            return [self.build(item, loc + (index,)) for index, item in enumerate(value)]
+        style = node[STYLE]
+        if style == "'" or style == '"':
+            if self.record and not key:
                 self.quoted.add(loc)
             # check_printable refused lone surrogates in the text: only a "\ud800" escape makes one
-            if node.style == '"' and _SURROGATE.search(node.value):
+            if style == '"' and _SURROGATE.search(value):
                 raise self.fail(node, "a lone UTF-16 surrogate is not a character", loc, "write the character itself")
-        if node.tag == _STR:
-            return node.value  # what the constructor returns for a string, without its call chain
-        if node.tag == "tag:yaml.org,2002:int" and len(node.value.lstrip("+-").replace("_", "")) > limits.MAX_INTEGER_DIGITS:
+        if tag == _STR:
+            return value  # what the constructor returns for a string, without its call chain
+        if tag == "tag:yaml.org,2002:int" and len(value.lstrip("+-").replace("_", "")) > limits.MAX_INTEGER_DIGITS:
             raise self.fail(node, f"integer of more than {limits.MAX_INTEGER_DIGITS} digits", loc)
         try:
-            return self.constructor.construct_object(yaml.ScalarNode(node.tag, node.value), deep=True)
+            return self.constructor.construct_object(yaml.ScalarNode(tag, value), deep=True)
         except (ValueError, yaml.constructor.ConstructorError) as error:  # a value it cannot convert (a bad timestamp)
             problem = getattr(error, "problem", None) or str(error)
             raise self.fail(node, f"cannot read value: {' '.join(problem.split())}", loc) from None
@@ -248,11 +251,12 @@ def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
 def _compose(text: str, positions: TextPositions) -> Node | None:
     """The node graph of ``text`` by libyaml, or by pure Python where libyaml finds an error, so
     that the error and its message are the same on every machine."""
+    editor_at = None if positions.same_as_yaml else positions.at
     try:
         with paused_gc():
-            return compose(text, positions.of_mark)
+            return compose(text, editor_at)
     except yaml.YAMLError:
-        return compose(text, positions.of_mark, yaml.SafeLoader)
+        return compose(text, editor_at, yaml.SafeLoader)
 
 
 def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:

@@ -19,20 +19,23 @@ def shape(node: yaml.Node | compose.Node, text: str) -> tuple:
     """A node graph as comparable values: kind, tag, value or children, style, and the editor's
     line and column of its start (as ``compose`` keeps it)."""
     if isinstance(node, yaml.Node):
-        where = source.TextPositions(text).of_mark(node.start_mark)
-        scalar, sequence = isinstance(node, yaml.ScalarNode), isinstance(node, yaml.SequenceNode)
+        kind = {yaml.ScalarNode: "scalar", yaml.SequenceNode: "seq", yaml.MappingNode: "map"}[type(node)]
+        tag, value, where = node.tag, node.value, source.TextPositions(text).of_mark(node.start_mark)
+        style = node.style if kind == "scalar" else None
     else:
-        where = (node.line, node.column)
-        scalar, sequence = isinstance(node, compose.Scalar), isinstance(node, compose.Sequence)
-    if scalar:
-        return ("scalar", node.tag, node.value, node.style or None, where)  # libyaml: "" for plain
-    if sequence:
-        return ("seq", node.tag, tuple(shape(n, text) for n in node.value), where)
-    return ("map", node.tag, tuple((shape(k, text), shape(v, text)) for k, v in node.value), where)
+        kind = {compose.SCALAR: "scalar", compose.SEQUENCE: "seq", compose.MAPPING: "map"}[node[compose.KIND]]
+        tag, value, where = node[compose.TAG], node[compose.VALUE], (node[compose.LINE], node[compose.COLUMN])
+        style = node[compose.STYLE] if kind == "scalar" else None
+    if kind == "scalar":
+        return (kind, tag, value, style or None, where)  # libyaml: "" for plain
+    if kind == "seq":
+        return (kind, tag, tuple(shape(n, text) for n in value), where)
+    return (kind, tag, tuple((shape(k, text), shape(v, text)) for k, v in value), where)
 
 
 def compose_text(text: str, loader: type | None = None) -> compose.Node | None:
-    return compose.compose(text, source.TextPositions(text).of_mark, loader)
+    positions = source.TextPositions(text)
+    return compose.compose(text, None if positions.same_as_yaml else positions.at, loader)
 
 
 @settings(max_examples=150, deadline=None)
@@ -45,16 +48,17 @@ def test_the_iterative_composer_matches_pyyaml(document, flow, loader):
 def test_anchors_and_aliases_compose_to_the_same_node():
     text = "a: &x [1, {b: 2}]\nc: *x\n"
     root = compose_text(text)
-    assert root.value[0][1] is root.value[1][1]
+    assert root[compose.VALUE][0][1] is root[compose.VALUE][1][1]
     assert shape(root, text) == shape(yaml.compose(text, Loader=yaml.SafeLoader), text)
 
 
 @settings(max_examples=100, deadline=None)
 @given(documents, st.booleans())
 def test_positions_found_again_on_demand_are_those_of_the_nodes(document, flow):
-    """The source map reads the text again for its marks: each value's mark is its node's start,
-    and the quoted scalars are those PyYAML composes with a quote style (keys are strings here)."""
-    text = yaml.safe_dump({"root": document}, default_flow_style=flow, allow_unicode=True)
+    """The source map reads the text again for its marks (from the events; through the builder
+    when ``again`` is an alias of ``root``): each value's mark is its node's start, and the quoted
+    values are those PyYAML composes with a quote style (keys are strings here)."""
+    text = yaml.safe_dump({"root": document, "again": document}, default_flow_style=flow, allow_unicode=True)
     data, where = source.parse_yaml(text)
     positions = source.TextPositions(text)
     expected: dict = {}
@@ -64,7 +68,6 @@ def test_positions_found_again_on_demand_are_those_of_the_nodes(document, flow):
         expected.setdefault(loc, positions.of_mark(node.start_mark))
         if isinstance(node, yaml.MappingNode):
             for key, value in node.value:
-                walk(key, loc)
                 walk(value, loc + (key.value,))
         elif isinstance(node, yaml.SequenceNode):
             for index, item in enumerate(node.value):

@@ -1,0 +1,74 @@
+"""Where each value of a spec stands, read off the YAML event stream with no node graph.
+
+A spec that loads without a problem never needs a position, so the reader keeps none
+(``source.SourceMap`` keeps the text); the first location asked for walks the events once more,
+which costs half of composing and building again. The text was read without error before, so
+nothing is checked here; a text with aliases is left to the builder (None), which expands them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import yaml
+from yaml.resolver import Resolver
+
+from gisynth.spec.compose import FAST_LOADER
+
+Path = tuple[str | int, ...]
+Marks = dict[Path, tuple[int, int]]
+_STR = "tag:yaml.org,2002:str"
+
+
+def event_marks(text: str, editor_at: Callable[[int], tuple[int, int]] | None = None
+                ) -> tuple[Marks, set[Path]] | None:
+    """(spec path -> (line, column) of every value, the paths of quoted scalar values), as the
+    builder records them; None when the text has an alias. ``editor_at`` as for ``compose``."""
+    resolve = Resolver().resolve
+    constructor = yaml.SafeLoader("")
+    marks: Marks = {}
+    quoted: set[Path] = set()
+    # Open collections: [path, next index] for a sequence, [path, None or the pending key] for a
+    # mapping (a mapping's entry is a key when nothing is pending).
+    stack: list[list] = []
+    is_mapping: list[bool] = []
+    scalar_event = yaml.ScalarEvent
+    starts = (yaml.SequenceStartEvent, yaml.MappingStartEvent)
+    ends = (yaml.SequenceEndEvent, yaml.MappingEndEvent)
+    for event in yaml.parse(text, Loader=FAST_LOADER):
+        kind = type(event)
+        if kind is yaml.AliasEvent:
+            return None
+        if kind in ends:
+            stack.pop()
+            is_mapping.pop()
+            continue
+        if kind is not scalar_event and kind not in starts:
+            continue
+        if not stack:
+            path: Path = ()
+        elif is_mapping[-1]:
+            top = stack[-1]
+            if top[1] is None:  # a key: its text, as the builder turns it into a string
+                tag = event.tag
+                if tag is None or tag == "!":
+                    tag = resolve(yaml.ScalarNode, event.value, event.implicit)
+                top[1] = event.value if tag == _STR else str(constructor.construct_object(
+                    yaml.ScalarNode(tag, event.value), deep=True))
+                continue
+            path = top[0] + (top[1],)
+            top[1] = None
+        else:
+            top = stack[-1]
+            path = top[0] + (top[1],)
+            top[1] += 1
+        mark = event.start_mark
+        marks[path] = (mark.line + 1, mark.column + 1) if editor_at is None else editor_at(mark.index)
+        if kind is scalar_event:
+            if event.style == "'" or event.style == '"':
+                quoted.add(path)
+        else:
+            mapping = kind is yaml.MappingStartEvent
+            stack.append([path, None if mapping else 0])
+            is_mapping.append(mapping)
+    return marks, quoted
