@@ -15,19 +15,19 @@ from yaml.resolver import Resolver
 
 from gisynth.spec.compose import FAST_LOADER
 
-Path = tuple[str | int, ...]
-Marks = dict[Path, tuple[int, int]]
+SpecPath = tuple[str | int, ...]
+Marks = dict[SpecPath, tuple[int, int]]
 _STR = "tag:yaml.org,2002:str"
 
 
 def event_marks(text: str, editor_at: Callable[[int], tuple[int, int]] | None = None
-                ) -> tuple[Marks, set[Path]] | None:
+                ) -> tuple[Marks, set[SpecPath]] | None:
     """(spec path -> (line, column) of every value, the paths of quoted scalar values), as the
     builder records them; None when the text has an alias. ``editor_at`` as for ``compose``."""
     resolve = Resolver().resolve
     constructor = yaml.SafeLoader("")
     marks: Marks = {}
-    quoted: set[Path] = set()
+    quoted: set[SpecPath] = set()
     # Open collections: [path, next index] for a sequence, [path, None or the pending key] for a
     # mapping (a mapping's entry is a key when nothing is pending).
     stack: list[list] = []
@@ -46,7 +46,7 @@ def event_marks(text: str, editor_at: Callable[[int], tuple[int, int]] | None = 
         if kind is not scalar_event and kind not in starts:
             continue
         if not stack:
-            path: Path = ()
+            path: SpecPath = ()
         elif is_mapping[-1]:
             top = stack[-1]
             if top[1] is None:  # a key: its text, as the builder turns it into a string

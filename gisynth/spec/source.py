@@ -94,7 +94,7 @@ class SourceMap:
         with paused_gc():
             found = event_marks(self.text, None if positions.same_as_yaml else positions.at)
         if found is None:  # aliases: the builder expands them, recording each copy's positions
-            builder = _Builder(self.file, positions, record=True)
+            builder = _Builder(self.file, record=True)
             root = _compose(self.text, positions)
             with paused_gc():
                 builder.build(root, ())
@@ -165,9 +165,8 @@ class _Builder:
     """Turns a composed node graph into Python data, counting nodes and, when ``record`` is set,
     recording each value's position and which scalars were quoted."""
 
-    def __init__(self, file: Path | None, positions: TextPositions, record: bool = False):
+    def __init__(self, file: Path | None, record: bool = False):
         self.file = file
-        self.positions = positions
         self.record = record
         self.marks: Marks = {}
         self.quoted: set[tuple[str | int, ...]] = set()
@@ -275,7 +274,7 @@ def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:
     if root is None:
         raise SpecError("spec file is empty", Location(file))
     with paused_gc():
-        data = _Builder(file, positions).build(root, ())
+        data = _Builder(file).build(root, ())
     return data, SourceMap(file, text)
 
 
