@@ -27,6 +27,7 @@ from gisynth.learn.objective import optimal_replies
 from gisynth.learn.session import (
     DEAD_ENDS,
     DEFAULT_MAX_TURNS_PER_GAME,
+    ENVIRONMENT_STUCK,
     RESIGNED,
     TIMEOUT,
     WIN,

@@ -69,6 +69,20 @@ def assert_same_games(spec, seed, games, adversary, max_turns):
     assert np.array_equal(controller.planner.switching, session.learned)
 
 
+def test_an_adversary_with_no_reply_ends_the_game_as_the_session_does(monkeypatch):
+    """Where the adversary's policy allows no move (its replies all switched off here), the client
+    ends the game as ``environment-stuck``, as ``learn``'s session does."""
+    def no_replies(game, region, outcome):
+        return np.zeros(game.n_transitions, dtype=bool)
+
+    monkeypatch.setattr("gisynth.control.session_client.optimal_replies", no_replies)
+    monkeypatch.setattr("gisynth.learn.session.optimal_replies", no_replies)
+    setup = setup_of(builtin_spec_path())
+    got = play_session(in_process(Controller(setup.spec, 2)), setup, 2, 5)
+    report = Session(setup.true_game, setup.true_region, setup.hypothesis, "learning", "optimal", 2).run(5)
+    assert [g[0] for g in got] == list(report.outcomes) and "environment-stuck" in report.outcomes
+
+
 @pytest.fixture
 def door():
     return Controller(gisynth.load_spec(builtin_spec_path()))
