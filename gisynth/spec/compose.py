@@ -52,10 +52,10 @@ def compose(text: str, editor_at: Callable[[int], tuple[int, int]] | None = None
         if kind is scalar_event:
             tag = event.tag
             if tag is None or tag == "!":
-                key = (event.value, event.implicit)
-                tag = resolved.get(key)
+                spelling = (event.value, event.implicit)
+                tag = resolved.get(spelling)
                 if tag is None:
-                    tag = resolved[key] = resolve(yaml.ScalarNode, event.value, event.implicit)
+                    tag = resolved[spelling] = resolve(yaml.ScalarNode, event.value, event.implicit)
             mark = event.start_mark
             line, column = (mark.line + 1, mark.column + 1) if editor_at is None else editor_at(mark.index)
             node = (SCALAR, tag, event.value, line, column, event.style)
@@ -90,13 +90,13 @@ def compose(text: str, editor_at: Callable[[int], tuple[int, int]] | None = None
         if not stack:
             root = node
         else:
-            children, key = stack[-1]
-            if key is None:
+            children, pending = stack[-1]
+            if pending is None:
                 children.append(node)
-            elif key:
-                children.append((key.pop(), node))
+            elif pending:
+                children.append((pending.pop(), node))
             else:
-                key.append(node)
+                pending.append(node)
         if kind is sequence_start:
             stack.append((node[VALUE], None))
         elif kind is mapping_start:

@@ -96,8 +96,9 @@ class SourceMap:
         if found is None:  # aliases: the builder expands them, recording each copy's positions
             builder = _Builder(self.file, record=True)
             root = _compose(self.text, positions)
-            with paused_gc():
-                builder.build(root, ())
+            if root is not None:
+                with paused_gc():
+                    builder.build(root, ())
             found = builder.marks, builder.quoted
         return found[0], frozenset(found[1])
 
