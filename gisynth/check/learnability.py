@@ -8,8 +8,10 @@ what the adversary reads (actions, or the states it enters).
 * SL: decided exactly on that language (``inference.sl_class``, as before).
 * SP and TSL: the class fits at k when the adversary's moves depend only on the acceptor's state:
   over the pairs (true state, acceptor state) reachable from the announced starts, a symbol the
-  adversary cannot read completes a factor it never completes. Then the string extension
-  learner, once it has seen every move, switches on exactly the true moves. k runs from 1 up.
+  environment could read there but the adversary does not completes a factor it never completes.
+  Then the string extension learner, once it has seen every move, switches on exactly the true
+  moves. A move the environment cannot make at all needs no such factor: the learner's game has
+  only the environment's own moves. k runs from 1 up.
 
 "learn can run" is decided by running what ``learn`` runs before its first game (``prepare``),
 so check and learn cannot disagree.
@@ -31,9 +33,10 @@ MAX_K = 12
 FIT_LIMIT = 20_000  # pairs explored per k before the SP/TSL fit is left undecided
 
 
-def adversary_language(model: Model) -> tuple[tuple[str, ...], np.ndarray, np.ndarray, list[str | None]]:
+def adversary_language(model: Model) -> tuple[tuple[str, ...], np.ndarray, np.ndarray, list[str | None], np.ndarray]:
     """The true adversary as a deterministic table over its symbols: (symbols, next[t, symbol],
-    initial states, the announced first symbol of each state (None where not initial))."""
+    initial states, the announced first symbol of each state (None where not initial), and
+    possible[t, symbol]: whether the environment itself has that move where t stands)."""
     spec, env = model.spec, model.environment
     adversary = spec.adversary
     symbols = adversary_symbols(spec, env, adversary)
@@ -42,24 +45,33 @@ def adversary_language(model: Model) -> tuple[tuple[str, ...], np.ndarray, np.nd
     true_env = env if truth is None else truth.environment
     physical = np.arange(env.n_states) if truth is None else truth.projection
     index = {s: i for i, s in enumerate(symbols)}
+
+    def symbol_of(b: int, target: int) -> int:
+        return index.get(env.states[target] if reads == "states" else env.actions[b], -1)
+
     table = np.full((true_env.n_states, len(symbols)), -1, dtype=np.int32)
     for t, b in zip(*np.nonzero(true_env.next >= 0)):
-        if b == true_env.silent:
-            continue
-        target = int(true_env.next[t, b])
-        name = env.states[physical[target]] if reads == "states" else env.actions[b]
-        if name in index:
-            table[t, index[name]] = target
+        if b != true_env.silent:
+            target = int(true_env.next[t, b])
+            a = symbol_of(int(b), int(physical[target]))
+            if a >= 0:
+                table[t, a] = target
+    moves = np.zeros((env.n_states, len(symbols)), dtype=bool)
+    for p, b in zip(*np.nonzero(env.next >= 0)):
+        a = symbol_of(int(b), int(env.next[p, b])) if b != env.silent else -1
+        if a >= 0:
+            moves[p, a] = True
     first: list[str | None] = [None] * true_env.n_states
     for t in true_env.initial:
         first[t] = announced(env, reads, symbols, int(physical[t]))
-    return symbols, table, true_env.initial, first
+    return symbols, table, true_env.initial, first, moves[physical]
 
 
 def moves_follow_acceptor(table: np.ndarray, initial: np.ndarray, first: list[str | None],
-                          acceptor: Acceptor, limit: int = FIT_LIMIT) -> bool | None:
+                          acceptor: Acceptor, possible: np.ndarray | None = None, limit: int = FIT_LIMIT) -> bool | None:
     """Whether the adversary's moves depend only on ``acceptor``'s state (module docstring);
-    None when more than ``limit`` pairs would have to be explored."""
+    None when more than ``limit`` pairs would have to be explored. ``possible`` (default: every
+    symbol everywhere) says which moves the environment has at all."""
     symbols = acceptor.symbols
     starts = [(int(t), acceptor.initial if first[t] is None else acceptor.step(acceptor.initial, first[t])[0])
               for t in initial]
@@ -68,6 +80,8 @@ def moves_follow_acceptor(table: np.ndarray, initial: np.ndarray, first: list[st
     while stack:
         t, state = stack.pop()
         for a, symbol in enumerate(symbols):
+            if table[t, a] < 0 and possible is not None and not possible[t, a]:
+                continue  # not a move of the environment's: never in the learner's game
             after, factors = acceptor.step(state, symbol)
             if table[t, a] < 0:
                 absent.append(factors)
@@ -91,7 +105,7 @@ def class_fit(spec: Spec, model: Model) -> list[Finding]:
     from gisynth.inference.sl_class import sl_class_of_semiautomaton
 
     adversary = spec.adversary
-    symbols, table, initial, first = adversary_language(model)
+    symbols, table, initial, first, possible = adversary_language(model)
     if adversary is None or adversary.language_class == "sl":
         try:
             verdict = sl_class_of_semiautomaton(len(table), symbols, table, initial, SL_DECISION_MAX_STATES)
@@ -116,7 +130,8 @@ def class_fit(spec: Spec, model: Model) -> list[Finding]:
         smallest, undecided = None, False
         for j in range(1, MAX_K + 1):
             fits = moves_follow_acceptor(table, initial, first,
-                                         spec_acceptor(spec, symbols, adversary.language_class, j, adversary.tier))
+                                         spec_acceptor(spec, symbols, adversary.language_class, j, adversary.tier),
+                                         possible)
             if fits is None:
                 undecided = True
                 break

@@ -100,10 +100,10 @@ EXPECTED = [
         'resources_off.yaml:15:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 10 states)',
         'resources_off.yaml:14:3: info: task: 4 of 4 initial states are winning',
     ]),
-    ('sp_class', 1, [
-        'sp_class.yaml:11:27: error: adversary.k: declared SP_2 does not fit, nor does any k up to 12 (the learner would switch on moves the adversary never makes)',
-        'sp_class.yaml:11:12: info: adversary: gisynth learn can run (A2^(0): 4 states, G^(0): 18 states)',
-        'sp_class.yaml:10:3: info: task: 4 of 4 initial states are winning',
+    ('sp_class', 0, [
+        'sp_class.yaml:12:27: info: adversary.k: declared SP_2 fits; the smallest k is 1 (a smaller k needs fewer observations)',
+        'sp_class.yaml:12:12: info: adversary: gisynth learn can run (A2^(0): 4 states, G^(0): 18 states)',
+        'sp_class.yaml:11:3: info: task: 4 of 4 initial states are winning',
     ]),
     ('task_never_done', 0, [
         "task_never_done.yaml:10:21: warning: task.fsa.states[1]: task state 'done' is not reachable from the task's initial states",

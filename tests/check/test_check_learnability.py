@@ -35,3 +35,18 @@ def test_a_broken_rule_is_reported_once_and_stops_the_check(monkeypatch):
     monkeypatch.chdir(LEARNING_DATA)
     assert [text_line(f) for f in check_spec("factor_too_long.yaml").findings] == [
         "factor_too_long.yaml:13:15: error: adversary.permitted[0]: 3 symbols, more than k = 2"]
+
+
+def test_a_move_the_environment_cannot_make_needs_no_factor_and_learn_agrees(monkeypatch):
+    """The door keeper written with ``moves: complete`` cannot close the door that is closed: SP_2
+    fits all the same (the learner's game never has that move), and ``learn`` identifies it."""
+    import gisynth
+    from gisynth.learn.experiment import prepare
+    from gisynth.learn.session import Session
+
+    monkeypatch.chdir(LEARNING_DATA)
+    assert "declared SP_2 fits and is the smallest k" in [f.message for f in check_spec("keeper_complete.yaml").findings]
+    setup = prepare(gisynth.load_spec("keeper_complete.yaml"))
+    report = Session(setup.true_game, setup.true_region, setup.hypothesis, "learning", "optimal", 0,
+                     true_outcome=setup.true_outcome).run(100)
+    assert report.identified_at_game is not None

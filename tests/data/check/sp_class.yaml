@@ -1,5 +1,6 @@
 # yaml-language-server: $schema=../../../docs/spec.schema.json
-# A Strictly Piecewise adversary: declared, but only SL is decided by gisynth check.
+# SP declared for an adversary with no rule: it makes every move its own transitions allow, which
+# a learner of any k identifies (x cannot read b, nor y a, but no learner would switch those on).
 agent:
   states: [1, 2]
   transitions: [[1, go, 2], [2, back, 1]]
