@@ -104,8 +104,9 @@ class Game:
 
     def drop_reverse(self) -> None:
         """Free the cached reverse structures (``predecessors``, ``reverse``, ``source``): a
-        solver that needs them again rebuilds them. ``solve_spec`` drops them once the attractor
-        is done, so the report does not hold them on top of its own arrays."""
+        solver that needs them again rebuilds them. The attractor drops them before it writes
+        the ranks when asked (``keep_reverse=False``, as ``solve_spec`` does), so that neither the
+        ranks nor the report are held on top of them."""
         for name in ("predecessors", "reverse", "source"):
             self.__dict__.pop(name, None)
 
