@@ -22,7 +22,7 @@ from gisynth import limits
 # are the same on every machine.
 FAST_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
-# A node is a tuple (a class with __init__ made composing twice as slow):
+# A node is a tuple (no object, no __init__ call per node):
 #   (SCALAR, tag, text, line, column, style)    style: ' " | > or None/"" when plain
 #   (SEQUENCE, tag, [items], line, column)
 #   (MAPPING, tag, [(key, value), ...], line, column)
