@@ -143,10 +143,13 @@ def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray,
     return targets, tail
 
 
-def _propagate_kernel(rindptr: np.ndarray, preds: np.ndarray, counter: np.ndarray, queue: np.ndarray,
-                      targets: int, tail: int, starts: np.ndarray) -> tuple[int, np.ndarray, int]:
-    # FIFO over the queue: each reverse edge costs one read of its predecessor's counter. The
-    # queue holds the states in rank order; ``starts`` gets the position where each rank begins.
+def _propagate_kernel(rindptr: np.ndarray, items: np.ndarray, source: np.ndarray, enabled: np.ndarray,
+                      masked: bool, counter: np.ndarray, queue: np.ndarray, targets: int, tail: int,
+                      starts: np.ndarray) -> tuple[int, np.ndarray, int]:
+    # FIFO over the queue: each reverse edge costs one read of its predecessor's counter. Unmasked,
+    # ``items`` are the predecessor lists (state ids); masked, the reverse CSR of edge ids, read
+    # through ``enabled`` and ``source`` (the test is loop-invariant: measured no slower than two
+    # kernels). The queue holds the states in rank order; ``starts`` gets where each rank begins.
     head = 0
     levels = 1
     level_end = targets
@@ -162,40 +165,13 @@ def _propagate_kernel(rindptr: np.ndarray, preds: np.ndarray, counter: np.ndarra
         v = queue[head]
         head += 1
         for k in range(rindptr[v], rindptr[v + 1]):
-            u = preds[k]
-            c = counter[u]
-            if c == 0:
-                continue
-            counter[u] = c - 1
-            if c == 1:
-                queue[tail] = u
-                tail += 1
-    return tail, starts, levels
-
-
-def _propagate_masked_kernel(rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray, enabled: np.ndarray,
-                             counter: np.ndarray, queue: np.ndarray, targets: int, tail: int,
-                             starts: np.ndarray) -> tuple[int, np.ndarray, int]:
-    # As _propagate_kernel over the reverse CSR of edge ids, skipping the disabled edges.
-    head = 0
-    levels = 1
-    level_end = targets
-    while head < tail:
-        if head == level_end:  # rank ``levels`` begins here
-            if levels == len(starts):
-                grown = np.empty(2 * levels, dtype=starts.dtype)
-                grown[:levels] = starts
-                starts = grown
-            starts[levels] = head
-            levels += 1
-            level_end = tail
-        v = queue[head]
-        head += 1
-        for k in range(rindptr[v], rindptr[v + 1]):
-            e = redges[k]
-            if not enabled[e]:
-                continue
-            u = source[e]
+            if masked:
+                e = items[k]
+                if not enabled[e]:
+                    continue
+                u = source[e]
+            else:
+                u = items[k]
             c = counter[u]
             if c == 0:
                 continue
@@ -232,14 +208,16 @@ def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None,
     mask = np.ones(1, dtype=bool) if enabled is None else enabled
     targets, tail = jit(_seed_kernel)(game.indptr, game.components, target, mask, enabled is not None, stuck_wins,
                                       counter, queue)
-    if enabled is None:
-        tail, starts, levels = jit(_propagate_kernel)(*game.predecessors, counter, queue, targets, tail, starts)
+    if enabled is None:  # no mask to read: no edge ids, no ``source`` (4 bytes per edge) needed
+        rindptr, items = game.predecessors
+        source = np.zeros(1, dtype=np.int32)
     else:
-        tail, starts, levels = jit(_propagate_masked_kernel)(*game.reverse, game.source, enabled, counter, queue,
-                                                             targets, tail, starts)
+        (rindptr, items), source = game.reverse, game.source
+    tail, starts, levels = jit(_propagate_kernel)(rindptr, items, source, mask, enabled is not None, counter, queue,
+                                                  targets, tail, starts)
     # The ranks are written once the propagation is over and what it alone needed is freed, so
     # that a solve never holds the rank array beside the reverse structure and the counters.
-    del counter
+    del rindptr, items, source, counter
     if not keep_reverse:
         game.drop_reverse()
     rank = np.full(n, -1, dtype=np.int32)
