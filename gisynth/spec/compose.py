@@ -3,9 +3,9 @@
 PyYAML's ``yaml.Node`` keeps two ``Mark`` objects per node, each with a dictionary of its own:
 about 550 bytes a node, 22 MiB for the 41,000 nodes of a 10^7-transition grid spec, most of it
 left resident (fragmented) after the nodes are freed. These nodes are tuples of a tag, a value,
-a style and the editor's line and column of the start: about 100 bytes. The graph is built from the event
-stream without recursion, nesting limited to ``MAX_NESTING`` (PyYAML's composer recurses once
-per level), and an alias is the anchored node itself, as in PyYAML.
+a style and the editor's line and column of the start: about 100 bytes. The graph is built from
+the event stream without recursion, nesting limited to ``MAX_NESTING`` (PyYAML's composer
+recurses once per level), and an alias is the anchored node itself, as in PyYAML.
 """
 
 from __future__ import annotations
@@ -30,6 +30,36 @@ FAST_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 Node = tuple
 SCALAR, SEQUENCE, MAPPING = 0, 1, 2
 KIND, TAG, VALUE, LINE, COLUMN, STYLE = range(6)
+STR_TAG = "tag:yaml.org,2002:str"
+
+
+def start_of(mark: yaml.Mark, editor_at: Callable[[int], tuple[int, int]] | None) -> tuple[int, int]:
+    """The 1-based (line, column) of ``mark``: YAML's, or the editor's through ``editor_at``."""
+    return (mark.line + 1, mark.column + 1) if editor_at is None else editor_at(mark.index)
+
+
+def scalar_tags() -> Callable[[yaml.ScalarEvent], str]:
+    """The tag of a scalar event, its explicit one or the one PyYAML resolves for its spelling;
+    each spelling is resolved once (a spec's names repeat)."""
+    resolve = Resolver().resolve
+    resolved: dict[tuple[str, tuple[bool, bool]], str] = {}
+
+    def tag_of(event: yaml.ScalarEvent) -> str:
+        tag = event.tag
+        if tag is None or tag == "!":
+            spelling = (event.value, event.implicit)
+            tag = resolved.get(spelling)
+            if tag is None:
+                tag = resolved[spelling] = resolve(yaml.ScalarNode, event.value, event.implicit)
+        return tag
+
+    return tag_of
+
+
+def scalar_value(constructor: yaml.SafeLoader, tag: str, text: str) -> object:
+    """A scalar's Python value: its text for a string (without the constructor's call chain),
+    else what PyYAML's safe constructor makes of it."""
+    return text if tag == STR_TAG else constructor.construct_object(yaml.ScalarNode(tag, text), deep=True)
 
 
 def compose(text: str, editor_at: Callable[[int], tuple[int, int]] | None = None,
@@ -38,8 +68,7 @@ def compose(text: str, editor_at: Callable[[int], tuple[int, int]] | None = None
     columns are YAML's, 1-based, unless ``editor_at`` is given: it turns a character index into
     the editor's (line, column), for texts where YAML breaks lines that editors do not. Raises
     PyYAML's errors, with their marks."""
-    resolve = Resolver().resolve
-    resolved: dict[tuple[str, tuple[bool, bool]], str] = {}  # names repeat: resolve each once
+    resolve, tag_of = Resolver().resolve, scalar_tags()
     anchors: dict[str, Node] = {}
     stack: list[tuple[list, list | None]] = []  # open collections' children; a mapping's pending key
     root: Node | None = None
@@ -50,15 +79,7 @@ def compose(text: str, editor_at: Callable[[int], tuple[int, int]] | None = None
         kind = type(event)
         node: Node
         if kind is scalar_event:
-            tag = event.tag
-            if tag is None or tag == "!":
-                spelling = (event.value, event.implicit)
-                tag = resolved.get(spelling)
-                if tag is None:
-                    tag = resolved[spelling] = resolve(yaml.ScalarNode, event.value, event.implicit)
-            mark = event.start_mark
-            line, column = (mark.line + 1, mark.column + 1) if editor_at is None else editor_at(mark.index)
-            node = (SCALAR, tag, event.value, line, column, event.style)
+            node = (SCALAR, tag_of(event), event.value, *start_of(event.start_mark, editor_at), event.style)
         elif kind is sequence_start or kind is mapping_start:
             if len(stack) >= limits.MAX_NESTING:
                 raise yaml.composer.ComposerError(None, None, f"collections nested more than {limits.MAX_NESTING} deep",
@@ -67,9 +88,7 @@ def compose(text: str, editor_at: Callable[[int], tuple[int, int]] | None = None
             tag = event.tag
             if tag is None or tag == "!":
                 tag = resolve(yaml.SequenceNode if sequence else yaml.MappingNode, None, True)
-            mark = event.start_mark
-            line, column = (mark.line + 1, mark.column + 1) if editor_at is None else editor_at(mark.index)
-            node = (SEQUENCE if sequence else MAPPING, tag, [], line, column)
+            node = (SEQUENCE if sequence else MAPPING, tag, [], *start_of(event.start_mark, editor_at))
         elif kind is yaml.SequenceEndEvent or kind is yaml.MappingEndEvent:
             stack.pop()
             continue

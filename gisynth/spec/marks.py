@@ -11,20 +11,18 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import yaml
-from yaml.resolver import Resolver
 
-from gisynth.spec.compose import FAST_LOADER
+from gisynth.spec.compose import FAST_LOADER, scalar_tags, scalar_value, start_of
 
 SpecPath = tuple[str | int, ...]
 Marks = dict[SpecPath, tuple[int, int]]
-_STR = "tag:yaml.org,2002:str"
 
 
 def event_marks(text: str, editor_at: Callable[[int], tuple[int, int]] | None = None
                 ) -> tuple[Marks, set[SpecPath]] | None:
     """(spec path -> (line, column) of every value, the paths of quoted scalar values), as the
     builder records them; None when the text has an alias. ``editor_at`` as for ``compose``."""
-    resolve = Resolver().resolve
+    tag_of = scalar_tags()
     constructor = yaml.SafeLoader("")
     marks: Marks = {}
     quoted: set[SpecPath] = set()
@@ -50,11 +48,7 @@ def event_marks(text: str, editor_at: Callable[[int], tuple[int, int]] | None = 
         elif is_mapping[-1]:
             top = stack[-1]
             if top[1] is None:  # a key: its text, as the builder turns it into a string
-                tag = event.tag
-                if tag is None or tag == "!":
-                    tag = resolve(yaml.ScalarNode, event.value, event.implicit)
-                top[1] = event.value if tag == _STR else str(constructor.construct_object(
-                    yaml.ScalarNode(tag, event.value), deep=True))
+                top[1] = str(scalar_value(constructor, tag_of(event), event.value))
                 continue
             path = top[0] + (top[1],)
             top[1] = None
@@ -62,8 +56,7 @@ def event_marks(text: str, editor_at: Callable[[int], tuple[int, int]] | None = 
             top = stack[-1]
             path = top[0] + (top[1],)
             top[1] += 1
-        mark = event.start_mark
-        marks[path] = (mark.line + 1, mark.column + 1) if editor_at is None else editor_at(mark.index)
+        marks[path] = start_of(event.start_mark, editor_at)
         if kind is scalar_event:
             if event.style == "'" or event.style == '"':
                 quoted.add(path)

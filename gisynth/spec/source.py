@@ -11,7 +11,7 @@ import bisect
 import gc
 import json
 import re
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from functools import cached_property
@@ -22,7 +22,8 @@ import yaml
 
 from gisynth import limits
 from gisynth.errors import GisynthError, Location, SpecError, one_line
-from gisynth.spec.compose import COLUMN, KIND, LINE, MAPPING, SEQUENCE, STYLE, TAG, VALUE, Node, compose
+from gisynth.spec.compose import (COLUMN, KIND, LINE, MAPPING, SEQUENCE, STR_TAG, STYLE, TAG, VALUE, Node, compose,
+                                  scalar_value, start_of)
 from gisynth.spec.input_files import read_input
 from gisynth.spec.marks import Marks, event_marks
 
@@ -32,9 +33,8 @@ _SURROGATE = re.compile("[\ud800-\udfff]")
 # YAML also breaks lines at U+0085, U+2028 and U+2029; editors break only at these.
 _EDITOR_BREAK = re.compile(r"\r\n|\r|\n")
 
-_STR = "tag:yaml.org,2002:str"
 _STANDARD_TAGS = {
-    _STR,
+    STR_TAG,
     "tag:yaml.org,2002:int",
     "tag:yaml.org,2002:float",
     "tag:yaml.org,2002:bool",
@@ -92,7 +92,7 @@ class SourceMap:
             return {}, frozenset()
         positions = TextPositions(self.text)
         with paused_gc():
-            found = event_marks(self.text, None if positions.same_as_yaml else positions.at)
+            found = event_marks(self.text, positions.editor_at)
         if found is None:  # aliases: the builder expands them, recording each copy's positions
             builder = _Builder(self.file, record=True)
             root = _compose(self.text, positions)
@@ -139,8 +139,13 @@ class TextPositions:
         line = bisect.bisect_right(self.starts, index)
         return line, index - self.starts[line - 1] + 1
 
+    @property
+    def editor_at(self) -> Callable[[int], tuple[int, int]] | None:
+        """``at`` where YAML and editors count lines differently, else None (YAML's own marks)."""
+        return None if self.same_as_yaml else self.at
+
     def of_mark(self, mark: yaml.Mark) -> tuple[int, int]:
-        return (mark.line + 1, mark.column + 1) if self.same_as_yaml else self.at(mark.index)
+        return start_of(mark, self.editor_at)
 
 
 def editor_lines(text: str) -> list[str]:
@@ -211,12 +216,10 @@ class _Builder:
             # check_printable refused lone surrogates in the text: only a "\ud800" escape makes one
             if style == '"' and _SURROGATE.search(value):
                 raise self.fail(node, "a lone UTF-16 surrogate is not a character", loc, "write the character itself")
-        if tag == _STR:
-            return value  # what the constructor returns for a string, without its call chain
         if tag == "tag:yaml.org,2002:int" and len(value.lstrip("+-").replace("_", "")) > limits.MAX_INTEGER_DIGITS:
             raise self.fail(node, f"integer of more than {limits.MAX_INTEGER_DIGITS} digits", loc)
         try:
-            return self.constructor.construct_object(yaml.ScalarNode(tag, value), deep=True)
+            return scalar_value(self.constructor, tag, value)
         except (ValueError, yaml.constructor.ConstructorError) as error:  # a value it cannot convert (a bad timestamp)
             problem = getattr(error, "problem", None) or str(error)
             raise self.fail(node, f"cannot read value: {' '.join(problem.split())}", loc) from None
@@ -251,12 +254,11 @@ def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
 def _compose(text: str, positions: TextPositions) -> Node | None:
     """The node graph of ``text`` by libyaml, or by pure Python where libyaml finds an error, so
     that the error and its message are the same on every machine."""
-    editor_at = None if positions.same_as_yaml else positions.at
     try:
         with paused_gc():
-            return compose(text, editor_at)
+            return compose(text, positions.editor_at)
     except yaml.YAMLError:
-        return compose(text, editor_at, yaml.SafeLoader)
+        return compose(text, positions.editor_at, yaml.SafeLoader)
 
 
 def parse_yaml(text: str, file: Path | None = None) -> tuple[Any, SourceMap]:

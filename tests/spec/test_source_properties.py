@@ -35,7 +35,7 @@ def shape(node: yaml.Node | compose.Node, text: str) -> tuple:
 
 def compose_text(text: str, loader: type | None = None) -> compose.Node | None:
     positions = source.TextPositions(text)
-    return compose.compose(text, None if positions.same_as_yaml else positions.at, loader)
+    return compose.compose(text, positions.editor_at, loader)
 
 
 @settings(max_examples=150, deadline=None)
