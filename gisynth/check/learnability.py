@@ -67,11 +67,11 @@ def adversary_language(model: Model) -> tuple[tuple[str, ...], np.ndarray, np.nd
     return symbols, table, true_env.initial, first, moves[physical]
 
 
-def moves_follow_acceptor(table: np.ndarray, initial: np.ndarray, first: list[str | None],
-                          acceptor: Acceptor, possible: np.ndarray | None = None, limit: int = FIT_LIMIT) -> bool | None:
+def moves_follow_acceptor(table: np.ndarray, initial: np.ndarray, first: list[str | None], possible: np.ndarray,
+                          acceptor: Acceptor, limit: int = FIT_LIMIT) -> bool | None:
     """Whether the adversary's moves depend only on ``acceptor``'s state (module docstring);
-    None when more than ``limit`` pairs would have to be explored. ``possible`` (default: every
-    symbol everywhere) says which moves the environment has at all."""
+    None when more than ``limit`` pairs would have to be explored. ``possible`` says which
+    moves the environment has at all (``adversary_language``)."""
     symbols = acceptor.symbols
     starts = [(int(t), acceptor.initial if first[t] is None else acceptor.step(acceptor.initial, first[t])[0])
               for t in initial]
@@ -80,7 +80,7 @@ def moves_follow_acceptor(table: np.ndarray, initial: np.ndarray, first: list[st
     while stack:
         t, state = stack.pop()
         for a, symbol in enumerate(symbols):
-            if table[t, a] < 0 and possible is not None and not possible[t, a]:
+            if table[t, a] < 0 and not possible[t, a]:
                 continue  # not a move of the environment's: never in the learner's game
             after, factors = acceptor.step(state, symbol)
             if table[t, a] < 0:
@@ -129,9 +129,8 @@ def class_fit(spec: Spec, model: Model) -> list[Finding]:
     else:
         smallest, undecided = None, False
         for j in range(1, MAX_K + 1):
-            fits = moves_follow_acceptor(table, initial, first,
-                                         spec_acceptor(spec, symbols, adversary.language_class, j, adversary.tier),
-                                         possible)
+            fits = moves_follow_acceptor(table, initial, first, possible,
+                                         spec_acceptor(spec, symbols, adversary.language_class, j, adversary.tier))
             if fits is None:
                 undecided = True
                 break
