@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from gisynth.cli.app import app, console, progress, quiet, read_spec, user_errors
+from gisynth.cli.app import app, console, err_console, progress, quiet, read_spec, user_errors
 from gisynth.cli.outputs import write_each
 from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
@@ -44,7 +44,7 @@ def learn(
     no_learning: Annotated[NoLearningChoice, typer.Option(help="The non-learning agent: replan (tracks the adversary, replans on the static model) or blind (keeps its initial plan).")] = NoLearningChoice("replan"),
 ) -> None:
     """Play repeated games and compare how often each agent wins (the paper's Sec. VI-B)."""
-    from gisynth.learn.experiment import Experiment, check_policy, prepare
+    from gisynth.learn.experiment import Experiment, assumption_warnings, check_policy, prepare
     from gisynth.learn.model_file import load_model as read_model
     from gisynth.learn.model_file import save_model as write_model
     from gisynth.errors import LearnError, Location
@@ -69,6 +69,8 @@ def learn(
         tiers = tuple(t.strip() for t in tier.split(",") if t.strip()) if tier is not None else None
         setup = prepare(loaded, max_states, language_class.value if language_class else None, k, tiers)
         check_policy(loaded, setup, adversary.value, no_learning.value if agent.value in ("no-learning", "all") else "replan")
+        for warning in assumption_warnings(loaded, language_class.value if language_class else None, k, tiers):
+            err_console.print(warning, markup=False, emoji=False)
         hypothesis = setup.hypothesis
         if load_model is not None:
             initial = read_model(load_model, hypothesis)

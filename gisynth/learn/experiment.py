@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from gisynth.errors import LearnError
+from gisynth.errors import LearnError, diagnostic
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
@@ -71,6 +71,29 @@ def check_policy(spec: Spec, setup: LearningSetup, adversary: str, no_learning: 
     if no_learning == "blind":
         raise LearnError("--no-learning blind keeps its model where the silent action leaves it, and the environment "
                          "has none (silent: null)", where, "use --no-learning replan")
+
+
+def assumption_warnings(spec: Spec, language_class: str | None = None, k: int | None = None,
+                        tier: tuple[str, ...] | None = None) -> list[str]:
+    """One warning line for each override that assumes less than, or other than, the class the
+    spec declares for its adversary: the learner may then never identify it (``learn.exactness``)."""
+    adversary = spec.adversary
+    if adversary is None:
+        return []
+    declared = adversary.language_class
+    cost = "the agent may learn a model that allows moves the adversary never makes"
+    if language_class is not None and language_class != declared:
+        return [diagnostic("warning", f"--class {language_class} is not the class the spec declares for its "
+                           f"adversary ({declared}): {cost}", spec.source.locate(("adversary", "class")))]
+    warnings = []
+    if k is not None and k < adversary.k:
+        warnings.append(diagnostic("warning", f"--k {k} is below the k the spec declares for its adversary "
+                                   f"({adversary.k}): {cost}", spec.source.locate(("adversary", "k"))))
+    if tier is not None and declared == "tsl" and set(tier) != set(adversary.tier or ()):
+        warnings.append(diagnostic("warning", f"--tier {','.join(tier)} is not the tier the spec declares for its "
+                                   f"adversary ({','.join(adversary.tier or ())}): {cost}",
+                                   spec.source.locate(("adversary", "tier"))))
+    return warnings
 
 
 @dataclass(frozen=True)

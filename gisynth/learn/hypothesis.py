@@ -26,6 +26,7 @@ from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.errors import LearnError
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES, compile_game
+from gisynth.learn.exactness import Joint, joint_histories
 from gisynth.learn.rule import adversary_symbols, spec_acceptor
 from gisynth.pipeline import Model
 
@@ -36,8 +37,8 @@ class Hypothesis:
 
     ``stands_for[u]`` is the physical environment state of hypothesis state u; ``start[t]`` the
     hypothesis state a game starting in true environment state t begins in (-1 if t is not
-    initial); ``truth[u, b]`` whether the adversary can really take b after the history u stands
-    for (what full identification means).
+    initial); ``joint`` the histories the true adversary produces, followed in A2^(0)
+    (``learn.exactness``: what identification means).
     """
 
     acceptor: Acceptor
@@ -45,7 +46,12 @@ class Hypothesis:
     product: EnvironmentProduct
     game: Game
     start: np.ndarray
-    truth: np.ndarray
+    joint: Joint
+
+    @property
+    def truth(self) -> np.ndarray:
+        """``truth[u, b]``: whether the adversary can really take b after some history ending in u."""
+        return self.joint.truth
 
     @property
     def k(self) -> int:
@@ -103,27 +109,5 @@ def build_hypothesis(model: Model, truth: EnvironmentProduct | None = None, lang
     for t in true_env.initial:
         start[t] = by_physical[int(true_physical[t])]
     start.setflags(write=False)
-    return Hypothesis(acceptor, reads, product, game, start, _truth(true_env, product.environment, start))
+    return Hypothesis(acceptor, reads, product, game, start, joint_histories(true_env, product.environment, start))
 
-
-def _truth(env: Semiautomaton, hyp: Semiautomaton, start: np.ndarray) -> np.ndarray:
-    """The moves (u, b) the true adversary can make after a history that ends in u: the joint
-    reachable pairs (true state, hypothesis state) from the starts, read off their moves."""
-    truth = np.zeros(hyp.next.shape, dtype=bool)
-    seen = {(int(t), int(start[t])) for t in env.initial}
-    stack = sorted(seen)
-    moves = [b for b in range(len(env.actions)) if b != env.silent]
-    while stack:
-        t, u = stack.pop()
-        for b in moves:
-            t2 = int(env.next[t, b])
-            if t2 >= 0 and hyp.next[u, b] >= 0:
-                truth[u, b] = True
-                pair = (t2, int(hyp.next[u, b]))
-                if pair not in seen:
-                    seen.add(pair)
-                    stack.append(pair)
-    if hyp.silent is not None:
-        truth[:, hyp.silent] = True
-    truth.setflags(write=False)
-    return truth

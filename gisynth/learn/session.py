@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
+from gisynth.learn.exactness import OverGeneral, over_general
 from gisynth.learn.hypothesis import Hypothesis
 from gisynth.learn.judge import Judge
 from gisynth.learn.objective import optimal_replies
@@ -54,7 +55,9 @@ def dead_end(game: Game, q: int) -> str | None:
 @dataclass(frozen=True)
 class AgentReport:
     """What one agent did in a session; ``curve`` holds (turn, fraction identified in A2, in G)
-    at the start and at every turn where the fraction changed (a step function)."""
+    at the start and at every turn where the fraction changed (a step function). Identified
+    means the model allows exactly the adversary's moves; ``over_general`` says how many moves
+    the final model allows that the adversary cannot make (``learn.exactness``), with an example."""
 
     agent: str
     games: int
@@ -73,6 +76,8 @@ class AgentReport:
     outcomes: tuple[str, ...]
     game_turns: tuple[int, ...]
     solves: int
+    over_general: int = 0
+    over_general_example: OverGeneral | None = None
 
 
 @dataclass(frozen=True)
@@ -178,9 +183,11 @@ class Session:
         self._totals = (int(self._observable.sum()), int(self._edges_per_pair[self._observable].sum()))
         if self.agent == "full-knowledge":
             self._known = list(self._totals)
+            self._impossible_allowed = 0
         else:
             known = self.planner.switching & self._observable
             self._known = [int(known.sum()), int(self._edges_per_pair[known].sum())]
+            self._impossible_allowed = int((self.planner.switching & h.joint.impossible).sum())
         self._plan_starts = self._map_starts()
         self._record()
 
@@ -212,7 +219,8 @@ class Session:
         fractions = self._fractions()
         if not self._curve or self._curve[-1][1:] != fractions:
             self._curve.append((self._turns, *fractions))
-        if self._identified is None and fractions[0] == 1.0 and self.agent != "no-learning":
+        exact = fractions[0] == 1.0 and self._impossible_allowed == 0
+        if self._identified is None and exact and self.agent != "no-learning":
             # The game it happened in, counting from 1; 0 means known before the first game.
             self._identified = (self._turns, len(self._outcomes) + (1 if self._turns else 0))
 
@@ -257,6 +265,7 @@ class Session:
                     if self._observable[pair]:
                         self._known[0] += 1
                         self._known[1] += int(self._edges_per_pair[pair])
+                    self._impossible_allowed += int(self.hypothesis.joint.impossible[pair])
             if self.on_move is not None:
                 self.on_move(Move(1 if true.turn[q] == AGENT else 2, action, q, p,
                                   switched[0] if switched else None, tuple(switched[1:])))
@@ -294,6 +303,8 @@ class Session:
         if curve[-1][0] != self._turns:
             curve.append((self._turns, *fractions))
         identified = self._identified
+        wrong = None if self.agent == "full-knowledge" else \
+            over_general(self.hypothesis.joint, self.hypothesis.environment, self.planner.switching)
         return AgentReport(
             agent=self.agent,
             games=len(self._outcomes),
@@ -312,6 +323,8 @@ class Session:
             outcomes=tuple(self._outcomes),
             game_turns=tuple(self._game_turns),
             solves=self.planner.solves,
+            over_general=0 if wrong is None else wrong.count,
+            over_general_example=wrong,
         )
 
     @property

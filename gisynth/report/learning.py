@@ -23,11 +23,15 @@ from gisynth.report.wording import number
 
 REPORT_VERSION = 1
 _COUNTS = ("games", "wins", "resigned", "timeouts", "turns", "winning_starts", "wins_from_winning_starts",
-           "identified_at_turn", "identified_at_game", "solves", "environment_stuck", "agent_stuck", "blocked")
+           "identified_at_turn", "identified_at_game", "solves", "environment_stuck", "agent_stuck", "blocked",
+           "over_general")
 
 
 def _agent_json(report: AgentReport) -> dict[str, Any]:
     document: dict[str, Any] = {name: getattr(report, name) for name in _COUNTS}
+    example = report.over_general_example
+    document["over_general_example"] = None if example is None else {
+        "start": example.start, "history": list(example.history), "state": example.state, "move": example.move}
     document["curve"] = [[turn, round(a2, 6)] for turn, a2, _ in report.curve]
     document["curve_game_automaton"] = [[turn, round(g, 6)] for turn, _, g in report.curve]
     return document
@@ -98,6 +102,14 @@ def show_learning(console: Console, reports: Sequence[ExperimentReport]) -> None
     for name, count in ended.items():
         if count:
             console.print(f"games that ended because {name}: {count:g} (median over seeds, all agents)")
+    for agent, row in rows.items():
+        examples = [r.agents[agent].over_general_example for r in reports if agent in r.agents]
+        example = next((e for e in reversed(examples) if e is not None), None)
+        if example is not None:
+            median = "" if not several else " (median over seeds)"
+            console.print(f"{agent}: not identified: its model is consistent with every move seen but over-general, "
+                          f"allowing {row['over_general']:g} moves the adversary cannot make{median}, e.g. "
+                          f"{example.describe()}")
     if any(r.interrupted for r in reports):
         console.print("[yellow]interrupted: the figures cover the games played so far[/]")
 

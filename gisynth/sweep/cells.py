@@ -265,7 +265,7 @@ def _with_class(model: Model, cell: Cell) -> Model:
 
 _CACHE = SetupCache()
 COUNTS = ("games", "wins", "resigned", "timeouts", "turns", "winning_starts", "wins_from_winning_starts",
-          "identified_at_turn", "identified_at_game", "solves")
+          "identified_at_turn", "identified_at_game", "solves", "over_general")
 
 
 def run_cell(cell: Cell, cache: SetupCache | None = None) -> CellResult:

@@ -13,7 +13,7 @@ from sweep_fixtures import door_plan  # noqa: F401  (a fixture)
 
 runner = CliRunner()
 LEARN_COUNTS = ("games", "wins", "resigned", "timeouts", "turns", "winning_starts", "wins_from_winning_starts",
-                "identified_at_turn", "identified_at_game", "solves")
+                "identified_at_turn", "identified_at_game", "solves", "over_general")
 
 
 def rows_of(folder):
