@@ -5,13 +5,20 @@ Stage: ``Spec`` + ``Model`` -> findings. The true adversary is the physical envi
 with a rule in ``adversary``, the product the rule allows (``learn.rule``); its language is over
 what the adversary reads (actions, or the states it enters).
 
-* SL: decided exactly on that language (``inference.sl_class``, as before).
-* SP and TSL: the class fits at k when the adversary's moves depend only on the acceptor's state:
-  over the pairs (true state, acceptor state) reachable from the announced starts, a symbol the
-  environment could read there but the adversary does not completes a factor it never completes.
-  Then the string extension learner, once it has seen every move, switches on exactly the true
-  moves. A move the environment cannot make at all needs no such factor: the learner's game has
-  only the environment's own moves. k runs from 1 up.
+* A declared class (SL, SP or TSL) fits at k when the adversary's moves depend only on the
+  acceptor's state, relative to the physical environment the learner knows: over the pairs
+  (true state, acceptor state) reachable from the announced starts, a symbol the environment
+  could read there but the adversary does not completes a factor it never completes. Then the
+  string extension learner, once it has seen every move, switches on exactly the true moves
+  (``learn.exactness``: ``learn`` reports it identified). A move the environment cannot make at
+  all needs no such factor: the learner's game has only the environment's own moves. k runs
+  from 1 to the declared k. The true adversary is built with the declared class and k
+  (``learn.rule``), so it fits there: what check finds is the smallest k, and with no rule (the
+  physical environment is the truth) that is 1. (Deciding SL on the adversary's language alone,
+  as check once did, rejected adversaries the learner identifies: the learner knows the
+  physical environment, so its structure needs no factor.)
+* No class declared: whether the environment's own language is SL, and its smallest k, decided
+  exactly (``inference.sl_class``).
 
 "learn can run" is decided by running what ``learn`` runs before its first game (``prepare``),
 so check and learn cannot disagree.
@@ -29,7 +36,6 @@ from gisynth.learn.rule import adversary_symbols, spec_acceptor, true_environmen
 from gisynth.pipeline import Model
 from gisynth.spec.models import Spec
 
-MAX_K = 12
 FIT_LIMIT = 20_000  # pairs explored per k before the SP/TSL fit is left undecided
 
 
@@ -106,47 +112,31 @@ def class_fit(spec: Spec, model: Model) -> list[Finding]:
 
     adversary = spec.adversary
     symbols, table, initial, first, possible = adversary_language(model)
-    if adversary is None or adversary.language_class == "sl":
+    if adversary is None:
         try:
             verdict = sl_class_of_semiautomaton(len(table), symbols, table, initial, SL_DECISION_MAX_STATES)
         except CompileError:  # its DFA is too large for the quadratic pair graph: say so, decide nothing
-            where = spec.source.locate(()) if adversary is None else spec.source.locate(("adversary", "k"))
-            what = "the environment's language class" if adversary is None else f"whether SL_{adversary.k} fits"
-            return [Finding(INFO, f"{what} is not decided: the language's DFA has more than "
-                            f"{SL_DECISION_MAX_STATES:,} states", where)]
-    if adversary is None:
+            return [Finding(INFO, "the environment's language class is not decided: the language's DFA has more "
+                            f"than {SL_DECISION_MAX_STATES:,} states", spec.source.locate(()))]
         found = f"SL_{verdict.k}" if verdict.is_sl else "not Strictly Local"
         hint = f"adversary: {{class: sl, k: {verdict.k}}} would fit" if verdict.is_sl else None
         return [Finding(INFO, f"no adversary class declared; the environment's language is {found}",
                         spec.source.locate(()), hint)]
     where = spec.source.locate(("adversary", "k"))
     k, name = adversary.k, adversary.language_class.upper()
-    if adversary.language_class == "sl":
-        smallest = verdict.k if verdict.is_sl else None
-        if not verdict.is_sl:
-            return [Finding(ERROR, f"declared SL_{k}, but the environment's language is not Strictly Local "
-                            "for any k", where, "a string extension learner for SL cannot identify it")]
-    else:
-        smallest, undecided = None, False
-        for j in range(1, MAX_K + 1):
-            fits = moves_follow_acceptor(table, initial, first, possible,
-                                         spec_acceptor(spec, symbols, adversary.language_class, j, adversary.tier))
-            if fits is None:
-                undecided = True
-                break
-            if fits:
-                smallest = j
-                break
-        if smallest is None:
-            if undecided and j <= k:
-                return [Finding(INFO, f"declared {name}_{k}: not decided (more than {FIT_LIMIT:,} histories "
-                                f"at k = {j})", where)]
-            last = j - 1 if undecided else MAX_K
-            return [Finding(ERROR, f"declared {name}_{k} does not fit, nor does any k up to {last}", where,
-                            "the learner would switch on moves the adversary never makes")]
-    if smallest > k:
-        return [Finding(ERROR, f"declared {name}_{k} does not fit: the environment's language is {name}_{smallest} "
-                        f"and not {name}_{smallest - 1}", where, f"use k: {smallest}")]
+    smallest = None
+    for j in range(1, k + 1):
+        fits = moves_follow_acceptor(table, initial, first, possible,
+                                     spec_acceptor(spec, symbols, adversary.language_class, j, adversary.tier))
+        if fits is None:
+            return [Finding(INFO, f"declared {name}_{k}: not decided (more than {FIT_LIMIT:,} histories "
+                            f"at k = {j})", where)]
+        if fits:
+            smallest = j
+            break
+    if smallest is None:  # a rule written in the class fits it (module docstring): checked, not assumed
+        return [Finding(ERROR, f"declared {name}_{k} does not fit", where,
+                        "the learner would switch on moves the adversary never makes")]
     if smallest < k:
         return [Finding(INFO, f"declared {name}_{k} fits; the smallest k is {smallest}", where,
                         "a smaller k needs fewer observations")]

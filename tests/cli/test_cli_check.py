@@ -42,25 +42,25 @@ def test_warnings_do_not_fail():
 
 
 def test_an_error_finding_exits_1():
-    result = run("clean.yaml", "k_too_small.yaml", "--level", "error")
+    result = run("clean.yaml", "nondeterministic.yaml", "--level", "error")
     assert result.exit_code == 1, result.output
-    assert result.stdout == ("k_too_small.yaml:11:27: error: adversary.k: declared SL_1 does not fit: the environment's "
-                             "language is SL_2 and not SL_1 (use k: 2)\n")
+    assert result.stdout == ("nondeterministic.yaml:5:29: error: agent.transitions[1]: nondeterministic: 1 --go--> "
+                             "goes to both '2' and '1' (first defined at nondeterministic.yaml:5:17: agent.transitions[0])\n")
 
 
 def test_an_unreadable_spec_exits_2_and_the_others_are_still_checked():
-    result = run("broken_yaml.yaml", "k_too_small.yaml", "missing.yaml", "--level", "error")
+    result = run("broken_yaml.yaml", "nondeterministic.yaml", "missing.yaml", "--level", "error")
     assert result.exit_code == 2, result.output
     assert result.stdout.splitlines() == [
         "broken_yaml.yaml:5:12: error: YAML syntax error: expected ',' or ']', but got ':'",
-        "k_too_small.yaml:11:27: error: adversary.k: declared SL_1 does not fit: the environment's language is "
-        "SL_2 and not SL_1 (use k: 2)",
+        "nondeterministic.yaml:5:29: error: agent.transitions[1]: nondeterministic: 1 --go--> goes to both '2' and "
+        "'1' (first defined at nondeterministic.yaml:5:17: agent.transitions[0])",
         "missing.yaml: error: no such file",
     ]
 
 
 def test_github_annotations():
-    result = run("--format", "github", "unreachable_agent_state.yaml", "k_too_small.yaml")
+    result = run("--format", "github", "unreachable_agent_state.yaml", "outside_alphabet.yaml")
     assert result.exit_code == 1, result.output
     assert result.stdout.splitlines() == [
         "::warning file=unreachable_agent_state.yaml,line=4,col=18::agent.states[2]: state '3' is not reachable "
@@ -69,11 +69,11 @@ def test_github_annotations():
         "::notice file=unreachable_agent_state.yaml,line=11,col=12::adversary: gisynth learn can run (A2^(0): 1 states, "
         "G^(0): 5 states)",
         "::notice file=unreachable_agent_state.yaml,line=10,col=3::task: the initial state is winning",
-        "::error file=k_too_small.yaml,line=11,col=27::adversary.k: declared SL_1 does not fit: the environment's "
-        "language is SL_2 and not SL_1 (use k: 2)",
-        "::notice file=k_too_small.yaml,line=11,col=12::adversary: gisynth learn can run (A2^(0): 2 states, "
-        "G^(0): 10 states)",
-        "::notice file=k_too_small.yaml,line=10,col=3::task: 4 of 4 initial states are winning",
+        "::error file=outside_alphabet.yaml,line=11,col=40::adversary.alphabet: the environment takes actions "
+        "outside the declared alphabet: b",
+        "::error file=outside_alphabet.yaml,line=11,col=40::adversary.alphabet: gisynth learn cannot run: the "
+        "environment takes actions outside the declared alphabet: b",
+        "::notice file=outside_alphabet.yaml,line=10,col=3::task: 4 of 4 initial states are winning",
     ]
 
 

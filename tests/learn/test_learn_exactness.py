@@ -1,16 +1,22 @@
 """Identified means the model is the adversary: on random rules and random assumed classes, a
 session's verdict (identified, or over-general with a count and an example) against a plain
 reference that walks the histories the adversary can produce, in the true environment and in
-the agent's model together."""
+the agent's model together; and check's smallest k against the smallest k with which learn
+identifies the adversary."""
 
 from __future__ import annotations
+
+import re
 
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from test_learn_hypothesis import random_adversaries
 
+from gisynth.check.learnability import class_fit
 from gisynth.families import to_spec
+from gisynth.learn.switching import FactorSwitching
+from gisynth.pipeline import build_model
 from gisynth.spec.load import loads_spec
 from gisynth.learn.experiment import assumption_warnings, prepare
 from gisynth.learn.session import Session
@@ -105,3 +111,32 @@ def test_an_assumption_below_or_other_than_the_declared_class_is_warned(two_room
     assert "warning: adversary.k: --k 2 is below the k the spec declares for its adversary (3)" in below
     [other] = assumption_warnings(spec, "sp", 3)
     assert "--class sp is not the class the spec declares for its adversary (sl)" in other
+
+
+def _fit_k(finding) -> int | None:
+    """The smallest k a class-fit finding of ``check`` names (None if it says the class does not fit)."""
+    found = re.fullmatch(r"declared \w+_(\d+) fits(?: and is the smallest k|; the smallest k is (\d+))", finding.message)
+    return None if found is None else int(found.group(2) or found.group(1))
+
+
+def identified_in_the_limit(spec, language_class, k, tier) -> bool:
+    """Whether the learner of ``language_class``-``k``, shown every move the adversary can make,
+    ends with a model that is the adversary (by the plain walk of ``reference``)."""
+    setup = prepare(spec, language_class=language_class, k=k, tier=tier)
+    h = setup.hypothesis
+    learner = FactorSwitching(h, h.static_switching().copy())
+    for u, b in zip(*np.nonzero(h.truth)):
+        if b != h.silent:
+            learner.learn(int(u) * h.truth.shape[1] + int(b))
+    return reference(setup, learner.switching)[0]
+
+
+@settings(max_examples=60, deadline=None)
+@given(random_adversaries())
+def test_check_names_the_smallest_k_with_which_learn_identifies_the_adversary(data):
+    spec = to_spec(data)
+    adversary = spec.adversary
+    [fit] = class_fit(spec, build_model(spec))
+    identified = [j for j in range(1, adversary.k + 1)
+                  if identified_in_the_limit(spec, adversary.language_class, j, adversary.tier)]
+    assert _fit_k(fit) == (identified[0] if identified else None), fit.message

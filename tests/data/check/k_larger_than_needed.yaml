@@ -1,5 +1,5 @@
 # yaml-language-server: $schema=../../../docs/spec.schema.json
-# SL_3 is declared for an environment whose language is SL_2: it fits, with a note.
+# SL_3 is declared where SL_1 is enough (no rule: the adversary is the environment the learner knows).
 agent:
   states: [1, 2]
   transitions: [[1, go, 2], [2, back, 1]]

@@ -1,5 +1,6 @@
 # yaml-language-server: $schema=../../../docs/spec.schema.json
-# b only after an even number of a's: no k-factor test can count parity, so no SL_k fits.
+# b only after an even number of a's: the language is not Strictly Local for any k, but the learner
+# knows the environment (b only from 'even'), so SL_1 identifies it, and check says so.
 agent:
   states: [1, 2]
   transitions: [[1, go, 2], [2, back, 1]]
