@@ -1,6 +1,7 @@
 """``gisynth learn`` at the edge."""
 
 import json
+from pathlib import Path
 
 from typer.testing import CliRunner
 
@@ -88,3 +89,16 @@ def test_ctrl_c_writes_the_report_and_model_so_far(tmp_path, monkeypatch):
     monkeypatch.undo()
     resumed = runner.invoke(app, ["learn", "--agent", "learning", "--games", "1", "--load-model", str(model)])
     assert resumed.exit_code == 0, resumed.output
+
+
+def test_a_k_below_the_spec_warns_and_the_over_general_model_is_not_identified():
+    spec = Path(__file__).resolve().parents[2] / "specs" / "learning" / "ring_guard.yaml"
+    result = runner.invoke(app, ["learn", str(spec), "--games", "40", "--k", "2", "--agent", "learning"])
+    assert result.exit_code == 0, result.output
+    assert "warning: adversary.k: --k 2 is below the k the spec declares for its adversary (3)" in result.stderr
+    assert ("learning: not identified: its model is consistent with every move seen but over-general, allowing 16 "
+            "moves the adversary cannot make, e.g. to2 after to1 from g2") in result.stdout
+    report = json.loads(runner.invoke(app, ["learn", str(spec), "--games", "40", "--k", "2", "--agent", "learning",
+                                            "--json", "-"]).stdout)["agents"]["learning"]
+    assert report["identified_at_turn"] is None and report["over_general"] == 16
+    assert report["over_general_example"] == {"start": "g2", "history": ["to1"], "state": "g1", "move": "to2"}
