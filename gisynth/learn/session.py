@@ -303,8 +303,8 @@ class Session:
         if curve[-1][0] != self._turns:
             curve.append((self._turns, *fractions))
         identified = self._identified
-        wrong = None if self.agent == "full-knowledge" else \
-            over_general(self.hypothesis.joint, self.hypothesis.environment, self.planner.switching)
+        switching = self.planner.switching  # None for the full-knowledge agent, which plans on the truth
+        wrong = None if switching is None else over_general(self.hypothesis.joint, self.hypothesis.environment, switching)
         return AgentReport(
             agent=self.agent,
             games=len(self._outcomes),
