@@ -15,11 +15,12 @@ from test_learn_hypothesis import random_adversaries
 
 from gisynth.check.learnability import class_fit
 from gisynth.families import to_spec
+from gisynth.learn.experiment import assumption_warnings, prepare
+from gisynth.learn.rule import true_environment
+from gisynth.learn.session import Session
 from gisynth.learn.switching import FactorSwitching
 from gisynth.pipeline import build_model
 from gisynth.spec.load import loads_spec
-from gisynth.learn.experiment import assumption_warnings, prepare
-from gisynth.learn.session import Session
 
 
 @st.composite
@@ -59,9 +60,6 @@ def reference(setup, switching):
 
 
 def _true_environment(setup):
-    from gisynth.learn.rule import true_environment
-    from gisynth.pipeline import build_model
-
     model = build_model(setup.spec)
     truth = true_environment(setup.spec, model.environment)
     return model.environment if truth is None else truth.environment
