@@ -10,14 +10,16 @@ entered, and the starting state counts as entered.
   enters every r_j infinitely often.
 * ``persist: [P...]``: co-Büchi: the task state says whether the agent is inside P.
 * ``avoid: [U...]``: every task gets one more state, "violated", entered (for good) by entering
-  a state of U. It is unsafe for safety and never accepting for the other objectives, so
-  reach-avoid is reachability on this product and patrol-avoid is Büchi on it.
+  a state of U. It is unsafe for safety and never accepting for the other objectives, and it is
+  ``lost``: a play that enters it is lost even where a player is then stuck, whatever
+  ``task.dead_ends`` says (the violation decides, as for ``avoid`` alone).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from gisynth.arrays import readonly
 from gisynth.automata.acceptance import Acceptance
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
@@ -64,7 +66,7 @@ def safe_task(agent: Semiautomaton) -> TaskAutomaton:
 
 
 def with_avoid(task: TaskAutomaton, agent: Semiautomaton, avoid: tuple[str, ...]) -> TaskAutomaton:
-    """``task`` with the absorbing sink "violated", entered by entering a state of ``avoid``."""
+    """``task`` with the absorbing, lost sink "violated", entered by entering a state of ``avoid``."""
     n = task.n_states
     bad = np.array([q in avoid for q in agent.states])
     table = np.vstack([task.next, np.full((1, task.next.shape[1]), n, dtype=np.int32)])
@@ -75,5 +77,7 @@ def with_avoid(task: TaskAutomaton, agent: Semiautomaton, avoid: tuple[str, ...]
     condition = task.condition()
     marks = np.append(condition.marks, condition.kind == "safety")
     priority = None if condition.priority is None else np.append(condition.priority, 1).astype(np.int32)
+    lost = np.zeros(n, dtype=bool) if task.lost is None else task.lost
     return TaskAutomaton(task.states + (VIOLATED,), task.symbols, task.reads, table, initial,
-                         np.append(task.final, False), Acceptance(condition.kind, marks, priority))
+                         np.append(task.final, False), Acceptance(condition.kind, marks, priority),
+                         readonly(np.append(lost, True)))

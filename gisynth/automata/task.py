@@ -25,7 +25,9 @@ MAX_VISIT_ALL = 62  # the visited set is an int64 bitmask
 @dataclass(frozen=True, eq=False)
 class TaskAutomaton:
     """``next[qs, symbol] == -1`` rejects; symbols index ``symbols`` (actions or agent states).
-    ``acceptance`` is the winning condition over task states; None means reach ``final``."""
+    ``acceptance`` is the winning condition over task states; None means reach ``final``.
+    ``lost`` marks the task states whose play is lost whatever follows, dead ends included
+    (``avoid``'s "violated"); None: none."""
 
     states: tuple[str, ...]
     symbols: tuple[str, ...]
@@ -34,6 +36,7 @@ class TaskAutomaton:
     initial: np.ndarray
     final: np.ndarray
     acceptance: Acceptance | None = None
+    lost: np.ndarray | None = None
 
     @property
     def n_states(self) -> int:

@@ -49,6 +49,7 @@ class Game:
     task_states: tuple[str, ...]
     action_names: tuple[str, ...]
     n_agent_actions: int
+    task_lost: np.ndarray | None = None  # [n_task] bool: entered, the play is lost (avoid's "violated")
 
     @property
     def n_states(self) -> int:
@@ -66,6 +67,14 @@ class Game:
     def turn(self) -> np.ndarray:
         """1 where the agent moves, 0 where the environment does."""
         return readonly(self.components[:, 2].copy())
+
+    @cached_property
+    def lost(self) -> np.ndarray | None:
+        """[n] bool: the states whose task state is lost whatever follows (``task_lost``), so that
+        no dead-end rule wins them; None when there are none (no array is made)."""
+        if self.task_lost is None or not self.task_lost.any():
+            return None
+        return readonly(np.asarray(self.task_lost)[self.components[:, 3]])
 
     @cached_property
     def max_degree(self) -> int:

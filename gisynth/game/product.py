@@ -323,4 +323,5 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
         task_states=task.states,
         action_names=agent.actions + env.actions,
         n_agent_actions=m1,
+        task_lost=task.lost,
     )

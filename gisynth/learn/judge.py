@@ -98,11 +98,11 @@ def _certify(true: Game, acceptance: Acceptance, planner: Planner, root: tuple[i
             edges.append((i, index[pair]))
         i += 1
     graph = game_from_edges(turn, edges, [False] * len(pairs))
-    # Each pair is its own "task state", carrying the objective of its true state.
+    # Each pair is its own "task state", carrying the objective of its true state (and its loss).
     components = graph.components.copy()
     components[:, 3] = np.arange(len(pairs))
-    graph = replace(graph, components=readonly(components))
     states = np.array([q for q, _ in pairs])
+    graph = replace(graph, components=readonly(components), task_lost=None if true.lost is None else true.lost[states])
     priority = None if acceptance.priority is None else on_states(true, acceptance.priority)[states]
     lifted = Acceptance(acceptance.kind, on_states(true, acceptance.marks)[states], priority)
     return pairs, solve_objective(graph, lifted, dead_ends=planner.dead_ends).winning

@@ -15,7 +15,8 @@ Stage: ``Game`` (+ the task's ``Acceptance``) -> text (``gisynth export pgsolver
 * A state without moves would end the play, which a parity game does not allow. As in the
   solvers (a player who cannot move loses), an agent dead end moves to the losing sink ``n``
   (priority 1, self-loop) and an environment dead end to the winning sink ``n + 1``
-  (priority 0, or 2 for reach), or to the losing one under ``task.dead_ends: agent-loses``.
+  (priority 0, or 2 for reach), or to the losing one under ``task.dead_ends: agent-loses`` and
+  where the play is lost already (``Game.lost``: an avoided state was entered).
   Both sinks are always written.
 
 Parallel edges (two actions to one state) are one successor. Names are the state labels with
@@ -100,9 +101,12 @@ def pgsolver_chunks(game: Game, acceptance: Acceptance | None = None, names: boo
     kept = first_successors(game) & moving[game.source]
     # One entry (node, successor) per line element: the kept moves, absorbing self-loops, dead ends' sinks.
     special = np.flatnonzero(~moving)
-    # A dead end goes to a sink: the losing one for the agent, for the environment as the rule says.
-    special_target = np.where(absorbing[special], special,
-                              np.where(agent[special] | (dead_ends != PAPERS_RULE), lose, win))
+    # A dead end goes to a sink: the losing one for the agent and in a lost state (``Game.lost``),
+    # for the environment as the rule says.
+    doomed = agent[special] | (dead_ends != PAPERS_RULE)
+    if game.lost is not None:
+        doomed |= game.lost[special]
+    special_target = np.where(absorbing[special], special, np.where(doomed, lose, win))
     node = np.concatenate([game.source[kept], special]).astype(np.int64)
     order = np.argsort(node, kind="stable")
     node = node[order]

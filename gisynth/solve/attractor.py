@@ -12,6 +12,8 @@ States without enabled moves (dead ends) follow the equation literally by defaul
 "for all" over an empty set holds: the environment is stuck and the agent wins), an agent state
 with no move is never added (there is no move to exist). With ``dead_ends="agent-loses"`` a stuck
 environment is not a win either: only F is, so a play must end in F (docs/spec.md, "Dead ends").
+Under neither rule is a stuck environment won in a lost state (``Game.lost``: an avoided state
+was entered, and the violation decides).
 
 Two implementations give identical results (the tests check it). ``numba``: a FIFO queue, each
 reverse edge looked at once, as compiled kernels (~5-50 ns per transition). Unmasked, they walk
@@ -75,14 +77,15 @@ def _distinct(items: np.ndarray, scratch: np.ndarray) -> np.ndarray:
 
 
 def _numpy_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool) -> np.ndarray:
-    return layered_ranks(game, target, enabled, game.turn == AGENT, stuck_wins)
+    return layered_ranks(game, target, enabled, game.turn == AGENT, stuck_wins, game.lost)
 
 
 def layered_ranks(game: Game, target: np.ndarray, enabled: np.ndarray | None, is_agent: np.ndarray,
-                  stuck_join: bool = True) -> np.ndarray:
+                  stuck_join: bool = True, lost: np.ndarray | None = None) -> np.ndarray:
     """The numpy attractor's ranks for the player moving where ``is_agent`` holds (the agent, or
     the environment when the solvers of infinite objectives ask); ``stuck_join=False`` leaves
-    the opponent's states without enabled moves out of W_1 (``task.dead_ends: agent-loses``)."""
+    the opponent's states without enabled moves out of W_1 (``task.dead_ends: agent-loses``), and
+    so does ``lost`` for the states it marks."""
     n = game.n_states
     rank = np.full(n, -1, dtype=np.int32)
     src = game.source
@@ -92,6 +95,8 @@ def layered_ranks(game: Game, target: np.ndarray, enabled: np.ndarray | None, is
     layer = np.flatnonzero(target)
     rank[layer] = 0
     stuck = np.flatnonzero(~is_agent & (counter == 0) & ~target) if stuck_join else layer[:0]
+    if lost is not None:
+        stuck = stuck[~lost[stuck]]
     r = 0
     while len(layer) or (r == 0 and len(stuck)):
         edges = _gather(rindptr, redges, layer)
@@ -113,11 +118,12 @@ def layered_ranks(game: Game, target: np.ndarray, enabled: np.ndarray | None, is
 
 
 def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray, enabled: np.ndarray,
-                 masked: bool, stuck_wins: bool, counter: np.ndarray, queue: np.ndarray) -> tuple[int, int]:
+                 masked: bool, stuck_wins: bool, lost: np.ndarray, has_lost: bool, counter: np.ndarray,
+                 queue: np.ndarray) -> tuple[int, int]:
     """Ranks 0 and 1 into ``queue``: (how many of rank 0, its length), and one counter per state
     that says owner and progress at once: the enabled moves still to be shown to reach the
     attractor, at most 1 for the agent (one move suffices), all of them for the environment, 0
-    once in."""
+    once in. A stuck environment in a ``lost`` state is not of rank 1."""
     n = len(counter)
     tail = 0
     for q in range(n):
@@ -137,7 +143,8 @@ def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray,
         counter[q] = c
     targets = tail
     for q in range(n):  # rank 1: stuck environment states, queued after all of rank 0
-        if stuck_wins and not target[q] and counter[q] == 0 and components[q, 2] != AGENT:
+        if stuck_wins and not target[q] and counter[q] == 0 and components[q, 2] != AGENT \
+                and not (has_lost and lost[q]):
             queue[tail] = q
             tail += 1
     return targets, tail
@@ -206,8 +213,9 @@ def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None,
     queue = np.empty(n, dtype=np.int32)  # states in order of rank (FIFO)
     starts = np.zeros(64, dtype=np.int64)  # where each rank begins in the queue
     mask = np.ones(1, dtype=bool) if enabled is None else enabled
+    lost = np.zeros(1, dtype=bool) if game.lost is None else game.lost
     targets, tail = jit(_seed_kernel)(game.indptr, game.components, target, mask, enabled is not None, stuck_wins,
-                                      counter, queue)
+                                      lost, game.lost is not None, counter, queue)
     if enabled is None:  # no mask to read: no edge ids, no ``source`` (4 bytes per edge) needed
         rindptr, items = game.predecessors
         source = np.zeros(1, dtype=np.int32)
@@ -239,7 +247,8 @@ def attractor(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarra
         ``numba``, ``numpy`` or ``auto``; default from ``GISYNTH_BACKEND``, else ``auto``.
     dead_ends:
         Who wins where the environment cannot move: ``agent-wins`` (eq. attractor as written,
-        the paper's rule) or ``agent-loses``. An agent that cannot move loses under both.
+        the paper's rule) or ``agent-loses``. An agent that cannot move loses under both, and so
+        does one whose play is lost already (``Game.lost``).
     keep_reverse:
         Keep the game's reverse structures cached for the next solve; ``False`` frees them
         (``Game.drop_reverse``) before the ranks are written, which lowers the solve's peak.

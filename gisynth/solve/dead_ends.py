@@ -30,8 +30,10 @@ def dead_end_states(game: Game, edge_mask: np.ndarray | None = None) -> np.ndarr
 
 
 def stuck_environment(game: Game, edge_mask: np.ndarray | None = None) -> np.ndarray:
-    """Mask of the environment's dead ends: where the paper's rule lets the agent win."""
-    return dead_end_states(game, edge_mask) & (game.turn != AGENT)
+    """Mask of the environment's dead ends where the paper's rule lets the agent win (not where
+    the play is lost already: ``Game.lost``)."""
+    stuck = dead_end_states(game, edge_mask) & (game.turn != AGENT)
+    return stuck if game.lost is None else stuck & ~game.lost
 
 
 def won_by_dead_ends(game: Game, region: Region) -> np.ndarray:

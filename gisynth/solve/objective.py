@@ -11,8 +11,10 @@ lifted to game states through the task component (``automata.acceptance``), and:
 * Büchi, co-Büchi and parity first settle the dead ends: an agent that cannot move loses, as in
   the attractor's reading of eq. (attractor), so Attr_env(agent dead ends) is lost; a stuck
   environment loses under the paper's rule (``dead_ends="agent-wins"``: Attr_agent(environment
-  dead ends) is won) and wins under ``"agent-loses"`` (they join the lost seeds). What is left
-  is a total subgame, a trap for both players, on which ``solve.buchi`` and ``solve.parity`` run.
+  dead ends) is won) and wins under ``"agent-loses"`` (they join the lost seeds); the lost
+  states (``Game.lost``: an avoided state was entered) are lost seeds under both, stuck or not.
+  What is left is a total subgame, a trap for both players, on which ``solve.buchi`` and
+  ``solve.parity`` run.
 
 The strategy is memoryless on the product (its memory is the task state): ``strategy[q]`` is the
 edge q's owner plays when it wins from q, -1 where it loses. A play of both strategies (the
@@ -88,16 +90,22 @@ def _reach(game: Game, acceptance: Acceptance, edge_mask: np.ndarray | None, bac
 
 
 def _settle_dead_ends(sub: Subgame, dead_ends: DeadEnds) -> np.ndarray:
-    """Remove the dead ends' attractors from ``sub``; return the agent's wins among them."""
+    """Remove the dead ends' attractors from ``sub``, and the lost states' (``Game.lost``, stuck or
+    not); return the agent's wins among them."""
     stuck = sub.stuck()
     environment_stuck = sub.turn[stuck] == ENVIRONMENT
+    doomed = sub.game.lost
+    if doomed is not None:  # lost, stuck or not: seeds of the environment's
+        environment_stuck &= ~doomed[stuck]
+        doomed = np.flatnonzero(doomed & sub.alive).astype(np.int32)
     if stuck_environment_won(dead_ends):
         won = sub.attract(AGENT, stuck[environment_stuck])
         environment_stuck[:] = False
     else:
         won = np.zeros(0, dtype=np.int32)
     sub.remove(won)
-    lost = sub.attract(ENVIRONMENT, stuck[(sub.turn[stuck] == AGENT) | environment_stuck])
+    seeds = stuck[(sub.turn[stuck] == AGENT) | environment_stuck]
+    lost = sub.attract(ENVIRONMENT, seeds if doomed is None else np.concatenate([seeds, doomed]))
     sub.remove(lost)
     winning = np.zeros(sub.game.n_states, dtype=bool)
     winning[won] = True

@@ -10,7 +10,8 @@ Stage: ``Game`` -> ``Region``, like ``solve.attractor``, which must agree with b
 
 Both take the dead-end rule of ``solve.attractor`` (``dead_ends``): under ``agent-wins`` (the
 paper's) the "for all" over a stuck environment's no moves holds; under ``agent-loses`` it does
-not, which the definition says as "for all, and there is at least one".
+not, which the definition says as "for all, and there is at least one". A lost state
+(``Game.lost``: an avoided state was entered) is in no W_i under either rule.
 
 Each comes in two parts so a benchmark can time the algorithm apart from the conversion of the
 arrays into its natural data structure: ``to_networkx`` / ``to_lists`` convert, then
@@ -43,12 +44,14 @@ def _region(rank: list[int], edge_mask: np.ndarray | None, dead_ends: DeadEnds) 
 
 
 def to_networkx(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray | None = None) -> nx.MultiDiGraph:
-    """The enabled edges as a networkx multigraph; nodes carry ``agent`` (bool) and ``target``."""
+    """The enabled edges as a networkx multigraph; nodes carry ``agent``, ``target`` and ``lost`` (bools)."""
     target, mask = _inputs(game, target, edge_mask)
     graph = nx.MultiDiGraph()
     turn = game.turn.tolist()
     goal = target.tolist()
-    graph.add_nodes_from((q, {"agent": turn[q] == AGENT, "target": goal[q]}) for q in range(game.n_states))
+    lost = _lost(game)
+    graph.add_nodes_from((q, {"agent": turn[q] == AGENT, "target": goal[q], "lost": lost[q]})
+                         for q in range(game.n_states))
     graph.add_edges_from(zip(game.source[mask].tolist(), game.targets[mask].tolist(), strict=True))
     return graph
 
@@ -61,7 +64,7 @@ def fixed_point(graph: nx.MultiDiGraph, dead_ends: DeadEnds = PAPERS_RULE) -> li
     while True:  # W_i grows or the loop stops: at most |Q| + 1 rounds
         joined = []
         for q, is_agent in graph.nodes(data="agent"):
-            if q in rank:
+            if q in rank or graph.nodes[q]["lost"]:
                 continue
             successors = [t for _, t in graph.out_edges(q)]
             if is_agent:
@@ -97,6 +100,7 @@ class Lists:
     target: list[bool]
     out_degree: list[int]
     predecessors: list[list[int]]
+    lost: list[bool]
 
 
 def to_lists(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray | None = None) -> Lists:
@@ -108,7 +112,11 @@ def to_lists(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray
     for s, t in zip(game.source[mask].tolist(), game.targets[mask].tolist(), strict=True):
         predecessors[t].append(s)
         out_degree[s] += 1
-    return Lists([c == AGENT for c in game.turn.tolist()], target.tolist(), out_degree, predecessors)
+    return Lists([c == AGENT for c in game.turn.tolist()], target.tolist(), out_degree, predecessors, _lost(game))
+
+
+def _lost(game: Game) -> list[bool]:
+    return [False] * game.n_states if game.lost is None else game.lost.tolist()
 
 
 def counter_ranks(lists: Lists, dead_ends: DeadEnds = PAPERS_RULE) -> list[int]:
@@ -123,7 +131,7 @@ def counter_ranks(lists: Lists, dead_ends: DeadEnds = PAPERS_RULE) -> list[int]:
             rank[q] = 0
             queue.append(q)
     for q in range(n):  # stuck environment states: "for all" over no move holds, rank 1
-        if stuck_wins and rank[q] < 0 and not lists.agent[q] and counter[q] == 0:
+        if stuck_wins and rank[q] < 0 and not lists.agent[q] and counter[q] == 0 and not lists.lost[q]:
             rank[q] = 1
             queue.append(q)
     while queue:  # FIFO: states leave the queue in order of rank

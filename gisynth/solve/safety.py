@@ -3,7 +3,8 @@
 Stage: ``Subgame`` + unsafe mask -> the agent's winning states, strategies in ``Subgame.strategy``.
 The agent loses exactly from Attr_env(unsafe ∪ agent dead ends): from there the environment
 forces the play into an unsafe state, or to a state where the agent cannot move (the agent
-must move, as in the attractor's reading of eq. (attractor)). Everywhere else the agent keeps
+must move, as in the attractor's reading of eq. (attractor)); the lost states (``Game.lost``)
+are among the seeds too, stuck or not. Everywhere else the agent keeps
 the play out of that attractor, whose complement is a trap for the environment; an environment
 dead end outside it is a win for the agent under the paper's rule (the environment is stuck,
 nothing unsafe happened), and joins the seeds when a stuck environment wins
@@ -29,7 +30,9 @@ def safety(sub: Subgame, unsafe: np.ndarray, stuck_environment_loses: bool = Tru
     states = sub.states()
     stuck = sub.stuck()
     stuck = stuck if not stuck_environment_loses else stuck[sub.turn[stuck] == AGENT]
-    seeds = np.concatenate([states[unsafe[states]], stuck])
+    lost = sub.game.lost
+    bad = unsafe[states] if lost is None else unsafe[states] | lost[states]
+    seeds = np.concatenate([states[bad], stuck])
     lost = np.zeros(sub.game.n_states, dtype=bool)
     lost[sub.attract(ENVIRONMENT, seeds)] = True
     win = sub.alive & ~lost

@@ -4,16 +4,40 @@ predecessor on Python sets, written from the mu-calculus formulas, with no attra
 CPre(X): agent states with some successor in X, environment states with all successors in X
 (so an environment dead end is in every CPre, an agent dead end in none: a player who cannot
 move loses, the convention of eq. (attractor)). With ``stuck_wins=False`` (``task.dead_ends:
-agent-loses``) an environment dead end is in no CPre either.
+agent-loses``) an environment dead end is in no CPre either, and a lost state (``Game.lost``) is
+in none under either rule.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
+
+
+def with_lost(game: Game, seeds: list[int]) -> Game:
+    """``game`` with task state q at state q, and lost (``Game.task_lost``) the states ``seeds``
+    lead to from which no final state can be reached: closed under the moves, as avoid's
+    "violated" is."""
+    succ = successors(game)
+    closure, stack = set(), list(seeds)
+    while stack:
+        q = stack.pop()
+        if q not in closure:
+            closure.add(q)
+            stack.extend(succ[q])
+    hopeful = {int(q) for q in np.flatnonzero(game.final)}
+    while grown := {q for q in range(game.n_states) if q not in hopeful and any(t in hopeful for t in succ[q])}:
+        hopeful |= grown
+    lost = np.zeros(game.n_states, dtype=bool)
+    lost[[q for q in closure if q not in hopeful]] = True
+    components = game.components.copy()
+    components[:, 3] = np.arange(game.n_states)
+    return replace(game, components=components, task_states=tuple(str(q) for q in range(game.n_states)),
+                   task_lost=lost)
 
 
 def successors(game: Game, mask: np.ndarray | None = None) -> list[list[int]]:
@@ -27,6 +51,8 @@ def successors(game: Game, mask: np.ndarray | None = None) -> list[list[int]]:
 def cpre(game: Game, succ: list[list[int]], region: set[int], stuck_wins: bool = True) -> set[int]:
     out = set()
     for q in range(game.n_states):
+        if game.lost is not None and game.lost[q]:
+            continue
         mine = int(game.turn[q]) == AGENT
         if (mine and any(t in region for t in succ[q])) or \
            (not mine and (stuck_wins or succ[q]) and all(t in region for t in succ[q])):
@@ -98,6 +124,9 @@ def parity_reference(game: Game, priority: np.ndarray, mask: np.ndarray | None =
     stuck_agent = {q for q in nodes if not succ[q] and owner[q] == AGENT}
     if not stuck_wins:
         stuck_agent, stuck_env = stuck_agent | stuck_env, set()
+    if game.lost is not None:  # lost whatever follows: seeds of the environment's
+        lost_states = set(np.flatnonzero(game.lost).tolist())
+        stuck_agent, stuck_env = stuck_agent | lost_states, stuck_env - lost_states
     won = attract(stuck_env, AGENT, nodes) | stuck_env
     lost = attract(stuck_agent, 1 - AGENT, nodes) | stuck_agent
     rest = nodes - won - lost

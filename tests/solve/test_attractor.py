@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from objective_reference import with_lost
 
 from gisynth.families import grid_spec, random_game, to_spec
 from gisynth.game.build import game_from_edges
@@ -15,7 +16,7 @@ from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import group_by, numba_available, predecessor_lists
 from gisynth.pipeline import build_model, compile_game
 from gisynth.solve.attractor import DEAD_END_RULES, attractor
-from gisynth.solve.dead_ends import dead_end_states
+from gisynth.solve.dead_ends import stuck_environment
 from gisynth.solve.reference import counter_attractor, fixed_point_attractor
 
 BACKENDS = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(not numba_available(), reason="no numba"))]
@@ -28,7 +29,10 @@ def games(draw: st.DrawFn, max_states: int = 12) -> Game:
     turn = draw(st.lists(st.integers(0, 1), min_size=n, max_size=n))
     edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1)), max_size=4 * n))
     final = draw(st.lists(st.booleans(), min_size=n, max_size=n))
-    return game_from_edges(turn, edges, final)
+    game = game_from_edges(turn, edges, final)
+    if draw(st.booleans()):  # states lost whatever follows, as after entering an avoided state
+        game = with_lost(game, draw(st.lists(st.integers(0, n - 1), max_size=2)))
+    return game
 
 
 @st.composite
@@ -68,8 +72,10 @@ def test_the_rules_differ_only_by_stuck_environments(case: tuple[Game, np.ndarra
     wins = attractor(game, edge_mask=mask, dead_ends="agent-wins")
     loses = attractor(game, edge_mask=mask, dead_ends="agent-loses")
     assert not (loses.winning & ~wins.winning).any()
-    stuck = dead_end_states(game, mask) & (game.turn != AGENT) & ~game.final
+    stuck = stuck_environment(game, mask)  # outside F, and not where the play is lost already
     assert wins.winning[stuck].all() and not loses.winning[stuck].any()
+    if game.lost is not None:
+        assert not (wins.winning | loses.winning)[game.lost].any()
     if not stuck.any():
         assert wins.rank.tolist() == loses.rank.tolist()
 
@@ -103,8 +109,9 @@ def test_lemma_vprop_and_trap(backend: str, case: tuple[Game, np.ndarray]) -> No
                 assert all(win[t] for t in succ) and max(rank[t] for t in succ) == rank[q] - 1
             else:
                 assert rank[q] == 1
-        elif not win[q]:
-            assert not any(win[t] for t in succ) if agent else any(not win[t] for t in succ)
+        elif not win[q]:  # a stuck environment loses only where the play is lost already
+            lost = game.lost is not None and game.lost[q]
+            assert not any(win[t] for t in succ) if agent else any(not win[t] for t in succ) or (lost and not succ)
 
 
 @pytest.mark.parametrize("backend", BACKENDS)

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from objective_reference import buchi_reference, cobuchi_reference, parity_reference, safety_reference
+from objective_reference import buchi_reference, cobuchi_reference, parity_reference, safety_reference, with_lost
 
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.build import game_from_edges
@@ -36,6 +36,8 @@ def objective_games(draw: st.DrawFn, max_states: int = 10) -> tuple[Game, np.nda
     edges = draw(st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1)), min_size=n, max_size=3 * n))
     marks = np.array(draw(st.lists(st.integers(0, 5), min_size=n, max_size=n)))
     game = own_task_states(game_from_edges(turn, edges, [False] * n))
+    if draw(st.booleans()):  # states lost whatever follows, as after entering an avoided state
+        game = with_lost(game, draw(st.lists(st.integers(0, n - 1), max_size=2)))
     mask = None
     if draw(st.booleans()):
         mask = np.array(draw(st.lists(st.booleans(), min_size=game.n_transitions, max_size=game.n_transitions)), bool)
