@@ -23,7 +23,7 @@ from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.product import compile_game as _compile
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
-from gisynth.solve.dead_ends import won_by_dead_ends
+from gisynth.solve.dead_ends import without_dead_ends, won_by_dead_ends
 from gisynth.solve.objective import Outcome, lasso, region_of, solve_objective
 from gisynth.solve.strategy import Play, fastest_play
 from gisynth.spec.load import load_spec
@@ -98,16 +98,19 @@ class InitialState:
     winning: bool
     rank: int | None
     by_dead_end: bool = False
-    """Won only because the environment can get stuck (``task.dead_ends: agent-wins``)."""
+    """Won only because the environment can get stuck: won under ``task.dead_ends: agent-wins``,
+    lost under ``agent-loses`` (any objective)."""
 
 
 @dataclass(frozen=True, eq=False)
 class InitialStates(Sequence[InitialState]):
     """Q0 in compile order with verdicts: arrays for the whole set (``states``, ``winning``,
-    ``rank``), an ``InitialState`` made on demand per item, so millions of starts cost arrays."""
+    ``rank``), an ``InitialState`` made on demand per item, so millions of starts cost arrays.
+    ``acceptance`` is the objective ``region`` solves (None: reach F)."""
 
     game: Game
     region: Region
+    acceptance: Acceptance | None = None
 
     @property
     def states(self) -> np.ndarray:
@@ -149,8 +152,14 @@ class InitialStates(Sequence[InitialState]):
                             rank if win and rank >= 0 else None, bool(self._by_dead_end[q]))
 
     @cached_property
+    def strict(self) -> Region | Outcome | None:
+        """The solution under ``task.dead_ends: agent-loses`` when it may win less (made once,
+        when first asked: ``solve.dead_ends.without_dead_ends``)."""
+        return without_dead_ends(self.game, self.region, self.acceptance)
+
+    @cached_property
     def _by_dead_end(self) -> np.ndarray:
-        return won_by_dead_ends(self.game, self.region)
+        return won_by_dead_ends(self.game, self.region, self.acceptance, self.strict)
 
     @property
     def by_dead_end(self) -> np.ndarray:
@@ -215,9 +224,9 @@ class Solution:
         return float(np.count_nonzero(self.region.winning[self.game.initial])) / len(self.initial_states)
 
 
-def initial_states(game: Game, region: Region) -> InitialStates:
-    """Q0 in compile order with won/lost and ranks."""
-    return InitialStates(game, region)
+def initial_states(game: Game, region: Region, acceptance: Acceptance | None = None) -> InitialStates:
+    """Q0 in compile order with won/lost and ranks (``region`` of ``acceptance``, default reach F)."""
+    return InitialStates(game, region, acceptance)
 
 
 def find_initial_state(rows: InitialStates, name: str) -> InitialState:
@@ -237,7 +246,8 @@ def find_initial_state(rows: InitialStates, name: str) -> InitialState:
 def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
                max_states: int = DEFAULT_MAX_STATES, on_stage: Callable[[str], None] | None = None) -> Solution:
     """Load (if needed), compile and solve a spec; the play starts at ``start`` or at the first
-    winning initial state. ``on_stage`` hears each stage as it begins (``compiling the game``,
+    winning initial state, and does not rest on a dead end where a winning play that does not
+    exists (docs/spec.md, "Dead ends"). ``on_stage`` hears each stage as it begins (``compiling the game``,
     ``solving``, ``finding a fastest play``), for a progress display."""
     stage = on_stage or (lambda name: None)
     if not isinstance(spec, Model):
@@ -253,24 +263,53 @@ def solve_spec(spec: Spec | Model | Path | str, start: str | None = None,
     region = solve(game, dead_ends=spec.task.dead_ends, keep_reverse=False)  # the play and the report walk forward
     stage("finding a fastest play")
     rows = initial_states(game, region)
+    first = _first_start(rows, start)
+    if first is None:
+        return Solution(spec, game, region, rows, None)
+    play = fastest_play(game, region, first)
+    if play.dead_end:  # a play that does the task, where one exists: a fastest of those
+        strict = _strict_start(rows, first, start is None)
+        if strict is not None:
+            assert isinstance(rows.strict, Region)
+            play = fastest_play(game, rows.strict, strict)
+    return Solution(spec, game, region, rows, play)
+
+
+def _first_start(rows: InitialStates, start: str | None) -> int | None:
+    """The state ``start`` names, or the first winning initial state; None when it is lost."""
     if start is not None:
         chosen = find_initial_state(rows, start)
-        play = fastest_play(game, region, chosen.state) if chosen.winning else None
-    else:
-        won = np.flatnonzero(rows.winning)
-        play = fastest_play(game, region, int(rows.states[won[0]])) if len(won) else None
-    return Solution(spec, game, region, rows, play)
+        return chosen.state if chosen.winning else None
+    won = np.flatnonzero(rows.winning)
+    return int(rows.states[won[0]]) if len(won) else None
+
+
+def _strict_start(rows: InitialStates, first: int, any_start: bool) -> int | None:
+    """Where a winning play that does not rest on a dead end starts, preferring ``first`` (and
+    only ``first`` unless ``any_start``): won under ``agent-loses`` too. None: nowhere."""
+    strict = rows.strict
+    if strict is None or (not any_start and not strict.winning[first]):
+        return None
+    if strict.winning[first]:
+        return first
+    won = np.flatnonzero(strict.winning[rows.states])
+    return int(rows.states[won[0]]) if len(won) else None
 
 
 def _solve_objective_spec(spec: Spec, game: Game, condition: Acceptance, start: str | None) -> Solution:
     """``solve_spec`` for safety, Büchi, co-Büchi and parity: the winning region and a lasso."""
     outcome = solve_objective(game, condition, dead_ends=spec.task.dead_ends)
     region = region_of(outcome, spec.task.dead_ends)
-    rows = initial_states(game, region)
-    chosen = find_initial_state(rows, start) if start is not None else next((r for r in rows if r.winning), None)
-    if chosen is None or not chosen.winning:
+    rows = initial_states(game, region, condition)
+    first = _first_start(rows, start)
+    if first is None:
         return Solution(spec, game, region, rows, None, outcome)
-    found = lasso(game, outcome, chosen.state)
+    found = lasso(game, outcome, first)
+    if found.cycle_start is None:  # it ends with the environment stuck: one that does not, if any
+        strict = _strict_start(rows, first, start is None)
+        if strict is not None:
+            assert isinstance(rows.strict, Outcome)
+            found = lasso(game, rows.strict, strict)
     return Solution(spec, game, region, rows, found.play, outcome, found.cycle_start)
 
 

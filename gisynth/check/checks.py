@@ -29,7 +29,7 @@ from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.pipeline import Model, build_model, compile_game, solve
 from gisynth.report.wording import is_are
 from gisynth.solve.dead_ends import won_by_dead_ends
-from gisynth.solve.objective import solve_objective
+from gisynth.solve.objective import region_of, solve_objective
 from gisynth.spec.load import spec_from_data
 from gisynth.spec.models import Spec
 from gisynth.spec.source import parse_yaml, read_yaml
@@ -108,15 +108,18 @@ def winning_start(spec: Spec, model: Model, max_states: int, game: Game | None =
     """Whether some initial state is winning (Thm. win: Attr(F) ∩ Q0 ≠ ∅, or the objective's region)."""
     game = compile_game(model, max_states) if game is None else game
     condition = model.task.condition()
-    region = solve(game, dead_ends=spec.task.dead_ends) if condition.kind == "reach" else None
-    winning = region.winning if region is not None else solve_objective(game, condition, dead_ends=spec.task.dead_ends).winning
-    won = int(winning[game.initial].sum())
+    rule = spec.task.dead_ends
+    if condition.kind == "reach":
+        region = solve(game, dead_ends=rule)
+    else:
+        region = region_of(solve_objective(game, condition, dead_ends=rule), rule)
+    won = int(region.winning[game.initial].sum())
     total = len(game.initial)
     where = spec.source.locate(("task",))
     if won == 0:
         starts = "its initial state" if total == 1 else f"any of its {total} initial states"
         return [Finding(WARNING, f"no initial state is winning: the agent cannot force the task from {starts}", where)]
-    stuck = int(won_by_dead_ends(game, region)[game.initial].sum()) if region is not None else 0
+    stuck = int(won_by_dead_ends(game, region, condition)[game.initial].sum())
     because = f" ({stuck} only because the environment can get stuck)" if stuck else ""
     verdict = "the initial state is winning" if total == 1 else f"{won} of {total} initial states {is_are(won)} winning"
     return [Finding(INFO, verdict + because, where)]

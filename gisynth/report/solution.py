@@ -60,7 +60,8 @@ def by_dead_end(solution: Solution) -> np.ndarray:
     rows = solution.initial_states
     if isinstance(rows, InitialStates):
         return rows.by_dead_end
-    return won_by_dead_ends(solution.game, solution.region)[solution.game.initial]
+    acceptance = None if solution.outcome is None else solution.outcome.acceptance
+    return won_by_dead_ends(solution.game, solution.region, acceptance)[solution.game.initial]
 
 
 def _initial_states_json(solution: Solution) -> Iterator[bytes | bytearray]:
