@@ -43,6 +43,15 @@ def test_buchi_with_a_state_left_again_is_read_on_infinite_words(door):
     assert finite.condition().kind == "reach" and finite.final.tolist() == [False, True]
 
 
+def test_closure_of_the_accepting_states_is_read_on_the_files_edges(door):
+    # State 1's edge [0&1] needs the agent in rooms 1 and 2 at once, which no letter is; still it
+    # is an edge of the file out of the accepting states, so they are not closed: Büchi.
+    text = """HOA: v1 States: 2 Start: 0 AP: 2 "at_1" "at_2" Acceptance: 1 Inf(0)
+    --BODY-- State: 0 [0] 1 [!0] 0 State: 1 {0} [!(0&1)] 1 [0&1] 0 --END--"""
+    assert read(text, door).condition().kind == "buchi"
+    assert read(text.replace(" [0&1] 0", ""), door).condition().kind == "reach"
+
+
 def test_generalized_buchi_through_a_counter(tmp_path):
     # The HOA automaton of GF at_1 & GF at_2 wins exactly where patrol: [1, 2] does.
     (tmp_path / "gf.hoa").write_text(GF1_GF2)

@@ -136,3 +136,16 @@ def test_ltlf_reading_actions():
     model = gisynth.build_model(gisynth.loads_spec(text))
     assert model.task.reads == "actions"
     assert gisynth.solve_spec(model).winning_fraction == 1.0
+
+
+def test_the_silent_action_is_a_letter_of_ltlf_over_actions():
+    # Every move is a position, the environment's silent one too: after go comes the
+    # environment's move (flip or eps), never back at once, so F (go & X back) cannot be forced.
+    text = (ROOT / "tests" / "data" / "two_rooms.yaml").read_text().replace(
+        "    - [y, flip, x]\n", "    - [y, flip, x]\n  silent: eps\n").replace(
+        "reach: [2]", "ltlf: {formula: 'F (go & X back)', reads: actions}")
+    model = gisynth.build_model(gisynth.loads_spec(text))
+    assert "eps" in model.task.symbols
+    assert gisynth.solve_spec(model).winning_fraction == 0.0
+    named = text.replace("F (go & X back)", "F (go & X (eps | flip) & X X back)")
+    assert gisynth.solve_spec(gisynth.loads_spec(named)).winning_fraction == 1.0

@@ -21,6 +21,15 @@ def test_map_cells_names_and_moves():
     assert spec.agent.blocks["r0c1"] == ("r0c1",)
 
 
+def test_stay_takes_the_prefix_as_every_move_does():
+    spec = loads_spec("agent:\n  grid: {map: \"A.B\", stay: true, prefix: r_}\nenvironment:\n"
+                      "  grid: {map: \"A.B\", stay: true}\ntask: {reach: [B]}\n")
+    assert {t.action for t in spec.agent.transitions} == {"r_E", "r_W", "r_stay"}
+    assert {t.action for t in spec.environment.transitions} == {"oE", "oW", "ostay"}
+    plain = loads_spec("agent:\n  grid: {map: \"A.B\", stay: true}\nenvironment: {states: [x]}\ntask: {reach: [B]}\n")
+    assert {t.action for t in plain.agent.transitions} == {"E", "W", "stay"}
+
+
 @pytest.mark.parametrize("grid, pattern", [
     ('"A.\\n."', "grid map row 1 has 1 cells, row 0 has 2"),
     ('"A?"', "grid map row 0 column 1: '\\?' is not"),
