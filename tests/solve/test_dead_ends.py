@@ -31,7 +31,8 @@ def test_dead_end_states_are_the_states_without_an_enabled_move(case: tuple[Game
     for q in range(game.n_states):
         moves = [e for e in game.edges(q) if mask[e]]
         assert stuck[q] == (not moves and not game.final[q])
-    assert stuck_environment(game, mask).tolist() == (stuck & (game.turn != AGENT)).tolist()
+    lost = np.zeros(game.n_states, dtype=bool) if game.lost is None else game.lost
+    assert stuck_environment(game, mask).tolist() == (stuck & (game.turn != AGENT) & ~lost).tolist()
 
 
 def test_a_final_state_without_moves_is_no_dead_end() -> None:
