@@ -11,7 +11,8 @@ for rather than stored.
 
 Memory is the arrays alone: 4 to 16 bytes per state (components, in the narrowest integer
 type holding the largest component's state count: 8 while each has fewer than 2^15) + 4
-(indptr, int32 below 2^31 edges, else 8) + 1 (final), 5 bytes per edge (targets, and actions in
+(indptr, int32 below 2^31 edges, else 8) + 1 (final; 1 more for ``lost`` once a solver asks, only
+when the task has ``avoid``), 5 bytes per edge (targets, and actions in
 the narrowest integer type the action count allows: int8 up to 128 actions), 4 more per edge
 once ``switch`` is asked for, and, once a solver asks, 4 per edge (+ 4 per state) for the
 predecessor lists the attractor walks, or 8 per edge for ``source`` and the reverse CSR of edge
