@@ -56,7 +56,8 @@ def dead_end_counts(solution: Solution) -> dict[str, int]:
 
 def by_dead_end(solution: Solution) -> np.ndarray:
     """Per initial state, whether it is won only because the environment can get stuck: one
-    extra attractor, made once however many reports ask (``InitialStates.by_dead_end``)."""
+    extra solve of the objective under ``agent-loses``, made once however many reports ask
+    (``InitialStates.by_dead_end``)."""
     rows = solution.initial_states
     if isinstance(rows, InitialStates):
         return rows.by_dead_end
