@@ -44,3 +44,25 @@ def test_by_dead_end_is_won_under_the_rule_and_lost_under_agent_loses(hoa_folder
     play = solution.play
     if play is not None and (play.dead_end if solution.outcome is None else solution.cycle_start is None):
         assert not strict.any(), (form, "the play rests on a dead end, but a play that does not exists")
+
+
+KEEPER = """
+agent:
+  states: [1, 2, 3]
+  transitions: [[1, wait, 1], [1, go, 2], [1, hide, 3], [3, back, 1]]
+  blocks: {3: [r]}
+environment:
+  states: [x]
+  transitions: [{from: x, action: m, to: x, uses: [r]}]
+  silent: null
+task:
+  avoid: [2]
+"""
+
+
+def test_a_start_kept_safe_forever_is_not_won_by_a_dead_end():
+    # Hiding in 3 leaves the environment stuck, but waiting in 1 is safe forever without that.
+    solution = gisynth.solve_spec(gisynth.loads_spec(KEEPER))
+    rows = {row.agent: (row.winning, row.by_dead_end) for row in solution.initial_states}
+    assert rows == {"1": (True, False), "2": (False, False), "3": (True, False)}
+    assert solution.cycle_start is not None  # the lasso waits in 1; it does not hide in 3
