@@ -11,7 +11,8 @@ for rather than stored.
 
 Memory is the arrays alone: 4 to 16 bytes per state (components, in the narrowest integer
 type holding the largest component's state count: 8 while each has fewer than 2^15) + 4
-(indptr, int32 below 2^31 edges, else 8) + 1 (final), 5 bytes per edge (targets, and actions in
+(indptr, int32 below 2^31 edges, else 8) + 1 (final; 1 more for ``lost`` once a solver asks, only
+when the task has ``avoid``), 5 bytes per edge (targets, and actions in
 the narrowest integer type the action count allows: int8 up to 128 actions), 4 more per edge
 once ``switch`` is asked for, and, once a solver asks, 4 per edge (+ 4 per state) for the
 predecessor lists the attractor walks, or 8 per edge for ``source`` and the reverse CSR of edge
@@ -49,6 +50,7 @@ class Game:
     task_states: tuple[str, ...]
     action_names: tuple[str, ...]
     n_agent_actions: int
+    task_lost: np.ndarray | None = None  # [n_task] bool: entered, the play is lost (avoid's "violated")
 
     @property
     def n_states(self) -> int:
@@ -66,6 +68,14 @@ class Game:
     def turn(self) -> np.ndarray:
         """1 where the agent moves, 0 where the environment does."""
         return readonly(self.components[:, 2].copy())
+
+    @cached_property
+    def lost(self) -> np.ndarray | None:
+        """[n] bool: the states whose task state is lost whatever follows (``task_lost``), so that
+        no dead-end rule wins them; None when there are none (no array is made)."""
+        if self.task_lost is None or not self.task_lost.any():
+            return None
+        return readonly(np.asarray(self.task_lost)[self.components[:, 3]])
 
     @cached_property
     def max_degree(self) -> int:
