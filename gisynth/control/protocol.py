@@ -32,6 +32,15 @@ class _Message(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid", strict=True)
 
 
+class Hello(_Message):
+    """Open a connection: the first line only; a TCP server with ``--token-file`` requires it, with
+    the file's token, before anything else."""
+
+    type: Literal["hello"]
+    token: Annotated[str, Field(min_length=1, max_length=1000)] | None = None
+    id: RequestId = None
+
+
 class Start(_Message):
     """Start a game at an initial state; the task state may be left out when it is unique."""
 
@@ -74,7 +83,7 @@ class End(_Message):
     id: RequestId = None
 
 
-Request = Annotated[Start | Environment | Move | End, Field(discriminator="type")]
+Request = Annotated[Hello | Start | Environment | Move | End, Field(discriminator="type")]
 _REQUEST = TypeAdapter(Request)
 
 
@@ -120,6 +129,10 @@ class Observed(_Position):
                                                      "seen first; empty when the hypothesis allowed the move")
 
 
+class Welcome(_Reply):
+    type: Literal["welcome"]
+
+
 class Ended(_Reply):
     type: Literal["ended"]
     outcome: Outcome
@@ -132,7 +145,7 @@ class Error(_Reply):
     error: str
 
 
-Reply = Annotated[Started | Moved | Observed | Ended | Error, Field(discriminator="type")]
+Reply = Annotated[Welcome | Started | Moved | Observed | Ended | Error, Field(discriminator="type")]
 
 
 def control_schema() -> dict[str, Any]:
@@ -173,7 +186,7 @@ def loads(text: str) -> Any:
     return json.loads(text, parse_float=_number)
 
 
-def parse_request(line: bytes) -> Start | Environment | Move | End | dict[str, Any]:
+def parse_request(line: bytes) -> Hello | Start | Environment | Move | End | dict[str, Any]:
     """The request on ``line``, or the error reply that says why there is none."""
     try:
         text = line.decode("utf-8")
@@ -189,9 +202,11 @@ def parse_request(line: bytes) -> Start | Environment | Move | End | dict[str, A
         return error_reply(f"not a request: {_validation_message(error)}")
 
 
-def answer(controller: Controller, play: Play, request: Start | Environment | Move | End) -> dict[str, Any]:
+def answer(controller: Controller, play: Play, request: Hello | Start | Environment | Move | End) -> dict[str, Any]:
     """The controller's reply to one valid request; a ``ControlError`` becomes an error reply."""
     head: dict[str, Any] = {"version": PROTOCOL_VERSION, "id": request.id}
+    if isinstance(request, Hello):  # the first line is greeted before it gets here (control.auth)
+        return error_reply("hello is only the first line of a connection", request.id)
     try:
         if isinstance(request, Start):
             return head | {"type": "started"} | controller.start(play, request.agent, request.environment, request.task)
@@ -211,4 +226,8 @@ def respond(controller: Controller, play: Play, line: bytes | None, max_line_byt
     else:
         request = parse_request(line)
         reply = request if isinstance(request, dict) else answer(controller, play, request)
+    return reply_line(reply)
+
+
+def reply_line(reply: dict[str, Any]) -> bytes:
     return (json.dumps(reply, ensure_ascii=False, separators=(",", ":")) + "\n").encode("utf-8")

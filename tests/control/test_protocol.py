@@ -36,8 +36,8 @@ names = st.sampled_from(["1", "4", "ad", "ae", "", "x", "epsilon"]) | st.text(ma
 values = st.recursive(st.none() | st.booleans() | st.integers(-3, 3) | st.floats(allow_nan=False) | names,
                       lambda inner: st.lists(inner, max_size=2) | st.dictionaries(names, inner, max_size=2),
                       max_leaves=4)
-documents = st.dictionaries(st.sampled_from(["type", "agent", "environment", "task", "action", "state", "id", "other"]),
-                            st.sampled_from(["start", "move", "environment", "end", "stop"]) | values, max_size=5)
+documents = st.dictionaries(st.sampled_from(["type", "agent", "environment", "task", "action", "state", "token", "id", "other"]),
+                            st.sampled_from(["hello", "start", "move", "environment", "end", "stop"]) | values, max_size=5)
 
 
 @settings(max_examples=400, deadline=None)

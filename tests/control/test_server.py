@@ -109,3 +109,74 @@ def test_an_address_in_use_is_one_line(serve):
     assert result.returncode == 2
     assert result.stderr.startswith(f"gisynth: error: cannot listen on 127.0.0.1:{port}: ")
     assert result.stderr.count("\n") == 1
+
+
+@pytest.fixture
+def token_file(tmp_path):
+    path = tmp_path / "token"
+    path.write_text("s3cret-of-the-robot\n")
+    return path
+
+
+HELLO = {"type": "hello", "token": "s3cret-of-the-robot"}
+
+
+def test_a_client_without_or_with_a_wrong_token_changes_nothing(serve, token_file, tmp_path):
+    model = tmp_path / "model.json"
+    process, port = serve("--token-file", str(token_file), "--model", str(model))
+    saved = model.read_bytes()
+    game = [START, {"type": "move"}, {"type": "environment", "action": "ae"}]
+    for first in [None, {"type": "hello"}, {"type": "hello", "token": "s3cret"}, {**HELLO, "token": HELLO["token"] + "x"}]:
+        client = Client(port)
+        lines = ([first] if first else []) + game
+        client.file.write(b"".join(json.dumps(line).encode() + b"\n" for line in lines))  # all at once
+        client.file.flush()
+        refused = client.receive()
+        assert refused["type"] == "error", refused
+        assert client.receive() == {}  # one error, then closed: nothing after the first line is read
+        client.close()
+    assert model.read_bytes() == saved
+    client = Client(port)
+    assert client.send(HELLO)["type"] == "welcome"
+    assert client.send(START)["type"] == "started" and client.send({"type": "move"})["move"] == "4"
+    assert client.send({"type": "environment", "action": "ae"})["switched_on"] == [["ad", "ae"]]  # not learned before
+    assert client.send(HELLO)["type"] == "error"  # hello is the first line only
+    client.close()
+    process.send_signal(signal.SIGTERM)
+    assert process.wait(timeout=10) == 0
+    log = process.stderr.read().decode().splitlines()
+    assert [line.rsplit(": ", 1)[1] for line in log] == ["no hello", "no token", "wrong token", "wrong token"]
+    assert all(line.startswith("gisynth: warning: refused 127.0.0.1:") for line in log)
+
+
+def test_a_flood_of_connections_and_lines_leaves_the_served_games_answering(serve, token_file):
+    process, port = serve("--token-file", str(token_file), "--max-clients", "4", "--max-rate", "50")
+    player = Client(port)
+    assert player.send(HELLO)["type"] == "welcome" and player.send(START)["type"] == "started"
+    flooder = Client(port)
+    assert flooder.send(HELLO)["type"] == "welcome"
+    flooder.socket.setblocking(False)
+    flood = (json.dumps(START).encode() + b"\n") * 2000 + b"x" * 100_000
+    sent = 0
+    for _ in range(200):  # until its socket is full: it never reads a reply
+        try:
+            sent += flooder.socket.send(flood[sent:])
+        except BlockingIOError:
+            break
+    strangers = []
+    for index in range(40):  # silent, garbage, or refused for want of a slot
+        try:
+            stranger = socket.create_connection(("127.0.0.1", port), timeout=10)
+        except OSError:
+            continue
+        if index % 2:
+            stranger.sendall(b"\xff" * 1000 + b"\n")
+        strangers.append(stranger)
+    replies = [player.send(request) for request in ({"type": "move"}, {"type": "environment", "action": "ae"},
+                                                     {"type": "move"})]
+    assert [reply["type"] for reply in replies] == ["move", "observed", "move"]
+    assert replies[1]["switched_on"] == [["ad", "ae"]]  # the flood's starts taught the model nothing
+    for stranger in strangers:
+        stranger.close()
+    player.close()
+    flooder.close()
