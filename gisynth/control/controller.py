@@ -15,6 +15,7 @@ interaction blocks) is refused with a ``ControlError`` that leaves the play as i
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -91,7 +92,8 @@ class Controller:
                                                        language_class, k, tier, max_states)
         h = self.hypothesis
         self.model_path = model_path
-        self.resumed = model_path is not None and Path(model_path).exists()
+        # os.path.exists, not Path.exists: a name too long for the file system is "not there", not a crash
+        self.resumed = model_path is not None and os.path.exists(model_path)
         switching = load_model(model_path, h) if model_path is not None and self.resumed else h.static_switching()
         self.switching = switching  # the planner's own array: learning updates it in place
         self.planner = Planner(h.game, switching, FactorSwitching(h, switching), dead_ends=spec.task.dead_ends,

@@ -147,3 +147,10 @@ def test_a_tcp_limit_without_listen_is_a_warning():
     result = subprocess.run([*GISYNTH, "control", "--max-clients", "3"], input=b"", capture_output=True, timeout=60)
     assert result.returncode == 0
     assert result.stderr == b"gisynth: warning: --max-clients has no effect without --listen\n"
+
+
+def test_a_model_path_too_long_for_the_file_system_is_one_line(tmp_path):
+    model = tmp_path / ("m" * 300)
+    result = subprocess.run([*GISYNTH, "control", "--model", str(model)], input=b"", capture_output=True, timeout=60)
+    assert result.returncode == 2
+    assert result.stderr.decode() == f"{model}: error: cannot write: File name too long\n"
