@@ -66,12 +66,14 @@ def read_results_csv(text: str) -> list[Row]:
     ValueError
         If the header is not this version's or a value does not parse.
     """
-    reader = csv.reader(io.StringIO(text, newline=""))
-    header = next(reader, None)
-    if tuple(header or ()) != COLUMN_NAMES:
+    try:  # csv.Error (a field over csv's size limit) is no ValueError
+        table = list(csv.reader(io.StringIO(text, newline="")))
+    except csv.Error as error:
+        raise ValueError(f"not a CSV table: {error}") from None
+    if tuple(table[0] if table else ()) != COLUMN_NAMES:
         raise ValueError("the columns are not those of this gisynth's results.csv")
     rows = []
-    for fields in reader:
+    for fields in table[1:]:
         if len(fields) != len(COLUMNS):
             raise ValueError(f"a row has {len(fields)} fields, not {len(COLUMNS)}")
         rows.append({name: (None if field == "" else int(field) if kind == "int" else field)
@@ -105,7 +107,11 @@ def timings_csv(seconds: Mapping[int, float]) -> str:
 def read_timings_csv(text: str) -> dict[int, float]:
     """The inverse of ``timings_csv``; rows that do not parse are dropped (they are only timings)."""
     seconds: dict[int, float] = {}
-    for fields in list(csv.reader(io.StringIO(text, newline="")))[1:]:
+    try:
+        table = list(csv.reader(io.StringIO(text, newline="")))
+    except csv.Error:  # a field over csv's size limit: no timing is worth refusing to resume for
+        return seconds
+    for fields in table[1:]:
         try:
             seconds[int(fields[0])] = float(fields[1])
         except (ValueError, IndexError):

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -80,11 +81,12 @@ class ResultStore:
         except ImportError:
             raise GisynthError("gisynth sweep writes Parquet with pyarrow: pip install 'gisynth[sweep]'") from None
         store = cls(Path(folder), cells, flush_every)
-        if store.folder.exists() and not store.folder.is_dir():
+        # os.path, not Path: a name too long for the file system is "not there" (mkdir says why), not a crash
+        if os.path.exists(store.folder) and not os.path.isdir(store.folder):
             raise GisynthError("is not a folder (the sweep's output is a folder)", Location(store.folder))
         manifest = store.folder / MANIFEST
         expected = manifest_json(cells)
-        if manifest.is_file():
+        if os.path.isfile(manifest):
             try:
                 found = json.loads(manifest.read_text(encoding="utf-8")).get("fingerprint")
             except (OSError, ValueError, AttributeError):
@@ -118,7 +120,7 @@ class ResultStore:
             self.rows[index] = row
         timings = self.folder / TIMINGS
         if timings.is_file():
-            known = read_timings_csv(timings.read_text(encoding="utf-8"))
+            known = read_timings_csv(timings.read_text(encoding="utf-8", errors="replace"))
             self.seconds = {cell: s for cell, s in known.items() if cell in self.rows}
         self.resumed = len(self.rows)
 

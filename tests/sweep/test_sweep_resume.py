@@ -107,3 +107,18 @@ def test_a_killed_sweep_process_resumes_to_the_same_bytes(door_plan, tmp_path, r
     resumed = run_sweep(plan, out, InterruptedEngine(10**6, 0))
     assert resumed.resumed == done and resumed.ran == 10 - done
     assert results.read_text() == reference_csv(plan, tmp_path / "whole")
+
+
+def test_a_damaged_folder_of_an_interrupted_run_is_one_error_or_resumed(small_plan, tmp_path):
+    out = tmp_path / "out"
+    run_sweep(small_plan, out, InterruptedEngine(2, 0))
+    (out / "timings.csv").write_bytes(b"cell,compute_seconds\n0,\xff\n" + b'"' + b"9" * 200_000 + b"\n")
+    assert run_sweep(small_plan, out, InterruptedEngine(99, 0)).resumed == 2  # timings are only timings
+    (out / RESULTS).write_text((out / RESULTS).read_text() + '"' + "x" * 200_000 + '"\n')  # over csv's field limit
+    with pytest.raises(GisynthError, match=r"results\.csv: cannot resume from it"):
+        run_sweep(small_plan, out, InterruptedEngine(0, 0))
+
+
+def test_an_output_name_too_long_for_the_file_system_is_one_error(small_plan, tmp_path):
+    with pytest.raises(GisynthError, match=r"x{300}: cannot create: File name too long"):
+        run_sweep(small_plan, tmp_path / ("x" * 300), InterruptedEngine(0, 0))
