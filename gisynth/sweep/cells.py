@@ -86,12 +86,12 @@ class CellResult:
 
 def _resolve(pattern: str, plan_dir: Path, where: Location) -> list[Path]:
     if glob.has_magic(pattern):
-        found = sorted(Path(p) for p in glob.glob(os.path.join(plan_dir, pattern)) if Path(p).is_file())
+        found = sorted(Path(p) for p in glob.glob(os.path.join(plan_dir, pattern)) if os.path.isfile(p))
         if not found:
             raise SpecError(f"{pattern!r} matches no file", where)
         return found
     path = plan_dir / pattern
-    if not path.is_file():
+    if not os.path.isfile(path):  # os.path: a name too long for the file system is no file, not a crash
         raise SpecError(f"no such spec file: {pattern}", where)
     return [path]
 

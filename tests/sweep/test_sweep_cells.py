@@ -39,6 +39,9 @@ def test_globs_are_sorted_relative_and_each_file_once(opposite_spec, tmp_path):
     plan.write_text("specs: [nothing/*.yaml]\n")
     with pytest.raises(SpecError, match=r"p\.yaml:1:9: specs\[0\]: 'nothing/\*\.yaml' matches no file"):
         cells_of(plan)
+    plan.write_text(f"specs: [{'x' * 300}.yaml]\n")  # too long for the file system: not there, no crash
+    with pytest.raises(SpecError, match=r"p\.yaml:1:9: specs\[0\]: no such spec file: x{300}\.yaml"):
+        cells_of(plan)
 
 
 def test_an_objective_that_breaks_the_spec_is_located_in_the_plan(door_plan):
