@@ -10,7 +10,7 @@ import typer
 
 from gisynth.cli.app import app, err_console, read_spec, user_errors
 from gisynth.cli.learn import ClassChoice
-from gisynth.control.protocol import DEFAULT_MAX_LINE_BYTES
+from gisynth.control.protocol import DEFAULT_MAX_LINE_BYTES, MAX_LINE_BYTES
 from gisynth.control.server import DEFAULT_MAX_CLIENTS, DEFAULT_MAX_RATE
 from gisynth.errors import GisynthError, Location, diagnostic, in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
@@ -41,7 +41,7 @@ def control(
     model: Annotated[Path | None, typer.Option(help="The learned model (JSON): loaded at start-up if it exists, rewritten after every update.")] = None,
     listen: Annotated[str | None, typer.Option(help="Serve TCP clients at HOST:PORT instead of stdin/stdout (port 0: any free port).")] = None,
     max_clients: Annotated[int, typer.Option(help="TCP clients served at a time; one more gets an error line and is closed.", min=1)] = DEFAULT_MAX_CLIENTS,
-    max_line_bytes: Annotated[int, typer.Option(help="Longest request line; a longer one gets an error reply.", min=64)] = DEFAULT_MAX_LINE_BYTES,
+    max_line_bytes: Annotated[int, typer.Option(help="Longest request line; a longer one gets an error reply.", min=64, max=MAX_LINE_BYTES)] = DEFAULT_MAX_LINE_BYTES,
     token_file: Annotated[Path | None, typer.Option(help="The shared secret TCP clients must give in their first line, a hello (read at start).")] = None,
     max_rate: Annotated[int, typer.Option(help="Requests a second per TCP client; a faster client waits.", min=1)] = DEFAULT_MAX_RATE,
     max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,

@@ -20,6 +20,7 @@ from gisynth.errors import one_line
 
 PROTOCOL_VERSION = 1
 DEFAULT_MAX_LINE_BYTES = 65536
+MAX_LINE_BYTES = 1 << 30  # a line is held in memory whole: --max-line-bytes stays below this
 
 Name = Annotated[str, Field(min_length=1, max_length=1000)]
 Valuation = Annotated[dict[Name, int | bool], Field(min_length=1, max_length=1000)]

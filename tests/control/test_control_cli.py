@@ -154,3 +154,11 @@ def test_a_model_path_too_long_for_the_file_system_is_one_line(tmp_path):
     result = subprocess.run([*GISYNTH, "control", "--model", str(model)], input=b"", capture_output=True, timeout=60)
     assert result.returncode == 2
     assert result.stderr.decode() == f"{model}: error: cannot write: File name too long\n"
+
+
+@pytest.mark.parametrize("value", ["99999999999999999999999", str(2**30 + 1)])
+def test_a_line_limit_past_what_memory_holds_is_a_usage_error(value):
+    result = subprocess.run([*GISYNTH, "control", "--max-line-bytes", value], input=b'{"type": "move"}\n',
+                            capture_output=True, timeout=60)
+    assert result.returncode == 2 and b"Traceback" not in result.stderr
+    assert b"--max-line-bytes" in result.stderr
