@@ -42,6 +42,7 @@ class Case:
     kind: str = ""
     usage_errors_allowed: bool = False   # click's usage errors are several lines (format: issue 13)
     subprocess: bool = False            # run under a memory rlimit (real files, real process)
+    stdin: bytes = b""                  # what the command reads on stdin (control's request lines)
 
 
 @dataclass(frozen=True)
@@ -53,10 +54,13 @@ class Seeds:
     words: tuple[str, ...]
     model: str
     play: str
+    sweep_results: dict[str, bytes]     # the folder a finished sweep of hostile_runs.PLAN leaves
 
 
 def load_seeds() -> Seeds:
     """Valid inputs of every kind, made with the library itself."""
+    from hostile_runs import reference_folder
+
     import gisynth
     from gisynth.learn.experiment import prepare
     from gisynth.learn.model_file import model_json
@@ -74,6 +78,7 @@ def load_seeds() -> Seeds:
         words=tuple(p.read_text(encoding="utf-8") for p in words),
         model=model_json(setup.hypothesis, setup.hypothesis.full_switching(), "door"),
         play=solution_json(gisynth.solve_spec(opposite)),
+        sweep_results=reference_folder(),
     )
 
 
@@ -170,6 +175,7 @@ def spec_command(rng: random.Random, spec: Path) -> list[str]:
         ["export", "dot", str(spec), "--what", rng.choice(["agent", "environment", "task", "game", "strategy"]),
          "--max-states", "300"],
         ["export", "hoa", str(spec)],
+        ["export", "strategy", str(spec), "--format", rng.choice(["json", "python", "mealy"]), "--max-states", "20000"],
         ["learn", str(spec), "--games", "2", "--max-states", "20000"],
         ["simulate", str(spec), "--time-limit", "2"],
     ])
@@ -177,8 +183,15 @@ def spec_command(rng: random.Random, spec: Path) -> list[str]:
 
 def make_case(rng: random.Random, seeds: Seeds, folder: Path) -> Case:
     """One hostile case, its files written into ``folder``."""
-    kind = rng.choice(["spec", "spec", "spec", "hoa", "world", "words", "model", "play", "option", "special", "output"])
+    from hostile_runs import control_case, sweep_case
+
+    kind = rng.choice(["spec", "spec", "spec", "hoa", "world", "words", "model", "play", "option", "special", "output",
+                       "control", "control", "sweep"])
     opposite = seeds.specs[[i for i, s in enumerate(seeds.specs) if "door-robot-opposite" in s][0]]
+    if kind == "control":
+        return control_case(rng, seeds.model, folder)
+    if kind == "sweep":
+        return sweep_case(rng, seeds.sweep_results, folder)
     if kind == "spec":
         spec = write(folder, "spec.yaml", mutate_text(rng, rng.choice(seeds.specs)), rng)
         return Case(spec_command(rng, spec), [spec], kind)
@@ -218,6 +231,10 @@ def make_case(rng: random.Random, seeds: Seeds, folder: Path) -> Case:
             ["simulate", "--moves", value, "--start", "1"], ["simulate", "--moves", "4,2", "--start", value],
             ["simulate", "--moves", "4,2", "--start", "1", "--closed", value],
             ["export", "dot", "--max-states", value], ["learn", "--max-turns-per-game", value, "--games", "1"],
+            ["export", "strategy", "--max-states", value], ["export", "strategy", "--format", value],
+            ["control", "--listen", value], ["control", "--max-line-bytes", value], ["control", "--max-rate", value],
+            ["control", "--max-clients", value, "--listen", "0.0.0.0:0"], ["control", "--k", value],
+            ["sweep", "--workers", value, "no-such-plan.yaml"],
         ])
         if args[0] == "learn" and value.isdigit() and int(value) > 3:
             args[2] = "3"  # asking for 10^22 games is a long run, not a bug
@@ -227,14 +244,15 @@ def make_case(rng: random.Random, seeds: Seeds, folder: Path) -> Case:
         args = rng.choice([
             ["check", str(path)], ["solve", str(path)], ["export", "hoa", str(path)],
             ["infer", str(path), "--class", "sl", "--k", "2"], ["simulate", "--play", str(path)],
-            ["learn", "--games", "1", "--load-model", str(path)],
+            ["learn", "--games", "1", "--load-model", str(path)], ["export", "strategy", str(path)],
+            ["control", str(path)], ["sweep", str(path), "-o", str(folder / "out")],
         ])
         return Case(args, [path], kind, subprocess=path.name == "a-fifo" or rng.random() < 0.3)
     out = special_file(rng, folder) if rng.random() < 0.7 else folder / "missing" / "out.json"
     args = rng.choice([
         ["solve", "--json", str(out)], ["export", "json", "-o", str(out)], ["learn", "--games", "1", "--csv", str(out)],
         ["infer", str(ROOT / "tests" / "inference" / "data" / "paper_sl3.txt"), "--class", "sl", "--k", "3", "--dot", str(out)],
-        ["schema", "-o", str(out)],
+        ["schema", "-o", str(out)], ["export", "strategy", "--format", "python", "-o", str(out)],
     ])
     return Case(args, [out], kind)
 
