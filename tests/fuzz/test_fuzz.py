@@ -31,6 +31,9 @@ from gisynth.control.protocol import control_schema
 CASES = int(os.environ.get("GISYNTH_FUZZ_CASES", "150"))
 SEED = int(os.environ.get("GISYNTH_FUZZ_SEED", "16"))
 SECONDS_PER_CASE = 20          # a hang, not a speed target: the slowest valid case takes ~2 s
+# A subprocess also starts Python and imports gisynth: 8.6 s for `solve /dev/zero` at a load of 18 on
+# 2 cores, and over 30 s once (seed 1), so its limit leaves room for a busy machine.
+SUBPROCESS_SECONDS = 90
 MEMORY_LIMIT = 400 * 2**20     # the interpreter with numpy maps ~170 MiB; 200 MiB on top, and margin
 
 
@@ -124,7 +127,7 @@ def _limit_memory() -> None:
 def _run_in_subprocess(case: Case, folder: Path) -> tuple[int, str, str]:
     try:
         done = subprocess.run([sys.executable, "-m", "gisynth", *case.args], capture_output=True, text=True,
-                              cwd=folder, preexec_fn=_limit_memory, timeout=SECONDS_PER_CASE + 10,
+                              cwd=folder, preexec_fn=_limit_memory, timeout=SUBPROCESS_SECONDS,
                               stdin=subprocess.DEVNULL)
     except subprocess.TimeoutExpired:
         return -1, "", "hang"
