@@ -15,11 +15,10 @@ import ipaddress
 import socket
 from pathlib import Path
 
-from gisynth.control.protocol import PROTOCOL_VERSION, Hello, error_reply, parse_request, reply_line
+from gisynth.control.protocol import MAX_TOKEN_CHARS, PROTOCOL_VERSION, Hello, error_reply, parse_request, reply_line
 from gisynth.errors import GisynthError, Location
 from gisynth.spec.input_files import read_input
 
-MAX_TOKEN_CHARS = 1000  # the longest token a hello can carry (protocol.Hello)
 HELLO = '{"type": "hello", "token": "..."}'
 
 

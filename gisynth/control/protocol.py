@@ -21,6 +21,7 @@ from gisynth.errors import one_line
 PROTOCOL_VERSION = 1
 DEFAULT_MAX_LINE_BYTES = 65536
 MAX_LINE_BYTES = 1 << 30  # a line is held in memory whole: --max-line-bytes stays below this
+MAX_TOKEN_CHARS = 1000
 
 Name = Annotated[str, Field(min_length=1, max_length=1000)]
 Valuation = Annotated[dict[Name, int | bool], Field(min_length=1, max_length=1000)]
@@ -38,7 +39,7 @@ class Hello(_Message):
     the file's token, before anything else."""
 
     type: Literal["hello"]
-    token: Annotated[str, Field(min_length=1, max_length=1000)] | None = None
+    token: Annotated[str, Field(min_length=1, max_length=MAX_TOKEN_CHARS)] | None = None
     id: RequestId = None
 
 
