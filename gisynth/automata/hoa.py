@@ -31,7 +31,6 @@ from pathlib import Path
 from gisynth import limits
 from gisynth.automata.hoa_tokens import Token, iter_tokens
 from gisynth.errors import Location, SpecError, did_you_mean
-from gisynth.spec.input_files import read_input
 
 STATE_PREFIX = "at_"
 READS_HEADER = "gisynth-reads"
@@ -388,7 +387,3 @@ def parse_hoa(text: str, file: Path | None = None) -> HoaAutomaton:
     """
     return _Parser(iter_tokens(text, file), file).automaton()
 
-
-def read_hoa(path: Path | str) -> HoaAutomaton:
-    """Read and parse a HOA file (refusing a missing, oversize or non-UTF-8 file)."""
-    return parse_hoa(read_input(path, "HOA file"), Path(path))

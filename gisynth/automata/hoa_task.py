@@ -20,11 +20,12 @@ from gisynth.automata.hoa import (
     HoaAutomaton,
     HoaEdge,
     Label,
-    read_hoa,
+    parse_hoa,
 )
 from gisynth.automata.acceptance import Acceptance, degeneralize
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.errors import Location, SpecError, did_you_mean
+from gisynth.spec.input_files import read_input
 from gisynth.spec.models import Spec
 
 if TYPE_CHECKING:
@@ -287,19 +288,30 @@ def task_from_hoa(automaton: HoaAutomaton, agent: Semiautomaton, environment: Se
     return TaskAutomaton(names, tuple(symbols), reads, table, initial, final, condition)
 
 
-def load_hoa_task(path: Path, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
-    """``read_hoa`` then ``task_from_hoa``: the task of a ``task: {hoa: FILE}`` entry."""
-    return task_from_hoa(read_hoa(path), agent, environment)
-
-
-def spec_hoa_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
-    """The task of a spec's ``task: {hoa: FILE}``; a relative FILE is read from the spec's folder,
-    so a spec and its HOA file move together."""
+def read_spec_hoa(spec: Spec) -> HoaAutomaton:
+    """The parsed file of a spec's ``task: {hoa: FILE}``; a relative FILE is read from the spec's
+    folder, so a spec and its HOA file move together. A path that names no readable file (empty,
+    missing, a folder, a device, unreadable) is reported at the spec's ``task.hoa``, where it is
+    written; only what is inside the file is reported in the file."""
     assert spec.task.hoa is not None
+    where = spec.source.locate(("task", "hoa"))
+    hint = "a relative path is read from the spec's folder"
+    if not spec.task.hoa:
+        raise SpecError("an empty path names no HOA file", where, "give the HOA file's path")
     path = Path(spec.task.hoa)
     if not path.is_absolute() and spec.source.file is not None:
         path = spec.source.file.parent / path
-    if not os.path.lexists(path):  # a folder, a FIFO or a name too long: the reader says what it is
-        raise SpecError(f"no such HOA file {str(path)!r}", spec.source.locate(("task", "hoa")),
-                        "a relative path is read from the spec's folder")
-    return load_hoa_task(path, agent, environment)
+    if not os.path.lexists(path):
+        raise SpecError(f"no such HOA file {str(path)!r}", where, hint)
+    try:
+        text = read_input(path, "HOA file")
+    except SpecError as error:
+        if error.location.line is not None:  # a bad byte: its line and column are in the file
+            raise
+        raise SpecError(f"HOA file {str(path)!r}: {error.message}", where, error.hint) from None
+    return parse_hoa(text, path)
+
+
+def spec_hoa_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
+    """The task of a spec's ``task: {hoa: FILE}``."""
+    return task_from_hoa(read_spec_hoa(spec), agent, environment)

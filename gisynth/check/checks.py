@@ -94,14 +94,11 @@ def unreachable_task_states(spec: Spec, model: Model) -> list[Finding]:
 
 def _hoa_state_locations(spec: Spec, n_states: int) -> list[Location]:
     # The HOA file parsed once more, for the line of each "State:" (the task keeps no lines).
-    from gisynth.automata.hoa import read_hoa
+    from gisynth.automata.hoa_task import read_spec_hoa
 
-    path = Path(spec.task.hoa or "")
-    if not path.is_absolute() and spec.source.file is not None:
-        path = spec.source.file.parent / path
-    automaton = read_hoa(path)
-    lines = {s.index: Location(path, s.line, s.column) for s in automaton.states}
-    return [lines.get(q, Location(path, 1, 1)) for q in range(n_states)]
+    automaton = read_spec_hoa(spec)
+    lines = {s.index: automaton.where(s.line, s.column) for s in automaton.states}
+    return [lines.get(q, automaton.where(1, 1)) for q in range(n_states)]
 
 
 def winning_start(spec: Spec, model: Model, max_states: int, game: Game | None = None) -> list[Finding]:

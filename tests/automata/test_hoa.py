@@ -4,17 +4,20 @@ Languages are compared as canonical minimal DFAs (gisynth.automata.dfa), so "the
 means the same language from every agent initial state, not the same drawing.
 """
 
+import os
 from pathlib import Path
 
 import numpy as np
 import pytest
 from conftest import DOOR_SPECS
+from typer.testing import CliRunner
 
 import gisynth
 from gisynth.automata.dfa import DFA, determinize, equivalent
 from gisynth.automata.hoa import parse_hoa
 from gisynth.automata.hoa_tokens import tokenize
 from gisynth.automata.hoa_task import evaluate, task_from_hoa
+from gisynth.cli import app
 from gisynth.errors import SpecError
 
 EXPORT = Path(__file__).parent.parent / "data" / "export"
@@ -213,3 +216,26 @@ def test_no_propositions_and_no_reads_header_read_states(door):
     assert task.next.tolist() == [[1, 1, 1, 1], [1, 1, 1, 1]]
     header = text.replace("AP: 0", 'AP: 0 gisynth-reads: actions')
     assert task_from_hoa(parse_hoa(header), door.agent, door.environment).reads == "actions"
+
+
+@pytest.mark.parametrize("given", ["''", "sub", "/dev/null", "unreadable.hoa"])
+def test_an_unusable_hoa_path_names_the_spec_line(tmp_path, monkeypatch, given):
+    # Like a missing file: an empty path, a folder, a device or an unreadable file is an error in
+    # the spec, at its task.hoa line and column, on one line (issue 29, item 8).
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "unreadable.hoa").write_text(F1_F4)
+    real_open = os.open
+
+    def denied(path, *args, **kwargs):  # the tests may run as root, whom no mode stops
+        if str(path).endswith("unreadable.hoa"):
+            raise PermissionError(13, "Permission denied")
+        return real_open(path, *args, **kwargs)
+
+    monkeypatch.setattr(os, "open", denied)
+    text = (DOOR_SPECS / "opposite.yaml").read_text().replace("visit_all: [1, 2, 3, 4]", f"hoa: {given}")
+    (tmp_path / "spec.yaml").write_text(text)
+    for command, code in (("solve", 2), ("check", 1)):  # to check, a HOA task it cannot read is a finding
+        result = CliRunner().invoke(app, [command, str(tmp_path / "spec.yaml")])
+        lines = (result.stdout + result.stderr).strip().splitlines()
+        assert result.exit_code == code, result.output
+        assert len(lines) == 1 and lines[0].startswith(f"{tmp_path / 'spec.yaml'}:25:8: error: task.hoa: "), lines
