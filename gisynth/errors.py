@@ -133,13 +133,18 @@ def in_file(file: Path | str | None) -> Iterator[None]:
         raise
 
 
-def did_you_mean(word: str, choices: Iterable[str], limit: int = 8) -> str:
-    """Return a hint naming the closest choices, or the first few known ones.
+def did_you_mean(word: str, choices: Iterable[str], limit: int = 8) -> str | None:
+    """Return a hint naming the closest choices, or the first few known ones; None when there are
+    none (an empty "known:" list helps no one).
 
     >>> did_you_mean("q9", ["q1", "q2", "x"])
     "did you mean 'q2', 'q1'?"
+    >>> did_you_mean("q9", []) is None
+    True
     """
     choices = [str(c) for c in choices]
+    if not choices:
+        return None
     close = difflib.get_close_matches(str(word), choices, n=3, cutoff=0.5)
     if close:
         return "did you mean " + ", ".join(repr(c) for c in close) + "?"

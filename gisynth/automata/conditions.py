@@ -1,6 +1,9 @@
-"""Conditions on a parametric agent's variables as sets of its states (tasks written as conditions).
+"""The agent states a task names, as boolean masks over the agent's states (one code path for
+every task form that names agent states: reach, avoid, patrol, persist, visit_all, visit_in_order).
 
-Stage: a condition in the spec + the agent's ``Semiautomaton`` -> a boolean mask over its states.
+Stage: a task entry in the spec + the agent's ``Semiautomaton`` -> a boolean mask over its states.
+An entry is a state's name; for a parametric agent also a valuation (``x=2,y=0``, the name a
+report prints, in any order) or a condition on its variables (``x == 2``).
 """
 
 from __future__ import annotations
@@ -8,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from gisynth.automata.semiautomaton import Semiautomaton
-from gisynth.errors import SpecError
+from gisynth.errors import SpecError, did_you_mean
 from gisynth.spec.expressions import BOOL, ExpressionError, evaluate, parse_expression
 from gisynth.spec.models import Spec
 from gisynth.spec.parametric import located_error, spec_constants
@@ -31,3 +34,68 @@ def states_where(spec: Spec, agent: Semiautomaton, text: str, loc: tuple[str | i
         return evaluate(expression, agent.variables.values, agent.n_states)
     except ExpressionError as exc:
         raise located_error(spec.source, loc, exc) from None
+
+
+def task_targets(spec: Spec, agent: Semiautomaton, key: str) -> list[tuple[str, np.ndarray]]:
+    """(entry, the agent states it names) for each entry of ``task.<key>``; a whole condition
+    (``reach: "x == 2"``) is one entry.
+
+    Raises
+    ------
+    SpecError
+        At the entry that names no state (with the states it may have meant).
+    """
+    given = getattr(spec.task, key)
+    if isinstance(given, str):
+        return [(given, states_where(spec, agent, given, ("task", key)))]
+    index = {q: i for i, q in enumerate(agent.states)}
+    return [(entry, _entry_states(spec, agent, index, entry, ("task", key, i))) for i, entry in enumerate(given)]
+
+
+def task_states(spec: Spec, agent: Semiautomaton, key: str) -> np.ndarray:
+    """Every agent state ``task.<key>`` names (the union of its entries)."""
+    named = np.zeros(agent.n_states, dtype=bool)
+    for _, mask in task_targets(spec, agent, key):
+        named |= mask
+    return named
+
+
+def _entry_states(spec: Spec, agent: Semiautomaton, index: dict[str, int], entry: str,
+                  loc: tuple[str | int, ...]) -> np.ndarray:
+    mask = np.zeros(agent.n_states, dtype=bool)
+    if entry in index:
+        mask[index[entry]] = True
+        return mask
+    where = spec.source.locate(loc)
+    if agent.variables is None:
+        raise SpecError(f"unknown agent state {entry!r}", where, did_you_mean(entry, agent.states))
+    pairs = [part.partition("=") for part in entry.split(",")]
+    if not all(sep and name.strip().isidentifier() and not value.startswith("=") for name, sep, value in pairs):
+        return states_where(spec, agent, entry, loc)
+    kinds = {v.name: v.kind for v in agent.variables.variables}
+    values = {name.strip(): value.strip() for name, _, value in pairs}
+    for name in values:
+        if name not in kinds:
+            raise SpecError(f"the valuation {entry!r} names {name!r}, no variable of the agent", where,
+                            did_you_mean(name, kinds))
+    missing = [name for name in kinds if name not in values]
+    if missing:
+        raise SpecError(f"the valuation {entry!r} gives no value to {missing[0]!r}", where,
+                        f"name every variable, or write a condition such as '{next(iter(values))} == ...'")
+    mask[:] = True
+    for name, value in values.items():
+        mask &= _equals(agent.variables.values[name], kinds[name] == BOOL, value)
+    if not mask.any():
+        raise SpecError(f"no agent state has the values {entry!r}", where,
+                        "a state is a valuation inside the domains where 'where' holds")
+    return mask
+
+
+def _equals(column: np.ndarray, boolean: bool, value: str) -> np.ndarray:
+    """Where a variable's ``column`` has the value written ``value`` (as a state's name writes it)."""
+    if boolean:
+        return column == (value == "true") if value in ("true", "false") else np.zeros(len(column), dtype=bool)
+    try:
+        return column == int(value)
+    except ValueError:
+        return np.zeros(len(column), dtype=bool)

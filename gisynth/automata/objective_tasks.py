@@ -32,26 +32,24 @@ def _starts(table: np.ndarray, agent: Semiautomaton, start: int) -> np.ndarray:
     return initial
 
 
-def patrol_task(agent: Semiautomaton, targets: tuple[str, ...]) -> TaskAutomaton:
-    """Visit each of ``targets`` infinitely often (module docstring)."""
+def patrol_task(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]]) -> TaskAutomaton:
+    """Visit each of ``targets`` (name, agent states) infinitely often (module docstring)."""
     k = len(targets)
-    index = [agent.states.index(t) for t in targets]
     table = np.empty((k + 1, agent.n_states), dtype=np.int32)
     for j in range(k + 1):
         awaited = 0 if j == k else j
         table[j] = awaited
-        table[j, index[awaited]] = awaited + 1
-    names = tuple(f"next {t}" for t in targets) + ("round",)
+        table[j, targets[awaited][1]] = awaited + 1
+    names = tuple(f"next {name}" for name, _ in targets) + ("round",)
     marks = np.zeros(k + 1, dtype=bool)
     marks[k] = True
     return TaskAutomaton(names, agent.states, "states", table, _starts(table, agent, 0),
                          np.zeros(k + 1, dtype=bool), Acceptance("buchi", marks))
 
 
-def persist_task(agent: Semiautomaton, inside: tuple[str, ...]) -> TaskAutomaton:
-    """Eventually stay inside ``inside`` forever (module docstring)."""
-    hit = np.array([q in inside for q in agent.states])
-    table = np.vstack([hit, hit]).astype(np.int32)
+def persist_task(agent: Semiautomaton, inside: np.ndarray) -> TaskAutomaton:
+    """Eventually stay inside the agent states ``inside`` forever (module docstring)."""
+    table = np.vstack([inside, inside]).astype(np.int32)
     return TaskAutomaton(("outside", "inside"), agent.states, "states", table, _starts(table, agent, 0),
                          np.zeros(2, dtype=bool), Acceptance("cobuchi", np.array([False, True])))
 
@@ -63,10 +61,9 @@ def safe_task(agent: Semiautomaton) -> TaskAutomaton:
                          np.zeros(1, dtype=bool), Acceptance("safety", np.zeros(1, dtype=bool)))
 
 
-def with_avoid(task: TaskAutomaton, agent: Semiautomaton, avoid: tuple[str, ...]) -> TaskAutomaton:
-    """``task`` with the absorbing sink "violated", entered by entering a state of ``avoid``."""
+def with_avoid(task: TaskAutomaton, agent: Semiautomaton, bad: np.ndarray) -> TaskAutomaton:
+    """``task`` with the absorbing sink "violated", entered by entering an agent state of ``bad``."""
     n = task.n_states
-    bad = np.array([q in avoid for q in agent.states])
     table = np.vstack([task.next, np.full((1, task.next.shape[1]), n, dtype=np.int32)])
     table[:, bad] = n
     initial = np.hstack([task.initial, np.zeros((agent.n_states, 1), dtype=bool)])

@@ -57,15 +57,23 @@ def _join(names: list[str]) -> str:
     return sep.join(names) if names else "∅"
 
 
-def _visit_all(agent: Semiautomaton, targets: tuple[str, ...], where: Location) -> TaskAutomaton:
+def _distinct(targets: list[tuple[str, np.ndarray]]) -> list[tuple[str, np.ndarray]]:
+    """The targets as a set (one listed twice is one), in the order of their first agent state."""
+    seen = dict(targets)
+    return sorted(seen.items(), key=lambda t: (int(np.argmax(t[1])) if t[1].any() else len(t[1]), t[0]))
+
+
+def _visit_all(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]], where: Location) -> TaskAutomaton:
     # Union of shuffle ideals of the permutations of the targets: a state is the set visited so
     # far (a bitmask over ``targets``); the starting state counts as visited. Only the sets the
     # agent can reach are built, by a search over (agent state, visited set) from I1: a path of
     # 20 targets makes 21 task states, not 2^20.
-    order = sorted(set(targets), key=agent.states.index)  # a set: a target listed twice is one
+    targets = _distinct(targets)
+    order = [name for name, _ in targets]
     n = agent.n_states
     bit_of = np.zeros(n, dtype=np.int64)
-    bit_of[[agent.states.index(q) for q in order]] = 1 << np.arange(len(order), dtype=np.int64)
+    for bit, (_, mask) in enumerate(targets):
+        bit_of[mask] |= np.int64(1) << np.int64(bit)
     state, action = np.nonzero(agent.next >= 0)
     indptr = np.zeros(n + 1, dtype=np.int64)
     np.cumsum(np.bincount(state, minlength=n), out=indptr[1:])
@@ -111,14 +119,13 @@ def _visit_all(agent: Semiautomaton, targets: tuple[str, ...], where: Location) 
     return TaskAutomaton(names, agent.states, "states", table, initial, final)
 
 
-def _visit_in_order(agent: Semiautomaton, sequence: tuple[str, ...]) -> TaskAutomaton:
+def _visit_in_order(agent: Semiautomaton, sequence: list[tuple[str, np.ndarray]]) -> TaskAutomaton:
     # State i: the first i targets have been visited in order.
     n = len(sequence) + 1
-    names = tuple(_join(list(sequence[:i])) if i else "∅" for i in range(n))
-    table = np.empty((n, agent.n_states), dtype=np.int32)
-    for i in range(n):
-        for j, q in enumerate(agent.states):
-            table[i, j] = i + 1 if i < len(sequence) and sequence[i] == q else i
+    names = tuple(_join([name for name, _ in sequence[:i]]) if i else "∅" for i in range(n))
+    table = np.repeat(np.arange(n, dtype=np.int32)[:, None], agent.n_states, axis=1)
+    for i, (_, mask) in enumerate(sequence):
+        table[i, mask] = i + 1
     initial = np.zeros((agent.n_states, n), dtype=bool)
     for j in range(agent.n_states):
         initial[j, table[0, j]] = True
@@ -127,9 +134,7 @@ def _visit_in_order(agent: Semiautomaton, sequence: tuple[str, ...]) -> TaskAuto
     return TaskAutomaton(names, agent.states, "states", table, initial, final)
 
 
-def _reach(agent: Semiautomaton, targets: tuple[str, ...]) -> TaskAutomaton:
-    wanted = set(targets)
-    hit = np.array([q in wanted for q in agent.states], dtype=bool)
+def _reach(agent: Semiautomaton, hit: np.ndarray) -> TaskAutomaton:
     table = np.vstack([hit.astype(np.int32), np.ones(agent.n_states, dtype=np.int32)])
     initial = np.zeros((agent.n_states, 2), dtype=bool)
     initial[np.arange(agent.n_states), hit.astype(int)] = True
@@ -171,6 +176,7 @@ def _written_out(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -
 def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
     """The task automaton of ``spec`` over the built players' names."""
     # late: these builders make TaskAutomaton objects, as hoa_task does
+    from gisynth.automata.conditions import task_states, task_targets
     from gisynth.automata.objective_tasks import patrol_task, persist_task, safe_task, with_avoid
 
     task = spec.task
@@ -179,21 +185,17 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
         count = len(set(task.visit_all))
         if count > MAX_VISIT_ALL:
             raise SpecError(f"visit_all of {count} states: at most {MAX_VISIT_ALL} targets", where)
-        built = _visit_all(agent, task.visit_all, where)
+        built = _visit_all(agent, task_targets(spec, agent, "visit_all"), where)
     elif task.visit_in_order is not None:
-        built = _visit_in_order(agent, task.visit_in_order)
-    elif isinstance(task.reach, str):
-        from gisynth.automata.conditions import states_where  # late: it reads parametric players
-
-        built = _reach(agent, tuple(agent.states[q] for q in np.flatnonzero(states_where(spec, agent, task.reach, ("task", "reach")))))
+        built = _visit_in_order(agent, task_targets(spec, agent, "visit_in_order"))
     elif task.reach is not None:
-        built = _reach(agent, task.reach)
+        built = _reach(agent, task_states(spec, agent, "reach"))
     elif task.fsa is not None:
         built = _written_out(spec, agent, environment)
     elif task.patrol is not None:
-        built = patrol_task(agent, task.patrol)
+        built = patrol_task(agent, task_targets(spec, agent, "patrol"))
     elif task.persist is not None:
-        built = persist_task(agent, task.persist)
+        built = persist_task(agent, task_states(spec, agent, "persist"))
     elif task.ltlf is not None:
         from gisynth.automata.ltlf import spec_ltlf_task
 
@@ -210,7 +212,7 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
         if built.reads != "states":
             raise SpecError("avoid names agent states, but this task reads actions",
                             spec.source.locate(("task", "avoid")), "write the task over agent states, or drop avoid")
-        built = with_avoid(built, agent, task.avoid)
+        built = with_avoid(built, agent, task_states(spec, agent, "avoid"))
     for array in (built.next, built.initial, built.final):
         readonly(array)
     return built

@@ -244,12 +244,13 @@ class TaskSpec(Frozen):
     """Who wins where the environment cannot move: 'agent-wins' (the paper's eq. attractor) or 'agent-loses'."""
     patrol: Names | None = Field(default=None, min_length=1)
     """Visit each of these agent states infinitely often (generalized Büchi)."""
-    persist: Names | None = Field(default=None, min_length=1)
-    """Eventually stay inside these agent states forever (co-Büchi)."""
+    persist: Annotated[Names, Field(min_length=1)] | Annotated[str, Field(min_length=1)] | None = None
+    """Eventually stay inside these agent states forever (co-Büchi), or (parametric agent) where this condition holds."""
     ltlf: str | LtlfSpec | None = None
     """An LTLf formula over finite traces (a string: propositions are agent states)."""
-    avoid: Names | None = Field(default=None, min_length=1)
-    """Never enter these agent states: safety alone, or beside a task that reads agent states."""
+    avoid: Annotated[Names, Field(min_length=1)] | Annotated[str, Field(min_length=1)] | None = None
+    """Never enter these agent states (or, parametric agent, where this condition holds): safety
+    alone, or beside a task that reads agent states."""
 
     @model_validator(mode="after")
     def _exactly_one(self) -> TaskSpec:

@@ -94,11 +94,12 @@ class _Checker:
 
     def task(self, symbols: list[str]) -> None:
         task, agent_states = self.spec.task, dict.fromkeys(self.spec.agent.states)
-        if isinstance(task.reach, str):
-            self.reach_condition(task.reach)
         for key in ("visit_all", "visit_in_order", "reach", "patrol", "persist", "avoid"):
             names = getattr(task, key)
-            if names is not None and not isinstance(names, str):
+            if isinstance(names, str):
+                self.condition(key, names)
+            elif names is not None and self.spec.agent.vars is None:
+                # a parametric agent's states are known once built: automata.conditions checks them
                 for i, q in enumerate(names):
                     self.known(q, agent_states, "agent state", ("task", key, i))
         fsa = task.fsa
@@ -122,18 +123,19 @@ class _Checker:
             self.known(t.target, task_states, "task state", loc + ("transitions", i, "to"))
             self.known(t.symbol, alphabet, "symbol", loc + ("transitions", i, "symbol"))
 
-    def reach_condition(self, text: str) -> None:
+    def condition(self, key: str, text: str) -> None:
+        """``task.<key>`` written as a condition: a boolean over a parametric agent's variables."""
         from gisynth.spec.expressions import BOOL, ExpressionError, parse_expression
         from gisynth.spec.parametric import located_error, parse_player, spec_constants
 
         if self.spec.agent.vars is None:
-            self.fail(("task", "reach"), "a task written as a condition needs a parametric agent (vars)",
+            self.fail(("task", key), "a task written as a condition needs a parametric agent (vars)",
                       "list the agent states instead")
         kinds = parse_player(self.spec, "agent").kinds()
         try:
             parse_expression(text, kinds, spec_constants(self.spec), BOOL)
         except ExpressionError as exc:
-            raise located_error(self.spec.source, ("task", "reach"), exc) from None
+            raise located_error(self.spec.source, ("task", key), exc) from None
 
     def adversary(self, env_actions: list[str]) -> None:
         adversary = self.spec.adversary
