@@ -58,9 +58,12 @@ def _join(names: list[str]) -> str:
 
 
 def _distinct(targets: list[tuple[str, np.ndarray]]) -> list[tuple[str, np.ndarray]]:
-    """The targets as a set (one listed twice is one), in the order of their first agent state."""
-    seen = dict(targets)
-    return sorted(seen.items(), key=lambda t: (int(np.argmax(t[1])) if t[1].any() else len(t[1]), t[0]))
+    """The targets as a set (one named twice, in any way, is one), in the order of their first
+    agent state."""
+    seen: dict[bytes, tuple[str, np.ndarray]] = {}
+    for name, mask in targets:
+        seen.setdefault(np.packbits(mask).tobytes(), (name, mask))
+    return sorted(seen.values(), key=lambda t: (int(np.argmax(t[1])) if t[1].any() else len(t[1]), t[0]))
 
 
 def _visit_all(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]], where: Location) -> TaskAutomaton:
@@ -78,8 +81,14 @@ def _visit_all(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]], wher
     indptr = np.zeros(n + 1, dtype=np.int64)
     np.cumsum(np.bincount(state, minlength=n), out=indptr[1:])
     successor = agent.next[state, action].astype(np.int64)
-    reached: dict[int, np.ndarray] = {}      # visited set -> agent states reached with it
     starts = np.unique(agent.initial).astype(np.int64)
+    free = _visited_in_any_order(indptr, successor, bit_of, starts)
+    if len(free) > 1 and (1 << (len(free) - 1)) * n > limits.MAX_TASK_CELLS:
+        shown = ", ".join(agent.states[q] for q in free[:8]) + (", ..." if len(free) > 8 else "")
+        raise SpecError(f"the agent can visit {len(free)} of the targets ({shown}) in any order, so "
+                        f"at least 2^{len(free) - 1} sets of visited targets, over the limit of "
+                        f"{limits.MAX_TASK_CELLS:,} task table cells", where, "split the task, or visit fewer targets")
+    reached: dict[int, np.ndarray] = {}      # visited set -> agent states reached with it
     frontier = {int(m): starts[bit_of[starts] == m] for m in np.unique(bit_of[starts])}
     while frontier:
         layer: dict[int, list[np.ndarray]] = {}
@@ -117,6 +126,48 @@ def _visit_all(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]], wher
     if full in position:
         final[position[full]] = True
     return TaskAutomaton(names, agent.states, "states", table, initial, final)
+
+
+def _visited_in_any_order(indptr: np.ndarray, successor: np.ndarray, bit_of: np.ndarray,
+                          starts: np.ndarray) -> list[int]:
+    """Target states S, reachable from ``starts``, each of which reaches every other without
+    entering a third target: from the first one entered, every subset of S can be visited next,
+    so the agent reaches at least 2^(|S|-1) visited sets. Found greedily before any set is
+    enumerated, in O(targets x transitions), so a visit_all that would enumerate millions of sets
+    is refused at once (a path of targets gives |S| = 2 and is built)."""
+    n = len(bit_of)
+    single = bit_of & (bit_of - 1) == 0                      # one bit (or none) ...
+    values, counts = np.unique(bit_of[bit_of != 0], return_counts=True)
+    simple = np.flatnonzero(single & np.isin(bit_of, values[counts == 1]))  # ... held by one state
+    if len(simple) < 2:
+        return []
+    is_target = bit_of != 0
+    label = np.where(is_target, bit_of, 0)  # the targets that reach a state without entering another
+    into = np.zeros(n, dtype=np.int64)      # into[t]: the targets that reach target t so
+    frontier = np.flatnonzero(is_target)
+    while len(frontier):
+        dst = successor[csr_positions(indptr, frontier)]
+        carry = label[np.repeat(frontier, indptr[frontier + 1] - indptr[frontier])]
+        hit = is_target[dst]
+        np.bitwise_or.at(into, dst[hit], carry[hit])
+        dst, carry = dst[~hit], carry[~hit]
+        before = label[dst]
+        np.bitwise_or.at(label, dst, carry)
+        frontier = np.unique(dst[label[dst] != before])
+    seen = np.zeros(n, dtype=bool)
+    frontier = starts
+    while len(frontier):
+        seen[frontier] = True
+        nxt = np.unique(successor[csr_positions(indptr, frontier)])
+        frontier = nxt[~seen[nxt]]
+    simple = simple[seen[simple]]
+    mutual = {int(a): {int(b) for b in simple if b != a and into[b] & bit_of[a] and into[a] & bit_of[b]}
+              for a in simple}
+    chosen: list[int] = []
+    for a in sorted(mutual, key=lambda a: (-len(mutual[a]), a)):
+        if all(b in mutual[a] for b in chosen):
+            chosen.append(a)
+    return chosen
 
 
 def _visit_in_order(agent: Semiautomaton, sequence: list[tuple[str, np.ndarray]]) -> TaskAutomaton:

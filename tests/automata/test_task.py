@@ -70,6 +70,19 @@ def test_nondeterministic_task_is_located():
 
 def test_visit_all_size_is_bounded(monkeypatch):
     from gisynth import limits
-    monkeypatch.setattr(limits, "MAX_TASK_CELLS", 20)
+    monkeypatch.setattr(limits, "MAX_TASK_CELLS", 40)  # over 4 x 2^3 (the estimate) but not 4 x 15 (the sets)
     with pytest.raises(gisynth.SpecError, match=r"t.yaml:\d+:\d+: task.visit_all: visit_all reaches more than \d+ sets"):
         model_with_task("  visit_all: [1, 2, 3, 4]")
+
+
+def test_visit_all_in_any_order_is_refused_before_its_sets_are_searched(monkeypatch):
+    # Eight states, each a target, all reachable from each other: at least 2^7 visited sets, so
+    # over a limit of 512 cells before any set is enumerated (21 such targets took minutes).
+    from gisynth import limits
+    monkeypatch.setattr(limits, "MAX_TASK_CELLS", 512)
+    names = ", ".join(f"s{i}" for i in range(8))
+    text = (f"agent: {{states: [{names}], moves: complete}}\nenvironment: {{states: [e], silent: wait}}\n"
+            f"task: {{visit_all: [{names}]}}\n")
+    with pytest.raises(gisynth.SpecError, match=r"task.visit_all: the agent can visit 8 of the targets \(s0, .*\) in "
+                                                r"any order, so at least 2\^7 sets"):
+        gisynth.build_model(gisynth.loads_spec(text, "t.yaml"))

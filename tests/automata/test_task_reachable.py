@@ -27,6 +27,20 @@ def reference_state(targets: list[str], start: str, entered: list[str]) -> tuple
     return frozenset(visited), visited == set(targets)
 
 
+def any_order(agent, targets: list[int]) -> list[int]:
+    """``task._visited_in_any_order`` of the agent with the targets ``q<i>``."""
+    from gisynth.automata.task import _visited_in_any_order
+
+    state, action = np.nonzero(agent.next >= 0)
+    indptr = np.zeros(agent.n_states + 1, dtype=np.int64)
+    np.cumsum(np.bincount(state, minlength=agent.n_states), out=indptr[1:])
+    bit_of = np.zeros(agent.n_states, dtype=np.int64)
+    for bit, i in enumerate(targets):
+        bit_of[agent.states.index(f"q{i}")] = 1 << bit
+    return _visited_in_any_order(indptr, agent.next[state, action].astype(np.int64), bit_of,
+                                 np.unique(agent.initial).astype(np.int64))
+
+
 @settings(max_examples=60, deadline=None)
 @given(st.data())
 def test_walks_agree_with_the_definition(data):
@@ -36,6 +50,9 @@ def test_walks_agree_with_the_definition(data):
     targets = data.draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=n, unique=True))
     model = gisynth.build_model(gisynth.loads_spec(spec_text(n, edges, initial, targets)))
     agent, task = model.agent, model.task
+    # The estimate that refuses a visit_all before its sets are searched is a lower bound.
+    free = any_order(agent, targets)
+    assert len(free) < 2 or task.n_states >= 2 ** (len(free) - 1)
     names = [f"q{i}" for i in targets]
     q = int(data.draw(st.sampled_from(sorted(agent.initial.tolist()))))
     (qs,) = np.flatnonzero(task.initial[q])
