@@ -87,7 +87,10 @@ def build_parametric(spec: Spec, section: str) -> Semiautomaton:
         For a bad expression, a run-time error in one (division by zero) naming the state, an
         update out of its variable's domain naming the move and the state, or no initial state.
     """
-    from gisynth.automata.semiautomaton import Semiautomaton  # noqa: F811 (late: it imports this module's users)
+    from gisynth.automata.semiautomaton import (  # noqa: F811 (late: it imports this module's users)
+        Semiautomaton,
+        check_player_cells,
+    )
 
     player = parse_player(spec, section)
     variables = player.variables
@@ -108,6 +111,8 @@ def build_parametric(spec: Spec, section: str) -> Semiautomaton:
     silent = spec_player.silent
     if silent is not None:
         actions.append(silent)
+    check_player_cells(n, len(actions), spec.source.locate((section, "vars")),
+                       "shrink the domains, cut valuations with 'where', or write fewer moves")
     table = np.full((n, len(actions)), -1, dtype=np.int32)
     for a, move in enumerate(player.moves):
         table[:, a] = _successors(spec, player, move, valuations, state_of)

@@ -14,7 +14,7 @@ import numpy as np
 
 from gisynth import limits
 from gisynth.arrays import readonly
-from gisynth.errors import SpecError
+from gisynth.errors import Location, SpecError
 from gisynth.spec.expand import blocked_resources, expand_transitions, player_actions
 from gisynth.spec.models import PlayerSpec, Spec
 from gisynth.spec.source import SourceMap
@@ -54,16 +54,22 @@ class Semiautomaton:
         return [a for a in range(len(self.actions)) if self.next[q, a] >= 0]
 
 
+def check_player_cells(n_states: int, n_actions: int, where: Location, hint: str) -> None:
+    """Refuse a player whose dense table (states x actions) is over ``MAX_PLAYER_CELLS``, before it
+    is taken: listed and parametric players alike."""
+    if n_states * n_actions > limits.MAX_PLAYER_CELLS:
+        raise SpecError(f"{n_states:,} states x {n_actions:,} actions is over the limit of "
+                        f"{limits.MAX_PLAYER_CELLS:,} table cells", where, hint)
+
+
 def build_semiautomaton(player: PlayerSpec, section: str, source: SourceMap) -> Semiautomaton:
     """Build the integer tables of ``player`` (``section`` is ``agent`` or ``environment``)."""
     states = tuple(player.states)
     index = {q: i for i, q in enumerate(states)}
     actions = tuple(player_actions(player, section))
     action_index = {a: i for i, a in enumerate(actions)}
-    if len(states) * len(actions) > limits.MAX_PLAYER_CELLS:  # before the dense table is taken
-        raise SpecError(f"{len(states):,} states x {len(actions):,} actions is over the limit of "
-                        f"{limits.MAX_PLAYER_CELLS:,} table cells", source.locate((section,)),
-                        "use fewer action names: adjacency and moves name each move by its target")
+    check_player_cells(len(states), len(actions), source.locate((section,)),
+                       "use fewer action names: adjacency and moves name each move by its target")
     table = np.full((len(states), len(actions)), -1, dtype=np.int32)
     uses: dict[tuple[int, int], frozenset[str]] = {}
     origin: dict[tuple[int, int], tuple] = {}

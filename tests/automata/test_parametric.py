@@ -250,3 +250,13 @@ def test_check_warns_about_a_move_no_state_enables(tmp_path):
     path.write_text(WALK.replace('left: {when: "o > 0"', 'left: {when: "o > N"'))
     warnings = [(f.message, f.location.path) for f in check_spec(path).findings if "enabled at no state" in f.message]
     assert warnings == [("move 'left' is enabled at no state", "environment.moves.left")]
+
+
+def test_a_parametric_player_past_the_table_limit_is_refused_before_its_table(monkeypatch):
+    # As for a listed player (issue 29, item 7): four obstacles on an 8 x 8 grid made a table of
+    # 16.7 million states x 17 moves and a numpy memory error; here the limit is made small.
+    from gisynth import limits
+    monkeypatch.setattr(limits, "MAX_PLAYER_CELLS", 3 * 2 * 2 - 1)
+    with pytest.raises(SpecError, match=r"t.yaml:3:9: agent.vars: 6 states x 2 actions is over the limit of 11 "
+                                        r"table cells \(shrink the domains"):
+        build_model(loads_spec(WALK, "t.yaml"))
