@@ -76,17 +76,22 @@ def build_semiautomaton(player: PlayerSpec, section: str, source: SourceMap) -> 
     for t in expand_transitions(player, section):
         q, a, r = index[t.source], action_index[t.action], index[t.target]
         if table[q, a] >= 0:
-            previous = source.locate(origin[(q, a)])
-            if table[q, a] == r:
-                message = f"duplicate transition {t.source} --{t.action}--> {t.target}"
-            else:
-                message = (f"nondeterministic: {t.source} --{t.action}--> goes to both "
-                           f"{states[table[q, a]]!r} and {t.target!r}")
-            raise SpecError(message, source.locate(t.loc), f"first defined at {previous}")
+            raise _defined_twice(table, states, actions, (q, a, r), source.locate(t.loc), source.locate(origin[(q, a)]))
         table[q, a] = r
         origin[(q, a)] = t.loc
         if t.uses:
             uses[(q, a)] = frozenset(t.uses)
+    if player.moves == "complete" and len(states) > 1:
+        # every state to every other, named by the state entered: n(n-1) cells at once, after the
+        # other forms (as the spec lists them), a cell they define already being the same error
+        sources, targets = np.nonzero(~np.eye(len(states), dtype=bool))
+        columns = np.array([action_index[q] for q in states])[targets]
+        taken = np.flatnonzero(table[sources, columns] >= 0)
+        if len(taken):
+            q, a, r = int(sources[taken[0]]), int(columns[taken[0]]), int(targets[taken[0]])
+            raise _defined_twice(table, states, actions, (q, a, r), source.locate((section, "moves")),
+                                 source.locate(origin[(q, a)]))
+        table[sources, columns] = targets
     silent = None
     if player.silent is not None:
         silent = action_index[player.silent]
@@ -96,6 +101,17 @@ def build_semiautomaton(player: PlayerSpec, section: str, source: SourceMap) -> 
     held = blocked_resources(player)
     blocks = tuple(held.get(q, frozenset()) for q in states)
     return Semiautomaton(states, actions, readonly(table), readonly(initial.astype(np.int32)), silent, uses, blocks)
+
+
+def _defined_twice(table: np.ndarray, states: tuple[str, ...], actions: tuple[str, ...], move: tuple[int, int, int],
+                   where: Location, previous: Location) -> SpecError:
+    """The error for a move (state, action, target) whose cell another move defined first."""
+    q, a, r = move
+    if table[q, a] == r:
+        message = f"duplicate transition {states[q]} --{actions[a]}--> {states[r]}"
+    else:
+        message = f"nondeterministic: {states[q]} --{actions[a]}--> goes to both {states[table[q, a]]!r} and {states[r]!r}"
+    return SpecError(message, where, f"first defined at {previous}")
 
 
 def build_player(spec: Spec, section: str) -> Semiautomaton:

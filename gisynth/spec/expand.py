@@ -33,7 +33,9 @@ def blocked_resources(player: PlayerSpec) -> dict[str, frozenset[str]]:
 
 
 def expand_transitions(player: PlayerSpec, section: str) -> list[ExpandedTransition]:
-    """All transitions of ``player`` (``section`` is its spec key), in spec order, silent excluded."""
+    """All transitions of ``player`` (``section`` is its spec key), in spec order, silent excluded,
+    but those of ``moves: complete``: its n(n-1) moves are one array operation of
+    ``automata.semiautomaton``, never a million tuples."""
     out: list[ExpandedTransition] = []
     for index, t in enumerate(player.transitions):
         out.append(ExpandedTransition(t.source, t.action, t.target, t.uses, (section, "transitions", index)))
@@ -44,12 +46,7 @@ def expand_transitions(player: PlayerSpec, section: str) -> list[ExpandedTransit
     for source, targets in player.adjacency.items():
         for index, target in enumerate(targets):
             out.append(ExpandedTransition(source, target, target, (), (section, "adjacency", source, index)))
-    if player.moves == "complete":
-        for source in player.states:
-            for target in player.states:
-                if source != target:
-                    out.append(ExpandedTransition(source, target, target, (), (section, "moves")))
-    elif player.moves == "swap-one":
+    if player.moves == "swap-one":
         blocks = blocked_resources(player)
         for source in player.states:
             for target in player.states:
@@ -63,6 +60,8 @@ def player_actions(player: PlayerSpec, section: str) -> list[str]:
     """The player's actions: those named by a state in the order of ``states``, then the others
     in first-seen order, the silent action (if any) last."""
     named = dict.fromkeys(t.action for t in expand_transitions(player, section))
+    if player.moves == "complete" and len(player.states) > 1:  # each move is named by the state entered
+        named.update(dict.fromkeys(player.states))
     if isinstance(player.moves, dict):  # a parametric player's guarded moves, in spec order
         named.update(dict.fromkeys(player.moves))
     seen = {q: None for q in player.states if q in named}

@@ -9,7 +9,7 @@ from collections.abc import Iterable
 
 from gisynth import limits
 from gisynth.errors import SpecError, did_you_mean
-from gisynth.spec.expand import expand_transitions, player_actions
+from gisynth.spec.expand import ExpandedTransition, expand_transitions, player_actions
 from gisynth.spec.models import PlayerSpec, Spec
 
 
@@ -70,6 +70,9 @@ class _Checker:
             self.fail((section, "moves"), f"moves: {player.moves} over {len(states):,} states, over the limit of "
                       f"{limits.MAX_MOVES_STATES:,}", "write the moves as adjacency or transitions")
         expanded = expand_transitions(player, section)
+        if player.moves == "complete" and player.silent in states and len(states) > 1:
+            other = next(q for q in player.states if q != player.silent)
+            expanded.append(ExpandedTransition(other, player.silent, player.silent, (), (section, "moves")))
         for t in expanded:
             if player.silent is not None and t.action == player.silent:
                 # A move with the silent action's name would be read as the self-loop.

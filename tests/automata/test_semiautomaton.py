@@ -1,6 +1,8 @@
 """Semiautomata built from the compact forms of a player's spec."""
 
 import numpy as np
+import pytest
+import yaml
 from conftest import DOOR_SPECS
 
 import gisynth
@@ -42,3 +44,24 @@ def test_complete_and_adjacency_forms(two_rooms_text):
     env = model.environment
     assert env.next[env.states.index("x"), env.actions.index("y")] == env.states.index("y")
     assert env.next[env.states.index("y"), env.actions.index("y")] == -1
+
+
+def test_moves_complete_at_its_limit_is_built_as_arrays_not_tuples():
+    # 1,000 states (the documented limit) make 999,000 moves: never one Python object each
+    # (issue 29, item 7: 25 s and 340 MB before); a move the other forms define is still an error.
+    from gisynth import limits
+    from gisynth.spec.expand import expand_transitions
+
+    names = [f"s{i}" for i in range(limits.MAX_MOVES_STATES)]
+    spec = gisynth.loads_spec(yaml.safe_dump({"agent": {"states": names, "moves": "complete"},
+                                              "environment": {"states": ["e"], "silent": "wait"},
+                                              "task": {"reach": ["s1"]}}), "t.yaml")
+    assert expand_transitions(spec.agent, "agent") == []
+    agent = gisynth.build_model(spec).agent
+    assert agent.actions == tuple(names) and agent.n_transitions == len(names) * (len(names) - 1)
+    assert agent.next[3, 7] == 7 and agent.next[7, 7] == -1
+    twice = yaml.safe_dump({"agent": {"states": ["a", "b"], "moves": "complete", "transitions": [["a", "b", "a"]]},
+                            "environment": {"states": ["e"], "silent": "wait"}, "task": {"reach": ["b"]}})
+    with pytest.raises(gisynth.SpecError, match=r"t.yaml:\d+:\d+: agent.moves: nondeterministic: a --b--> goes to "
+                                                r"both 'a' and 'b' \(first defined at t.yaml:\d+:\d+: agent.transitions\[0\]\)"):
+        gisynth.build_model(gisynth.loads_spec(twice, "t.yaml"))
