@@ -75,8 +75,8 @@ def _visit_all(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]], wher
     order = [name for name, _ in targets]
     n = agent.n_states
     bit_of = np.zeros(n, dtype=np.int64)
-    for bit, (_, mask) in enumerate(targets):
-        bit_of[mask] |= np.int64(1) << np.int64(bit)
+    for bit, (_, held) in enumerate(targets):
+        bit_of[held] |= np.int64(1) << np.int64(bit)
     state, action = np.nonzero(agent.next >= 0)
     indptr = np.zeros(n + 1, dtype=np.int64)
     np.cumsum(np.bincount(state, minlength=n), out=indptr[1:])
