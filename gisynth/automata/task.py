@@ -60,21 +60,38 @@ def _join(names: list[str]) -> str:
     return sep.join(names) if names else "∅"
 
 
-def _visit_all(agent: Semiautomaton, targets: tuple[str, ...], where: Location) -> TaskAutomaton:
+def _distinct(targets: list[tuple[str, np.ndarray]]) -> list[tuple[str, np.ndarray]]:
+    """The targets as a set (one named twice, in any way, is one), in the order of their first
+    agent state."""
+    seen: dict[bytes, tuple[str, np.ndarray]] = {}
+    for name, mask in targets:
+        seen.setdefault(np.packbits(mask).tobytes(), (name, mask))
+    return sorted(seen.values(), key=lambda t: (int(np.argmax(t[1])) if t[1].any() else len(t[1]), t[0]))
+
+
+def _visit_all(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]], where: Location) -> TaskAutomaton:
     # Union of shuffle ideals of the permutations of the targets: a state is the set visited so
     # far (a bitmask over ``targets``); the starting state counts as visited. Only the sets the
     # agent can reach are built, by a search over (agent state, visited set) from I1: a path of
     # 20 targets makes 21 task states, not 2^20.
-    order = sorted(set(targets), key=agent.states.index)  # a set: a target listed twice is one
+    targets = _distinct(targets)
+    order = [name for name, _ in targets]
     n = agent.n_states
     bit_of = np.zeros(n, dtype=np.int64)
-    bit_of[[agent.states.index(q) for q in order]] = 1 << np.arange(len(order), dtype=np.int64)
+    for bit, (_, held) in enumerate(targets):
+        bit_of[held] |= np.int64(1) << np.int64(bit)
     state, action = np.nonzero(agent.next >= 0)
     indptr = np.zeros(n + 1, dtype=np.int64)
     np.cumsum(np.bincount(state, minlength=n), out=indptr[1:])
     successor = agent.next[state, action].astype(np.int64)
-    reached: dict[int, np.ndarray] = {}      # visited set -> agent states reached with it
     starts = np.unique(agent.initial).astype(np.int64)
+    free = _visited_in_any_order(indptr, successor, bit_of, starts)
+    if len(free) > 1 and (1 << (len(free) - 1)) * n > limits.MAX_TASK_CELLS:
+        shown = ", ".join(agent.states[q] for q in free[:8]) + (", ..." if len(free) > 8 else "")
+        raise SpecError(f"the agent can visit {len(free)} of the targets ({shown}) in any order, so "
+                        f"at least 2^{len(free) - 1} sets of visited targets, over the limit of "
+                        f"{limits.MAX_TASK_CELLS:,} task table cells", where, "split the task, or visit fewer targets")
+    reached: dict[int, np.ndarray] = {}      # visited set -> agent states reached with it
     frontier = {int(m): starts[bit_of[starts] == m] for m in np.unique(bit_of[starts])}
     while frontier:
         layer: dict[int, list[np.ndarray]] = {}
@@ -114,14 +131,55 @@ def _visit_all(agent: Semiautomaton, targets: tuple[str, ...], where: Location) 
     return TaskAutomaton(names, agent.states, "states", table, initial, final)
 
 
-def _visit_in_order(agent: Semiautomaton, sequence: tuple[str, ...]) -> TaskAutomaton:
+def _visited_in_any_order(indptr: np.ndarray, successor: np.ndarray, bit_of: np.ndarray,
+                          starts: np.ndarray) -> list[int]:
+    """Target states S, reachable from ``starts``, each of which reaches every other without
+    entering a third target: from the first one entered, every subset of S can be visited next,
+    so the agent reaches at least 2^(|S|-1) visited sets. Found greedily before any set is
+    enumerated, in O(targets x transitions), so a visit_all that would enumerate millions of sets
+    is refused at once (a path of targets gives |S| = 2 and is built)."""
+    n = len(bit_of)
+    single = bit_of & (bit_of - 1) == 0                      # one bit (or none) ...
+    values, counts = np.unique(bit_of[bit_of != 0], return_counts=True)
+    simple = np.flatnonzero(single & np.isin(bit_of, values[counts == 1]))  # ... held by one state
+    if len(simple) < 2:
+        return []
+    is_target = bit_of != 0
+    label = np.where(is_target, bit_of, 0)  # the targets that reach a state without entering another
+    into = np.zeros(n, dtype=np.int64)      # into[t]: the targets that reach target t so
+    frontier = np.flatnonzero(is_target)
+    while len(frontier):
+        dst = successor[csr_positions(indptr, frontier)]
+        carry = label[np.repeat(frontier, indptr[frontier + 1] - indptr[frontier])]
+        hit = is_target[dst]
+        np.bitwise_or.at(into, dst[hit], carry[hit])
+        dst, carry = dst[~hit], carry[~hit]
+        before = label[dst]
+        np.bitwise_or.at(label, dst, carry)
+        frontier = np.unique(dst[label[dst] != before])
+    seen = np.zeros(n, dtype=bool)
+    frontier = starts
+    while len(frontier):
+        seen[frontier] = True
+        nxt = np.unique(successor[csr_positions(indptr, frontier)])
+        frontier = nxt[~seen[nxt]]
+    simple = simple[seen[simple]]
+    mutual = {int(a): {int(b) for b in simple if b != a and into[b] & bit_of[a] and into[a] & bit_of[b]}
+              for a in simple}
+    chosen: list[int] = []
+    for a in sorted(mutual, key=lambda a: (-len(mutual[a]), a)):
+        if all(b in mutual[a] for b in chosen):
+            chosen.append(a)
+    return chosen
+
+
+def _visit_in_order(agent: Semiautomaton, sequence: list[tuple[str, np.ndarray]]) -> TaskAutomaton:
     # State i: the first i targets have been visited in order.
     n = len(sequence) + 1
-    names = tuple(_join(list(sequence[:i])) if i else "∅" for i in range(n))
-    table = np.empty((n, agent.n_states), dtype=np.int32)
-    for i in range(n):
-        for j, q in enumerate(agent.states):
-            table[i, j] = i + 1 if i < len(sequence) and sequence[i] == q else i
+    names = tuple(_join([name for name, _ in sequence[:i]]) if i else "∅" for i in range(n))
+    table = np.repeat(np.arange(n, dtype=np.int32)[:, None], agent.n_states, axis=1)
+    for i, (_, mask) in enumerate(sequence):
+        table[i, mask] = i + 1
     initial = np.zeros((agent.n_states, n), dtype=bool)
     for j in range(agent.n_states):
         initial[j, table[0, j]] = True
@@ -130,9 +188,7 @@ def _visit_in_order(agent: Semiautomaton, sequence: tuple[str, ...]) -> TaskAuto
     return TaskAutomaton(names, agent.states, "states", table, initial, final)
 
 
-def _reach(agent: Semiautomaton, targets: tuple[str, ...]) -> TaskAutomaton:
-    wanted = set(targets)
-    hit = np.array([q in wanted for q in agent.states], dtype=bool)
+def _reach(agent: Semiautomaton, hit: np.ndarray) -> TaskAutomaton:
     table = np.vstack([hit.astype(np.int32), np.ones(agent.n_states, dtype=np.int32)])
     initial = np.zeros((agent.n_states, 2), dtype=bool)
     initial[np.arange(agent.n_states), hit.astype(int)] = True
@@ -174,6 +230,7 @@ def _written_out(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -
 def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
     """The task automaton of ``spec`` over the built players' names."""
     # late: these builders make TaskAutomaton objects, as hoa_task does
+    from gisynth.automata.conditions import task_states, task_targets
     from gisynth.automata.objective_tasks import patrol_task, persist_task, safe_task, with_avoid
 
     task = spec.task
@@ -182,21 +239,17 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
         count = len(set(task.visit_all))
         if count > MAX_VISIT_ALL:
             raise SpecError(f"visit_all of {count} states: at most {MAX_VISIT_ALL} targets", where)
-        built = _visit_all(agent, task.visit_all, where)
+        built = _visit_all(agent, task_targets(spec, agent, "visit_all"), where)
     elif task.visit_in_order is not None:
-        built = _visit_in_order(agent, task.visit_in_order)
-    elif isinstance(task.reach, str):
-        from gisynth.automata.conditions import states_where  # late: it reads parametric players
-
-        built = _reach(agent, tuple(agent.states[q] for q in np.flatnonzero(states_where(spec, agent, task.reach, ("task", "reach")))))
+        built = _visit_in_order(agent, task_targets(spec, agent, "visit_in_order"))
     elif task.reach is not None:
-        built = _reach(agent, task.reach)
+        built = _reach(agent, task_states(spec, agent, "reach"))
     elif task.fsa is not None:
         built = _written_out(spec, agent, environment)
     elif task.patrol is not None:
-        built = patrol_task(agent, task.patrol)
+        built = patrol_task(agent, task_targets(spec, agent, "patrol"))
     elif task.persist is not None:
-        built = persist_task(agent, task.persist)
+        built = persist_task(agent, task_states(spec, agent, "persist"))
     elif task.ltlf is not None:
         from gisynth.automata.ltlf import spec_ltlf_task
 
@@ -213,7 +266,7 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
         if built.reads != "states":
             raise SpecError("avoid names agent states, but this task reads actions",
                             spec.source.locate(("task", "avoid")), "write the task over agent states, or drop avoid")
-        built = with_avoid(built, agent, task.avoid)
+        built = with_avoid(built, agent, task_states(spec, agent, "avoid"))
     for array in (built.next, built.initial, built.final):
         readonly(array)
     return built
