@@ -9,6 +9,7 @@ from gisynth.cli import schema as _schema  # noqa: F401
 from gisynth.cli import simulate as _simulate  # noqa: F401
 from gisynth.cli import solve as _solve  # noqa: F401
 from gisynth.cli import sweep as _sweep  # noqa: F401
+from gisynth.cli import view as _view  # noqa: F401
 from gisynth.cli.app import app
 
 

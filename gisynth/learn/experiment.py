@@ -25,6 +25,8 @@ from gisynth.learn.session import (
     AGENTS,
     DEFAULT_MAX_TURNS_PER_GAME,
     AgentReport,
+    Move,
+    Resignation,
     Session,
 )
 from gisynth.pipeline import build_model, compile_game
@@ -99,6 +101,8 @@ class Experiment:
     no_learning: str = "replan"
     sessions: list[Session] = field(default_factory=list)
     interrupted: bool = False
+    on_move: Callable[[str, Move | Resignation], None] | None = None
+    """Hears every turn of every agent's session with the agent's name (a page or a trace)."""
     games: int = 0
 
     def run(self, games: int, max_turns: int | None = None,
@@ -109,6 +113,8 @@ class Experiment:
             session = Session(s.true_game, s.true_region, s.hypothesis, agent, self.adversary, self.seed,
                               self.max_turns_per_game, self.initial_switching, no_learning=self.no_learning,
                               true_outcome=s.true_outcome)
+            if self.on_move is not None:
+                session.on_move = lambda move, agent=agent, hear=self.on_move: hear(agent, move)
             self.sessions.append(session)
             session.run(games, max_turns, on_game)
         return self.report()

@@ -287,6 +287,11 @@ class Session:
                 on_game(self.agent, len(self._outcomes), outcome)
         return self.report()
 
+    @property
+    def won_games(self) -> tuple[bool, ...]:
+        """Per game played so far, whether the agent won it (a dead end counts as the task says)."""
+        return tuple(self._won)
+
     def report(self) -> AgentReport:
         """The tally so far (also after an interruption)."""
         fractions = self._fractions()

@@ -1,0 +1,71 @@
+"""The world the page draws, as plain data: a grid map's cells, or a room world's polygons and
+doors, with where each player's state puts it (the agent's cell or room, the cells or doors the
+environment's state holds).
+
+Stage: report. Consumes the spec's automata (``pipeline.Model``) and, for rooms, the hybrid
+layer's ``World``; produces JSON-ready dicts for ``view.data``.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from gisynth.hybrid.world import World
+from gisynth.pipeline import Model, blocked_places_of
+from gisynth.spec.grid_map import parse_map
+
+CELL_RESOURCE = re.compile(r"r(\d+)c(\d+)")
+
+
+def _environment_cells(model: Model) -> dict[str, list[list[int]]]:
+    """The cells each environment state holds: the ``r{row}c{col}`` resources it blocks (the
+    collision rule of grid maps, and of the generated grid families)."""
+    env = model.environment
+    out = {}
+    for q, name in enumerate(env.states):
+        cells = [[int(m[1]), int(m[2])] for m in (CELL_RESOURCE.fullmatch(r) for r in sorted(env.blocks[q])) if m]
+        out[name] = sorted(cells)
+    return out
+
+
+def grid_world(map_text: str | None, model: Model, marks: dict[str, list[str]],
+               cells: dict[str, list[int]] | None = None) -> dict[str, Any]:
+    """A map: its size, free cells and named cells, the agent's cell per state, the cells each
+    environment state holds, and the task's goal and avoided cells. With no map text, the free
+    cells are the agent's ``r{R}c{C}`` states themselves."""
+    if map_text is not None:
+        grid = parse_map(map_text)
+        rows, cols = grid.rows, grid.cols
+        free = [list(rc) for rc in grid.cells]
+        names = {name: list(rc) for name, rc in zip(grid.names, grid.cells)}
+    else:
+        assert cells is not None
+        free = sorted(cells.values())
+        rows = max(r for r, _ in free) + 1
+        cols = max(c for _, c in free) + 1
+        names = cells
+    agent = {name: names[name] for name in model.agent.states if name in names}
+    labels = {name: rc for name, rc in names.items() if not CELL_RESOURCE.fullmatch(name)}
+    return {"kind": "grid", "rows": rows, "cols": cols, "free": free, "labels": labels, "agent": agent,
+            "environment": _environment_cells(model),
+            "goal": [names[n] for n in marks["goal"] if n in names],
+            "avoid": [names[n] for n in marks["avoid"] if n in names]}
+
+
+def _round(values: Any) -> list[list[float]]:
+    return [[round(float(x), 4), round(float(y), 4)] for x, y in values]
+
+
+def rooms_world(world: World, model: Model, marks: dict[str, list[str]]) -> dict[str, Any]:
+    """Rooms as polygons, doors as segments, and the doors each environment state keeps closed."""
+    closed = blocked_places_of(model, world).closed_doors
+    points = [p for room in world.rooms for p in room.polygon]
+    xs, ys = [float(p[0]) for p in points], [float(p[1]) for p in points]
+    return {"kind": "rooms",
+            "bounds": [round(min(xs), 4), round(min(ys), 4), round(max(xs), 4), round(max(ys), 4)],
+            "rooms": [{"name": r.name, "polygon": _round(r.polygon), "centre": _round([r.centre])[0]}
+                      for r in world.rooms],
+            "doors": [{"name": d.name, "rooms": list(d.rooms), "ends": _round(d.ends)} for d in world.doors],
+            "environment": {name: sorted(closed(name)) for name in model.environment.states},
+            "goal": marks["goal"], "avoid": marks["avoid"]}
