@@ -35,6 +35,7 @@ def learn(
     json_out: Annotated[Path | None, typer.Option("--json", help="Write the report as JSON ('-' for stdout).")] = None,
     csv_out: Annotated[Path | None, typer.Option("--csv", help="Write one row per game as CSV.")] = None,
     plot: Annotated[Path | None, typer.Option(help="Draw the convergence curve (PNG, SVG or PDF, as the extension says).")] = None,
+    html_out: Annotated[Path | None, typer.Option("--html", help="Write the session as a page (gisynth view's, with the wins and the factors learned).")] = None,
     save_model: Annotated[Path | None, typer.Option(help="Write the learned switching function (JSON; needs the learning agent).")] = None,
     load_model: Annotated[Path | None, typer.Option(help="Start the learner from a saved switching function.")] = None,
     max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
@@ -50,6 +51,8 @@ def learn(
     from gisynth.errors import LearnError, Location
     from gisynth.report.figures import plot_format
     from gisynth.report.files import write_atomic
+    from gisynth.view.learning import FactorLog, learning_data, trace
+    from gisynth.view.page import spec_page
     from gisynth.report.learning import (
         learning_csv,
         learning_json,
@@ -77,6 +80,7 @@ def learn(
         else:
             initial = None
     experiments: list[Experiment] = []
+    logs: list[FactorLog] = []
     silent = quiet() or (json_out is not None and str(json_out) == "-")
     try:
         with progress("playing", total=games * len(agents) * repeat) as advance:
@@ -84,6 +88,7 @@ def learn(
                 experiment = Experiment(setup, agents, seed + offset, adversary.value, max_turns_per_game, initial,
                                         no_learning.value)
                 experiments.append(experiment)
+                logs.append(trace(experiment))
                 experiment.run(games, max_turns,
                                on_game=lambda who, n, outcome: advance(1, f"seed {seed + offset}: {who}"))
     except KeyboardInterrupt:
@@ -95,6 +100,8 @@ def learn(
         (csv_out, lambda path: write_atomic(path, learning_csv(reports))),
         (plot, lambda path: plot_convergence(reports, path)),
         (json_out, lambda path: write_atomic(path, learning_json(reports, loaded.name))),
+        (html_out, lambda path: write_atomic(path, spec_page(loaded, learning=learning_data(list(zip(experiments, logs))),
+                                                             max_states=max_states))),
     ])
     if not silent:
         show_learning(console, reports)

@@ -23,6 +23,7 @@ def sweep(
     scheduler: Annotated[str | None, typer.Option(help="Run on the Dask scheduler at this address (tcp://host:8786) instead.")] = None,
     plot: Annotated[Path | None, typer.Option(help="Draw wins per session against --plot-axis (PNG).")] = None,
     plot_axis: Annotated[PlotAxis, typer.Option(help="The axis of the --plot.")] = PlotAxis("agent"),
+    html_out: Annotated[Path | None, typer.Option("--html", help="Write the wins per agent and seed, with medians and quartiles, as a page.")] = None,
 ) -> None:
     """Run every learning session of PLAN, write one row per session (CSV, Parquet), print medians."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
@@ -49,6 +50,11 @@ def sweep(
                                                                                 refresh=True))
         if plot is not None and outcome.rows:
             plot_wins(outcome.rows, plot_axis.value, plot)
+        if html_out is not None:
+            from gisynth.report.files import write_atomic
+            from gisynth.view.sweep_page import sweep_page
+
+            write_atomic(html_out, sweep_page(outcome.rows, outcome.plan.name or plan.stem))
     for finding in outcome.warnings:
         err_console.print(escape(text_line(finding)), soft_wrap=True, emoji=False)
     if outcome.interrupted:

@@ -23,7 +23,7 @@ def page_name(spec: Spec) -> str:
     return spec.name or (file.stem if file is not None and file.stem != "<stdin>" else "gisynth-view")
 
 
-def _asset(name: str) -> str:
+def asset(name: str) -> str:
     return (resources.files("gisynth.view") / "assets" / name).read_text(encoding="utf-8")
 
 
@@ -62,7 +62,7 @@ def page_html(data: dict[str, Any]) -> str:
 <meta name="generator" content="gisynth {html.escape(__version__)}">
 <title>{name} · gisynth view</title>
 <style>
-{_asset("page.css")}</style>
+{asset("page.css")}</style>
 </head>
 <body>
 <header>
@@ -107,7 +107,14 @@ def page_html(data: dict[str, Any]) -> str:
 </div>
 <p><span id="region-count" aria-live="polite"></span><br><span id="position-count" aria-live="polite"></span></p>
 {cut}<div class="panel">
-<svg id="heatmap-svg" role="img" aria-label="Which agent positions win, darker green for more turns to win"></svg>
+<div>
+<svg id="heatmap-svg" role="img" aria-label="Which agent positions win, with their ranks"></svg>
+<ul class="legend">
+<li><span class="swatch" style="background:hsl(125, 45%, 35%)"></span>won in few turns</li>
+<li><span class="swatch" style="background:hsl(125, 45%, 80%)"></span>won in many (the number: its rank)</li>
+<li><span class="swatch" style="background:#ef9a9a"></span>lost</li>
+</ul>
+</div>
 <div class="scroll">
 <table id="region-table">
 <caption class="note">Initial states with the chosen environment state</caption>
@@ -137,7 +144,7 @@ def page_html(data: dict[str, Any]) -> str:
 <ul id="wins-legend" class="legend"></ul>
 <div class="scroll">
 <table id="factors-table">
-<caption class="note">The adversary's moves the learner switched on, in the order it saw them</caption>
+<caption id="factors-caption" class="note">The adversary's moves the learner switched on, in the order it saw them</caption>
 <thead><tr><th scope="col">turn</th><th scope="col">learned (state · move)</th><th scope="col">switched on with it</th></tr></thead>
 <tbody></tbody>
 </table>
@@ -146,7 +153,7 @@ def page_html(data: dict[str, Any]) -> str:
 </main>
 <script type="application/json" id="gisynth-data">{_script_json(data)}</script>
 <script>
-{_asset("page.js")}</script>
+{asset("page.js")}</script>
 </body>
 </html>
 """

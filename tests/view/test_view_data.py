@@ -106,7 +106,7 @@ def test_page_with_learning_charts_each_agent(tmp_path):
     out = tmp_path / "learn.html"
     result = runner.invoke(app, ["view", "--learn", "20", "--seed", "1", "-o", str(out)])
     assert result.exit_code == 0, result.output
-    learning = _embedded(out.read_text())["learning"]
+    learning = _embedded(out.read_text())["learning"]["runs"][0]
     assert sorted(learning["agents"]) == ["full-knowledge", "learning", "no-learning"]
     for agent in learning["agents"].values():
         assert len(agent["cumulative_wins"]) == agent["games"] == 20
@@ -130,3 +130,26 @@ def test_an_unwritable_output_is_an_error_and_leaves_nothing(tmp_path):
     assert result.exit_code == 2
     assert "error:" in result.output and "Traceback" not in result.output
     assert not out.parent.exists()
+
+
+def test_learn_writes_the_session_page(tmp_path):
+    out = tmp_path / "session.html"
+    result = runner.invoke(app, ["--quiet", "learn", "--games", "10", "--repeat", "2", "--html", str(out)])
+    assert result.exit_code == 0, result.output
+    learning = _embedded(out.read_text())["learning"]
+    assert [run["seed"] for run in learning["runs"]] == [0, 1]
+    assert all(len(a["cumulative_wins"]) == 10 for run in learning["runs"] for a in run["agents"].values())
+
+
+def test_sweep_page_states_the_medians(tmp_path):
+    from gisynth.view.sweep_page import sweep_page
+
+    rows = [{"agent": agent, "seed": seed, "spec": "s", "wins": wins, "identified_at_turn": 5, "error": None,
+             **{axis: 1 for axis in ("objective", "class", "k", "initial_hypothesis", "adversary", "games",
+                                     "max_turns_per_game", "max_turns")}}
+            for agent, seed, wins in [("learning", 0, 3), ("learning", 1, 5), ("learning", 2, 10),
+                                      ("no-learning", 0, 1), ("no-learning", 1, 1), ("no-learning", 2, 2)]]
+    page = sweep_page(rows, "t")
+    assert page == sweep_page(rows, "t")
+    assert page.count('class="session"') == 6
+    assert "<td>all</td><td>learning</td><td class=\"num\">3</td><td class=\"num\">5</td>" in page

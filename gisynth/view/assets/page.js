@@ -325,40 +325,57 @@
   filter.addEventListener("input", drawStrategy);
 
   // ---- learning --------------------------------------------------------------------------------
+  function median(values) {
+    const v = [...values].sort((x, y) => x - y);
+    return v.length % 2 ? v[(v.length - 1) / 2] : (v[v.length / 2 - 1] + v[v.length / 2]) / 2;
+  }
+
   function drawLearning() {
     const learning = data.learning;
     if (!learning) return;
     byId("learning").hidden = false;
     const chart = byId("wins-svg");
-    const width = 520, height = 260, pad = 40;
+    const width = 560, height = 280, pad = 44;
     chart.setAttribute("viewBox", "0 0 " + width + " " + height);
     chart.setAttribute("width", width);
     const colours = {learning: "var(--agent)", "no-learning": "var(--env)", "full-knowledge": "var(--won)"};
     const games = Math.max(1, learning.games);
-    const top = Math.max(1, ...Object.values(learning.agents).map((a) => a.wins));
+    const top = Math.max(1, ...learning.runs.flatMap((run) => Object.values(run.agents).map((a) => a.wins)));
     const x = (g) => pad + (width - 2 * pad) * g / games;
     const y = (w) => height - pad - (height - 2 * pad) * w / top;
     chart.appendChild(el("line", {x1: pad, y1: height - pad, x2: width - pad, y2: height - pad, stroke: "#000"}));
     chart.appendChild(el("line", {x1: pad, y1: pad, x2: pad, y2: height - pad, stroke: "#000"}));
-    chart.appendChild(el("text", {x: width / 2, y: height - 8, "text-anchor": "middle", "font-size": 12}, "games"));
-    chart.appendChild(el("text", {x: 12, y: pad - 10, "font-size": 12}, "wins"));
+    chart.appendChild(el("text", {x: width / 2, y: height - 10, "text-anchor": "middle", "font-size": 12}, "games"));
+    chart.appendChild(el("text", {x: 8, y: pad - 12, "font-size": 12}, "wins"));
     chart.appendChild(el("text", {x: width - pad, y: height - pad + 14, "text-anchor": "end", "font-size": 11}, fmt(games)));
     chart.appendChild(el("text", {x: pad - 4, y: pad + 4, "text-anchor": "end", "font-size": 11}, fmt(top)));
+    const names = Object.keys(learning.runs[0].agents);
+    for (const run of learning.runs) {
+      for (const name of names) {
+        const points = [[x(0), y(0)]].concat(run.agents[name].cumulative_wins.map((w, i) => [x(i + 1), y(w)]));
+        chart.appendChild(el("polyline", {points: points.map((p) => p.join(",")).join(" "), fill: "none",
+          stroke: colours[name] || "#000", "stroke-width": 2, "stroke-opacity": learning.runs.length > 1 ? 0.6 : 1,
+          "class": "curve", "data-agent": name, "data-seed": run.seed}));
+      }
+    }
     const legend = byId("wins-legend");
-    for (const [name, agent] of Object.entries(learning.agents)) {
-      const points = [[x(0), y(0)]].concat(agent.cumulative_wins.map((w, i) => [x(i + 1), y(w)]));
-      chart.appendChild(el("polyline", {points: points.map((p) => p.join(",")).join(" "), fill: "none",
-        stroke: colours[name] || "#000", "stroke-width": 2, "class": "curve", "data-agent": name}));
+    for (const name of names) {
+      const wins = learning.runs.map((run) => run.agents[name].wins);
+      const ids = learning.runs.map((run) => run.agents[name].identified_at_turn).filter((t) => t !== null);
       const li = html("li");
-      const sw = html("span", {"class": "swatch", style: "background:" + (colours[name] || "#000")});
-      li.appendChild(sw);
-      li.appendChild(document.createTextNode(name + ": " + fmt(agent.wins) + " wins of " + fmt(agent.games) +
-        (agent.identified_at_turn !== null ? ", identified at turn " + fmt(agent.identified_at_turn) +
-         " (game " + fmt(agent.identified_at_game) + ")" : "")));
+      li.appendChild(html("span", {"class": "swatch", style: "background:" + (colours[name] || "#000")}));
+      const spread = wins.length > 1 ? " (seeds " + learning.runs.map((r) => r.seed).join(", ") + ": " +
+        fmt(Math.min(...wins)) + " to " + fmt(Math.max(...wins)) + ")" : "";
+      li.appendChild(document.createTextNode(name + ": " + (wins.length > 1 ? "median " : "") + fmt(median(wins)) +
+        " wins of " + fmt(games) + spread + (ids.length ? ", identified at turn " + fmt(median(ids)) +
+        (wins.length > 1 ? " (median)" : "") : "")));
       legend.appendChild(li);
     }
+    const run = learning.runs[0];
+    byId("factors-caption").textContent = "The adversary's moves the learner switched on (seed " + run.seed +
+      "), in the order it saw them";
     const body = byId("factors-table").tBodies[0];
-    for (const f of learning.factors) {
+    for (const f of run.factors) {
       const tr = html("tr");
       tr.appendChild(html("td", {"class": "num"}, fmt(f.turn)));
       tr.appendChild(html("td", {}, f.learned.state + " · " + f.learned.action));
