@@ -19,7 +19,7 @@ from gisynth.errors import GisynthError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.pipeline import Model, Solution, agent_grid, find_initial_state, world_of
 from gisynth.view.html import page_name
-from gisynth.view.world import grid_world, rooms_world
+from gisynth.view.world import cells_of_variables, grid_world, rooms_world
 from gisynth.solve.objective import lasso
 from gisynth.solve.strategy import Play, fastest_play, optimal_strategy
 
@@ -178,14 +178,20 @@ def _graph(solution: Solution) -> dict[str, Any]:
     return {"kind": "graph", "total": game.n_states, "nodes": nodes, "edges": edges}
 
 
-def _task_cells(model: Model) -> dict[str, list[str]]:
-    """Agent states the task names: goals (reach, visit, patrol, persist) and avoided ones."""
+def _task_cells(solution: Solution, model: Model) -> dict[str, list[str]]:
+    """Agent states the task names: goals (reach, visit, patrol, persist) and avoided ones. A
+    goal written as a condition (a parametric agent's ``reach: "r == 0"``) is where F holds the
+    agent: the states in which a play that reaches the goal ends."""
     task = model.spec.task
     goals: list[str] = []
     for names in (task.reach, task.visit_all, task.visit_in_order, task.patrol, task.persist):
         if isinstance(names, tuple):
             goals.extend(names)
-    return {"goal": sorted(set(goals)), "avoid": sorted(set(task.avoid or ()))}
+    if isinstance(task.reach, str):
+        game = solution.game
+        goals.extend(game.agent_states[a] for a in np.unique(game.components[np.flatnonzero(game.final), 0]))
+    avoid = task.avoid if isinstance(task.avoid, tuple) else ()
+    return {"goal": sorted(set(goals)), "avoid": sorted(set(avoid))}
 
 
 def _cell_of_names(names: Sequence[str]) -> dict[str, list[int]] | None:
@@ -200,13 +206,14 @@ def _cell_of_names(names: Sequence[str]) -> dict[str, list[int]] | None:
 
 
 def world_data(solution: Solution, model: Model) -> dict[str, Any]:
-    """The map (grid specs and ``r{R}c{C}`` state names), the rooms (a ``world:`` or the door
+    """The map (grid specs, ``r{R}c{C}`` state names, or a parametric agent with two integer
+    variables: row and column), the rooms (a ``world:`` or the door
     world the hybrid layer uses), or else the game graph."""
-    marks = _task_cells(model)
+    marks = _task_cells(solution, model)
     grid = agent_grid(model.spec)
     if grid is not None:
         return grid_world(grid.map, model, marks)
-    cells = _cell_of_names(model.agent.states)
+    cells = _cell_of_names(model.agent.states) or cells_of_variables(model.agent)
     if cells is not None:
         return grid_world(None, model, marks, cells)
     try:

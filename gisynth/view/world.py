@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from typing import Any
 
+from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.hybrid.world import World
 from gisynth.pipeline import Model, blocked_places_of
 from gisynth.spec.grid_map import parse_map
@@ -18,10 +19,26 @@ from gisynth.spec.grid_map import parse_map
 CELL_RESOURCE = re.compile(r"r(\d+)c(\d+)")
 
 
+def cells_of_variables(player: Semiautomaton) -> dict[str, list[int]] | None:
+    """A parametric player with exactly two integer variables as cells: (first, second) is
+    (row, column), as TuLiP's gridworlds write (r, c). None for any other player."""
+    values = player.variables
+    if values is None or len(values.variables) != 2:
+        return None
+    rows, cols = (values.values[v.name] for v in values.variables)
+    if rows.dtype == bool or cols.dtype == bool:
+        return None
+    return {name: [int(r), int(c)] for name, r, c in zip(player.states, rows, cols)}
+
+
 def _environment_cells(model: Model) -> dict[str, list[list[int]]]:
-    """The cells each environment state holds: the ``r{row}c{col}`` resources it blocks (the
-    collision rule of grid maps, and of the generated grid families)."""
+    """The cells each environment state holds: its two integer variables (a parametric obstacle),
+    else the ``r{row}c{col}`` resources it blocks (the collision rule of grid maps, and of the
+    generated grid families)."""
     env = model.environment
+    own = cells_of_variables(env)
+    if own is not None:
+        return {name: [cell] for name, cell in own.items()}
     out = {}
     for q, name in enumerate(env.states):
         cells = [[int(m[1]), int(m[2])] for m in (CELL_RESOURCE.fullmatch(r) for r in sorted(env.blocks[q])) if m]

@@ -246,7 +246,12 @@
     const list = byId("steps");
     const items = list.children;
     for (let i = 0; i < items.length; i++) items[i].classList.toggle("current", i === step);
-    if (items[step]) { items[step].scrollIntoView({block: "nearest"}); }
+    if (items[step]) {  // scroll the list, not the page
+      const item = items[step];
+      if (item.offsetTop < list.scrollTop || item.offsetTop + item.offsetHeight > list.scrollTop + list.clientHeight) {
+        list.scrollTop = item.offsetTop - list.clientHeight / 2;
+      }
+    }
     const total = entry && entry.play ? entry.play.steps.length : 0;
     byId("step-count").textContent = total ? "move " + step + " of " + total : "";
     byId("prev").disabled = step <= 0;
