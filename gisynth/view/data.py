@@ -180,16 +180,18 @@ def _graph(solution: Solution) -> dict[str, Any]:
 
 def _task_cells(solution: Solution, model: Model) -> dict[str, list[str]]:
     """Agent states the task names: goals (reach, visit, patrol, persist) and avoided ones. A
-    goal written as a condition (a parametric agent's ``reach: "r == 0"``) is where F holds the
-    agent: the states in which a play that reaches the goal ends."""
+    goal written as a condition (a parametric agent's ``reach: "r == 0"``) is where the agent
+    stands on the moves that enter F from another task state."""
     task = model.spec.task
     goals: list[str] = []
     for names in (task.reach, task.visit_all, task.visit_in_order, task.patrol, task.persist):
         if isinstance(names, tuple):
             goals.extend(names)
-    if isinstance(task.reach, str):
+    if isinstance(task.reach, str):  # the agent's states on the moves that enter F
         game = solution.game
-        goals.extend(game.agent_states[a] for a in np.unique(game.components[np.flatnonzero(game.final), 0]))
+        task_state = game.components[:, 3]
+        entering = game.final[game.targets] & (task_state[game.targets] != task_state[game.source])
+        goals.extend(game.agent_states[a] for a in np.unique(game.components[game.targets[entering], 0]))
     avoid = task.avoid if isinstance(task.avoid, tuple) else ()
     return {"goal": sorted(set(goals)), "avoid": sorted(set(avoid))}
 

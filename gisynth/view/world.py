@@ -63,7 +63,7 @@ def grid_world(map_text: str | None, model: Model, marks: dict[str, list[str]],
         cols = max(c for _, c in free) + 1
         names = cells
     agent = {name: names[name] for name in model.agent.states if name in names}
-    labels = {name: rc for name, rc in names.items() if not CELL_RESOURCE.fullmatch(name)}
+    labels = {name: rc for name, rc in names.items() if map_text is not None and not CELL_RESOURCE.fullmatch(name)}
     return {"kind": "grid", "rows": rows, "cols": cols, "free": free, "labels": labels, "agent": agent,
             "environment": _environment_cells(model),
             "goal": [names[n] for n in marks["goal"] if n in names],

@@ -153,3 +153,12 @@ def test_sweep_page_states_the_medians(tmp_path):
     assert page == sweep_page(rows, "t")
     assert page.count('class="session"') == 6
     assert "<td>all</td><td>learning</td><td class=\"num\">3</td><td class=\"num\">5</td>" in page
+
+
+def test_a_parametric_grid_is_a_map_with_its_goal():
+    _, data = _page(ROOT / "specs" / "gallery" / "tulip_gridworld_10.yaml")
+    world = data["world"]
+    assert (world["kind"], world["rows"], world["cols"]) == ("grid", 10, 10)
+    assert len(world["free"]) == 64  # 4 walled columns, but the tube row
+    assert world["goal"] == [[0, 9]] and world["labels"] == {}
+    assert world["environment"]["obs_r=5,obs_c=4"] == [[5, 4]]
