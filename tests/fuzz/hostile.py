@@ -178,6 +178,7 @@ def spec_command(rng: random.Random, spec: Path) -> list[str]:
         ["export", "strategy", str(spec), "--format", rng.choice(["json", "python", "mealy"]), "--max-states", "20000"],
         ["learn", str(spec), "--games", "2", "--max-states", "20000"],
         ["simulate", str(spec), "--time-limit", "2"],
+        ["view", str(spec), "--max-states", "20000", "-o", str(spec.with_suffix(".html"))],
     ])
 
 
@@ -235,9 +236,13 @@ def make_case(rng: random.Random, seeds: Seeds, folder: Path) -> Case:
             ["control", "--listen", value], ["control", "--max-line-bytes", value], ["control", "--max-rate", value],
             ["control", "--max-clients", value, "--listen", "0.0.0.0:0"], ["control", "--k", value],
             ["sweep", "--workers", value, "no-such-plan.yaml"],
+            ["view", "--from", value, "-o", "/dev/null"], ["view", "--learn", value, "-o", "/dev/null"],
+            ["view", "--seed", value, "--learn", "1", "-o", "/dev/null"],
         ])
         if args[0] == "learn" and value.isdigit() and int(value) > 3:
             args[2] = "3"  # asking for 10^22 games is a long run, not a bug
+        if args[:2] == ["view", "--learn"] and value.isdigit() and int(value) > 3:
+            args[2] = "3"
         return Case(args, [], kind, usage_errors_allowed=True)
     if kind == "special":
         path = special_file(rng, folder)
@@ -246,6 +251,7 @@ def make_case(rng: random.Random, seeds: Seeds, folder: Path) -> Case:
             ["infer", str(path), "--class", "sl", "--k", "2"], ["simulate", "--play", str(path)],
             ["learn", "--games", "1", "--load-model", str(path)], ["export", "strategy", str(path)],
             ["control", str(path)], ["sweep", str(path), "-o", str(folder / "out")],
+            ["view", str(path), "-o", str(folder / "page.html")],
         ])
         return Case(args, [path], kind, subprocess=path.name == "a-fifo" or rng.random() < 0.3)
     out = special_file(rng, folder) if rng.random() < 0.7 else folder / "missing" / "out.json"
@@ -253,6 +259,7 @@ def make_case(rng: random.Random, seeds: Seeds, folder: Path) -> Case:
         ["solve", "--json", str(out)], ["export", "json", "-o", str(out)], ["learn", "--games", "1", "--csv", str(out)],
         ["infer", str(ROOT / "tests" / "inference" / "data" / "paper_sl3.txt"), "--class", "sl", "--k", "3", "--dot", str(out)],
         ["schema", "-o", str(out)], ["export", "strategy", "--format", "python", "-o", str(out)],
+        ["view", "-o", str(out)], ["learn", "--games", "1", "--html", str(out)],
     ])
     return Case(args, [out], kind)
 
