@@ -30,6 +30,7 @@ def infer(
     json_out: Annotated[Path | None, typer.Option("--json", help="Write grammar and membership as JSON ('-' for stdout).")] = None,
     dot: Annotated[Path | None, typer.Option(help="Write the grammar's automaton as Graphviz DOT ('-' for stdout).")] = None,
     chars: Annotated[bool, typer.Option("--chars", help="Every character is a symbol (aab instead of a a b).")] = False,
+    lines: Annotated[bool, typer.Option("--lines", help="Print every --test line's verdict, not only the summary.")] = False,
 ) -> None:
     """Learn a string extension grammar from FILE (Gim_f of the paper) and decide the --test words."""
     from gisynth.inference import infer_file
@@ -48,4 +49,4 @@ def infer(
     ])
     # keep stdout machine-readable when a report goes there
     to_stdout = "-" in (str(json_out), str(dot))
-    render_inference(err_console if to_stdout else console, result)
+    render_inference(err_console if to_stdout else console, result, lines)

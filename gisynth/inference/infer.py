@@ -9,7 +9,10 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
+
+import numpy as np
 
 from gisynth.automata.dfa import DFA, trim
 from gisynth.errors import Location, SpecError, did_you_mean
@@ -20,6 +23,7 @@ from gisynth.inference.learner import (
     learner_for,
 )
 from gisynth.inference.sample import Sample, read_sample
+from gisynth.inference.scoring import rejecting_factor, score
 from gisynth.inference.strictly_local import StrictlyLocalLearner
 from gisynth.inference.strictly_piecewise import StrictlyPiecewiseLearner
 from gisynth.inference.tier_local import TierStrictlyLocalLearner, check_tier
@@ -38,21 +42,66 @@ class Membership:
 
 
 @dataclass(frozen=True)
+class Rejection:
+    """A rejected test line and the first factor (``factor_key`` order) the grammar lacks."""
+
+    line: int
+    text: str
+    factor: tuple[str, ...]
+
+
+@dataclass(frozen=True, eq=False)
 class InferenceResult:
     """A learned grammar with where it came from and the verdict on each test line.
 
     ``alphabet`` is the symbols of the training words; the grammar's automaton is drawn over it.
+    ``accepted`` is a read-only boolean array, one entry per line of ``tests``.
     """
 
     grammar: Grammar
     sample: Sample
     alphabet: tuple[str, ...]
-    membership: tuple[Membership, ...] = ()
-    test_path: Path | None = None
+    tests: Sample | None = None
+    accepted: np.ndarray | None = None
 
     @property
     def n_words(self) -> int:
         return len(self.sample.lines)
+
+    @property
+    def test_path(self) -> Path | None:
+        return self.tests.path if self.tests is not None else None
+
+    @cached_property
+    def membership(self) -> tuple[Membership, ...]:
+        """One ``Membership`` per test line (built on demand: a large test file needs only the
+        counts and the first rejections)."""
+        if self.tests is None or self.accepted is None:
+            return ()
+        return tuple(Membership(t.line, t.text, t.word, bool(a)) for t, a in zip(self.tests.lines, self.accepted))
+
+    @property
+    def n_tests(self) -> int:
+        return len(self.accepted) if self.accepted is not None else 0
+
+    @property
+    def n_accepted(self) -> int:
+        return int(self.accepted.sum()) if self.accepted is not None else 0
+
+    def labeled(self) -> tuple[int, int]:
+        """How many test lines carry a label, and on how many of those the grammar agrees."""
+        if self.tests is None or self.accepted is None:
+            return 0, 0
+        pairs = [(t.label, bool(a)) for t, a in zip(self.tests.lines, self.accepted) if t.label is not None]
+        return len(pairs), sum(label == verdict for label, verdict in pairs)
+
+    def rejections(self, limit: int) -> tuple[Rejection, ...]:
+        """The first ``limit`` rejected test lines, each with the factor that rejects it."""
+        if self.tests is None or self.accepted is None:
+            return ()
+        first = np.flatnonzero(~self.accepted)[:limit]
+        lines = [self.tests.lines[i] for i in first]
+        return tuple(Rejection(t.line, t.text, rejecting_factor(self.grammar, t.word)) for t in lines)
 
     def automaton(self) -> DFA:
         """The grammar's automaton, trimmed to its useful states (with their names).
@@ -86,7 +135,8 @@ def infer_file(path: Path | str, family: str, k: int, tier: Iterable[str] | None
     """Learn ``family``-``k`` from the words of ``path``; decide each word of ``test``.
 
     Every word of the file is one step of a positive presentation (``Gim_f``); see
-    ``gisynth.inference.sample`` for the file format. Raises ``SpecError`` (a ``SampleError``
+    ``gisynth.inference.sample`` for the file format (``test`` may carry labels). The test words
+    are decided in bulk (``gisynth.inference.scoring``). Raises ``SpecError`` (a ``SampleError``
     for file problems) naming the file and line; a tier symbol that never occurs in the training
     words is an error, since it is most likely a typo.
     """
@@ -99,10 +149,9 @@ def infer_file(path: Path | str, family: str, k: int, tier: Iterable[str] | None
                                 Location(sample.path), did_you_mean(symbol, sample.symbols))
     for word in sample.words:
         learner.observe(word)
-    membership: tuple[Membership, ...] = ()
-    test_path = None
-    if test is not None:
-        tests = read_sample(test, chars)
-        test_path = tests.path
-        membership = tuple(Membership(t.line, t.text, t.word, learner.accepts(t.word)) for t in tests.lines)
-    return InferenceResult(learner.grammar, sample, sample.symbols, membership, test_path)
+    grammar = learner.grammar
+    if test is None:
+        return InferenceResult(grammar, sample, sample.symbols)
+    tests = read_sample(test, chars, labels=True)
+    accepted = score(grammar, sample.symbols, [t.word for t in tests.lines])
+    return InferenceResult(grammar, sample, sample.symbols, tests, accepted)

@@ -8,7 +8,9 @@ Stage: inference (input edge). Consumes a UTF-8 text file; produces a ``Sample``
 * blank lines are skipped, and so are lines whose first non-blank character is ``#`` (comments).
   Blank lines are not the empty word because a stray trailing blank line would then silently add
   ``⋊⋉`` to an SL grammar, i.e. put λ into the learned language;
-* ``λ`` inside a longer word and the boundary symbols ``⋊``/``⋉`` are errors.
+* ``λ`` inside a longer word and the boundary symbols ``⋊``/``⋉`` are errors;
+* in a test file (``labels=True``) a line may end with a tab and a label saying whether the word
+  is in the language: ``1``, ``true`` (any case) or ``0``, ``false``; any other label is an error.
 
 Every error is a ``SampleError`` naming the file, line and column.
 """
@@ -26,6 +28,7 @@ from gisynth.spec.source import editor_lines
 
 EMPTY_WORD = "λ"
 COMMENT = "#"
+LABELS = {"1": True, "true": True, "0": False, "false": False}
 
 Word = tuple[str, ...]
 
@@ -36,11 +39,13 @@ class SampleError(SpecError):
 
 @dataclass(frozen=True)
 class SampleLine:
-    """One word of a file: its 1-based line number, the stripped line text, and the word."""
+    """One word of a file: its 1-based line number, the stripped line text (without a label),
+    the word, and its label (``None`` when the line has none)."""
 
     line: int
     text: str
     word: Word
+    label: bool | None = None
 
 
 @dataclass(frozen=True)
@@ -88,16 +93,47 @@ def parse_word(text: str, chars: bool = False, where: Location | None = None) ->
     return tuple(word)
 
 
-def read_sample(path: Path | str, chars: bool = False) -> Sample:
-    """Read a word file (module docstring). Raises ``SampleError`` naming file and line."""
+def read_sample(path: Path | str, chars: bool = False, labels: bool = False) -> Sample:
+    """Read a word file (module docstring); ``labels`` reads a tab and a label at a line's end.
+    Raises ``SampleError`` naming file, line and column.
+
+    Each distinct symbol is checked once (``parse_word`` runs only on a line with a symbol not
+    seen before), so a file of many lines over a small alphabet is read at the speed of
+    ``str.split``.
+    """
     path = Path(path)
     text = read_input(path, "file of words", SampleError)
     lines = []
-    for number, text in enumerate(editor_lines(text), start=1):
-        word = parse_word(text, chars, Location(path, number))
-        if word is not None:
-            lines.append(SampleLine(number, text.strip(), word))
+    checked: set[str] = set()
+    for number, raw in enumerate(editor_lines(text), start=1):
+        label = None
+        if labels and "\t" in raw.rstrip():
+            tab = raw.rindex("\t")
+            label = _label(raw[tab + 1:], Location(path, number, tab + 2))
+            raw = raw[:tab]
+        stripped = raw.strip()
+        if not stripped or stripped.startswith(COMMENT):
+            if label is not None:
+                raise SampleError("a label needs a word before it (λ for the empty word)", Location(path, number))
+            continue
+        if stripped == EMPTY_WORD:
+            word: Word | None = ()
+        else:
+            word = tuple(stripped.split() if not chars else (c for c in stripped if not c.isspace()))
+            if not checked.issuperset(word):
+                word = parse_word(raw, chars, Location(path, number))
+                checked.update(word)
+        lines.append(SampleLine(number, stripped, word, label))
     return Sample(path, tuple(lines))
+
+
+def _label(text: str, where: Location) -> bool:
+    """The label after a line's last tab."""
+    value = LABELS.get(text.strip().lower())
+    if value is None:
+        known = ", ".join(LABELS)
+        raise SampleError(f"label {text.strip()!r} is not one of {known}", where)
+    return value
 
 
 def parse_tier(text: str, chars: bool = False) -> tuple[str, ...]:

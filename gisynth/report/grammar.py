@@ -60,14 +60,46 @@ def membership_table(result: InferenceResult) -> Table:
     return table
 
 
-def render_inference(console: Console, result: InferenceResult) -> None:
-    """Print the grammar and, if there was a test file, the membership table, each under a
-    one-line heading (a table title would wrap at the width of a narrow table)."""
+def summary_table(result: InferenceResult) -> Table:
+    """Counts of the test lines: accepted, rejected and, when lines carry labels, the accuracy."""
+    table = Table(show_header=False)
+    table.add_column("what")
+    table.add_column("lines", justify="right")
+    table.add_row("in L(G)", str(result.n_accepted))
+    table.add_row("not in L(G)", str(result.n_tests - result.n_accepted))
+    labeled, agree = result.labeled()
+    if labeled:
+        table.add_row("labeled", str(labeled))
+        table.add_row("accuracy", f"{agree / labeled:.2%} ({agree} of {labeled})")
+    return table
+
+
+def rejections_table(result: InferenceResult, limit: int) -> Table:
+    """The first rejected test lines, each with the first factor (in report order) not in G."""
+    table = Table()
+    table.add_column("line", justify="right", style="dim")
+    table.add_column("word")
+    table.add_column("factor not in G")
+    for r in result.rejections(limit):
+        table.add_row(str(r.line), Text(r.text), Text(factor_name(r.factor)))
+    return table
+
+
+def render_inference(console: Console, result: InferenceResult, lines: bool = False,
+                     rejections: int = 10) -> None:
+    """Print the grammar and, if there was a test file, the summary of its lines, the first
+    ``rejections`` rejected lines with their factors and, with ``lines``, every line's verdict;
+    each under a one-line heading (a table title would wrap at the width of a narrow table)."""
     parts: list = [Text(title(result), style="bold"), grammar_table(result)]
     if result.test_path is not None:
-        accepted = sum(m.accepted for m in result.membership)
-        heading = f"membership of {result.test_path}: {accepted} of {len(result.membership)} in L(G)"
-        parts += [Text(heading, style="bold"), membership_table(result)]
+        n = result.n_tests
+        heading = f"membership of {result.test_path}: {result.n_accepted} of {n} in L(G)"
+        parts += [Text(heading, style="bold"), summary_table(result)]
+        if result.n_accepted < n:
+            parts += [Text(f"first rejections (of {n - result.n_accepted})", style="bold"),
+                      rejections_table(result, rejections)]
+        if lines:
+            parts.append(membership_table(result))
     console.print(Group(*parts), soft_wrap=True)
 
 
@@ -86,7 +118,8 @@ def inference_json(result: InferenceResult) -> str:
         "alphabet": list(result.alphabet),
         "words": result.n_words,
         "grammar": [list(f) for f in grammar.sorted()],
-        "membership": {m.text: m.accepted for m in result.membership},
+        "membership": dict(zip((t.text for t in result.tests.lines), result.accepted.tolist()))
+        if result.tests is not None else {},
     }
     return _dumps(document)
 
@@ -103,8 +136,9 @@ def _dumps(document: dict) -> str:
             body = ",\n".join(f"    {dump(item)}" for item in value)
             text = f"[\n{body}\n  ]"
         elif isinstance(value, dict) and value:
-            body = ",\n".join(f"    {dump(name)}: {dump(value[name])}" for name in sorted(value))
-            text = f"{{\n{body}\n  }}"
+            # one json.dumps call for a dict of scalars (membership of 10^5 test lines)
+            inner = json.dumps(value, ensure_ascii=False, sort_keys=True, separators=(",\n    ", ": "))
+            text = f"{{\n    {inner[1:-1]}\n  }}"
         else:
             text = dump(value)
         lines.append(f"  {dump(key)}: {text}")

@@ -32,11 +32,20 @@ def test_paper_example_matches_the_golden_json_and_dot(tmp_path):
     assert document["grammar"][0] == ["⋊", "a", "a"] and document["membership"]["a a b a b a"] is False
 
 
-def test_tables_show_grammar_and_membership():
+def test_tables_show_grammar_and_a_summary_of_the_test_lines():
     result = infer(*PAPER)
     assert result.exit_code == 0, result.output
-    for text in ("SL-3 grammar from", "6 factors, 3 words", "⋊aa", "ba⋉", "a a b a b a", "2 of 4 in L(G)"):
+    for text in ("SL-3 grammar from", "6 factors, 3 words", "⋊aa", "ba⋉", "2 of 4 in L(G)", "first rejections (of 2)"):
         assert text in result.stdout
+    rows = [[cell.strip() for cell in line.split("│")[1:-1]] for line in result.stdout.splitlines() if "│" in line]
+    assert ["in L(G)", "2"] in rows and ["not in L(G)", "2"] in rows
+    assert ["3", "a a b a b a", "bab"] in rows and ["4", "λ", "⋊⋉"] in rows
+    assert ["5", "a b a", "yes"] not in rows  # the per-line table only with --lines
+
+
+def test_lines_shows_every_verdict():
+    result = infer(*PAPER, "--lines")
+    assert result.exit_code == 0, result.output
     lines = {line.split("│")[2].strip(): line.split("│")[3].strip()
              for line in result.stdout.splitlines() if line.count("│") == 4 and "a" in line.split("│")[2]}
     assert lines == {"a a b a": "yes", "a a b a b a": "no", "a b a": "yes"}
@@ -74,6 +83,28 @@ def test_user_errors_are_one_line_with_exit_code_2(args, message):
     assert result.exit_code == 2, result.output
     assert message in result.stderr
     assert result.stderr.count("\n") == 1 and ": error: " in result.stderr
+
+
+def test_labels_give_the_accuracy(tmp_path):
+    labeled = tmp_path / "labeled.txt"
+    labeled.write_text("a a b a\t1\na b a b a\tTRUE\nλ\tfalse\nb\n", encoding="utf-8")
+    result = infer(str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "3", "--test", str(labeled), "--json", "-")
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout)["membership"] == {"a a b a": True, "a b a b a": False, "b": False, "λ": False}
+    rows = [[cell.strip() for cell in line.split("│")[1:-1]] for line in result.stderr.splitlines() if "│" in line]
+    assert ["labeled", "3"] in rows and ["accuracy", "66.67% (2 of 3)"] in rows
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("a a b a\tyes\n", "bad.txt:1:9: error: label 'yes' is not one of 1, true, 0, false"),
+    ("a a b a\n\t1\n", "bad.txt:2: error: a label needs a word before it"),
+])
+def test_a_bad_label_is_one_line_with_exit_code_2(tmp_path, text, message):
+    bad = tmp_path / "bad.txt"
+    bad.write_text(text, encoding="utf-8")
+    result = infer(str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "3", "--test", str(bad))
+    assert result.exit_code == 2, result.output
+    assert message in result.stderr and result.stderr.count("\n") == 1
 
 
 def test_undecodable_file_names_the_line(tmp_path):
