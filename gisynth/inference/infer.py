@@ -26,6 +26,7 @@ from gisynth.inference.sample import Sample, read_sample
 from gisynth.inference.scoring import rejecting_factor, score
 from gisynth.inference.strictly_local import StrictlyLocalLearner
 from gisynth.inference.strictly_piecewise import StrictlyPiecewiseLearner
+from gisynth.inference.tier_learning import TierLearner
 from gisynth.inference.tier_local import TierStrictlyLocalLearner, check_tier
 
 FAMILIES = ("sl", "sp", "tsl")
@@ -63,6 +64,8 @@ class InferenceResult:
     alphabet: tuple[str, ...]
     tests: Sample | None = None
     accepted: np.ndarray | None = None
+    tier_identified: bool | None = None
+    """For a learned tier: whether the data identifies tier and grammar (``TierLearner``)."""
 
     @property
     def n_words(self) -> int:
@@ -112,11 +115,11 @@ class InferenceResult:
         return trim(learner_for(self.grammar).automaton(self.alphabet))
 
 
-def make_learner(family: str, k: int, tier: Iterable[str] | None = None) -> StringExtensionLearner:
-    """The learner for ``family`` with width ``k`` (and ``tier`` for TSL), checking the options.
+def make_learner(family: str, k: int, tier: Iterable[str] | None = None) -> StringExtensionLearner | TierLearner:
+    """The learner for ``family`` with width ``k`` (and ``tier`` for TSL), checking the options;
+    TSL without a tier learns the tier (``TierLearner``).
 
-    Raises ``SpecError`` for an unknown class, ``k < 1``, a tier for a class other than TSL, or
-    TSL without a tier.
+    Raises ``SpecError`` for an unknown class, ``k < 1`` or a tier for a class other than TSL.
     """
     if family not in FAMILIES:
         raise SpecError(f"unknown grammar class {family!r}", hint=did_you_mean(family, FAMILIES))
@@ -126,7 +129,7 @@ def make_learner(family: str, k: int, tier: Iterable[str] | None = None) -> Stri
             raise SpecError(f"a tier applies only to the tsl class, not to {family!r}")
         return StrictlyLocalLearner(k) if family == "sl" else StrictlyPiecewiseLearner(k)
     if tier is None:
-        raise SpecError("the tsl class needs a tier (the symbols to project onto)")
+        return TierLearner(k)
     return TierStrictlyLocalLearner(k, check_tier(tier))
 
 
@@ -142,16 +145,22 @@ def infer_file(path: Path | str, family: str, k: int, tier: Iterable[str] | None
     """
     learner = make_learner(family, k, tier)
     sample = read_sample(path, chars)
-    if learner.tier is not None:
-        for symbol in learner.tier:
+    if isinstance(learner, TierLearner):
+        if not sample.symbols:
+            raise SpecError("a tier is learned from the symbols of the data, and it has none", Location(sample.path),
+                            "give --tier, or words with symbols")
+        learner.extend(sample.words)  # the hypothesis once, not once per word
+    else:
+        for symbol in learner.tier or ():
             if symbol not in sample.symbols:
                 raise SpecError(f"tier symbol {symbol!r} does not occur in the data",
                                 Location(sample.path), did_you_mean(symbol, sample.symbols))
-    for word in sample.words:
-        learner.observe(word)
+        for word in sample.words:
+            learner.observe(word)
     grammar = learner.grammar
+    identified = learner.identified if isinstance(learner, TierLearner) else None
     if test is None:
-        return InferenceResult(grammar, sample, sample.symbols)
+        return InferenceResult(grammar, sample, sample.symbols, tier_identified=identified)
     tests = read_sample(test, chars, labels=True)
     accepted = score(grammar, sample.symbols, [t.word for t in tests.lines])
-    return InferenceResult(grammar, sample, sample.symbols, tests, accepted)
+    return InferenceResult(grammar, sample, sample.symbols, tests, accepted, identified)

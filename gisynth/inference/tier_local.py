@@ -26,12 +26,13 @@ from gisynth.inference.learner import (
 from gisynth.inference.strictly_local import sl_factors
 
 
-def check_tier(tier: Iterable[str]) -> tuple[str, ...]:
-    """The tier as a sorted tuple; it must be non-empty and hold no boundary symbol."""
+def check_tier(tier: Iterable[str], allow_empty: bool = False) -> tuple[str, ...]:
+    """The tier as a sorted tuple; it must hold no boundary symbol, and be non-empty unless
+    ``allow_empty`` (a learned tier is empty when every symbol is free)."""
     if isinstance(tier, str):
         raise TypeError(f"a tier is a collection of symbols, not the string {tier!r}")
     symbols = tuple(sorted(set(tier)))
-    if not symbols:
+    if not symbols and not allow_empty:
         raise SpecError("the tier of a TSL grammar needs at least one symbol")
     if BOUNDARIES & set(symbols) or not all(isinstance(s, str) and s for s in symbols):
         raise SpecError(f"tier symbols must be non-empty and not boundaries, got {symbols}")
@@ -64,7 +65,7 @@ def tsl_automaton(grammar: Iterable[Factor], k: int, tier: Iterable[str],
     ``alphabet`` (default: the tier and the grammar's symbols) fixes which off-tier symbols the
     DFA knows; the grammar itself accepts off-tier symbols it has never seen, the DFA cannot.
     """
-    tier = check_tier(tier)
+    tier = check_tier(tier, allow_empty=True)
     g = frozenset(tuple(f) for f in grammar)
     if alphabet is None:
         alphabet = tuple(sorted(set(tier) | set(grammar_alphabet(g))))
@@ -91,9 +92,9 @@ class TierStrictlyLocalLearner(StringExtensionLearner):
 
     family = "tsl"
 
-    def __init__(self, k: int, tier: Iterable[str]) -> None:
+    def __init__(self, k: int, tier: Iterable[str], allow_empty: bool = False) -> None:
         super().__init__(k)
-        self._tier = check_tier(tier)
+        self._tier = check_tier(tier, allow_empty)
 
     @property
     def tier(self) -> tuple[str, ...]:
@@ -103,7 +104,7 @@ class TierStrictlyLocalLearner(StringExtensionLearner):
     def from_grammar(cls, grammar: Grammar) -> TierStrictlyLocalLearner:
         if grammar.tier is None:
             raise SpecError("a TSL grammar needs a tier")
-        learner = cls(grammar.k, grammar.tier)
+        learner = cls(grammar.k, grammar.tier, allow_empty=True)
         learner._grammar = set(grammar.factors)
         return learner
 

@@ -33,7 +33,10 @@ def factor_name(factor: tuple[str, ...]) -> str:
 def title(result: InferenceResult) -> str:
     """``SL-3 grammar from words.txt: 6 factors, 3 words``."""
     grammar = result.grammar
-    tier = f" on tier {{{', '.join(grammar.tier)}}}" if grammar.tier else ""
+    tier = f" on tier {{{', '.join(grammar.tier)}}}" if grammar.tier is not None else ""
+    if result.tier_identified is not None:
+        tier = tier.replace("on tier", "on learned tier") + \
+            (" (identified by the data)" if result.tier_identified else " (not yet identified by the data)")
     return (f"{CLASS_NAMES.get(grammar.family, grammar.family)}-{grammar.k} grammar{tier} from "
             f"{result.sample.path}: {len(grammar)} factors, {result.n_words} words")
 
@@ -108,7 +111,8 @@ def inference_json(result: InferenceResult) -> str:
 
     Keys: ``class``, ``k``, ``tier`` (a sorted list or null), ``alphabet``, ``words`` (how many
     training words), ``grammar`` (a list of factors, each a list of symbols) and ``membership``
-    (test line as written, stripped -> bool). Equal inputs give byte-identical text.
+    (test line as written, stripped -> bool); for a learned tier also ``tier_identified``. Equal
+    inputs give byte-identical text.
     """
     grammar = result.grammar
     document = {
@@ -118,6 +122,7 @@ def inference_json(result: InferenceResult) -> str:
         "alphabet": list(result.alphabet),
         "words": result.n_words,
         "grammar": [list(f) for f in grammar.sorted()],
+        **({"tier_identified": result.tier_identified} if result.tier_identified is not None else {}),
         "membership": dict(zip((t.text for t in result.tests.lines), result.accepted.tolist()))
         if result.tests is not None else {},
     }

@@ -69,12 +69,25 @@ def test_sp_and_tsl_write_their_automata(tmp_path):
     assert json.loads(result.stdout)["tier"] == ["S", "s"]
 
 
+@pytest.mark.parametrize(("file", "tier", "identified", "heading"), [
+    ("sibilant_harmony.txt", ["S", "s"], True, "TSL-2 grammar on learned tier {S, s} (identified by the data)"),
+    ("sibilants.txt", ["S", "o", "s"], False, "on learned tier {S, o, s} (not yet identified by the data)"),
+])
+def test_tsl_without_a_tier_learns_it(file, tier, identified, heading):
+    result = infer(str(DATA / file), "--class", "tsl", "--k", "2", "--chars", "--json", "-")
+    assert result.exit_code == 0, result.output
+    document = json.loads(result.stdout)
+    assert document["tier"] == tier and document["tier_identified"] is identified
+    assert heading in result.stderr
+
+
 @pytest.mark.parametrize(("args", "message"), [
     (["missing.txt", "--class", "sl", "--k", "2"], "missing.txt: error: no such file"),
     ([".", "--class", "sl", "--k", "2"], "is a folder"),
     ([str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "0"], "k must be a positive integer, got 0"),
     ([str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "2", "--tier", "a"], "a tier applies only to the tsl class"),
-    ([str(DATA / "paper_sl3.txt"), "--class", "tsl", "--k", "2"], "the tsl class needs a tier"),
+    ([str(DATA / "empty_words.txt"), "--class", "tsl", "--k", "2"],
+     "empty_words.txt: error: a tier is learned from the symbols of the data, and it has none"),
     ([str(DATA / "paper_sl3.txt"), "--class", "tsl", "--k", "2", "--tier", "a,c"],
      "paper_sl3.txt: error: tier symbol 'c' does not occur in the data"),
 ])

@@ -44,7 +44,6 @@ def test_make_learner():
     ({"family": "sll", "k": 2}, r"unknown grammar class 'sll' \(did you mean 'sl'"),
     ({"family": "sl", "k": 0}, "k must be a positive integer, got 0"),
     ({"family": "sp", "k": 2, "tier": ["s"]}, "a tier applies only to the tsl class, not to 'sp'"),
-    ({"family": "tsl", "k": 2}, "the tsl class needs a tier"),
     ({"family": "tsl", "k": 2, "tier": ["s", "z"]},
      r"sibilants\.txt: tier symbol 'z' does not occur in the data \(known: S, o, s\)"),
 ])
