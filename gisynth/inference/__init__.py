@@ -1,4 +1,5 @@
-"""Grammatical inference: string extension learners for SL-k, SP-k and TSL-k, and the SL test.
+"""Grammatical inference: string extension learners for SL-k, SP-k and TSL-k, the TSL tier
+learner, and the SL test.
 
 Stage: inference (Sec. II-A and IV-C of the paper). Words are tuples of symbol names; grammars
 are frozen ``Grammar`` values; automata are ``gisynth.automata.dfa.DFA`` tables.
@@ -31,6 +32,7 @@ from gisynth.inference.strictly_piecewise import (
     sp_automaton,
     sp_factors,
 )
+from gisynth.inference.tier_learning import TierLearner
 from gisynth.inference.tier_local import (
     TierStrictlyLocalLearner,
     project,
@@ -49,6 +51,7 @@ __all__ = [
     "StrictlyLocalLearner",
     "StrictlyPiecewiseLearner",
     "StringExtensionLearner",
+    "TierLearner",
     "TierStrictlyLocalLearner",
     "factor_key",
     "infer_file",

@@ -83,6 +83,12 @@ class InferenceResult:
             return ()
         return tuple(Membership(t.line, t.text, t.word, bool(a)) for t, a in zip(self.tests.lines, self.accepted))
 
+    def verdicts(self) -> dict[str, bool]:
+        """Test line as written -> whether its word is in L(G) (a repeated line: its last)."""
+        if self.tests is None or self.accepted is None:
+            return {}
+        return dict(zip((t.text for t in self.tests.lines), self.accepted.tolist()))
+
     @property
     def n_tests(self) -> int:
         return len(self.accepted) if self.accepted is not None else 0

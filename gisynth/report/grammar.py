@@ -123,8 +123,7 @@ def inference_json(result: InferenceResult) -> str:
         "words": result.n_words,
         "grammar": [list(f) for f in grammar.sorted()],
         **({"tier_identified": result.tier_identified} if result.tier_identified is not None else {}),
-        "membership": dict(zip((t.text for t in result.tests.lines), result.accepted.tolist()))
-        if result.tests is not None else {},
+        "membership": result.verdicts(),
     }
     return _dumps(document)
 

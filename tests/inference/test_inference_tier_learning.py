@@ -5,7 +5,6 @@ consistent with the data, and it says when the data does not identify it."""
 from __future__ import annotations
 
 import itertools
-from collections import deque
 
 import pytest
 from hypothesis import given, settings
@@ -14,6 +13,7 @@ from hypothesis import strategies as st
 from gisynth.automata.dfa import DFA, equivalent, is_empty, minimize
 from gisynth.automata.slk import LEFT, RIGHT
 from gisynth.inference import TierStrictlyLocalLearner
+from gisynth.inference.characteristic import window_sample
 from gisynth.inference.tier_learning import TierLearner, learn_tier
 from gisynth.inference.tier_local import tsl_automaton
 
@@ -47,37 +47,7 @@ def canonical(dfa: DFA) -> tuple[str, ...]:
 
 def characteristic_sample(dfa: DFA, k: int, tiers: list[tuple[str, ...]]) -> set[tuple[str, ...]]:
     """For each tier and m in (k, k+1), a word of L showing each m-factor of ``π_tier(L)``."""
-    finish: dict[int, tuple[str, ...]] = {}
-    for q in range(dfa.n_states):  # shortest completion of every (useful) state
-        seen, queue = {q}, deque([(q, ())])
-        while queue:
-            p, suffix = queue.popleft()
-            if dfa.final[p]:
-                finish[q] = suffix
-                break
-            for j, s in enumerate(dfa.alphabet):
-                r = int(dfa.next[p, j])
-                if r >= 0 and r not in seen:
-                    seen.add(r)
-                    queue.append((r, (*suffix, s)))
-    words = set()
-    for tier, m in itertools.product(tiers, (k, k + 1)):
-        start = (dfa.initial, (LEFT,)[:m - 1])
-        seen, queue = {start}, deque([(start, ())])
-        while queue:
-            (q, tail), word = queue.popleft()
-            if dfa.final[q]:
-                words.add(word)
-            for j, s in enumerate(dfa.alphabet):
-                r = int(dfa.next[q, j])
-                if r < 0:
-                    continue
-                new = tail if s not in tier else (*tail, s)[max(len(tail) + 2 - m, 0):]
-                words.add((*word, s) + finish[r])
-                if (r, new) not in seen:
-                    seen.add((r, new))
-                    queue.append(((r, new), (*word, s)))
-    return words
+    return window_sample(dfa, (k, k + 1), tiers)
 
 
 def target(k, alphabet, tier, grammar):
