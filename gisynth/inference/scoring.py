@@ -8,8 +8,10 @@ tuple, which costs microseconds per symbol; here every word becomes integers onc
 * SL-k and TSL-k: the words (projected onto the tier for TSL) are laid end to end as ``⋊w⋉``
   segments, padded to at least k symbols; every k-window is one integer in base |alphabet| + 4,
   looked up among the grammar's factors encoded the same way (one pass over the windows);
-* SP-k: every word steps through the grammar's natural DFA, all words at once, one position per
-  numpy step (so the cost is the total length plus the longest word).
+* SP-k: every word matches the grammar's minimal forbidden subsequences, all words and patterns
+  at once, one position per numpy step (so the cost is the total length times the patterns,
+  plus one step per symbol of the longest word). The grammar's DFA would do, but it can have
+  exponentially many states.
 
 A grammar whose windows do not fit in 63 bits (a huge alphabet with a large k) is decided word
 by word.
@@ -25,7 +27,6 @@ import numpy as np
 from gisynth.arrays import readonly
 from gisynth.automata.slk import LEFT, RIGHT
 from gisynth.inference.learner import Factor, Grammar, factor_key, learner_for
-from gisynth.inference.strictly_piecewise import sp_automaton
 
 Word = tuple[str, ...]
 
@@ -53,15 +54,16 @@ def score(grammar: Grammar, alphabet: Sequence[str], words: Sequence[Word]) -> n
     rejects an SL or SP word and is off the tier (free) for TSL, as ``Grammar.accepts`` says.
     """
     alphabet = tuple(alphabet)
+    # symbols of the grammar (or its tier) the alphabet lacks get ids too
+    named = {s for f in grammar.factors for s in f} | set(grammar.tier or ())
+    alphabet += tuple(sorted(named - set(alphabet) - {LEFT, RIGHT}))
     if grammar.family == "sp":
         return readonly(_sp_scores(grammar, alphabet, Encoded.of(words, alphabet)))
     if (len(alphabet) + 4) ** grammar.k >= 2 ** 63:
         return readonly(np.array([grammar.accepts(w) for w in words], dtype=bool))
+    encoded = Encoded.of(words, alphabet)
     if grammar.family == "tsl":
-        alphabet += tuple(s for s in grammar.tier or () if s not in alphabet)
-        encoded = _project(Encoded.of(words, alphabet), alphabet, grammar.tier or ())
-    else:
-        encoded = Encoded.of(words, alphabet)
+        encoded = _project(encoded, alphabet, grammar.tier or ())
     return readonly(_window_scores(grammar, alphabet, encoded))
 
 
@@ -87,8 +89,7 @@ def _window_scores(grammar: Grammar, alphabet: tuple[str, ...], encoded: Encoded
     left, right, pad = len(alphabet) + 1, len(alphabet) + 2, len(alphabet) + 3
     base = len(alphabet) + 4
     ids = {s: i for i, s in enumerate(alphabet)} | {LEFT: left, RIGHT: right}
-    known = [f for f in grammar.factors if all(s in ids for s in f)]
-    codes = np.array(sorted(_code([ids[s] for s in f], k, pad, base) for f in known), dtype=np.int64)
+    codes = np.array(sorted(_code([ids[s] for s in f], k, pad, base) for f in grammar.factors), dtype=np.int64)
     # one segment per word: ⋊ w ⋉, padded to k so that a short word is one (padded) window
     segment = np.maximum(encoded.lengths + 2, k)
     start = np.cumsum(segment) - segment
@@ -122,27 +123,40 @@ def _code(ids: list[int], k: int, pad: int, base: int) -> int:
 
 
 def _sp_scores(grammar: Grammar, alphabet: tuple[str, ...], encoded: Encoded) -> np.ndarray:
-    """SP-k membership: every word through the grammar's DFA, all words one position at a time."""
-    dfa = sp_automaton(grammar.factors, grammar.k, alphabet)
-    sink = dfa.n_states
-    # columns in ``alphabet`` order, one more for unknown symbols; a sink row for -1
-    column = {s: j for j, s in enumerate(dfa.alphabet)}
-    table = np.full((sink + 1, len(alphabet) + 1), sink, dtype=np.int64)
-    for i, s in enumerate(alphabet):
-        if s in column:
-            moves = dfa.next[:, column[s]]
-            table[:sink, i] = np.where(moves >= 0, moves, sink)
-    final = np.append(dfa.final, False)
+    """SP-k membership: no word may hold a *minimal* forbidden subsequence (one not in G whose
+    shorter subsequences all are). Every word tracks, for each such pattern, how much of it it
+    has matched; all words advance one position per numpy step."""
+    patterns = sorted(_minimal_forbidden(grammar.factors, grammar.k, alphabet), key=factor_key)
     n = len(encoded.lengths)
+    if () in patterns or not n:
+        return np.zeros(n, dtype=bool)
+    index = {a: i for i, a in enumerate(alphabet)}
+    width = max(len(p) for p in patterns) if patterns else 0
+    # wanted[p, j]: the symbol id pattern p needs after matching j symbols (-1 once complete)
+    wanted = np.full((len(patterns), width + 1), -1, dtype=np.int64)
+    for i, pattern in enumerate(patterns):
+        wanted[i, :len(pattern)] = [index[a] for a in pattern]
     order = np.argsort(-encoded.lengths, kind="stable")
     lengths = encoded.lengths[order]
     first = (np.cumsum(encoded.lengths) - encoded.lengths)[order]
-    state = np.full(n, dfa.initial, dtype=np.int64)
-    longest = int(lengths[0]) if n else 0
-    active = np.searchsorted(-lengths, -np.arange(longest), side="left")  # words longer than t
-    for t in range(longest):
-        a = active[t]
-        state[:a] = table[state[:a], encoded.symbols[first[:a] + t]]
+    matched = np.zeros((n, len(patterns)), dtype=np.int64)
+    rows = np.arange(len(patterns))
+    unknown = np.zeros(n, dtype=bool)
+    active = np.searchsorted(-lengths, -np.arange(int(lengths[0])), side="left")  # words longer than t
+    for t, a in enumerate(active):
+        symbol = encoded.symbols[first[:a] + t]
+        unknown[:a] |= symbol == len(alphabet)
+        matched[:a] += wanted[rows, matched[:a]] == symbol[:, None]
+    complete = (matched == np.array([len(p) for p in patterns], dtype=np.int64)).any(axis=1)
     accepted = np.empty(n, dtype=bool)
-    accepted[order] = final[state]
+    accepted[order] = ~(complete | unknown)
     return accepted
+
+
+def _minimal_forbidden(grammar: frozenset[Factor], k: int, alphabet: tuple[str, ...]) -> set[Factor]:
+    """The subsequences of length <= k over ``alphabet`` not in G whose one-shorter
+    subsequences are all in G (``()`` when λ itself is missing)."""
+    if () not in grammar:
+        return {()}
+    candidates = {g[:i] + (a,) + g[i:] for g in grammar if len(g) < k for i in range(len(g) + 1) for a in alphabet}
+    return {c for c in candidates - grammar if all(c[:i] + c[i + 1:] in grammar for i in range(len(c)))}

@@ -55,12 +55,13 @@ def window_sets(words: Iterable[Word], k: int, tier: Iterable[str]) -> tuple[set
     return narrow, wide
 
 
-def is_free(symbol: str, narrow: set[Factor], wide: set[Factor]) -> bool:
+def is_free(symbol: str, narrow: set[Factor], wide: set[Factor], holding: dict[str, list[Factor]]) -> bool:
     """The data's verdict on ``symbol`` (module docstring): harmless to delete, seen inserted.
-    A symbol the data never shows is not free (without data, nothing is seen inserted)."""
-    if not any(symbol in factor for factor in wide):
+    A symbol the data never shows is not free (without data, nothing is seen inserted).
+    ``holding`` lists the (k+1)-factors that hold each symbol."""
+    if symbol not in holding:
         return False
-    for factor in wide:
+    for factor in holding[symbol]:
         for i, s in enumerate(factor):
             if s == symbol and factor[:i] + factor[i + 1:] not in narrow:
                 return False
@@ -90,13 +91,16 @@ def learn_tier(words: Iterable[Word], k: int, alphabet: Iterable[str]) -> tuple[
     """The learned tier (sorted), its grammar ``F_k`` and whether the data identifies them."""
     words = list(words)
     tier = sorted(set(alphabet))
-    narrow, wide = window_sets(words, k, tier)
     while True:
-        free = next((s for s in tier if is_free(s, narrow, wide)), None)
+        narrow, wide = window_sets(words, k, tier)
+        holding: dict[str, list[Factor]] = {}
+        for factor in wide:
+            for s in set(factor):
+                holding.setdefault(s, []).append(factor)
+        free = next((s for s in tier if is_free(s, narrow, wide, holding)), None)
         if free is None:
             return tuple(tier), narrow, wide == allowed_windows(narrow, k)
         tier.remove(free)
-        narrow, wide = window_sets(words, k, tier)
 
 
 class TierLearner:
