@@ -16,6 +16,7 @@ conventions live here and only here, so a new command gets them by using these h
 from __future__ import annotations
 
 import contextlib
+import re
 import sys
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -23,14 +24,55 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.console import Console
+from typer._click import exceptions as click  # typer vendors click; its usage errors are these
+from typer.core import TyperGroup
 
-from gisynth.errors import GisynthError
+from gisynth.errors import PROGRAM, GisynthError, Location, diagnostic
 
 if TYPE_CHECKING:
     from gisynth.spec.models import Spec
 
+# pydantic's wording of an option's bad value (typer validates with it), said as gisynth says it.
+_PYDANTIC_WORDING = ((re.compile(r"^Value error, "), ""), (re.compile(r"^Input should"), "should"))
+
+
+def usage_diagnostic(error: click.ClickException) -> str:
+    """The one line of an option or argument error (``--games 0``, ``--agent foo``, a missing
+    argument), in the format of every other error: ``gisynth: error: --games: should be ...``."""
+    message = error.format_message()
+    if isinstance(error, click.BadParameter) and not isinstance(error, click.MissingParameter) and error.param:
+        message = error.message
+        for pattern, said in _PYDANTIC_WORDING:
+            message = pattern.sub(said, message)
+        name = error.param.opts[0] if error.param.param_type_name == "option" else error.param.name
+        message = f"{name}: {message}"
+    context = getattr(error, "ctx", None)
+    return diagnostic("error", message.rstrip("."), Location(),
+                      f"{context.command_path} -h lists the options" if context is not None else None)
+
+
+class _OneLineErrors(TyperGroup):
+    """Click's usage errors (a bad option value, an unknown option, a missing argument) as the
+    one line every gisynth error is, instead of a boxed framework message; exit code 2."""
+
+    def main(self, *args, standalone_mode: bool = True, **kwargs):  # type: ignore[no-untyped-def, override]
+        if not standalone_mode:
+            return super().main(*args, standalone_mode=False, **kwargs)
+        try:
+            code = super().main(*args, standalone_mode=False, **kwargs)
+        except click.NoArgsIsHelpError as error:  # typer has printed the help
+            sys.exit(error.exit_code)
+        except click.ClickException as error:
+            err_console.print(usage_diagnostic(error), markup=False, emoji=False)
+            sys.exit(error.exit_code)
+        except typer.Abort:
+            sys.exit(1)
+        sys.exit(code if isinstance(code, int) else 0)
+
+
 app = typer.Typer(
     name="gisynth",
+    cls=_OneLineErrors,
     help="Symbolic planning and control with game theory and grammatical inference.",
     no_args_is_help=True,
     pretty_exceptions_enable=False,

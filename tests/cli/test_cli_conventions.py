@@ -123,3 +123,19 @@ def test_one_turn_play_is_singular(tmp_path):
     spec.write_text((DATA / "two_rooms.yaml").read_text())
     result = runner.invoke(app, ["solve", str(spec)])
     assert "(1 turn)" in result.stdout, result.stdout
+
+
+@pytest.mark.parametrize(("args", "line"), [
+    (["learn", "--agent", "foo"], "gisynth: error: --agent: 'foo' is not one of 'learning', 'no-learning', "
+                                  "'full-knowledge', 'all' (gisynth learn -h lists the options)\n"),
+    (["learn", "--games", "0"], "gisynth: error: --games: should be greater than or equal to 1 "
+                                "(gisynth learn -h lists the options)\n"),
+    (["export", "dot", "--what", "foo"], "gisynth: error: --what: 'foo' is not one of 'agent', 'environment', 'task', "
+                                         "'product', 'game', 'strategy' (gisynth export dot -h lists the options)\n"),
+    (["sweep"], "gisynth: error: Missing argument 'plan' (gisynth sweep -h lists the options)\n"),
+    (["solve", "--bogus"], "gisynth: error: No such option: --bogus (gisynth solve -h lists the options)\n"),
+])
+def test_an_option_error_is_one_line_like_every_error(args, line):
+    result = runner.invoke(app, args, prog_name="gisynth")
+    assert result.exit_code == 2
+    assert result.stderr == line
