@@ -70,6 +70,16 @@ def diagnostic(level: str, message: str, location: Location, hint: str | None = 
     return f"{location.where or PROGRAM}: {level}: {body}"
 
 
+def install_hint(extra: str) -> str:
+    """How to add an extra: from gisynth's checkout, for gisynth is not on PyPI (``pip install
+    'gisynth[...]'`` would ask the index for a project it does not have).
+
+    >>> install_hint("sweep")
+    "in gisynth's checkout: pip install '.[sweep]'"
+    """
+    return f"in gisynth's checkout: pip install '.[{extra}]'"
+
+
 class GisynthError(ValueError):
     """Base of all user-facing errors; ``exit_code`` 2 means bad input."""
 

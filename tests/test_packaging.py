@@ -4,6 +4,7 @@ light enough for the pre-commit hook (``gisynth check`` without numba, matplotli
 from __future__ import annotations
 
 import importlib.util
+import re
 import shutil
 import subprocess
 import sys
@@ -81,5 +82,36 @@ def test_a_plot_without_matplotlib_names_the_extra(tmp_path):
     result = subprocess.run([sys.executable, "-c", BLOCK_HEAVY, "simulate", "--plot", str(tmp_path / "p.png")],
                             capture_output=True, text=True)
     assert result.returncode == 2, result.stdout + result.stderr
-    assert result.stderr == "gisynth: error: --plot needs matplotlib (pip install 'gisynth[plot]')\n"
+    assert result.stderr == "gisynth: error: --plot needs matplotlib (in gisynth's checkout: pip install '.[plot]')\n"
     assert not (tmp_path / "p.png").exists()
+
+
+def _extras() -> set[str]:
+    import tomllib
+
+    return set(tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["optional-dependencies"])
+
+
+def test_every_install_hint_names_an_extra_of_this_checkout():
+    # gisynth is not on PyPI: a hint must be the checkout's `pip install '.[extra]'`, made in one place
+    sources = {path: path.read_text() for path in (ROOT / "gisynth").rglob("*.py") if path.name != "errors.py"}
+    assert not [path for path, text in sources.items() if "pip install" in text]
+    named = {extra for text in sources.values()
+             for extra in re.findall(r"install_hint\(['\"](\w+)['\"]\)", text)}
+    assert named and named <= _extras() - {"test"}
+
+
+def test_the_readme_install_serves_every_command():
+    readme = (ROOT / "README.md").read_text()
+    main_command = next(line for line in readme.splitlines() if "gisynth solve" in line and "pip install" in line)
+    installed = set(re.search(r"pip install '\.\[([\w,]+)\]'", main_command).group(1).split(","))
+    assert installed == _extras() - {"test"}
+
+
+def test_a_sweep_without_pyarrow_names_the_checkouts_install(tmp_path):
+    script = BLOCK_HEAVY.replace(repr(HEAVY), repr(("pyarrow",)))
+    result = subprocess.run([sys.executable, "-c", script, "sweep", str(ROOT / "specs" / "sweeps" / "paper.yaml"),
+                             "-o", str(tmp_path / "out")], capture_output=True, text=True)
+    assert result.returncode == 2, result.stdout + result.stderr
+    assert result.stderr == ("gisynth: error: gisynth sweep writes Parquet with pyarrow "
+                             "(in gisynth's checkout: pip install '.[sweep]')\n")

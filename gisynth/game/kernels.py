@@ -14,6 +14,8 @@ from functools import cache
 
 import numpy as np
 
+from gisynth.errors import install_hint
+
 BACKENDS = ("auto", "numba", "numpy")
 AUTO_NUMBA_MIN_TRANSITIONS = 200_000  # below this, importing numba costs more than it saves
 
@@ -63,7 +65,7 @@ def backend(requested: str | None, n_transitions: int) -> str:
     if choice == "auto":
         choice = "numba" if n_transitions >= AUTO_NUMBA_MIN_TRANSITIONS and numba_available() else "numpy"
     if choice == "numba" and not numba_available():
-        raise ValueError("backend 'numba' was asked for but numba is not installed (pip install numba)")
+        raise ValueError(f"backend 'numba' was asked for but numba is not installed ({install_hint('fast')})")
     return choice
 
 

@@ -13,18 +13,18 @@ import io
 from pathlib import Path
 from typing import Any
 
-from gisynth.errors import GisynthError, Location
+from gisynth.errors import GisynthError, Location, install_hint
 
 PLOT_FORMATS = ("png", "svg", "pdf")
 _METADATA: dict[str, dict[str, Any]] = {"png": {"Software": None}, "svg": {"Date": None},
                                         "pdf": {"CreationDate": None, "Producer": None}}
 
 
-def require(module: str, option: str, extra: str = "plot") -> None:
+def require(module: str, option: str) -> None:
     """Refuse ``option`` up front, naming the extra to install, when ``module`` is missing (the
     core install, e.g. the pre-commit hook's, has no matplotlib or pillow)."""
     if importlib.util.find_spec(module) is None:
-        raise GisynthError(f"{option} needs {module} (pip install 'gisynth[{extra}]')")
+        raise GisynthError(f"{option} needs {module}", hint=install_hint("plot"))
 
 
 def plot_format(path: Path | str, option: str = "--plot") -> str:

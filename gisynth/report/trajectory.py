@@ -14,7 +14,7 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
-from gisynth.errors import GisynthError
+from gisynth.errors import GisynthError, install_hint
 from gisynth.hybrid.execution import Execution
 from gisynth.hybrid.world import World
 
@@ -228,7 +228,7 @@ def animate_execution(execution: Execution, fps: int = 12, max_frames: int = 180
     try:
         from PIL import Image
     except ImportError:
-        raise GisynthError("--gif needs Pillow (pip install pillow); the PNG, CSV and JSON outputs do not") from None
+        raise GisynthError("--gif needs Pillow; the PNG, CSV and JSON outputs do not", hint=install_hint("plot")) from None
     import numpy as np
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure

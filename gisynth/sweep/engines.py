@@ -22,7 +22,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 
-from gisynth.errors import GisynthError
+from gisynth.errors import GisynthError, install_hint
 from gisynth.sweep.cells import Cell, CellResult, run_cell
 
 log = logging.getLogger(__name__)
@@ -119,7 +119,7 @@ class DaskEngine:
             from distributed import Client, as_completed
             from distributed.scheduler import KilledWorker
         except ImportError:
-            raise SweepError("--scheduler needs dask.distributed: pip install 'gisynth[sweep]'") from None
+            raise SweepError("--scheduler needs dask.distributed", hint=install_hint("sweep")) from None
         try:
             client = Client(self.address, timeout=self.timeout, set_as_default=False)
         except (OSError, TimeoutError, ValueError) as error:

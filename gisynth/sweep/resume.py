@@ -17,7 +17,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from gisynth.errors import GisynthError, Location
+from gisynth.errors import GisynthError, Location, install_hint
 from gisynth.report.files import write_atomic
 from gisynth.sweep.cells import Cell, CellResult, canonical
 from gisynth.sweep.results import (
@@ -78,7 +78,7 @@ class ResultStore:
         try:
             import pyarrow  # noqa: F401  (results.parquet is written with every flush)
         except ImportError:
-            raise GisynthError("gisynth sweep writes Parquet with pyarrow: pip install 'gisynth[sweep]'") from None
+            raise GisynthError("gisynth sweep writes Parquet with pyarrow", hint=install_hint("sweep")) from None
         store = cls(Path(folder), cells, flush_every)
         if store.folder.exists() and not store.folder.is_dir():
             raise GisynthError("is not a folder (the sweep's output is a folder)", Location(store.folder))

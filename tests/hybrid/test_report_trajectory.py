@@ -79,5 +79,5 @@ def test_png_and_gif(short_run):
 def test_gif_without_pillow_is_a_clear_error(short_run, monkeypatch):
     import sys
     monkeypatch.setitem(sys.modules, "PIL", None)
-    with pytest.raises(GisynthError, match=r"^--gif needs Pillow \(pip install pillow\)"):
+    with pytest.raises(GisynthError, match=r"^--gif needs Pillow; .* \(in gisynth's checkout: pip install '\.\[plot\]'\)"):
         animate_execution(short_run)
