@@ -4,14 +4,21 @@ A page's ```` ```sh ```` (or ``bash``, ``shell``) block is run by bash, ``set -e
 checkout whose ``.venv`` is this test's environment (so ``.venv/bin/gisynth`` works as after the
 README's set-up, and a bare ``gisynth`` is on PATH); a ```` ```python ```` block is run by that
 environment's Python, in the same folder. A block must leave the checkout as it found it: outputs go
-to a temporary folder or /tmp, never into the repository.
+to a temporary folder or /tmp, never into the repository. The page's ``/tmp/`` is a folder of this
+run's own, one per page (its blocks run in order and share it): another run of the tests, or of the
+same commands by hand, on the machine then neither collides with it nor hands it stale results.
 
 Markers (docs/getting-started.md, "Writing docs"):
 
 * ```` ```console ```` or ```` ```text ````: output or a transcript, never run;
 * ``<!-- docs-test: skip (reason) -->`` on the line before a block: not run, for the reason given
   (a fresh-machine install, a benchmark of minutes);
-* ``<!-- docs-test: timeout 120 -->`` before a block: allow it more than the default seconds.
+* ``<!-- docs-test: timeout 1800 -->`` before a block: allow it more than the default seconds;
+* ``<!-- docs-test: slow (reason) -->`` before a block: a run of minutes, left to ``pytest -m slow``
+  (``.ci/run`` runs both), so that the default suite stays under its 5 minutes.
+
+The time limit is a guard against a hang, never a speed check: a block that takes 5 s on a quiet
+machine may take 20 times that with both cores busy, and the default allows for it.
 """
 
 from __future__ import annotations
@@ -28,9 +35,9 @@ import pytest
 from conftest import ROOT
 
 RUN = {"sh": "bash", "bash": "bash", "shell": "bash", "python": "python", "py": "python"}
-DEFAULT_TIMEOUT = 60
+DEFAULT_TIMEOUT = 900
 _FENCE = re.compile(r"^(`{3,})\s*([^`\s]*)[^`]*$")  # CommonMark: no backtick in a backtick fence's info string
-_MARKER = re.compile(r"^<!--\s*docs-test:\s*(skip|timeout)\b\s*(.*?)\s*-->$")
+_MARKER = re.compile(r"^<!--\s*docs-test:\s*(skip|timeout|slow)\b\s*(.*?)\s*-->$")
 
 
 @dataclass(frozen=True)
@@ -43,6 +50,7 @@ class Block:
     text: str
     skip: str | None
     timeout: int
+    slow: bool = False
 
     @property
     def name(self) -> str:
@@ -62,9 +70,10 @@ def page_blocks(page: Path) -> list[Block]:
         end = next((j for j in range(i + 1, len(lines)) if re.fullmatch(f"{ticks}`*\\s*", lines[j])), len(lines))
         marker = _MARKER.match(lines[i - 1].strip()) if i else None
         skip = marker.group(2) or "no reason given" if marker and marker.group(1) == "skip" else None
-        timeout = int(marker.group(2)) if marker and marker.group(1) == "timeout" else DEFAULT_TIMEOUT
+        timeout = max(DEFAULT_TIMEOUT, int(marker.group(2)) if marker and marker.group(1) == "timeout" else 0)
         blocks.append(Block(page.relative_to(ROOT).as_posix(), i + 1, fence.group(2).lower(),
-                            "\n".join(lines[i + 1:end]) + "\n", skip, timeout))
+                            "\n".join(lines[i + 1:end]) + "\n", skip, timeout,
+                            bool(marker and marker.group(1) == "slow")))
         i = end + 1
     return blocks
 
@@ -101,17 +110,33 @@ def checkout(tmp_path_factory) -> Path:
     return folder
 
 
+def block_text(block: Block, page_tmp: Path) -> str:
+    """What runs for a block: its text with the page's ``/tmp/`` in ``page_tmp``."""
+    return block.text.replace("/tmp/", f"{page_tmp}/")
+
+
+@pytest.fixture(scope="module")
+def page_tmps(tmp_path_factory) -> dict[str, Path]:
+    """One temporary folder per page, made when the page's first block runs."""
+    return {}
+
+
 BLOCKS = runnable_blocks()
 
 
-@pytest.mark.parametrize("block", BLOCKS, ids=[b.name for b in BLOCKS])
-def test_block_runs_as_written(block: Block, checkout: Path, tmp_path: Path):
+# A page's blocks run in order in one pytest-xdist worker (they share the page's /tmp); pages spread.
+@pytest.mark.parametrize("block", [pytest.param(b, id=b.name, marks=[pytest.mark.xdist_group(b.page)]
+                                                + ([pytest.mark.slow] if b.slow else [])) for b in BLOCKS])
+def test_block_runs_as_written(block: Block, checkout: Path, tmp_path: Path, page_tmps, tmp_path_factory):
     if block.skip:
         pytest.skip(f"{block.name}: {block.skip}")
+    if block.page not in page_tmps:
+        page_tmps[block.page] = tmp_path_factory.mktemp(Path(block.page).stem)
+    text = block_text(block, page_tmps[block.page])
     if RUN[block.language] == "bash":
-        command = ["bash", "-e", "-o", "pipefail", "-c", block.text]
+        command = ["bash", "-e", "-o", "pipefail", "-c", text]
     else:
-        command = [str(checkout / ".venv" / "bin" / "python"), "-c", block.text]
+        command = [str(checkout / ".venv" / "bin" / "python"), "-c", text]
     env = {**os.environ, "PATH": f"{checkout / '.venv' / 'bin'}{os.pathsep}{os.environ.get('PATH', '')}",
            "TMPDIR": str(tmp_path), "COLUMNS": "100"}
     before = _snapshot(checkout)
@@ -129,7 +154,18 @@ def test_markers_are_read():
     page = ROOT / "tests" / "data" / "docs" / "marked.md"
     blocks = {b.line: b for b in page_blocks(page)}
     assert blocks[4].language == "sh" and blocks[4].skip == "(a fresh machine)"
-    assert blocks[9].timeout == 120 and blocks[9].skip is None
+    assert blocks[9].timeout == 1800 and blocks[9].skip is None
     assert blocks[13].language == "console"
-    assert sorted(blocks) == [4, 9, 13, 19]  # the inline fence is text, the nested one is inside a block
+    assert blocks[26].slow and not blocks[9].slow and blocks[26].timeout == DEFAULT_TIMEOUT
+    assert sorted(blocks) == [4, 9, 13, 19, 26]  # the inline fence is text, the nested one is inside a block
     assert blocks[19].language == "markdown"
+
+
+def test_the_time_limit_only_guards_against_a_hang():
+    # a block is never failed for being slow on a busy machine: 60 s failed three blocks under load (issue 26)
+    assert min(block.timeout for block in BLOCKS) >= 900
+
+
+def test_a_pages_tmp_is_its_own(tmp_path):
+    block = Block("docs/x.md", 1, "sh", "gisynth solve --json /tmp/a.json && cat /tmp/a.json\n", None, DEFAULT_TIMEOUT)
+    assert block_text(block, tmp_path) == f"gisynth solve --json {tmp_path}/a.json && cat {tmp_path}/a.json\n"

@@ -22,14 +22,15 @@ def rows_of(folder):
 
 
 def test_the_paper_comparison_on_two_workers_equals_separate_learn_runs(door_plan, tmp_path):
-    plan = door_plan(seeds={"first": 0, "count": 5}, agents=["learning", "no-learning", "full-knowledge"], games=300)
+    # small (2 seeds, 60 games): the equality is per session, and the paper's 300 x 100 is docs/sweep.md's slow block
+    plan = door_plan(seeds={"first": 0, "count": 2}, agents=["learning", "no-learning", "full-knowledge"], games=60)
     result = runner.invoke(app, ["sweep", str(plan), "-o", str(tmp_path / "out"), "--workers", "2"])
     assert result.exit_code == 0, result.output
-    assert "full-knowledge" in result.stdout and "15 cells run now" in result.stderr
+    assert "full-knowledge" in result.stdout and "6 cells run now" in result.stderr
     rows = rows_of(tmp_path / "out")
-    assert len(rows) == 15
-    for seed in range(5):
-        learned = runner.invoke(app, ["learn", str(tmp_path / "opposite.yaml"), "--games", "300", "--seed", str(seed),
+    assert len(rows) == 6
+    for seed in range(2):
+        learned = runner.invoke(app, ["learn", str(tmp_path / "opposite.yaml"), "--games", "60", "--seed", str(seed),
                                       "--json", "-"])
         assert learned.exit_code == 0, learned.output
         for agent, report in json.loads(learned.stdout)["agents"].items():

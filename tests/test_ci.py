@@ -1,0 +1,26 @@
+"""CI runs what the README tells a newcomer to run, and fails when that default suite gets slow."""
+
+from __future__ import annotations
+
+import re
+
+from conftest import ROOT
+
+
+def _readme_test_command() -> str:
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    return next(line for line in readme.splitlines() if "python -m pytest" in line and "pip install" in line)
+
+
+def test_ci_runs_the_readmes_test_command_then_the_slow_cases():
+    ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8").splitlines()
+    command = _readme_test_command()
+    assert command in ci
+    slow = [line for line in ci if line.startswith(".venv/bin/python -m pytest") and "-m slow" in line]
+    assert slow and ci.index(slow[0]) > ci.index(command)
+
+
+def test_ci_fails_the_default_suite_past_five_minutes():
+    ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8")
+    assert re.search(r"BUDGET=\$\{GISYNTH_SUITE_BUDGET:-300\}", ci)
+    assert re.search(r"if \(\( took > BUDGET \)\); then\n.*\n\s*exit 1", ci)
