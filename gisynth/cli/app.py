@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 from rich.console import Console
 from typer._click import exceptions as click  # typer vendors click; its usage errors are these
-from typer.core import TyperGroup
+from typer.core import TyperGroup, TyperOption
 
 from gisynth.errors import PROGRAM, GisynthError, Location, diagnostic
 
@@ -51,9 +51,27 @@ def usage_diagnostic(error: click.ClickException) -> str:
                       f"{context.command_path} -h lists the options" if context is not None else None)
 
 
+# The commands in the order of the work (and of the README's table), not of their modules' imports.
+WORKFLOW = ("solve", "learn", "sweep", "infer", "simulate", "export", "control", "check", "schema")
+
+
+def _flag_type(option: TyperOption, ctx: typer.Context) -> str | None:
+    """An option's type column in --help: none for a flag (typer says ``<bool>`` of ``--quiet``)."""
+    return None if option.is_flag and option.metavar is None else _typed(option, ctx)
+
+
+_typed = TyperOption.display_type_rich
+TyperOption.display_type_rich = _flag_type  # type: ignore[method-assign]
+
+
 class _OneLineErrors(TyperGroup):
     """Click's usage errors (a bad option value, an unknown option, a missing argument) as the
-    one line every gisynth error is, instead of a boxed framework message; exit code 2."""
+    one line every gisynth error is, instead of a boxed framework message; exit code 2. The
+    commands are listed in ``WORKFLOW`` order."""
+
+    def list_commands(self, ctx: typer.Context) -> list[str]:  # type: ignore[override]
+        names = super().list_commands(ctx)
+        return sorted(names, key=lambda name: WORKFLOW.index(name) if name in WORKFLOW else len(WORKFLOW))
 
     def main(self, *args, standalone_mode: bool = True, **kwargs):  # type: ignore[no-untyped-def, override]
         if not standalone_mode:
