@@ -43,6 +43,9 @@ def _fields_at(path: tuple) -> list[str]:
 
 
 _UNION_TAGS = ("str", "int", "bool", "float")  # pydantic's names of scalar union branches, not fields
+# pydantic names a model branch of a union by its class (``GridSpec``): the user's data has no such key.
+_MODEL_TAGS = frozenset(name for name, value in vars(models).items()
+                        if isinstance(value, type) and issubclass(value, BaseModel))
 
 
 def _data_path(data: Any, loc: tuple) -> tuple:
@@ -50,6 +53,8 @@ def _data_path(data: Any, loc: tuple) -> tuple:
     path: list = []
     node = data
     for part in loc:
+        if isinstance(node, dict) and part in _MODEL_TAGS and part not in node:
+            continue
         if isinstance(node, dict) and part in node:
             node = node[part]
             path.append(part)

@@ -69,7 +69,7 @@ class GridSpec(Frozen):
 
     map: str
     """Rows of the map: '#' a wall, '.' a free cell, a letter or digit a named free cell."""
-    stay: bool = False
+    stay: Flag = False
     """Add a move 'stay' (prefixed) that keeps the player on its cell."""
     avoid: Names = ()
     """Named cells this player never enters nor starts on."""

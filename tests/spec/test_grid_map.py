@@ -65,3 +65,11 @@ def test_robot_and_obstacle_never_share_a_cell():
     same = [model.agent.states[a] == model.environment.states[e] for a, e in zip(agent, env)]
     # only initial states (every pair is one) may put both on one cell
     assert not any(same[i] for i in range(len(same)) if i >= len(game.initial))
+
+
+@pytest.mark.parametrize("stay", ['"true"', "1"])
+def test_stay_is_a_flag_named_by_its_field(stay):
+    # docs/spec.md: flags are true or false; the message names the spec field, never a model class
+    with pytest.raises(SpecError, match=r"^<string>:2:\d+: environment\.grid\.stay: input should be a valid boolean") as raised:
+        loads_spec(f"agent: {{grid: 'A.'}}\nenvironment: {{grid: {{map: 'A.', stay: {stay}}}}}\ntask: {{reach: [A]}}\n")
+    assert "GridSpec" not in str(raised.value)
