@@ -54,9 +54,10 @@ def export_dot(
     """Draw an automaton of the pipeline: a player, the task, the product P, the game or the strategy."""
     from gisynth.report.export_dot import render, spec_dot
 
-    with user_errors(), in_file(spec or "<built-in>"):
+    with user_errors():
         with progress("building the drawing") as advance:
-            text = spec_dot(read_spec(spec), what.value, max_states)
+            with in_file(spec or "<built-in>"):  # Graphviz's errors are not the spec's
+                text = spec_dot(read_spec(spec), what.value, max_states)
             advance(0, "laying it out with Graphviz")
             data: str | bytes = text if output_format.value == "dot" else render(text, output_format.value)
         write_atomic(output, data)

@@ -55,6 +55,7 @@ def test_svg_without_graphviz_is_one_line_and_exit_2(monkeypatch, tmp_path):
     result = run("dot", str(EXPORT / "corridor.yaml"), "--format", "svg", "-o", str(target))
     assert result.exit_code == 2, result.output
     assert "needs Graphviz's 'dot' program, which is not installed" in one_line(result)
+    assert result.stderr.startswith("gisynth: error: --format svg needs Graphviz"), result.stderr  # not the spec's error
     assert not target.exists()
 
 
