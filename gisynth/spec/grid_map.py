@@ -20,6 +20,14 @@ WALL, FREE = "#", "."
 STEPS = {"N": (-1, 0), "E": (0, 1), "S": (1, 0), "W": (0, -1)}
 
 
+class MapError(ValueError):
+    """A bad cell of a map, with its row and column, so the loader can point at it in the file."""
+
+    def __init__(self, message: str, row: int, column: int):
+        super().__init__(message)
+        self.row, self.column = row, column
+
+
 def cell_resource(row: int, col: int) -> str:
     """The resource (and default state name) of a cell.
 
@@ -64,10 +72,10 @@ def parse_map(text: str) -> GridMap:
             if char == WALL:
                 continue
             if char != FREE and not char.isalnum():
-                raise ValueError(f"grid map row {r} column {c}: {char!r} is not '#', '.', a letter or a digit")
+                raise MapError(f"grid map row {r} column {c}: {char!r} is not '#', '.', a letter or a digit", r, c)
             if char != FREE:
                 if char in seen:
-                    raise ValueError(f"grid map names cell {char!r} twice (row {r} column {c})")
+                    raise MapError(f"grid map names cell {char!r} twice (row {r} column {c})", r, c)
                 seen.add(char)
             cells.append((r, c))
             names.append(cell_resource(r, c) if char == FREE else char)

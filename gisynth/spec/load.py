@@ -11,8 +11,9 @@ from typing import Any, get_args
 from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
-from gisynth.errors import SpecError, did_you_mean
+from gisynth.errors import Location, SpecError, did_you_mean
 from gisynth.spec import models
+from gisynth.spec.grid_map import MapError
 from gisynth.spec.references import check_references
 from gisynth.spec.source import SourceMap, format_path, parse_yaml, paused_gc, read_yaml
 
@@ -97,6 +98,29 @@ def _listed(errors: list[ErrorDetails], data: Any) -> str:
     return text + (f"; {rest} more not shown" if rest > 0 else "")
 
 
+def _map_cell(error: ErrorDetails, path: tuple, data: Any, source: SourceMap) -> Location | None:
+    """Where a map's bad cell is in the file: its row's line, when the map is a block scalar
+    (``grid: |``) whose rows are the file's lines; None otherwise."""
+    cause = (error.get("ctx") or {}).get("error")
+    if not isinstance(cause, MapError) or source.text is None:
+        return None
+    player = data
+    for part in path:
+        player = player[part] if isinstance(player, dict) and part in player else None
+    grid = player.get("grid") if isinstance(player, dict) else None
+    at = path + ("grid",) if isinstance(grid, str) else path + ("grid", "map")
+    line, column = source.marks.get(at, (None, None))
+    lines = source.text.splitlines()
+    if line is None or not lines[line - 1][column - 1:].startswith(("|", ">")):
+        return None
+    rows = [n for n in range(line, len(lines)) if lines[n].strip()]
+    if cause.row >= len(rows):
+        return None
+    row = lines[rows[cause.row]]
+    return Location(source.file, rows[cause.row] + 1, len(row) - len(row.lstrip()) + cause.column + 1,
+                    format_path(path + ("grid",)))
+
+
 def spec_from_data(data: Any, source: SourceMap) -> models.Spec:
     """Validate plain data as a ``Spec`` and check its references."""
     if not isinstance(data, dict):
@@ -113,7 +137,7 @@ def spec_from_data(data: Any, source: SourceMap) -> models.Spec:
         others = [e for e in errors if e is not best]
         if others and best["type"] not in ("missing", "extra_forbidden"):
             message += f" (and {_listed(others, data)})"
-        raise SpecError(message, source.locate(path), hint) from None
+        raise SpecError(message, _map_cell(best, path, data, source) or source.locate(path), hint) from None
     spec._source = source
     with paused_gc():
         check_references(spec)

@@ -73,3 +73,13 @@ def test_stay_is_a_flag_named_by_its_field(stay):
     with pytest.raises(SpecError, match=r"^<string>:2:\d+: environment\.grid\.stay: input should be a valid boolean") as raised:
         loads_spec(f"agent: {{grid: 'A.'}}\nenvironment: {{grid: {{map: 'A.', stay: {stay}}}}}\ntask: {{reach: [A]}}\n")
     assert "GridSpec" not in str(raised.value)
+
+
+@pytest.mark.parametrize("grid, where", [
+    ("|\n    A.\n    .A", "<string>:4:6: agent.grid: grid map names cell 'A' twice"),        # the second A, at its row
+    ("\n    map: |\n      ##\n      A?", "<string>:5:8: agent.grid: grid map row 1 column 1: '?'"),
+])
+def test_a_bad_map_cell_is_reported_at_its_row(grid, where):
+    with pytest.raises(SpecError) as raised:
+        loads_spec(f"agent:\n  grid: {grid}\nenvironment: {{states: [x]}}\ntask: {{reach: [A]}}\n")
+    assert str(raised.value).startswith(where), str(raised.value)
