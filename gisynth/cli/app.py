@@ -16,11 +16,12 @@ conventions live here and only here, so a new command gets them by using these h
 from __future__ import annotations
 
 import contextlib
+import functools
 import re
 import sys
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 from rich.console import Console
@@ -55,13 +56,13 @@ def usage_diagnostic(error: click.ClickException) -> str:
 WORKFLOW = ("solve", "learn", "sweep", "infer", "simulate", "export", "control", "check", "schema")
 
 
-def _flag_type(option: TyperOption, ctx: typer.Context) -> str | None:
+def _flag_type(option: TyperOption, ctx: Any) -> str | None:
     """An option's type column in --help: none for a flag (typer says ``<bool>`` of ``--quiet``)."""
     return None if option.is_flag and option.metavar is None else _typed(option, ctx)
 
 
 _typed = TyperOption.display_type_rich
-TyperOption.display_type_rich = _flag_type  # type: ignore[method-assign]
+TyperOption.display_type_rich = _flag_type  # type: ignore[method-assign, assignment]
 
 
 class _OneLineErrors(TyperGroup):
@@ -73,11 +74,14 @@ class _OneLineErrors(TyperGroup):
         names = super().list_commands(ctx)
         return sorted(names, key=lambda name: WORKFLOW.index(name) if name in WORKFLOW else len(WORKFLOW))
 
-    def main(self, *args, standalone_mode: bool = True, **kwargs):  # type: ignore[no-untyped-def, override]
+    def main(self, args: Any = None, prog_name: str | None = None, complete_var: str | None = None,  # type: ignore[override]
+             standalone_mode: bool = True, **kwargs: Any) -> Any:
+        run = functools.partial(super().main, args=args, prog_name=prog_name, complete_var=complete_var,
+                                standalone_mode=False, **kwargs)
         if not standalone_mode:
-            return super().main(*args, standalone_mode=False, **kwargs)
+            return run()
         try:
-            code = super().main(*args, standalone_mode=False, **kwargs)
+            code = run()
         except click.NoArgsIsHelpError as error:  # typer has printed the help
             sys.exit(error.exit_code)
         except click.ClickException as error:

@@ -111,7 +111,7 @@ def _map_cell(error: ErrorDetails, path: tuple, data: Any, source: SourceMap) ->
     at = path + ("grid",) if isinstance(grid, str) else path + ("grid", "map")
     line, column = source.marks.get(at, (None, None))
     lines = source.text.splitlines()
-    if line is None or not lines[line - 1][column - 1:].startswith(("|", ">")):
+    if line is None or column is None or not lines[line - 1][column - 1:].startswith(("|", ">")):
         return None
     rows = [n for n in range(line, len(lines)) if lines[n].strip()]
     if cause.row >= len(rows):
