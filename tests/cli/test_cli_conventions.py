@@ -123,3 +123,27 @@ def test_one_turn_play_is_singular(tmp_path):
     spec.write_text((DATA / "two_rooms.yaml").read_text())
     result = runner.invoke(app, ["solve", str(spec)])
     assert "(1 turn)" in result.stdout, result.stdout
+
+
+@pytest.mark.parametrize(("args", "line"), [
+    (["learn", "--agent", "foo"], "gisynth: error: --agent: 'foo' is not one of 'learning', 'no-learning', "
+                                  "'full-knowledge', 'all' (gisynth learn -h lists the options)\n"),
+    (["learn", "--games", "0"], "gisynth: error: --games: should be greater than or equal to 1 "
+                                "(gisynth learn -h lists the options)\n"),
+    (["export", "dot", "--what", "foo"], "gisynth: error: --what: 'foo' is not one of 'agent', 'environment', 'task', "
+                                         "'product', 'game', 'strategy' (gisynth export dot -h lists the options)\n"),
+    (["sweep"], "gisynth: error: Missing argument 'plan' (gisynth sweep -h lists the options)\n"),
+    (["solve", "--bogus"], "gisynth: error: No such option: --bogus (gisynth solve -h lists the options)\n"),
+])
+def test_an_option_error_is_one_line_like_every_error(args, line):
+    result = runner.invoke(app, args, prog_name="gisynth")
+    assert result.exit_code == 2
+    assert result.stderr == line
+
+
+def test_help_lists_the_commands_in_workflow_order_and_flags_without_a_type():
+    shown = runner.invoke(app, ["--help"], env={"COLUMNS": "120"}).stdout
+    listed = [line.split()[1] for line in shown.splitlines() if re.match(r"^│ [a-z]+ ", line)]
+    assert listed == ["solve", "learn", "sweep", "infer", "simulate", "export", "control", "check", "schema"]
+    for command in ([], ["solve"], ["learn"], ["export", "dot"], ["check"]):
+        assert "<bool>" not in runner.invoke(app, [*command, "--help"], env={"COLUMNS": "120"}).stdout, command
