@@ -53,7 +53,7 @@ def usage_diagnostic(error: click.ClickException) -> str:
 
 
 # The commands in the order of the work (and of the README's table), not of their modules' imports.
-WORKFLOW = ("solve", "learn", "sweep", "infer", "simulate", "export", "control", "check", "schema")
+WORKFLOW = ("solve", "view", "learn", "sweep", "infer", "simulate", "export", "control", "check", "schema")
 
 
 def _flag_type(option: TyperOption, ctx: Any) -> str | None:

@@ -159,6 +159,7 @@ def test_graph_world_and_learning_chart(pages, open_page):
     assert page.locator("#factors-table tbody tr").count() > 0
 
 
+@pytest.mark.slow  # a Java start and a validation of 8 pages: a minute on 2 cores
 @pytest.mark.skipif(shutil.which("java") is None or vnu_jar() is None,
                     reason="no Java or no Nu Html Checker (npm install vnu-jar; or set VNU_JAR)")
 def test_pages_pass_the_nu_html_checker(pages, browser, tmp_path):
