@@ -14,7 +14,7 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, progress, read_spec, user_errors
-from gisynth.errors import GisynthError, Location, in_file
+from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.report.files import write_atomic
 
@@ -72,7 +72,7 @@ def export_json(spec: SpecArgument = None, output: OutputOption = Path("-"),
     with user_errors():
         loaded = read_spec(spec)
         solution = pipeline.solve_spec(loaded, max_states=max_states)  # the task's objective and dead-end rule
-        write_atomic(output, game_json_chunks(solution.game, solution.region, loaded.name))
+        write_atomic(output, game_json_chunks(solution.game, solution.region, loaded.name, solution.outcome))
 
 
 @export_app.command("pgsolver")
@@ -120,10 +120,6 @@ def export_strategy(spec: SpecArgument = None,
     render = {"json": strategy_json, "python": strategy_python, "mealy": strategy_mealy}[output_format.value]
     with user_errors():
         loaded = read_spec(spec)
-        model = pipeline.build_model(loaded)
-        kind = model.task.condition().kind
-        if kind != "reach":
-            raise GisynthError(f"export strategy writes reachability controllers; this task's objective is {kind}",
-                               Location(loaded.source.file, path="task"), "gisynth solve shows its winning play (a lasso)")
-        game = pipeline.compile_game(model, max_states)
-        write_atomic(output, render(strategy_table(game, pipeline.solve(game, dead_ends=loaded.task.dead_ends)), loaded.name))
+        solution = pipeline.solve_spec(loaded, max_states=max_states)  # the task's objective and dead-end rule
+        table = strategy_table(solution.game, solution.region, solution.outcome)
+        write_atomic(output, render(table, loaded.name))

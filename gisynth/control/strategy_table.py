@@ -11,6 +11,9 @@ play won (eq. attractor).
 
 Inside Attr(F) the environment cannot leave it (Lemma Vprop), so the covered set is closed: a
 controller never meets a state it has no move for, and every play ends within the start's rank.
+For an infinite objective the agent's region is closed the same way (a trap for the
+environment, the strategy staying in it), ranks are -1 and a play ends only where the
+environment is stuck (under the paper's rule): the controller plays forever.
 """
 
 from __future__ import annotations
@@ -23,7 +26,8 @@ from gisynth.arrays import csr_positions, readonly
 from gisynth.errors import SolveError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.solve.attractor import Region
-from gisynth.solve.strategy import optimal_strategy
+from gisynth.solve.objective import Outcome
+from gisynth.solve.strategies import agent_moves
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,6 +46,7 @@ class StrategyTable:
     covered: np.ndarray
     ends: np.ndarray
     starts: np.ndarray
+    objective: str = "reach"
 
     @property
     def agent_states(self) -> np.ndarray:
@@ -54,20 +59,10 @@ class StrategyTable:
         return np.flatnonzero(self.covered & (self.game.turn != AGENT))
 
 
-def _first_move(game: Game, region: Region) -> np.ndarray:
-    """The lowest-numbered WS1* edge of every agent state of Attr(F) above rank 0 (-1 elsewhere)."""
-    edges = np.flatnonzero(optimal_strategy(game, region))
-    move = np.full(game.n_states, -1, dtype=np.int64)
-    # Edges are in CSR order, so the first edge of each source is where its source first appears.
-    sources = game.source[edges]
-    first = np.ones(len(edges), dtype=bool)
-    first[1:] = sources[1:] != sources[:-1]
-    move[sources[first]] = edges[first]
-    return move
-
-
-def strategy_table(game: Game, region: Region) -> StrategyTable:
-    """The covered states of WS1* from the winning initial states, one BFS layer at a time.
+def strategy_table(game: Game, region: Region, outcome: Outcome | None = None) -> StrategyTable:
+    """The covered states of the agent's strategy (WS1*, or ``outcome``'s for an objective
+    other than reach: ``solve.strategies``) from the winning initial states, one BFS layer at
+    a time.
 
     Raises
     ------
@@ -77,7 +72,7 @@ def strategy_table(game: Game, region: Region) -> StrategyTable:
     starts = game.initial[region.winning[game.initial]].astype(np.int64)
     if len(starts) == 0:
         raise SolveError("no initial state is winning: there is no winning strategy to export")
-    move = _first_move(game, region)
+    move = agent_moves(game, region, outcome)
     enabled = np.ones(game.n_transitions, dtype=bool) if region.edge_mask is None else region.edge_mask
     agent = game.turn == AGENT
     stuck = ~agent & (np.bincount(game.source[enabled], minlength=game.n_states) == 0)
@@ -95,5 +90,6 @@ def strategy_table(game: Game, region: Region) -> StrategyTable:
         fresh = reached[~covered[reached]]
         covered[fresh] = True
         frontier = np.unique(fresh)
+    objective = "reach" if outcome is None else outcome.acceptance.kind
     return StrategyTable(game, region, readonly(move), readonly(covered), readonly(ends & covered),
-                         readonly(starts))
+                         readonly(starts), objective)

@@ -47,7 +47,8 @@ from gisynth.errors import GisynthError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.report.dot import DotCluster, DotEdge, DotNode, render_dot
 from gisynth.solve.attractor import Region
-from gisynth.solve.strategy import environment_replies, optimal_strategy
+from gisynth.solve.objective import Outcome
+from gisynth.solve.strategies import agent_edges, reply_edges
 from gisynth.spec.models import Spec
 
 if TYPE_CHECKING:
@@ -210,11 +211,12 @@ def rank_colour(rank: int, max_rank: int = len(RANK_COLOURS) - 1) -> str:
 def _game_node(game: Game, region: Region, q: int, model: Model | None) -> tuple[str, Attributes]:
     rank = int(region.rank[q])
     label = game.label(q) + (f"\nrank {rank}" if rank >= 0 else "")
+    colour = rank_colour(0 if region.winning[q] and rank < 0 else rank, region.max_rank)  # won by a cycle: green
     if model is not None:
         a, e = int(game.components[q, 0]), int(game.components[q, 1])
         label += _blocks(model.environment.blocks[e] | model.agent.blocks[a])
     attributes: Attributes = (("label", label), ("shape", "box" if game.turn[q] == AGENT else "ellipse"),
-                              ("style", "filled"), ("fillcolor", rank_colour(rank, region.max_rank)))
+                              ("style", "filled"), ("fillcolor", colour))
     if game.final[q]:
         attributes += (("peripheries", "2"),)
     return _node_id(q), attributes
@@ -244,22 +246,26 @@ def strategy_states(game: Game, region: Region, optimal: np.ndarray) -> np.ndarr
     return seen
 
 
-def legend(max_rank: int, strategy_only: bool) -> tuple[tuple, tuple]:
-    """Legend nodes and edges: the rank colours, the shapes of the two players, the edge styles."""
-    ranks = sorted({0, max_rank, *range(0, max_rank + 1, max(1, max_rank // 6))})
+def legend(max_rank: int, strategy_only: bool, objective: str = "reach") -> tuple[tuple, tuple]:
+    """Legend nodes and edges: the rank colours (the winning region, for an objective won by a
+    cycle), the shapes of the two players, the edge styles."""
+    ranked = objective == "reach"
+    ranks = sorted({0, max_rank, *range(0, max_rank + 1, max(1, max_rank // 6))}) if ranked else [0]
     nodes: list[tuple[str, Attributes]] = [
-        (f"legend_rank_{r}", (("label", "rank 0 (F)" if r == 0 else f"rank {r}"), ("shape", "box"),
-                              ("style", "filled"), ("fillcolor", rank_colour(r, max_rank)))) for r in ranks]
-    nodes += [("legend_outside", (("label", "outside Attr(F)"), ("shape", "box"), ("style", "filled"),
+        (f"legend_rank_{r}", (("label", ("rank 0 (F)" if r == 0 else f"rank {r}") if ranked else "winning region"),
+                              ("shape", "box"), ("style", "filled"), ("fillcolor", rank_colour(r, max_rank)))) for r in ranks]
+    nodes += [("legend_outside", (("label", "outside Attr(F)" if ranked else "lost"), ("shape", "box"), ("style", "filled"),
                                   ("fillcolor", OUTSIDE_COLOUR))),
               ("legend_agent", (("label", "agent moves"), ("shape", "box"))),
               ("legend_environment", (("label", "environment moves"), ("shape", "ellipse"))),
               ("legend_final", (("label", "final (F)"), ("shape", "box"), ("peripheries", "2")))]
     edges: list[tuple[str, str, Attributes]] = [
-        ("legend_agent", "legend_environment", (("label", "WS1* (fastest win)"), ("color", STRATEGY_COLOUR),
+        ("legend_agent", "legend_environment", (("label", "WS1* (fastest win)" if ranked else f"{objective} strategy"),
+                                                ("color", STRATEGY_COLOUR),
                                                 ("penwidth", "2.5"), ("fontcolor", STRATEGY_COLOUR)))]
     if strategy_only:
-        edges += [("legend_environment", "legend_final", (("label", "best reply (delays most)"),)),
+        edges += [("legend_environment", "legend_final", (("label", "best reply (delays most)" if ranked
+                                                             else "environment move"),)),
                   ("legend_environment", "legend_agent", (("label", "other reply"), ("style", "dashed"),
                                                           ("color", "#737373")))]
     else:
@@ -268,14 +274,17 @@ def legend(max_rank: int, strategy_only: bool) -> tuple[tuple, tuple]:
 
 
 def game_drawing(game: Game, region: Region, max_states: int, strategy_only: bool = False,
-                 model: Model | None = None) -> Drawing:
+                 model: Model | None = None, outcome: Outcome | None = None) -> Drawing:
     """The game automaton coloured by rank with WS1* highlighted; with ``strategy_only``, only
     ``strategy_states`` with WS1* and the environment's moves (module docstring). With the
-    ``model`` it came from, moves and states name the resources they use and block."""
-    optimal = optimal_strategy(game, region)
-    replies = environment_replies(game, region)
+    ``model`` it came from, moves and states name the resources they use and block; with the
+    ``outcome`` of an objective other than reach, its winning region and strategy are drawn."""
+    objective = "reach" if outcome is None else outcome.acceptance.kind
+    optimal = agent_edges(game, region, outcome)
+    replies = reply_edges(game, region, outcome)
     keep = strategy_states(game, region, optimal) if strategy_only else np.ones(game.n_states, dtype=bool)
-    what = "strategy (WS1* inside Attr(F))" if strategy_only else "game"
+    inside = "WS1* inside Attr(F)" if objective == "reach" else f"the {objective} strategy in the winning region"
+    what = f"strategy ({inside})" if strategy_only else "game"
     _check_size(int(keep.sum()), what, max_states)
     nodes, edges = _start_edges([q for q in game.initial if keep[q]])
     nodes += [_game_node(game, region, q, model) for q in range(game.n_states) if keep[q]]
@@ -294,9 +303,11 @@ def game_drawing(game: Game, region: Region, max_states: int, strategy_only: boo
             attributes += (("style", "dashed"), ("color", "#737373"))
         edges.append((_node_id(tail), _node_id(head), attributes))
     won = int(region.winning[game.initial].sum())
-    title = (f"{what}: {int(keep.sum())} states, attractor {int(region.winning.sum())}, max rank {region.max_rank}, "
+    size = (f"attractor {int(region.winning.sum())}, max rank {region.max_rank}" if objective == "reach"
+            else f"{objective} objective, winning region {int(region.winning.sum())}")
+    title = (f"{what}: {int(keep.sum())} states, {size}, "
              f"{won} of {len(game.initial)} initial states winning; boxes: agent moves, ellipses: environment")
-    legend_nodes, legend_edges = legend(region.max_rank, strategy_only)
+    legend_nodes, legend_edges = legend(region.max_rank, strategy_only, objective)
     return Drawing("strategy" if strategy_only else "game", (("label", title), ("rankdir", "LR")),
                    tuple(nodes), tuple(edges), legend_nodes, legend_edges)
 
@@ -338,11 +349,11 @@ def spec_dot(spec: Spec | Path | str, what: str, max_states: int) -> str:
         return drawing_dot(player_drawing(model.environment, "environment", max_states))
     if what == "task":
         return drawing_dot(task_drawing(model.task, model.agent, max_states))
-    game = pipeline.compile_game(model)
     if what == "product":
-        return drawing_dot(product_drawing(game, max_states))
-    region = pipeline.solve(game, dead_ends=model.spec.task.dead_ends)
-    return drawing_dot(game_drawing(game, region, max_states, strategy_only=what == "strategy", model=model))
+        return drawing_dot(product_drawing(pipeline.compile_game(model), max_states))
+    solution = pipeline.solve_spec(model)  # the task's objective and dead-end rule
+    return drawing_dot(game_drawing(solution.game, solution.region, max_states, strategy_only=what == "strategy",
+                                    model=model, outcome=solution.outcome))
 
 
 def render(dot_text: str, output_format: str) -> bytes:

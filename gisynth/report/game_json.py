@@ -23,7 +23,8 @@ import numpy as np
 from gisynth.game.compiled import AGENT, Game
 from gisynth.report.columns import Choice, Const, Ints, json_strings, text_chunks
 from gisynth.solve.attractor import Region
-from gisynth.solve.strategy import environment_replies, optimal_strategy
+from gisynth.solve.objective import Outcome
+from gisynth.solve.strategies import agent_edges, reply_edges
 
 FORMAT = "gisynth-game"
 VERSION = 1
@@ -57,11 +58,12 @@ def game_nodes(game: Game, region: Region) -> list[dict[str, Any]]:
     return nodes
 
 
-def game_edges(game: Game, region: Region) -> list[dict[str, Any]]:
+def game_edges(game: Game, region: Region, outcome: Outcome | None = None) -> list[dict[str, Any]]:
     """One dict per transition: source, target, the action as key and name, who moves, and
-    whether it is a WS1* move (eq. shortestws) or a best environment reply."""
-    optimal = optimal_strategy(game, region)
-    replies = environment_replies(game, region)
+    whether it is the agent's strategy (WS1*, eq. shortestws, for reach; the objective's
+    strategy otherwise) or a best environment reply (``solve.strategies``)."""
+    optimal = agent_edges(game, region, outcome)
+    replies = reply_edges(game, region, outcome)
     edges = []
     src = game.source
     for e in range(game.n_transitions):
@@ -78,7 +80,8 @@ def game_edges(game: Game, region: Region) -> list[dict[str, Any]]:
     return edges
 
 
-def game_document(game: Game, region: Region, name: str | None = None, items: bool = True) -> dict[str, Any]:
+def game_document(game: Game, region: Region, name: str | None = None, items: bool = True,
+                  outcome: Outcome | None = None) -> dict[str, Any]:
     """The whole ``gisynth-game`` v1 document as plain data (without nodes and edges when not
     ``items``: ``game_json`` writes those from the arrays)."""
     head = {
@@ -98,7 +101,7 @@ def game_document(game: Game, region: Region, name: str | None = None, items: bo
             "environment_actions": list(game.action_names[game.n_agent_actions:]),
         },
     }
-    return head | {"nodes": game_nodes(game, region), "edges": game_edges(game, region)} if items else head
+    return head | {"nodes": game_nodes(game, region), "edges": game_edges(game, region, outcome)} if items else head
 
 
 def _line(value: Any) -> str:
@@ -143,13 +146,13 @@ def _node_lines(game: Game, region: Region) -> Iterator[bytes | bytearray]:
     ], n)
 
 
-def _edge_lines(game: Game, region: Region) -> Iterator[bytes | bytearray]:
+def _edge_lines(game: Game, region: Region, outcome: Outcome | None) -> Iterator[bytes | bytearray]:
     """``game_edges`` as text, one edge per line. Everything after the target depends only on
     (action, player, optimal, best reply): one pick from a table of those tails."""
     m = game.n_transitions
     player = (game.turn[game.source] == AGENT).astype(np.int64)
-    optimal = optimal_strategy(game, region).astype(np.int64)
-    replies = environment_replies(game, region).astype(np.int64)
+    optimal = agent_edges(game, region, outcome).astype(np.int64)
+    replies = reply_edges(game, region, outcome).astype(np.int64)
     tails = [f', "key": "{action}", "action": "{action}", "player": "{who}", "optimal": {o}, "best_reply": {r}}}'.encode()
              for action in (a.decode() for a in _escaped(game.action_names))
              for who in ("environment", "agent") for o in ("false", "true") for r in ("false", "true")]
@@ -160,7 +163,8 @@ def _edge_lines(game: Game, region: Region) -> Iterator[bytes | bytearray]:
     ], m)
 
 
-def game_json_chunks(game: Game, region: Region, name: str | None = None) -> Iterator[bytes | bytearray]:
+def game_json_chunks(game: Game, region: Region, name: str | None = None,
+                     outcome: Outcome | None = None) -> Iterator[bytes | bytearray]:
     """The document (``game_document``) as UTF-8 JSON, in chunks: the header indented, one node
     or edge per line. Nodes and edges are written straight from the arrays and streamed, so
     10^7 edges take seconds and a chunk of memory."""
@@ -183,14 +187,14 @@ def game_json_chunks(game: Game, region: Region, name: str | None = None) -> Ite
         yield b'  "nodes": [],\n'
     if game.n_transitions:
         yield b'  "edges": [\n'
-        yield from _edge_lines(game, region)
+        yield from _edge_lines(game, region, outcome)
         yield b"  ]\n"
     else:
         yield b'  "edges": []\n'
     yield b"}\n"
 
 
-def game_json(game: Game, region: Region, name: str | None = None) -> str:
+def game_json(game: Game, region: Region, name: str | None = None, outcome: Outcome | None = None) -> str:
     """The document (``game_document``) as JSON text (``game_json_chunks``, joined).
 
     >>> from gisynth.game.build import game_from_edges
@@ -199,4 +203,4 @@ def game_json(game: Game, region: Region, name: str | None = None) -> str:
     >>> json.loads(game_json(g, attractor(g)))["nodes"][0]["rank"]
     1
     """
-    return b"".join(game_json_chunks(game, region, name)).decode()
+    return b"".join(game_json_chunks(game, region, name, outcome)).decode()

@@ -4,6 +4,8 @@
 
 import json
 
+import pytest
+
 from conftest import ROOT
 from typer.testing import CliRunner
 
@@ -43,3 +45,20 @@ def test_bad_ltlf_formula_is_one_line_with_exit_code_2(tmp_path):
     result = runner.invoke(app, ["solve", str(spec)])
     assert result.exit_code == 2, result.output
     assert result.output.strip().count("\n") == 0 and "bad.yaml:25:21: error: task.ltlf: LTLf: unexpected 'U'" in result.output
+
+
+@pytest.mark.parametrize("name, won", [("avoid", 3), ("patrol", 5), ("persist", 3)])
+def test_dot_and_json_draw_and_mark_the_objectives_strategy(name, won):
+    spec = str(ROOT / "specs" / "objectives" / f"{name}.yaml")
+    for what in ("strategy", "game"):
+        dot = runner.invoke(app, ["export", "dot", spec, "--what", what])
+        assert dot.exit_code == 0, dot.output
+        assert f"{won} of 6 initial states winning" in dot.output
+        assert '"penwidth"="2.5"' in dot.output.split("subgraph")[0]  # a strategy edge, outside the legend
+    game = json.loads(runner.invoke(app, ["export", "json", spec]).output)
+    strategy = json.loads(runner.invoke(app, ["export", "strategy", spec]).output)
+    marked = {(e["source"], e["action"]) for e in game["edges"] if e["optimal"]}
+    label = {(n["agent"], n["environment"], n["task"], n["turn"]): n["id"] for n in game["nodes"]}
+    moves = {(label[m["agent"], m["environment"], m["task"], 1], m["move"]) for m in strategy["moves"]}
+    assert moves and moves <= marked
+    assert all(game["nodes"][s]["winning"] for s, _ in marked)

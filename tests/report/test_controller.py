@@ -131,12 +131,6 @@ def test_cli_writes_each_form_and_refuses_a_game_without_a_winning_start(tmp_pat
     assert "no initial state is winning" in result.output
 
 
-def test_an_infinite_objective_is_refused_not_exported_as_reachability():
-    result = CliRunner().invoke(app, ["export", "strategy", str(SPECS / "objectives" / "patrol.yaml")])
-    assert result.exit_code == 2
-    assert "patrol.yaml: error: task: export strategy writes reachability controllers" in result.output
-
-
 @st.composite
 def alternating_games(draw):
     """Random games whose moves alternate between the players, as a spec's game does, with dead
