@@ -70,7 +70,8 @@ def on_states(game: Game, values: np.ndarray) -> np.ndarray:
     return np.asarray(values)[game.components[:, 3]]
 
 
-def _first_per_source(game: Game, mask: np.ndarray) -> np.ndarray:
+def first_per_source(game: Game, mask: np.ndarray) -> np.ndarray:
+    """The lowest edge of the edge mask ``mask`` from each state, -1 where none."""
     strategy = np.full(game.n_states, -1, dtype=np.int32)
     edges = np.flatnonzero(mask)
     src = game.source[edges]
@@ -82,7 +83,7 @@ def _first_per_source(game: Game, mask: np.ndarray) -> np.ndarray:
 def _reach(game: Game, acceptance: Acceptance, edge_mask: np.ndarray | None, backend: str | None,
            dead_ends: DeadEnds) -> Outcome:
     region = attractor(game, edge_mask=edge_mask, backend=backend, dead_ends=dead_ends)
-    strategy = _first_per_source(game, optimal_strategy(game, region) | environment_replies(game, region))
+    strategy = first_per_source(game, optimal_strategy(game, region) | environment_replies(game, region))
     strategy[np.where(game.turn == AGENT, ~region.winning, region.winning)] = -1
     return Outcome(acceptance, region.winning, readonly(strategy), region.edge_mask, region)
 

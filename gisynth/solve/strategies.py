@@ -17,24 +17,14 @@ import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
 from gisynth.solve.attractor import Region
-from gisynth.solve.objective import Outcome
+from gisynth.solve.objective import Outcome, first_per_source
 from gisynth.solve.strategy import environment_replies, optimal_strategy
-
-
-def _lowest_per_source(game: Game, edges: np.ndarray) -> np.ndarray:
-    """The lowest edge of ``edges`` (ascending edge ids) from each state, -1 where none."""
-    move = np.full(game.n_states, -1, dtype=np.int64)
-    sources = game.source[edges]
-    first = np.ones(len(edges), dtype=bool)
-    first[1:] = sources[1:] != sources[:-1]  # CSR order: a source's edges are consecutive
-    move[sources[first]] = edges[first]
-    return move
 
 
 def agent_moves(game: Game, region: Region, outcome: Outcome | None = None) -> np.ndarray:
     """The edge the agent plays at each of its winning states (not in F), -1 elsewhere."""
     if outcome is None or outcome.acceptance.kind == "reach":
-        return _lowest_per_source(game, np.flatnonzero(optimal_strategy(game, region)))
+        return first_per_source(game, optimal_strategy(game, region))
     move = np.asarray(outcome.strategy, dtype=np.int64).copy()
     move[~(outcome.winning & (game.turn == AGENT))] = -1
     return move
