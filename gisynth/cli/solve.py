@@ -25,6 +25,8 @@ def solve(
     require: Annotated[RequireChoice | None, typer.Option(help="Exit 1 unless any (or all) initial states are winning "
                                                            "(as ltlsynt: 0 realizable, 1 unrealizable, 2 error).")] = None,
     max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
+    explain: Annotated[bool, typer.Option("--explain", help="Why each lost initial state (or the --from one) is lost: "
+                                                            "the environment's spoiling play and its cause (docs/explain.md).")] = False,
 ) -> None:
     """Compile SPEC, solve its game (reach, safety, Büchi, co-Büchi or parity, as the task says),
     show the winning initial states and a winning play (fastest for reach, a lasso otherwise)."""
@@ -36,10 +38,18 @@ def solve(
         with progress("reading the spec") as advance:
             solution = pipeline.solve_spec(read_spec(spec), start=start, max_states=max_states,
                                            on_stage=lambda name: advance(0, name))
+            if explain:
+                from gisynth.explain.spoiling import explain as spoiling_plays
+                from gisynth.report.explanation import explanations_json, show_explanations
+
+                advance(0, "explaining the lost states")
+                plays = spoiling_plays(solution, start)
         if json_out is not None:
-            write_atomic(json_out, solution_json_chunks(solution))
+            write_atomic(json_out, solution_json_chunks(solution, explanations_json(solution, plays) if explain else None))
     if not (quiet() or (json_out is not None and str(json_out) == "-")):
         show_solution(console, solution)
+        if explain:
+            show_explanations(console, solution, plays)
     if require is not None and not realized(solution.winning_fraction, require.value):
         raise typer.Exit(UNREALIZABLE)
 

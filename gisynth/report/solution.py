@@ -100,8 +100,9 @@ def solution_json(solution: Solution) -> str:
     return b"".join(solution_json_chunks(solution)).decode()
 
 
-def solution_json_chunks(solution: Solution) -> Iterator[bytes | bytearray]:
-    """The ``gisynth solve --json`` document as UTF-8 chunks (Q0 streamed from the arrays)."""
+def solution_json_chunks(solution: Solution, explain: list[dict[str, Any]] | None = None) -> Iterator[bytes | bytearray]:
+    """The ``gisynth solve --json`` document as UTF-8 chunks (Q0 streamed from the arrays), with
+    the ``explain`` list of ``solve --explain`` when given (``report.explanation``)."""
     game, region = solution.game, solution.region
     before = {
         "version": REPORT_VERSION,
@@ -125,6 +126,8 @@ def solution_json_chunks(solution: Solution) -> Iterator[bytes | bytearray]:
     if solution.objective != "reach":  # a lasso: the play repeats from move cycle_start on
         after["objective"] = solution.objective
         after["cycle_start"] = solution.cycle_start
+    if explain is not None:
+        after["explain"] = explain
     yield ("{\n" + _members(before) + ',\n  "initial_states": ').encode()
     yield from _initial_states_json(solution)
     yield (",\n" + _members(after) + "\n}\n").encode()
