@@ -9,6 +9,7 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, console, progress, quiet, read_spec, user_errors
+from gisynth.errors import GisynthError
 from gisynth.game.product import DEFAULT_MAX_STATES
 
 class RequireChoice(str, Enum):
@@ -27,6 +28,8 @@ def solve(
     max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
     explain: Annotated[bool, typer.Option("--explain", help="Why each lost initial state (or the --from one) is lost: "
                                                             "the environment's spoiling play and its cause (docs/explain.md).")] = False,
+    repairs: Annotated[int | None, typer.Option("--repairs", min=1, help="With --explain: up to N inclusion-minimal sets of "
+                                                                     "environment actions whose removal wins each lost state.")] = None,
 ) -> None:
     """Compile SPEC, solve its game (reach, safety, Büchi, co-Büchi or parity, as the task says),
     show the winning initial states and a winning play (fastest for reach, a lasso otherwise)."""
@@ -44,12 +47,23 @@ def solve(
 
                 advance(0, "explaining the lost states")
                 plays = spoiling_plays(solution, start)
+                fixes = None
+                if repairs is not None:
+                    from gisynth.explain.repairs import Resolver
+                    from gisynth.explain.repairs import repairs as find_repairs
+
+                    advance(0, "searching repairs")
+                    resolver = Resolver(solution)
+                    fixes = {q: find_repairs(solution, q, repairs, resolver) for q, play in plays if play is not None}
+            elif repairs is not None:
+                raise GisynthError("--repairs needs --explain (the repairs are of the lost states it explains)",
+                                   hint="gisynth solve --explain --repairs N")
         if json_out is not None:
-            write_atomic(json_out, solution_json_chunks(solution, explanations_json(solution, plays) if explain else None))
+            write_atomic(json_out, solution_json_chunks(solution, explanations_json(solution, plays, fixes) if explain else None))
     if not (quiet() or (json_out is not None and str(json_out) == "-")):
         show_solution(console, solution)
         if explain:
-            show_explanations(console, solution, plays)
+            show_explanations(console, solution, plays, fixes)
     if require is not None and not realized(solution.winning_fraction, require.value):
         raise typer.Exit(UNREALIZABLE)
 

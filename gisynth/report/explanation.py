@@ -18,6 +18,7 @@ from gisynth.pipeline import Solution
 from gisynth.report.wording import counted
 
 Explanations = list[tuple[int, Spoiling | None]]
+Repairs = dict[int, list[tuple[str, ...]]] | None
 
 
 def _path(game: Game, play: Spoiling, start: int, stop: int) -> str:
@@ -28,8 +29,19 @@ def _path(game: Game, play: Spoiling, start: int, stop: int) -> str:
     return text
 
 
-def show_explanations(console: Console, solution: Solution, explanations: Explanations) -> None:
-    """Print each spoiling play and its cause (a won state says so: its winning play is above)."""
+def _repair_lines(console: Console, found: list[tuple[str, ...]] | None) -> None:
+    if found is None:
+        return
+    if not found:
+        console.print("  no repair: forbidding environment actions does not win it")
+    for repair in found:
+        console.print(f"  repair: forbid the environment's {', '.join(repair)} (checked by re-solving: then won)",
+                      soft_wrap=True)
+
+
+def show_explanations(console: Console, solution: Solution, explanations: Explanations, repairs: Repairs = None) -> None:
+    """Print each spoiling play and its cause (a won state says so: its winning play is above),
+    with the repairs found for it."""
     game = solution.game
     if not explanations:
         console.print("every initial state is won: nothing to explain")
@@ -45,16 +57,18 @@ def show_explanations(console: Console, solution: Solution, explanations: Explan
         if play.cycle_start is None:
             console.print(f"  spoiling play ({counted(turns, 'turn')}, then {play.end}): {escape(_path(game, play, 0, turns))}",
                           soft_wrap=True)
-            continue
-        loop = play.cycle_start
-        console.print(f"  spoiling play: prefix of {loop} turns: {escape(_path(game, play, 0, loop))}", soft_wrap=True)
-        console.print(f"  then forever, a cycle of {turns - loop} turns: {escape(_path(game, play, loop, turns))}",
-                      soft_wrap=True)
+        else:
+            loop = play.cycle_start
+            console.print(f"  spoiling play: prefix of {loop} turns: {escape(_path(game, play, 0, loop))}", soft_wrap=True)
+            console.print(f"  then forever, a cycle of {turns - loop} turns: {escape(_path(game, play, loop, turns))}",
+                          soft_wrap=True)
+        _repair_lines(console, None if repairs is None else repairs.get(q))
 
 
-def explanations_json(solution: Solution, explanations: Explanations) -> list[dict[str, Any]]:
+def explanations_json(solution: Solution, explanations: Explanations, repairs: Repairs = None) -> list[dict[str, Any]]:
     """The report's ``explain`` list: per state its names, whether it is won, and for a lost
-    one the spoiling play (moves with ``player`` 1 or 2), how it ends and its cause."""
+    one the spoiling play (moves with ``player`` 1 or 2), how it ends, its cause and, with
+    ``--repairs``, the repairs (lists of environment actions to forbid)."""
     game = solution.game
     out: list[dict[str, Any]] = []
     for q, play in explanations:
@@ -70,5 +84,7 @@ def explanations_json(solution: Solution, explanations: Explanations) -> list[di
                 "environment_actions": list(play.environment_actions),
                 "factors": [list(f) for f in play.factors],
             }
+            if repairs is not None:
+                item["repairs"] = [list(r) for r in repairs.get(q, [])]
         out.append(item)
     return out
