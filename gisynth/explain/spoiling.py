@@ -108,8 +108,8 @@ def _cause(game: Game, solution: Solution, play: Spoiling, moves: str) -> str:
     if kind == "buchi":
         return f"the Büchi set ({_names(game, acceptance.marks)}) is left for good: the environment ({moves}) keeps the play away from it"
     if kind == "cobuchi":
-        return (f"the persist set ({_names(game, acceptance.marks)}) is left again and again: the environment ({moves}) "
-                "pushes the play out of it")
+        return (f"the play never stays in the persist set ({_names(game, acceptance.marks)}): the environment ({moves}) "
+                "keeps pushing it out")
     cycle = list(play.states[play.cycle_start or 0:])
     top = int(on_states(game, acceptance.priorities())[cycle].max())
     return f"the highest priority seen forever is {top}, odd: the environment ({moves}) forces it"
