@@ -115,12 +115,29 @@ def _cause(game: Game, solution: Solution, play: Spoiling, moves: str) -> str:
     return f"the highest priority seen forever is {top}, odd: the environment ({moves}) forces it"
 
 
-def spoiling_play(solution: Solution, start: int, counter: CounterStrategy | None = None) -> Spoiling:
+@dataclass(frozen=True, eq=False)
+class Spoiler:
+    """What every spoiling play of one solution shares: the counter-strategy and the agent's
+    scores of its moves (module docstring), computed once."""
+
+    counter: CounterStrategy
+    enabled: np.ndarray
+    score: np.ndarray
+
+
+def spoiler(solution: Solution) -> Spoiler:
+    """The counter-strategy and the agent's move scores of ``solution``."""
+    game = solution.game
+    counter = counter_strategy(game, solution.region, solution.outcome)
+    enabled = _enabled(game, counter.edge_mask)
+    return Spoiler(counter, enabled, _agent_score(game, solution, counter, enabled))
+
+
+def spoiling_play(solution: Solution, start: int, shared: Spoiler | None = None) -> Spoiling:
     """The counter-strategy against the agent's best try from the lost state ``start``."""
     game = solution.game
-    counter = counter or counter_strategy(game, solution.region, solution.outcome)
-    enabled = _enabled(game, counter.edge_mask)
-    score = _agent_score(game, solution, counter, enabled)
+    shared = shared or spoiler(solution)
+    counter, enabled, score = shared.counter, shared.enabled, shared.score
     unsafe = on_states(game, solution.outcome.acceptance.marks) if solution.objective == "safety" else None
     seen: dict[int, int] = {}
     states, edges = [start], []
@@ -174,5 +191,5 @@ def explain(solution: Solution, start: str | None = None) -> list[tuple[int, Spo
     else:
         initial = solution.game.initial
         starts = [int(q) for q in initial[~solution.region.winning[initial]]]
-    counter = counter_strategy(solution.game, solution.region, solution.outcome) if starts else None
-    return [(q, None if solution.region.winning[q] else spoiling_play(solution, q, counter)) for q in starts]
+    shared = spoiler(solution) if starts else None
+    return [(q, None if solution.region.winning[q] else spoiling_play(solution, q, shared)) for q in starts]
