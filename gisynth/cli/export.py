@@ -123,3 +123,31 @@ def export_strategy(spec: SpecArgument = None,
         solution = pipeline.solve_spec(loaded, max_states=max_states)  # the task's objective and dead-end rule
         table = strategy_table(solution.game, solution.region, solution.outcome)
         write_atomic(output, render(table, loaded.name))
+
+
+class CounterFormat(str, Enum):
+    json = "json"
+    python = "python"
+    mealy = "mealy"
+    dot = "dot"
+
+
+@export_app.command("counterstrategy")
+def export_counterstrategy(spec: SpecArgument = None,
+                           output_format: Annotated[CounterFormat, typer.Option("--format", help="json table, standalone Python module, Mealy machine, or a DOT drawing.")] = CounterFormat("json"),
+                           output: OutputOption = Path("-"),
+                           max_states: MaxStatesOption = DEFAULT_MAX_STATES) -> None:
+    """Write the environment's winning strategy (the worst-case adversary) as a controller (docs/explain.md)."""
+    from gisynth import pipeline
+    from gisynth.control.counter_table import counter_table
+    from gisynth.report.controller import strategy_json, strategy_mealy, strategy_python
+    from gisynth.report.export_dot import table_dot
+    from gisynth.solve.counter import counter_strategy
+
+    render = {"json": strategy_json, "python": strategy_python, "mealy": strategy_mealy,
+              "dot": table_dot}[output_format.value]
+    with user_errors():
+        loaded = read_spec(spec)
+        solution = pipeline.solve_spec(loaded, max_states=max_states)
+        counter = counter_strategy(solution.game, solution.region, solution.outcome)
+        write_atomic(output, render(counter_table(solution.game, counter, loaded.task.dead_ends), loaded.name))

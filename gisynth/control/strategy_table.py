@@ -47,16 +47,38 @@ class StrategyTable:
     ends: np.ndarray
     starts: np.ndarray
     objective: str = "reach"
+    player: int = AGENT
+    """Whose strategy: the agent's, or the environment's (a counter-strategy, ``control.counter_table``)."""
 
     @property
     def agent_states(self) -> np.ndarray:
-        """The covered agent states that have a move (not in F), ascending."""
-        return np.flatnonzero(self.covered & ~self.ends & (self.game.turn == AGENT))
+        """The covered states of ``player`` that have a move (not where the play is over), ascending."""
+        return np.flatnonzero(self.covered & ~self.ends & (self.game.turn == self.player))
 
     @property
     def environment_states(self) -> np.ndarray:
-        """The covered environment states, ascending."""
-        return np.flatnonzero(self.covered & (self.game.turn != AGENT))
+        """The covered states of the other player, ascending."""
+        return np.flatnonzero(self.covered & (self.game.turn != self.player))
+
+
+def cover(game: Game, starts: np.ndarray, move: np.ndarray, ends: np.ndarray, enabled: np.ndarray,
+          mover: np.ndarray) -> np.ndarray:
+    """The states a play reaches from ``starts`` when the ``mover`` states play ``move`` and the
+    others any enabled move, up to ``ends``: one BFS layer at a time."""
+    covered = np.zeros(game.n_states, dtype=bool)
+    covered[starts] = True
+    frontier = starts
+    while len(frontier):
+        live = frontier[~ends[frontier]]
+        chosen = move[live[mover[live]]]
+        replying = live[~mover[live]]
+        replies = csr_positions(game.indptr, replying)
+        replies = replies[enabled[replies]]
+        reached = np.concatenate([game.targets[chosen], game.targets[replies]]).astype(np.int64)
+        fresh = reached[~covered[reached]]
+        covered[fresh] = True
+        frontier = np.unique(fresh)
+    return covered
 
 
 def strategy_table(game: Game, region: Region, outcome: Outcome | None = None) -> StrategyTable:
@@ -77,19 +99,7 @@ def strategy_table(game: Game, region: Region, outcome: Outcome | None = None) -
     agent = game.turn == AGENT
     stuck = ~agent & (np.bincount(game.source[enabled], minlength=game.n_states) == 0)
     ends = region.winning & ((region.rank == 0) | stuck)
-    covered = np.zeros(game.n_states, dtype=bool)
-    covered[starts] = True
-    frontier = starts
-    while len(frontier):
-        live = frontier[~ends[frontier]]
-        chosen = move[live[agent[live]]]
-        replying = live[~agent[live]]
-        replies = csr_positions(game.indptr, replying)
-        replies = replies[enabled[replies]]
-        reached = np.concatenate([game.targets[chosen], game.targets[replies]]).astype(np.int64)
-        fresh = reached[~covered[reached]]
-        covered[fresh] = True
-        frontier = np.unique(fresh)
+    covered = cover(game, starts, move, ends, enabled, agent)
     objective = "reach" if outcome is None else outcome.acceptance.kind
     return StrategyTable(game, region, readonly(move), readonly(covered), readonly(ends & covered),
                          readonly(starts), objective)

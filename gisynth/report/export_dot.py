@@ -43,6 +43,7 @@ import numpy as np
 
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task import TaskAutomaton
+from gisynth.control.strategy_table import StrategyTable
 from gisynth.errors import GisynthError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.report.dot import DotCluster, DotEdge, DotNode, render_dot
@@ -322,6 +323,28 @@ def _move_label(game: Game, model: Model | None, e: int, agent_move: bool) -> st
     player, local = ((model.agent, action) if agent_move else (model.environment, action - game.n_agent_actions))
     state = int(game.components[q, 0 if agent_move else 1])
     return _uses(label, player.uses.get((state, local), frozenset()))
+
+
+def table_dot(table: StrategyTable, spec_name: str | None = None) -> str:
+    """A controller's covered states as DOT (``export counterstrategy --format dot``): its
+    player's moves bold in ``STRATEGY_COLOUR``, every move of the other player plain, the
+    states where the play is over with a double border."""
+    game = table.game
+    enabled = np.ones(game.n_transitions, dtype=bool) if table.region.edge_mask is None else table.region.edge_mask
+    nodes, edges = _start_edges(table.starts)
+    for q in np.flatnonzero(table.covered):
+        attributes: Attributes = (("label", game.label(int(q))), ("shape", "box" if game.turn[q] == AGENT else "ellipse"))
+        nodes.append((_node_id(int(q)), attributes + ((("peripheries", "2"),) if table.ends[q] else ())))
+    for q in np.flatnonzero(table.covered & ~table.ends):
+        mine = game.turn[q] == table.player
+        for e in ([int(table.move[q])] if mine else [f for f in game.edges(int(q)) if enabled[f]]):
+            label: Attributes = (("label", game.action_names[game.actions[e]]),)
+            style = (("color", STRATEGY_COLOUR), ("penwidth", "2.5"), ("fontcolor", STRATEGY_COLOUR)) if mine else ()
+            edges.append((_node_id(int(q)), _node_id(int(game.targets[e])), label + style))
+    who = "agent" if table.player == AGENT else "environment"
+    title = (f"{spec_name or 'game'}: the {who}'s winning strategy ({table.objective} task), "
+             f"{int(table.covered.sum())} states; bold: its moves")
+    return drawing_dot(Drawing("controller", (("label", title), ("rankdir", "LR")), tuple(nodes), tuple(edges)))
 
 
 def drawing_dot(drawing: Drawing) -> str:
