@@ -125,7 +125,7 @@ def export_strategy(spec: SpecArgument = None,
         write_atomic(output, render(table, loaded.name))
 
 
-CounterFormat = Enum("CounterFormat", {form: form for form in ("json", "python", "mealy", "dot")}, type=str)
+CounterFormat = Enum("CounterFormat", {"json": "json", "python": "python", "mealy": "mealy", "dot": "dot"}, type=str)
 
 
 @export_app.command("counterstrategy")

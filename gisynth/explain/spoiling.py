@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
-from gisynth.pipeline import Solution, find_initial_state
+from gisynth.pipeline import Solution, find_initial_state, initial_states
 from gisynth.solve.attractor import layered_ranks
 from gisynth.solve.counter import CounterStrategy, counter_strategy
 from gisynth.solve.objective import on_states
@@ -138,7 +138,8 @@ def spoiling_play(solution: Solution, start: int, shared: Spoiler | None = None)
     game = solution.game
     shared = shared or spoiler(solution)
     counter, enabled, score = shared.counter, shared.enabled, shared.score
-    unsafe = on_states(game, solution.outcome.acceptance.marks) if solution.objective == "safety" else None
+    outcome = solution.outcome
+    unsafe = on_states(game, outcome.acceptance.marks) if outcome is not None and outcome.acceptance.kind == "safety" else None
     seen: dict[int, int] = {}
     states, edges = [start], []
     q, end, cycle_start = start, "cycle", None
@@ -185,9 +186,8 @@ def explain(solution: Solution, start: str | None = None) -> list[tuple[int, Spo
     SolveError
         If ``start`` names no initial state.
     """
-    rows = solution.initial_states
     if start is not None:
-        starts = [find_initial_state(rows, start).state]
+        starts = [find_initial_state(initial_states(solution.game, solution.region), start).state]
     else:
         initial = solution.game.initial
         starts = [int(q) for q in initial[~solution.region.winning[initial]]]
