@@ -11,6 +11,9 @@ play won (eq. attractor).
 
 Inside Attr(F) the environment cannot leave it (Lemma Vprop), so the covered set is closed: a
 controller never meets a state it has no move for, and every play ends within the start's rank.
+For an infinite objective the agent's region is closed the same way (a trap for the
+environment, the strategy staying in it), ranks are -1 and a play ends only where the
+environment is stuck (under the paper's rule): the controller plays forever.
 """
 
 from __future__ import annotations
@@ -23,7 +26,8 @@ from gisynth.arrays import csr_positions, readonly
 from gisynth.errors import SolveError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.solve.attractor import Region
-from gisynth.solve.strategy import optimal_strategy
+from gisynth.solve.objective import Outcome
+from gisynth.solve.strategies import agent_moves
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,32 +46,45 @@ class StrategyTable:
     covered: np.ndarray
     ends: np.ndarray
     starts: np.ndarray
+    objective: str = "reach"
+    player: int = AGENT
+    """Whose strategy: the agent's, or the environment's (a counter-strategy, ``control.counter_table``)."""
 
     @property
     def agent_states(self) -> np.ndarray:
-        """The covered agent states that have a move (not in F), ascending."""
-        return np.flatnonzero(self.covered & ~self.ends & (self.game.turn == AGENT))
+        """The covered states of ``player`` that have a move (not where the play is over), ascending."""
+        return np.flatnonzero(self.covered & ~self.ends & (self.game.turn == self.player))
 
     @property
     def environment_states(self) -> np.ndarray:
-        """The covered environment states, ascending."""
-        return np.flatnonzero(self.covered & (self.game.turn != AGENT))
+        """The covered states of the other player, ascending."""
+        return np.flatnonzero(self.covered & (self.game.turn != self.player))
 
 
-def _first_move(game: Game, region: Region) -> np.ndarray:
-    """The lowest-numbered WS1* edge of every agent state of Attr(F) above rank 0 (-1 elsewhere)."""
-    edges = np.flatnonzero(optimal_strategy(game, region))
-    move = np.full(game.n_states, -1, dtype=np.int64)
-    # Edges are in CSR order, so the first edge of each source is where its source first appears.
-    sources = game.source[edges]
-    first = np.ones(len(edges), dtype=bool)
-    first[1:] = sources[1:] != sources[:-1]
-    move[sources[first]] = edges[first]
-    return move
+def cover(game: Game, starts: np.ndarray, move: np.ndarray, ends: np.ndarray, enabled: np.ndarray,
+          mover: np.ndarray) -> np.ndarray:
+    """The states a play reaches from ``starts`` when the ``mover`` states play ``move`` and the
+    others any enabled move, up to ``ends``: one BFS layer at a time."""
+    covered = np.zeros(game.n_states, dtype=bool)
+    covered[starts] = True
+    frontier = starts
+    while len(frontier):
+        live = frontier[~ends[frontier]]
+        chosen = move[live[mover[live]]]
+        replying = live[~mover[live]]
+        replies = csr_positions(game.indptr, replying)
+        replies = replies[enabled[replies]]
+        reached = np.concatenate([game.targets[chosen], game.targets[replies]]).astype(np.int64)
+        fresh = reached[~covered[reached]]
+        covered[fresh] = True
+        frontier = np.unique(fresh)
+    return covered
 
 
-def strategy_table(game: Game, region: Region) -> StrategyTable:
-    """The covered states of WS1* from the winning initial states, one BFS layer at a time.
+def strategy_table(game: Game, region: Region, outcome: Outcome | None = None) -> StrategyTable:
+    """The covered states of the agent's strategy (WS1*, or ``outcome``'s for an objective
+    other than reach: ``solve.strategies``) from the winning initial states, one BFS layer at
+    a time.
 
     Raises
     ------
@@ -77,23 +94,12 @@ def strategy_table(game: Game, region: Region) -> StrategyTable:
     starts = game.initial[region.winning[game.initial]].astype(np.int64)
     if len(starts) == 0:
         raise SolveError("no initial state is winning: there is no winning strategy to export")
-    move = _first_move(game, region)
+    move = agent_moves(game, region, outcome)
     enabled = np.ones(game.n_transitions, dtype=bool) if region.edge_mask is None else region.edge_mask
     agent = game.turn == AGENT
     stuck = ~agent & (np.bincount(game.source[enabled], minlength=game.n_states) == 0)
     ends = region.winning & ((region.rank == 0) | stuck)
-    covered = np.zeros(game.n_states, dtype=bool)
-    covered[starts] = True
-    frontier = starts
-    while len(frontier):
-        live = frontier[~ends[frontier]]
-        chosen = move[live[agent[live]]]
-        replying = live[~agent[live]]
-        replies = csr_positions(game.indptr, replying)
-        replies = replies[enabled[replies]]
-        reached = np.concatenate([game.targets[chosen], game.targets[replies]]).astype(np.int64)
-        fresh = reached[~covered[reached]]
-        covered[fresh] = True
-        frontier = np.unique(fresh)
+    covered = cover(game, starts, move, ends, enabled, agent)
+    objective = "reach" if outcome is None else outcome.acceptance.kind
     return StrategyTable(game, region, readonly(move), readonly(covered), readonly(ends & covered),
-                         readonly(starts))
+                         readonly(starts), objective)
