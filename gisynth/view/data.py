@@ -21,7 +21,8 @@ from gisynth.pipeline import Model, Solution, agent_grid, find_initial_state, wo
 from gisynth.view.html import page_name
 from gisynth.view.world import cells_of_variables, grid_world, rooms_world
 from gisynth.solve.objective import lasso
-from gisynth.solve.strategy import Play, fastest_play, optimal_strategy
+from gisynth.solve.strategies import agent_moves
+from gisynth.solve.strategy import Play, fastest_play
 
 MAX_INITIAL_ROWS = 20_000
 """Initial states listed (and used by the heat map); past it, the first ones in compile order."""
@@ -122,26 +123,9 @@ def _positions(solution: Solution) -> dict[str, Any]:
             "rows": np.stack([c[:, 0], c[:, 1], c[:, 3], rank], axis=1).astype(np.int64).tolist()}
 
 
-def strategy_edges(solution: Solution) -> np.ndarray:
-    """One edge per winning agent state (-1 elsewhere): WS1*'s first move for reach, the
-    objective's memoryless strategy otherwise; the move ``export strategy`` writes."""
-    game = solution.game
-    if solution.outcome is not None:
-        edges = np.asarray(solution.outcome.strategy).copy()
-        edges[(game.turn != AGENT) | ~np.asarray(solution.region.winning, dtype=bool)] = -1
-        return edges
-    chosen = np.flatnonzero(optimal_strategy(game, solution.region))
-    edges = np.full(game.n_states, -1, dtype=np.int64)
-    sources = game.source[chosen]
-    first = np.ones(len(chosen), dtype=bool)
-    first[1:] = sources[1:] != sources[:-1]  # edges are in source order: keep the lowest edge id
-    edges[sources[first]] = chosen[first]
-    return edges
-
-
 def _strategy(solution: Solution) -> dict[str, Any]:
     game = solution.game
-    edges = strategy_edges(solution)
+    edges = agent_moves(game, solution.region, solution.outcome)
     states = np.flatnonzero(edges >= 0)
     rows = []
     for q in states[:MAX_STRATEGY_ROWS].tolist():

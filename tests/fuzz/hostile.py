@@ -179,6 +179,9 @@ def spec_command(rng: random.Random, spec: Path) -> list[str]:
         ["learn", str(spec), "--games", "2", "--max-states", "20000"],
         ["simulate", str(spec), "--time-limit", "2"],
         ["view", str(spec), "--max-states", "20000", "-o", str(spec.with_suffix(".html"))],
+        ["solve", str(spec), "--explain", "--repairs", "2", "--max-states", "20000"],
+        ["export", "counterstrategy", str(spec), "--format", rng.choice(["json", "python", "mealy", "dot"]),
+         "--max-states", "20000"],
     ])
 
 
@@ -238,6 +241,8 @@ def make_case(rng: random.Random, seeds: Seeds, folder: Path) -> Case:
             ["sweep", "--workers", value, "no-such-plan.yaml"],
             ["view", "--from", value, "-o", "/dev/null"], ["view", "--learn", value, "-o", "/dev/null"],
             ["view", "--seed", value, "--learn", "1", "-o", "/dev/null"],
+            ["solve", "--explain", "--from", value], ["solve", "--explain", "--repairs", value],
+            ["export", "counterstrategy", "--format", value], ["export", "counterstrategy", "--max-states", value],
         ])
         if args[0] == "learn" and value.isdigit() and int(value) > 3:
             args[2] = "3"  # asking for 10^22 games is a long run, not a bug
@@ -251,7 +256,7 @@ def make_case(rng: random.Random, seeds: Seeds, folder: Path) -> Case:
             ["infer", str(path), "--class", "sl", "--k", "2"], ["simulate", "--play", str(path)],
             ["learn", "--games", "1", "--load-model", str(path)], ["export", "strategy", str(path)],
             ["control", str(path)], ["sweep", str(path), "-o", str(folder / "out")],
-            ["view", str(path), "-o", str(folder / "page.html")],
+            ["view", str(path), "-o", str(folder / "page.html")], ["export", "counterstrategy", str(path)],
         ])
         return Case(args, [path], kind, subprocess=path.name == "a-fifo" or rng.random() < 0.3)
     out = special_file(rng, folder) if rng.random() < 0.7 else folder / "missing" / "out.json"

@@ -13,7 +13,8 @@ import gisynth
 from gisynth.cli import app
 from gisynth.game.compiled import AGENT
 from gisynth.pipeline import build_model
-from gisynth.view.data import page_data, strategy_edges
+from gisynth.solve.strategies import agent_moves
+from gisynth.view.data import page_data
 from gisynth.view.html import page_html
 
 runner = CliRunner()
@@ -53,7 +54,7 @@ def test_the_page_states_what_solve_states(path):
 def test_every_strategy_row_is_a_winning_move(path):
     solution, data = _page(path)
     game, region = solution.game, solution.region
-    edges = strategy_edges(solution)
+    edges = agent_moves(game, region, solution.outcome)
     for q in range(game.n_states):
         e = int(edges[q])
         if e < 0:
