@@ -20,6 +20,7 @@ from gisynth.game.compiled import AGENT, Game
 from gisynth.pipeline import Model, Solution, agent_grid, find_initial_state, world_of
 from gisynth.view.html import page_name
 from gisynth.view.world import cells_of_variables, grid_world, rooms_world
+from gisynth.explain.spoiling import Spoiler, spoiler, spoiling_play
 from gisynth.solve.objective import lasso
 from gisynth.solve.strategies import agent_moves
 from gisynth.solve.strategy import Play, fastest_play
@@ -55,28 +56,38 @@ def _blocked(game: Game, model: Model, q: int) -> list[str]:
     return [name for name in names if name not in present]
 
 
-def _play_data(game: Game, model: Model, play: Play, cycle_start: int | None) -> dict[str, Any]:
+def _play_data(game: Game, model: Model, states: Sequence[int], edges: Sequence[int], cycle_start: int | None,
+               end: str, cause: str | None = None) -> dict[str, Any]:
     steps = [{"player": 1 if game.turn[q] == AGENT else 2, "action": game.action_names[game.actions[e]],
               "blocked": _blocked(game, model, q), "state": _states(game, int(game.targets[e]))}
-             for e, q in zip(play.edges, play.states)]
-    end = "cycle" if cycle_start is not None else ("dead-end" if play.dead_end else "task")
-    return {"start": _states(game, play.states[0]), "start_blocked": _blocked(game, model, play.states[0]),
-            "steps": steps, "end": end, "cycle_start": cycle_start}
+             for e, q in zip(edges, states)]
+    return {"start": _states(game, states[0]), "start_blocked": _blocked(game, model, states[0]),
+            "steps": steps, "end": end, "cycle_start": cycle_start, "cause": cause}
 
 
-def _play_from(solution: Solution, model: Model, q: int) -> dict[str, Any] | None:
-    """The play ``solve`` would report from q: the fastest (reach) or a lasso (other objectives)."""
+def _winning_play(solution: Solution, model: Model, q: int) -> dict[str, Any]:
+    """The play ``solve`` would report from a won q: the fastest (reach) or a lasso."""
     game = solution.game
-    if not solution.region.winning[q]:
-        return None
     if solution.outcome is None:
-        return _play_data(game, model, fastest_play(game, solution.region, q), None)
-    found = lasso(game, solution.outcome, q)
-    return _play_data(game, model, found.play, found.cycle_start)
+        play: Play = fastest_play(game, solution.region, q)
+        cycle_start = None
+    else:
+        found = lasso(game, solution.outcome, q)
+        play, cycle_start = found.play, found.cycle_start
+    end = "cycle" if cycle_start is not None else ("dead-end" if play.dead_end else "task")
+    return _play_data(game, model, play.states, play.edges, cycle_start, end)
+
+
+def _spoiling_play(solution: Solution, model: Model, q: int, shared: Spoiler) -> dict[str, Any]:
+    """The environment's spoiling play from a lost q, as ``solve --explain`` gives it."""
+    found = spoiling_play(solution, q, shared)
+    return _play_data(solution.game, model, found.states, found.edges, found.cycle_start,
+                      f"spoiled-{found.end}", found.cause)
 
 
 def _plays(solution: Solution, model: Model, start: str | None) -> list[dict[str, Any]]:
-    """The chosen start's play first (``--from``, else solve's), then others', winning ones first."""
+    """The chosen start's play first (``--from``, else solve's), then others', winning ones first:
+    a won start's winning play, a lost one's spoiling play (one counter-strategy for all)."""
     rows = solution.initial_states
     game = solution.game
     if start is not None:
@@ -88,11 +99,13 @@ def _plays(solution: Solution, model: Model, start: str | None) -> list[dict[str
     won = np.asarray(solution.region.winning[game.initial], dtype=bool)
     order = [first] + [int(q) for q in game.initial[won] if int(q) != first]
     order += [int(q) for q in game.initial[~won] if int(q) != first]
+    chosen = order[:MAX_PLAYS] if first >= 0 else []
+    shared = spoiler(solution) if any(not solution.region.winning[q] for q in chosen) else None
     plays = []
-    for q in order[:MAX_PLAYS] if first >= 0 else []:
-        entry = {"from": _states(game, q), "winning": bool(solution.region.winning[q]),
-                 "play": _play_from(solution, model, q)}
-        plays.append(entry)
+    for q in chosen:
+        won = bool(solution.region.winning[q])
+        play = _winning_play(solution, model, q) if won else _spoiling_play(solution, model, q, shared)  # type: ignore[arg-type]
+        plays.append({"from": _states(game, q), "winning": won, "play": play})
     return plays
 
 

@@ -101,6 +101,10 @@ def test_stepping_through_the_door_game(pages, open_page):
     page.click("#prev")
     assert page.locator("#step-count").inner_text() == "move 4 of 7"
     assert "The task is done." in page.locator("#play-end").inner_text()
+    lost = page.locator("#play-select option", has_text="(lost)").first.get_attribute("value")
+    page.select_option("#play-select", lost)
+    assert page.locator("#play-end").inner_text().startswith("Lost: the environment's spoiling play")
+    assert "Why: " in page.locator("#play-end").inner_text()
 
 
 def test_keyboard_only(pages, open_page):

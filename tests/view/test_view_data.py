@@ -163,3 +163,16 @@ def test_a_parametric_grid_is_a_map_with_its_goal():
     assert len(world["free"]) == 64  # 4 walled columns, but the tube row
     assert world["goal"] == [[0, 9]] and world["labels"] == {}
     assert world["environment"]["obs_r=5,obs_c=4"] == [[5, 4]]
+
+
+def test_a_lost_start_shows_solve_explains_spoiling_play():
+    from gisynth.explain.spoiling import explain
+
+    solution, data = _page(ROOT / "specs" / "door_robot" / "opposite.yaml", start="1,ae")
+    entry = data["plays"][0]
+    assert entry["from"]["environment"] == "ae" and not entry["winning"]
+    [(_, spoiling)] = explain(solution, "1,ae")
+    game = solution.game
+    assert [s["action"] for s in entry["play"]["steps"]] == [game.action_names[game.actions[e]] for e in spoiling.edges]
+    assert entry["play"]["cycle_start"] == spoiling.cycle_start and entry["play"]["cause"] == spoiling.cause
+    assert all(p["play"]["steps"] or p["play"]["end"] != "task" for p in data["plays"])

@@ -252,11 +252,11 @@
         list.scrollTop = item.offsetTop - list.clientHeight / 2;
       }
     }
-    const total = entry && entry.play ? entry.play.steps.length : 0;
+    const total = entry ? entry.play.steps.length : 0;
     byId("step-count").textContent = total ? "move " + step + " of " + total : "";
     byId("prev").disabled = step <= 0;
     byId("next").disabled = step >= total;
-    const state = !entry ? null : !entry.play ? entry.from : step === 0 ? entry.play.start : entry.play.steps[step - 1].state;
+    const state = !entry ? null : step === 0 ? entry.play.start : entry.play.steps[step - 1].state;
     drawState(state);
   }
 
@@ -266,12 +266,6 @@
     list.replaceChildren();
     step = 0;
     if (!entry) return;
-    if (!entry.play) {
-      list.appendChild(html("li", {}, "start " + label(entry.from)));
-      byId("play-end").textContent = "Lost: the agent has no winning play from here.";
-      showStep();
-      return;
-    }
     const p = entry.play;
     const first = html("li", {}, "start " + label(p.start));
     if (p.start_blocked.length) first.appendChild(html("span", {"class": "blocked"}, "  blocked: " + p.start_blocked.join(" ")));
@@ -286,15 +280,19 @@
       if (p.cycle_start !== null && i + 1 === p.cycle_start) li.appendChild(html("span", {"class": "note"}, "  (the cycle starts here)"));
       list.appendChild(li);
     });
+    const cycle = "From here the play repeats the cycle from move " + p.cycle_start + " forever.";
     const ends = {task: "The task is done.", "dead-end": "The environment is stuck: a dead end, which the agent wins (task.dead_ends).",
-                  cycle: "From here the play repeats the cycle from move " + p.cycle_start + " forever."};
-    byId("play-end").textContent = ends[p.end];
+                  cycle: cycle, "spoiled-cycle": cycle, "spoiled-violation": "The agent enters an unsafe state.",
+                  "spoiled-agent-stuck": "The agent is stuck: it loses.",
+                  "spoiled-environment-stuck": "The environment is stuck, a dead end the agent loses here (task.dead_ends)."};
+    byId("play-end").textContent = (entry.winning ? "" : "Lost: the environment's spoiling play against the agent's best try. ") +
+      ends[p.end] + (p.cause ? " Why: " + p.cause + "." : "");
     showStep();
   }
 
   function move(delta) {
     const entry = currentPlay();
-    const total = entry && entry.play ? entry.play.steps.length : 0;
+    const total = entry ? entry.play.steps.length : 0;
     step = Math.max(0, Math.min(total, step + delta));
     showStep();
   }
