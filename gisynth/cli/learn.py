@@ -12,10 +12,10 @@ from gisynth.cli.app import app, console, err_console, progress, quiet, read_spe
 from gisynth.cli.outputs import write_each
 from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME, NO_LEARNING
+from gisynth.learn.session import ADVERSARIES, AGENTS, DEFAULT_MAX_TURNS_PER_GAME, NO_LEARNING
 
 AgentChoice = Enum("AgentChoice", {name.replace("-", "_"): name for name in (*AGENTS, "all")}, type=str)
-AdversaryChoice = Enum("AdversaryChoice", {name: name for name in ("optimal", "random", "static")}, type=str)
+AdversaryChoice = Enum("AdversaryChoice", {name: name for name in ADVERSARIES}, type=str)
 HypothesisChoice = Enum("HypothesisChoice", {name: name for name in ("static", "full")}, type=str)
 ClassChoice = Enum("ClassChoice", {name: name for name in ("sl", "sp", "tsl")}, type=str)
 NoLearningChoice = Enum("NoLearningChoice", {name: name for name in NO_LEARNING}, type=str)
@@ -28,7 +28,7 @@ def learn(
     seed: Annotated[int, typer.Option(help="Seed of the random choices (starts and ties).", min=0)] = 0,
     repeat: Annotated[int, typer.Option(help="Run seeds SEED .. SEED+REPEAT-1 and report medians.", min=1)] = 1,
     agent: Annotated[AgentChoice, typer.Option(help="Which agent plays.")] = AgentChoice("all"),
-    adversary: Annotated[AdversaryChoice, typer.Option(help="How the adversary plays the true game.")] = AdversaryChoice("optimal"),
+    adversary: Annotated[AdversaryChoice, typer.Option(help="How the adversary plays the true game: optimal (delays, as in the paper), counter (the counter-strategy of export counterstrategy where it wins), random or static.")] = AdversaryChoice("optimal"),
     initial_hypothesis: Annotated[HypothesisChoice, typer.Option(help="The learner's first hypothesis: static (only epsilon, as in the paper) or full (everything switched on).")] = HypothesisChoice("static"),
     max_turns_per_game: Annotated[int, typer.Option(help="Cut a game after this many turns (both players).", min=1)] = DEFAULT_MAX_TURNS_PER_GAME,
     max_turns: Annotated[int | None, typer.Option(help="Stop an agent's session after this many turns in all.", min=1)] = None,

@@ -7,7 +7,10 @@ paper's: the attractor with ranks, and replies that delay inside it (``solve.str
 other objective (safety, Büchi, co-Büchi, parity) is solved by ``solve_objective``; its
 ``Region`` carries the winning states and no ranks (-1: such an objective is won by a cycle,
 not within a number of turns), and the optimal adversary plays its winning strategy where it
-wins and any of its moves, at random, where it cannot win (it shows its rules there).
+wins and any of its moves, at random, where it cannot win (it shows its rules there). The
+counter adversary (``--adversary counter``) plays the counter-strategy of ``solve.counter`` (the
+one ``export counterstrategy`` writes) where it wins, and the optimal adversary's moves where it
+cannot.
 """
 
 from __future__ import annotations
@@ -17,6 +20,7 @@ import numpy as np
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.compiled import AGENT, Game
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor
+from gisynth.solve.counter import counter_strategy
 from gisynth.solve.objective import Outcome, region_of, solve_objective
 from gisynth.solve.strategy import environment_replies
 
@@ -48,4 +52,15 @@ def optimal_replies(game: Game, region: Region, outcome: Outcome | None) -> np.n
     wins = (game.turn != AGENT) & ~outcome.winning & (strategy >= 0)
     replies &= ~wins[src]
     replies[strategy[wins]] = True
+    return replies
+
+
+def counter_replies(game: Game, region: Region, outcome: Outcome | None) -> np.ndarray:
+    """The counter adversary's moves as an edge mask: in the environment's region only its
+    counter-strategy's edge, elsewhere the optimal adversary's replies (module docstring)."""
+    replies = optimal_replies(game, region, outcome).copy()
+    counter = counter_strategy(game, region, outcome)
+    wins = (game.turn != AGENT) & counter.winning & (counter.move >= 0)
+    replies &= ~wins[game.source]
+    replies[counter.move[wins]] = True
     return replies

@@ -29,14 +29,14 @@ from gisynth.game.compiled import AGENT, Game
 from gisynth.learn.exactness import OverGeneral, over_general
 from gisynth.learn.hypothesis import Hypothesis
 from gisynth.learn.judge import Judge
-from gisynth.learn.objective import optimal_replies
+from gisynth.learn.objective import counter_replies, optimal_replies
 from gisynth.learn.planner import Planner
 from gisynth.learn.switching import FactorSwitching
 from gisynth.solve.attractor import Region
 from gisynth.solve.objective import Outcome
 
 AGENTS = ("learning", "no-learning", "full-knowledge")
-ADVERSARIES = ("optimal", "random", "static")
+ADVERSARIES = ("optimal", "counter", "random", "static")
 NO_LEARNING = ("replan", "blind")
 DEFAULT_MAX_TURNS_PER_GAME = 60
 WIN, RESIGNED, TIMEOUT = "win", "resigned", "timeout"
@@ -170,6 +170,8 @@ class Session:
         game = self.true_game
         if self.adversary == "optimal":
             self._replies = optimal_replies(game, self.true_region, self.true_outcome)
+        elif self.adversary == "counter":
+            self._replies = counter_replies(game, self.true_region, self.true_outcome)
         elif self.adversary == "random":
             self._replies = game.turn[game.source] != AGENT
         else:
