@@ -95,6 +95,8 @@ def counter_strategy(game: Game, region: Region, outcome: Outcome | None = None)
         goal = marks if kind == "safety" else ~marks
         if not stuck_environment_won(region.dead_ends):
             goal = goal | (environment & _stuck(game, enabled))
+        if game.lost is not None:  # an avoided state entered: the environment has won, stuck or not
+            goal = goal | game.lost
         # safety: the environment's own attractor decides its region (the tests check it is the
         # complement of the agent's); persist: the attractor inside the region the solver found
         inside = np.ones(game.n_states, dtype=bool) if kind == "safety" else ~np.asarray(outcome.winning, dtype=bool)

@@ -144,6 +144,6 @@ def test_an_option_error_is_one_line_like_every_error(args, line):
 def test_help_lists_the_commands_in_workflow_order_and_flags_without_a_type():
     shown = runner.invoke(app, ["--help"], env={"COLUMNS": "120"}).stdout
     listed = [line.split()[1] for line in shown.splitlines() if re.match(r"^│ [a-z]+ ", line)]
-    assert listed == ["solve", "learn", "sweep", "infer", "simulate", "export", "control", "check", "schema"]
+    assert listed == ["solve", "view", "learn", "sweep", "infer", "simulate", "export", "control", "check", "schema"]
     for command in ([], ["solve"], ["learn"], ["export", "dot"], ["check"]):
         assert "<bool>" not in runner.invoke(app, [*command, "--help"], env={"COLUMNS": "120"}).stdout, command

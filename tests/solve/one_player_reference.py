@@ -1,7 +1,8 @@
 """A plain one-player reference: once one player's strategy is fixed, can the other player,
 choosing every move, win some play? Graph search on Python lists, no attractor code.
 
-Plays end at a terminal state or go on forever. Terminal: F (reach: the agent has won), an
+Plays end at a terminal state or go on forever. Terminal: a lost state (``Game.lost``: an
+avoided state entered, lost by the agent whatever follows), F (reach: the agent has won), an
 unsafe state (safety: the agent has lost), and a dead end (the player to move cannot move: a
 stuck agent loses, a stuck environment is the agent's win under the paper's rule only, as in
 ``solve.attractor``). An infinite play is judged
@@ -33,6 +34,8 @@ def fixed(game: Game, mask: np.ndarray | None, move: np.ndarray, player: int) ->
 def _terminal_winner(game: Game, succ: list[list[int]], q: int, kind: str, marks: np.ndarray,
                      stuck_wins: bool) -> int | None:
     """Who has won when the play is at q, or None if it goes on."""
+    if game.lost is not None and game.lost[q]:  # an avoided state entered: lost whatever follows
+        return 1 - AGENT
     if kind == "reach" and game.final[q]:
         return AGENT
     if kind == "safety" and marks[q]:

@@ -9,7 +9,7 @@ from unittest import mock
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from random_specs import INFINITE, hoa_folder, random_specs  # noqa: F401 (a fixture)
 
@@ -79,7 +79,9 @@ def test_no_avoided_state_is_entered_by_a_winning_strategy(hoa_folder, backend, 
 @given(data=st.data())
 def test_an_infinite_objective_beside_avoid_is_won_only_where_avoid_alone_is(hoa_folder, data):
     spec, form, _ = data.draw(random_specs(hoa_folder, INFINITE))
-    both = _by_start(gisynth.solve_spec(to_spec(spec)))
+    solution = gisynth.solve_spec(to_spec(spec))
+    assume(solution.objective != "reach")  # a HOA whose accepting states are closed is read as reach
+    both = _by_start(solution)
     spec["task"] = {k: spec["task"][k] for k in ("avoid", "dead_ends")}
     alone = _by_start(gisynth.solve_spec(to_spec(spec)))
     assert all(alone[key] for key, won in both.items() if won), (form, both, alone)

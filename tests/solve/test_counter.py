@@ -24,9 +24,11 @@ KINDS = ["reach", "safety", "buchi", "cobuchi", "parity"]
 
 
 def solved(game, kind, values, mask, backend, dead_ends):
-    """(game, acceptance, region, outcome) of one random case; reach's F is the odd values."""
+    """(game, acceptance, region, outcome) of one random case; reach's F is the odd values off
+    the lost states (an avoided state's ``violated`` is never accepting)."""
     if kind == "reach":
-        game = replace(game, final=values % 2 == 1)
+        lost = np.zeros(game.n_states, dtype=bool) if game.lost is None else game.lost
+        game = replace(game, final=(values % 2 == 1) & ~lost)
         return game, Acceptance("reach", game.final), attractor(game, None, mask, backend=backend, dead_ends=dead_ends), None
     acceptance = acceptance_of(kind, values)
     outcome = solve_objective(game, acceptance, mask, backend=backend, dead_ends=dead_ends)
