@@ -1,0 +1,121 @@
+"""The game automaton G = (A1 ∘ A2) x A_s as BDDs, its relation kept partitioned by player.
+
+Stage: ``Spec`` -> ``SymbolicGame``. A state is the bits of the turn (true: the agent moves),
+the agent, the task and the environment, declared in that order, each player's bits grouped
+and every current bit beside its next bit. There is no monolithic relation: an agent move
+changes the agent and the task, an environment move the environment only, so each player's
+step is a relation over its own current and next bits, the task bits, and the other player's
+current bits (which it reads for blocking), and a predecessor or successor renames only the bits
+the mover changes. The moves are those of the turn-based product of docs/spec.md "The game".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from gisynth.errors import CompileError
+from gisynth.spec.models import Spec
+from gisynth.symbolic.bdd import BDD, Manager
+from gisynth.symbolic.encoding import Field, current, following, to_current, to_next
+from gisynth.symbolic.interaction import blocked
+from gisynth.symbolic.players import SymbolicPlayer, build_player, declare_player
+from gisynth.symbolic.task import SymbolicTask, build_task, task_fields
+
+TURN = Field("turn#", 0, 1)
+
+
+@dataclass(frozen=True, eq=False)
+class SymbolicGame:
+    manager: Manager
+    agent: SymbolicPlayer
+    environment: SymbolicPlayer
+    task: SymbolicTask
+    agent_step: BDD          # agent current/next, task current/next, environment current
+    environment_step: BDD    # environment current/next, agent current
+    initial: BDD             # Q0 = I1 x I2 x {agent to move} x I_s
+    dead_ends: str
+
+    @property
+    def turn(self) -> BDD:
+        """The states where the agent moves."""
+        return self.manager.var(TURN.bits()[0])
+
+    @property
+    def state_bits(self) -> list[str]:
+        return current((TURN,) + self.agent.fields + self.task.fields + self.environment.fields)
+
+    def _moved(self, who: str) -> tuple[Field, ...]:
+        return self.agent.fields + self.task.fields if who == "agent" else self.environment.fields
+
+    def pre(self, who: str, target: BDD) -> BDD:
+        """The states where ``who`` is to move and has a move into ``target``."""
+        m, fields = self.manager, self._moved(who)
+        agent = who == "agent"
+        after = m.rename(m.restrict(target, {TURN.bits()[0]: not agent}), to_next(fields))
+        step = self.agent_step if agent else self.environment_step
+        return m.and_exists(step, after, following(fields)) & (self.turn if agent else ~self.turn)
+
+    def post(self, who: str, source: BDD) -> BDD:
+        """The states ``who`` moves to from ``source``."""
+        m, fields = self.manager, self._moved(who)
+        agent = who == "agent"
+        before = m.restrict(source, {TURN.bits()[0]: agent})
+        step = self.agent_step if agent else self.environment_step
+        moved = m.and_exists(before, step, current(fields))
+        return m.rename(moved, to_current(fields)) & (~self.turn if agent else self.turn)
+
+    def reachable(self) -> BDD:
+        """The states reachable from Q0 (the explicit backend builds exactly these)."""
+        seen = frontier = self.initial
+        while frontier != self.manager.false:
+            frontier = (self.post("agent", frontier) | self.post("environment", frontier)) & ~seen
+            seen = seen | frontier
+        return seen
+
+    def count(self, states: BDD) -> int:
+        return self.manager.count(states, self.state_bits)
+
+    def describe(self, assignment: dict[str, bool]) -> tuple[str, str, str]:
+        """(agent, environment, task) names of one state."""
+        return self.agent.name(assignment), self.environment.name(assignment), self.task.name(assignment)
+
+
+def check_supported(spec: Spec) -> tuple[Field, ...]:
+    """The task's fields, or a ``CompileError`` naming the first spec feature this backend lacks."""
+    fields = task_fields(spec)
+    rule = spec.adversary is not None and (spec.adversary.permitted is not None or spec.adversary.forbidden is not None)
+    if rule:
+        raise CompileError("the symbolic backend does not play an adversary's true rule (permitted/forbidden) yet",
+                           spec.source.locate(("adversary",)), "use --backend explicit")
+    return fields
+
+
+def compile_symbolic(spec: Spec) -> SymbolicGame:
+    """Compile ``spec`` into a ``SymbolicGame``.
+
+    Raises
+    ------
+    CompileError
+        For a spec feature the symbolic backend does not support (named, with its place), or
+        when dd.cudd is not installed.
+    """
+    fields = check_supported(spec)
+    m = Manager()
+    TURN.declare(m)
+    agent_fields, agent_source = declare_player(m, spec, "agent")
+    for f in fields:
+        f.declare(m)
+    env_fields, env_source = declare_player(m, spec, "environment")
+    agent = build_player(m, spec, "agent", agent_fields, agent_source)
+    env = build_player(m, spec, "environment", env_fields, env_source)
+    task = build_task(m, spec, agent, fields)
+    return SymbolicGame(m, agent, env, task, _step(m, spec, agent, env) & task.step, _step(m, spec, env, agent),
+                        m.var(TURN.bits()[0]) & agent.initial & env.initial & task.initial, spec.task.dead_ends)
+
+
+def _step(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer) -> BDD:
+    """The mover's moves not blocked by the other player, one disjunct per action."""
+    out = m.false
+    for move, stop in zip(mover.moves, blocked(m, spec, mover, other)):
+        out = out | (move & ~stop)
+    return out & other.states
