@@ -14,6 +14,12 @@ from gisynth.game.product import DEFAULT_MAX_STATES
 class RequireChoice(str, Enum):
     any = "any"
     all = "all"
+
+
+class BackendChoice(str, Enum):
+    auto = "auto"
+    explicit = "explicit"
+    symbolic = "symbolic"
 UNREALIZABLE = 1  # Spot's ltlsynt: 0 realizable, 1 unrealizable, 2 error
 
 
@@ -25,21 +31,37 @@ def solve(
     require: Annotated[RequireChoice | None, typer.Option(help="Exit 1 unless any (or all) initial states are winning "
                                                            "(as ltlsynt: 0 realizable, 1 unrealizable, 2 error).")] = None,
     max_states: Annotated[int, typer.Option(help="Refuse games with more reachable states.", min=1)] = DEFAULT_MAX_STATES,
+    backend: Annotated[BackendChoice, typer.Option(help="explicit (every state), symbolic (BDDs, docs/symbolic.md) "
+                                                   "or auto (symbolic for large products it supports).")] = BackendChoice.auto,
 ) -> None:
     """Compile SPEC, solve its game (reach, safety, Büchi, co-Büchi or parity, as the task says),
     show the winning initial states and a winning play (fastest for reach, a lasso otherwise)."""
     from gisynth import pipeline
     from gisynth.report.files import write_atomic
     from gisynth.report.solution import show_solution, solution_json_chunks
+    from gisynth.symbolic import report as symbolic_report
+    from gisynth.symbolic.choice import choose_backend
+    from gisynth.symbolic.solution import SymbolicSolution
 
     with user_errors():
         with progress("reading the spec") as advance:
-            solution = pipeline.solve_spec(read_spec(spec), start=start, max_states=max_states,
-                                           on_stage=lambda name: advance(0, name))
+            loaded = read_spec(spec)
+            choice = choose_backend(loaded, backend.value)
+            if choice.backend == "symbolic":
+                advance(0, "solving symbolically")
+                solution: pipeline.Solution | SymbolicSolution = symbolic_report.solve_for_cli(loaded, start)
+            else:
+                solution = pipeline.solve_spec(loaded, start=start, max_states=max_states,
+                                               on_stage=lambda name: advance(0, name))
         if json_out is not None:
-            write_atomic(json_out, solution_json_chunks(solution))
+            write_atomic(json_out, [symbolic_report.solution_json(solution)] if isinstance(solution, SymbolicSolution)
+                         else solution_json_chunks(solution))
     if not (quiet() or (json_out is not None and str(json_out) == "-")):
-        show_solution(console, solution)
+        console.print(choice.reason, markup=False)
+        if isinstance(solution, SymbolicSolution):
+            symbolic_report.show_symbolic_solution(console, solution)
+        else:
+            show_solution(console, solution)
     if require is not None and not realized(solution.winning_fraction, require.value):
         raise typer.Exit(UNREALIZABLE)
 
