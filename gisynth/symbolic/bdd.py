@@ -1,81 +1,112 @@
-"""The BDD manager the symbolic backend runs on: dd.cudd (CUDD) with a fixed variable order.
+"""The BDD manager the symbolic backend runs on: oxidd's BDDs with complement edges.
 
-Why dd.cudd and not oxidd: docs/symbolic.md (measured by ``benchmarks/bdd_libraries.py``).
-Every other module reaches the library through ``Manager`` only, so the choice is this module's.
-Dynamic reordering is off: the spec gives a good order (players grouped, current and next bits
-interleaved), and sifting tripled the time of the obstacle family.
+Why oxidd and not dd.cudd: docs/symbolic.md (measured by ``benchmarks/bdd_libraries.py``: the
+same partitioned game in both, oxidd 2-3x less CPU time on the larger instances). Every other
+module reaches the library through ``Manager`` only, so the choice is this module's. The
+variable order is the declaration order (oxidd does not reorder): the spec gives a good one.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping
+from itertools import product
 from typing import Any
 
 from gisynth.errors import CompileError
 
-INSTALL_HINT = "install the symbolic extra: pip install 'gisynth[symbolic]' (dd with its CUDD extension)"
+INSTALL_HINT = "install the symbolic extra: pip install 'gisynth[symbolic]' (oxidd)"
+NODES = 1 << 26       # inner nodes the manager may hold (about 1 GiB of node table at most)
+CACHE = 1 << 22       # apply-cache entries
+THREADS = 2
 
-BDD = Any  # a dd.cudd.Function
+BDD = Any  # an oxidd.bcdd.BCDDFunction
 
 
 def available() -> bool:
-    """Whether dd.cudd can be imported (the ``symbolic`` extra is installed)."""
+    """Whether oxidd can be imported (the ``symbolic`` extra is installed)."""
     try:
-        import dd.cudd  # noqa: F401
+        import oxidd.bcdd  # noqa: F401
     except ImportError:
         return False
     return True
 
 
 class Manager:
-    """One CUDD manager: variables declared in order, the few operations the solvers use."""
+    """One oxidd manager: variables declared in order, the few operations the solvers use."""
 
     def __init__(self) -> None:
         try:
-            import dd.cudd
+            import oxidd.bcdd
+            from oxidd.util import BooleanOperator
         except ImportError:
-            raise CompileError("the symbolic backend needs dd.cudd, which is not installed", hint=INSTALL_HINT) from None
-        self._and_exists = dd.cudd.and_exists
-        self.bdd = dd.cudd.BDD()
-        self.bdd.configure(reordering=False)
-        self.true: BDD = self.bdd.true
-        self.false: BDD = self.bdd.false
+            raise CompileError("the symbolic backend needs oxidd, which is not installed", hint=INSTALL_HINT) from None
+        self._and = BooleanOperator.AND
+        self.dd = oxidd.bcdd.BCDDManager(NODES, CACHE, THREADS)
+        self.true: BDD = self.dd.true()
+        self.false: BDD = self.dd.false()
         self.names: list[str] = []
+        self._index: dict[str, int] = {}
+        self._substitutions: dict[tuple[tuple[str, Any], ...], Any] = {}
 
     def declare(self, names: Iterable[str]) -> None:
         """Add variables below those declared so far (the order is declaration order)."""
         names = list(names)
-        self.bdd.declare(*names)
+        for name, var in zip(names, self.dd.add_named_vars(names)):
+            self._index[name] = var
         self.names.extend(names)
 
     def var(self, name: str) -> BDD:
-        return self.bdd.var(name)
+        return self.dd.var(self._index[name])
+
+    def _cube(self, names: Iterable[str]) -> BDD:
+        out = self.true
+        for name in names:
+            out = out & self.var(name)
+        return out
 
     def exists(self, names: Iterable[str], f: BDD) -> BDD:
-        return self.bdd.exist(set(names), f)
+        return f.exists(self._cube(names))
 
     def and_exists(self, f: BDD, g: BDD, names: Iterable[str]) -> BDD:
-        """∃ names. f ∧ g, in one pass (CUDD's relational product)."""
-        return self._and_exists(f, g, set(names))
+        """∃ names. f ∧ g, in one pass (the relational product)."""
+        return f.apply_exists(self._and, g, self._cube(names))
+
+    def _substitute(self, f: BDD, pairs: tuple[tuple[str, Any], ...]) -> BDD:
+        if pairs not in self._substitutions:
+            def value(v: Any) -> BDD:
+                return v if not isinstance(v, (str, bool)) else (self.var(v) if isinstance(v, str) else
+                                                                   (self.true if v else self.false))
+            self._substitutions[pairs] = f.make_substitution([(self._index[k], value(v)) for k, v in pairs])
+        return f.substitute(self._substitutions[pairs])
 
     def rename(self, f: BDD, mapping: Mapping[str, str]) -> BDD:
-        return self.bdd.let(dict(mapping), f)
+        return self._substitute(f, tuple(sorted(mapping.items())))
 
     def restrict(self, f: BDD, values: Mapping[str, bool]) -> BDD:
         """f with some variables fixed (a cofactor)."""
-        return self.bdd.let(dict(values), f)
+        return self._substitute(f, tuple(sorted(values.items())))
 
     def cube(self, values: Mapping[str, bool]) -> BDD:
-        return self.bdd.cube(dict(values))
+        out = self.true
+        for name, value in values.items():
+            out = out & (self.var(name) if value else ~self.var(name))
+        return out
 
     def count(self, f: BDD, names: Iterable[str]) -> int:
         """How many assignments of ``names`` (a superset of f's support) satisfy f."""
-        return int(self.bdd.count(f, nvars=len(list(names))))
+        return int(f.sat_count(len(list(names))))
 
     def assignments(self, f: BDD, names: Iterable[str]) -> Iterator[dict[str, bool]]:
         """Every assignment of ``names`` that satisfies f (f's support must lie inside them)."""
-        return self.bdd.pick_iter(f, care_vars=set(names))
+        names = list(names)
+        while f != self.false:
+            picked = f.pick_cube()
+            fixed = {n: picked[self._index[n]] for n in names if picked[self._index[n]] is not None}
+            free = [n for n in names if n not in fixed]
+            for values in product((False, True), repeat=len(free)):
+                yield {**fixed, **dict(zip(free, values))}
+            f = f & ~self.cube(fixed)
 
     def size(self, f: BDD) -> int:
         """Nodes of f's BDD."""
-        return len(f)
+        return int(f.node_count())

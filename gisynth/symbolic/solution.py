@@ -10,7 +10,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from gisynth.errors import Location, SolveError
 from gisynth.spec.models import Spec
+from gisynth.symbolic.bdd import NODES
 from gisynth.symbolic.game import SymbolicGame, compile_symbolic
 from gisynth.symbolic.solve import attractor, safety
 
@@ -44,8 +46,21 @@ class SymbolicSolution:
 
 
 def solve_symbolic(spec: Spec, game: SymbolicGame | None = None) -> SymbolicSolution:
-    """Compile (unless ``game`` is given) and solve ``spec``'s game for its task."""
-    game = compile_symbolic(spec) if game is None else game
+    """Compile (unless ``game`` is given) and solve ``spec``'s game for its task.
+
+    Raises
+    ------
+    SolveError
+        When the BDDs outgrow the manager's node table (``symbolic.bdd.NODES``).
+    """
+    try:
+        return _solve(spec, compile_symbolic(spec) if game is None else game)
+    except MemoryError:  # oxidd's DDMemoryError: its node table is full
+        raise SolveError(f"the symbolic game outgrew the BDD manager's {NODES:,} nodes", Location(path="task"),
+                         "shrink the instance") from None
+
+
+def _solve(spec: Spec, game: SymbolicGame) -> SymbolicSolution:
     m = game.manager
     states = game.reachable()
     rings: list = []
