@@ -1,0 +1,93 @@
+"""Benchmark: issue 28's obstacle family on gisynth's symbolic and explicit backends.
+
+The family is ``gisynth.families.obstacles`` (an agent on an N x N grid among k obstacles that
+each move or stay, reach the far corner, nobody enters another's cell, the agent first). Each
+instance runs in a fresh process for its CPU seconds and peak memory, under a CPU-time limit and an
+address-space limit (so an explicit run past the machine's memory is "out of memory", not a
+swapping machine); both backends must report the same reachable states and verdict.
+
+    python -m benchmarks.symbolic --sizes 8:1 16:1 32:1 16:2 8:3 --backends symbolic explicit
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import resource
+import signal
+import subprocess
+import sys
+import time
+from typing import Any
+
+
+def run_one(backend: str, n: int, k: int) -> dict[str, Any]:
+    """Compile and solve one instance in this process; its figures."""
+    from gisynth import pipeline
+    from gisynth.families import to_spec
+    from gisynth.families.obstacles import obstacle_spec
+    from gisynth.symbolic.solution import solve_symbolic
+
+    spec = to_spec(obstacle_spec(n, k))
+    start = time.perf_counter()
+    if backend == "symbolic":
+        solution = solve_symbolic(spec)
+        states, won, total = solution.states, solution.n_winning_initial, solution.n_initial
+    else:
+        explicit = pipeline.solve_spec(spec, max_states=2_000_000_000)
+        states, won, total = explicit.game.n_states, int(explicit.initial_states.winning.sum()), len(explicit.initial_states)
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    return {"backend": backend, "n": n, "k": k, "states": states, "won": f"{won}/{total}",
+            "wall": round(time.perf_counter() - start, 2), "cpu": round(usage.ru_utime + usage.ru_stime, 2),
+            "peak_mib": round(usage.ru_maxrss / 1024)}
+
+
+def measure(backend: str, size: str, timeout: float, memory_gib: float) -> dict[str, Any]:
+    """One instance in a child process, limited; its figures or what stopped it."""
+    n, k = (int(x) for x in size.split(":"))
+
+    def limit() -> None:
+        cap = int(memory_gib * (1 << 30))
+        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
+        resource.setrlimit(resource.RLIMIT_CPU, (int(timeout), int(timeout) + 5))
+
+    try:  # the CPU limit is the real one; the wall limit only guards against a hang on a loaded machine
+        done = subprocess.run([sys.executable, "-m", "benchmarks.symbolic", "--one", f"{backend}:{size}"],
+                              capture_output=True, text=True, timeout=8 * timeout, preexec_fn=limit)
+    except subprocess.TimeoutExpired:
+        return {"backend": backend, "n": n, "k": k, "stopped": f"no answer in {8 * timeout:g} s of wall time"}
+    if done.returncode == -signal.SIGXCPU:
+        return {"backend": backend, "n": n, "k": k, "stopped": f"no answer in {timeout:g} CPU s"}
+    if done.returncode != 0:
+        last = (done.stderr.strip().splitlines() or ["?"])[-1]
+        why = "out of memory" if "MemoryError" in done.stderr or "memory" in last.lower() else last[:120]
+        return {"backend": backend, "n": n, "k": k, "stopped": f"{why} (limit {memory_gib:g} GiB)"}
+    return json.loads(done.stdout)
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", nargs="+", default=["8:1", "16:1", "32:1", "16:2", "8:3"], help="N:k instances")
+    parser.add_argument("--backends", nargs="+", default=["symbolic", "explicit"], choices=["symbolic", "explicit"])
+    parser.add_argument("--timeout", type=float, default=900.0, help="CPU seconds per instance")
+    parser.add_argument("--memory-gib", type=float, default=8.0, help="address-space limit per instance")
+    parser.add_argument("--one", help=argparse.SUPPRESS)  # backend:N:k, run in this process
+    args = parser.parse_args(argv)
+    if args.one:
+        backend, n, k = args.one.split(":")
+        print(json.dumps(run_one(backend, int(n), int(k))))
+        return
+    print("| N, k | backend | reachable states | won | CPU s | wall s | peak MiB |")
+    print("|---|---|---|---|---|---|---|")
+    for size in args.sizes:
+        for backend in args.backends:
+            r = measure(backend, size, args.timeout, args.memory_gib)
+            if "stopped" in r:
+                print(f"| {r['n']}, {r['k']} | {backend} | | | {r['stopped']} | | |", flush=True)
+            else:
+                print(f"| {r['n']}, {r['k']} | {backend} | {r['states']:,} | {r['won']} | {r['cpu']} | {r['wall']} | "
+                      f"{r['peak_mib']} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
