@@ -110,7 +110,7 @@ def obstacle_game(lib_name: str, n: int, k: int) -> dict[str, Any]:
         for b in range(bits):
             names += [f"{p}{axis}{b}", f"{p}{axis}{b}'"]
     lib = LIBRARIES[lib_name](names)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
 
     def vec(p: str, axis: str, nxt: bool) -> list[Any]:
         return [lib.var(f"{p}{axis}{b}" + ("'" if nxt else "")) for b in range(bits)]
@@ -192,10 +192,10 @@ def obstacle_game(lib_name: str, n: int, k: int) -> dict[str, Any]:
         if new == win:
             break
         win, rings = new, rings + 1
-    seconds = time.perf_counter() - start
+    seconds, cpu = time.perf_counter() - start, time.process_time() - cpu
     nvars = 1 + len(bits_of(players, False))
     return {"library": lib_name, "n": n, "k": k, "states": lib.count(reach, nvars),
-            "rings": rings, "won": (init & ~win) == lib.false, "seconds": round(seconds, 3),
+            "rings": rings, "won": (init & ~win) == lib.false, "seconds": round(seconds, 3), "cpu": round(cpu, 3),
             "peak_mib": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)}
 
 
@@ -209,14 +209,14 @@ def main(argv: list[str] | None = None) -> None:
         lib_name, n, k = args.one.split(":")
         print(json.dumps(obstacle_game(lib_name, int(n), int(k))))
         return
-    print("| N, k | states | library | seconds | peak MiB | won |")
-    print("|---|---|---|---|---|---|")
+    print("| N, k | states | library | wall s | CPU s | peak MiB | won |")
+    print("|---|---|---|---|---|---|---|")
     for size in args.sizes:
         for lib_name in args.libraries:
             done = subprocess.run([sys.executable, "-m", "benchmarks.bdd_libraries", "--one", f"{lib_name}:{size}"],
                                   capture_output=True, text=True, check=True)
             r = json.loads(done.stdout)
-            print(f"| {r['n']}, {r['k']} | {r['states']:,} | {lib_name} | {r['seconds']} | {r['peak_mib']} | {r['won']} |",
+            print(f"| {r['n']}, {r['k']} | {r['states']:,} | {lib_name} | {r['seconds']} | {r['cpu']} | {r['peak_mib']} | {r['won']} |",
                   flush=True)
 
 

@@ -1,0 +1,88 @@
+"""``gisynth solve --backend``: the choice is said, the symbolic report, one-line errors."""
+
+from __future__ import annotations
+
+import builtins
+import json
+from pathlib import Path
+
+import pytest
+from conftest import ROOT
+from typer.testing import CliRunner
+
+from gisynth.cli import app
+from gisynth.errors import CompileError
+from gisynth.families import to_spec
+from gisynth.families.obstacles import obstacle_spec
+from gisynth.spec.load import load_spec
+from gisynth.symbolic.choice import AUTO_STATES, choose_backend
+from gisynth.symbolic.game import compile_symbolic
+
+runner = CliRunner()
+GRID = ROOT / "specs" / "grid" / "grid_5x5.yaml"
+OPPOSITE = ROOT / "specs" / "door_robot" / "opposite.yaml"
+
+
+def test_symbolic_report_agrees_with_the_explicit_json() -> None:
+    symbolic = json.loads(runner.invoke(app, ["solve", str(GRID), "--backend", "symbolic", "--json", "-"]).stdout)
+    explicit = json.loads(runner.invoke(app, ["solve", str(GRID), "--backend", "explicit", "--json", "-"]).stdout)
+    assert symbolic["backend"] == "symbolic"
+    assert symbolic["game"]["states"] == explicit["game"]["states"]
+    assert symbolic["game"]["max_rank"] == explicit["game"]["max_rank"]
+    assert [(r["agent"], r["environment"], r["winning"], r["rank"]) for r in symbolic["initial_states"]] == \
+        [(r["agent"], r["environment"], r["winning"], r["rank"]) for r in explicit["initial_states"]]
+
+
+def test_auto_says_which_backend_it_chose() -> None:
+    result = runner.invoke(app, ["solve", str(GRID)])
+    assert result.exit_code == 0, result.output
+    assert "backend: explicit (auto: at most" in result.output
+    big = to_spec(obstacle_spec(64, 2))
+    assert choose_backend(big, "auto").backend == "symbolic"
+    assert choose_backend(load_spec(OPPOSITE), "auto").backend == "explicit"
+
+
+def test_auto_keeps_the_explicit_backend_for_a_task_symbolic_lacks(tmp_path: Path) -> None:
+    data = obstacle_spec(64, 2)
+    data["task"] = {"ltlf": "F true"}
+    choice = choose_backend(to_spec(data), "auto")
+    assert choice.backend == "explicit" and "task.ltlf" in choice.reason and f"{AUTO_STATES:,}" not in choice.reason
+
+
+def test_an_unsupported_feature_is_one_line_not_a_switch() -> None:
+    result = runner.invoke(app, ["solve", str(OPPOSITE), "--backend", "symbolic"])
+    assert result.exit_code == 2
+    lines = result.output.strip().splitlines()
+    assert len(lines) == 1 and "opposite.yaml:25:14: error: task.visit_all: the symbolic backend does not support" in lines[0]
+    assert "Traceback" not in result.output
+
+
+def test_from_needs_the_explicit_backend() -> None:
+    result = runner.invoke(app, ["solve", str(GRID), "--backend", "symbolic", "--from", "r0c0,r4c4"])
+    assert result.exit_code == 2 and "does not extract plays yet" in result.output
+
+
+def test_a_missing_library_is_a_located_error(monkeypatch: pytest.MonkeyPatch) -> None:
+    real_import = builtins.__import__
+
+    def no_oxidd(name: str, *args, **kwargs):  # type: ignore[no-untyped-def]
+        if name.startswith("oxidd"):
+            raise ImportError(name)
+        return real_import(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", no_oxidd)
+    with pytest.raises(CompileError, match=r"needs oxidd, which is not installed"):
+        compile_symbolic(load_spec(GRID))
+
+
+def test_errors_in_expressions_are_located(tmp_path: Path) -> None:
+    data = obstacle_spec(3, 1)
+    data["agent"]["moves"]["S"] = {"when": "true", "then": {"r": "r + 1"}}
+    with pytest.raises(Exception) as explicit:
+        from gisynth import pipeline
+        pipeline.solve_spec(to_spec(data))
+    with pytest.raises(type(explicit.value), match=r"move 'S' from r=2,c=\d sets r to 3, outside its domain 0..2"):
+        compile_symbolic(to_spec(data))
+    data["agent"]["moves"]["S"] = {"when": "true", "then": {"r": "r / (c - c)"}}
+    with pytest.raises(type(explicit.value), match=r"division by zero"):
+        compile_symbolic(to_spec(data))
