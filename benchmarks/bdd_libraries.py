@@ -13,7 +13,6 @@ instance in a fresh process for its peak memory.
 
 from __future__ import annotations
 
-import argparse
 import json
 import resource
 import subprocess
@@ -21,6 +20,8 @@ import sys
 import time
 from collections.abc import Callable
 from typing import Any
+
+from benchmarks.symbolic import family_arguments, run_here, table
 
 
 class Cudd:
@@ -200,24 +201,18 @@ def obstacle_game(lib_name: str, n: int, k: int) -> dict[str, Any]:
 
 
 def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--sizes", nargs="+", default=["8:1", "16:1", "32:1", "16:2", "8:3"], help="N:k instances")
-    parser.add_argument("--libraries", nargs="+", default=list(LIBRARIES), choices=list(LIBRARIES))
-    parser.add_argument("--one", help=argparse.SUPPRESS)  # library:N:k, run in this process
-    args = parser.parse_args(argv)
+    args = family_arguments(__doc__, "libraries", list(LIBRARIES)).parse_args(argv)
     if args.one:
-        lib_name, n, k = args.one.split(":")
-        print(json.dumps(obstacle_game(lib_name, int(n), int(k))))
-        return
-    print("| N, k | states | library | wall s | CPU s | peak MiB | won |")
-    print("|---|---|---|---|---|---|---|")
-    for size in args.sizes:
-        for lib_name in args.libraries:
-            done = subprocess.run([sys.executable, "-m", "benchmarks.bdd_libraries", "--one", f"{lib_name}:{size}"],
-                                  capture_output=True, text=True, check=True)
-            r = json.loads(done.stdout)
-            print(f"| {r['n']}, {r['k']} | {r['states']:,} | {lib_name} | {r['seconds']} | {r['cpu']} | {r['peak_mib']} | {r['won']} |",
-                  flush=True)
+        return run_here(args.one, obstacle_game)
+
+    def row(lib_name: str, size: str) -> list[object]:
+        done = subprocess.run([sys.executable, "-m", "benchmarks.bdd_libraries", "--one", f"{lib_name}:{size}"],
+                              capture_output=True, text=True, check=True)
+        r = json.loads(done.stdout)
+        return [f"{r['n']}, {r['k']}", f"{r['states']:,}", lib_name, r["seconds"], r["cpu"], r["peak_mib"], r["won"]]
+
+    table(["N, k", "states", "library", "wall s", "CPU s", "peak MiB", "won"],
+          (row(lib_name, size) for size in args.sizes for lib_name in args.libraries))
 
 
 if __name__ == "__main__":

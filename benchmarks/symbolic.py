@@ -18,6 +18,7 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Callable, Iterable
 from typing import Any
 
 
@@ -65,28 +66,44 @@ def measure(backend: str, size: str, timeout: float, memory_gib: float) -> dict[
     return json.loads(done.stdout)
 
 
-def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def family_arguments(doc: str, axis: str, choices: list[str]) -> argparse.ArgumentParser:
+    """The options both family benchmarks take: the N:k instances, what runs them, ``--one``."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
     parser.add_argument("--sizes", nargs="+", default=["8:1", "16:1", "32:1", "16:2", "8:3"], help="N:k instances")
-    parser.add_argument("--backends", nargs="+", default=["symbolic", "explicit"], choices=["symbolic", "explicit"])
+    parser.add_argument(f"--{axis}", nargs="+", default=choices, choices=choices)
+    parser.add_argument("--one", help=argparse.SUPPRESS)  # what:N:k, run in this process
+    return parser
+
+
+def run_here(one: str, run: Callable[[str, int, int], dict[str, Any]]) -> None:
+    """The child's side: run ``what:N:k`` and print its figures as JSON."""
+    what, n, k = one.split(":")
+    print(json.dumps(run(what, int(n), int(k))))
+
+
+def table(header: list[str], rows: Iterable[list[object]]) -> None:
+    """A markdown table, each row printed as soon as it is measured."""
+    print("| " + " | ".join(header) + " |")
+    print("|" + "---|" * len(header))
+    for cells in rows:
+        print("| " + " | ".join(str(c) for c in cells) + " |", flush=True)
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = family_arguments(__doc__, "backends", ["symbolic", "explicit"])
     parser.add_argument("--timeout", type=float, default=900.0, help="CPU seconds per instance")
     parser.add_argument("--memory-gib", type=float, default=8.0, help="address-space limit per instance")
-    parser.add_argument("--one", help=argparse.SUPPRESS)  # backend:N:k, run in this process
     args = parser.parse_args(argv)
     if args.one:
-        backend, n, k = args.one.split(":")
-        print(json.dumps(run_one(backend, int(n), int(k))))
-        return
-    print("| N, k | backend | reachable states | won | CPU s | wall s | peak MiB |")
-    print("|---|---|---|---|---|---|---|")
-    for size in args.sizes:
-        for backend in args.backends:
-            r = measure(backend, size, args.timeout, args.memory_gib)
-            if "stopped" in r:
-                print(f"| {r['n']}, {r['k']} | {backend} | | | {r['stopped']} | | |", flush=True)
-            else:
-                print(f"| {r['n']}, {r['k']} | {backend} | {r['states']:,} | {r['won']} | {r['cpu']} | {r['wall']} | "
-                      f"{r['peak_mib']} |", flush=True)
+        return run_here(args.one, run_one)
+
+    def row(r: dict[str, Any]) -> list[object]:
+        if "stopped" in r:
+            return [f"{r['n']}, {r['k']}", r["backend"], "", "", r["stopped"], "", ""]
+        return [f"{r['n']}, {r['k']}", r["backend"], f"{r['states']:,}", r["won"], r["cpu"], r["wall"], r["peak_mib"]]
+
+    table(["N, k", "backend", "reachable states", "won", "CPU s", "wall s", "peak MiB"],
+          (row(measure(backend, size, args.timeout, args.memory_gib)) for size in args.sizes for backend in args.backends))
 
 
 if __name__ == "__main__":

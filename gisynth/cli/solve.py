@@ -57,11 +57,11 @@ def solve(
             write_atomic(json_out, [symbolic_report.solution_json(solution)] if isinstance(solution, SymbolicSolution)
                          else solution_json_chunks(solution))
     if not (quiet() or (json_out is not None and str(json_out) == "-")):
-        console.print(choice.reason, markup=False)
         if isinstance(solution, SymbolicSolution):
-            symbolic_report.show_symbolic_solution(console, solution)
-        else:
+            symbolic_report.show_symbolic_solution(console, solution, choice.reason)
+        else:  # the explicit report's first line stays the game's; the choice comes last
             show_solution(console, solution)
+            console.print(choice.reason, markup=False)
     if require is not None and not realized(solution.winning_fraction, require.value):
         raise typer.Exit(UNREALIZABLE)
 

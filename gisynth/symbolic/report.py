@@ -47,7 +47,9 @@ def solve_for_cli(spec: Spec, start: str | None) -> SymbolicSolution:
     return solve_symbolic(spec)
 
 
-def show_symbolic_solution(console: Console, solution: SymbolicSolution) -> None:
+def show_symbolic_solution(console: Console, solution: SymbolicSolution, reason: str) -> None:
+    """The report; ``reason`` (which backend and why) is its first line."""
+    console.print(reason, markup=False)
     title = solution.name or "game"
     console.print(f"{title}: {solution.objective}, {solution.states:,} reachable states (symbolic), "
                   f"{solution.winning_states:,} won by the agent"
