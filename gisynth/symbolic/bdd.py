@@ -44,7 +44,6 @@ class Manager:
         self.dd = oxidd.bcdd.BCDDManager(NODES, CACHE, THREADS)
         self.true: BDD = self.dd.true()
         self.false: BDD = self.dd.false()
-        self.names: list[str] = []
         self._index: dict[str, int] = {}
         self._substitutions: dict[tuple[tuple[str, Any], ...], Any] = {}
 
@@ -53,7 +52,6 @@ class Manager:
         names = list(names)
         for name, var in zip(names, self.dd.add_named_vars(names)):
             self._index[name] = var
-        self.names.extend(names)
 
     def var(self, name: str) -> BDD:
         return self.dd.var(self._index[name])
@@ -63,9 +61,6 @@ class Manager:
         for name in names:
             out = out & self.var(name)
         return out
-
-    def exists(self, names: Iterable[str], f: BDD) -> BDD:
-        return f.exists(self._cube(names))
 
     def and_exists(self, f: BDD, g: BDD, names: Iterable[str]) -> BDD:
         """∃ names. f ∧ g, in one pass (the relational product)."""
@@ -106,7 +101,3 @@ class Manager:
             for values in product((False, True), repeat=len(free)):
                 yield {**fixed, **dict(zip(free, values))}
             f = f & ~self.cube(fixed)
-
-    def size(self, f: BDD) -> int:
-        """Nodes of f's BDD."""
-        return int(f.node_count())

@@ -18,7 +18,7 @@ from gisynth.automata.semiautomaton import Semiautomaton, build_semiautomaton
 from gisynth.errors import SpecError
 from gisynth.spec.expressions import BOOL, ExpressionError
 from gisynth.spec.models import Spec
-from gisynth.spec.parametric import Located, ParametricPlayer, Variable, located_error, parse_player
+from gisynth.spec.parametric import Located, ParametricPlayer, located_error, parse_player
 from gisynth.symbolic import expressions
 from gisynth.symbolic.bdd import BDD, Manager
 from gisynth.symbolic.encoding import Field, current
@@ -39,8 +39,8 @@ class SymbolicPlayer:
         """The state's name as the explicit backend prints it."""
         if self.listed is not None:
             return self.listed.states[self.fields[0].decode(dict(assignment))]
-        return ",".join(f"{f.name}={_show(v, f.decode(dict(assignment)))}"
-                        for f, v in zip(self.fields, self.parametric.variables))  # type: ignore[union-attr]
+        assert self.parametric is not None
+        return valuation_name(self.fields, self.parametric, assignment)
 
     def where(self, nxt: bool) -> dict[str, tuple[Field, bool]]:
         """Each variable's field, read at the current or the next bits (for expressions)."""
@@ -49,8 +49,10 @@ class SymbolicPlayer:
         return {f.name: (f, nxt) for f in self.fields}
 
 
-def _show(variable: Variable, value: int) -> str:
-    return ("true" if value else "false") if variable.kind == BOOL else str(value)
+def valuation_name(fields: tuple[Field, ...], player: ParametricPlayer, assignment: Mapping[str, bool]) -> str:
+    """``x=3,lit=true``: a parametric state's name, as ``automata.parametric`` writes it."""
+    values = [(v, f.decode(dict(assignment))) for f, v in zip(fields, player.variables)]
+    return ",".join(f"{v.name}={('true' if x else 'false') if v.kind == BOOL else x}" for v, x in values)
 
 
 def declare_player(m: Manager, spec: Spec, section: str) -> tuple[tuple[Field, ...], ParametricPlayer | Semiautomaton]:
@@ -109,8 +111,7 @@ def _parametric(m: Manager, spec: Spec, section: str, fields: tuple[Field, ...],
         raise SpecError(f"{section} has no state: no valuation satisfies 'where'", spec.source.locate((section, "where")))
 
     def name(region: BDD) -> str:
-        probe = SymbolicPlayer(section, fields, valid, valid, (), (), None, player)
-        return probe.name(next(m.assignments(region, current(fields))))
+        return valuation_name(fields, player, next(m.assignments(region, current(fields))))
 
     actions, moves = [], []
     for move in player.moves:
