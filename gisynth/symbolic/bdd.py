@@ -9,14 +9,17 @@ variable order is the declaration order (oxidd does not reorder): the spec gives
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping
+import resource
 from itertools import product
 from typing import Any
 
 from gisynth.errors import CompileError
 
 INSTALL_HINT = "install the symbolic extra: pip install 'gisynth[symbolic]' (oxidd)"
-NODES = 1 << 26       # inner nodes the manager may hold (about 1 GiB of node table at most)
-CACHE = 1 << 22       # apply-cache entries
+NODES = 1 << 26       # inner nodes the manager may hold, fewer under an address-space limit
+MIN_NODES = 1 << 16
+BYTES_PER_NODE = 64   # address space oxidd reserves per node of capacity (node and unique tables, cache)
+RESERVED = 2560 << 20  # and once, whatever the capacity (measured: 2.1 GiB for its worker pool and arenas)
 THREADS = 2
 
 BDD = Any  # an oxidd.bcdd.BCDDFunction
@@ -31,6 +34,28 @@ def available() -> bool:
     return True
 
 
+def node_capacity() -> int:
+    """``NODES``, halved until it fits the address-space limit (``ulimit -v``): oxidd reserves its
+    tables up front and aborts the process, past any exception, when the reservation fails."""
+    soft, _ = resource.getrlimit(resource.RLIMIT_AS)
+    if soft == resource.RLIM_INFINITY:
+        return NODES
+    try:
+        with open("/proc/self/statm", encoding="ascii") as statm:
+            used = int(statm.read().split()[0]) * resource.getpagesize()
+    except OSError:
+        used = 0
+    spare = soft - used - RESERVED
+    nodes = NODES
+    while nodes > MIN_NODES and nodes * BYTES_PER_NODE > spare:
+        nodes //= 2
+    if nodes * BYTES_PER_NODE > spare:
+        raise CompileError(f"the symbolic backend needs {(MIN_NODES * BYTES_PER_NODE + RESERVED) >> 20} MiB of address "
+                           f"space beyond what is in use, and the limit leaves {max(spare, 0) >> 20} MiB",
+                           hint="raise ulimit -v, or use --backend explicit")
+    return nodes
+
+
 class Manager:
     """One oxidd manager: variables declared in order, the few operations the solvers use."""
 
@@ -41,7 +66,8 @@ class Manager:
         except ImportError:
             raise CompileError("the symbolic backend needs oxidd, which is not installed", hint=INSTALL_HINT) from None
         self._and = BooleanOperator.AND
-        self.dd = oxidd.bcdd.BCDDManager(NODES, CACHE, THREADS)
+        nodes = node_capacity()
+        self.dd = oxidd.bcdd.BCDDManager(nodes, nodes // 16, THREADS)
         self.true: BDD = self.dd.true()
         self.false: BDD = self.dd.false()
         self._index: dict[str, int] = {}

@@ -12,7 +12,6 @@ from dataclasses import dataclass
 
 from gisynth.errors import Location, SolveError
 from gisynth.spec.models import Spec
-from gisynth.symbolic.bdd import NODES
 from gisynth.symbolic.game import SymbolicGame, compile_symbolic
 from gisynth.symbolic.solve import attractor, safety
 
@@ -51,12 +50,12 @@ def solve_symbolic(spec: Spec, game: SymbolicGame | None = None) -> SymbolicSolu
     Raises
     ------
     SolveError
-        When the BDDs outgrow the manager's node table (``symbolic.bdd.NODES``).
+        When the BDDs outgrow the manager's node table (``symbolic.bdd.node_capacity``).
     """
     try:
         return _solve(spec, compile_symbolic(spec) if game is None else game)
     except MemoryError:  # oxidd's DDMemoryError: its node table is full
-        raise SolveError(f"the symbolic game outgrew the BDD manager's {NODES:,} nodes", Location(path="task"),
+        raise SolveError("the symbolic game outgrew the BDD manager's node table", Location(path="task"),
                          "shrink the instance") from None
 
 

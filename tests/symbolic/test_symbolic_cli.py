@@ -86,3 +86,19 @@ def test_errors_in_expressions_are_located(tmp_path: Path) -> None:
     data["agent"]["moves"]["S"] = {"when": "true", "then": {"r": "r / (c - c)"}}
     with pytest.raises(type(explicit.value), match=r"division by zero"):
         compile_symbolic(to_spec(data))
+
+
+def test_an_address_space_limit_is_a_one_line_error_not_an_abort() -> None:
+    # oxidd reserves its tables up front and aborts the process when it cannot: the backend
+    # must refuse first (the fuzz test runs commands under 400 MiB of address space)
+    import resource
+    import subprocess
+    import sys
+
+    def limit() -> None:
+        resource.setrlimit(resource.RLIMIT_AS, (400 << 20, 400 << 20))
+
+    done = subprocess.run([sys.executable, "-m", "gisynth", "solve", str(GRID), "--backend", "symbolic"],
+                          capture_output=True, text=True, preexec_fn=limit, cwd=ROOT, timeout=120)
+    assert done.returncode == 2, done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1 and "MiB of address space" in done.stderr
