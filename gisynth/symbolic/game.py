@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from gisynth.errors import CompileError
 from gisynth.spec.models import Spec
+from gisynth.spec.parametric import parse_player
 from gisynth.symbolic.bdd import BDD, Manager
 from gisynth.symbolic.encoding import Field, current, following, to_current, to_next
 from gisynth.symbolic.interaction import blocked
@@ -22,6 +23,7 @@ from gisynth.symbolic.players import SymbolicPlayer, build_player, declare_playe
 from gisynth.symbolic.task import SymbolicTask, build_task, task_fields
 
 TURN = Field("turn#", 0, 1)
+MAX_DOMAIN = 1 << 16
 
 
 @dataclass(frozen=True, eq=False)
@@ -87,6 +89,14 @@ def check_supported(spec: Spec) -> tuple[Field, ...]:
     if rule:
         raise CompileError("the symbolic backend does not play an adversary's true rule (permitted/forbidden) yet",
                            spec.source.locate(("adversary",)), "use --backend explicit")
+    for section in ("agent", "environment"):
+        if getattr(spec, section).vars is None:
+            continue
+        for v in parse_player(spec, section).variables:
+            if v.size > MAX_DOMAIN:
+                raise CompileError(f"{section} variable {v.name!r} has {v.size:,} values, more than the symbolic backend's "
+                                   f"{MAX_DOMAIN:,} (its value maps list a domain's values)",
+                                   spec.source.locate((section, "vars", v.name)), "narrow the domain, or use --backend explicit")
     return fields
 
 

@@ -102,3 +102,13 @@ def test_an_address_space_limit_is_a_one_line_error_not_an_abort() -> None:
                           capture_output=True, text=True, preexec_fn=limit, cwd=ROOT, timeout=120)
     assert done.returncode == 2, done.stderr
     assert len(done.stderr.strip().splitlines()) == 1 and "MiB of address space" in done.stderr
+
+
+def test_a_huge_domain_is_refused_before_anything_is_listed() -> None:
+    data = obstacle_spec(3, 1)
+    data["agent"]["vars"]["r"] = "0..100000000"
+    data["agent"]["initial"] = {"r": 0, "c": 0}
+    spec = to_spec(data)
+    with pytest.raises(CompileError, match=r"agent variable 'r' has 100,000,001 values, more than the symbolic backend's 65,536"):
+        compile_symbolic(spec)
+    assert choose_backend(spec, "auto").backend == "explicit"
