@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from enum import Enum
 from pathlib import Path
-from typing import Annotated
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -12,9 +13,19 @@ from gisynth.cli.app import app, console, progress, quiet, read_spec, user_error
 from gisynth.errors import GisynthError
 from gisynth.game.product import DEFAULT_MAX_STATES
 
+if TYPE_CHECKING:
+    from gisynth.explain.spoiling import Spoiling
+    from gisynth.pipeline import Solution
+
 class RequireChoice(str, Enum):
     any = "any"
     all = "all"
+
+
+class BackendChoice(str, Enum):
+    auto = "auto"
+    explicit = "explicit"
+    symbolic = "symbolic"
 UNREALIZABLE = 1  # Spot's ltlsynt: 0 realizable, 1 unrealizable, 2 error
 
 
@@ -30,42 +41,74 @@ def solve(
                                                             "the environment's spoiling play and its cause (docs/explain.md).")] = False,
     repairs: Annotated[int | None, typer.Option("--repairs", min=1, help="With --explain: up to N inclusion-minimal sets of "
                                                                      "environment actions whose removal wins each lost state.")] = None,
+    backend: Annotated[BackendChoice, typer.Option(help="explicit (every state), symbolic (BDDs, docs/symbolic.md) "
+                                                   "or auto (symbolic for large products it supports).")] = BackendChoice.auto,
 ) -> None:
     """Compile SPEC, solve its game (reach, safety, Büchi, co-Büchi or parity, as the task says),
     show the winning initial states and a winning play (fastest for reach, a lasso otherwise)."""
     from gisynth import pipeline
     from gisynth.report.files import write_atomic
+    from gisynth.report.explanation import explanations_json, show_explanations
     from gisynth.report.solution import show_solution, solution_json_chunks
+    from gisynth.symbolic import report as symbolic_report
+    from gisynth.symbolic.choice import Choice, choose_backend
+    from gisynth.symbolic.solution import SymbolicSolution
 
     with user_errors():
         with progress("reading the spec") as advance:
-            solution = pipeline.solve_spec(read_spec(spec), start=start, max_states=max_states,
-                                           on_stage=lambda name: advance(0, name))
-            if explain:
-                from gisynth.explain.spoiling import explain as spoiling_plays
-                from gisynth.report.explanation import explanations_json, show_explanations
-
-                advance(0, "explaining the lost states")
-                plays = spoiling_plays(solution, start)
-                fixes = None
-                if repairs is not None:
-                    from gisynth.explain.repairs import Resolver
-                    from gisynth.explain.repairs import repairs as find_repairs
-
-                    advance(0, "searching repairs")
-                    resolver = Resolver(solution)
-                    fixes = {q: find_repairs(solution, q, repairs, resolver) for q, play in plays if play is not None}
-            elif repairs is not None:
+            loaded = read_spec(spec)
+            if explain and backend.value == "symbolic":
+                raise GisynthError("--explain needs the explicit backend: the symbolic one has no counter-strategy yet",
+                                   hint="gisynth solve --backend explicit --explain (or leave --backend auto)")
+            choice = choose_backend(loaded, backend.value)
+            if explain and choice.backend == "symbolic":
+                choice = Choice("explicit", choice.reason.replace("backend: symbolic", "backend: explicit, for --explain", 1))
+            plays: list[tuple[int, Spoiling | None]] | None = None
+            fixes = None
+            if choice.backend == "symbolic":
+                advance(0, "solving symbolically")
+                solution: pipeline.Solution | SymbolicSolution = symbolic_report.solve_for_cli(loaded, start)
+            else:
+                solution = pipeline.solve_spec(loaded, start=start, max_states=max_states,
+                                               on_stage=lambda name: advance(0, name))
+            if repairs is not None and not explain:
                 raise GisynthError("--repairs needs --explain (the repairs are of the lost states it explains)",
                                    hint="gisynth solve --explain --repairs N")
+            if explain and isinstance(solution, pipeline.Solution):
+                plays, fixes = _explained(solution, start, repairs, advance)
         if json_out is not None:
-            write_atomic(json_out, solution_json_chunks(solution, explanations_json(solution, plays, fixes) if explain else None))
+            if isinstance(solution, SymbolicSolution):
+                write_atomic(json_out, [symbolic_report.solution_json(solution)])
+            else:
+                write_atomic(json_out, solution_json_chunks(
+                    solution, explanations_json(solution, plays, fixes) if plays is not None else None))
     if not (quiet() or (json_out is not None and str(json_out) == "-")):
-        show_solution(console, solution)
-        if explain:
-            show_explanations(console, solution, plays, fixes)
+        if isinstance(solution, SymbolicSolution):
+            symbolic_report.show_symbolic_solution(console, solution, choice.reason)
+        else:  # the explicit report's first line stays the game's; the choice comes last
+            show_solution(console, solution)
+            if plays is not None:
+                show_explanations(console, solution, plays, fixes)
+            console.print(choice.reason, markup=False)
     if require is not None and not realized(solution.winning_fraction, require.value):
         raise typer.Exit(UNREALIZABLE)
+
+
+def _explained(solution: Solution, start: str | None, repairs: int | None,
+               advance: Callable[..., None]) -> tuple[list[tuple[int, Spoiling | None]], dict[int, list[tuple[str, ...]]] | None]:
+    """The spoiling play of each lost initial state (or of ``start``), and up to ``repairs``
+    repairs of each, for ``solve --explain``."""
+    from gisynth.explain.repairs import Resolver
+    from gisynth.explain.repairs import repairs as find_repairs
+    from gisynth.explain.spoiling import explain as spoiling_plays
+
+    advance(0, "explaining the lost states")
+    plays = spoiling_plays(solution, start)
+    if repairs is None:
+        return plays, None
+    advance(0, "searching repairs")
+    resolver = Resolver(solution)
+    return plays, {q: find_repairs(solution, q, repairs, resolver) for q, play in plays if play is not None}
 
 
 def realized(winning_fraction: float, require: str) -> bool:
