@@ -13,9 +13,9 @@ import resource
 from itertools import product
 from typing import Any
 
-from gisynth.errors import CompileError
+from gisynth.errors import CompileError, install_hint
 
-INSTALL_HINT = "install the symbolic extra: pip install 'gisynth[symbolic]' (oxidd)"
+INSTALL_HINT = install_hint("symbolic")
 NODES = 1 << 26       # inner nodes the manager may hold, fewer under an address-space limit
 MIN_NODES = 1 << 16
 BYTES_PER_NODE = 64   # address space oxidd reserves per node of capacity (node and unique tables, cache)

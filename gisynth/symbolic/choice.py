@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from gisynth.errors import CompileError
 from gisynth.spec.models import PlayerSpec, Spec
 from gisynth.spec.parametric import parse_player
-from gisynth.symbolic.bdd import available
+from gisynth.symbolic.bdd import INSTALL_HINT, available
 from gisynth.symbolic.game import check_supported
 
 BACKENDS = ("auto", "explicit", "symbolic")
@@ -61,7 +61,7 @@ def choose_backend(spec: Spec, backend: str) -> Choice:
     estimate = estimated_states(spec)
     if estimate <= AUTO_STATES:
         return Choice("explicit", f"backend: explicit (auto: at most {estimate:,} states, not past {AUTO_STATES:,})")
-    why = unsupported(spec) or (None if available() else "oxidd is not installed (in gisynth's checkout: pip install '.[symbolic]')")
+    why = unsupported(spec) or (None if available() else f"oxidd is not installed ({INSTALL_HINT})")
     if why is not None:
         return Choice("explicit", f"backend: explicit (auto: up to {estimate:,} states, but {why})")
     return Choice("symbolic", f"backend: symbolic (auto: up to {estimate:,} states, past {AUTO_STATES:,})")

@@ -107,7 +107,7 @@ def compile_symbolic(spec: Spec) -> SymbolicGame:
     ------
     CompileError
         For a spec feature the symbolic backend does not support (named, with its place), or
-        when dd.cudd is not installed.
+        when oxidd is not installed.
     """
     fields = check_supported(spec)
     m = Manager()
