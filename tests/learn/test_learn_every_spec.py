@@ -49,7 +49,8 @@ def test_the_specs_cover_every_reason_learn_can_refuse():
     assert any(refusals(spec)[1] for spec in SPECS)
 
 
-@pytest.mark.parametrize("spec", SPECS, ids=[str(p.relative_to(ROOT)) for p in SPECS])
+@pytest.mark.parametrize("spec", [pytest.param(p, marks=pytest.mark.slow) if p.stem == "tulip_gridworld_40" else p
+                                  for p in SPECS], ids=[str(p.relative_to(ROOT)) for p in SPECS])  # 3.8 M states: slow
 def test_learn_runs_or_refuses_in_one_line_where_check_says(spec):
     cannot, static_only = refusals(spec)
     for options in POLICIES:

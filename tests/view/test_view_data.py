@@ -18,7 +18,8 @@ from gisynth.view.data import page_data
 from gisynth.view.html import page_html
 
 runner = CliRunner()
-SPECS = sorted(p for p in (ROOT / "specs").rglob("*.yaml") if "sweeps" not in p.parts)
+SPECS = [pytest.param(p, marks=pytest.mark.slow) if p.stem == "tulip_gridworld_40" else p  # 3.8 M states
+         for p in sorted(p for p in (ROOT / "specs").rglob("*.yaml") if "sweeps" not in p.parts)]
 
 
 def _page(path: Path, start: str | None = None):
