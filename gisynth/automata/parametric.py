@@ -112,7 +112,8 @@ def build_parametric(spec: Spec, section: str) -> Semiautomaton:
     if silent is not None:
         actions.append(silent)
     check_player_cells(n, len(actions), spec.source.locate((section, "vars")),
-                       "shrink the domains, cut valuations with 'where', or write fewer moves")
+                       "shrink the domains, cut valuations with 'where', or write fewer moves; or solve it with "
+                       "'gisynth solve --backend symbolic' (docs/symbolic.md), which never lists the states")
     table = np.full((n, len(actions)), -1, dtype=np.int32)
     for a, move in enumerate(player.moves):
         table[:, a] = _successors(spec, player, move, valuations, state_of)
