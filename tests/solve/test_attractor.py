@@ -84,6 +84,8 @@ def test_the_rules_differ_only_by_stuck_environments(case: tuple[Game, np.ndarra
 @given(game=games(), target=st.data())
 def test_explicit_target(game: Game, target: st.DataObject) -> None:
     goal = np.array(target.draw(st.lists(st.booleans(), min_size=game.n_states, max_size=game.n_states)), dtype=bool)
+    if game.lost is not None:  # a target is never a lost state (an avoided state's violated is never accepting)
+        goal &= ~game.lost
     expected = fixed_point_attractor(game, target=goal).rank.tolist()
     assert attractor(game, target=goal, backend="numpy").rank.tolist() == expected
     if numba_available():
