@@ -9,7 +9,6 @@ says how many there were, so a page for a game of 10^6 states stays small and qu
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 from typing import Any
 
@@ -19,7 +18,7 @@ from gisynth.errors import GisynthError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.pipeline import Model, Solution, agent_grid, find_initial_state, world_of
 from gisynth.view.html import page_name
-from gisynth.view.world import cells_of_variables, grid_world, rooms_world
+from gisynth.view.world import cells_of_names, cells_of_variables, grid_world, rooms_world
 from gisynth.explain.spoiling import Spoiler, spoiler, spoiling_play
 from gisynth.solve.objective import lasso
 from gisynth.solve.strategies import agent_moves
@@ -36,7 +35,6 @@ MAX_POSITIONS = 50_000
 MAX_GRAPH_STATES = 400
 """Game states drawn when the world is the game graph; past it, the nearest to Q0 by rank."""
 
-CELL_NAME = re.compile(r"r(\d+)c(\d+)")
 
 
 def _states(game: Game, q: int) -> dict[str, Any]:
@@ -193,17 +191,6 @@ def _task_cells(solution: Solution, model: Model) -> dict[str, list[str]]:
     return {"goal": sorted(set(goals)), "avoid": sorted(set(avoid))}
 
 
-def _cell_of_names(names: Sequence[str]) -> dict[str, list[int]] | None:
-    """``r{row}c{col}`` names as cells, when every name is one (a generated grid family)."""
-    cells = {}
-    for name in names:
-        match = CELL_NAME.fullmatch(name)
-        if match is None:
-            return None
-        cells[name] = [int(match[1]), int(match[2])]
-    return cells
-
-
 def world_data(solution: Solution, model: Model) -> dict[str, Any]:
     """The map (grid specs, ``r{R}c{C}`` state names, or a parametric agent with two integer
     variables: row and column), the rooms (a ``world:`` or the door
@@ -212,7 +199,7 @@ def world_data(solution: Solution, model: Model) -> dict[str, Any]:
     grid = agent_grid(model.spec)
     if grid is not None:
         return grid_world(grid.map, model, marks)
-    cells = _cell_of_names(model.agent.states) or cells_of_variables(model.agent)
+    cells = cells_of_names(model.agent.states) or cells_of_variables(model.agent)
     if cells is not None:
         return grid_world(None, model, marks, cells)
     try:

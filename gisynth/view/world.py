@@ -9,6 +9,7 @@ layer's ``World``; produces JSON-ready dicts for ``view.data``.
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from typing import Any
 
 from gisynth.automata.semiautomaton import Semiautomaton
@@ -17,6 +18,17 @@ from gisynth.pipeline import Model, blocked_places_of
 from gisynth.spec.grid_map import parse_map
 
 CELL_RESOURCE = re.compile(r"r(\d+)c(\d+)")
+
+
+def cells_of_names(names: Sequence[str]) -> dict[str, list[int]] | None:
+    """``r{row}c{col}`` names as cells, when every name is one (a generated grid family)."""
+    cells = {}
+    for name in names:
+        match = CELL_RESOURCE.fullmatch(name)
+        if match is None:
+            return None
+        cells[name] = [int(match[1]), int(match[2])]
+    return cells
 
 
 def cells_of_variables(player: Semiautomaton) -> dict[str, list[int]] | None:
