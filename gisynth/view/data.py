@@ -101,9 +101,9 @@ def _plays(solution: Solution, model: Model, start: str | None) -> list[dict[str
     shared = spoiler(solution) if any(not solution.region.winning[q] for q in chosen) else None
     plays = []
     for q in chosen:
-        won = bool(solution.region.winning[q])
-        play = _winning_play(solution, model, q) if won else _spoiling_play(solution, model, q, shared)  # type: ignore[arg-type]
-        plays.append({"from": _states(game, q), "winning": won, "play": play})
+        winning = bool(solution.region.winning[q])
+        play = _winning_play(solution, model, q) if winning else _spoiling_play(solution, model, q, shared)  # type: ignore[arg-type]
+        plays.append({"from": _states(game, q), "winning": winning, "play": play})
     return plays
 
 
@@ -153,7 +153,7 @@ def _graph(solution: Solution) -> dict[str, Any]:
     seen: dict[int, int] = {}
     frontier = [int(q) for q in game.initial]
     while frontier and len(seen) < MAX_GRAPH_STATES:
-        nxt = []
+        nxt: list[int] = []
         for q in frontier:
             if q in seen or len(seen) >= MAX_GRAPH_STATES:
                 continue
