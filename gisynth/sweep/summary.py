@@ -96,7 +96,7 @@ def _table(title: str, axis: str | None) -> Table:
     return table
 
 
-def _quartiles(values: list[int]) -> tuple[float, float, float]:
+def quartiles(values: list[int]) -> tuple[float, float, float]:
     """Lower quartile, median, upper quartile (NaN for no values: a gap in the plot)."""
     if len(values) < 2:
         value = float(values[0]) if values else float("nan")
@@ -123,7 +123,7 @@ def plot_wins(rows: Sequence[Row], axis: str, path: Path) -> None:
     series = ["all"] if axis == "agent" else list(dict.fromkeys(row["agent"] for row in good))
     figure, plot = plt.subplots(figsize=(7, 4), dpi=120)
     for i, agent in enumerate(series):
-        low, middle, high = zip(*(_quartiles([row["wins"] for row in good if row[axis] == value
+        low, middle, high = zip(*(quartiles([row["wins"] for row in good if row[axis] == value
                                               and agent in ("all", row["agent"])]) for value in values)) \
             if values else ((), (), ())
         label = None if agent == "all" else agent

@@ -13,18 +13,11 @@ import statistics
 from collections.abc import Sequence
 
 from gisynth.sweep.results import Row
-from gisynth.sweep.summary import summary_groups
+from gisynth.sweep.summary import quartiles, summary_groups
 from gisynth.view.html import asset
 
 WIDTH, HEIGHT, PAD = 640, 300, 48
 COLOURS = {"learning": "#1565c0", "no-learning": "#ef6c00", "full-knowledge": "#2e7d32"}
-
-
-def _spread(values: Sequence[int]) -> tuple[float, float, float]:
-    if len(values) < 2:
-        return (float(values[0]),) * 3 if values else (float("nan"),) * 3
-    low, middle, high = statistics.quantiles(values, n=4)
-    return low, float(statistics.median(values)), high
 
 
 def _chart(rows: Sequence[Row]) -> str:
@@ -43,7 +36,7 @@ def _chart(rows: Sequence[Row]) -> str:
         x = PAD + step * (i + 0.5)
         colour = COLOURS.get(agent, "#000")
         mine = [row for row in rows if row["agent"] == agent]
-        low, middle, high = _spread([row["wins"] for row in mine])
+        low, middle, high = quartiles([row["wins"] for row in mine])
         parts.append(f'<text x="{x:.1f}" y="{HEIGHT - PAD + 18}" text-anchor="middle" font-size="12">'
                      f'{html.escape(agent)}</text>')
         parts.append(f'<rect x="{x - 14:.1f}" y="{y(high):.1f}" width="28" height="{max(1.0, y(low) - y(high)):.1f}" '
@@ -73,7 +66,7 @@ def _table(rows: Sequence[Row]) -> str:
         wins = [row["wins"] for row in group]
         if not wins:
             continue
-        low, middle, high = _spread(wins)
+        low, middle, high = quartiles(wins)
         turns = [row["identified_at_turn"] for row in group]
         turn = None if any(t is None for t in turns) else statistics.median(turns)
         name = "all" if axis is None else f"{axis} = {value}"
