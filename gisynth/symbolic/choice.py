@@ -29,7 +29,7 @@ class Choice:
 
 
 def estimated_states(spec: Spec) -> int:
-    """An upper bound of the explicit game's states: |Q1| x |Q2| x 2 turns x |Q_s| (reach and
+    """An estimate of the explicit game's states, not a bound: |Q1| x |Q2| x 2 turns x |Q_s| (reach and
     avoid tasks; 2 for any other form, the least task a product has)."""
     task = 1 + (spec.task.reach is not None) + (spec.task.avoid is not None)
     return _player_states(spec, "agent") * _player_states(spec, "environment") * 2 * max(task, 2)
@@ -60,8 +60,8 @@ def choose_backend(spec: Spec, backend: str) -> Choice:
         return Choice(backend, f"backend: {backend} (as asked)")
     estimate = estimated_states(spec)
     if estimate <= AUTO_STATES:
-        return Choice("explicit", f"backend: explicit (auto: at most {estimate:,} states, not past {AUTO_STATES:,})")
+        return Choice("explicit", f"backend: explicit (auto: an estimated {estimate:,} states, not past {AUTO_STATES:,})")
     why = unsupported(spec) or (None if available() else f"oxidd is not installed ({INSTALL_HINT})")
     if why is not None:
-        return Choice("explicit", f"backend: explicit (auto: up to {estimate:,} states, but {why})")
-    return Choice("symbolic", f"backend: symbolic (auto: up to {estimate:,} states, past {AUTO_STATES:,})")
+        return Choice("explicit", f"backend: explicit (auto: an estimated {estimate:,} states, but {why})")
+    return Choice("symbolic", f"backend: symbolic (auto: an estimated {estimate:,} states, past {AUTO_STATES:,})")

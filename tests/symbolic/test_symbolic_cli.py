@@ -36,7 +36,7 @@ def test_symbolic_report_agrees_with_the_explicit_json() -> None:
 def test_auto_says_which_backend_it_chose() -> None:
     result = runner.invoke(app, ["solve", str(GRID)])
     assert result.exit_code == 0, result.output
-    assert "backend: explicit (auto: at most" in result.output
+    assert "backend: explicit (auto: an estimated" in result.output
     big = to_spec(obstacle_spec(64, 2))
     assert choose_backend(big, "auto").backend == "symbolic"
     assert choose_backend(load_spec(OPPOSITE), "auto").backend == "explicit"
