@@ -16,6 +16,7 @@ import time
 from pathlib import Path
 
 from gisynth import pipeline
+from gisynth.automata.model import build_model
 from gisynth.explain.repairs import Resolver, repairs
 from gisynth.explain.spoiling import spoiler, spoiling_play
 
@@ -24,7 +25,7 @@ DEFAULT_SPECS = [pipeline.builtin_spec_path(), ROOT / "specs" / "gallery" / "tul
 
 
 def measure(spec: Path, max_starts: int | None) -> None:
-    model = pipeline.build_model(pipeline.load_spec(spec))
+    model = build_model(pipeline.load_spec(spec))
     began = time.perf_counter()
     solution = pipeline.solve_spec(model)
     solve_s = time.perf_counter() - began

@@ -20,11 +20,12 @@ import statistics
 import time
 
 import gisynth
+from gisynth.automata.model import build_model
 from gisynth.families import rooms_spec, to_spec
 from gisynth.learn.experiment import prepare
 from gisynth.learn.hypothesis import build_hypothesis
 from gisynth.learn.session import AGENTS, Session
-from gisynth.pipeline import build_model, builtin_spec_path
+from gisynth.pipeline import builtin_spec_path
 
 
 def main() -> None:

@@ -103,7 +103,7 @@ def plain_report(solution) -> str:
 def games(tier: str):
     """(name, game) pairs of one size: the grid from its spec, and a random game with Q0 = Q."""
     from gisynth.families import grid_spec, random_game, to_spec
-    from gisynth.pipeline import compile_game
+    from gisynth.game.true_game import compile_game
 
     grid = grid_spec(GRID[tier])
     for player in ("agent", "environment"):  # every start: the strategy covers most of the game
@@ -119,7 +119,7 @@ def task_tables(tier: str):
     symbols on itself, three lead elsewhere: ``visit_all`` and LTLf tasks), and dense random
     tables (half the symbols to one of three states, half anywhere: labels of quadratic size,
     written only up to 10^6 cells)."""
-    from gisynth.automata.task import TaskAutomaton
+    from gisynth.automata.task_automaton import TaskAutomaton
 
     k = 100
     n = int(float(tier)) // k
@@ -155,12 +155,13 @@ def measure(name: str, game, folder: Path, baseline: bool) -> list[tuple[str, fl
     from rich.console import Console
 
     from gisynth.control.strategy_table import strategy_table
-    from gisynth.pipeline import Solution, builtin_spec_path, initial_states, load_spec, solve
+    from gisynth.pipeline import builtin_spec_path, load_spec, solve
     from gisynth.report.controller import strategy_json, strategy_mealy, strategy_python
     from gisynth.report.files import write_atomic
     from gisynth.report.game_json import game_json_chunks
     from gisynth.report.pgsolver import pgsolver_chunks
     from gisynth.report.solution import show_solution, solution_json_chunks
+    from gisynth.solve.solution import Solution, initial_states
     from gisynth.solve.strategy import fastest_play
 
     spec = load_spec(builtin_spec_path())  # the report only takes the spec's name from it

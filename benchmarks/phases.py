@@ -90,10 +90,10 @@ def run_with_peak(command: list[str]) -> tuple[str, int, float]:
 def warm_up_kernels() -> None:
     """Run every numba kernel of compile, solve and re-solve once on tiny inputs, so that loading
     them (from numba's disk cache, or compiling them on a first run) is never timed."""
+    from gisynth.automata.model import build_model
     from gisynth.families import grid_spec, to_spec
     from gisynth.game.build import game_from_edges
     from gisynth.game.kernels import numba_available
-    from gisynth.pipeline import build_model
     from gisynth.game.product import compile_game
     from gisynth.solve.attractor import attractor
     from gisynth.solve.incremental import resolve_after_switch_on

@@ -58,7 +58,7 @@ REPEAT = 5  # timings are medians of REPEAT runs (the machine is shared)
 def _build(family: str, params: tuple):
     """(game, compile seconds) for a spec family, or (game, 0.0) for a random game."""
     from gisynth.families import grid_spec, random_game, rooms_spec, to_spec
-    from gisynth.pipeline import compile_game
+    from gisynth.game.true_game import compile_game
 
     if family == "random":
         return random_game(params[0], mean_degree=4.0, final_fraction=0.01, seed=0), None
@@ -221,7 +221,7 @@ def run_parametric(tier: str) -> dict:
     """Compile the grid of ``CASES["grid"][tier]`` from its parametric and its listed spec
     (each from a validated ``Spec``: automata + product), median of ``REPEAT``."""
     from gisynth.families import grid_spec, parametric_grid_spec, to_spec
-    from gisynth.pipeline import compile_game
+    from gisynth.game.true_game import compile_game
     from gisynth.solve.attractor import attractor
 
     size = CASES["grid"][tier][0]

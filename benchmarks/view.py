@@ -18,10 +18,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from gisynth.automata.model import build_model
 from gisynth.families import grid_spec
-from gisynth.pipeline import build_model, solve_spec
-from gisynth.spec.load import loads_spec
 from gisynth.families.text import to_yaml
+from gisynth.pipeline import solve_spec
+from gisynth.spec.load import loads_spec
 from gisynth.view.data import page_data
 from gisynth.view.html import page_html
 

@@ -11,19 +11,14 @@ The stages stay importable as modules (``gisynth.solve.attractor``, ``gisynth.ga
 the top-level function is ``solve_game`` so that it never shadows the ``gisynth.solve`` package.
 """
 
+from gisynth.automata.model import Model, build_model
 from gisynth.errors import CompileError, GisynthError, LearnError, Location, SolveError, SpecError
 from gisynth.game.compiled import Game
-from gisynth.pipeline import (
-    InitialState,
-    Model,
-    Solution,
-    build_model,
-    builtin_spec_path,
-    compile_game,
-    solve_spec,
-)
+from gisynth.game.true_game import compile_game
+from gisynth.pipeline import builtin_spec_path, solve_spec
 from gisynth.pipeline import solve as solve_game
 from gisynth.solve.attractor import Region
+from gisynth.solve.solution import InitialState, Solution
 from gisynth.solve.strategy import Play
 from gisynth.spec.load import load_spec, loads_spec
 from gisynth.spec.models import Spec

@@ -12,7 +12,8 @@ from typer.testing import CliRunner
 from gisynth.check.checks import check_spec
 from gisynth.check.findings import ERROR
 from gisynth.cli import app
-from gisynth.pipeline import compile_game, load_spec, simulate_spec, solve, solve_spec
+from gisynth.game.true_game import compile_game
+from gisynth.pipeline import load_spec, simulate_spec, solve, solve_spec
 
 ROOT = Path(__file__).parents[1]
 GALLERY = ROOT / "specs" / "gallery"

@@ -5,7 +5,8 @@ import pytest
 from conftest import DOOR_SPECS
 
 import gisynth
-from gisynth.pipeline import builtin_spec_path, find_initial_state
+from gisynth.pipeline import builtin_spec_path
+from gisynth.solve.solution import find_initial_state
 from gisynth.solve.strategy import environment_replies, optimal_strategy
 
 PAPER_WINNING = {("1", "ad"), ("1", "ce"), ("2", "ad"), ("2", "bf"), ("4", "ce"), ("4", "bf")}

@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gisynth.automata.parametric import Valuations
 from gisynth.automata.semiautomaton import Semiautomaton
+from gisynth.automata.valuations import Valuations
 from gisynth.errors import CompileError, SpecError
 from gisynth.spec.expressions import ExpressionError, evaluate
 from gisynth.spec.models import Spec

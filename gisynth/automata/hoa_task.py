@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 
+from gisynth.automata.acceptance import Acceptance, degeneralize
 from gisynth.automata.hoa import (
     INITIAL_HEADER,
     READS_HEADER,
@@ -22,14 +22,11 @@ from gisynth.automata.hoa import (
     Label,
     parse_hoa,
 )
-from gisynth.automata.acceptance import Acceptance, degeneralize
 from gisynth.automata.semiautomaton import Semiautomaton
+from gisynth.automata.task_automaton import TaskAutomaton, check_table_size
 from gisynth.errors import Location, SpecError, did_you_mean
 from gisynth.spec.input_files import read_input
 from gisynth.spec.models import Spec
-
-if TYPE_CHECKING:
-    from gisynth.automata.task import TaskAutomaton
 
 
 def evaluate(label: Label, bits: int) -> bool:
@@ -246,8 +243,6 @@ def task_from_hoa(automaton: HoaAutomaton, agent: Semiautomaton, environment: Se
         At the HOA line of the first problem: unknown propositions, transition-based acceptance,
         universal branching, or two edges that read one symbol into different states.
     """
-    from gisynth.automata.task import TaskAutomaton, check_table_size  # late: task.py imports this module
-
     reads = _reads(automaton)
     symbols = agent.states if reads == "states" else agent.actions + environment.actions
     check_table_size(automaton.n_states, len(symbols), _header_line(automaton, "States"))

@@ -26,7 +26,7 @@ import numpy as np
 from gisynth.automata.dfa import DFA, minimize
 from gisynth.automata.ltlf_parser import Formula, LtlfSyntaxError, parse_ltlf
 from gisynth.automata.semiautomaton import Semiautomaton
-from gisynth.automata.task import TaskAutomaton
+from gisynth.automata.task_automaton import TaskAutomaton
 from gisynth.errors import Location, SpecError, did_you_mean
 from gisynth.spec.models import Spec
 

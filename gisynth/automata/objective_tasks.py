@@ -22,7 +22,7 @@ import numpy as np
 from gisynth.arrays import readonly
 from gisynth.automata.acceptance import Acceptance
 from gisynth.automata.semiautomaton import Semiautomaton
-from gisynth.automata.task import TaskAutomaton
+from gisynth.automata.task_automaton import TaskAutomaton
 
 VIOLATED = "violated"
 

@@ -11,45 +11,18 @@ the state (never a wrap-around); a move into a valuation outside ``where`` is no
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from gisynth.arrays import readonly
+from gisynth.automata.semiautomaton import Semiautomaton, check_player_cells
+from gisynth.automata.valuations import Valuations
 from gisynth.errors import CompileError, SpecError
 from gisynth.spec.expressions import BOOL, ExpressionError, evaluate
 from gisynth.spec.models import Spec
 from gisynth.spec.parametric import GuardedAction, Located, ParametricPlayer, Variable, located_error, parse_player
 
-if TYPE_CHECKING:
-    from gisynth.automata.semiautomaton import Semiautomaton
-
 MAX_VALUATIONS = 1 << 24   # int64 per variable per valuation: 128 MiB a variable at most
-
-
-@dataclass(frozen=True, eq=False)
-class Valuations:
-    """The value of each variable at each state: ``values[name][q]`` (read-only arrays)."""
-
-    variables: tuple[Variable, ...]
-    values: dict[str, np.ndarray]
-
-    @property
-    def size(self) -> int:
-        return len(self.values[self.variables[0].name])
-
-    def env(self, rows: np.ndarray, names: frozenset[str] | None = None) -> dict[str, np.ndarray]:
-        """name -> the values at states ``rows`` (only ``names`` when given)."""
-        return {v.name: self.values[v.name][rows] for v in self.variables if names is None or v.name in names}
-
-    def name(self, q: int) -> str:
-        """A state's name: its values, ``x=3,y=5`` (booleans as true/false)."""
-        return ",".join(f"{v.name}={_show(self.values[v.name][q])}" for v in self.variables)
-
-
-def _show(value: np.generic) -> str:
-    return ("true" if value else "false") if isinstance(value, np.bool_) else str(int(value))
 
 
 def _all_valuations(variables: tuple[Variable, ...], section: str) -> tuple[np.ndarray, dict[str, np.ndarray]]:
@@ -87,11 +60,6 @@ def build_parametric(spec: Spec, section: str) -> Semiautomaton:
         For a bad expression, a run-time error in one (division by zero) naming the state, an
         update out of its variable's domain naming the move and the state, or no initial state.
     """
-    from gisynth.automata.semiautomaton import (  # noqa: F811 (late: it imports this module's users)
-        Semiautomaton,
-        check_player_cells,
-    )
-
     player = parse_player(spec, section)
     variables = player.variables
     code, values = _all_valuations(variables, section)

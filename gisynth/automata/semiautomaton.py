@@ -8,19 +8,16 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from gisynth import limits
 from gisynth.arrays import readonly
+from gisynth.automata.valuations import Valuations
 from gisynth.errors import Location, SpecError
 from gisynth.spec.expand import blocked_resources, expand_transitions, player_actions
-from gisynth.spec.models import PlayerSpec, Spec
+from gisynth.spec.models import PlayerSpec
 from gisynth.spec.source import SourceMap
-
-if TYPE_CHECKING:
-    from gisynth.automata.parametric import Valuations
 
 
 @dataclass(frozen=True, eq=False)
@@ -112,16 +109,6 @@ def _defined_twice(table: np.ndarray, states: tuple[str, ...], actions: tuple[st
     else:
         message = f"nondeterministic: {states[q]} --{actions[a]}--> goes to both {states[table[q, a]]!r} and {states[r]!r}"
     return SpecError(message, where, f"first defined at {previous}")
-
-
-def build_player(spec: Spec, section: str) -> Semiautomaton:
-    """The semiautomaton of the player at ``section``: listed states, or parametric (``vars``)."""
-    player = getattr(spec, section)
-    if player.vars is not None:
-        from gisynth.automata.parametric import build_parametric  # late: it builds a Semiautomaton
-
-        return build_parametric(spec, section)
-    return build_semiautomaton(player, section, spec.source)
 
 
 def observable_alphabet(env: Semiautomaton, declared: Sequence[str] | None) -> tuple[list[int], list[str]]:

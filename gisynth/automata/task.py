@@ -8,50 +8,16 @@ task state qs may start with agent initial state q1 (the paper's I_s depends on 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from gisynth import limits
 from gisynth.arrays import csr_positions, readonly
-from gisynth.automata.acceptance import Acceptance
 from gisynth.automata.semiautomaton import Semiautomaton
+from gisynth.automata.task_automaton import TaskAutomaton, check_table_size
 from gisynth.errors import Location, SpecError
 from gisynth.spec.models import Spec
 
 MAX_VISIT_ALL = 62  # the visited set is an int64 bitmask
-
-
-@dataclass(frozen=True, eq=False)
-class TaskAutomaton:
-    """``next[qs, symbol] == -1`` rejects; symbols index ``symbols`` (actions or agent states).
-    ``acceptance`` is the winning condition over task states; None means reach ``final``.
-    ``lost`` marks the task states whose play is lost whatever follows, dead ends included
-    (``avoid``'s "violated"); None: none."""
-
-    states: tuple[str, ...]
-    symbols: tuple[str, ...]
-    reads: str
-    next: np.ndarray
-    initial: np.ndarray
-    final: np.ndarray
-    acceptance: Acceptance | None = None
-    lost: np.ndarray | None = None
-
-    @property
-    def n_states(self) -> int:
-        return len(self.states)
-
-    def condition(self) -> Acceptance:
-        """The winning condition: ``acceptance``, or reach ``final``."""
-        return self.acceptance or Acceptance("reach", self.final)
-
-
-def check_table_size(n_states: int, n_symbols: int, where: Location) -> None:
-    """Refuse a task table over ``MAX_TASK_CELLS`` before it is allocated."""
-    if n_states * n_symbols > limits.MAX_TASK_CELLS:
-        raise SpecError(f"a task of {n_states:,} states over {n_symbols:,} symbols is over the limit of "
-                        f"{limits.MAX_TASK_CELLS:,} task table cells", where)
 
 
 def _join(names: list[str]) -> str:

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from gisynth.automata.dfa import reachable_states
+from gisynth.automata.model import Model, build_model
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.check.dead_ends import dead_end_findings
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
@@ -26,7 +27,8 @@ from gisynth.check.no_ops import repeated_targets, resource_no_ops
 from gisynth.errors import GisynthError, Location, SpecError
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.pipeline import Model, build_model, compile_game, solve
+from gisynth.game.true_game import compile_game
+from gisynth.pipeline import solve
 from gisynth.report.wording import is_are
 from gisynth.solve.dead_ends import won_by_dead_ends
 from gisynth.solve.objective import region_of, solve_objective

@@ -2,7 +2,7 @@
 with which smallest k, and can ``gisynth learn`` run on this spec?
 
 Stage: ``Spec`` + ``Model`` -> findings. The true adversary is the physical environment or,
-with a rule in ``adversary``, the product the rule allows (``learn.rule``); its language is over
+with a rule in ``adversary``, the product the rule allows (``automata.adversary``); its language is over
 what the adversary reads (actions, or the states it enters).
 
 * A declared class (SL, SP or TSL) fits at k when the adversary's moves depend only on the
@@ -13,7 +13,7 @@ what the adversary reads (actions, or the states it enters).
   (``learn.exactness``: ``learn`` reports it identified). A move the environment cannot make at
   all needs no such factor: the learner's game has only the environment's own moves. k runs
   from 1 to the declared k. The true adversary is built with the declared class and k
-  (``learn.rule``), so it fits there: what check finds is the smallest k, and with no rule (the
+  (``automata.adversary``), so it fits there: what check finds is the smallest k, and with no rule (the
   physical environment is the truth) that is 1. (Deciding SL on the adversary's language alone,
   as check once did, rejected adversaries the learner identifies: the learner knows the
   physical environment, so its structure needs no factor.)
@@ -29,11 +29,11 @@ from __future__ import annotations
 import numpy as np
 
 from gisynth.automata.acceptors import Acceptor, forbids
+from gisynth.automata.adversary import adversary_symbols, spec_acceptor, true_environment
 from gisynth.automata.environment_product import announced, environment_product
+from gisynth.automata.model import Model
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
 from gisynth.errors import CompileError, GisynthError
-from gisynth.learn.rule import adversary_symbols, spec_acceptor, true_environment
-from gisynth.pipeline import Model
 from gisynth.spec.models import Spec
 
 FIT_LIMIT = 20_000  # pairs explored per k before the SP/TSL fit is left undecided
@@ -188,7 +188,7 @@ def learn_readiness(spec: Spec, max_states: int) -> list[Finding]:
 
 def learnability(spec: Spec, model: Model, max_states: int) -> list[Finding]:
     """The class fit, then whether learn can run. A rule that cannot be built is raised: it
-    breaks every command (``pipeline.compile_game`` builds it), so ``check_spec`` stops there."""
+    breaks every command (``game.true_game.compile_game`` builds it), so ``check_spec`` stops there."""
     true_environment(spec, model.environment)
     try:
         fit = class_fit(spec, model)

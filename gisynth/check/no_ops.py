@@ -13,9 +13,9 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from gisynth.automata.model import Model
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.check.findings import WARNING, Finding
-from gisynth.pipeline import Model
 from gisynth.spec.models import PlayerSpec, Spec
 
 _SHOWN = 5

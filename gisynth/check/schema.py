@@ -30,8 +30,8 @@ from pydantic_core import core_schema
 from gisynth.hybrid.world_spec import RoomSpec
 from gisynth.spec import models
 from gisynth.spec.grid_map import NOT_WITH_GRID
+from gisynth.spec.models import LISTED_ONLY
 from gisynth.spec.names import as_name
-from gisynth.spec.parametric import LISTED_ONLY
 
 SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
 SCHEMA_ID = "urn:gisynth:spec:1"
@@ -89,7 +89,7 @@ def _present(field: str) -> dict[str, Any]:
 
 _NULL = {"type": "null"}
 _EMPTY = {"anyOf": [_NULL, {"type": "array", "maxItems": 0}, {"type": "object", "maxProperties": 0}]}
-# The three ways to write a player (spec.parametric.check_player_forms, spec.grid_map.expand_grid_player):
+# The three ways to write a player (spec.models.check_player_forms, spec.grid_map.expand_grid_player):
 _PLAYER_FORMS = (
     {"title": "listed states", "required": ["states"],
      "properties": {"states": {"type": "array", "minItems": 1}, "vars": _NULL, "grid": _NULL, "where": _NULL,

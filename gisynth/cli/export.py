@@ -52,7 +52,8 @@ def export_dot(
     max_states: Annotated[int, typer.Option(help="Refuse to draw more states than this.", min=1)] = 2_000,
 ) -> None:
     """Draw an automaton of the pipeline: a player, the task, the product P, the game or the strategy."""
-    from gisynth.report.export_dot import render, spec_dot
+    from gisynth.pipeline import spec_dot
+    from gisynth.report.export_dot import render
 
     with user_errors():
         with progress("building the drawing") as advance:
@@ -80,12 +81,13 @@ def export_json(spec: SpecArgument = None, output: OutputOption = Path("-"),
 def export_pgsolver(spec: SpecArgument = None, output: OutputOption = Path("-"),
                     max_states: MaxStatesOption = DEFAULT_MAX_STATES) -> None:
     """Write the game as a parity game (PGSolver format; Even's winning region is the agent's)."""
-    from gisynth import pipeline
+    from gisynth.automata.model import build_model
+    from gisynth.game.true_game import compile_game
     from gisynth.report.pgsolver import pgsolver_chunks
 
     with user_errors():
-        model = pipeline.build_model(read_spec(spec))
-        game = pipeline.compile_game(model, max_states)
+        model = build_model(read_spec(spec))
+        game = compile_game(model, max_states)
         write_atomic(output, pgsolver_chunks(game, model.task.condition(), dead_ends=model.spec.task.dead_ends))
 
 
@@ -94,11 +96,11 @@ def export_hoa(spec: SpecArgument = None,
                what: Annotated[HoaWhat, typer.Option(help="Which automaton to write.")] = HoaWhat("task"),
                output: OutputOption = Path("-")) -> None:
     """Write the task automaton as HOA v1 with its acceptance, state-based (docs/export.md)."""
-    from gisynth import pipeline
+    from gisynth.automata.model import build_model
     from gisynth.report.hoa import task_hoa
 
     with user_errors():
-        model = pipeline.build_model(read_spec(spec))
+        model = build_model(read_spec(spec))
         write_atomic(output, task_hoa(model.task, model.agent.states, model.spec.name))
 
 

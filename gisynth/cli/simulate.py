@@ -79,6 +79,7 @@ def _inputs(spec: Path | None, play: Path | None, moves: str | None, closed: str
             start: str | None) -> tuple[World, Plan]:
     """The world and the plan the options ask for."""
     from gisynth import pipeline
+    from gisynth.automata.model import build_model
     from gisynth.hybrid.play import Plan, load_play, parse_closed, parse_moves
     from gisynth.hybrid.world import default_door_world
 
@@ -90,7 +91,7 @@ def _inputs(spec: Path | None, play: Path | None, moves: str | None, closed: str
         return pipeline.spec_plan(read_spec(spec), start)
     closed_doors_of = occupied_of = None
     if spec is not None:
-        model = pipeline.build_model(read_spec(spec))
+        model = build_model(read_spec(spec))
         world = pipeline.world_of(model)
         blocked = pipeline.blocked_places_of(model, world)
         closed_doors_of, occupied_of = blocked.closed_doors, blocked.occupied_rooms

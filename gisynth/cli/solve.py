@@ -15,7 +15,6 @@ from gisynth.game.product import DEFAULT_MAX_STATES
 
 if TYPE_CHECKING:
     from gisynth.explain.spoiling import Spoiling
-    from gisynth.pipeline import Solution
 
 class RequireChoice(str, Enum):
     any = "any"
@@ -47,9 +46,10 @@ def solve(
     """Compile SPEC, solve its game (reach, safety, Büchi, co-Büchi or parity, as the task says),
     show the winning initial states and a winning play (fastest for reach, a lasso otherwise)."""
     from gisynth import pipeline
-    from gisynth.report.files import write_atomic
     from gisynth.report.explanation import explanations_json, show_explanations
+    from gisynth.report.files import write_atomic
     from gisynth.report.solution import show_solution, solution_json_chunks
+    from gisynth.solve.solution import Solution
     from gisynth.symbolic import report as symbolic_report
     from gisynth.symbolic.choice import Choice, choose_backend
     from gisynth.symbolic.solution import SymbolicSolution
@@ -67,14 +67,14 @@ def solve(
             fixes = None
             if choice.backend == "symbolic":
                 advance(0, "solving symbolically")
-                solution: pipeline.Solution | SymbolicSolution = symbolic_report.solve_for_cli(loaded, start)
+                solution: Solution | SymbolicSolution = symbolic_report.solve_for_cli(loaded, start)
             else:
                 solution = pipeline.solve_spec(loaded, start=start, max_states=max_states,
                                                on_stage=lambda name: advance(0, name))
             if repairs is not None and not explain:
                 raise GisynthError("--repairs needs --explain (the repairs are of the lost states it explains)",
                                    hint="gisynth solve --explain --repairs N")
-            if explain and isinstance(solution, pipeline.Solution):
+            if explain and isinstance(solution, Solution):
                 plays, fixes = _explained(solution, start, repairs, advance)
         if json_out is not None:
             if isinstance(solution, SymbolicSolution):

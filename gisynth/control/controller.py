@@ -22,16 +22,16 @@ from pathlib import Path
 
 import numpy as np
 
+from gisynth.automata.adversary import true_environment
+from gisynth.automata.model import build_model
 from gisynth.errors import GisynthError, did_you_mean
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
 from gisynth.learn.model_file import load_model, save_model
 from gisynth.learn.planner import Planner
-from gisynth.learn.rule import true_environment
 from gisynth.learn.session import DEAD_ENDS, RESIGNED, WIN, agent_stream, dead_end
 from gisynth.learn.switching import FactorSwitching
-from gisynth.pipeline import build_model
 from gisynth.spec.models import Spec
 
 StateName = str | Mapping[str, int | bool]

@@ -19,6 +19,7 @@ from typing import IO, Any
 
 import numpy as np
 
+from gisynth.automata.model import build_model
 from gisynth.control.controller import ControlError
 from gisynth.game.compiled import AGENT
 from gisynth.learn.experiment import LearningSetup
@@ -35,7 +36,6 @@ from gisynth.learn.session import (
     dead_end,
     start_stream,
 )
-from gisynth.pipeline import build_model
 
 Send = Callable[[dict[str, Any]], dict[str, Any]]
 

@@ -23,9 +23,9 @@ from __future__ import annotations
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
-from gisynth.pipeline import Solution
 from gisynth.solve.attractor import attractor
 from gisynth.solve.objective import solve_objective
+from gisynth.solve.solution import Solution
 
 
 class Resolver:

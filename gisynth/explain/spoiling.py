@@ -22,10 +22,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
-from gisynth.pipeline import Solution, find_initial_state, initial_states
 from gisynth.solve.attractor import layered_ranks
 from gisynth.solve.counter import CounterStrategy, counter_strategy
 from gisynth.solve.objective import on_states
+from gisynth.solve.solution import Solution, find_initial_state, initial_states
 
 ENDS = ("cycle", "violation", "agent-stuck", "environment-stuck")
 

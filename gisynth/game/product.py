@@ -29,7 +29,7 @@ import numpy as np
 from gisynth.arrays import csr_positions, narrow_offsets, narrowest_int, readonly
 from gisynth.automata.interaction import Interaction, _Blocking
 from gisynth.automata.semiautomaton import Semiautomaton
-from gisynth.automata.task import TaskAutomaton
+from gisynth.automata.task_automaton import TaskAutomaton
 from gisynth.errors import CompileError
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
 from gisynth.game.growable import Growable

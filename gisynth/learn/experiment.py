@@ -3,7 +3,7 @@
 
 Stage: ``Spec`` -> ``ExperimentReport``. The true game and the hypothesis are compiled once and
 shared by every session and every seed. The true game is the physical environment, or, when the
-spec writes the adversary's rule, the product the rule allows (``learn.rule``), compiled with the
+spec writes the adversary's rule, the product the rule allows (``automata.adversary``), compiled with the
 interaction evaluated on its physical states. The true game is solved for the task's objective
 (``learn.objective``): the attractor for reachability, ``solve_objective`` for the others.
 """
@@ -15,12 +15,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from gisynth.automata.adversary import true_environment
+from gisynth.automata.model import build_model
 from gisynth.errors import LearnError, diagnostic
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.game.true_game import compile_game
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
 from gisynth.learn.objective import solve_truth
-from gisynth.learn.rule import true_environment
 from gisynth.learn.session import (
     AGENTS,
     DEFAULT_MAX_TURNS_PER_GAME,
@@ -29,7 +31,6 @@ from gisynth.learn.session import (
     Resignation,
     Session,
 )
-from gisynth.pipeline import build_model, compile_game
 from gisynth.solve.attractor import Region
 from gisynth.solve.objective import Outcome
 from gisynth.spec.models import Spec

@@ -21,14 +21,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from gisynth.automata.acceptors import Acceptor
+from gisynth.automata.adversary import adversary_symbols, spec_acceptor
 from gisynth.automata.environment_product import EnvironmentProduct, environment_product
+from gisynth.automata.model import Model
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.errors import LearnError
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES, compile_game
 from gisynth.learn.exactness import Joint, joint_histories
-from gisynth.learn.rule import adversary_symbols, spec_acceptor
-from gisynth.pipeline import Model
 
 
 @dataclass(frozen=True, eq=False)

@@ -14,8 +14,8 @@ from rich.markup import escape
 
 from gisynth.explain.spoiling import Spoiling
 from gisynth.game.compiled import AGENT, Game
-from gisynth.pipeline import Solution
 from gisynth.report.wording import counted
+from gisynth.solve.solution import Solution
 
 Explanations = list[tuple[int, Spoiling | None]]
 Repairs = dict[int, list[tuple[str, ...]]] | None

@@ -36,13 +36,12 @@ import shutil
 import subprocess
 from collections.abc import Iterable
 from dataclasses import dataclass
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from gisynth.automata.semiautomaton import Semiautomaton
-from gisynth.automata.task import TaskAutomaton
+from gisynth.automata.task_automaton import TaskAutomaton
 from gisynth.control.strategy_table import StrategyTable
 from gisynth.errors import GisynthError
 from gisynth.game.compiled import AGENT, Game
@@ -50,10 +49,9 @@ from gisynth.report.dot import DotCluster, DotEdge, DotNode, render_dot
 from gisynth.solve.attractor import Region
 from gisynth.solve.objective import Outcome
 from gisynth.solve.strategies import agent_edges, reply_edges
-from gisynth.spec.models import Spec
 
 if TYPE_CHECKING:
-    from gisynth.pipeline import Model
+    from gisynth.automata.model import Model
 
 WHATS = ("agent", "environment", "task", "product", "game", "strategy")
 RANK_COLOURS = ("#1a9850", "#66bd63", "#a6d96a", "#d9ef8b", "#fee08b", "#fdae61", "#f46d43", "#d73027")
@@ -357,26 +355,6 @@ def drawing_dot(drawing: Drawing) -> str:
     return render_dot(drawing.name, nodes, edges, graph={"fontname": "Helvetica", **dict(drawing.attributes)},
                       node_defaults={"fontname": "Helvetica", "fontsize": "11"},
                       edge_defaults={"fontname": "Helvetica", "fontsize": "10"}, clusters=clusters)
-
-
-def spec_dot(spec: Spec | Path | str, what: str, max_states: int) -> str:
-    """Load ``spec`` (if needed), build what ``what`` names (``WHATS``) and return its DOT text."""
-    from gisynth import pipeline
-
-    if what not in WHATS:
-        raise ExportError(f"unknown drawing {what!r} (choose from {', '.join(WHATS)})")
-    model = pipeline.build_model(spec if isinstance(spec, Spec) else pipeline.load_spec(spec))
-    if what == "agent":
-        return drawing_dot(player_drawing(model.agent, "agent", max_states))
-    if what == "environment":
-        return drawing_dot(player_drawing(model.environment, "environment", max_states))
-    if what == "task":
-        return drawing_dot(task_drawing(model.task, model.agent, max_states))
-    if what == "product":
-        return drawing_dot(product_drawing(pipeline.compile_game(model), max_states))
-    solution = pipeline.solve_spec(model)  # the task's objective and dead-end rule
-    return drawing_dot(game_drawing(solution.game, solution.region, max_states, strategy_only=what == "strategy",
-                                    model=model, outcome=solution.outcome))
 
 
 def render(dot_text: str, output_format: str) -> bytes:

@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from gisynth.automata.hoa import INITIAL_HEADER, READS_HEADER, STATE_PREFIX, WORDS_HEADER
-from gisynth.automata.task import TaskAutomaton
+from gisynth.automata.task_automaton import TaskAutomaton
 
 
 def quote(text: str) -> str:

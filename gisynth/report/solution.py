@@ -15,10 +15,10 @@ from rich.console import Console
 from rich.table import Table
 
 from gisynth.game.compiled import AGENT
-from gisynth.pipeline import InitialStates, Solution
 from gisynth.report.columns import Choice, Const, Ints, json_strings, text_chunks
 from gisynth.report.wording import counted
 from gisynth.solve.dead_ends import dead_end_states, won_by_dead_ends
+from gisynth.solve.solution import InitialStates, Solution
 
 REPORT_VERSION = 1
 MAX_TABLE_ROWS = 64

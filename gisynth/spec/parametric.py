@@ -25,32 +25,6 @@ from gisynth.spec.models import PlayerSpec, Spec
 from gisynth.spec.source import SourceMap
 
 Loc = tuple[str | int, ...]
-# The fields of a listed player that a parametric one (whose states are the valuations) may not have.
-LISTED_ONLY = ("states", "transitions", "links", "adjacency", "blocks")
-
-
-def check_player_forms(player: PlayerSpec) -> None:
-    """A player is listed (``states`` ...) or parametric (``vars`` + guarded ``moves``), not both."""
-    if player.vars is None:
-        if not player.states:
-            raise ValueError("a player needs 'states' (listed) or 'vars' (parametric)")
-        for key in ("where", "blocked_when"):
-            if getattr(player, key) is not None:
-                raise ValueError(f"'{key}' is for a parametric player: add 'vars'")
-        if isinstance(player.moves, dict):
-            raise ValueError("guarded moves are for a parametric player: add 'vars', or use moves: complete | swap-one")
-        if isinstance(player.initial, (dict, str)) and player.initial != "all":
-            raise ValueError("initial is a list of states or 'all' (a valuation or condition needs 'vars')")
-        return
-    given = [key for key in LISTED_ONLY if getattr(player, key)]
-    if given:
-        raise ValueError(f"a parametric player (vars) has no '{given[0]}': its states are the valuations")
-    if not player.vars:
-        raise ValueError("'vars' names at least one variable")
-    if isinstance(player.moves, str):
-        raise ValueError(f"moves: {player.moves} is for listed states; a parametric player's moves are a mapping")
-    if isinstance(player.moves, dict) and player.silent in player.moves:
-        raise ValueError(f"the silent action {player.silent!r} is a self-loop everywhere already: rename the move")
 
 
 @dataclass(frozen=True)

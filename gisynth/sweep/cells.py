@@ -25,12 +25,13 @@ from typing import Any
 
 from pydantic import ValidationError
 
+from gisynth.automata.adversary import true_environment
+from gisynth.automata.model import Model, build_model
 from gisynth.errors import GisynthError, LearnError, Location, SpecError
+from gisynth.game.true_game import compile_game
 from gisynth.learn.experiment import Experiment, LearningSetup
 from gisynth.learn.hypothesis import build_hypothesis
-from gisynth.learn.rule import true_environment
 from gisynth.learn.objective import solve_truth
-from gisynth.pipeline import Model, build_model, compile_game
 from gisynth.spec.input_files import read_input
 from gisynth.spec.load import spec_from_data
 from gisynth.spec.models import AdversarySpec, Spec

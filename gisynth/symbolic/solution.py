@@ -2,7 +2,7 @@
 
 Stage: ``Spec`` -> ``SymbolicSolution`` (counts, and the initial states with their verdicts and
 ranks, listed while there are at most ``MAX_LISTED`` of them; the counts are exact however many
-there are). The explicit backend's ``pipeline.Solution`` says the same for the same spec; the
+there are). The explicit backend's ``solve.solution.Solution`` says the same for the same spec; the
 tests in tests/symbolic check that they agree.
 """
 

@@ -14,15 +14,17 @@ from typing import Any
 
 import numpy as np
 
+from gisynth.automata.model import Model
 from gisynth.errors import GisynthError
-from gisynth.game.compiled import AGENT, Game
-from gisynth.pipeline import Model, Solution, agent_grid, find_initial_state, world_of
-from gisynth.view.html import page_name
-from gisynth.view.world import cells_of_names, cells_of_variables, grid_world, rooms_world
 from gisynth.explain.spoiling import Spoiler, spoiler, spoiling_play
+from gisynth.game.compiled import AGENT, Game
+from gisynth.pipeline import agent_grid, world_of
 from gisynth.solve.objective import lasso
+from gisynth.solve.solution import Solution, find_initial_state
 from gisynth.solve.strategies import agent_moves
 from gisynth.solve.strategy import Play, fastest_play
+from gisynth.view.html import page_name
+from gisynth.view.world import cells_of_names, cells_of_variables, grid_world, rooms_world
 
 MAX_INITIAL_ROWS = 20_000
 """Initial states listed (and used by the heat map); past it, the first ones in compile order."""

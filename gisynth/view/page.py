@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
+from gisynth.automata.model import build_model
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.pipeline import build_model, solve_spec
+from gisynth.pipeline import solve_spec
 from gisynth.spec.models import Spec
 from gisynth.view.data import page_data
 from gisynth.view.html import page_html

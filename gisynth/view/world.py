@@ -2,7 +2,7 @@
 doors, with where each player's state puts it (the agent's cell or room, the cells or doors the
 environment's state holds).
 
-Stage: report. Consumes the spec's automata (``pipeline.Model``) and, for rooms, the hybrid
+Stage: report. Consumes the spec's automata (``automata.model.Model``) and, for rooms, the hybrid
 layer's ``World``; produces JSON-ready dicts for ``view.data``.
 """
 
@@ -12,9 +12,10 @@ import re
 from collections.abc import Sequence
 from typing import Any
 
+from gisynth.automata.model import Model
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.hybrid.world import World
-from gisynth.pipeline import Model, blocked_places_of
+from gisynth.pipeline import blocked_places_of
 from gisynth.spec.grid_map import parse_map
 
 CELL_RESOURCE = re.compile(r"r(\d+)c(\d+)")

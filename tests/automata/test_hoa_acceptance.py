@@ -127,8 +127,8 @@ def test_export_then_import_gives_the_same_winning_region(path, tmp_path):
     back = task_from_hoa(parse_hoa(text), model.agent, model.environment)
     assert np.array_equal(back.next, model.task.next)
     original = gisynth.compile_game(model)
-    imported = gisynth.pipeline.compile_game(gisynth.pipeline.Model(model.spec, model.agent, model.environment,
-                                                                    model.interaction, back))
+    imported = gisynth.compile_game(gisynth.Model(model.spec, model.agent, model.environment,
+                                                  model.interaction, back))
     a = solve_objective(original, model.task.condition()).winning
     b = solve_objective(imported, back.condition()).winning
     assert a.tolist() == b.tolist()

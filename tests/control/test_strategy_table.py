@@ -11,7 +11,8 @@ from gisynth.control.strategy_table import strategy_table
 from gisynth.errors import SolveError
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT
-from gisynth.pipeline import builtin_spec_path, compile_game, load_spec, solve
+from gisynth.game.true_game import compile_game
+from gisynth.pipeline import builtin_spec_path, load_spec, solve
 
 
 @st.composite

@@ -10,7 +10,7 @@ import pytest
 
 from gisynth.families import grid_spec, random_game, rooms_spec, to_spec, to_yaml
 from gisynth.game.build import game_from_edges
-from gisynth.pipeline import compile_game
+from gisynth.game.true_game import compile_game
 from gisynth.solve.attractor import attractor
 from gisynth.spec.load import load_spec, loads_spec
 

@@ -19,12 +19,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from gisynth.arrays import narrowest_int
+from gisynth.automata.model import Model, build_model
 from gisynth.errors import CompileError
 from gisynth.families import grid_spec, rooms_spec, to_spec
 from gisynth.game import product
 from gisynth.game.compiled import Game
 from gisynth.game.kernels import numba_available
-from gisynth.pipeline import Model, build_model, compile_game
+from gisynth.game.true_game import compile_game
 from gisynth.spec.models import Spec
 
 RESOURCES = ["r", "s", "t"]

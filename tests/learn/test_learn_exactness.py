@@ -13,13 +13,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from test_learn_hypothesis import random_adversaries
 
+from gisynth.automata.adversary import true_environment
+from gisynth.automata.model import build_model
 from gisynth.check.learnability import class_fit
 from gisynth.families import to_spec
 from gisynth.learn.experiment import assumption_warnings, prepare
-from gisynth.learn.rule import true_environment
 from gisynth.learn.session import Session
 from gisynth.learn.switching import FactorSwitching
-from gisynth.pipeline import build_model
 from gisynth.spec.load import loads_spec
 
 

@@ -9,8 +9,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import gisynth
+from gisynth.automata.adversary import true_environment
 from gisynth.learn.hypothesis import build_hypothesis
-from gisynth.learn.rule import true_environment
 from gisynth.learn.switching import FactorSwitching
 
 LEARNING = Path(__file__).resolve().parent.parent.parent / "specs" / "learning"

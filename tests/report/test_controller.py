@@ -18,7 +18,8 @@ from gisynth.cli import app
 from gisynth.control.strategy_table import strategy_table
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT
-from gisynth.pipeline import builtin_spec_path, compile_game, load_spec, solve
+from gisynth.game.true_game import compile_game
+from gisynth.pipeline import builtin_spec_path, load_spec, solve
 from gisynth.report.controller import strategy_json, strategy_mealy, strategy_python
 
 SPECS = Path(__file__).parents[2] / "specs"

@@ -17,6 +17,7 @@ from conftest import DATA, DOOR_SPECS
 from networkx.drawing.nx_pydot import read_dot
 
 import gisynth
+from gisynth.pipeline import spec_dot
 from gisynth.report import export_dot
 from gisynth.report.export_dot import (
     OUTSIDE_COLOUR,
@@ -26,7 +27,6 @@ from gisynth.report.export_dot import (
     ExportError,
     rank_colour,
     render,
-    spec_dot,
     strategy_states,
 )
 from gisynth.solve.strategy import optimal_strategy

@@ -18,7 +18,7 @@ from gisynth.automata.dfa import determinize, equivalent
 from gisynth.automata.hoa import parse_hoa
 from gisynth.automata.hoa_task import task_from_hoa
 from gisynth.automata.semiautomaton import Semiautomaton
-from gisynth.automata.task import TaskAutomaton
+from gisynth.automata.task_automaton import TaskAutomaton
 from gisynth.report.hoa import table_labels, task_hoa
 
 EXPORT = DATA / "export"

@@ -9,9 +9,9 @@ from hypothesis import strategies as st
 
 import gisynth
 from gisynth.game.build import game_from_edges
-from gisynth.pipeline import Solution, initial_states
 from gisynth.report.solution import play_steps, solution_json
 from gisynth.solve.dead_ends import dead_end_states, won_by_dead_ends
+from gisynth.solve.solution import Solution, initial_states
 from gisynth.solve.strategy import fastest_play
 
 SPEC = gisynth.load_spec(DOOR_SPECS / "opposite.yaml")

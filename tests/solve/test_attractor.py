@@ -10,11 +10,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from objective_reference import with_lost
 
+from gisynth.automata.model import build_model
 from gisynth.families import grid_spec, random_game, to_spec
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import group_by, numba_available, predecessor_lists
-from gisynth.pipeline import build_model, compile_game
+from gisynth.game.true_game import compile_game
 from gisynth.solve.attractor import DEAD_END_RULES, attractor
 from gisynth.solve.dead_ends import stuck_environment
 from gisynth.solve.reference import counter_attractor, fixed_point_attractor

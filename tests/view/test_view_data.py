@@ -10,9 +10,9 @@ from conftest import ROOT
 from typer.testing import CliRunner
 
 import gisynth
+from gisynth.automata.model import build_model
 from gisynth.cli import app
 from gisynth.game.compiled import AGENT
-from gisynth.pipeline import build_model
 from gisynth.solve.strategies import agent_moves
 from gisynth.view.data import page_data
 from gisynth.view.html import page_html

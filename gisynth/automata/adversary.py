@@ -6,7 +6,7 @@ model; ``adversary.permitted`` (the grammar G of the declared class, as in the p
 adversary really makes. The true environment is the physical one crossed with the class's
 acceptor, keeping the moves the rule allows: the same construction as the learner's A2^(0)
 (``automata.environment_product``). With no rule the physical environment is the truth.
-``pipeline.compile_game`` compiles the true game from it, so solve, check and learn agree.
+``game.true_game.compile_game`` compiles the true game from it, so solve, check and learn agree.
 """
 
 from __future__ import annotations
