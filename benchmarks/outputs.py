@@ -63,7 +63,7 @@ def _timed(work: Callable[[], object]) -> tuple[float, object]:
 def rewrite_seconds(written: Path, target: Path) -> float:
     """Seconds to write the bytes of ``written`` again, already made, through ``write_atomic``:
     the disk's share of an output (fsync included)."""
-    from gisynth.report.files import write_atomic
+    from gisynth.files import write_atomic
 
     data = written.read_bytes()
     return _timed(lambda: write_atomic(target, data))[0]
@@ -138,7 +138,7 @@ def task_tables(tier: str):
 
 def measure_hoa(task, folder: Path) -> tuple[float, float, float]:
     """Wall and CPU seconds of ``export hoa`` for ``task``, and seconds to write its bytes."""
-    from gisynth.report.files import write_atomic
+    from gisynth.files import write_atomic
     from gisynth.report.hoa import task_hoa
 
     seconds, cpu = _cpu_timed(lambda: write_atomic(folder / "t.hoa", task_hoa(task, ("q",), "bench")))
@@ -155,9 +155,9 @@ def measure(name: str, game, folder: Path, baseline: bool) -> list[tuple[str, fl
     from rich.console import Console
 
     from gisynth.control.strategy_table import strategy_table
+    from gisynth.files import write_atomic
     from gisynth.pipeline import builtin_spec_path, load_spec, solve
     from gisynth.report.controller import strategy_json, strategy_mealy, strategy_python
-    from gisynth.report.files import write_atomic
     from gisynth.report.game_json import game_json_chunks
     from gisynth.report.pgsolver import pgsolver_chunks
     from gisynth.report.solution import show_solution, solution_json_chunks

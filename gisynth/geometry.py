@@ -1,8 +1,8 @@
 """Plane geometry for the hybrid stage: polygons, segments, insets, crossings (numpy only).
 
-Stage: hybrid (continuous refinement). Consumes vertex arrays; produces the predicates and
-derived shapes that :mod:`gisynth.hybrid.world` validates with and that the controllers and the
-execution checks use. A polygon is an ``(n, 2)`` float array; after :func:`counter_clockwise` its
+Stage: a helper below every stage, like ``arrays``. Consumes vertex arrays; produces the
+predicates and derived shapes that :mod:`gisynth.spec.world` validates with and that the
+controllers and the execution checks use. A polygon is an ``(n, 2)`` float array; after :func:`counter_clockwise` its
 vertices run counter-clockwise, so the interior lies to the left of every edge.
 """
 

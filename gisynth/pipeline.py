@@ -30,7 +30,7 @@ if TYPE_CHECKING:
     from gisynth.hybrid.execution import Execution
     from gisynth.hybrid.obstacles import BlockedPlaces
     from gisynth.hybrid.play import Plan
-    from gisynth.hybrid.world import World
+    from gisynth.spec.world import World
 
 BUILTIN_EXAMPLE = "door_robot_opposite.yaml"
 
@@ -150,7 +150,8 @@ def world_of(model: Model) -> World:
     """The spec's ``world:`` (generated from the agent's ``grid:`` map, or the built-in door
     world, when it has none), checked to have a door for every move of the agent."""
     from gisynth.hybrid.grid_world import grid_world
-    from gisynth.hybrid.world import check_moves, compile_world, default_door_world
+    from gisynth.spec.world import check_moves, compile_world
+    from gisynth.spec.world_file import default_door_world
 
     spec = model.spec
     if spec.world is not None:

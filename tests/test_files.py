@@ -3,7 +3,7 @@
 import pytest
 
 from gisynth.errors import GisynthError
-from gisynth.report.files import write_atomic
+from gisynth.files import write_atomic
 
 
 def test_writes_bytes_and_text(tmp_path):
@@ -29,7 +29,7 @@ def test_an_interrupted_write_keeps_the_old_file(tmp_path, monkeypatch):
     def interrupted(*args):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr("gisynth.report.files.os.replace", interrupted)
+    monkeypatch.setattr("gisynth.files.os.replace", interrupted)
     with pytest.raises(KeyboardInterrupt):
         write_atomic(target, "new")
     assert target.read_text() == "old"

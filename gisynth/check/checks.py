@@ -28,8 +28,8 @@ from gisynth.errors import GisynthError, Location, SpecError
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.true_game import compile_game
-from gisynth.pipeline import solve
 from gisynth.report.wording import is_are
+from gisynth.solve.attractor import attractor
 from gisynth.solve.dead_ends import won_by_dead_ends
 from gisynth.solve.objective import region_of, solve_objective
 from gisynth.spec.load import spec_from_data
@@ -109,7 +109,7 @@ def winning_start(spec: Spec, model: Model, max_states: int, game: Game | None =
     condition = model.task.condition()
     rule = spec.task.dead_ends
     if condition.kind == "reach":
-        region = solve(game, dead_ends=rule)
+        region = attractor(game, dead_ends=rule)
     else:
         region = region_of(solve_objective(game, condition, dead_ends=rule), rule)
     won = int(region.winning[game.initial].sum())

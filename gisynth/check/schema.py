@@ -27,11 +27,11 @@ from typing import Any
 from pydantic.json_schema import GenerateJsonSchema, JsonSchemaValue
 from pydantic_core import core_schema
 
-from gisynth.hybrid.world_spec import RoomSpec
 from gisynth.spec import models
 from gisynth.spec.grid_map import NOT_WITH_GRID
 from gisynth.spec.models import LISTED_ONLY
 from gisynth.spec.names import as_name
+from gisynth.spec.world_spec import RoomSpec
 
 SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
 SCHEMA_ID = "urn:gisynth:spec:1"

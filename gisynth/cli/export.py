@@ -15,8 +15,8 @@ import typer
 
 from gisynth.cli.app import app, progress, read_spec, user_errors
 from gisynth.errors import in_file
+from gisynth.files import write_atomic
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.report.files import write_atomic
 
 export_app = typer.Typer(name="export", help="Write automata and games as DOT, JSON, PGSolver or HOA.",
                          no_args_is_help=True)

@@ -33,9 +33,9 @@ def infer(
     lines: Annotated[bool, typer.Option("--lines", help="Print every --test line's verdict, not only the summary.")] = False,
 ) -> None:
     """Learn a string extension grammar from FILE (Gim_f of the paper) and decide the --test words."""
+    from gisynth.files import write_atomic
     from gisynth.inference import infer_file
     from gisynth.inference.sample import parse_tier
-    from gisynth.report.files import write_atomic
     from gisynth.report.grammar import inference_dot, inference_json, render_inference
 
     with user_errors():

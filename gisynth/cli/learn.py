@@ -45,20 +45,20 @@ def learn(
     no_learning: Annotated[NoLearningChoice, typer.Option(help="The non-learning agent: replan (tracks the adversary, replans on the static model) or blind (keeps its initial plan).")] = NoLearningChoice("replan"),
 ) -> None:
     """Play repeated games and compare how often each agent wins (the paper's Sec. VI-B)."""
+    from gisynth.errors import LearnError, Location
+    from gisynth.files import write_atomic
     from gisynth.learn.experiment import Experiment, assumption_warnings, check_policy, prepare
     from gisynth.learn.model_file import load_model as read_model
     from gisynth.learn.model_file import save_model as write_model
-    from gisynth.errors import LearnError, Location
     from gisynth.report.figures import plot_format
-    from gisynth.report.files import write_atomic
-    from gisynth.view.learning import FactorLog, learning_data, trace
-    from gisynth.view.page import spec_page
     from gisynth.report.learning import (
         learning_csv,
         learning_json,
         plot_convergence,
         show_learning,
     )
+    from gisynth.view.learning import FactorLog, learning_data, trace
+    from gisynth.view.page import spec_page
 
     agents = AGENTS if agent.value == "all" else (agent.value,)
     with user_errors():

@@ -19,7 +19,7 @@ def schema(
 ) -> None:
     """Write the JSON Schema of gisynth specs (regenerate docs/spec.schema.json with -o)."""
     from gisynth.check.schema import spec_schema_json
-    from gisynth.report.files import write_atomic
+    from gisynth.files import write_atomic
 
     with user_errors():
         if plan and control:

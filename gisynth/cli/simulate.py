@@ -14,7 +14,7 @@ from gisynth.errors import GisynthError
 
 if TYPE_CHECKING:
     from gisynth.hybrid.play import Plan
-    from gisynth.hybrid.world import World
+    from gisynth.spec.world import World
 
 _DEFAULT_DT = 0.02          # gisynth.hybrid.execution.DEFAULT_DT (not imported here: fast --help)
 _DEFAULT_TIME_LIMIT = 120.0
@@ -42,9 +42,9 @@ def simulate(
 
     Every move must be realized: the robot crosses the named door into the named room, passes no closed door, stays in the apartment and reaches the centre of the room within the time limit. Exits with 1 if a move is not realized.
     """
+    from gisynth.files import write_atomic
     from gisynth.hybrid import simulate_plan
     from gisynth.report.figures import plot_format, require
-    from gisynth.report.files import write_atomic
     from gisynth.report.trajectory import (
         animate_execution,
         plot_execution,
@@ -81,7 +81,7 @@ def _inputs(spec: Path | None, play: Path | None, moves: str | None, closed: str
     from gisynth import pipeline
     from gisynth.automata.model import build_model
     from gisynth.hybrid.play import Plan, load_play, parse_closed, parse_moves
-    from gisynth.hybrid.world import default_door_world
+    from gisynth.spec.world_file import default_door_world
 
     if play is not None and moves is not None:
         raise GisynthError("give either --play or --moves, not both")

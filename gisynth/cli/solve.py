@@ -46,8 +46,8 @@ def solve(
     """Compile SPEC, solve its game (reach, safety, Büchi, co-Büchi or parity, as the task says),
     show the winning initial states and a winning play (fastest for reach, a lasso otherwise)."""
     from gisynth import pipeline
+    from gisynth.files import write_atomic
     from gisynth.report.explanation import explanations_json, show_explanations
-    from gisynth.report.files import write_atomic
     from gisynth.report.solution import show_solution, solution_json_chunks
     from gisynth.solve.solution import Solution
     from gisynth.symbolic import report as symbolic_report

@@ -51,7 +51,7 @@ def sweep(
         if plot is not None and outcome.rows:
             plot_wins(outcome.rows, plot_axis.value, plot)
         if html_out is not None:
-            from gisynth.report.files import write_atomic
+            from gisynth.files import write_atomic
             from gisynth.view.sweep_page import sweep_page
 
             write_atomic(html_out, sweep_page(outcome.rows, outcome.plan.name or plan.stem))

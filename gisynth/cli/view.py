@@ -22,7 +22,7 @@ def view(
 ) -> None:
     """Write one HTML page (no network needed to open it) that shows SPEC's world, which initial
     states win, the plays step by step, the strategy and, with --learn, a learning session."""
-    from gisynth.report.files import write_atomic
+    from gisynth.files import write_atomic
     from gisynth.view.html import page_name
     from gisynth.view.page import spec_page
 

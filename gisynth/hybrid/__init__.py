@@ -1,6 +1,6 @@
 """Refinement onto hybrid dynamics (Sec. V, VI-A): a unicycle robot executes the agent's moves.
 
-Stage: hybrid, after solve. ``world`` checks the apartment (rooms, doors), ``unicycle`` and
+Stage: hybrid, after solve. ``spec.world`` checks the apartment (rooms, doors), ``unicycle`` and
 ``fields`` are the hybrid agent's continuous dynamics (feedback linearization, flow-through and
 convergent fields, velocity loop), ``play`` turns a solver report into moves with closed doors,
 ``execution`` integrates a play and checks that every discrete transition is realized.
@@ -32,18 +32,9 @@ from gisynth.hybrid.play import (
     plan_from_report,
 )
 from gisynth.hybrid.unicycle import Pose
-from gisynth.hybrid.world import (
-    Door,
-    Room,
-    Wall,
-    World,
-    check_moves,
-    compile_world,
-    default_door_world,
-    load_world,
-    world_spec_from_data,
-)
-from gisynth.hybrid.world_spec import DoorSpec, RobotSpec, RoomSpec, WorldSpec
+from gisynth.spec.world import Door, Room, Wall, World, check_moves, compile_world
+from gisynth.spec.world_file import default_door_world, load_world, world_spec_from_data
+from gisynth.spec.world_spec import DoorSpec, RobotSpec, RoomSpec, WorldSpec
 
 __all__ = [
     "DEFAULT_DT", "DEFAULT_TIME_LIMIT", "Convergent", "Door", "DoorSpec", "Execution", "FlowThrough",

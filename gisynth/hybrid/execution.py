@@ -1,7 +1,7 @@
 """Executing a play on the hybrid agent: integrate the unicycle through each move and check that
 every discrete transition is realized (Theorem "simulation", observed on one run).
 
-Stage: hybrid. Consumes a :class:`~gisynth.hybrid.world.World` and the agent's moves with the
+Stage: hybrid. Consumes a :class:`~gisynth.spec.world.World` and the agent's moves with the
 doors closed at each (a :class:`~gisynth.hybrid.play.Plan`); produces an :class:`Execution`:
 the sampled trajectory, one :class:`Transition` per move (time, path length, violations).
 
@@ -24,13 +24,13 @@ from pathlib import Path
 
 import numpy as np
 
+from gisynth import geometry as geo
 from gisynth.errors import GisynthError
-from gisynth.hybrid import geometry as geo
 from gisynth.hybrid.fields import MoveController, move_controller
 from gisynth.hybrid.play import Plan, check_play
 from gisynth.hybrid.unicycle import Pose, State, rk4_step
-from gisynth.hybrid.world import World, compile_world, door_frame
-from gisynth.hybrid.world_spec import WorldSpec
+from gisynth.spec.world import World, compile_world, door_frame
+from gisynth.spec.world_spec import WorldSpec
 
 #: Integration step (s): 1/5 of the velocity loop's time constant 1/K at the default gain.
 DEFAULT_DT = 0.02

@@ -1,6 +1,6 @@
 """Flow-through and convergent vector fields for the room-to-room moves (sequential composition).
 
-Stage: hybrid. Consumes a checked :class:`~gisynth.hybrid.world.World` and a move ``(i, j)``;
+Stage: hybrid. Consumes a checked :class:`~gisynth.spec.world.World` and a move ``(i, j)``;
 produces the :class:`MoveController` whose fields ``X_sigma`` drive the linearized point of the
 unicycle (:mod:`gisynth.hybrid.unicycle`). After Conner, Rizzi and Choset (2003): a
 *flow-through* field on room ``i`` leaves it through the door to ``j`` and nowhere else, and is
@@ -39,7 +39,7 @@ import math
 from dataclasses import dataclass
 
 from gisynth.errors import GisynthError
-from gisynth.hybrid.world import Door, World, door_frame
+from gisynth.spec.world import Door, World, door_frame
 
 
 def _phi(x: float) -> float:

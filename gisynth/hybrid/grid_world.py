@@ -10,10 +10,10 @@ has a place in the world (an obstacle there).
 
 from __future__ import annotations
 
-from gisynth.hybrid.world import World, compile_world
-from gisynth.hybrid.world_spec import WorldSpec
 from gisynth.spec.grid_map import STEPS, cell_resource, parse_map
 from gisynth.spec.models import GridSpec
+from gisynth.spec.world import World, compile_world
+from gisynth.spec.world_spec import WorldSpec
 
 CELL = 0.5          # metres: fits the default robot (clearance 0.07 m) with room to turn
 DOOR_MARGIN = 0.1   # metres of wall kept on either side of a door

@@ -14,7 +14,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from gisynth.automata.semiautomaton import Semiautomaton
-from gisynth.hybrid.world import World
+from gisynth.spec.world import World
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,7 @@
 from explicit lists, and the check that refuses an impossible move before anything is simulated.
 
 Stage: hybrid. Consumes the JSON report of ``gisynth solve --json`` (or ``--moves``/``--closed``
-option text) and a :class:`~gisynth.hybrid.world.World`; produces a :class:`Plan` for
+option text) and a :class:`~gisynth.spec.world.World`; produces a :class:`Plan` for
 :func:`gisynth.hybrid.execution.simulate_plan`.
 """
 
@@ -14,8 +14,8 @@ from pathlib import Path
 from typing import Any
 
 from gisynth.errors import Location, SpecError, did_you_mean
-from gisynth.hybrid.world import World
 from gisynth.spec.source import read_json
+from gisynth.spec.world import World
 
 #: Maps an environment state name (e.g. ``ad``) to the names of the doors it keeps closed.
 ClosedDoorsOf = Callable[[str], Iterable[str]]
@@ -109,7 +109,7 @@ def letters_as_doors(world: World) -> ClosedDoorsOf:
     """The door game's naming: an environment state names its closed doors letter by letter
     (``ad`` keeps doors a and d closed). Needs every door name of the world to be one character.
 
-    >>> from gisynth.hybrid.world import default_door_world
+    >>> from gisynth.spec.world_file import default_door_world
     >>> sorted(letters_as_doors(default_door_world())("ad"))
     ['a', 'd']
     """
@@ -227,7 +227,7 @@ def parse_closed(text: str | None, n_moves: int, world: World) -> tuple[frozense
     ``-`` or an empty group means no door is closed. A single group applies to every move;
     ``None`` means all doors are open.
 
-    >>> from gisynth.hybrid.world import default_door_world
+    >>> from gisynth.spec.world_file import default_door_world
     >>> [sorted(g) for g in parse_closed("ad,ae,-", 3, default_door_world())]
     [['a', 'd'], ['a', 'e'], []]
     """

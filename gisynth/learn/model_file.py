@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 
 from gisynth.errors import LearnError, Location
+from gisynth.files import write_atomic
 from gisynth.learn.hypothesis import Hypothesis
-from gisynth.report.files import write_atomic
 from gisynth.spec.source import read_json
 
 MODEL_VERSION = 1

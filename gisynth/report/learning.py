@@ -122,7 +122,7 @@ def plot_convergence(reports: Sequence[ExperimentReport], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from gisynth.report.files import write_atomic
+    from gisynth.files import write_atomic
     from gisynth.report.figures import figure_bytes, plot_format
 
     figure, axis = plt.subplots(figsize=(7, 4), dpi=120)

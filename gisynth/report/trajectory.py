@@ -16,7 +16,7 @@ from rich.table import Table
 
 from gisynth.errors import GisynthError, install_hint
 from gisynth.hybrid.execution import Execution
-from gisynth.hybrid.world import World
+from gisynth.spec.world import World
 
 REPORT_VERSION = 1
 _OPEN, _CLOSED, _CHANGING = "#2ca02c", "#d62728", "#ff7f0e"

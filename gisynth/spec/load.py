@@ -142,7 +142,7 @@ def spec_from_data(data: Any, source: SourceMap) -> models.Spec:
     with paused_gc():
         check_references(spec)
     if spec.world is not None:  # every command refuses a world that simulate would refuse
-        from gisynth.hybrid.world import compile_world  # late: geometry is not needed otherwise
+        from gisynth.spec.world import compile_world  # late: geometry is not needed otherwise
 
         compile_world(spec.world, source.locate_path, source.file)
     return spec

@@ -11,10 +11,10 @@ from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
 
-from gisynth.hybrid.world_spec import WorldSpec
 from gisynth.spec.names import Name
 from gisynth.spec.scalars import NUMBERS_ONLY, Flag
 from gisynth.spec.source import SourceMap
+from gisynth.spec.world_spec import WorldSpec
 
 Names = tuple[Name, ...]
 

@@ -1,10 +1,12 @@
 """World geometry of the hybrid agent: rooms as convex polygons, doors on shared walls.
 
-Stage: hybrid. Consumes the ``world:`` section of a spec (plain data or YAML) and produces a
+Stage: spec (the loader checks a spec's world, so every command refuses one that simulate
+would refuse). Consumes the ``world:`` section's ``WorldSpec`` and produces a
 checked, frozen :class:`World` (numpy arrays, counter-clockwise rooms, wall pieces between the
 doors) for the controllers of :mod:`gisynth.hybrid.fields` and the execution checks.
 
-``WorldSpec`` (``hybrid.world_spec``) is shape only; :func:`compile_world` checks the geometry and raises
+``WorldSpec`` (``spec.world_spec``) is shape only, ``spec.world_file`` reads it, and
+:func:`compile_world` checks the geometry and raises
 :class:`~gisynth.errors.SpecError` naming the spec path, e.g.
 ``world.doors.a: door a does not lie on the wall shared by rooms 1 and 2``.
 """
@@ -14,22 +16,14 @@ from __future__ import annotations
 import functools
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
-from typing import Any
 
 import numpy as np
-from pydantic import ValidationError
 
+from gisynth import geometry as geo
 from gisynth.arrays import readonly
 from gisynth.errors import Location, SpecError, did_you_mean
-from gisynth.hybrid import geometry as geo
-from gisynth.hybrid.world_spec import RobotSpec, WorldSpec
-from gisynth.spec.source import format_path, read_yaml
-
-DEFAULT_WORLD_FILE = "door_world.yaml"
-
-
+from gisynth.spec.world_spec import RobotSpec, WorldSpec
 
 
 @dataclass(frozen=True, eq=False)
@@ -132,7 +126,7 @@ def _readonly_floats(array: np.ndarray) -> np.ndarray:
     return readonly(np.array(array, dtype=float))
 
 
-class _Errors:
+class PathErrors:
     """Builds ``SpecError``s at spec paths; ``locate`` (from the spec loader) may add file:line."""
 
     def __init__(self, locate: Callable[[str], Location] | None, source: Path | None):
@@ -170,7 +164,7 @@ def compile_world(spec: WorldSpec, locate: Callable[[str], Location] | None = No
         At the first defect, e.g. ``world.doors.a: door a does not lie on the wall shared by
         rooms 1 and 2``.
     """
-    error = _Errors(locate, source)
+    error = PathErrors(locate, source)
     rooms: list[Room] = []
     for name, room in spec.rooms.items():
         path = f"{prefix}.rooms.{name}"
@@ -279,7 +273,7 @@ def _walls(rooms: list[Room], placed: Mapping[tuple[str, int], list[tuple[str, f
 
 
 def _check_robot_fits(robot: RobotSpec, rooms: list[Room], doors: list[Door], spec: WorldSpec,
-                      prefix: str, error: _Errors) -> None:
+                      prefix: str, error: PathErrors) -> None:
     """The robot's clearance c must fit through each door and beside it, and at each centre.
 
     The flow-through field of a door keeps the linearized point inside a corridor of half-width
@@ -326,7 +320,7 @@ def check_moves(world: World, moves: Iterable[tuple[str, str]], path: str = "age
         ``agent: move 1 -> 5: unknown room '5'`` or ``agent: move 1 -> 3 has no door in the
         world (doors of room 1: a, e)``.
     """
-    error = _Errors(locate, source)
+    error = PathErrors(locate, source)
     for i, j in moves:
         for room in (i, j):
             if not world.has_room(room):
@@ -334,51 +328,6 @@ def check_moves(world: World, moves: Iterable[tuple[str, str]], path: str = "age
         if not world.doors_between(i, j):
             known = ", ".join(d.name for d in world.doors_of(i)) or "none"
             raise error(path, f"move {i} -> {j} has no door in the world (doors of room {i}: {known})")
-
-
-def world_spec_from_data(data: Any, source: Path | None = None, prefix: str = "world",
-                         locate: Callable[[str], Location] | None = None) -> WorldSpec:
-    """Validate plain data (the value of ``world:``) into a ``WorldSpec``; errors are
-    ``SpecError``s naming the spec path of the first problem."""
-    if isinstance(data, WorldSpec):
-        return data
-    try:
-        return WorldSpec.model_validate(data)
-    except ValidationError as exc:
-        first = exc.errors()[0]
-        loc = list(first["loc"])
-        if loc and loc[-1] == "[key]":      # an invalid mapping key: name it by its value
-            loc[-2:] = [str(first["input"])]
-        path = format_path((prefix, *loc))
-        message = first["msg"].removeprefix("Value error, ")
-        raise _Errors(locate, source)(path, message) from None
-
-
-def load_world(path: Path | str) -> World:
-    """Read a YAML file whose top level has a ``world:`` section (a spec or a fragment of one)
-    safely, and compile it; errors name the file, line and spec path."""
-    data, source = read_yaml(path)
-    if not isinstance(data, dict) or "world" not in data:
-        raise SpecError("no 'world:' section", Location(file=Path(path)))
-    return compile_world(world_spec_from_data(data["world"], Path(path), locate=source.locate_path),
-                         source.locate_path, Path(path))
-
-
-@functools.lru_cache(maxsize=1)
-def default_door_world() -> World:
-    """The triangular apartment of the case study (Sec. VI-A), shipped as
-    ``gisynth/data/door_world.yaml``.
-
-    An inner triangle (room 4) sits inside an outer one; the ring between them is cut into the
-    quadrilaterals 1 (bottom), 2 (right) and 3 (left) by segments joining corresponding vertices,
-    so every pair of rooms shares a wall (K4 is planar). The doors follow the door table:
-    a 1-2, b 1-3, c 2-3, d 3-4, e 1-4, f 2-4.
-
-    >>> default_door_world().door("a").rooms
-    ('1', '2')
-    """
-    with resources.as_file(resources.files("gisynth") / "data" / DEFAULT_WORLD_FILE) as path:
-        return load_world(path)
 
 
 def room_of(world: World, point: np.ndarray) -> str | None:

@@ -1,5 +1,5 @@
 """The ``world:`` section of a spec: rooms, doors and the robot, as frozen pydantic models
-(shape only; ``hybrid.world`` checks the geometry and builds the arrays).
+(shape only; ``spec.world`` checks the geometry and builds the arrays).
 
 Stage: spec. The top-level spec model embeds ``WorldSpec``.
 """

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from gisynth.errors import GisynthError, Location, install_hint
-from gisynth.report.files import write_atomic
+from gisynth.files import write_atomic
 from gisynth.sweep.cells import Cell, CellResult, canonical
 from gisynth.sweep.results import (
     AXIS_COLUMNS,

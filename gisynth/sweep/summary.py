@@ -18,7 +18,7 @@ from rich.console import Console
 from rich.table import Table
 
 from gisynth.errors import GisynthError
-from gisynth.report.files import write_atomic
+from gisynth.files import write_atomic
 from gisynth.sweep.results import Row
 
 # The axes a summary can group by (result column names); seeds are what medians run over.

@@ -14,9 +14,9 @@ from typing import Any
 
 from gisynth.automata.model import Model
 from gisynth.automata.semiautomaton import Semiautomaton
-from gisynth.hybrid.world import World
 from gisynth.pipeline import blocked_places_of
 from gisynth.spec.grid_map import parse_map
+from gisynth.spec.world import World
 
 CELL_RESOURCE = re.compile(r"r(\d+)c(\d+)")
 

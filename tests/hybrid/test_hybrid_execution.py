@@ -11,14 +11,15 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
+from gisynth import geometry as geo
 from gisynth.errors import SpecError
 from gisynth.hybrid import execution
-from gisynth.hybrid import geometry as geo
 from gisynth.hybrid.execution import random_start_pose, simulate_play
 from gisynth.hybrid.fields import Convergent, MoveController, move_controller
 from gisynth.hybrid.play import PlayError
 from gisynth.hybrid.unicycle import Pose
-from gisynth.hybrid.world import compile_world, default_door_world, world_spec_from_data
+from gisynth.spec.world import compile_world
+from gisynth.spec.world_file import default_door_world, world_spec_from_data
 
 WORLD = default_door_world()
 OFFSET = WORLD.robot.offset

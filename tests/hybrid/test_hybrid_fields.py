@@ -8,10 +8,10 @@ import math
 import numpy as np
 import pytest
 
+from gisynth import geometry as geo
 from gisynth.errors import GisynthError
-from gisynth.hybrid import geometry as geo
 from gisynth.hybrid.fields import move_controller
-from gisynth.hybrid.world import default_door_world
+from gisynth.spec.world_file import default_door_world
 
 WORLD = default_door_world()
 MOVES = list(itertools.permutations(WORLD.room_names, 2))

@@ -99,8 +99,8 @@ def test_simulate_runs_a_grid_spec_without_geometry(tmp_path):
 
 def test_overlap_is_found_among_many_rooms():
     from gisynth.errors import SpecError
-    from gisynth.hybrid.world import compile_world
-    from gisynth.hybrid.world_spec import WorldSpec
+    from gisynth.spec.world import compile_world
+    from gisynth.spec.world_spec import WorldSpec
 
     rooms = {f"c{k}": [[k, 0], [k + 1, 0], [k + 1, 1], [k, 1]] for k in range(30)}
     rooms["late"] = [[10.5, 0.2], [11.5, 0.2], [11.5, 0.8], [10.5, 0.8]]  # inside c10 and c11

@@ -16,7 +16,8 @@ from gisynth.hybrid.play import (
     parse_moves,
     plan_from_report,
 )
-from gisynth.hybrid.world import compile_world, default_door_world, world_spec_from_data
+from gisynth.spec.world import compile_world
+from gisynth.spec.world_file import default_door_world, world_spec_from_data
 
 WORLD = default_door_world()
 

@@ -9,17 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from gisynth import geometry as geo
 from gisynth.errors import Location, SpecError
-from gisynth.hybrid import geometry as geo
-from gisynth.hybrid.world import (
-    WorldSpec,
-    check_moves,
-    compile_world,
-    default_door_world,
-    load_world,
-    room_of,
-    world_spec_from_data,
-)
+from gisynth.spec.world import WorldSpec, check_moves, compile_world, room_of
+from gisynth.spec.world_file import default_door_world, load_world, world_spec_from_data
 
 DOOR_TABLE = {"a": {"1", "2"}, "b": {"1", "3"}, "c": {"2", "3"}, "d": {"3", "4"}, "e": {"1", "4"}, "f": {"2", "4"}}
 

@@ -11,7 +11,6 @@ from rich.console import Console
 
 from gisynth.errors import GisynthError
 from gisynth.hybrid.execution import simulate_play
-from gisynth.hybrid.world import default_door_world
 from gisynth.report.trajectory import (
     animate_execution,
     plot_execution,
@@ -19,6 +18,7 @@ from gisynth.report.trajectory import (
     trajectory_csv,
     trajectory_json,
 )
+from gisynth.spec.world_file import default_door_world
 
 WORLD = default_door_world()
 

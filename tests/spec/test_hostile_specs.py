@@ -83,7 +83,7 @@ def test_room_vertices_are_limited_by_the_schema():
 def test_a_many_sided_convex_room_is_checked_without_the_pairwise_test():
     import numpy as np
 
-    from gisynth.hybrid.geometry import simplicity_defect
+    from gisynth.geometry import simplicity_defect
     angles = np.linspace(0, 2 * np.pi, 100, endpoint=False)
     circle = np.stack([np.cos(angles), np.sin(angles)], axis=1)
     assert simplicity_defect(circle) is None
