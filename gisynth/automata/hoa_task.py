@@ -20,8 +20,8 @@ from gisynth.automata.hoa import (
     HoaAutomaton,
     HoaEdge,
     Label,
-    parse_hoa,
 )
+from gisynth.automata.hoa_parser import parse_hoa
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task_automaton import TaskAutomaton, check_table_size
 from gisynth.errors import Location, SpecError, did_you_mean

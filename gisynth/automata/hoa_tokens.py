@@ -1,6 +1,6 @@
 """The HOA format's tokens: 1-based positions, nested comments in one pass, bounded integers.
 
-Stage: HOA text -> ``Token`` stream, consumed by ``automata.hoa``'s parser. Every problem is a
+Stage: HOA text -> ``Token`` stream, consumed by ``automata.hoa_parser``. Every problem is a
 ``SpecError`` naming the file, line and column.
 """
 

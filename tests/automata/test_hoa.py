@@ -14,9 +14,9 @@ from typer.testing import CliRunner
 
 import gisynth
 from gisynth.automata.dfa import DFA, determinize, equivalent
-from gisynth.automata.hoa import parse_hoa
-from gisynth.automata.hoa_tokens import tokenize
+from gisynth.automata.hoa_parser import parse_hoa
 from gisynth.automata.hoa_task import evaluate, task_from_hoa
+from gisynth.automata.hoa_tokens import tokenize
 from gisynth.cli import app
 from gisynth.errors import SpecError
 

@@ -11,7 +11,7 @@ import pytest
 from conftest import DOOR_SPECS, ROOT
 
 import gisynth
-from gisynth.automata.hoa import parse_hoa
+from gisynth.automata.hoa_parser import parse_hoa
 from gisynth.automata.hoa_task import parity_condition, task_from_hoa
 from gisynth.errors import SpecError
 from gisynth.report.hoa import task_hoa

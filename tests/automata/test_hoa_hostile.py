@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from gisynth.automata.hoa import parse_hoa
+from gisynth.automata.hoa_parser import parse_hoa
 from gisynth.automata.hoa_task import evaluate
 from gisynth.errors import SpecError
 

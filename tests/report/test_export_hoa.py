@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 
 import gisynth
 from gisynth.automata.dfa import determinize, equivalent
-from gisynth.automata.hoa import parse_hoa
+from gisynth.automata.hoa_parser import parse_hoa
 from gisynth.automata.hoa_task import task_from_hoa
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task_automaton import TaskAutomaton
