@@ -53,7 +53,7 @@ def export_dot(
 ) -> None:
     """Draw an automaton of the pipeline: a player, the task, the product P, the game or the strategy."""
     from gisynth.pipeline import spec_dot
-    from gisynth.report.export_dot import render
+    from gisynth.report.graphviz import render
 
     with user_errors():
         with progress("building the drawing") as advance:

@@ -1,7 +1,8 @@
 """Drawings of the pipeline's automata as DOT: ``gisynth export dot --what ...``.
 
 Stage: ``Model`` / ``Game`` + ``Region`` -> ``Drawing`` (what to draw, as plain values) -> DOT
-text (written by the general ``gisynth.report.dot``) -> optionally SVG/PNG through Graphviz.
+text (written by the general ``gisynth.report.dot``) -> optionally SVG/PNG through Graphviz
+(``report.graphviz``).
 The conventions (docs/export.md, "DOT"):
 
 * node ids are ``q0, q1, ...`` (state indices); names appear only in labels, which the DOT
@@ -32,8 +33,6 @@ Everything is iterated in index order, so the same spec gives the same bytes.
 
 from __future__ import annotations
 
-import shutil
-import subprocess
 from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -57,7 +56,6 @@ WHATS = ("agent", "environment", "task", "product", "game", "strategy")
 RANK_COLOURS = ("#1a9850", "#66bd63", "#a6d96a", "#d9ef8b", "#fee08b", "#fdae61", "#f46d43", "#d73027")
 OUTSIDE_COLOUR = "#d9d9d9"
 STRATEGY_COLOUR = "#2166ac"
-RENDER_TIMEOUT_SECONDS = 120
 
 Attributes = tuple[tuple[str, str], ...]
 
@@ -355,27 +353,3 @@ def drawing_dot(drawing: Drawing) -> str:
     return render_dot(drawing.name, nodes, edges, graph={"fontname": "Helvetica", **dict(drawing.attributes)},
                       node_defaults={"fontname": "Helvetica", "fontsize": "11"},
                       edge_defaults={"fontname": "Helvetica", "fontsize": "10"}, clusters=clusters)
-
-
-def render(dot_text: str, output_format: str) -> bytes:
-    """SVG or PNG bytes of DOT text, made by Graphviz's ``dot``.
-
-    Raises
-    ------
-    ExportError
-        When ``dot`` is not installed or fails.
-    """
-    program = shutil.which("dot")
-    if program is None:
-        raise ExportError(f"--format {output_format} needs Graphviz's 'dot' program, which is not installed",
-                          hint="install Graphviz (e.g. apt-get install graphviz), or write --format dot")
-    try:
-        done = subprocess.run([program, f"-T{output_format}"], input=dot_text.encode("utf-8"), capture_output=True,
-                              timeout=RENDER_TIMEOUT_SECONDS, check=False)
-    except subprocess.TimeoutExpired:
-        raise ExportError(f"Graphviz took more than {RENDER_TIMEOUT_SECONDS} s to lay the drawing out",
-                          hint="draw less: --what strategy, or a smaller --max-states") from None
-    if done.returncode != 0:
-        reason = done.stderr.decode("utf-8", "replace").strip().splitlines()
-        raise ExportError(f"Graphviz failed: {reason[0] if reason else f'exit code {done.returncode}'}")
-    return done.stdout

@@ -9,7 +9,7 @@ from conftest import DATA, DOOR_SPECS
 from typer.testing import CliRunner
 
 from gisynth.cli import app
-from gisynth.report import export_dot
+from gisynth.report import graphviz
 
 runner = CliRunner()
 EXPORT = DATA / "export"
@@ -50,7 +50,7 @@ def test_unknown_what_is_a_usage_error():
 
 
 def test_svg_without_graphviz_is_one_line_and_exit_2(monkeypatch, tmp_path):
-    monkeypatch.setattr(export_dot.shutil, "which", lambda name: None)
+    monkeypatch.setattr(graphviz.shutil, "which", lambda name: None)
     target = tmp_path / "g.svg"
     result = run("dot", str(EXPORT / "corridor.yaml"), "--format", "svg", "-o", str(target))
     assert result.exit_code == 2, result.output

@@ -18,7 +18,7 @@ from networkx.drawing.nx_pydot import read_dot
 
 import gisynth
 from gisynth.pipeline import spec_dot
-from gisynth.report import export_dot
+from gisynth.report import graphviz
 from gisynth.report.export_dot import (
     OUTSIDE_COLOUR,
     RANK_COLOURS,
@@ -26,9 +26,9 @@ from gisynth.report.export_dot import (
     WHATS,
     ExportError,
     rank_colour,
-    render,
     strategy_states,
 )
+from gisynth.report.graphviz import render
 from gisynth.solve.strategy import optimal_strategy
 
 EXPORT = DATA / "export"
@@ -175,7 +175,7 @@ def test_png_is_a_png():
 
 
 def test_missing_graphviz_is_one_clear_error(monkeypatch):
-    monkeypatch.setattr(export_dot.shutil, "which", lambda name: None)
+    monkeypatch.setattr(graphviz.shutil, "which", lambda name: None)
     with pytest.raises(ExportError, match=r"--format svg needs Graphviz's 'dot' program, which is not installed"):
         render("digraph {}", "svg")
 
