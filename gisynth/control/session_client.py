@@ -1,13 +1,13 @@
 """A client of the control protocol that plays ``gisynth learn``'s side of a session: the
 reference client of the acceptance tests and of benchmarks/control.py.
 
-Stage: ``LearningSetup`` + a way to send requests -> each game's outcome. It draws the starts
-and the adversary's replies from the session's own streams (``learn.session.start_stream``,
-``adversary_stream``), moves on the true game and cuts a game
-after ``max_turns_per_game`` turns, exactly as ``Session.play_game`` does, and asks the
-controller for the agent's moves. Against a controller with the same seed, the games it plays
-are the games ``gisynth learn --agent learning`` plays. One difference: for an objective other
-than reachability a game cut at the turn cap stays a ``timeout`` here, since judging it
+Stage: ``LearningSetup`` + a way to send requests -> each game's outcome. It is a
+``learn.session.Session`` of the learning agent whose agent's side is the controller: the session's
+own loop draws the starts and the adversary's replies from the session's streams, moves on the
+true game and cuts a game after ``max_turns_per_game`` turns, and asks the controller for the
+agent's moves. Against a controller with the same seed, the games it plays are the games
+``gisynth learn --agent learning`` plays. One difference: for an objective other than
+reachability a game cut at the turn cap stays a ``timeout`` here, since judging it
 (``learn.judge``) needs the agent's strategy, which the controller keeps to itself.
 """
 
@@ -15,27 +15,13 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
+from dataclasses import dataclass, field
 from typing import IO, Any
-
-import numpy as np
 
 from gisynth.automata.model import build_model
 from gisynth.control.controller import ControlError
-from gisynth.game.compiled import AGENT
 from gisynth.learn.experiment import LearningSetup
-from gisynth.learn.judge import Judge
-from gisynth.learn.objective import optimal_replies
-from gisynth.learn.session import (
-    DEAD_ENDS,
-    DEFAULT_MAX_TURNS_PER_GAME,
-    ENVIRONMENT_STUCK,
-    RESIGNED,
-    TIMEOUT,
-    WIN,
-    adversary_stream,
-    dead_end,
-    start_stream,
-)
+from gisynth.learn.session import DEFAULT_MAX_TURNS_PER_GAME, Session
 
 Send = Callable[[dict[str, Any]], dict[str, Any]]
 
@@ -47,7 +33,8 @@ def pipe_sender(requests: IO[bytes], replies: IO[bytes]) -> Send:
     def send(request: dict[str, Any]) -> dict[str, Any]:
         requests.write((json.dumps(request) + "\n").encode())
         requests.flush()
-        return json.loads(replies.readline())
+        reply: dict[str, Any] = json.loads(replies.readline())
+        return reply
 
     return send
 
@@ -58,50 +45,50 @@ def _expect(reply: dict[str, Any], kind: str) -> dict[str, Any]:
     return reply
 
 
+@dataclass
+class RemoteSession(Session):
+    """A session whose agent's side is a controller reached through ``send``; ``physical`` names
+    the environment's states as the spec writes them (a rule's true game names its states by
+    history)."""
+
+    send: Send = field(kw_only=True)
+    physical: tuple[str, ...] = field(kw_only=True)
+    _reply: dict[str, Any] = field(default_factory=dict)
+
+    def _begin(self, q: int) -> None:
+        true, h = self.true_game, self.hypothesis
+        a, e = (int(x) for x in true.components[q, :2])
+        environment = self.physical[int(h.stands_for[h.start[e]])]
+        _expect(self.send({"type": "start", "agent": true.agent_states[a], "environment": environment}), "started")
+
+    def _resigns(self, p: int) -> bool:
+        self._reply = _expect(self.send({"type": "move"}), "move")
+        return bool(self._reply["resign"])
+
+    def _agent_action(self, p: int) -> int:
+        return self.true_game.action_names.index(self._reply["move"])
+
+    def _observe(self, p: int, action: int) -> list[tuple[int, int]]:
+        request = {"type": "environment", "action": self.true_game.action_names[action]}
+        self._reply = _expect(self.send(request), "observed")
+        return []
+
+    def _entered(self, q: int) -> None:
+        if self._reply["won"] != self._judge.won_on_entering(q):
+            raise ControlError(f"the controller says won={self._reply['won']} at {self.true_game.label(q)}")
+
+    def _won_when_cut(self, q: int, p: int) -> bool:
+        return False
+
+    def _end(self) -> None:
+        _expect(self.send({"type": "end"}), "ended")
+
+
 def play_session(send: Send, setup: LearningSetup, seed: int, games: int, adversary: str = "optimal",
                  max_turns_per_game: int = DEFAULT_MAX_TURNS_PER_GAME) -> list[tuple[str, int, bool]]:
     """Play ``games`` games; return each one's (outcome, turns, won) as the session counts them."""
-    true, region = setup.true_game, setup.true_region
-    starts, rng = start_stream(seed), adversary_stream(seed, "learning")
-    replies = (optimal_replies(true, region, setup.true_outcome) if adversary == "optimal"
-               else true.turn[true.source] != AGENT)
-    judge = Judge(true, setup.true_outcome)
-    h = setup.hypothesis
-    physical = build_model(setup.spec).environment.states  # a rule's true game names its states by history
-    results = []
-    for _ in range(games):
-        q = int(true.initial[starts.integers(len(true.initial))])
-        a, e = (int(x) for x in true.components[q, :2])
-        environment = physical[int(h.stands_for[h.start[e]])]
-        _expect(send({"type": "start", "agent": true.agent_states[a], "environment": environment}), "started")
-        turns, outcome = 0, TIMEOUT
-        while turns < max_turns_per_game:
-            stuck = dead_end(true, q)
-            if stuck is not None:
-                outcome = stuck
-                break
-            if true.turn[q] == AGENT:
-                reply = _expect(send({"type": "move"}), "move")
-                if reply["resign"]:
-                    outcome = RESIGNED
-                    break
-                action = true.action_names.index(reply["move"])
-            else:
-                lo, hi = int(true.indptr[q]), int(true.indptr[q + 1])
-                options = np.flatnonzero(replies[lo:hi]) + lo
-                if len(options) == 0:
-                    outcome = ENVIRONMENT_STUCK
-                    break
-                action = int(true.actions[options[rng.integers(len(options))]])
-                reply = _expect(send({"type": "environment", "action": true.action_names[action]}), "observed")
-            q = int(true.targets[true.edge_labelled(q, action)])
-            turns += 1
-            if reply["won"] != judge.won_on_entering(q):
-                raise ControlError(f"the controller says won={reply['won']} at {true.label(q)}")
-            if judge.won_on_entering(q):
-                outcome = WIN
-                break
-        _expect(send({"type": "end"}), "ended")
-        won = outcome == WIN or (outcome in DEAD_ENDS and bool(region.winning[q]))
-        results.append((outcome, turns, won))
-    return results
+    session = RemoteSession(setup.true_game, setup.true_region, setup.hypothesis, "learning", adversary, seed,
+                            max_turns_per_game, true_outcome=setup.true_outcome, send=send,
+                            physical=build_model(setup.spec).environment.states)
+    report = session.run(games)
+    return list(zip(report.outcomes, report.game_turns, session.won_games))

@@ -229,6 +229,29 @@ class Session:
     def _choose(self, options: np.ndarray) -> int:
         return int(options[self._adversary_rng.integers(len(options))])
 
+    # The agent's side of a game, which ``play_game`` drives: the session's own planner here; a
+    # remote controller's in ``control.session_client.RemoteSession``, so the loop is one.
+    def _begin(self, q: int) -> None:
+        """A game starts at true state ``q``."""
+
+    def _resigns(self, p: int) -> bool:
+        return not self.planner.wins(p)
+
+    def _agent_action(self, p: int) -> int:
+        return int(self.planner.game.actions[self.planner.choose(p, self._agent_rng)])  # a move of WS1*
+
+    def _observe(self, p: int, action: int) -> list[tuple[int, int]]:
+        return self.planner.observe(p, action)
+
+    def _entered(self, q: int) -> None:
+        """The play has entered true state ``q``."""
+
+    def _won_when_cut(self, q: int, p: int) -> bool:
+        return self._judge.won_when_cut(q, p, self.planner, self._silent_action if self._blind else None)
+
+    def _end(self) -> None:
+        """The game is over."""
+
     def play_game(self, max_turns: int | None = None) -> str:
         """Play one game from a random q0; return its outcome (one of ``OUTCOMES``)."""
         true, plan = self.true_game, self.planner
@@ -236,6 +259,7 @@ class Session:
         p = self._plan_starts[q]
         starts_winning = bool(self.true_region.winning[q])
         self._winning_starts += starts_winning
+        self._begin(q)
         turns = 0
         outcome = TIMEOUT
         while turns < self.max_turns_per_game and (max_turns is None or self._turns < max_turns):
@@ -245,13 +269,12 @@ class Session:
                 outcome = stuck
                 break
             if true.turn[q] == AGENT:
-                if not plan.wins(p):
+                if self._resigns(p):
                     outcome = RESIGNED
                     if self.on_move is not None:
                         self.on_move(Resignation(q, p))
                     break
-                e = plan.choose(p, self._agent_rng)  # a move of WS1*
-                action = int(plan.game.actions[e])
+                action = self._agent_action(p)
                 if true.edge_labelled(q, action) < 0:  # only a blind model plans this
                     outcome = BLOCKED
                     break
@@ -262,7 +285,7 @@ class Session:
                     outcome = ENVIRONMENT_STUCK
                     break
                 action = int(true.actions[self._choose(options)])
-                switched = plan.observe(p, action)
+                switched = self._observe(p, action)
                 for pair in switched:
                     if self._observable[pair]:
                         self._known[0] += 1
@@ -277,11 +300,13 @@ class Session:
             turns += 1
             self._turns += 1
             self._record()
+            self._entered(q)
             if self._judge.won_on_entering(q):
                 outcome = WIN
                 break
-        if outcome == TIMEOUT and self._judge.won_when_cut(q, p, plan, self._silent_action if self._blind else None):
+        if outcome == TIMEOUT and self._won_when_cut(q, p):
             outcome = WIN
+        self._end()
         won = outcome == WIN or (outcome in DEAD_ENDS and bool(self.true_region.winning[q]))
         self._outcomes.append(outcome)
         self._won.append(won)
@@ -337,4 +362,5 @@ class Session:
     @property
     def learned(self) -> np.ndarray | None:
         """The agent's current switching function (None for the full-knowledge agent)."""
-        return None if self.agent == "full-knowledge" else self.planner.switching.copy()
+        switching = self.planner.switching  # None for the full-knowledge agent only
+        return None if switching is None else switching.copy()

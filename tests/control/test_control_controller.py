@@ -75,7 +75,6 @@ def test_an_adversary_with_no_reply_ends_the_game_as_the_session_does(monkeypatc
     def no_replies(game, region, outcome):
         return np.zeros(game.n_transitions, dtype=bool)
 
-    monkeypatch.setattr("gisynth.control.session_client.optimal_replies", no_replies)
     monkeypatch.setattr("gisynth.learn.session.optimal_replies", no_replies)
     setup = setup_of(builtin_spec_path())
     got = play_session(in_process(Controller(setup.spec, 2)), setup, 2, 5)
