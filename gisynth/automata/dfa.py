@@ -11,14 +11,18 @@ A ``DFA`` has integer states ``0 .. n-1``, an ``alphabet`` tuple (column ``a`` o
 
 from __future__ import annotations
 
+import sys
 from collections import deque
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Hashable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
+from typing import TypeVar
 
 import numpy as np
 
 from gisynth.arrays import readonly
 from gisynth.errors import CompileError
+
+S = TypeVar("S", bound=Hashable)
 
 
 @dataclass(frozen=True, eq=False)
@@ -88,6 +92,35 @@ class DFA:
         return q >= 0 and bool(self.final[q])
 
 
+def explore(start: S, n_symbols: int, step: Callable[[S, int], S | None], max_states: int,
+            too_many: str) -> tuple[list[list[int]], list[S]]:
+    """The rows of a transition table over the states reachable from ``start``, numbered breadth
+    first in symbol order (``step`` gives a state's successor on a symbol, None for no move: -1),
+    and the states in that order. Past ``max_states`` states, a ``CompileError`` saying ``too_many``.
+
+    >>> explore(0, 1, lambda q, a: (q + 1) % 3, 10, "")
+    ([[1], [2], [0]], [0, 1, 2])
+    """
+    index = {start: 0}
+    order = [start]
+    rows: list[list[int]] = []
+    for state in order:  # grows while it is read; ends when no new state is found
+        row = []
+        for a in range(n_symbols):
+            target = step(state, a)
+            if target is None:
+                row.append(-1)
+                continue
+            if target not in index:
+                if len(order) >= max_states:
+                    raise CompileError(too_many)
+                index[target] = len(order)
+                order.append(target)
+            row.append(index[target])
+        rows.append(row)
+    return rows, order
+
+
 def determinize(alphabet: Sequence[str], next_table: np.ndarray, initial_states: Iterable[int],
                 final: np.ndarray | None = None, max_states: int | None = None) -> DFA:
     """Subset construction for a deterministic table started from a *set* of initial states.
@@ -106,26 +139,12 @@ def determinize(alphabet: Sequence[str], next_table: np.ndarray, initial_states:
     start = frozenset(int(q) for q in initial_states)
     if any(not 0 <= q < n for q in start):
         raise CompileError(f"initial states {sorted(start)} are not all within 0..{n - 1}")
-    index = {start: 0}
-    order = [start]
-    rows: list[list[int]] = []
-    i = 0
-    while i < len(order):  # terminates: there are at most 2**n subsets
-        subset = order[i]
-        row = []
-        for a in range(table.shape[1]):
-            image = frozenset(int(r) for r in table[sorted(subset), a] if r >= 0)
-            if not image:
-                row.append(-1)
-                continue
-            if image not in index:
-                if max_states is not None and len(order) >= max_states:
-                    raise CompileError(f"the subset construction passed {max_states:,} states")
-                index[image] = len(order)
-                order.append(image)
-            row.append(index[image])
-        rows.append(row)
-        i += 1
+
+    def image(subset: frozenset[int], a: int) -> frozenset[int] | None:
+        return frozenset(int(r) for r in table[sorted(subset), a] if r >= 0) or None
+
+    limit = sys.maxsize if max_states is None else max_states  # ends anyway: there are at most 2**n subsets
+    rows, order = explore(start, table.shape[1], image, limit, f"the subset construction passed {limit:,} states")
     is_final = [bool(s) and bool(finals[sorted(s)].any()) for s in order]
     return DFA(tuple(alphabet), np.array(rows, dtype=np.int32).reshape(len(order), table.shape[1]), 0, is_final)
 

@@ -22,8 +22,7 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from gisynth.automata.dfa import DFA
-from gisynth.errors import CompileError
+from gisynth.automata.dfa import DFA, explore
 from gisynth.inference.learner import (
     Factor,
     StringExtensionLearner,
@@ -64,27 +63,14 @@ def sp_automaton(grammar: Iterable[Factor], k: int, alphabet: Sequence[str] | No
     g = frozenset(tuple(f) for f in grammar)
     symbols = tuple(sorted({s for f in g for s in f})) if alphabet is None else tuple(alphabet)
     start: frozenset[Factor] = frozenset({()})
-    index = {start: 0}
-    order = [start]
-    rows: list[list[int]] = []
-    i = 0
-    while i < len(order):  # terminates: states are subsets of the finite set Sigma^{<=k-1}
-        state = order[i]
-        row = []
-        for a in symbols:
-            created = {s + (a,) for s in state}
-            if not created <= g:
-                row.append(-1)
-                continue
-            target = state | {s for s in created if len(s) <= k - 1}
-            if target not in index:
-                if len(order) >= max_states:
-                    raise CompileError(f"the SP-{k} automaton has more than {max_states} states")
-                index[target] = len(order)
-                order.append(target)
-            row.append(index[target])
-        rows.append(row)
-        i += 1
+
+    def step(state: frozenset[Factor], a: int) -> frozenset[Factor] | None:
+        created = {s + (symbols[a],) for s in state}
+        return state | {s for s in created if len(s) <= k - 1} if created <= g else None
+
+    # Ends: the states are subsets of the finite set Sigma^{<=k-1}.
+    rows, order = explore(start, len(symbols), step, max_states,
+                          f"the SP-{k} automaton has more than {max_states} states")
     table = np.array(rows, dtype=np.int32).reshape(len(order), len(symbols))
     final = np.full(len(order), () in g, dtype=bool)
     return DFA(symbols, table, 0, final, tuple(_set_name(s) for s in order))
