@@ -40,42 +40,34 @@ def expand_chunk(keys: np.ndarray, n2: int, ns: int, m1: int,
         components[i, 2] = c
         components[i, 3] = qs
         final[i] = c == ENVIRONMENT and task_final[qs]
-        if c == AGENT:
-            p2 = projection[q2] if projected else q2  # the interaction reads the physical state
-            for j in range(a_indptr[q1], a_indptr[q1 + 1]):
-                blocked = False
-                for w in range(a_uses.shape[1]):
-                    if a_uses[j, w] & a_blocks[p2, w]:
-                        blocked = True
-                        break
-                if blocked:
-                    continue
-                t1 = a_target[j]
-                a = a_action[j]
-                tq = task_next[qs, t1] if reads_states else task_next[qs, a]
-                if tq < 0:
-                    continue
-                dst[k] = ((t1 * n2 + q2) * ns + tq) * 2 + ENVIRONMENT
-                act[k] = a
-                k += 1
+        if c == AGENT:  # the mover's moves, and the other player's state, which may block them
+            mover, other = q1, projection[q2] if projected else q2  # the interaction reads the physical state
+            indptr, action, target, uses, blocks = a_indptr, a_action, a_target, a_uses, a_blocks
         else:
-            for j in range(e_indptr[q2], e_indptr[q2 + 1]):
-                blocked = False
-                for w in range(e_uses.shape[1]):
-                    if e_uses[j, w] & e_blocks[q1, w]:
-                        blocked = True
-                        break
-                if blocked:
-                    continue
-                t2 = e_target[j]
-                b = e_action[j]
-                # Reading agent states, the task does not move when the environment does.
-                tq = qs if reads_states else task_next[qs, m1 + b]
-                if tq < 0:
-                    continue
-                dst[k] = ((q1 * n2 + t2) * ns + tq) * 2 + AGENT
-                act[k] = m1 + b
-                k += 1
+            mover, other = q2, q1
+            indptr, action, target, uses, blocks = e_indptr, e_action, e_target, e_uses, e_blocks
+        for j in range(indptr[mover], indptr[mover + 1]):
+            blocked = False
+            for w in range(uses.shape[1]):
+                if uses[j, w] & blocks[other, w]:
+                    blocked = True
+                    break
+            if blocked:
+                continue
+            t = target[j]
+            b = action[j]
+            if c == AGENT:
+                tq = task_next[qs, t] if reads_states else task_next[qs, b]
+                to = ((t * n2 + q2) * ns + tq) * 2 + ENVIRONMENT
+            else:  # reading agent states, the task does not move when the environment does
+                b = m1 + b
+                tq = qs if reads_states else task_next[qs, b]
+                to = ((q1 * n2 + t) * ns + tq) * 2 + AGENT
+            if tq < 0:
+                continue
+            dst[k] = to
+            act[k] = b
+            k += 1
         ends[i] = k
     return k
 
