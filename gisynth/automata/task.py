@@ -12,6 +12,10 @@ import numpy as np
 
 from gisynth import limits
 from gisynth.arrays import csr_positions, readonly
+from gisynth.automata.conditions import task_states, task_targets
+from gisynth.automata.hoa_task import spec_hoa_task
+from gisynth.automata.ltlf import spec_ltlf_task
+from gisynth.automata.objective_tasks import patrol_task, persist_task, safe_task, with_avoid
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task_automaton import TaskAutomaton, check_table_size
 from gisynth.errors import Location, SpecError
@@ -195,10 +199,6 @@ def _written_out(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -
 
 def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
     """The task automaton of ``spec`` over the built players' names."""
-    # late: these builders make TaskAutomaton objects, as hoa_task does
-    from gisynth.automata.conditions import task_states, task_targets
-    from gisynth.automata.objective_tasks import patrol_task, persist_task, safe_task, with_avoid
-
     task = spec.task
     if task.visit_all is not None:
         where = spec.source.locate(("task", "visit_all"))
@@ -217,16 +217,10 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
     elif task.persist is not None:
         built = persist_task(agent, task_states(spec, agent, "persist"))
     elif task.ltlf is not None:
-        from gisynth.automata.ltlf import spec_ltlf_task
-
         built = spec_ltlf_task(spec, agent, environment)
     elif task.hoa is None:
         built = safe_task(agent)
     else:
-        from gisynth.automata.hoa_task import (
-            spec_hoa_task,  # late: hoa_task.py builds a TaskAutomaton
-        )
-
         built = spec_hoa_task(spec, agent, environment)
     if task.avoid is not None:
         if built.reads != "states":
