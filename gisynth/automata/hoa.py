@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, TypeAlias
 
 from gisynth import limits
 from gisynth.automata.hoa_tokens import Token
@@ -38,8 +39,10 @@ MAX_LABEL_DEPTH = 4 * limits.MAX_NESTING
 WORDS_HEADER = "gisynth-words"
 
 # A label is a small tree: ("t",), ("f",), ("ap", i), ("not", x), ("and", x, y), ("or", x, y),
-# or ("val", i) for the i-th implicit label (exactly the propositions of bitset i hold).
-Label = tuple
+# or ("val", i) for the i-th implicit label (exactly the propositions of bitset i hold); the
+# acceptance condition's atoms are ("Inf", n, negated) and ("Fin", n, negated). The operator says
+# what the items are, as for an LTLf formula.
+Label: TypeAlias = tuple[Any, ...]
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,9 @@ Stage: a ``task: {hoa: FILE}`` spec entry -> ``TaskAutomaton``.
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 
@@ -43,7 +45,7 @@ def evaluate(label: Label, bits: int) -> bool:
     if kind == "ap":
         return bool(bits >> label[1] & 1)
     if kind == "val":
-        return bits == label[1]
+        return bool(bits == label[1])
     if kind == "not":
         return not evaluate(label[1], bits)
     if kind == "and":
@@ -78,11 +80,24 @@ def _flatten(condition: Label, kind: str) -> list[Label]:
     return [condition]
 
 
-def read_condition(automaton: HoaAutomaton) -> tuple[str, object]:
-    """Classify the acceptance condition: ``("reach", sets | True | False)`` (finite words, the
-    run ends in a state of one of ``sets``), ``("buchi", sets)`` (one of the sets infinitely
-    often), ``("generalized", sets)`` (each of them infinitely often), ``("cobuchi", set)`` or
-    ``("parity", (maximum, even))``. A Büchi condition is read on finite words when the header
+@dataclass(frozen=True)
+class Condition:
+    """An acceptance condition as gisynth reads it: its ``kind`` and the acceptance ``sets`` it
+    names; ``always`` is the value of ``t`` / ``f`` (a reach condition with no sets), ``maximum``
+    and ``even`` say which parity."""
+
+    kind: str
+    sets: tuple[int, ...] = ()
+    always: bool | None = None
+    maximum: bool = True
+    even: bool = True
+
+
+def read_condition(automaton: HoaAutomaton) -> Condition:
+    """Classify the acceptance condition: ``reach`` (finite words: the run ends in a state of one
+    of ``sets``, or ``always`` for ``t`` / ``f``), ``buchi`` (one of the sets infinitely often),
+    ``generalized`` (each of them infinitely often), ``cobuchi`` (its one set finitely often) or
+    ``parity``. A Büchi condition is read on finite words when the header
     ``gisynth-words: finite`` says so or when its accepting states are closed under the
     transitions (then both readings agree: the task is done once they are entered).
 
@@ -94,20 +109,20 @@ def read_condition(automaton: HoaAutomaton) -> tuple[str, object]:
     condition = automaton.acceptance
     where = _header_line(automaton, "Acceptance")
     if condition[0] in ("t", "f"):
-        return "reach", condition[0] == "t"
+        return Condition("reach", always=condition[0] == "t")
     atoms_or = _flatten(condition, "or")
     if all(a[0] == "Inf" and not a[2] for a in atoms_or):
         sets = frozenset(a[1] for a in atoms_or)
-        return ("reach" if _finite_words(automaton, sets) else "buchi"), sets
+        return Condition("reach" if _finite_words(automaton, sets) else "buchi", tuple(sorted(sets)))
     atoms_and = _flatten(condition, "and")
     if len(atoms_and) > 1 and all(a[0] == "Inf" and not a[2] for a in atoms_and):
-        return "generalized", tuple(dict.fromkeys(a[1] for a in atoms_and))
+        return Condition("generalized", tuple(dict.fromkeys(a[1] for a in atoms_and)))
     if condition[0] == "Fin" and not condition[2]:
-        return "cobuchi", condition[1]
+        return Condition("cobuchi", (condition[1],))
     for maximum in (True, False):
         for even in (True, False):
             if automaton.n_sets >= 2 and condition == parity_condition(automaton.n_sets, maximum, even):
-                return "parity", (maximum, even)
+                return Condition("parity", maximum=maximum, even=even)
     raise SpecError("HOA: this acceptance condition is not supported", where,
                     SUPPORTED + "; e.g. ltl2tgba -D -S -B (Büchi) or ltl2tgba -D -S -P (parity)")
 
@@ -131,19 +146,21 @@ def _members(automaton: HoaAutomaton) -> np.ndarray:
     return member
 
 
-def _acceptance(automaton: HoaAutomaton, kind: str, data: object) -> tuple[np.ndarray, Acceptance | None]:
+def _acceptance(automaton: HoaAutomaton, condition: Condition) -> tuple[np.ndarray, Acceptance | None]:
     """(final states, the infinite condition or None for reach) over the HOA states."""
     n = automaton.n_states
     member = _members(automaton)
-    if kind == "reach":
-        final = np.full(n, data) if isinstance(data, bool) else member[sorted(data)].any(axis=0)
-        return final, None
+    sets = list(condition.sets)
+    # in one of the sets, per state (an array: numpy's stubs allow a scalar for any axis)
+    in_sets = cast(np.ndarray, member[sets].any(axis=0))
+    if condition.kind == "reach":
+        return (in_sets if condition.always is None else np.full(n, condition.always)), None
     none = np.zeros(n, dtype=bool)
-    if kind == "buchi":
-        return none, Acceptance("buchi", member[sorted(data)].any(axis=0))
-    if kind == "cobuchi":
-        return none, Acceptance("cobuchi", ~member[data])
-    maximum, even = data
+    if condition.kind == "buchi":
+        return none, Acceptance("buchi", in_sets)
+    if condition.kind == "cobuchi":
+        return none, Acceptance("cobuchi", ~member[sets[0]])
+    maximum, even = condition.maximum, condition.even
     m = automaton.n_sets
     colour = np.full(n, -1 if maximum else m, dtype=np.int64)  # a state without a set: least significant
     for state in automaton.states:
@@ -247,7 +264,7 @@ def task_from_hoa(automaton: HoaAutomaton, agent: Semiautomaton, environment: Se
     symbols = agent.states if reads == "states" else agent.actions + environment.actions
     check_table_size(automaton.n_states, len(symbols), _header_line(automaton, "States"))
     bits = _symbol_bits(automaton, reads, tuple(symbols))
-    kind, data = read_condition(automaton)
+    condition = read_condition(automaton)
     table = np.full((automaton.n_states, len(symbols)), -1, dtype=np.int32)
     for state in automaton.states:
         implicit = state.label is None and all(e.label is None for e in state.edges)
@@ -256,10 +273,11 @@ def task_from_hoa(automaton: HoaAutomaton, agent: Semiautomaton, environment: Se
             where = automaton.where(edge.line, edge.column)
             if len(edge.targets) > 1:
                 raise SpecError("HOA: universal branching ('&' between targets) is not supported", where)
-            if edge.acceptance and not (kind == "reach" and isinstance(data, bool)):
+            if edge.acceptance and not (condition.kind == "reach" and condition.always is not None):
                 raise SpecError("HOA: transition-based acceptance is not supported (gisynth marks task states)",
                                 where, "give acceptance on states, e.g. with autfilt -S or ltl2tgba -S")
             label = state.label if state.label is not None else (("val", i) if implicit else edge.label)
+            assert label is not None  # hoa_parser refuses a state that mixes labelled and unlabelled edges
             target = edge.targets[0]
             for a, letter in enumerate(bits):
                 if not evaluate(label, letter):
@@ -274,13 +292,13 @@ def task_from_hoa(automaton: HoaAutomaton, agent: Semiautomaton, environment: Se
                 chosen_at[a] = edge
     initial = _initial(automaton, agent)
     names = _state_names(automaton)
-    if kind == "generalized":
-        sets = [_members(automaton)[i] for i in data]
+    if condition.kind == "generalized":
+        sets = [_members(automaton)[i] for i in condition.sets]
         table, initial, marks, names = degeneralize(table, initial, sets, names)
         return TaskAutomaton(names, tuple(symbols), reads, table, initial, np.zeros(len(names), dtype=bool),
                              Acceptance("buchi", marks))
-    final, condition = _acceptance(automaton, kind, data)
-    return TaskAutomaton(names, tuple(symbols), reads, table, initial, final, condition)
+    final, infinite = _acceptance(automaton, condition)
+    return TaskAutomaton(names, tuple(symbols), reads, table, initial, final, infinite)
 
 
 def read_spec_hoa(spec: Spec) -> HoaAutomaton:
