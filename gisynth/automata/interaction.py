@@ -12,6 +12,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from gisynth.automata.guards import blocked_when
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.spec.models import Spec
 
@@ -112,8 +113,6 @@ def build_interaction(spec: Spec, agent: Semiautomaton, environment: Semiautomat
                   for r in inter.agent_blocked for q2 in e_states.get(r.environment, ()) for x in r.actions]
     env_rows = [(q2, a_state[r.agent], e_action[x])
                 for r in inter.environment_blocked for q2 in e_states.get(r.environment, ()) for x in r.actions]
-    from gisynth.automata.guards import blocked_when  # late: guards builds on the semiautomata
-
     return Interaction(
         agent=replace(_blocking(agent, environment, inter.resources, agent_rows),
                       guard=blocked_when(spec, "agent", agent, environment)),
