@@ -35,7 +35,8 @@ def test_the_package_says_it_is_typed():
 def test_public_api_type_checks(tmp_path):
     if importlib.util.find_spec("mypy") is None:
         pytest.skip("mypy is not installed (it is a test dependency: pip install -e '.[test]')")
-    # [tool.mypy] in pyproject.toml names the files: the API as a notebook uses it, and the modules it goes through
-    result = subprocess.run([sys.executable, "-m", "mypy", "--cache-dir", str(tmp_path)], cwd=ROOT,
-                            capture_output=True, text=True)
+    # the API as a notebook uses it, under [tool.mypy] (strict); the package's own modules are read for their
+    # types here, and checked by a plain `mypy` in .ci/run
+    result = subprocess.run([sys.executable, "-m", "mypy", "--cache-dir", str(tmp_path), "tests/api/api_usage.py"],
+                            cwd=ROOT, capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
