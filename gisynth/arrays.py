@@ -26,7 +26,9 @@ def csr_positions(indptr: np.ndarray, rows: np.ndarray) -> np.ndarray:
     starts = indptr[rows]
     lengths = indptr[rows + 1] - starts
     total = int(lengths.sum())
-    return np.repeat(starts - (np.cumsum(lengths) - lengths), lengths) + np.arange(total, dtype=np.int64)
+    positions: np.ndarray = (np.repeat(starts - (np.cumsum(lengths) - lengths), lengths)
+                             + np.arange(total, dtype=np.int64))
+    return positions
 
 
 def narrowest_int(bound: int) -> type:

@@ -57,7 +57,8 @@ class Acceptance:
             return ~np.asarray(self.marks)
         if self.kind == "parity":
             assert self.priority is not None
-            return self.priority % 2 == 0
+            even: np.ndarray = self.priority % 2 == 0
+            return even
         return np.asarray(self.marks)
 
     def priorities(self) -> np.ndarray:

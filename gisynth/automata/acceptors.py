@@ -19,13 +19,15 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any, TypeAlias
 
 from gisynth.automata.slk import LEFT, state_name
 from gisynth.errors import CompileError
 
 CLASSES = ("sl", "sp", "tsl")
 
-State = tuple
+# A window of symbols (sl, tsl) or a set of factors (sp): the class says which.
+State: TypeAlias = tuple[Any, ...]
 Factor = tuple[str, ...]
 
 
@@ -71,7 +73,7 @@ class Acceptor:
         factor = window if len(state) == k - 1 else (LEFT, *window)
         return window[max(0, len(window) - (k - 1)):] if k > 1 else (), (factor,)
 
-    def order(self, state: State) -> tuple:
+    def order(self, state: State) -> tuple[int, list[int] | list[list[int]]]:
         """A sort key that lists states as D_k does: by length, then in symbol order."""
         rank = {s: i for i, s in enumerate(self.symbols)}
         if self.language_class == "sp":

@@ -93,9 +93,15 @@ def _entry_states(spec: Spec, agent: Semiautomaton, index: dict[str, int], entry
 
 def _equals(column: np.ndarray, boolean: bool, value: str) -> np.ndarray:
     """Where a variable's ``column`` has the value written ``value`` (as a state's name writes it)."""
+    target: bool | int
     if boolean:
-        return column == (value == "true") if value in ("true", "false") else np.zeros(len(column), dtype=bool)
-    try:
-        return column == int(value)
-    except ValueError:
-        return np.zeros(len(column), dtype=bool)
+        if value not in ("true", "false"):
+            return np.zeros(len(column), dtype=bool)
+        target = value == "true"
+    else:
+        try:
+            target = int(value)
+        except ValueError:
+            return np.zeros(len(column), dtype=bool)
+    equal: np.ndarray = column == target
+    return equal

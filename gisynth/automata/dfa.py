@@ -127,7 +127,8 @@ def determinize(alphabet: Sequence[str], next_table: np.ndarray, initial_states:
         rows.append(row)
         i += 1
     is_final = [bool(s) and bool(finals[sorted(s)].any()) for s in order]
-    return DFA(tuple(alphabet), np.array(rows, dtype=np.int32).reshape(len(order), table.shape[1]), 0, is_final)
+    return DFA(tuple(alphabet), np.array(rows, dtype=np.int32).reshape(len(order), table.shape[1]), 0,
+               np.array(is_final, dtype=bool))
 
 
 def reachable_states(table: np.ndarray, initial: Sequence[int] | np.ndarray) -> np.ndarray:
@@ -199,7 +200,7 @@ def trim(dfa: DFA) -> DFA:
     keep = reachable(dfa) & coreachable(dfa)
     if not keep[dfa.initial]:
         name = (dfa.name(dfa.initial),) if dfa.state_names else ()
-        return DFA(dfa.alphabet, np.full((1, len(dfa.alphabet)), -1), 0, [False], name)
+        return DFA(dfa.alphabet, np.full((1, len(dfa.alphabet)), -1), 0, np.zeros(1, dtype=bool), name)
     return _restrict(dfa, keep, names=True)
 
 

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gisynth.arrays import readonly
-from gisynth.automata.acceptors import Acceptor, Factor
+from gisynth.automata.acceptors import Acceptor, Factor, State
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.errors import CompileError
 
@@ -39,7 +39,7 @@ class EnvironmentProduct:
 
     environment: Semiautomaton
     projection: np.ndarray
-    histories: tuple
+    histories: tuple[State, ...]
     factors: tuple[Factor, ...]
     factor_indptr: np.ndarray
     factor_ids: np.ndarray
@@ -78,11 +78,11 @@ def environment_product(env: Semiautomaton, acceptor: Acceptor, reads: str,
     symbols = acceptor.symbols
     symbol = move_symbols(env, reads, symbols)
     m = len(env.actions)
-    ids: dict[tuple[int, object], int] = {}
-    pairs: list[tuple[int, object]] = []
+    ids: dict[tuple[int, State], int] = {}
+    pairs: list[tuple[int, State]] = []
     moves: list[tuple[int, int, int, tuple[Factor, ...]]] = []
 
-    def visit(pair: tuple[int, object]) -> int:
+    def visit(pair: tuple[int, State]) -> int:
         if pair not in ids:
             if len(pairs) >= max_states:
                 raise CompileError(f"the adversary's histories have more than {max_states:,} states "
@@ -99,10 +99,10 @@ def environment_product(env: Semiautomaton, acceptor: Acceptor, reads: str,
     cursor = 0
     while cursor < len(pairs):  # breadth first; each pair is expanded once
         q, history = pairs[cursor]
-        for b in np.flatnonzero(symbol[q] >= 0):
+        for b in np.flatnonzero(symbol[q] >= 0).tolist():
             after, factors = acceptor.step(history, symbols[symbol[q, b]])
             if keep is None or keep(factors):
-                moves.append((cursor, int(b), visit((int(env.next[q, b]), after)), factors))
+                moves.append((cursor, b, visit((int(env.next[q, b]), after)), factors))
         cursor += 1
     order = sorted(range(len(pairs)), key=lambda i: (acceptor.order(pairs[i][1]), pairs[i][0]))
     rank = np.empty(len(pairs), dtype=np.int64)
@@ -136,7 +136,7 @@ def environment_product(env: Semiautomaton, acceptor: Acceptor, reads: str,
                               readonly(indptr), readonly(flat))
 
 
-def _pair_names(env: Semiautomaton, acceptor: Acceptor, projection: np.ndarray, histories: tuple) -> tuple[str, ...]:
+def _pair_names(env: Semiautomaton, acceptor: Acceptor, projection: np.ndarray, histories: tuple[State, ...]) -> tuple[str, ...]:
     """The acceptor state's name when it stands for one physical state (``ad`` in the door game),
     else ``physical/acceptor``."""
     physical: dict[object, set[int]] = {}

@@ -45,7 +45,8 @@ class BlockedWhen:
             rows = np.flatnonzero(action == b)
             if len(rows):
                 hit[rows] |= self._holds(located, target[rows], p[rows], q[rows], action[rows])
-        return hit & defined
+        holds: np.ndarray = hit & defined
+        return holds
 
     def _holds(self, located: Located, target: np.ndarray, p: np.ndarray, q: np.ndarray, action: np.ndarray) -> np.ndarray:
         names = located.expression.names

@@ -45,6 +45,7 @@ class _Blocking:
     def blocked_moves(self, q: np.ndarray, p: np.ndarray, a: int | np.ndarray, uses: np.ndarray) -> np.ndarray:
         """``blocked`` for moves whose resource rows ``uses`` (``[k, words]``) the caller has."""
         words = uses.shape[1]
+        hit: np.ndarray
         if words == 1:  # the common case, one machine word of resources: no reduction over words
             hit = (uses[:, 0] & self.blocks[p, 0]) != 0
         elif words:

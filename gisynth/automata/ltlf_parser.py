@@ -17,12 +17,14 @@ double quotes. The keywords are names only when quoted (``"F"``). A syntax error
 from __future__ import annotations
 
 from functools import cache
+from typing import Any, TypeAlias
 
 from lark import Lark, Token, Transformer, UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 # A formula is a tuple: ("true",), ("false",), ("ap", name), ("not", f), ("and", f, g), ("or", f, g),
-# ("X", f), ("WX", f), ("F", f), ("G", f), ("U", f, g), ("R", f, g).
-Formula = tuple
+# ("X", f), ("WX", f), ("F", f), ("G", f), ("U", f, g), ("R", f, g). The operator says whether an item
+# is a name or a formula; a union per operator would make every reader narrow what the operator says.
+Formula: TypeAlias = tuple[Any, ...]
 
 GRAMMAR = r"""
 ?start: equiv
@@ -40,11 +42,11 @@ STRING: /"[^"]*"/
 """
 
 
-class _ToTuples(Transformer):
-    def true(self, _: list) -> Formula:
+class _ToTuples(Transformer[Token, Formula]):
+    def true(self, _: list[Token]) -> Formula:
         return ("true",)
 
-    def false(self, _: list) -> Formula:
+    def false(self, _: list[Token]) -> Formula:
         return ("false",)
 
     def ap(self, items: list[Token]) -> Formula:
@@ -53,38 +55,38 @@ class _ToTuples(Transformer):
     def quoted(self, items: list[Token]) -> Formula:
         return ("ap", str(items[0])[1:-1])
 
-    def not_(self, items: list) -> Formula:
+    def not_(self, items: list[Formula]) -> Formula:
         return ("not", items[0])
 
-    def and_(self, items: list) -> Formula:
+    def and_(self, items: list[Formula]) -> Formula:
         return ("and", items[0], items[1])
 
-    def or_(self, items: list) -> Formula:
+    def or_(self, items: list[Formula]) -> Formula:
         return ("or", items[0], items[1])
 
-    def implies(self, items: list) -> Formula:
+    def implies(self, items: list[Formula]) -> Formula:
         return ("or", ("not", items[0]), items[1])
 
-    def iff(self, items: list) -> Formula:
+    def iff(self, items: list[Formula]) -> Formula:
         a, b = items
         return ("and", ("or", ("not", a), b), ("or", a, ("not", b)))
 
-    def until(self, items: list) -> Formula:
+    def until(self, items: list[Formula]) -> Formula:
         return ("U", items[0], items[1])
 
-    def release(self, items: list) -> Formula:
+    def release(self, items: list[Formula]) -> Formula:
         return ("R", items[0], items[1])
 
-    def next(self, items: list) -> Formula:
+    def next(self, items: list[Formula]) -> Formula:
         return ("X", items[0])
 
-    def weak_next(self, items: list) -> Formula:
+    def weak_next(self, items: list[Formula]) -> Formula:
         return ("WX", items[0])
 
-    def eventually(self, items: list) -> Formula:
+    def eventually(self, items: list[Formula]) -> Formula:
         return ("F", items[0])
 
-    def always(self, items: list) -> Formula:
+    def always(self, items: list[Formula]) -> Formula:
         return ("G", items[0])
 
 
@@ -117,7 +119,8 @@ def parse_ltlf(text: str) -> Formula:
     except UnexpectedEOF:
         raise LtlfSyntaxError("the formula ends too early", len(text) + 1) from None
     except UnexpectedCharacters as error:
-        raise LtlfSyntaxError(f"unexpected character {text[error.pos_in_stream]!r}", error.column) from None
+        at = error.pos_in_stream or 0  # set for this kind; lark's class attribute says None
+        raise LtlfSyntaxError(f"unexpected character {text[at]!r}", error.column) from None
     except UnexpectedToken as error:
         if error.token.type == "$END":
             raise LtlfSyntaxError("the formula ends too early", len(text) + 1) from None

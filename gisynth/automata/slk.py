@@ -97,7 +97,7 @@ class SLkSemiautomaton:
         if self.opening is not None and self.opening not in g:
             return np.zeros(self.next.shape, dtype=bool)
         member = np.array([f in g for f in self.factors] + [False], dtype=bool)
-        mask = member[self.completes]  # index -1 picks the trailing False, fixed just below
+        mask: np.ndarray = member[self.completes]  # index -1 picks the trailing False, fixed just below
         openings = {f[: i + 1] for f in g if f and f[0] == LEFT for i in range(len(f))}
         for q in range(self.n_states):
             if len(self.states[q]) < self.k - 2:
@@ -111,7 +111,8 @@ class SLkSemiautomaton:
         if self.opening is not None and self.opening not in g:
             return np.zeros(self.n_states, dtype=bool)
         member = np.array([f in g for f in self.factors], dtype=bool)
-        return member[self.ends]
+        accepting: np.ndarray = member[self.ends]
+        return accepting
 
     def as_dfa(self) -> DFA:
         """D_k itself as an FSA: initial ``λ``, all states final; it accepts Sigma*."""

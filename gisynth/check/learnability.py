@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gisynth.automata.acceptors import Acceptor, forbids
+from gisynth.automata.acceptors import Acceptor, Factor, forbids
 from gisynth.automata.environment_product import announced, environment_product
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
 from gisynth.errors import CompileError, GisynthError
@@ -79,10 +79,10 @@ def moves_follow_acceptor(table: np.ndarray, initial: np.ndarray, first: list[st
     None when more than ``limit`` pairs would have to be explored. ``possible`` says which
     moves the environment has at all (``adversary_language``)."""
     symbols = acceptor.symbols
-    starts = [(int(t), acceptor.initial if first[t] is None else acceptor.step(acceptor.initial, first[t])[0])
+    starts = [(int(t), acceptor.initial if (s := first[t]) is None else acceptor.step(acceptor.initial, s)[0])
               for t in initial]
-    seen, stack, grammar = set(starts), list(starts), set()
-    absent: list[tuple] = []
+    seen, stack, grammar = set(starts), list(starts), set[Factor]()
+    absent: list[tuple[Factor, ...]] = []
     while stack:
         t, state = stack.pop()
         for a, symbol in enumerate(symbols):

@@ -16,6 +16,7 @@ from collections.abc import Iterable
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.check.findings import WARNING, Finding
 from gisynth.pipeline import Model
+from gisynth.spec.marks import SpecPath
 from gisynth.spec.models import PlayerSpec, Spec
 
 _SHOWN = 5
@@ -35,7 +36,7 @@ def _used(player: Semiautomaton) -> set[str]:
     return set().union(*player.uses.values()) if player.uses else set()
 
 
-def _blocks_path(player: PlayerSpec, section: str, resources: set[str]) -> tuple:
+def _blocks_path(player: PlayerSpec, section: str, resources: set[str]) -> SpecPath:
     """Where the first state blocking one of ``resources`` writes it (``blocks: by-name``: the key)."""
     if isinstance(player.blocks, dict):
         for state, held in player.blocks.items():
@@ -44,7 +45,7 @@ def _blocks_path(player: PlayerSpec, section: str, resources: set[str]) -> tuple
     return (section, "blocks")
 
 
-def _uses_path(player: PlayerSpec, section: str, resources: set[str]) -> tuple:
+def _uses_path(player: PlayerSpec, section: str, resources: set[str]) -> SpecPath:
     for i, t in enumerate(player.transitions):
         for j, r in enumerate(t.uses):
             if r in resources:

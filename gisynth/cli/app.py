@@ -128,13 +128,13 @@ def read_spec(spec: Path | None) -> Spec:
     """Load a spec argument: a file, ``-`` for stdin, or None for the built-in door game."""
     from gisynth import pipeline
     from gisynth.spec.input_files import read_stream
-    from gisynth.spec.load import loads_spec
+    from gisynth.spec.load import load_spec, loads_spec
 
     if spec is None:
-        return pipeline.load_spec(pipeline.builtin_spec_path())
+        return load_spec(pipeline.builtin_spec_path())
     if str(spec) == STDIN:
         return loads_spec(read_stream(sys.stdin.buffer, Path(STDIN_NAME)), STDIN_NAME)
-    return pipeline.load_spec(spec)
+    return load_spec(spec)
 
 
 @contextlib.contextmanager

@@ -89,6 +89,6 @@ def control(
             out.write(welcome or respond(controller, play, line, max_line_bytes))
             out.flush()
     except BrokenPipeError:  # the client stopped reading: nothing more to say to it
-        sys.stdout = None  # type: ignore[assignment]
+        sys.stdout = None
     except KeyboardInterrupt:
         raise typer.Exit(130) from None

@@ -97,8 +97,13 @@ def learn(
         experiments[-1].interrupted = True
     reports = [e.report() for e in experiments]
     learned = experiments[-1].learned
+
+    def write_learned(path: Path) -> None:
+        assert learned is not None  # save_model is dropped when nothing was learned
+        write_model(path, hypothesis, learned, loaded.name)
+
     write_each([
-        (save_model if learned is not None else None, lambda path: write_model(path, hypothesis, learned, loaded.name)),
+        (save_model if learned is not None else None, write_learned),
         (csv_out, lambda path: write_atomic(path, learning_csv(reports))),
         (plot, lambda path: plot_convergence(reports, path)),
         (json_out, lambda path: write_atomic(path, learning_json(reports, loaded.name))),

@@ -123,7 +123,7 @@ class Controller:
         env = self.hypothesis.environment
         return [[env.states[u], env.actions[b]] for u, b in zip(*np.nonzero(self.switching))]
 
-    def start(self, play: Play, agent: StateName, environment: StateName, task: str | None = None) -> dict:
+    def start(self, play: Play, agent: StateName, environment: StateName, task: str | None = None) -> dict[str, object]:
         """Start ``play`` at the initial state of G^(0) with these names (the task state may be left out)."""
         game = self.game
         a = _resolve(agent, game.agent_states, "agent")
@@ -154,7 +154,7 @@ class Controller:
                                else "it is the agent's turn: ask for its move")
         return play.state
 
-    def _ending(self, play: Play, p: int) -> dict:
+    def _ending(self, play: Play, p: int) -> dict[str, object]:
         """Whether the game is over at ``p``, the play's state: a reachability task done, or a dead
         end in G^(0). A play of any other objective goes on until the client ends it."""
         game = self.game
@@ -165,7 +165,7 @@ class Controller:
         won = play.outcome == WIN or (play.outcome in DEAD_ENDS and self.planner.wins(p))
         return {"won": won, "over": play.outcome is not None, "outcome": play.outcome}
 
-    def move(self, play: Play) -> dict:
+    def move(self, play: Play) -> dict[str, object]:
         """The agent's move at ``play``'s state (a move of WS1*), or its resignation outside the
         hypothesised attractor (condition termination)."""
         p = self._at(play, AGENT)
@@ -194,7 +194,7 @@ class Controller:
                                "report the action")
         return actions[0]
 
-    def observe(self, play: Play, action: str | None = None, state: StateName | None = None) -> dict:
+    def observe(self, play: Play, action: str | None = None, state: StateName | None = None) -> dict[str, object]:
         """Take the environment's move (its action, or the state it reached) and learn from it."""
         p = self._at(play, 1 - AGENT)
         game = self.game
@@ -227,7 +227,7 @@ class Controller:
         return {"action": game.action_names[b], "switched_on": [[env.states[u], env.actions[c]] for u, c in switched],
                 "state": self.describe(q), **self._ending(play, q)}
 
-    def end(self, play: Play) -> dict:
+    def end(self, play: Play) -> dict[str, object]:
         """End ``play`` (the client's decision: a timeout, a win it saw, a new task)."""
         outcome = play.outcome
         turns = play.turns

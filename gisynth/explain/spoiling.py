@@ -55,7 +55,8 @@ def _goal(game: Game, solution: Solution) -> np.ndarray:
         return np.asarray(game.final, dtype=bool)
     acceptance = solution.outcome.acceptance
     if acceptance.kind == "parity":
-        return on_states(game, acceptance.priorities()) % 2 == 0
+        even: np.ndarray = on_states(game, acceptance.priorities()) % 2 == 0
+        return even
     return on_states(game, acceptance.marks)
 
 

@@ -15,11 +15,11 @@ from gisynth.spec.models import Spec
 from gisynth.spec.source import SourceMap
 
 
-class Flow(dict):
+class Flow(dict[str, object]):
     """A mapping written on one line: ``{from: r0c0, action: E, to: r0c1}``."""
 
 
-class FlowList(list):
+class FlowList(list[str]):
     """A list written on one line: ``[r0c0, r0c1]``."""
 
 

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -46,7 +47,7 @@ def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, fin
 
 
 def game_from_edges(turn: list[int] | np.ndarray, edges: list[tuple[int, int]] | np.ndarray,
-                    final: list[bool] | np.ndarray, initial: list[int] | np.ndarray = (0,)) -> Game:
+                    final: list[bool] | np.ndarray, initial: Sequence[int] | np.ndarray = (0,)) -> Game:
     """A game on states ``0 .. len(turn) - 1`` with the given (source, target) edges.
 
     ``turn[q]`` is 1 where the agent moves and 0 where the environment does. Edges keep their

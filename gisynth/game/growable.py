@@ -46,7 +46,7 @@ class Growable:
         self.size = needed
         return view
 
-    def append(self, values: np.ndarray | list) -> None:
+    def append(self, values: np.ndarray | list[int]) -> None:
         """Copy ``values`` (cast to this dtype) to the end."""
         values = np.asarray(values)
         self.append_slots(len(values))[...] = values

@@ -11,6 +11,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable
 from functools import cache
+from typing import Any
 
 import numpy as np
 
@@ -21,7 +22,7 @@ AUTO_NUMBA_MIN_TRANSITIONS = 200_000  # below this, importing numba costs more t
 
 
 @cache
-def _numba_njit() -> Callable | None:
+def _numba_njit() -> Callable[[Callable[..., Any]], Callable[..., Any]] | None:
     try:
         import numba
     except ImportError:  # pragma: no cover - numba is a dependency, but stay usable without it
@@ -34,10 +35,10 @@ def numba_available() -> bool:
     return _numba_njit() is not None
 
 
-_compiled: dict[Callable, Callable] = {}
+_compiled: dict[Callable[..., Any], Callable[..., Any]] = {}
 
 
-def jit(function: Callable) -> Callable:
+def jit(function: Callable[..., Any]) -> Callable[..., Any]:
     """``function`` compiled by numba (cached on disk and per process); the function itself
     when numba is missing, so a kernel written as plain Python loops always runs."""
     kernel = _compiled.get(function)

@@ -17,7 +17,8 @@ class DenseIds:
         self.slot = np.zeros(space, dtype=np.int32)  # calloc: pages are mapped when first written
 
     def find(self, keys: np.ndarray) -> np.ndarray:
-        return self.slot[keys].astype(np.int64) - 1
+        ids: np.ndarray = self.slot[keys].astype(np.int64) - 1
+        return ids
 
     def distinct(self, keys: np.ndarray) -> np.ndarray:
         """The distinct ``keys`` (all unseen) in order of first occurrence, without sorting."""
@@ -26,7 +27,8 @@ class DenseIds:
         # occurrence when the last write wins, as numpy does.
         positions = np.arange(1, len(keys) + 1, dtype=np.int32)
         self.slot[keys[::-1]] = -positions[::-1]
-        return keys[self.slot[keys] == -positions]
+        first: np.ndarray = keys[self.slot[keys] == -positions]
+        return first
 
     def add(self, keys: np.ndarray, first_id: int) -> None:
         self.slot[keys] = np.arange(first_id + 1, first_id + 1 + len(keys), dtype=np.int32)

@@ -26,7 +26,7 @@ import numpy as np
 
 from gisynth.errors import GisynthError
 from gisynth.hybrid import geometry as geo
-from gisynth.hybrid.fields import MoveController, move_controller
+from gisynth.hybrid.fields import Convergent, FlowThrough, MoveController, move_controller
 from gisynth.hybrid.play import Plan, check_play
 from gisynth.hybrid.unicycle import Pose, State, rk4_step
 from gisynth.hybrid.world import World, compile_world, door_frame
@@ -221,7 +221,7 @@ def _run(controller: MoveController, state: State, dt: float, max_steps: int, ga
     """Integrate one move: flow-through until the point is ``c`` past the door, then convergent
     until Post. Appends the samples; returns the last state and whether Post was reached."""
     flow, converge = controller.flow, controller.converge
-    field = flow
+    field: FlowThrough | Convergent = flow
     n0 = len(ts) - 1
     for step in range(max_steps + 1):
         x, y, theta = state[0], state[1], state[2]

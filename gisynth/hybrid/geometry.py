@@ -9,6 +9,7 @@ vertices run counter-clockwise, so the interior lies to the left of every edge.
 from __future__ import annotations
 
 import math
+from typing import cast
 
 import numpy as np
 
@@ -56,7 +57,8 @@ def scale(polygon: np.ndarray) -> float:
 
 def cross2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """z-component of the cross product of 2-vectors (broadcasts over leading axes)."""
-    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    z: np.ndarray = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return z
 
 
 def _on_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray, tol: float) -> bool:
@@ -166,12 +168,14 @@ def edge_distances(polygon: np.ndarray, points: np.ndarray) -> np.ndarray:
     clearance of an inside point from the polygon's boundary."""
     origins, normals = edge_frames(polygon)
     pts = np.asarray(points, dtype=float).reshape(-1, 2)
-    return np.einsum("pek,ek->pe", pts[:, None, :] - origins[None, :, :], normals)
+    distances: np.ndarray = np.einsum("pek,ek->pe", pts[:, None, :] - origins[None, :, :], normals)
+    return distances
 
 
 def contains(polygon: np.ndarray, points: np.ndarray, tol: float = 0.0) -> np.ndarray:
     """Boolean mask: which points lie in the closed convex polygon (grown by ``tol``)."""
-    return (edge_distances(polygon, points) >= -tol).all(axis=1)
+    # an array: the distances are [points, edges] (numpy's stubs allow a scalar for any axis)
+    return cast(np.ndarray, (edge_distances(polygon, points) >= -tol).all(axis=1))
 
 
 def clearance(polygon: np.ndarray, point: np.ndarray) -> float:
@@ -239,7 +243,8 @@ def sample_convex(polygon: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     u, r1, r2 = rng.random(3)
     k = min(int(np.searchsorted(np.cumsum(areas) / areas.sum(), u, side="right")), len(areas) - 1)
     s = math.sqrt(r1)
-    return (1 - s) * a + s * (1 - r2) * b[k] + s * r2 * c[k]
+    point: np.ndarray = (1 - s) * a + s * (1 - r2) * b[k] + s * r2 * c[k]
+    return point
 
 
 def crossings(path: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -24,7 +24,7 @@ def completions(dfa: DFA) -> dict[int, Word]:
     """A shortest word leading from each state to acceptance (states that cannot are absent)."""
     finish: dict[int, Word] = {}
     for q in range(dfa.n_states):
-        seen, queue = {q}, deque([(q, ())])
+        seen, queue = {q}, deque[tuple[int, Word]]([(q, ())])
         while queue:
             p, suffix = queue.popleft()
             if dfa.final[p]:
@@ -48,7 +48,7 @@ def window_sample(dfa: DFA, widths: Iterable[int], tiers: Iterable[Sequence[str]
     words: set[Word] = set()
     for tier, m in itertools.product([frozenset(t) for t in tiers], widths):
         start = (dfa.initial, (LEFT,)[:m - 1])
-        seen, queue = {start}, deque([(start, ())])
+        seen, queue = {start}, deque[tuple[tuple[int, Word], Word]]([(start, ())])
         while queue:
             (q, tail), word = queue.popleft()
             if dfa.final[q]:

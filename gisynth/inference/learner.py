@@ -15,7 +15,7 @@ so that a stored ``Grammar`` can answer membership on its own (``Grammar.accepts
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import ClassVar, Final
 
@@ -46,7 +46,7 @@ PAUSE: Final = _Pause()
 _RANK = {LEFT: 0, RIGHT: 2}
 
 
-def factor_key(factor: Factor) -> tuple:
+def factor_key(factor: Factor) -> tuple[int, tuple[tuple[int, str], ...]]:
     """Sort key for factors: shorter first, then symbol by symbol with ``⋊`` first and ``⋉`` last.
 
     >>> sorted([("b", "⋉"), ("⋊", "a"), ("a", "b")], key=factor_key)
@@ -75,7 +75,7 @@ class Grammar:
         if self.tier is not None:
             object.__setattr__(self, "tier", tuple(sorted(set(self.tier))))
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Factor]:
         return iter(self.sorted())
 
     def __len__(self) -> int:
@@ -155,7 +155,7 @@ class StringExtensionLearner(ABC):
 
         Returns whether the grammar grew, which is how a session tells new behaviour from old.
         """
-        if word is None or word is PAUSE:
+        if word is None or isinstance(word, _Pause):  # PAUSE is its only instance
             return False
         new = self.factors(word) - self._grammar
         self._grammar |= new
@@ -183,7 +183,7 @@ def learner_for(grammar: Grammar) -> StringExtensionLearner:
     return cls.from_grammar(grammar)
 
 
-def learn(learner: type[StringExtensionLearner] | Callable[[], StringExtensionLearner],
+def learn(learner: Callable[..., StringExtensionLearner],
           words: Iterable[Sequence[str] | _Pause | None], **params: object) -> Grammar:
     """Batch learning: ``Gim_f`` applied to the whole finite presentation ``words``.
 

@@ -117,11 +117,13 @@ def read_sample(path: Path | str, chars: bool = False, labels: bool = False) -> 
                 raise SampleError("a label needs a word before it (λ for the empty word)", Location(path, number))
             continue
         if stripped == EMPTY_WORD:
-            word: Word | None = ()
+            word: Word = ()
         else:
             word = tuple(stripped.split() if not chars else (c for c in stripped if not c.isspace()))
             if not checked.issuperset(word):
-                word = parse_word(raw, chars, Location(path, number))
+                parsed = parse_word(raw, chars, Location(path, number))
+                assert parsed is not None  # the line is neither blank nor a comment
+                word = parsed
                 checked.update(word)
         lines.append(SampleLine(number, stripped, word, label))
     return Sample(path, tuple(lines))

@@ -79,7 +79,8 @@ def off_diagonal_depth(dfa: DFA) -> int | None:
 
     def pair_id(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
         lo, hi = lo.astype(np.int64), hi.astype(np.int64)
-        return lo * (2 * n - lo - 1) // 2 + (hi - lo - 1)  # rows before lo, then the column
+        pair: np.ndarray = lo * (2 * n - lo - 1) // 2 + (hi - lo - 1)  # rows before lo, then the column
+        return pair
 
     sources, targets = [], []
     for a in range(len(m.alphabet)):
@@ -131,7 +132,7 @@ def is_sl_k(dfa: DFA, k: int) -> bool:
 
 
 def semiautomaton_dfa(n_states: int, alphabet: Sequence[str], next_table: np.ndarray,
-                      initial_states: Sequence[int], max_states: int | None = None) -> DFA:
+                      initial_states: Sequence[int] | np.ndarray, max_states: int | None = None) -> DFA:
     """The DFA of a semiautomaton's language: the words readable from some initial state.
 
     Raises ``CompileError`` if the table does not have ``n_states`` rows and one column per
@@ -148,7 +149,7 @@ def semiautomaton_dfa(n_states: int, alphabet: Sequence[str], next_table: np.nda
 
 
 def sl_class_of_semiautomaton(n_states: int, alphabet: Sequence[str], next_table: np.ndarray,
-                              initial_states: Sequence[int], max_states: int | None = None) -> SLVerdict:
+                              initial_states: Sequence[int] | np.ndarray, max_states: int | None = None) -> SLVerdict:
     """``sl_class`` for a semiautomaton (all states final, several initial states allowed);
     ``max_states`` bounds its DFA (the pair graph is quadratic in it): past it, a ``CompileError``.
 

@@ -74,7 +74,8 @@ class Hypothesis:
         adversary's moves off its tier): the paper's naive, static hypothesis."""
         indptr = self.product.factor_indptr
         free = (indptr[1:] == indptr[:-1]).reshape(self.environment.next.shape)
-        return free & (self.environment.next >= 0)
+        silent: np.ndarray = free & (self.environment.next >= 0)
+        return silent
 
     def full_switching(self) -> np.ndarray:
         """Every move of A2^(0) switched on (the agent assumes the adversary can do anything)."""
@@ -90,11 +91,12 @@ def build_hypothesis(model: Model, truth: EnvironmentProduct | None = None, lang
     """
     spec, env = model.spec, model.environment
     adversary = spec.adversary
-    if adversary is None and (language_class is None or k is None):
-        raise LearnError("the spec has no 'adversary' section: say which class the agent assumes (e.g. class: sl, k: 2)",
-                         spec.source.locate(()))
-    language_class = language_class or adversary.language_class
-    k = k if k is not None else adversary.k
+    if language_class is None or k is None:
+        if adversary is None:
+            raise LearnError("the spec has no 'adversary' section: say which class the agent assumes (e.g. class: sl, k: 2)",
+                             spec.source.locate(()))
+        language_class = language_class or adversary.language_class
+        k = k if k is not None else adversary.k
     tier = tier if tier is not None else (adversary.tier if adversary is not None and language_class == "tsl" else None)
     reads = adversary.reads if adversary is not None else "actions"
     acceptor = spec_acceptor(spec, adversary_symbols(spec, env, adversary), language_class, k, tier)

@@ -46,7 +46,7 @@ def optimal_replies(game: Game, region: Region, outcome: Outcome | None) -> np.n
     if outcome is None:
         return environment_replies(game, region)
     src = game.source
-    replies = game.turn[src] != AGENT
+    replies: np.ndarray = game.turn[src] != AGENT
     # Where the environment wins, only its strategy's edge (it has one there unless stuck).
     strategy = outcome.strategy
     wins = (game.turn != AGENT) & ~outcome.winning & (strategy >= 0)

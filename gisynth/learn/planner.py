@@ -93,11 +93,13 @@ class Planner:
         if self.reach:
             raise ValueError("a reachability planner plays a move of WS1*: use choose")
         self.solve()
-        return int(self.outcome.strategy[p])  # type: ignore[union-attr]  # set by solve
+        assert self.outcome is not None  # set by solve
+        return int(self.outcome.strategy[p])
 
     def _edges_of(self, pairs: list[int]) -> np.ndarray:
         """The game edges whose switch pair is one of ``pairs`` (eq. extendsw, inverted)."""
         if self._by_pair is None:
+            assert self.switching is not None  # pairs switch only where the agent learns
             env = np.flatnonzero(self.game.switch >= 0)
             indptr, order = group_by(self.game.switch[env], self.switching.size)
             self._by_pair = (indptr, env[order])
@@ -109,6 +111,7 @@ class Planner:
         move whose factors are now all known; return them, the move seen first."""
         if self.learner is None:
             return []
+        assert self.switching is not None  # a learner has a switching function
         u = int(self.game.components[p, 1])
         m = self.switching.shape[1]
         switched = self.learner.learn(u * m + action - self.game.n_agent_actions)

@@ -126,7 +126,7 @@ def _width(field: Field, table: np.ndarray | None) -> int:
         return len(field.text)
     if isinstance(field, Choice):
         assert table is not None
-        return table.shape[1]
+        return int(table.shape[1])
     values = _values(field, slice(None))
     return len(str(int(values.max()))) if values.size else 1
 

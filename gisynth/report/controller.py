@@ -142,7 +142,8 @@ def _at(values: np.ndarray, index: np.ndarray) -> np.ndarray:
     """``values[index]``, with any valid value where ``index`` is -1 (cells a ``where`` leaves out)."""
     if not len(values):
         return np.zeros(len(index), dtype=np.int64)
-    return values[np.maximum(index, 0)]
+    picked: np.ndarray = values[np.maximum(index, 0)]
+    return picked
 
 
 def _quoted_json(names: Sequence[str]) -> list[bytes]:
@@ -155,7 +156,8 @@ def _action_json(rows: _Rows) -> list[bytes]:
 
 def _move_actions(rows: _Rows) -> np.ndarray:
     game = rows.table.game
-    return game.actions[rows.table.move[rows.moves]].astype(np.int64)
+    actions: np.ndarray = game.actions[rows.table.move[rows.moves]].astype(np.int64)
+    return actions
 
 
 def strategy_json(table: StrategyTable, spec_name: str | None = None) -> str:
@@ -295,7 +297,10 @@ def strategy_mealy(table: StrategyTable, spec_name: str | None = None) -> str:
     """
     rows = _rows(table)
     q = json.dumps
-    ascii_names = lambda names: [q(name).encode() for name in names]  # noqa: E731  (json.dumps: ASCII escapes)
+
+    def ascii_names(names: Sequence[str]) -> list[bytes]:
+        return [q(name).encode() for name in names]  # json.dumps: ASCII escapes
+
     actions = ascii_names(table.game.action_names)
     head = [f"gisynth-mealy {VERSION}", f"spec {q(spec_name)}", f"objective {table.objective}",
             f"guarantee {q(guarantee(table))}",

@@ -9,8 +9,9 @@ string.
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping
 
-from rich.console import Console, Group
+from rich.console import Console, Group, RenderableType
 from rich.table import Table
 from rich.text import Text
 
@@ -93,7 +94,7 @@ def render_inference(console: Console, result: InferenceResult, lines: bool = Fa
     """Print the grammar and, if there was a test file, the summary of its lines, the first
     ``rejections`` rejected lines with their factors and, with ``lines``, every line's verdict;
     each under a one-line heading (a table title would wrap at the width of a narrow table)."""
-    parts: list = [Text(title(result), style="bold"), grammar_table(result)]
+    parts: list[RenderableType] = [Text(title(result), style="bold"), grammar_table(result)]
     if result.test_path is not None:
         n = result.n_tests
         heading = f"membership of {result.test_path}: {result.n_accepted} of {n} in L(G)"
@@ -128,7 +129,7 @@ def inference_json(result: InferenceResult) -> str:
     return _dumps(document)
 
 
-def _dumps(document: dict) -> str:
+def _dumps(document: Mapping[str, object]) -> str:
     """JSON with sorted keys, one top-level entry per line and one factor or test per line."""
     def dump(value: object) -> str:
         return json.dumps(value, ensure_ascii=False, sort_keys=True)

@@ -66,14 +66,16 @@ class Region:
 
 def _gather(indptr: np.ndarray, items: np.ndarray, nodes: np.ndarray) -> np.ndarray:
     """Concatenate ``items[indptr[v]:indptr[v+1]]`` for every v in ``nodes``."""
-    return items[csr_positions(indptr, nodes)]
+    gathered: np.ndarray = items[csr_positions(indptr, nodes)]
+    return gathered
 
 
 def _distinct(items: np.ndarray, scratch: np.ndarray) -> np.ndarray:
     """The distinct values of ``items`` (state ids) in O(len), using ``scratch`` ([n] int32)."""
     positions = np.arange(len(items), dtype=np.int32)
     scratch[items] = positions
-    return items[scratch[items] == positions]  # exactly one occurrence of each value won
+    distinct: np.ndarray = items[scratch[items] == positions]  # exactly one occurrence of each value won
+    return distinct
 
 
 def _numpy_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool) -> np.ndarray:

@@ -55,7 +55,8 @@ def _enabled(game: Game, edge_mask: np.ndarray | None) -> np.ndarray:
 
 
 def _stuck(game: Game, enabled: np.ndarray) -> np.ndarray:
-    return np.bincount(game.source[enabled], minlength=game.n_states) == 0
+    stuck: np.ndarray = np.bincount(game.source[enabled], minlength=game.n_states) == 0
+    return stuck
 
 
 def _by_rank(game: Game, enabled: np.ndarray, winning: np.ndarray, target: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -30,13 +30,14 @@ def dead_end_states(game: Game, edge_mask: np.ndarray | None = None) -> np.ndarr
         stuck = np.diff(game.indptr) == 0
     else:
         stuck = np.bincount(game.source[np.asarray(edge_mask, dtype=bool)], minlength=game.n_states) == 0
-    return stuck & ~game.final
+    dead: np.ndarray = stuck & ~game.final
+    return dead
 
 
 def stuck_environment(game: Game, edge_mask: np.ndarray | None = None) -> np.ndarray:
     """Mask of the environment's dead ends where the paper's rule lets the agent win (not where
     the play is lost already: ``Game.lost``)."""
-    stuck = dead_end_states(game, edge_mask) & (game.turn != AGENT)
+    stuck: np.ndarray = dead_end_states(game, edge_mask) & (game.turn != AGENT)
     return stuck if game.lost is None else stuck & ~game.lost
 
 
@@ -60,4 +61,5 @@ def won_by_dead_ends(game: Game, region: Region, acceptance: Acceptance | None =
     strict = strict or without_dead_ends(game, region, acceptance)
     if strict is None:
         return np.zeros(game.n_states, dtype=bool)
-    return region.winning & ~strict.winning
+    won: np.ndarray = region.winning & ~strict.winning
+    return won

@@ -69,7 +69,8 @@ def reach_acceptance(game: Game) -> Acceptance:
 
 def on_states(game: Game, values: np.ndarray) -> np.ndarray:
     """A per-task-state array lifted to game states (the task component of each state)."""
-    return np.asarray(values)[game.components[:, 3]]
+    lifted: np.ndarray = np.asarray(values)[game.components[:, 3]]
+    return lifted
 
 
 def first_per_source(game: Game, mask: np.ndarray) -> np.ndarray:
@@ -170,7 +171,8 @@ def lasso(game: Game, outcome: Outcome, start: int) -> Lasso:
         raise SolveError(f"state {game.label(start)} is not winning for the agent: no winning play")
     enabled = outcome.edge_mask
     seen: dict[int, int] = {}
-    states, edges = [start], []
+    states: list[int] = [start]
+    edges: list[int] = []
     q = start
     while q not in seen:
         seen[q] = len(states) - 1

@@ -43,10 +43,10 @@ def _region(rank: list[int], edge_mask: np.ndarray | None, dead_ends: DeadEnds) 
     return Region(readonly(ranks >= 0), readonly(ranks), mask, dead_ends)
 
 
-def to_networkx(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray | None = None) -> nx.MultiDiGraph:
+def to_networkx(game: Game, target: np.ndarray | None = None, edge_mask: np.ndarray | None = None) -> nx.MultiDiGraph[int]:
     """The enabled edges as a networkx multigraph; nodes carry ``agent``, ``target`` and ``lost`` (bools)."""
     target, mask = _inputs(game, target, edge_mask)
-    graph = nx.MultiDiGraph()
+    graph: nx.MultiDiGraph[int] = nx.MultiDiGraph()
     turn = game.turn.tolist()
     goal = target.tolist()
     lost = _lost(game)
@@ -56,18 +56,18 @@ def to_networkx(game: Game, target: np.ndarray | None = None, edge_mask: np.ndar
     return graph
 
 
-def fixed_point(graph: nx.MultiDiGraph, dead_ends: DeadEnds = PAPERS_RULE) -> list[int]:
+def fixed_point(graph: nx.MultiDiGraph[int], dead_ends: DeadEnds = PAPERS_RULE) -> list[int]:
     """Ranks by iterating eq. (attractor) on a graph from ``to_networkx`` (-1 outside)."""
     stuck_wins = dead_ends == PAPERS_RULE
-    rank = {q: 0 for q, goal in graph.nodes(data="target") if goal}
+    rank = {q: 0 for q, data in graph.nodes(data=True) if data["target"]}
     i = 0
     while True:  # W_i grows or the loop stops: at most |Q| + 1 rounds
         joined = []
-        for q, is_agent in graph.nodes(data="agent"):
-            if q in rank or graph.nodes[q]["lost"]:
+        for q, data in graph.nodes(data=True):
+            if q in rank or data["lost"]:
                 continue
             successors = [t for _, t in graph.out_edges(q)]
-            if is_agent:
+            if data["agent"]:
                 if any(t in rank for t in successors):  # exists sigma: T(q, sigma) in W_i
                     joined.append(q)
             elif all(t in rank for t in successors) and (successors or stuck_wins):  # forall sigma

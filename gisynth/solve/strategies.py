@@ -48,7 +48,7 @@ def reply_edges(game: Game, region: Region, outcome: Outcome | None = None) -> n
         return environment_replies(game, region)
     src = game.source
     enabled = np.ones(game.n_transitions, dtype=bool) if outcome.edge_mask is None else outcome.edge_mask
-    mask = enabled & (game.turn[src] != AGENT) & outcome.winning[src]
+    mask: np.ndarray = enabled & (game.turn[src] != AGENT) & outcome.winning[src]
     chosen = np.asarray(outcome.strategy)
     chosen = chosen[(game.turn != AGENT) & ~outcome.winning & (chosen >= 0)]
     mask[chosen] = True

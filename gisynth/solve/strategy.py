@@ -26,18 +26,23 @@ def _enabled(game: Game, region: Region) -> np.ndarray:
 def winning_strategy(game: Game, region: Region) -> np.ndarray:
     """WS1 as an edge mask: agent moves from the attractor that stay in it (Thm. win)."""
     src = game.source
-    return _enabled(game, region) & (game.turn[src] == AGENT) & region.winning[src] & region.winning[game.targets]
+    mask: np.ndarray = (_enabled(game, region) & (game.turn[src] == AGENT) & region.winning[src]
+                        & region.winning[game.targets])
+    return mask
 
 
 def _rank_step(game: Game, region: Region) -> np.ndarray:
     src = game.source
     rank = region.rank
-    return _enabled(game, region) & region.winning[src] & (rank[src] >= 1) & (rank[game.targets] == rank[src] - 1)
+    mask: np.ndarray = (_enabled(game, region) & region.winning[src] & (rank[src] >= 1)
+                        & (rank[game.targets] == rank[src] - 1))
+    return mask
 
 
 def optimal_strategy(game: Game, region: Region) -> np.ndarray:
     """WS1* of eq. (shortestws) as an edge mask: from q in V_i, the moves into V_{i-1}."""
-    return _rank_step(game, region) & (game.turn[game.source] == AGENT)
+    mask: np.ndarray = _rank_step(game, region) & (game.turn[game.source] == AGENT)
+    return mask
 
 
 def environment_replies(game: Game, region: Region) -> np.ndarray:
@@ -47,7 +52,8 @@ def environment_replies(game: Game, region: Region) -> np.ndarray:
     env = _enabled(game, region) & (game.turn[src] != AGENT)
     inside = _rank_step(game, region)
     outside = ~region.winning[src] & ~region.winning[game.targets]
-    return env & (inside | outside)
+    mask: np.ndarray = env & (inside | outside)
+    return mask
 
 
 def best_moves(game: Game, region: Region, q: int) -> np.ndarray:
@@ -113,7 +119,8 @@ def fastest_play(game: Game, region: Region, start: int, choose: Chooser = first
     """
     if not region.winning[start]:
         raise SolveError(f"state {game.label(start)} is not winning for the agent: no winning play")
-    states, edges = [start], []
+    states: list[int] = [start]
+    edges: list[int] = []
     q = start
     while region.rank[q] > 0:
         options = best_moves(game, region, q)

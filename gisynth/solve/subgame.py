@@ -156,7 +156,7 @@ class Subgame:
                                 else np.bincount(game.source[self.enabled], minlength=n).astype(np.int32))
             self._rindptr, self._preds = game.predecessors
             self._redges = game.reverse[1]
-            self._mark = free_marks(game.turn).astype(_mark_type(game.max_degree))
+            self._mark: np.ndarray = free_marks(game.turn).astype(_mark_type(game.max_degree))
             self._touched = np.empty(n, dtype=np.int32)
             self._out = np.empty(n, dtype=np.int32)
 

@@ -11,6 +11,7 @@ recurses once per level), and an alias is the anchored node itself, as in PyYAML
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any, Protocol, TypeAlias
 
 import yaml
 from yaml.resolver import Resolver
@@ -26,22 +27,33 @@ FAST_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 #   (SCALAR, tag, text, line, column, style)    style: ' " | > or None/"" when plain
 #   (SEQUENCE, tag, [items], line, column)
 #   (MAPPING, tag, [(key, value), ...], line, column)
-# line and column are the editor's, 1-based, of the node's start.
-Node = tuple
+# line and column are the editor's, 1-based, of the node's start. The kind says what each item is.
+Node: TypeAlias = tuple[Any, ...]
 SCALAR, SEQUENCE, MAPPING = 0, 1, 2
 KIND, TAG, VALUE, LINE, COLUMN, STYLE = range(6)
 STR_TAG = "tag:yaml.org,2002:str"
+# PyYAML's Resolver.resolve(kind, value, implicit) -> tag (its stub leaves it unannotated)
+Resolve: TypeAlias = Callable[[type[yaml.Node], str | None, "bool | tuple[bool, bool]"], str]
 
 
-def start_of(mark: yaml.Mark, editor_at: Callable[[int], tuple[int, int]] | None) -> tuple[int, int]:
+class Mark(Protocol):
+    """What a mark of PyYAML's parser, or of libyaml's, tells of a position."""
+
+    index: int
+    line: int
+    column: int
+
+
+def start_of(mark: Mark | None, editor_at: Callable[[int], tuple[int, int]] | None) -> tuple[int, int]:
     """The 1-based (line, column) of ``mark``: YAML's, or the editor's through ``editor_at``."""
+    assert mark is not None, "the parser marks every event"
     return (mark.line + 1, mark.column + 1) if editor_at is None else editor_at(mark.index)
 
 
 def scalar_tags() -> Callable[[yaml.ScalarEvent], str]:
     """The tag of a scalar event, its explicit one or the one PyYAML resolves for its spelling;
     each spelling is resolved once (a spec's names repeat)."""
-    resolve = Resolver().resolve
+    resolve: Resolve = Resolver().resolve
     resolved: dict[tuple[str, tuple[bool, bool]], str] = {}
 
     def tag_of(event: yaml.ScalarEvent) -> str:
@@ -68,9 +80,10 @@ def compose(text: str, editor_at: Callable[[int], tuple[int, int]] | None = None
     columns are YAML's, 1-based, unless ``editor_at`` is given: it turns a character index into
     the editor's (line, column), for texts where YAML breaks lines that editors do not. Raises
     PyYAML's errors, with their marks."""
-    resolve, tag_of = Resolver().resolve, scalar_tags()
+    resolve: Resolve = Resolver().resolve
+    tag_of = scalar_tags()
     anchors: dict[str, Node] = {}
-    stack: list[tuple[list, list | None]] = []  # open collections' children; a mapping's pending key
+    stack: list[tuple[list[Any], list[Node] | None]] = []  # open collections' children; a mapping's pending key
     root: Node | None = None
     documents = 0
     scalar_event, alias_event = yaml.ScalarEvent, yaml.AliasEvent
@@ -78,33 +91,33 @@ def compose(text: str, editor_at: Callable[[int], tuple[int, int]] | None = None
     for event in yaml.parse(text, Loader=loader or FAST_LOADER):
         kind = type(event)
         node: Node
-        if kind is scalar_event:
+        if isinstance(event, scalar_event):
             node = (SCALAR, tag_of(event), event.value, *start_of(event.start_mark, editor_at), event.style)
-        elif kind is sequence_start or kind is mapping_start:
+        elif isinstance(event, yaml.CollectionStartEvent):
             if len(stack) >= limits.MAX_NESTING:
                 raise yaml.composer.ComposerError(None, None, f"collections nested more than {limits.MAX_NESTING} deep",
-                                                  event.start_mark)
+                                                  event.start_mark)  # type: ignore[arg-type]  # the stub: PyYAML's Mark, not libyaml's
             sequence = kind is sequence_start
             tag = event.tag
             if tag is None or tag == "!":
                 tag = resolve(yaml.SequenceNode if sequence else yaml.MappingNode, None, True)
             node = (SEQUENCE if sequence else MAPPING, tag, [], *start_of(event.start_mark, editor_at))
-        elif kind is yaml.SequenceEndEvent or kind is yaml.MappingEndEvent:
+        elif isinstance(event, yaml.CollectionEndEvent):
             stack.pop()
             continue
-        elif kind is alias_event:
+        elif isinstance(event, alias_event):
             if event.anchor not in anchors:
                 raise yaml.composer.ComposerError(None, None, f"found undefined alias {event.anchor!r}",
-                                                  event.start_mark)
+                                                  event.start_mark)  # type: ignore[arg-type]  # the stub: PyYAML's Mark, not libyaml's
             node = anchors[event.anchor]
         else:
             if kind is yaml.DocumentStartEvent:
                 documents += 1
                 if documents > 1:
                     raise yaml.composer.ComposerError("expected a single document in the stream", None,
-                                                      "but found another document", event.start_mark)
+                                                      "but found another document", event.start_mark)  # type: ignore[arg-type]  # the stub: PyYAML's Mark, not libyaml's
             continue
-        if kind is not alias_event and event.anchor is not None:
+        if not isinstance(event, alias_event) and event.anchor is not None:
             anchors[event.anchor] = node
         if not stack:
             root = node

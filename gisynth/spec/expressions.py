@@ -99,7 +99,7 @@ def _parser() -> Lark:
     return Lark(_GRAMMAR, start=["expr", "range"], parser="lalr", propagate_positions=True)
 
 
-def _syntax(text: str, start: str) -> Tree:
+def _syntax(text: str, start: str) -> Tree[Token]:
     try:
         return _parser().parse(text, start=start)
     except UnexpectedEOF:
@@ -109,12 +109,13 @@ def _syntax(text: str, start: str) -> Tree:
             raise ExpressionError("the expression ends too early", len(text)) from None
         raise ExpressionError(f"unexpected {exc.token.value!r}", exc.token.start_pos or 0) from None
     except UnexpectedCharacters as exc:
-        raise ExpressionError(f"unexpected character {text[exc.pos_in_stream]!r}", exc.pos_in_stream) from None
+        at = exc.pos_in_stream or 0  # set for this kind; lark's class attribute says None
+        raise ExpressionError(f"unexpected character {text[at]!r}", at) from None
     except UnexpectedInput as exc:  # any other lark complaint still has a position
         raise ExpressionError("invalid expression", getattr(exc, "pos_in_stream", 0) or 0) from None
 
 
-def _offset(tree: Tree | Token) -> int:
+def _offset(tree: Tree[Token] | Token) -> int:
     if isinstance(tree, Token):
         return tree.start_pos or 0
     return tree.meta.start_pos if not tree.meta.empty else 0
@@ -132,11 +133,12 @@ class _Typer:
             raise ExpressionError(f"{what} needs {'an' if kind == INT else 'a'} {kind}, got {'an' if node.kind == INT else 'a'} {node.kind}", node.offset)
         return node
 
-    def node(self, tree: Tree) -> Node:
+    def node(self, tree: Tree[Token] | Token) -> Node:
+        assert isinstance(tree, Tree), "the grammar wraps every token in a rule"
         at = _offset(tree)
         rule, kids = tree.data, tree.children  # the grammar wraps every token in a rule
         if rule == "integer":
-            return Node("const", (), int(kids[0]), INT, at)
+            return Node("const", (), int(str(kids[0])), INT, at)
         if rule in ("true", "false"):
             return Node("const", (), rule == "true", BOOL, at)
         if rule == "name":
@@ -239,17 +241,21 @@ def _eval(node: Node, env: Mapping[str, np.ndarray], active: np.ndarray, size: i
         return ~_eval(node.children[0], env, active, size)
     left = _eval(node.children[0], env, active, size)
     if op == "and":
-        return left & _eval(node.children[1], env, active & left, size)
+        both: np.ndarray = left & _eval(node.children[1], env, active & left, size)
+        return both
     if op == "or":
-        return left | _eval(node.children[1], env, active & ~left, size)
+        either: np.ndarray = left | _eval(node.children[1], env, active & ~left, size)
+        return either
     right = _eval(node.children[1], env, active, size)
     if op in ("/", "%"):
         zero = (right == 0) & active
         if zero.any():
             raise ExpressionError("division by zero", node.children[1].offset, index=int(np.argmax(zero)))
         safe = np.where(right == 0, 1, right)
-        return left // safe if op == "/" else left % safe
-    return _BINARY[op](left, right)
+        quotient: np.ndarray = left // safe if op == "/" else left % safe
+        return quotient
+    value: np.ndarray = _BINARY[op](left, right)
+    return value
 
 
 _BINARY = {

@@ -14,6 +14,7 @@ from pydantic_core import ErrorDetails
 from gisynth.errors import Location, SpecError, did_you_mean
 from gisynth.spec import models
 from gisynth.spec.grid_map import MapError
+from gisynth.spec.marks import SpecPath
 from gisynth.spec.references import check_references
 from gisynth.spec.source import SourceMap, format_path, parse_yaml, paused_gc, read_yaml
 
@@ -28,7 +29,7 @@ def _models_in(annotation: Any) -> list[type[BaseModel]]:
     return found
 
 
-def _fields_at(path: tuple) -> list[str]:
+def _fields_at(path: SpecPath) -> list[str]:
     """The field names valid in the mapping at ``path`` (the parent of an unknown field)."""
     candidates: list[type[BaseModel]] = [models.Spec]
     for part in path:
@@ -49,9 +50,9 @@ _MODEL_TAGS = frozenset(name for name, value in vars(models).items()
                         if isinstance(value, type) and issubclass(value, BaseModel))
 
 
-def _data_path(data: Any, loc: tuple) -> tuple:
+def _data_path(data: Any, loc: SpecPath) -> SpecPath:
     """Keep the parts of a pydantic ``loc`` that index the user's data (drop union branch tags)."""
-    path: list = []
+    path: list[str | int] = []
     node = data
     for part in loc:
         if isinstance(node, dict) and part in _MODEL_TAGS and part not in node:
@@ -69,7 +70,7 @@ def _data_path(data: Any, loc: tuple) -> tuple:
     return tuple(path)
 
 
-def _describe(error: ErrorDetails, path: tuple) -> tuple[str, str | None]:
+def _describe(error: ErrorDetails, path: SpecPath) -> tuple[str, str | None]:
     kind = error["type"]
     last = path[-1] if path else None
     if kind == "missing":
@@ -98,7 +99,7 @@ def _listed(errors: list[ErrorDetails], data: Any) -> str:
     return text + (f"; {rest} more not shown" if rest > 0 else "")
 
 
-def _map_cell(error: ErrorDetails, path: tuple, data: Any, source: SourceMap) -> Location | None:
+def _map_cell(error: ErrorDetails, path: SpecPath, data: Any, source: SourceMap) -> Location | None:
     """Where a map's bad cell is in the file: its row's line, when the map is a block scalar
     (``grid: |``) whose rows are the file's lines; None otherwise."""
     cause = (error.get("ctx") or {}).get("error")

@@ -9,6 +9,7 @@ nothing is checked here; a text with aliases is left to the builder (None), whic
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import yaml
 
@@ -28,26 +29,25 @@ def event_marks(text: str, editor_at: Callable[[int], tuple[int, int]] | None = 
     quoted: set[SpecPath] = set()
     # Open collections: [path, next index] for a sequence, [path, None or the pending key] for a
     # mapping (a mapping's entry is a key when nothing is pending).
-    stack: list[list] = []
+    stack: list[list[Any]] = []
     is_mapping: list[bool] = []
     scalar_event = yaml.ScalarEvent
-    starts = (yaml.SequenceStartEvent, yaml.MappingStartEvent)
-    ends = (yaml.SequenceEndEvent, yaml.MappingEndEvent)
     for event in yaml.parse(text, Loader=FAST_LOADER):
         kind = type(event)
         if kind is yaml.AliasEvent:
             return None
-        if kind in ends:
+        if isinstance(event, yaml.CollectionEndEvent):
             stack.pop()
             is_mapping.pop()
             continue
-        if kind is not scalar_event and kind not in starts:
+        if not isinstance(event, (scalar_event, yaml.CollectionStartEvent)):
             continue
         if not stack:
             path: SpecPath = ()
         elif is_mapping[-1]:
             top = stack[-1]
             if top[1] is None:  # a key: its text, as the builder turns it into a string
+                assert isinstance(event, scalar_event)  # the builder read the text: keys are scalars
                 top[1] = str(scalar_value(constructor, tag_of(event), event.value))
                 continue
             path = top[0] + (top[1],)
@@ -57,7 +57,7 @@ def event_marks(text: str, editor_at: Callable[[int], tuple[int, int]] | None = 
             path = top[0] + (top[1],)
             top[1] += 1
         marks[path] = start_of(event.start_mark, editor_at)
-        if kind is scalar_event:
+        if isinstance(event, scalar_event):
             if event.style == "'" or event.style == '"':
                 quoted.add(path)
         else:

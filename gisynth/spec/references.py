@@ -10,6 +10,7 @@ from collections.abc import Iterable
 from gisynth import limits
 from gisynth.errors import SpecError, did_you_mean
 from gisynth.spec.expand import ExpandedTransition, expand_transitions, player_actions
+from gisynth.spec.marks import SpecPath
 from gisynth.spec.models import PlayerSpec, Spec
 
 
@@ -17,16 +18,16 @@ class _Checker:
     def __init__(self, spec: Spec):
         self.spec = spec
 
-    def fail(self, loc: tuple, message: str, hint: str | None = None) -> None:
+    def fail(self, loc: SpecPath, message: str, hint: str | None = None) -> None:
         raise SpecError(message, self.spec.source.locate(loc), hint)
 
-    def known(self, name: str, choices: dict[str, None], what: str, loc: tuple) -> None:
+    def known(self, name: str, choices: dict[str, None], what: str, loc: SpecPath) -> None:
         """``choices`` is an ordered dict (``dict.fromkeys``): membership in O(1), so checking a
         spec is linear in its size, and hints in spec order."""
         if name not in choices:
             self.fail(loc, f"unknown {what} {name!r}", did_you_mean(name, choices))
 
-    def unique(self, names: Iterable[str], what: str, loc: tuple) -> None:
+    def unique(self, names: Iterable[str], what: str, loc: SpecPath) -> None:
         seen: set[str] = set()
         for index, name in enumerate(names):
             if name in seen:
@@ -73,13 +74,13 @@ class _Checker:
         if player.moves == "complete" and player.silent in states and len(states) > 1:
             other = next(q for q in player.states if q != player.silent)
             expanded.append(ExpandedTransition(other, player.silent, player.silent, (), (section, "moves")))
-        for t in expanded:
-            if player.silent is not None and t.action == player.silent:
+        for move in expanded:
+            if player.silent is not None and move.action == player.silent:
                 # A move with the silent action's name would be read as the self-loop.
-                explicit = t.loc[1] == "transitions"
-                self.fail(t.loc + (("action",) if explicit else ()),
+                explicit = move.loc[1] == "transitions"
+                self.fail(move.loc + (("action",) if explicit else ()),
                           f"the silent action {player.silent!r} is a self-loop everywhere already"
-                          + ("" if explicit else f", but this names a move {t.source} -> {t.target} by it"),
+                          + ("" if explicit else f", but this names a move {move.source} -> {move.target} by it"),
                           "remove this transition" if explicit else "rename the silent action")
 
     def interaction(self, agent_actions: list[str], env_actions: list[str]) -> None:

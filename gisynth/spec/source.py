@@ -25,7 +25,7 @@ from gisynth.errors import GisynthError, Location, SpecError, one_line
 from gisynth.spec.compose import (COLUMN, KIND, LINE, MAPPING, SEQUENCE, STR_TAG, STYLE, TAG, VALUE, Node, compose,
                                   scalar_value, start_of)
 from gisynth.spec.input_files import read_input
-from gisynth.spec.marks import Marks, event_marks
+from gisynth.spec.marks import Marks, SpecPath, event_marks
 
 # What YAML 1.1 allows in a stream (its "printable" set), plus the lone surrogates it forbids.
 _NOT_PRINTABLE = re.compile("[^\x09\x0A\x0D\x20-\x7E\x85\xA0-\uD7FF\uE000-\uFFFD\U00010000-\U0010FFFF]")
@@ -179,7 +179,7 @@ class _Builder:
         self.nodes = 0
         self.constructor = yaml.SafeLoader("")
 
-    def fail(self, node: Node, message: str, loc: tuple, hint: str | None = None) -> SpecError:
+    def fail(self, node: Node, message: str, loc: SpecPath, hint: str | None = None) -> SpecError:
         return SpecError(message, Location(self.file, node[LINE], node[COLUMN], format_path(loc) or None), hint)
 
     def build(self, node: Node, loc: tuple[str | int, ...], key: bool = False) -> Any:

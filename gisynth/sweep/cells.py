@@ -21,7 +21,7 @@ import time
 from collections import OrderedDict
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from pydantic import ValidationError
 
@@ -33,6 +33,7 @@ from gisynth.learn.objective import solve_truth
 from gisynth.pipeline import Model, build_model, compile_game
 from gisynth.spec.input_files import read_input
 from gisynth.spec.load import spec_from_data
+from gisynth.spec.marks import SpecPath
 from gisynth.spec.models import AdversarySpec, Spec
 from gisynth.spec.source import SourceMap, parse_yaml
 from gisynth.sweep.plan import Plan
@@ -165,7 +166,7 @@ def expand(plan: Plan, source: SourceMap) -> list[Cell]:
 
 
 def _cross(plan: Plan, start: int, spec: SpecSource, objective: str, language_class: str | None, k: int | None,
-           adversary: AdversarySpec | None, where: tuple) -> list[Cell]:
+           adversary: AdversarySpec | None, where: tuple[tuple[str, Location], ...]) -> list[Cell]:
     """The cells of one (spec, objective, class, k): the remaining axes crossed."""
     effective_class = language_class or (adversary.language_class if adversary else None)
     effective_k = k if k is not None else (adversary.k if adversary else None)
@@ -189,8 +190,8 @@ class SetupCache:
     def __init__(self, size: int = 8):
         self.size = size
         self.builds = 0  # how many true games were compiled (tests check: once per spec)
-        self._models: OrderedDict[tuple, tuple[Model, Any, Any]] = OrderedDict()
-        self._setups: OrderedDict[tuple, LearningSetup | GisynthError] = OrderedDict()
+        self._models: OrderedDict[tuple[str, str, int], tuple[Model, Any, Any]] = OrderedDict()
+        self._setups: OrderedDict[tuple[str, str, int, str | None, int | None], LearningSetup | GisynthError] = OrderedDict()
         self._lock = threading.Lock()  # a Dask worker may run several threads
 
     def setup(self, cell: Cell) -> LearningSetup:
@@ -223,7 +224,11 @@ class SetupCache:
         return LearningSetup(model.spec, game, region, hypothesis, outcome)
 
 
-def _trim(cache: OrderedDict, size: int) -> None:
+_Key = TypeVar("_Key")
+_Value = TypeVar("_Value")
+
+
+def _trim(cache: OrderedDict[_Key, _Value], size: int) -> None:
     while len(cache) > size:
         cache.popitem(last=False)
 
@@ -231,7 +236,9 @@ def _trim(cache: OrderedDict, size: int) -> None:
 class _PlanOverrides(SourceMap):
     """A spec's source map that places the adversary values a plan overrode at the plan's lines."""
 
-    def __init__(self, spec_source: SourceMap, overrides: dict[tuple, Location]):
+    overrides: dict[SpecPath, Location]
+
+    def __init__(self, spec_source: SourceMap, overrides: dict[SpecPath, Location]):
         super().__init__(spec_source.file, spec_source.text)
         object.__setattr__(self, "overrides", overrides)
 

@@ -10,14 +10,15 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias, TypeVar
 
 from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
+from pydantic_core import ErrorDetails
 
 from gisynth.check.findings import WARNING, Finding
 from gisynth.errors import SpecError, did_you_mean
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.learn.session import ADVERSARIES, AGENTS, DEFAULT_MAX_TURNS_PER_GAME
+from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME, Adversary, Agent
 from gisynth.spec.load import _data_path, _describe
 from gisynth.spec.models import AdversarySpec
 from gisynth.spec.scalars import NUMBERS_ONLY
@@ -25,7 +26,7 @@ from gisynth.spec.source import SourceMap, read_yaml
 
 SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
 SCHEMA_ID = "urn:gisynth:sweep-plan:1"
-INITIAL_HYPOTHESES = ("static", "full")  # gisynth learn --initial-hypothesis
+InitialHypothesis = Literal["static", "full"]  # gisynth learn --initial-hypothesis
 MAX_CELLS = 1_000_000
 
 LanguageClass = AdversarySpec.model_fields["language_class"].annotation
@@ -36,7 +37,7 @@ def _one_or_many(value: Any) -> Any:
     return value if isinstance(value, (list, tuple)) else [value]
 
 
-def _distinct(values: tuple) -> tuple:
+def _distinct(values: tuple[object, ...]) -> tuple[object, ...]:
     """An axis lists each value once (a value listed twice would count its sessions twice)."""
     seen: set[str] = set()
     for value in values:
@@ -52,6 +53,17 @@ def axis(value_type: Any) -> Any:
     listed = Annotated[list[value_type], Field(min_length=1, json_schema_extra={"uniqueItems": True})]
     return Annotated[tuple[value_type, ...], Field(min_length=1), AfterValidator(_distinct),
                      BeforeValidator(_one_or_many, json_schema_input_type=value_type | listed)]
+
+
+if TYPE_CHECKING:
+    _Value = TypeVar("_Value")
+    Axis: TypeAlias = tuple[_Value, ...]  # what a validated axis holds
+else:
+    class Axis:
+        """``Axis[T]`` is ``axis(T)``: pydantic reads the annotation when the model is built."""
+
+        def __class_getitem__(cls, value_type: Any) -> Any:
+            return axis(value_type)
 
 
 PositiveInt = Annotated[int, Field(ge=1), NUMBERS_ONLY]  # numbers only: YAML true or "3" is no count (2.0 is 2, as in JSON Schema)
@@ -79,27 +91,27 @@ class Plan(PlanModel):
     """Shown in the summary."""
     description: str | None = None
     """Free text about the sweep."""
-    specs: axis(str)
+    specs: Axis[str]
     """Spec files or globs (``specs/*.yaml``), relative to the plan file."""
-    seeds: SeedRange | axis(Annotated[int, Field(ge=0), NUMBERS_ONLY]) = (0,)
+    seeds: SeedRange | Axis[Annotated[int, Field(ge=0), NUMBERS_ONLY]] = (0,)
     """Seeds as a range ``{first: 0, count: 100}`` or a list; each seed is one session per agent."""
-    agents: axis(Literal[AGENTS]) = AGENTS
+    agents: Axis[Agent] = AGENTS
     """The agents that play (as ``gisynth learn --agent``)."""
-    adversaries: axis(Literal[ADVERSARIES]) = ("optimal",)
+    adversaries: Axis[Adversary] = ("optimal",)
     """How the adversary plays the true game (as ``gisynth learn --adversary``)."""
-    classes: axis(LanguageClass | None) = (None,)
+    classes: Axis[LanguageClass | None] = (None,)
     """The class the agent assumes of its adversary; null: the spec's ``adversary.class``."""
-    k: axis(Annotated[int, Field(ge=1, le=12), NUMBERS_ONLY] | None) = (None,)
+    k: Axis[Annotated[int, Field(ge=1, le=12), NUMBERS_ONLY] | None] = (None,)
     """The k of that class; null: the spec's ``adversary.k``."""
-    games: axis(PositiveInt) = (300,)
+    games: Axis[PositiveInt] = (300,)
     """Games per session."""
-    max_turns_per_game: axis(PositiveInt) = (DEFAULT_MAX_TURNS_PER_GAME,)
+    max_turns_per_game: Axis[PositiveInt] = (DEFAULT_MAX_TURNS_PER_GAME,)
     """Cut a game after this many turns (both players)."""
-    max_turns: axis(PositiveInt | None) = (None,)
+    max_turns: Axis[PositiveInt | None] = (None,)
     """Stop a session after this many turns in all; null: no limit."""
-    initial_hypotheses: axis(Literal[INITIAL_HYPOTHESES]) = ("static",)
+    initial_hypotheses: Axis[InitialHypothesis] = ("static",)
     """The learner's first hypothesis (as ``gisynth learn --initial-hypothesis``)."""
-    objectives: axis(dict[str, Any]) = ({},)
+    objectives: Axis[dict[str, Any]] = ({},)
     """Mappings laid over each spec's ``task`` section: a key replaces the spec's, null removes it."""
     max_states: PositiveInt = DEFAULT_MAX_STATES
     """Refuse games with more reachable states (a cell error)."""
@@ -127,7 +139,8 @@ def plan_from_data(data: Any, source: SourceMap) -> Plan:
     except ValidationError as exc:
         # The deepest error (union tags dropped); at equal depth, not the union branch of the
         # other shape (a list of seeds is not a mistaken range).
-        errors = [{**e, "loc": tuple(part for part in e["loc"] if part != SeedRange.__name__)} for e in exc.errors()]
+        errors: list[ErrorDetails] = [{**e, "loc": tuple(part for part in e["loc"] if part != SeedRange.__name__)}
+                                      for e in exc.errors()]
         best = max(errors, key=lambda e: (len(_data_path(data, e["loc"])), e["type"] != "model_type"))
         path = _data_path(data, best["loc"])
         message, hint = _describe(best, path)

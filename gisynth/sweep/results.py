@@ -86,7 +86,7 @@ def results_parquet(rows: Sequence[Row]) -> bytes:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    types = {"int": pa.int64(), "str": pa.string()}
+    types: dict[str, pa.DataType] = {"int": pa.int64(), "str": pa.string()}
     schema = pa.schema([(name, types[kind]) for name, kind in COLUMNS])
     table = pa.Table.from_pylist(list(rows), schema=schema)
     sink = io.BytesIO()

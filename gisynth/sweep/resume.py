@@ -153,5 +153,5 @@ class ResultStore:
 _EMPTY = CellResult(-1, None, None, 0.0)
 
 
-def _axes(row: Row, names: list[str]) -> list:
+def _axes(row: Row, names: list[str]) -> list[object]:
     return [row[name] for name in names]

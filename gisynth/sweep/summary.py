@@ -12,6 +12,7 @@ import io
 import statistics
 from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import cast
 
 from rich import box
 from rich.console import Console
@@ -34,8 +35,9 @@ def varying_axes(rows: Sequence[Row]) -> list[str]:
     return [axis for axis in SUMMARY_AXES if axis == "agent" or len({row[axis] for row in rows}) > 1]
 
 
-def _median(values: list) -> float | None:
-    return None if not values or any(v is None for v in values) else statistics.median(values)
+def _median(values: list[float | None]) -> float | None:
+    numbers = [v for v in values if v is not None]
+    return None if not values or len(numbers) < len(values) else statistics.median(numbers)
 
 
 def _label(value: object) -> str:
@@ -76,8 +78,9 @@ def show_summary(console: Console, rows: Sequence[Row], seconds: Mapping[int, fl
         if axis not in tables:
             tables[axis] = _table(title if axis is None else f"by {axis}", axis)
         entry = group_medians(group, seconds)
-        ran = entry["cells"] > entry["failed"]
-        cells = f"{entry['cells'] - entry['failed']}/{entry['cells']}" if entry["failed"] else str(entry["cells"])
+        counted, failed = cast(int, entry["cells"]), cast(int, entry["failed"])  # group_medians counts them
+        ran = counted > failed
+        cells = f"{counted - failed}/{counted}" if failed else str(counted)
         numbers = [("-" if not ran else "never" if entry[name] is None else f"{entry[name]:g}") for name in SHOWN]
         head = [agent] if axis is None else [_label(value), agent]
         tail = ["-" if entry["seconds"] is None else f"{entry['seconds']:.3f}"] if axis is None else []

@@ -11,7 +11,7 @@ array evaluator would meet it too.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 
 from gisynth.errors import CompileError
 from gisynth.spec.expressions import BOOL, Expression, ExpressionError, Node
@@ -23,9 +23,9 @@ MAX_PAIRS = 1 << 18   # value pairs one operator may combine before the backend 
 Values = dict[int, BDD]
 Where = Mapping[str, tuple[Field, bool]]   # variable -> its field and whether it reads the next bits
 
-_ARITH = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b,
+_ARITH: dict[str, Callable[[int, int], int]] = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b,
           "/": lambda a, b: a // b, "%": lambda a, b: a % b}
-_COMPARE = {"==": lambda a, b: a == b, "!=": lambda a, b: a != b, "<": lambda a, b: a < b,
+_COMPARE: dict[str, Callable[[int, int], bool]] = {"==": lambda a, b: a == b, "!=": lambda a, b: a != b, "<": lambda a, b: a < b,
             "<=": lambda a, b: a <= b, ">": lambda a, b: a > b, ">=": lambda a, b: a >= b}
 
 

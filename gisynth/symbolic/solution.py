@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 from gisynth.errors import Location, SolveError
 from gisynth.spec.models import Spec
+from gisynth.symbolic.bdd import BDD
 from gisynth.symbolic.game import SymbolicGame, compile_symbolic
 from gisynth.symbolic.solve import attractor, safety
 
@@ -62,7 +63,7 @@ def solve_symbolic(spec: Spec, game: SymbolicGame | None = None) -> SymbolicSolu
 def _solve(spec: Spec, game: SymbolicGame) -> SymbolicSolution:
     m = game.manager
     states = game.reachable()
-    rings: list = []
+    rings: list[BDD] = []
     if game.task.kind == "reach":
         rings = attractor(game, states & ~game.turn & game.task.final, states)
         won = m.false

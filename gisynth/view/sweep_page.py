@@ -26,7 +26,10 @@ def _chart(rows: Sequence[Row]) -> str:
     agents = list(dict.fromkeys(row["agent"] for row in rows))
     top = max([1] + [row["wins"] for row in rows])
     step = (WIDTH - 2 * PAD) / max(1, len(agents))
-    y = lambda w: HEIGHT - PAD - (HEIGHT - 2 * PAD) * w / top  # noqa: E731
+
+    def y(w: float) -> float:
+        return HEIGHT - PAD - (HEIGHT - 2 * PAD) * w / top
+
     parts = [f'<line x1="{PAD}" y1="{HEIGHT - PAD}" x2="{WIDTH - PAD}" y2="{HEIGHT - PAD}" stroke="#000"/>',
              f'<line x1="{PAD}" y1="{PAD}" x2="{PAD}" y2="{HEIGHT - PAD}" stroke="#000"/>',
              f'<text x="{PAD - 6}" y="{PAD + 4}" text-anchor="end" font-size="11">{top:,}</text>',
