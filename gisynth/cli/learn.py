@@ -12,13 +12,39 @@ from gisynth.cli.app import app, console, err_console, progress, quiet, read_spe
 from gisynth.cli.outputs import write_each
 from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.learn.session import ADVERSARIES, AGENTS, DEFAULT_MAX_TURNS_PER_GAME, NO_LEARNING
+from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
 
-AgentChoice = Enum("AgentChoice", {name.replace("-", "_"): name for name in (*AGENTS, "all")}, type=str)
-AdversaryChoice = Enum("AdversaryChoice", {name: name for name in ADVERSARIES}, type=str)
-HypothesisChoice = Enum("HypothesisChoice", {name: name for name in ("static", "full")}, type=str)
-ClassChoice = Enum("ClassChoice", {name: name for name in ("sl", "sp", "tsl")}, type=str)
-NoLearningChoice = Enum("NoLearningChoice", {name: name for name in NO_LEARNING}, type=str)
+
+# Spelled out for the type checker (an Enum built from a tuple has no members it can see); the
+# values are learn.session's AGENTS, ADVERSARIES and NO_LEARNING, which tests/cli checks they match.
+class AgentChoice(str, Enum):
+    learning = "learning"
+    no_learning = "no-learning"
+    full_knowledge = "full-knowledge"
+    all = "all"
+
+
+class AdversaryChoice(str, Enum):
+    optimal = "optimal"
+    counter = "counter"
+    random = "random"
+    static = "static"
+
+
+class HypothesisChoice(str, Enum):
+    static = "static"
+    full = "full"
+
+
+class ClassChoice(str, Enum):
+    sl = "sl"
+    sp = "sp"
+    tsl = "tsl"
+
+
+class NoLearningChoice(str, Enum):
+    replan = "replan"
+    blind = "blind"
 
 
 @app.command()

@@ -10,9 +10,13 @@ import typer
 from rich.markup import escape
 
 from gisynth.cli.app import app, console, err_console, user_errors
-from gisynth.sweep.summary import PLOT_AXES
 
-PlotAxis = Enum("PlotAxis", {name: name for name in PLOT_AXES}, type=str)
+# sweep.summary's PLOT_AXES, spelled out for the type checker (tests/sweep checks they match); a
+# literal, as "class" is no name for a class attribute.
+PlotAxis = Enum("PlotAxis", {"agent": "agent", "spec": "spec", "objective": "objective", "class": "class", "k": "k",
+                             "initial_hypothesis": "initial_hypothesis", "adversary": "adversary", "games": "games",
+                             "max_turns_per_game": "max_turns_per_game", "max_turns": "max_turns", "seed": "seed"},
+                type=str)
 
 
 @app.command()

@@ -102,3 +102,15 @@ def test_a_k_below_the_spec_warns_and_the_over_general_model_is_not_identified()
                                             "--json", "-"]).stdout)["agents"]["learning"]
     assert report["identified_at_turn"] is None and report["over_general"] == 16
     assert report["over_general_example"] == {"start": "g2", "history": ["to1"], "state": "g1", "move": "to2"}
+
+
+def test_the_choices_are_the_sessions_values():
+    # The CLI spells the choices out for the type checker; learn.session's tuples are the truth.
+    from gisynth.cli.learn import AdversaryChoice, AgentChoice, ClassChoice, NoLearningChoice
+    from gisynth.learn.session import ADVERSARIES, AGENTS, NO_LEARNING
+    from gisynth.spec.models import AdversarySpec
+
+    assert [c.value for c in AgentChoice] == [*AGENTS, "all"]
+    assert [c.value for c in AdversaryChoice] == list(ADVERSARIES)
+    assert [c.value for c in NoLearningChoice] == list(NO_LEARNING)
+    assert tuple(c.value for c in ClassChoice) == AdversarySpec.model_fields["language_class"].annotation.__args__

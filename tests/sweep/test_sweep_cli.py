@@ -81,3 +81,11 @@ def test_warnings_are_printed_and_the_sweep_runs(door_plan, tmp_path):
     result = runner.invoke(app, ["sweep", str(plan), "-o", str(tmp_path / "out"), "--workers", "1"])
     assert result.exit_code == 0, result.output
     assert f"{plan}:" in result.stderr and "warning: max_turns[0]: 1000 turns is never reached" in result.stderr
+
+
+def test_the_plot_axes_are_the_summarys():
+    # The CLI spells them out for the type checker; sweep.summary's PLOT_AXES is the truth.
+    from gisynth.cli.sweep import PlotAxis
+    from gisynth.sweep.summary import PLOT_AXES
+
+    assert tuple(a.value for a in PlotAxis) == PLOT_AXES
