@@ -18,11 +18,11 @@ from gisynth.arrays import csr_positions, readonly
 from gisynth.control.strategy_table import StrategyTable, cover
 from gisynth.errors import SolveError
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
-from gisynth.solve.attractor import Region
+from gisynth.solve.attractor import DeadEnds, Region
 from gisynth.solve.counter import CounterStrategy
 
 
-def counter_table(game: Game, counter: CounterStrategy, dead_ends: str) -> StrategyTable:
+def counter_table(game: Game, counter: CounterStrategy, dead_ends: DeadEnds) -> StrategyTable:
     """The covered part of the environment's winning strategy from the lost initial states.
 
     Raises
@@ -42,6 +42,6 @@ def counter_table(game: Game, counter: CounterStrategy, dead_ends: str) -> Strat
     over = (counter.rank == 0) if counter.objective == "safety" else np.zeros(game.n_states, dtype=bool)
     ends = counter.winning & (over | stuck)
     covered = cover(game, starts, counter.move.astype(np.int64), ends, enabled, environment)
-    region = Region(counter.winning, counter.rank, counter.edge_mask, dead_ends)  # type: ignore[arg-type]
+    region = Region(counter.winning, counter.rank, counter.edge_mask, dead_ends)
     return StrategyTable(game, region, readonly(counter.move.astype(np.int64)), readonly(covered),
                          readonly(ends & covered), readonly(starts), counter.objective, ENVIRONMENT)

@@ -132,7 +132,8 @@ class _Product:
         if len(parts) == 2:  # mixed turns: restore (state order, action order)
             pos = np.concatenate([parts[0][0], parts[1][0]])
             order = np.argsort(pos, kind="stable")
-            return tuple(np.concatenate([parts[0][i], parts[1][i]])[order] for i in range(3))  # type: ignore[return-value]
+            merged_who, merged_codes, merged_act = (np.concatenate([parts[0][i], parts[1][i]])[order] for i in range(3))
+            return merged_who, merged_codes, merged_act
         if parts:
             return parts[0]
         empty = np.empty(0, dtype=np.int64)

@@ -77,9 +77,10 @@ def rk4_step(state: State, dt: float, field: Field, gain: float, offset: float) 
     k2 = derivative(_axpy(state, k1, dt / 2), field, gain, offset)
     k3 = derivative(_axpy(state, k2, dt / 2), field, gain, offset)
     k4 = derivative(_axpy(state, k3, dt), field, gain, offset)
-    return tuple(s + dt / 6 * (a + 2 * b + 2 * c + d)   # type: ignore[return-value]
-                 for s, a, b, c, d in zip(state, k1, k2, k3, k4))
+    x, y, theta, wx, wy = (s + dt / 6 * (a + 2 * b + 2 * c + d) for s, a, b, c, d in zip(state, k1, k2, k3, k4))
+    return x, y, theta, wx, wy
 
 
 def _axpy(state: State, slope: State, h: float) -> State:
-    return tuple(s + h * k for s, k in zip(state, slope))  # type: ignore[return-value]
+    x, y, theta, wx, wy = (s + h * k for s, k in zip(state, slope))
+    return x, y, theta, wx, wy

@@ -71,7 +71,8 @@ def _bool(m: Manager, node: Node, where: Where, care: BDD) -> BDD:
 def _int(m: Manager, node: Node, where: Where, care: BDD) -> Values:
     op = node.op
     if op == "const":
-        return {int(node.value): m.true}  # type: ignore[arg-type]
+        assert isinstance(node.value, int)  # a constant is an int or a bool
+        return {int(node.value): m.true}
     if op == "var":
         field, nxt = where[str(node.value)]
         return field.values(m, nxt)
