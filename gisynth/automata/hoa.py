@@ -27,6 +27,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from gisynth import limits
 from gisynth.automata.hoa_tokens import Token, iter_tokens
@@ -42,7 +43,7 @@ WORDS_HEADER = "gisynth-words"
 
 # A label is a small tree: ("t",), ("f",), ("ap", i), ("not", x), ("and", x, y), ("or", x, y),
 # or ("val", i) for the i-th implicit label (exactly the propositions of bitset i hold).
-Label = tuple
+Label = tuple[Any, ...]
 
 
 @dataclass(frozen=True)
@@ -307,10 +308,10 @@ class _Parser:
         states: dict[int, HoaState] = {}
         while self.at("HEADER", "State"):
             key = self.take("HEADER")
-            label = None
+            state_label: Label | None = None
             if self.at("PUNCT", "["):
                 self.advance()
-                label = self.label()
+                state_label = self.label()
                 self.take("PUNCT", "]")
             number_token = self.token
             number = self.integer("a state number")
@@ -321,14 +322,14 @@ class _Parser:
             edges = []
             while self.at("PUNCT", "[") or self.at("INT"):
                 edge_token = self.token
-                edge_label = None
+                edge_label: Label | None = None
                 if self.at("PUNCT", "["):
                     self.advance()
                     edge_label = self.label()
                     self.take("PUNCT", "]")
                 targets = self.state_conjunction()
                 edges.append(HoaEdge(edge_label, targets, self.acc_signature(), edge_token.line, edge_token.column))
-            states[number] = HoaState(number, state_name, label, state_acc, tuple(edges), key.line, key.column)
+            states[number] = HoaState(number, state_name, state_label, state_acc, tuple(edges), key.line, key.column)
         if self.at("ABORT"):
             raise self.fail("the automaton was aborted by the tool that wrote it (--ABORT--)")
         self.take("END", what="'State:' or '--END--'")

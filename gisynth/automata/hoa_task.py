@@ -43,7 +43,7 @@ def evaluate(label: Label, bits: int) -> bool:
     if kind == "ap":
         return bool(bits >> label[1] & 1)
     if kind == "val":
-        return bits == label[1]
+        return bool(bits == label[1])
     if kind == "not":
         return not evaluate(label[1], bits)
     if kind == "and":
@@ -78,7 +78,12 @@ def _flatten(condition: Label, kind: str) -> list[Label]:
     return [condition]
 
 
-def read_condition(automaton: HoaAutomaton) -> tuple[str, object]:
+# What read_condition gives with each kind: a bool or the sets (reach), the sets (buchi,
+# generalized), one set (cobuchi), (maximum, even) (parity).
+ConditionData = bool | int | frozenset[int] | tuple[int, ...]
+
+
+def read_condition(automaton: HoaAutomaton) -> tuple[str, ConditionData]:
     """Classify the acceptance condition: ``("reach", sets | True | False)`` (finite words, the
     run ends in a state of one of ``sets``), ``("buchi", sets)`` (one of the sets infinitely
     often), ``("generalized", sets)`` (each of them infinitely often), ``("cobuchi", set)`` or
@@ -131,18 +136,23 @@ def _members(automaton: HoaAutomaton) -> np.ndarray:
     return member
 
 
-def _acceptance(automaton: HoaAutomaton, kind: str, data: object) -> tuple[np.ndarray, Acceptance | None]:
+def _acceptance(automaton: HoaAutomaton, kind: str, data: ConditionData) -> tuple[np.ndarray, Acceptance | None]:
     """(final states, the infinite condition or None for reach) over the HOA states."""
     n = automaton.n_states
     member = _members(automaton)
     if kind == "reach":
-        final = np.full(n, data) if isinstance(data, bool) else member[sorted(data)].any(axis=0)
-        return final, None
+        if isinstance(data, bool):
+            return np.full(n, data), None
+        assert isinstance(data, frozenset)  # read_condition's sets
+        return np.any(member[sorted(data)], axis=0), None
     none = np.zeros(n, dtype=bool)
     if kind == "buchi":
-        return none, Acceptance("buchi", member[sorted(data)].any(axis=0))
+        assert isinstance(data, frozenset)  # read_condition's sets
+        return none, Acceptance("buchi", np.any(member[sorted(data)], axis=0))
     if kind == "cobuchi":
+        assert isinstance(data, int)  # read_condition's one set
         return none, Acceptance("cobuchi", ~member[data])
+    assert isinstance(data, tuple)  # read_condition's (maximum, even)
     maximum, even = data
     m = automaton.n_sets
     colour = np.full(n, -1 if maximum else m, dtype=np.int64)  # a state without a set: least significant
@@ -260,6 +270,7 @@ def task_from_hoa(automaton: HoaAutomaton, agent: Semiautomaton, environment: Se
                 raise SpecError("HOA: transition-based acceptance is not supported (gisynth marks task states)",
                                 where, "give acceptance on states, e.g. with autfilt -S or ltl2tgba -S")
             label = state.label if state.label is not None else (("val", i) if implicit else edge.label)
+            assert label is not None  # the reader rejects a state that mixes labelled and unlabelled edges
             target = edge.targets[0]
             for a, letter in enumerate(bits):
                 if not evaluate(label, letter):
@@ -275,6 +286,7 @@ def task_from_hoa(automaton: HoaAutomaton, agent: Semiautomaton, environment: Se
     initial = _initial(automaton, agent)
     names = _state_names(automaton)
     if kind == "generalized":
+        assert isinstance(data, tuple)  # read_condition's sets
         sets = [_members(automaton)[i] for i in data]
         table, initial, marks, names = degeneralize(table, initial, sets, names)
         return TaskAutomaton(names, tuple(symbols), reads, table, initial, np.zeros(len(names), dtype=bool),

@@ -83,10 +83,10 @@ LAST = ("R", FALSE, FALSE)     # G false: there is none
 # (NNF formulas whose top is not a junction), keeping only the minimal clauses. Atoms come from
 # a finite set (literals, U and R subformulas, the arguments of X and WX), so there are finitely
 # many obligations: this is what makes the construction end.
-Obligation = frozenset
+Obligation = frozenset[frozenset[Formula]]
 
 
-def _minimal(clauses: set[frozenset]) -> Obligation:
+def _minimal(clauses: set[frozenset[Formula]]) -> Obligation:
     return frozenset(c for c in clauses if not any(d < c for d in clauses))
 
 
@@ -100,7 +100,7 @@ def dnf(formula: Formula) -> Obligation:
     if kind == "or":
         return _minimal(set().union(*(dnf(part) for part in formula[1])))
     if kind == "and":
-        clauses: set[frozenset] = {frozenset()}
+        clauses: set[frozenset[Formula]] = {frozenset()}
         for part in formula[1]:
             clauses = set(_minimal({c | d for c in clauses for d in dnf(part)}))
         return _minimal(clauses)
@@ -159,13 +159,13 @@ def obligation_text(obligation: Obligation) -> str:
 
 def text(formula: Formula) -> str:
     """A readable name for an obligation (sorted, so names are stable)."""
-    kind = formula[0]
+    kind: str = formula[0]
     if kind in ("true", "false"):
         return kind
     if kind == "ap":
-        return formula[1]
+        return str(formula[1])
     if kind == "nap":
-        return "!" + formula[1]
+        return "!" + str(formula[1])
     if kind in ("and", "or"):
         joint = " & " if kind == "and" else " | "
         return "(" + joint.join(sorted(text(p) for p in formula[1])) + ")"
@@ -216,9 +216,9 @@ def ltlf_dfa(formula: Formula, letters: tuple[str, ...]) -> tuple[DFA, tuple[str
             row.append(index[psi])
         rows.append(row)
     raw = DFA(letters, np.array(rows, dtype=np.int32).reshape(len(order), len(letters)), 0,
-              [accepts_empty(phi) for phi in order])
+              np.array([accepts_empty(phi) for phi in order], dtype=bool))
     if not raw.final.any():  # the formula is unsatisfiable: one rejecting state
-        return DFA(letters, np.zeros((1, len(letters)), dtype=np.int32), 0, [False]), ("false",)
+        return DFA(letters, np.zeros((1, len(letters)), dtype=np.int32), 0, np.zeros(1, dtype=bool)), ("false",)
     small = minimize(raw)
     names = [""] * small.n_states
     seen = {(0, 0)}
@@ -275,7 +275,7 @@ def _rename(formula: Formula, names: dict[str, str]) -> Formula:
     return (formula[0],) + tuple(_rename(f, names) if isinstance(f, tuple) else f for f in formula[1:])
 
 
-def _formula_location(spec: Spec, path: tuple, column: int) -> Location:
+def _formula_location(spec: Spec, path: tuple[str | int, ...], column: int) -> Location:
     """Where column ``column`` of the formula string is in the spec file (one-line scalars)."""
     where = spec.source.locate(path)
     if where.line is None or where.column is None or spec.source.file is None:
@@ -292,6 +292,7 @@ def spec_ltlf_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton)
     """The task of a spec's ``task: {ltlf: ...}`` (a string, or ``{formula, reads}``)."""
     entry = spec.task.ltlf
     assert entry is not None
+    path: tuple[str, ...]
     if isinstance(entry, str):
         formula_text, reads, path = entry, "states", ("task", "ltlf")
     else:
