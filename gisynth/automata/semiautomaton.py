@@ -69,7 +69,7 @@ def build_semiautomaton(player: PlayerSpec, section: str, source: SourceMap) -> 
                        "use fewer action names: adjacency and moves name each move by its target")
     table = np.full((len(states), len(actions)), -1, dtype=np.int32)
     uses: dict[tuple[int, int], frozenset[str]] = {}
-    origin: dict[tuple[int, int], tuple] = {}
+    origin: dict[tuple[int, int], tuple[str | int, ...]] = {}
     for t in expand_transitions(player, section):
         q, a, r = index[t.source], action_index[t.action], index[t.target]
         if table[q, a] >= 0:

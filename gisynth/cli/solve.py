@@ -15,6 +15,7 @@ from gisynth.game.product import DEFAULT_MAX_STATES
 
 if TYPE_CHECKING:
     from gisynth.explain.spoiling import Spoiling
+    from gisynth.solve.solution import Solution
 
 class RequireChoice(str, Enum):
     any = "any"

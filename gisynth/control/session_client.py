@@ -47,7 +47,8 @@ def pipe_sender(requests: IO[bytes], replies: IO[bytes]) -> Send:
     def send(request: dict[str, Any]) -> dict[str, Any]:
         requests.write((json.dumps(request) + "\n").encode())
         requests.flush()
-        return json.loads(replies.readline())
+        reply: dict[str, Any] = json.loads(replies.readline())
+        return reply
 
     return send
 

@@ -60,6 +60,8 @@ STRATEGY_COLOUR = "#2166ac"
 RENDER_TIMEOUT_SECONDS = 120
 
 Attributes = tuple[tuple[str, str], ...]
+Node = tuple[str, Attributes]  # (id, attributes)
+Edge = tuple[str, str, Attributes]  # (tail, head, attributes)
 
 
 class ExportError(GisynthError):
@@ -91,11 +93,11 @@ def _merge(edges: Iterable[tuple[int, int, str]]) -> dict[tuple[int, int], list[
     return merged
 
 
-def _start_edges(initial: Iterable[int], labels: Iterable[str] | None = None) -> tuple[list, list]:
+def _start_edges(initial: Iterable[int], labels: Iterable[str] | None = None) -> tuple[list[Node], list[Edge]]:
     """An invisible point with an arrow to each initial state (the usual automaton notation)."""
-    nodes = [("start", (("shape", "point"), ("width", "0.08"), ("label", "")))]
+    nodes: list[Node] = [("start", (("shape", "point"), ("width", "0.08"), ("label", "")))]
     labels = list(labels) if labels is not None else None
-    edges = []
+    edges: list[Edge] = []
     for i, q in enumerate(initial):
         attributes: Attributes = (("label", labels[i]),) if labels else ()
         edges.append(("start", _node_id(int(q)), attributes))
@@ -245,7 +247,7 @@ def strategy_states(game: Game, region: Region, optimal: np.ndarray) -> np.ndarr
     return seen
 
 
-def legend(max_rank: int, strategy_only: bool, objective: str = "reach") -> tuple[tuple, tuple]:
+def legend(max_rank: int, strategy_only: bool, objective: str = "reach") -> tuple[tuple[Node, ...], tuple[Edge, ...]]:
     """Legend nodes and edges: the rank colours (the winning region, for an objective won by a
     cycle), the shapes of the two players, the edge styles."""
     ranked = objective == "reach"

@@ -62,7 +62,8 @@ def by_dead_end(solution: Solution) -> np.ndarray:
     if isinstance(rows, InitialStates):
         return rows.by_dead_end
     acceptance = None if solution.outcome is None else solution.outcome.acceptance
-    return won_by_dead_ends(solution.game, solution.region, acceptance)[solution.game.initial]
+    won: np.ndarray = won_by_dead_ends(solution.game, solution.region, acceptance)[solution.game.initial]
+    return won
 
 
 def _initial_states_json(solution: Solution) -> Iterator[bytes | bytearray]:

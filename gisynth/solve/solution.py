@@ -102,7 +102,8 @@ class InitialStates(Sequence[InitialState]):
     def by_dead_end(self) -> np.ndarray:
         """Per initial state, whether it is won only because the environment can get stuck
         (computed once for the whole of Q0: each report asks)."""
-        return self._by_dead_end[self.game.initial]
+        won: np.ndarray = self._by_dead_end[self.game.initial]
+        return won
 
     def find(self, name: str) -> int | None:
         """The position of the best initial state named ``agent,environment[,task]``, or None:

@@ -17,6 +17,7 @@ from gisynth.spec.source import SourceMap
 from gisynth.spec.world_spec import WorldSpec
 
 Names = tuple[Name, ...]
+LanguageClass = Literal["sl", "sp", "tsl"]  # adversary.class (and a sweep's classes)
 
 
 def _from_triple(value: Any, label: str) -> Any:
@@ -291,7 +292,7 @@ class TaskSpec(Frozen):
 class AdversarySpec(Frozen):
     """The class the agent assumes of the environment's language, used by learning."""
 
-    language_class: Literal["sl", "sp", "tsl"] = Field(alias="class")
+    language_class: LanguageClass = Field(alias="class")
     """The language class: sl (Strictly k-Local), sp (Strictly k-Piecewise) or tsl (Tier-based SL)."""
     k: Annotated[int, Field(ge=1, le=12), NUMBERS_ONLY]
     """The k of the class."""

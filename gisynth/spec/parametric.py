@@ -144,6 +144,7 @@ def parse_player(spec: Spec, section: str, constants: Mapping[str, int | bool] |
         raise SpecError(f"variable {shared[0]!r} belongs to both players", source.locate((section, "vars", shared[0])),
                         "give each player its own variable names")
     moves = []
+    assert not isinstance(player.moves, str)  # the spec model keeps rule moves for listed players
     for action, move in (player.moves or {}).items():
         base = (section, "moves", action)
         when = _parse(source, base + ("when",), move.when, kinds, constants, BOOL, own)

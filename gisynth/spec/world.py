@@ -45,7 +45,8 @@ class Door:
 
     @property
     def midpoint(self) -> np.ndarray:
-        return self.ends.mean(axis=0)
+        mid: np.ndarray = self.ends.mean(axis=0)
+        return mid
 
     @property
     def width(self) -> float:
@@ -303,6 +304,7 @@ def _check_robot_fits(robot: RobotSpec, rooms: list[Room], doors: list[Door], sp
             corners = np.array([m + s * half * t + depth * c * n for s in (-1, 1) for depth in (0.0, 1.0)])
             distances = geo.edge_distances(room.polygon, corners)
             own = _edge_holding(room.polygon, door.ends, geo.TOLERANCE * geo.scale(room.polygon))
+            assert own is not None  # compile_world placed the door on a wall of each room it joins
             distances = np.delete(distances, own, axis=1)
             if distances.size and distances.min() < c - geo.TOLERANCE * geo.scale(room.polygon):
                 raise error(f"{prefix}.doors.{door.name}",

@@ -20,7 +20,7 @@ from gisynth.errors import SpecError, did_you_mean
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME, Adversary, Agent
 from gisynth.spec.load import _data_path, _describe
-from gisynth.spec.models import AdversarySpec
+from gisynth.spec.models import LanguageClass
 from gisynth.spec.scalars import NUMBERS_ONLY
 from gisynth.spec.source import SourceMap, read_yaml
 
@@ -28,8 +28,6 @@ SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
 SCHEMA_ID = "urn:gisynth:sweep-plan:1"
 InitialHypothesis = Literal["static", "full"]  # gisynth learn --initial-hypothesis
 MAX_CELLS = 1_000_000
-
-LanguageClass = AdversarySpec.model_fields["language_class"].annotation
 
 
 def _one_or_many(value: Any) -> Any:

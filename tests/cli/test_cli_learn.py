@@ -2,6 +2,7 @@
 
 import json
 from pathlib import Path
+from typing import get_args
 
 from typer.testing import CliRunner
 
@@ -108,9 +109,9 @@ def test_the_choices_are_the_sessions_values():
     # The CLI spells the choices out for the type checker; learn.session's tuples are the truth.
     from gisynth.cli.learn import AdversaryChoice, AgentChoice, ClassChoice, NoLearningChoice
     from gisynth.learn.session import ADVERSARIES, AGENTS, NO_LEARNING
-    from gisynth.spec.models import AdversarySpec
+    from gisynth.spec.models import LanguageClass
 
     assert [c.value for c in AgentChoice] == [*AGENTS, "all"]
     assert [c.value for c in AdversaryChoice] == list(ADVERSARIES)
     assert [c.value for c in NoLearningChoice] == list(NO_LEARNING)
-    assert tuple(c.value for c in ClassChoice) == AdversarySpec.model_fields["language_class"].annotation.__args__
+    assert tuple(c.value for c in ClassChoice) == get_args(LanguageClass)
