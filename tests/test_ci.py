@@ -1,8 +1,10 @@
-"""CI runs what the README tells a newcomer to run, and fails when that default suite gets slow."""
+"""CI runs what the README tells a newcomer to run, fails when that default suite gets slow, and
+type-checks the package."""
 
 from __future__ import annotations
 
 import re
+import tomllib
 
 from conftest import ROOT
 
@@ -25,3 +27,13 @@ def test_ci_fails_the_default_suite_past_its_budget():
     budget = int(re.search(r"BUDGET=\$\{GISYNTH_SUITE_BUDGET:-(\d+)\}", ci)[1])
     assert budget <= 600  # the goal is 300 (issue 26); the suite measured 400-442 s on a quiet machine
     assert re.search(r"if \(\( took > BUDGET \)\); then\n.*\n\s*exit 1", ci)
+
+
+def test_ci_runs_the_strict_type_check_of_the_package():
+    # issue 22: `mypy` with no arguments is the strict check of the whole package ([tool.mypy])
+    ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8").splitlines()
+    assert ".venv/bin/python -m mypy" in ci
+    pyproject = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
+    config = pyproject["tool"]["mypy"]
+    assert config["strict"] is True and "gisynth" in config["files"]
+    assert any(dep.startswith("mypy") for dep in pyproject["project"]["optional-dependencies"]["test"])
