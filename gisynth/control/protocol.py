@@ -60,8 +60,8 @@ class Environment(_Message):
 
     type: Literal["environment"]
     # Absent, never null: the schema's oneOf says "exactly one of the two keys".
-    action: Name = None  # type: ignore[assignment]
-    state: StateName = None  # type: ignore[assignment]
+    action: Name = None  # type: ignore[assignment]  # pydantic: a None default not in the annotation, so not in the schema
+    state: StateName = None  # type: ignore[assignment]  # as action
     id: RequestId = None
 
     @model_validator(mode="after")

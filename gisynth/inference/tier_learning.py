@@ -132,7 +132,7 @@ class TierLearner:
 
     def extend(self, words: Iterable[Sequence[str] | object | None]) -> bool:
         """Take many words, recomputing the hypothesis once; return whether it changed."""
-        new = [check_word(w) for w in words if w is not None and w is not PAUSE]  # type: ignore[arg-type]
+        new = [check_word(w) for w in words if w is not None and w is not PAUSE]  # type: ignore[arg-type]  # a word, once None and pauses are out
         new = [w for w in new if w not in self._words]
         if not new:
             return False

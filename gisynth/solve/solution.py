@@ -71,7 +71,7 @@ class InitialStates(Sequence[InitialState]):
             return NotImplemented
         return len(other) == len(self) and all(a == b for a, b in zip(self, other))
 
-    __hash__ = None  # type: ignore[assignment]
+    __hash__ = None  # type: ignore[assignment]  # unhashable, as the list it equals (the data model's idiom)
 
     @overload
     def __getitem__(self, index: int) -> InitialState: ...

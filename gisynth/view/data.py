@@ -20,7 +20,7 @@ from gisynth.explain.spoiling import Spoiler, spoiler, spoiling_play
 from gisynth.game.compiled import AGENT, Game
 from gisynth.pipeline import agent_grid, world_of
 from gisynth.solve.objective import lasso
-from gisynth.solve.solution import Solution, find_initial_state
+from gisynth.solve.solution import InitialStates, Solution, find_initial_state
 from gisynth.solve.strategies import agent_moves
 from gisynth.solve.strategy import Play, fastest_play
 from gisynth.view.html import page_name
@@ -78,7 +78,7 @@ def _winning_play(solution: Solution, model: Model, q: int) -> dict[str, Any]:
     return _play_data(game, model, play.states, play.edges, cycle_start, end)
 
 
-def _spoiling_play(solution: Solution, model: Model, q: int, shared: Spoiler) -> dict[str, Any]:
+def _spoiling_play(solution: Solution, model: Model, q: int, shared: Spoiler | None) -> dict[str, Any]:
     """The environment's spoiling play from a lost q, as ``solve --explain`` gives it."""
     found = spoiling_play(solution, q, shared)
     return _play_data(solution.game, model, found.states, found.edges, found.cycle_start,
@@ -91,7 +91,8 @@ def _plays(solution: Solution, model: Model, start: str | None) -> list[dict[str
     rows = solution.initial_states
     game = solution.game
     if start is not None:
-        first = find_initial_state(rows, start).state  # type: ignore[arg-type]
+        assert isinstance(rows, InitialStates)  # the pipeline's solutions carry InitialStates
+        first = find_initial_state(rows, start).state
     elif solution.play is not None:
         first = solution.play.states[0]
     else:
@@ -104,7 +105,7 @@ def _plays(solution: Solution, model: Model, start: str | None) -> list[dict[str
     plays = []
     for q in chosen:
         winning = bool(solution.region.winning[q])
-        play = _winning_play(solution, model, q) if winning else _spoiling_play(solution, model, q, shared)  # type: ignore[arg-type]
+        play = _winning_play(solution, model, q) if winning else _spoiling_play(solution, model, q, shared)
         plays.append({"from": _states(game, q), "winning": winning, "play": play})
     return plays
 
