@@ -62,7 +62,7 @@ def _flag_type(option: TyperOption, ctx: Any) -> str | None:
 
 
 _typed = TyperOption.display_type_rich
-TyperOption.display_type_rich = _flag_type  # type: ignore[method-assign, assignment]
+TyperOption.display_type_rich = _flag_type  # type: ignore[method-assign, assignment]  # typer's help hook, replaced
 
 
 class _OneLineErrors(TyperGroup):
@@ -70,7 +70,7 @@ class _OneLineErrors(TyperGroup):
     one line every gisynth error is, instead of a boxed framework message; exit code 2. The
     commands are listed in ``WORKFLOW`` order."""
 
-    def list_commands(self, ctx: typer.Context) -> list[str]:  # type: ignore[override]
+    def list_commands(self, ctx: typer.Context) -> list[str]:  # type: ignore[override]  # typer passes its Context
         names = super().list_commands(ctx)
         return sorted(names, key=lambda name: WORKFLOW.index(name) if name in WORKFLOW else len(WORKFLOW))
 
@@ -176,4 +176,4 @@ def _root(
     """Symbolic planning and control with game theory and grammatical inference."""
     console.quiet = quiet_option
     # A terminal's width is the user's; a pipe or a log has no width, so nothing is cut or wrapped.
-    console.width = None if console.is_terminal else PIPE_WIDTH  # type: ignore[assignment]
+    console.width = None if console.is_terminal else PIPE_WIDTH  # type: ignore[assignment]  # typed int; None is rich's own default (detect)
