@@ -340,5 +340,5 @@ class Session:
     @property
     def learned(self) -> np.ndarray | None:
         """The agent's current switching function (None for the full-knowledge agent)."""
-        switching = self.planner.switching  # None for the full-knowledge agent only
+        switching = self.planner.switching  # None for the full-knowledge agent
         return None if switching is None else switching.copy()
