@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Literal, get_args
 
 import numpy as np
 
@@ -35,8 +36,10 @@ from gisynth.learn.switching import FactorSwitching
 from gisynth.solve.attractor import Region
 from gisynth.solve.objective import Outcome
 
-AGENTS = ("learning", "no-learning", "full-knowledge")
-ADVERSARIES = ("optimal", "counter", "random", "static")
+Agent = Literal["learning", "no-learning", "full-knowledge"]
+AGENTS: tuple[Agent, ...] = get_args(Agent)
+Adversary = Literal["optimal", "counter", "random", "static"]
+ADVERSARIES: tuple[Adversary, ...] = get_args(Adversary)
 NO_LEARNING = ("replan", "blind")
 DEFAULT_MAX_TURNS_PER_GAME = 60
 WIN, RESIGNED, TIMEOUT = "win", "resigned", "timeout"
