@@ -2,28 +2,22 @@
 
 from __future__ import annotations
 
-from enum import Enum
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
 from gisynth.cli.app import app, console, err_console, user_errors
+from gisynth.cli.learn import ClassChoice
 from gisynth.cli.outputs import write_each
 from gisynth.errors import GisynthError
-
-
-class GrammarClass(str, Enum):
-    sl = "sl"
-    sp = "sp"
-    tsl = "tsl"
 
 
 @app.command()
 def infer(
     file: Annotated[Path, typer.Argument(help="Training words, one per line (symbols separated by spaces; "
                                               "'λ' alone is the empty word; '#' starts a comment line).")],
-    grammar_class: Annotated[GrammarClass, typer.Option("--class", help="Class of the grammar to learn.")],
+    grammar_class: Annotated[ClassChoice, typer.Option("--class", help="Class of the grammar to learn.")],
     k: Annotated[int, typer.Option("--k", help="Factor width k (at least 1).")],
     tier: Annotated[str | None, typer.Option(help="TSL tier symbols, separated by commas or spaces.")] = None,
     test: Annotated[Path | None, typer.Option(help="Words to test for membership, same format as FILE.")] = None,
