@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from gisynth import limits
-from gisynth.cli.app import app, console, quiet, read_spec, user_errors
+from gisynth.cli.app import app, console, err_console, progress, quiet, read_spec, user_errors
 from gisynth.cli.outputs import finite, write_each
 from gisynth.errors import GisynthError
 
@@ -51,6 +51,7 @@ def simulate(
         show_execution,
         trajectory_csv,
         trajectory_json,
+        verdict,
     )
 
     with user_errors():
@@ -61,15 +62,20 @@ def simulate(
         if time_limit / dt > limits.MAX_STEPS_PER_MOVE:
             raise GisynthError(f"--time-limit {time_limit:g} / --dt {dt:g} allows {time_limit / dt:,.0f} steps per move, "
                                f"over the limit of {limits.MAX_STEPS_PER_MOVE:,}")
-        world, plan = _inputs(spec, play, moves, closed, start)
-        execution = simulate_plan(world, plan, seed, dt=dt, time_limit=time_limit)
+        with progress("reading the play") as advance:
+            world, plan = _inputs(spec, play, moves, closed, start)
+        with progress("driving the robot", total=len(plan.moves)) as advance:
+            execution = simulate_plan(world, plan, seed, dt=dt, time_limit=time_limit,
+                                      on_move=lambda k: advance(1, f"move {k + 1:,} of {len(plan.moves):,}"))
     write_each([
         (csv_out, lambda path: write_atomic(path, trajectory_csv(execution))),
         (json_out, lambda path: write_atomic(path, trajectory_json(execution))),
         (plot, lambda path: write_atomic(path, plot_execution(execution, fmt=plot_fmt or "png"))),
         (gif, lambda path: write_atomic(path, animate_execution(execution))),
     ])
-    if not quiet() and "-" not in (str(csv_out), str(json_out)):
+    if not quiet() and "-" in (str(csv_out), str(json_out)):  # stdout carries the data: the verdict goes to stderr
+        err_console.print(verdict(execution))
+    elif not quiet():
         show_execution(console, execution)
     if not execution.realized:
         raise typer.Exit(1)

@@ -18,7 +18,7 @@ A play whose moves cannot be made (no door, door closed) is refused before anyth
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -143,7 +143,8 @@ def simulate_play(world: World | WorldSpec, start_room: str, moves: Sequence[str
                   dt: float = DEFAULT_DT, time_limit: float = DEFAULT_TIME_LIMIT,
                   start_pose: Pose | None = None, where: Sequence[str] | None = None,
                   source: Path | None = None, dead_end: bool = False,
-                  occupied: Sequence[Iterable[str]] | None = None, unplaced: Sequence[str] = ()) -> Execution:
+                  occupied: Sequence[Iterable[str]] | None = None, unplaced: Sequence[str] = (),
+                  on_move: Callable[[int], None] | None = None) -> Execution:
     """Drive the unicycle through the agent's ``moves`` (each the room entered) from a random
     pose in ``start_room`` and check that every move is realized.
 
@@ -162,6 +163,8 @@ def simulate_play(world: World | WorldSpec, start_room: str, moves: Sequence[str
     occupied : the rooms the environment occupies at each move (a moving obstacle's cell): the
         robot may not enter them. unplaced : blocked resources with no place in the world,
         carried into the result so reports name them.
+    on_move : called with the move's 0-based index after each move is integrated (the CLI's
+        progress; a long play takes seconds per move).
 
     Raises
     ------
@@ -195,6 +198,8 @@ def simulate_play(world: World | WorldSpec, start_room: str, moves: Sequence[str
                             np.array(ts[first:]), np.array(xs[first:]), np.array(ys[first:]), np.array(ths[first:]),
                             held[k])
         transitions.append(transition)
+        if on_move is not None:
+            on_move(k)
         here = target
         if not transition.realized:
             break
@@ -209,11 +214,12 @@ def simulate_play(world: World | WorldSpec, start_room: str, moves: Sequence[str
 
 
 def simulate_plan(world: World | WorldSpec, plan: Plan, seed: int | None = 0, *, dt: float = DEFAULT_DT,
-                  time_limit: float = DEFAULT_TIME_LIMIT, start_pose: Pose | None = None) -> Execution:
+                  time_limit: float = DEFAULT_TIME_LIMIT, start_pose: Pose | None = None,
+                  on_move: Callable[[int], None] | None = None) -> Execution:
     """:func:`simulate_play` on a :class:`~gisynth.hybrid.play.Plan` (errors name its moves)."""
     return simulate_play(world, plan.start_room, plan.moves, plan.closed, seed, dt=dt, time_limit=time_limit,
                          start_pose=start_pose, where=plan.where, source=plan.source, dead_end=plan.dead_end,
-                         occupied=plan.occupied, unplaced=plan.unplaced)
+                         occupied=plan.occupied, unplaced=plan.unplaced, on_move=on_move)
 
 
 def _run(controller: MoveController, state: State, dt: float, max_steps: int, gain: float, offset: float,

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import io
 import json
+import math
+import re
 from typing import Any
 
 from rich.console import Console
@@ -21,6 +23,7 @@ from gisynth.hybrid.world import World
 REPORT_VERSION = 1
 _OPEN, _CLOSED, _CHANGING = "#2ca02c", "#d62728", "#ff7f0e"
 _OCCUPIED = "#f4a6a6"
+_TITLE_CHARS = 44  # characters a title line: fits a map panel at its font size
 _ROOM_COLOURS = ("#dbe9f6", "#fde9d9", "#e2f0d9", "#ece1f5", "#fff2cc", "#ddebf7", "#f8cbad", "#e7e6e6")
 
 
@@ -102,12 +105,18 @@ def show_execution(console: Console, execution: Execution) -> None:
     if ex.unplaced:
         console.print(f"[yellow]not simulated[/]: blocked resource{'s' if len(ex.unplaced) > 1 else ''} with no place "
                       f"in the world (neither a door nor a room): {', '.join(ex.unplaced)}")
+    console.print(verdict(ex))
+
+
+def verdict(execution: Execution) -> str:
+    """The report's last line (rich markup): realized or not, the moves run, time and path."""
+    ex = execution
     total = sum(tr.duration for tr in ex.transitions)
     length = sum(tr.path_length for tr in ex.transitions)
-    verdict = "[green]every move realized[/]" if ex.realized else "[red]the play was not realized[/]"
+    said = "[green]every move realized[/]" if ex.realized else "[red]the play was not realized[/]"
     if ex.realized and ex.dead_end:
-        verdict = "[yellow]every move realized, then the play ended in a dead end[/] (the environment cannot move)"
-    console.print(f"{verdict}: {len(ex.transitions)} of {len(ex.moves)} moves, {total:.2f} s, {length:.3f} m")
+        said = "[yellow]every move realized, then the play ended in a dead end[/] (the environment cannot move)"
+    return f"{said}: {len(ex.transitions):,} of {len(ex.moves):,} moves, {total:,.2f} s, {length:,.3f} m"
 
 
 # ----------------------------------------------------------------------------------------- drawing
@@ -122,55 +131,76 @@ def _door_states(execution: Execution) -> dict[str, str]:
 
 
 def _draw_world(ax: Any, world: World, door_colour: dict[str, str], label_rooms: bool = True,
-                occupied: frozenset[str] = frozenset()) -> dict[str, Any]:
-    from matplotlib.patches import Polygon
+                occupied: frozenset[str] = frozenset()) -> Any:
+    """The rooms, walls and doors on ``ax``; returns the doors' collection (one segment per door,
+    in ``world.doors`` order). Collections, not an artist per wall: a grid map has thousands."""
+    from matplotlib.collections import LineCollection, PolyCollection
 
-    for k, room in enumerate(world.rooms):
-        held = room.name in occupied  # a moving obstacle's cell at this move
-        ax.add_patch(Polygon(room.polygon, closed=True, facecolor=_OCCUPIED if held else _ROOM_COLOURS[k % len(_ROOM_COLOURS)],
-                             edgecolor="none", hatch="xx" if held else None, zorder=0))
+    # A moving obstacle's cell at this move is hatched.
+    colours = [_OCCUPIED if room.name in occupied else _ROOM_COLOURS[k % len(_ROOM_COLOURS)] for k, room in enumerate(world.rooms)]
+    ax.add_collection(PolyCollection([room.polygon for room in world.rooms], facecolors=colours, edgecolors="none", zorder=0))
+    held = [room.polygon for room in world.rooms if room.name in occupied]
+    if held:
+        ax.add_collection(PolyCollection(held, facecolors="none", edgecolors=_CLOSED, hatch="xx", linewidths=0, zorder=0))
+    for room in world.rooms:
         if label_rooms and (len(world.rooms) <= 16 or len(room.name) <= 2):  # a grid: its named cells only
             ax.text(*room.centre, room.name, ha="center", va="center", fontsize=11, color="#555555", zorder=1)
-    for wall in world.walls:
-        ax.plot(wall.ends[:, 0], wall.ends[:, 1], color="black", linewidth=2.0, solid_capstyle="butt", zorder=2)
-    artists = {}
-    for door in world.doors:
-        colour = door_colour[door.name]
-        (line,) = ax.plot(door.ends[:, 0], door.ends[:, 1], color=colour, linewidth=4.0 if colour == _CLOSED else 1.5,
-                          linestyle="--" if colour == _CHANGING else "-", solid_capstyle="butt", zorder=3)
-        m = door.midpoint
-        if len(world.doors) <= 8:  # a grid world has a door per shared edge: labels would hide it
-            ax.text(m[0], m[1], f" {door.name}", fontsize=8, color=colour, zorder=4, ha="left", va="bottom")
-        artists[door.name] = line
+    ax.add_collection(LineCollection([wall.ends for wall in world.walls], colors="black", linewidths=2.0,
+                                     capstyle="butt", zorder=2))
+    doors = LineCollection([door.ends for door in world.doors], capstyle="butt", zorder=3)
+    _colour_doors(doors, [door_colour[door.name] for door in world.doors])
+    ax.add_collection(doors)
+    if len(world.doors) <= 8:  # a grid world has a door per shared edge: labels would hide it
+        for door in world.doors:
+            m = door.midpoint
+            ax.text(m[0], m[1], f" {door.name}", fontsize=8, color=door_colour[door.name], zorder=4, ha="left", va="bottom")
     ax.set_aspect("equal")
     ax.axis("off")
+    ax.set_xticks([])  # hidden, but the layout would still place them
+    ax.set_yticks([])
     pad = 0.03 * world.size
     every = [r.polygon for r in world.rooms]
     xs = [p[:, 0] for p in every]
     ys = [p[:, 1] for p in every]
     ax.set_xlim(min(x.min() for x in xs) - pad, max(x.max() for x in xs) + pad)
     ax.set_ylim(min(y.min() for y in ys) - pad, max(y.max() for y in ys) + pad)
-    return artists
+    return doors
 
 
-def plot_execution(execution: Execution, max_panels: int = 12, fmt: str = "png") -> bytes:
-    """PNG (or ``fmt``: svg, pdf) bytes: an overview of the whole trajectory (coloured by move; doors green if open
-    throughout, red if closed throughout, dashed orange if they changed), then one panel per
-    move with the doors as they were at that move."""
+def _colour_doors(doors: Any, colours: list[str]) -> None:
+    """Each door's colour, width (closed ones thick) and style (changing ones dashed)."""
+    doors.set_colors(colours)
+    doors.set_linewidths([4.0 if c == _CLOSED else 1.5 for c in colours])
+    doors.set_linestyles(["--" if c == _CHANGING else "-" for c in colours])
+
+
+def _title(text: str, width: int = _TITLE_CHARS) -> str:
+    """``text`` wrapped at commas to ``width`` characters a line, so no title is wider than its map."""
+    lines = [""]
+    for part in re.split(r"(?<=,) ", text):
+        if lines[-1] and len(lines[-1]) + 1 + len(part) > width:
+            lines.append(part)
+        else:
+            lines[-1] = f"{lines[-1]} {part}".lstrip()
+    return "\n".join(lines)
+
+
+def execution_figure(execution: Execution) -> Any:
+    """The matplotlib figure of :func:`plot_execution`: an overview of the whole trajectory
+    (coloured by move; doors green if open throughout, red if closed throughout, dashed orange if
+    they changed; the legend below it), then one panel per move with the doors as they were."""
     from matplotlib import colormaps
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
 
-    from gisynth.report.figures import figure_bytes
-
     ex, tr = execution, execution.trajectory
     world = ex.world
-    shown = list(ex.transitions)[:max_panels]
-    panels = 1 + len(shown)
-    columns = min(panels, 3)
+    panels = 1 + len(ex.transitions)
+    columns = min(panels, max(3, math.ceil(math.sqrt(panels))))
     rows = (panels + columns - 1) // columns
-    fig = Figure(figsize=(4.2 * columns, 3.9 * rows), dpi=100)
+    side = 4.2 if columns <= 3 else 3.2  # inches a panel: many moves, smaller maps
+    fig = Figure(figsize=(side * columns, (side - 0.1) * rows), dpi=100, layout="constrained")
     FigureCanvasAgg(fig)
     colours = colormaps["viridis"]
     n = max(len(ex.moves), 1)
@@ -183,18 +213,19 @@ def plot_execution(execution: Execution, max_panels: int = 12, fmt: str = "png")
     _draw_world(overview, world, {d: {"open": _OPEN, "closed": _CLOSED, "changing": _CHANGING}[s] for d, s in states.items()})
     for transition in ex.transitions:
         mask = tr.move == transition.index
-        overview.plot(tr.x[mask], tr.y[mask], color=move_colour(transition.index), linewidth=1.4, zorder=5)
+        overview.plot(tr.x[mask], tr.y[mask], color=move_colour(transition.index), linewidth=1.4, zorder=5,
+                      gid=f"move {transition.index + 1}")
     overview.plot(tr.x[0], tr.y[0], "o", color="black", markersize=5, zorder=6)
     overview.plot(tr.x[-1], tr.y[-1], "s", color="black", markersize=5, zorder=6)
     verdict = "realized" if ex.realized else "NOT realized"
-    shown_moves = " ".join(ex.moves[:8]) + (f" ... ({len(ex.moves)} moves)" if len(ex.moves) > 8 else "")
-    overview.set_title(f"start {ex.start_room}, moves {shown_moves}: {verdict}", fontsize=9)
+    shown_moves = ", ".join(ex.moves[:8]) + (f", ... ({len(ex.moves)} moves)" if len(ex.moves) > 8 else "")
+    overview.set_title(_title(f"start {ex.start_room}, moves {shown_moves}: {verdict}"), fontsize=9)
     overview.legend(handles=[Line2D([], [], color=_OPEN, lw=1.5, label="open"),
                              Line2D([], [], color=_CLOSED, lw=4, label="closed"),
                              Line2D([], [], color=_CHANGING, lw=1.5, ls="--", label="changed")],
-                    loc="upper right", fontsize=7, frameon=False)
+                    loc="upper center", bbox_to_anchor=(0.5, 0.0), ncols=3, fontsize=7, frameon=False)
 
-    for p, transition in enumerate(shown, start=2):
+    for p, transition in enumerate(ex.transitions, start=2):
         ax = fig.add_subplot(rows, columns, p)
         closed = set(transition.closed)
         _draw_world(ax, world, {d: (_CLOSED if d in closed else _OPEN) for d in world.door_names},
@@ -202,18 +233,24 @@ def plot_execution(execution: Execution, max_panels: int = 12, fmt: str = "png")
         before = tr.move < transition.index
         now = tr.move == transition.index
         ax.plot(tr.x[before], tr.y[before], color="#999999", linewidth=0.8, zorder=5)
-        ax.plot(tr.x[now], tr.y[now], color=move_colour(transition.index), linewidth=1.6, zorder=6)
+        ax.plot(tr.x[now], tr.y[now], color=move_colour(transition.index), linewidth=1.6, zorder=6,
+                gid=f"move {transition.index + 1}")
         idx = now.nonzero()[0]
         if len(idx):
             ax.plot(tr.x[idx[-1]], tr.y[idx[-1]], "s", color="black", markersize=4, zorder=7)
         status = "" if transition.realized else " (NOT realized)"
         obstacle = f", obstacle {','.join(transition.occupied)}" if transition.occupied else ""
-        ax.set_title(f"{transition.index + 1}: {transition.origin} -> {transition.target} via {transition.door}, "
-                     f"closed {','.join(transition.closed) or '-'}{obstacle}, {transition.duration:.1f} s{status}", fontsize=8)
-    if len(ex.transitions) > len(shown):
-        fig.suptitle(f"first {len(shown)} of {len(ex.transitions)} moves shown", fontsize=9)
-    fig.tight_layout()
-    return figure_bytes(fig, fmt)
+        ax.set_title(_title(f"{transition.index + 1}: {transition.origin} -> {transition.target} via {transition.door}, "
+                            f"closed {','.join(transition.closed) or '-'}{obstacle}, {transition.duration:.1f} s{status}"),
+                     fontsize=8)
+    return fig
+
+
+def plot_execution(execution: Execution, fmt: str = "png") -> bytes:
+    """PNG (or ``fmt``: svg, pdf) bytes of :func:`execution_figure`."""
+    from gisynth.report.figures import figure_bytes
+
+    return figure_bytes(execution_figure(execution), fmt)
 
 
 def animate_execution(execution: Execution, fps: int = 12, max_frames: int = 180) -> bytes:
@@ -250,7 +287,7 @@ def animate_execution(execution: Execution, fps: int = 12, max_frames: int = 180
     fig.tight_layout()
     # Blitting: draw the static apartment once, then only the moving artists and the doors
     # (drawn every frame, as their colours change with the move).
-    dynamic = [*doors.values(), path, body, heading, point, title]
+    dynamic = [doors, path, body, heading, point, title]
     for artist in dynamic:
         artist.set_animated(True)
     canvas.draw()
@@ -261,9 +298,7 @@ def animate_execution(execution: Execution, fps: int = 12, max_frames: int = 180
     def render(i: int) -> Any:
         k = int(tr.move[i])
         closed = ex.closed[k] if k < len(ex.closed) else frozenset()
-        for name, line in doors.items():
-            line.set_color(_CLOSED if name in closed else _OPEN)
-            line.set_linewidth(4.0 if name in closed else 1.5)
+        _colour_doors(doors, [_CLOSED if name in closed else _OPEN for name in world.door_names])
         path.set_data(tr.x[: i + 1], tr.y[: i + 1])
         body.center = (tr.x[i], tr.y[i])
         qx, qy = tr.x[i] + offset * np.cos(tr.theta[i]), tr.y[i] + offset * np.sin(tr.theta[i])

@@ -153,3 +153,24 @@ def test_spec_world_errors_point_into_the_spec(tmp_path):
     assert result.exit_code == 2
     assert re.fullmatch(r".*with_world\.yaml:\d+:\d+: error: agent: move 2 -> 3 has no door in the world "
                         r"\(doors of room 2: a, f\)", _one_line_error(result))
+
+
+def test_a_terminal_sees_each_move_driven(monkeypatch):
+    import importlib
+    import io
+
+    from rich.console import Console
+
+    stream = io.StringIO()
+    monkeypatch.setattr(importlib.import_module("gisynth.cli.app"), "err_console",
+                        Console(file=stream, force_terminal=True, width=100))
+    result = runner.invoke(app, ["simulate", *OPPOSITE_MOVES])
+    assert result.exit_code == 0, result.output
+    assert "driving the robot" in stream.getvalue() or "move 1 of 4" in stream.getvalue()
+
+
+def test_csv_on_stdout_still_ends_with_the_verdict_on_stderr():
+    result = runner.invoke(app, ["simulate", *OPPOSITE_MOVES, "--csv", "-"])
+    assert result.exit_code == 0, result.output
+    assert result.stdout.startswith("t,x,y,theta,room,move\n")
+    assert result.stderr.startswith("every move realized: 4 of 4 moves, ")

@@ -81,3 +81,31 @@ def test_gif_without_pillow_is_a_clear_error(short_run, monkeypatch):
     monkeypatch.setitem(sys.modules, "PIL", None)
     with pytest.raises(GisynthError, match=r"^--gif needs Pillow; .* \(in gisynth's checkout: pip install '\.\[plot\]'\)"):
         animate_execution(short_run)
+
+
+@pytest.fixture(scope="module")
+def long_grid_run():
+    """13 moves (more than the 12 panels the plot once stopped at), to and fro on a two-cell map."""
+    from gisynth.hybrid.grid_world import grid_world
+    from gisynth.spec.models import GridSpec
+
+    world = grid_world(GridSpec(map=".."))
+    moves = ["r0c1", "r0c0"] * 6 + ["r0c1"]
+    return simulate_play(world, "r0c0", moves, [set()] * len(moves), seed=0)
+
+
+def test_the_plot_draws_every_move_and_keeps_its_text_inside(long_grid_run):
+    from gisynth.report.trajectory import execution_figure
+
+    fig = execution_figure(long_grid_run)
+    fig.canvas.draw()
+    overview, *panels = fig.axes
+    drawn = {line.get_gid() for ax in panels for line in ax.get_lines()} - {None}
+    assert drawn == {f"move {k}" for k in range(1, 14)} and len(panels) == 13
+    assert {line.get_gid() for line in overview.get_lines()} - {None} == drawn
+    box = fig.bbox
+    for ax in fig.axes:
+        title = ax.title.get_window_extent()
+        assert box.x0 <= title.x0 and title.x1 <= box.x1 and title.y1 <= box.y1, ax.get_title()
+    legend = overview.get_legend().get_window_extent()
+    assert box.y0 <= legend.y0 and not legend.overlaps(overview.get_window_extent())
