@@ -18,13 +18,16 @@ what the adversary reads (actions, or the states it enters).
   as check once did, rejected adversaries the learner identifies: the learner knows the
   physical environment, so its structure needs no factor.)
 * No class declared: whether the environment's own language is SL, and its smallest k, decided
-  exactly (``inference.sl_class``).
+  exactly (``inference.sl_class``); for a grid environment that is not, whether the language
+  of the cells it enters is (then ``reads: states`` is the hint).
 
 "learn can run" is decided by running what ``learn`` runs before its first game (``prepare``),
 so check and learn cannot disagree.
 """
 
 from __future__ import annotations
+
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -36,17 +39,22 @@ from gisynth.learn.rule import adversary_symbols, spec_acceptor, true_environmen
 from gisynth.pipeline import Model
 from gisynth.spec.models import Spec
 
+if TYPE_CHECKING:
+    from gisynth.inference.sl_class import SLVerdict
+
 FIT_LIMIT = 20_000  # pairs explored per k before the SP/TSL fit is left undecided
 
 
-def adversary_language(model: Model) -> tuple[tuple[str, ...], np.ndarray, np.ndarray, list[str | None], np.ndarray]:
+def adversary_language(model: Model, reads: str | None = None) -> tuple[tuple[str, ...], np.ndarray, np.ndarray,
+                                                                      list[str | None], np.ndarray]:
     """The true adversary as a deterministic table over its symbols: (symbols, next[t, symbol],
     initial states, the announced first symbol of each state (None where not initial), and
-    possible[t, symbol]: whether the environment itself has that move where t stands)."""
+    possible[t, symbol]: whether the environment itself has that move where t stands).
+    ``reads`` overrides what the adversary reads (the spec's, else actions)."""
     spec, env = model.spec, model.environment
     adversary = spec.adversary
-    symbols = adversary_symbols(spec, env, adversary)
-    reads = adversary.reads if adversary is not None else "actions"
+    reads = reads or (adversary.reads if adversary is not None else "actions")
+    symbols = env.states if adversary is None and reads == "states" else adversary_symbols(spec, env, adversary)
     truth = true_environment(spec, env)
     true_env = env if truth is None else truth.environment
     physical = np.arange(env.n_states) if truth is None else truth.projection
@@ -106,22 +114,29 @@ def moves_follow_acceptor(table: np.ndarray, initial: np.ndarray, first: list[st
 SL_DECISION_MAX_STATES = 2_000
 
 
-def class_fit(spec: Spec, model: Model) -> list[Finding]:
-    """Whether the declared class fits the true adversary, and its smallest k."""
+def _environment_sl(model: Model, reads: str | None = None) -> SLVerdict:
+    """Whether the environment's own language (over ``reads``) is SL; ``CompileError`` past
+    ``SL_DECISION_MAX_STATES``."""
     from gisynth.inference.sl_class import sl_class_of_semiautomaton
 
+    symbols, table, initial, _, _ = adversary_language(model, reads)
+    return sl_class_of_semiautomaton(len(table), symbols, table, [int(q) for q in initial], SL_DECISION_MAX_STATES)
+
+
+def class_fit(spec: Spec, model: Model) -> list[Finding]:
+    """Whether the declared class fits the true adversary, and its smallest k."""
     adversary = spec.adversary
-    symbols, table, initial, first, possible = adversary_language(model)
     if adversary is None:
         try:
-            verdict = sl_class_of_semiautomaton(len(table), symbols, table, initial, SL_DECISION_MAX_STATES)
+            verdict = _environment_sl(model)
         except CompileError:  # its DFA is too large for the quadratic pair graph: say so, decide nothing
             return [Finding(INFO, "the environment's language class is not decided: the language's DFA has more "
                             f"than {SL_DECISION_MAX_STATES:,} states", spec.source.locate(()))]
         found = f"SL_{verdict.k}" if verdict.is_sl else "not Strictly Local"
-        hint = f"adversary: {{class: sl, k: {verdict.k}}} would fit" if verdict.is_sl else None
+        hint = f"adversary: {{class: sl, k: {verdict.k}}} would fit" if verdict.is_sl else _cells_hint(spec, model)
         return [Finding(INFO, f"no adversary class declared; the environment's language is {found}",
                         spec.source.locate(()), hint)]
+    symbols, table, initial, first, possible = adversary_language(model)
     where = spec.source.locate(("adversary", "k"))
     k, name = adversary.k, adversary.language_class.upper()
     smallest = None
@@ -141,6 +156,18 @@ def class_fit(spec: Spec, model: Model) -> list[Finding]:
         return [Finding(INFO, f"declared {name}_{k} fits; the smallest k is {smallest}", where,
                         "a smaller k needs fewer observations")]
     return [Finding(INFO, f"declared {name}_{k} fits and is the smallest k", where)]
+
+
+def _cells_hint(spec: Spec, model: Model) -> str | None:
+    """For a grid environment whose moves (N, E, ...) are not Strictly Local (where a wall stops
+    it depends on more than its last moves), the SL class of the cells it enters, if there is one."""
+    if spec.environment.grid is None:
+        return None
+    try:
+        verdict = _environment_sl(model, "states")
+    except CompileError:
+        return None
+    return f"adversary: {{class: sl, k: {verdict.k}, reads: states}} would fit, over the cells it enters" if verdict.is_sl else None
 
 
 def idle_rule_factors(spec: Spec, model: Model) -> list[Finding]:

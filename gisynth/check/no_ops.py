@@ -6,7 +6,9 @@ the move ``uses``. A resource blocked but used by no move of the other player, a
 naming a resource nothing blocks, and ``adjacency`` or ``moves:`` rules (which use no resource)
 beside the other player's ``blocks`` all look like blocking and block nothing; so does every
 ``blocks`` and ``uses`` under ``interaction.resources: false``. A target listed twice in a task
-that reads its targets as a set (``reach``, ``visit_all``) is a no-op too.
+that reads its targets as a set (``reach``, ``visit_all``) is a no-op too. A grid player's
+blocks and uses come from its map (``spec.grid_map``): they are never reported, and a hint
+about them speaks of its cells.
 """
 
 from __future__ import annotations
@@ -63,20 +65,26 @@ def resource_no_ops(spec: Spec, model: Model) -> list[Finding]:
                             "remove them, or set resources: true")]
         return []
     findings = []
-    for (section, player, built), (other_section, _, other) in zip(players, players[::-1], strict=True):
-        idle = _held(built) - _used(other)
+    for (section, player, built), (other_section, other_player, other) in zip(players, players[::-1], strict=True):
+        # A grid player's blocks and uses are its map's (the collision rule): a cell the other
+        # player never enters, or one it avoids, is the map's doing, not a field to fix.
+        idle = set() if player.grid is not None else _held(built) - _used(other)
         if idle:
             findings.append(Finding(
                 WARNING, f"{section} states block {_names(idle)}, which no {other_section} move uses: "
                 f"{'it blocks' if len(idle) == 1 else 'they block'} nothing",
                 locate(_blocks_path(player, section, idle)),
+                f"the {other_section}'s moves are its map's, each using the cell r{{row}}c{{col}} it enters: "
+                "block those, or remove it" if other_player.grid is not None else
                 f"add each to the 'uses' of the {other_section} moves it should block, or remove it"))
-        declared = {r for t in player.transitions for r in t.uses}
+        declared = set() if player.grid is not None else {r for t in player.transitions for r in t.uses}
         unblocked = declared - _held(other)
         if unblocked:
             findings.append(Finding(
                 WARNING, f"{section} moves use {_names(unblocked)}, which no {other_section} state blocks: "
                 "those moves are never blocked by them", locate(_uses_path(player, section, unblocked)),
+                f"the {other_section}'s states are its map's cells, each blocking its own r{{row}}c{{col}}: "
+                "use those, or remove it from 'uses'" if other_player.grid is not None else
                 f"add each to the {other_section}'s 'blocks', or remove it from 'uses'"))
         rule = "adjacency" if player.adjacency else "moves" if player.moves is not None else None
         if rule is not None and _held(other):

@@ -54,6 +54,18 @@ EXPECTED = [
         "dead_ends.yaml:3:18: warning: agent.states[2]: 2 reachable game states leave the agent without a move, e.g. (3, a, 1, reached): the agent loses there (give the agent a move from state '3')",
         'dead_ends.yaml:12:3: info: task: 2 of 3 initial states are winning',
     ]),
+    ('grid_beside_listed', 0, [
+        "grid_beside_listed.yaml:9:15: warning: environment.blocks.x: environment states block 'key', which no agent move uses: it blocks nothing (the agent's moves are its map's, each using the cell r{row}c{col} it enters: block those, or remove it)",
+        "grid_beside_listed.yaml:11:42: warning: environment.transitions[0].uses[0]: environment moves use 'r0c7', which no agent state blocks: those moves are never blocked by them (the agent's states are its map's cells, each blocking its own r{row}c{col}: use those, or remove it from 'uses')",
+        "grid_beside_listed.yaml:3:1: info: no adversary class declared; the environment's language is SL_2 (adversary: {class: sl, k: 2} would fit)",
+        "grid_beside_listed.yaml:3:1: info: gisynth learn cannot run: the spec has no 'adversary' section (declare the class the agent assumes, or pass --class and --k)",
+        'grid_beside_listed.yaml:14:3: info: task: 2 of 2 initial states are winning',
+    ]),
+    ('grid_players', 0, [  # no finding on the fields the maps expand into
+        "grid_players.yaml:3:1: info: no adversary class declared; the environment's language is not Strictly Local (adversary: {class: sl, k: 2, reads: states} would fit, over the cells it enters)",
+        "grid_players.yaml:3:1: info: gisynth learn cannot run: the spec has no 'adversary' section (declare the class the agent assumes, or pass --class and --k)",
+        'grid_players.yaml:24:3: info: task: the initial state is winning',
+    ]),
     ('k_larger_than_needed', 0, [
         'k_larger_than_needed.yaml:11:27: info: adversary.k: declared SL_3 fits; the smallest k is 1 (a smaller k needs fewer observations)',
         'k_larger_than_needed.yaml:11:12: info: adversary: gisynth learn can run (A2^(0): 4 states, G^(0): 18 states)',
