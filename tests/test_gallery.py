@@ -23,7 +23,7 @@ FIGURES = {
     GALLERY / "tulip_gridworld_map_10.yaml": (2223, 4032, 15813, True),
     GALLERY / "warehouse.yaml": (8, 8, 2319, True),
     GALLERY / "patrol.yaml": (1, 24, 188, True),
-    GALLERY / "robot_and_obstacle.yaml": (1, 29, 3305, True),
+    GALLERY / "robot_and_obstacle.yaml": (14, 28, 3182, True),
 }
 
 

@@ -122,6 +122,25 @@ def winning_start(spec: Spec, model: Model, max_states: int, game: Game | None =
     return [Finding(INFO, verdict + because, where)]
 
 
+def shared_cell_starts(spec: Spec, model: Model, game: Game) -> list[Finding]:
+    """A warning when two grid players may start on one cell: the collision rule keeps each
+    from entering the other's cell, not from starting on it (TuLiP's gridworld counts such
+    starts, so its map form keeps them: docs/gallery.md)."""
+    if spec.agent.grid is None or spec.environment.grid is None or not spec.interaction.resources:
+        return []
+    starts = game.components[game.initial]
+    agent, env = model.agent, model.environment
+    shared = [(int(q1), int(q2)) for q1, q2 in starts[:, :2] if agent.blocks[q1] & env.blocks[q2]]
+    if not shared:
+        return []
+    q1, q2 = shared[0]
+    put = "puts" if len(shared) == 1 else "put"
+    return [Finding(WARNING, f"{len(shared):,} of {len(game.initial):,} initial states {put} both players on one cell, "
+                    f"e.g. agent {agent.states[q1]}, environment {env.states[q2]}: the collision rule keeps them from "
+                    "entering each other's cell, not from starting on one", spec.source.locate(("environment", "grid")),
+                    "list in environment.initial the cells it may start on, without the agent's")]
+
+
 def check_spec(path: Path | str, max_states: int = DEFAULT_MAX_STATES, text: str | None = None) -> SpecCheck:
     """All checks of one spec file, in pipeline order (module docstring); ``text``, when given,
     is the spec itself (read from stdin) and ``path`` only names it."""
@@ -144,6 +163,7 @@ def check_spec(path: Path | str, max_states: int = DEFAULT_MAX_STATES, text: str
         findings += learnability(spec, model, max_states)
         game = compile_game(model, max_states)
         findings += dead_end_findings(spec, game)
+        findings += shared_cell_starts(spec, model, game)
         findings += winning_start(spec, model, max_states, game)
     except GisynthError as error:  # a load, determinism, HOA or compile problem: stop here
         finding = Finding.from_error(error)

@@ -107,6 +107,13 @@ EXPECTED = [
         'resources_off.yaml:15:12: info: adversary: gisynth learn can run (A2^(0): 2 states, G^(0): 10 states)',
         'resources_off.yaml:14:3: info: task: 4 of 4 initial states are winning',
     ]),
+    ('shared_start', 0, [
+        "shared_start.yaml:2:1: info: no adversary class declared; the environment's language is SL_2 (adversary: {class: sl, k: 2} would fit)",
+        "shared_start.yaml:2:1: info: gisynth learn cannot run: the spec has no 'adversary' section (declare the class the agent assumes, or pass --class and --k)",
+        "shared_start.yaml:4:3: warning: agent.states[0]: 2 reachable game states leave the agent without a move, e.g. (A, r0c1, 1, not reached): the agent loses there (give the agent a move from state 'A')",
+        "shared_start.yaml:7:9: warning: environment.grid: 1 of 2 initial states puts both players on one cell, e.g. agent A, environment A: the collision rule keeps them from entering each other's cell, not from starting on one (list in environment.initial the cells it may start on, without the agent's)",
+        'shared_start.yaml:10:3: info: task: 1 of 2 initial states is winning',
+    ]),
     ('sp_class', 0, [
         'sp_class.yaml:12:27: info: adversary.k: declared SP_2 fits; the smallest k is 1 (a smaller k needs fewer observations)',
         'sp_class.yaml:12:12: info: adversary: gisynth learn can run (A2^(0): 4 states, G^(0): 18 states)',
