@@ -114,11 +114,11 @@ def winning_start(spec: Spec, model: Model, max_states: int, game: Game | None =
     total = len(game.initial)
     where = spec.source.locate(("task",))
     if won == 0:
-        starts = "its initial state" if total == 1 else f"any of its {total} initial states"
+        starts = "its initial state" if total == 1 else f"any of its {total:,} initial states"
         return [Finding(WARNING, f"no initial state is winning: the agent cannot force the task from {starts}", where)]
     stuck = int(won_by_dead_ends(game, region, condition)[game.initial].sum())
-    because = f" ({stuck} only because the environment can get stuck)" if stuck else ""
-    verdict = "the initial state is winning" if total == 1 else f"{won} of {total} initial states {is_are(won)} winning"
+    because = f" ({stuck:,} only because the environment can get stuck)" if stuck else ""
+    verdict = "the initial state is winning" if total == 1 else f"{won:,} of {total:,} initial states {is_are(won)} winning"
     return [Finding(INFO, verdict + because, where)]
 
 

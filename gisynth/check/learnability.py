@@ -209,8 +209,8 @@ def learn_readiness(spec: Spec, max_states: int) -> list[Finding]:
         # An error with a line says where; one that only names the spec (a size limit) is the adversary's.
         where = error.location if error.location.line is not None else spec.source.locate(("adversary",))
         return [Finding(ERROR, f"gisynth learn cannot run: {error.message}", where, error.hint)]
-    return findings + [Finding(INFO, f"gisynth learn can run (A2^(0): {setup.hypothesis.environment.n_states} states, "
-                    f"G^(0): {setup.hypothesis.game.n_states} states)", spec.source.locate(("adversary",)))]
+    return findings + [Finding(INFO, f"gisynth learn can run (A2^(0): {setup.hypothesis.environment.n_states:,} states, "
+                    f"G^(0): {setup.hypothesis.game.n_states:,} states)", spec.source.locate(("adversary",)))]
 
 
 def learnability(spec: Spec, model: Model, max_states: int) -> list[Finding]:

@@ -26,7 +26,7 @@ _SHOWN = 5
 def _names(resources: Iterable[str]) -> str:
     ordered = sorted(resources)
     shown = ", ".join(repr(r) for r in ordered[:_SHOWN])
-    return shown + (f" and {len(ordered) - _SHOWN} more" if len(ordered) > _SHOWN else "")
+    return shown + (f" and {len(ordered) - _SHOWN:,} more" if len(ordered) > _SHOWN else "")
 
 
 def _held(player: Semiautomaton) -> set[str]:

@@ -58,13 +58,13 @@ def sweep(
     for finding in outcome.warnings:
         err_console.print(escape(text_line(finding)), soft_wrap=True, emoji=False)
     if outcome.interrupted:
-        err_console.print(f"interrupted: {len(outcome.rows)} of {outcome.cells} cells done, written to {folder}; "
+        err_console.print(f"interrupted: {len(outcome.rows):,} of {outcome.cells:,} cells done, written to {folder}; "
                           "run the same command again to run the rest", soft_wrap=True)
         raise typer.Exit(130)
     seeds = len({row["seed"] for row in outcome.rows})
     show_summary(console, outcome.rows, outcome.seconds,
-                 f"{outcome.plan.name or plan.stem}: {outcome.cells} sessions, medians over {seeds} seeds")
-    err_console.print(f"{folder}: {RESULTS}, {PARQUET}, {TIMINGS} ({outcome.ran} cells run now, "
+                 f"{outcome.plan.name or plan.stem}: {outcome.cells:,} sessions, medians over {seeds:,} seeds")
+    err_console.print(f"{folder}: {RESULTS}, {PARQUET}, {TIMINGS} ({outcome.ran:,} cells run now, "
                       f"{outcome.resumed} from an earlier run)", soft_wrap=True, highlight=False)
     for message in outcome.errors:  # each a cell's one-line diagnostic, file:line:col: error: ...
         err_console.print(escape(message), soft_wrap=True, emoji=False, highlight=False)

@@ -59,8 +59,8 @@ def show_explanations(console: Console, solution: Solution, explanations: Explan
                           soft_wrap=True)
         else:
             loop = play.cycle_start
-            console.print(f"  spoiling play: prefix of {loop} turns: {escape(_path(game, play, 0, loop))}", soft_wrap=True)
-            console.print(f"  then forever, a cycle of {turns - loop} turns: {escape(_path(game, play, loop, turns))}",
+            console.print(f"  spoiling play: prefix of {loop:,} turns: {escape(_path(game, play, 0, loop))}", soft_wrap=True)
+            console.print(f"  then forever, a cycle of {turns - loop:,} turns: {escape(_path(game, play, loop, turns))}",
                           soft_wrap=True)
         _repair_lines(console, None if repairs is None else repairs.get(q))
 

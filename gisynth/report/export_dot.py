@@ -131,7 +131,7 @@ def player_drawing(player: Semiautomaton, role: str, max_states: int) -> Drawing
              for q in range(player.n_states)
              for a in range(len(player.actions)) if player.next[q, a] >= 0 and a != player.silent)
     edges += [(_node_id(t), _node_id(h), (("label", ", ".join(labels)),)) for (t, h), labels in _merge(moves).items()]
-    title = f"{role}: {player.n_states} states"
+    title = f"{role}: {player.n_states:,} states"
     if player.silent is not None:
         title += f"; silent action {player.actions[player.silent]!r} (a self-loop at every state) not drawn"
     return Drawing(role, (("label", title), ("rankdir", "LR")), tuple(nodes), tuple(edges))
@@ -158,7 +158,7 @@ def task_drawing(task: TaskAutomaton, agent: Semiautomaton, max_states: int) -> 
              for a in range(len(task.symbols)) if task.next[q, a] >= 0)
     edges += [(_node_id(t), _node_id(h), (("label", ", ".join(labels)),)) for (t, h), labels in _merge(moves).items()]
     reads = "agent states entered" if task.reads == "states" else "actions"
-    title = f"task: {task.n_states} states, reads {reads}"
+    title = f"task: {task.n_states:,} states, reads {reads}"
     return Drawing("task", (("label", title), ("rankdir", "LR")), tuple(nodes), tuple(edges))
 
 
@@ -185,7 +185,7 @@ def product_drawing(game: Game, max_states: int) -> Drawing:
     for (t, h), labels in _merge(moves).items():
         seen[(t, h)] = list(dict.fromkeys(labels))  # one product move can appear with many task states
     edges += [(_node_id(t), _node_id(h), (("label", ", ".join(labels)),)) for (t, h), labels in seen.items()]
-    title = f"product P = A1 ∘ A2 (reachable part): {len(keys)} states"
+    title = f"product P = A1 ∘ A2 (reachable part): {len(keys):,} states"
     return Drawing("product", (("label", title), ("rankdir", "LR")), tuple(nodes), tuple(edges))
 
 
@@ -306,8 +306,8 @@ def game_drawing(game: Game, region: Region, max_states: int, strategy_only: boo
     won = int(region.winning[game.initial].sum())
     size = (f"attractor {int(region.winning.sum())}, max rank {region.max_rank}" if objective == "reach"
             else f"{objective} objective, winning region {int(region.winning.sum())}")
-    title = (f"{what}: {int(keep.sum())} states, {size}, "
-             f"{won} of {len(game.initial)} initial states winning; boxes: agent moves, ellipses: environment")
+    title = (f"{what}: {int(keep.sum()):,} states, {size}, "
+             f"{won:,} of {len(game.initial):,} initial states winning; boxes: agent moves, ellipses: environment")
     legend_nodes, legend_edges = legend(region.max_rank, strategy_only, objective)
     return Drawing("strategy" if strategy_only else "game", (("label", title), ("rankdir", "LR")),
                    tuple(nodes), tuple(edges), legend_nodes, legend_edges)
@@ -343,7 +343,7 @@ def table_dot(table: StrategyTable, spec_name: str | None = None) -> str:
             edges.append((_node_id(int(q)), _node_id(int(game.targets[e])), label + style))
     who = "agent" if table.player == AGENT else "environment"
     title = (f"{spec_name or 'game'}: the {who}'s winning strategy ({table.objective} task), "
-             f"{int(table.covered.sum())} states; bold: its moves")
+             f"{int(table.covered.sum()):,} states; bold: its moves")
     return drawing_dot(Drawing("controller", (("label", title), ("rankdir", "LR")), tuple(nodes), tuple(edges)))
 
 

@@ -38,7 +38,7 @@ def title(result: InferenceResult) -> str:
         tier = tier.replace("on tier", "on learned tier") + \
             (" (identified by the data)" if result.tier_identified else " (not yet identified by the data)")
     return (f"{CLASS_NAMES.get(grammar.family, grammar.family)}-{grammar.k} grammar{tier} from "
-            f"{result.sample.path}: {len(grammar)} factors, {result.n_words} words")
+            f"{result.sample.path}: {len(grammar):,} factors, {result.n_words:,} words")
 
 
 def grammar_table(result: InferenceResult) -> Table:
@@ -73,7 +73,7 @@ def summary_table(result: InferenceResult) -> Table:
     labeled, agree = result.labeled()
     if labeled:
         table.add_row("labeled", str(labeled))
-        table.add_row("accuracy", f"{agree / labeled:.2%} ({agree} of {labeled})")
+        table.add_row("accuracy", f"{agree / labeled:.2%} ({agree:,} of {labeled:,})")
     return table
 
 
@@ -96,7 +96,7 @@ def render_inference(console: Console, result: InferenceResult, lines: bool = Fa
     parts: list = [Text(title(result), style="bold"), grammar_table(result)]
     if result.test_path is not None:
         n = result.n_tests
-        heading = f"membership of {result.test_path}: {result.n_accepted} of {n} in L(G)"
+        heading = f"membership of {result.test_path}: {result.n_accepted:,} of {n:,} in L(G)"
         parts += [Text(heading, style="bold"), summary_table(result)]
         if result.n_accepted < n:
             parts += [Text(f"first rejections (of {n - result.n_accepted})", style="bold"),

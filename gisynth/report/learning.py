@@ -19,7 +19,7 @@ from rich.table import Table
 
 from gisynth.learn.experiment import ExperimentReport
 from gisynth.learn.session import AgentReport
-from gisynth.report.wording import number
+from gisynth.report.wording import count_text, number
 
 REPORT_VERSION = 1
 _COUNTS = ("games", "wins", "resigned", "timeouts", "turns", "winning_starts", "wins_from_winning_starts",
@@ -88,12 +88,9 @@ def show_learning(console: Console, reports: Sequence[ExperimentReport]) -> None
         table.add_column(column, justify="left" if column == "agent" else "right")
     rows = medians(reports)
 
-    def fmt(value: float | None) -> str:
-        return "never" if value is None else f"{value:g}"
-
     for agent, row in rows.items():
-        table.add_row(agent, fmt(row["games"]), fmt(row["wins"]), fmt(row["resigned"]), fmt(row["timeouts"]),
-                      fmt(row["turns"]), fmt(row["identified_at_turn"]), fmt(row["identified_at_game"]))
+        table.add_row(agent, *(count_text(row[name]) for name in ("games", "wins", "resigned", "timeouts", "turns",
+                                                                 "identified_at_turn", "identified_at_game")))
     console.print(table)
     ended = {name: sum(row[key] or 0 for row in rows.values())
              for name, key in (("the environment could not move", "environment_stuck"),
@@ -101,14 +98,14 @@ def show_learning(console: Console, reports: Sequence[ExperimentReport]) -> None
                                ("the agent's move was blocked", "blocked"))}
     for name, count in ended.items():
         if count:
-            console.print(f"games that ended because {name}: {count:g} (median over seeds, all agents)")
+            console.print(f"games that ended because {name}: {count_text(count)} (median over seeds, all agents)")
     for agent, row in rows.items():
         examples = [r.agents[agent].over_general_example for r in reports if agent in r.agents]
         example = next((e for e in reversed(examples) if e is not None), None)
         if example is not None:
             median = "" if not several else " (median over seeds)"
             console.print(f"{agent}: not identified: its model is consistent with every move seen but over-general, "
-                          f"allowing {row['over_general']:g} moves the adversary cannot make{median}, e.g. "
+                          f"allowing {count_text(row['over_general'])} moves the adversary cannot make{median}, e.g. "
                           f"{example.describe()}")
     if any(r.interrupted for r in reports):
         console.print("[yellow]interrupted: the figures cover the games played so far[/]")

@@ -158,9 +158,9 @@ def show_solution(console: Console, solution: Solution) -> None:
         console.print(f"... and {hidden:,} more initial states (all of them are in the --json report)")
     wins = int(np.count_nonzero(solution.region.winning[game.initial]))
     by_dead_end_count = int(np.count_nonzero(by_dead_end(solution)))
-    console.print(f"winning initial states: {wins} of {len(solution.initial_states)} "
+    console.print(f"winning initial states: {wins:,} of {len(solution.initial_states):,} "
                   f"({solution.winning_fraction:.0%})"
-                  + (f", {by_dead_end_count} of them only because the environment can get stuck" if by_dead_end_count else ""))
+                  + (f", {by_dead_end_count:,} of them only because the environment can get stuck" if by_dead_end_count else ""))
     show_dead_ends(console, solution)
     if solution.play is None:
         console.print("no winning play: the agent cannot force the task from any chosen initial state")
@@ -169,12 +169,10 @@ def show_solution(console: Console, solution: Solution) -> None:
     if solution.objective != "reach":
         _show_lasso(console, solution)
         return
-    path = game.label(play.states[0])
-    for e, q in zip(play.edges, play.states[1:]):
-        path += f" -{game.action_names[game.actions[e]]}-> {game.label(q)}"
+    path = _path(solution, 0, play.turns)
     if play.dead_end:
-        path += " (the environment cannot move: the play ends in a dead end, the task not done)"
-    console.print(f"fastest winning play ({counted(play.turns, 'turn')}): {path}", soft_wrap=True)
+        path += ("\n  " if path.startswith("\n") else " ") + "(the environment cannot move: the play ends in a dead end, the task not done)"
+    console.print(f"fastest winning play ({counted(play.turns, 'turn')}):{path}", soft_wrap=True)
 
 
 def show_dead_ends(console: Console, solution: Solution) -> None:
@@ -193,13 +191,21 @@ def _states(count: int, player: str) -> str:
     return f"{count:,} {player} state" + ("" if count == 1 else "s")
 
 
+# Past this many turns a play is printed one step a line (numbered by turn), not as one long line.
+LONG_PLAY = 10
+
+
 def _path(solution: Solution, start: int, stop: int) -> str:
+    """Turns ``start`` .. ``stop`` of the play, after a space on one line, or one step a line
+    (each on a new line) when there are more than ``LONG_PLAY``."""
     game, play = solution.game, solution.play
     assert play is not None
-    text = game.label(play.states[start])
-    for e, q in zip(play.edges[start:stop], play.states[start + 1:stop + 1]):
-        text += f" -{game.action_names[game.actions[e]]}-> {game.label(q)}"
-    return text
+    steps = [game.label(play.states[start])] + [f"-{game.action_names[game.actions[e]]}-> {game.label(q)}"
+                                                for e, q in zip(play.edges[start:stop], play.states[start + 1:stop + 1])]
+    if stop - start <= LONG_PLAY:
+        return " " + " ".join(steps)
+    width = len(f"{stop:,}")
+    return "".join(f"\n  {k:>{width},}  {step}" for k, step in enumerate(steps, start=start))
 
 
 def _show_lasso(console: Console, solution: Solution) -> None:
@@ -208,9 +214,9 @@ def _show_lasso(console: Console, solution: Solution) -> None:
     assert play is not None
     loop = solution.cycle_start
     if loop is None:
-        console.print(f"winning play ({play.turns} turns, the environment is then stuck): "
+        console.print(f"winning play ({play.turns:,} turns, the environment is then stuck):"
                       f"{_path(solution, 0, play.turns)}", soft_wrap=True)
         return
-    console.print(f"winning play ({solution.objective}): prefix of {loop} turns: {_path(solution, 0, loop)}", soft_wrap=True)
-    console.print(f"then forever, a cycle of {play.turns - loop} turns: {_path(solution, loop, play.turns)}",
+    console.print(f"winning play ({solution.objective}): prefix of {loop:,} turns:{_path(solution, 0, loop)}", soft_wrap=True)
+    console.print(f"then forever, a cycle of {play.turns - loop:,} turns:{_path(solution, loop, play.turns)}",
                   soft_wrap=True)

@@ -21,6 +21,16 @@ def is_are(k: int) -> str:
     return "is" if k == 1 else "are"
 
 
+def count_text(value: float | None) -> str:
+    """A count, or a median of counts, as a console report prints it: thousands separated;
+    None (a count never reached, such as an identification turn) is ``never``.
+
+    >>> count_text(1234567), count_text(6.5), count_text(12.0), count_text(None)
+    ('1,234,567', '6.5', '12', 'never')
+    """
+    return "never" if value is None else f"{number(value):,}"
+
+
 def number(value: float) -> int | float:
     """A count that went through a median: an int when whole (``47`` rather than ``47.0``).
 

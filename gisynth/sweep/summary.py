@@ -19,6 +19,7 @@ from rich.table import Table
 
 from gisynth.errors import GisynthError
 from gisynth.report.files import write_atomic
+from gisynth.report.wording import count_text
 from gisynth.sweep.results import Row
 
 # The axes a summary can group by (result column names); seeds are what medians run over.
@@ -76,9 +77,10 @@ def show_summary(console: Console, rows: Sequence[Row], seconds: Mapping[int, fl
         if axis not in tables:
             tables[axis] = _table(title if axis is None else f"by {axis}", axis)
         entry = group_medians(group, seconds)
-        ran = entry["cells"] > entry["failed"]
-        cells = f"{entry['cells'] - entry['failed']}/{entry['cells']}" if entry["failed"] else str(entry["cells"])
-        numbers = [("-" if not ran else "never" if entry[name] is None else f"{entry[name]:g}") for name in SHOWN]
+        total, failed = int(entry["cells"] or 0), int(entry["failed"] or 0)
+        ran = total > failed
+        cells = f"{total - failed:,}/{total:,}" if failed else f"{total:,}"
+        numbers = [("-" if not ran else count_text(entry[name])) for name in SHOWN]
         head = [agent] if axis is None else [_label(value), agent]
         tail = ["-" if entry["seconds"] is None else f"{entry['seconds']:.3f}"] if axis is None else []
         tables[axis].add_row(*head, cells, *numbers, *tail)

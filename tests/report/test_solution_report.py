@@ -75,3 +75,35 @@ def test_random_reports_are_the_plain_ones(game):
             lambda r: (r.agent, r.environment, r.task) == (row.agent, row.environment, row.task))
         assert rows[rows.find(f"{row.agent},{row.environment}")] == best(
             lambda r: (r.agent, r.environment) == (row.agent, row.environment))
+
+
+def test_a_long_play_is_printed_one_step_a_line():
+    from rich.console import Console
+
+    from gisynth.report.solution import LONG_PLAY, show_solution
+    from gisynth.spec.load import loads_spec
+
+    corridor = loads_spec("agent: {grid: 'S.....G', initial: [S]}\nenvironment: {states: [x], silent: wait}\n"
+                          "task: {reach: [G]}\n")
+    console = Console(record=True, width=200)
+    show_solution(console, gisynth.solve_spec(corridor))
+    lines = console.export_text().splitlines()
+    at = lines.index("fastest winning play (11 turns):")
+    assert 11 > LONG_PLAY and lines[at + 1:at + 13] == [
+        f"  {k:>2}  {step}" for k, step in enumerate(
+            ["(S, x, 1, not reached)"] + [s for c in range(1, 6) for s in (f"-E-> (r0c{c}, x, 0, not reached)",
+                                                                          f"-wait-> (r0c{c}, x, 1, not reached)")]
+            + ["-E-> (G, x, 0, reached)"])]
+
+
+def test_counts_in_the_report_have_thousands_separators():
+    from rich.console import Console
+
+    from gisynth.report.solution import show_solution
+    from gisynth.spec.load import loads_spec
+
+    wide = loads_spec("agent: {grid: '" + "." * 39 + "G'}\nenvironment: {states: [" + ", ".join(f"x{i}" for i in range(30))
+                      + "], silent: wait}\ntask: {reach: [G]}\n")
+    console = Console(record=True, width=200)
+    show_solution(console, gisynth.solve_spec(wide))
+    assert "winning initial states: 1,200 of 1,200 (100%)" in console.export_text()
