@@ -5,8 +5,10 @@ and ``sweep.json`` (the fingerprint of the cells). Files are rewritten atomicall
 (at most every ``flush_every`` seconds, and at the end), so a killed sweep leaves complete files
 that hold every cell finished until shortly before. Started again on the same folder, a sweep
 whose cells have the same fingerprint (same plan, same spec contents) runs only the cells missing
-from ``results.csv``. A cell is recorded once: a second result for it (a lost worker's cell that
-was run again) is ignored.
+from ``results.csv``. A plan extended since (more seeds, another agent: every earlier cell still
+in it, at whatever index) reuses the finished cells too: ``sweep.json`` keeps a key per cell, and
+their rows are renumbered to the new plan's cells. A cell is recorded once: a second result for
+it (a lost worker's cell that was run again) is ignored.
 """
 
 from __future__ import annotations
@@ -36,22 +38,46 @@ MANIFEST_VERSION = 1
 RESULTS, PARQUET, TIMINGS, MANIFEST = "results.csv", "results.parquet", "timings.csv", "sweep.json"
 
 
+def _described(cell: Cell) -> str:
+    """What a cell computes: its axes, its spec's content and its state limit (not its index)."""
+    return canonical([cell.spec.name, cell.spec.sha256, cell.objective, cell.language_class, cell.k,
+                      cell.initial_hypothesis, cell.adversary, cell.games, cell.max_turns_per_game,
+                      cell.max_turns, cell.seed, cell.agent, cell.max_states])
+
+
 def fingerprint(cells: list[Cell]) -> str:
-    """A hash of what every cell will compute: its axes, its spec's content and its state limit."""
+    """A hash of what every cell will compute, in order."""
     digest = hashlib.sha256()
     for cell in cells:
-        digest.update(canonical([cell.spec.name, cell.spec.sha256, cell.objective, cell.language_class, cell.k,
-                                 cell.initial_hypothesis, cell.adversary, cell.games, cell.max_turns_per_game,
-                                 cell.max_turns, cell.seed, cell.agent, cell.max_states]).encode())
+        digest.update(_described(cell).encode())
         digest.update(b"\n")
     return digest.hexdigest()
+
+
+def cell_key(cell: Cell) -> str:
+    """A short hash of what one cell computes: the same cell of an extended plan has the same key."""
+    return hashlib.sha256(_described(cell).encode()).hexdigest()[:16]
 
 
 def manifest_json(cells: list[Cell]) -> str:
     specs = {cell.spec.name: cell.spec.sha256 for cell in cells}
     document = {"version": MANIFEST_VERSION, "fingerprint": fingerprint(cells), "cells": len(cells),
-                "specs": dict(sorted(specs.items()))}
+                "specs": dict(sorted(specs.items())), "cell_keys": [cell_key(cell) for cell in cells]}
     return json.dumps(document, indent=2) + "\n"
+
+
+def _renumbering(found: object, cells: list[Cell]) -> dict[int, int] | None:
+    """Earlier cell index -> index in ``cells``, when every cell of the earlier run (the
+    manifest ``found``) is one of ``cells``; None otherwise (another plan, or changed specs)."""
+    if not isinstance(found, dict):
+        return None
+    if found.get("fingerprint") == fingerprint(cells):
+        return {cell.index: cell.index for cell in cells}
+    keys = found.get("cell_keys")
+    now = {cell_key(cell): cell.index for cell in cells}
+    if not isinstance(keys, list) or not all(isinstance(key, str) and key in now for key in keys):
+        return None
+    return {old: now[key] for old, key in enumerate(keys)}
 
 
 @dataclass
@@ -88,13 +114,14 @@ class ResultStore:
         expected = manifest_json(cells)
         if os.path.isfile(manifest):
             try:
-                found = json.loads(manifest.read_text(encoding="utf-8")).get("fingerprint")
-            except (OSError, ValueError, AttributeError):
+                found = json.loads(manifest.read_text(encoding="utf-8"))
+            except (OSError, ValueError):
                 found = None
-            if found != fingerprint(cells):
+            renumbering = _renumbering(found, cells)
+            if renumbering is None:
                 raise GisynthError("holds the results of another plan, or its specs changed since",
                                    Location(store.folder), "give another --output, or remove the folder to start over")
-            store._load()
+            store._load(renumbering)
         try:
             store.folder.mkdir(parents=True, exist_ok=True)
         except OSError as error:
@@ -102,7 +129,7 @@ class ResultStore:
         write_atomic(manifest, expected)
         return store
 
-    def _load(self) -> None:
+    def _load(self, renumbering: dict[int, int]) -> None:
         results = self.folder / RESULTS
         if not results.is_file():
             return
@@ -113,15 +140,16 @@ class ResultStore:
                                "remove the folder to start over") from None
         axes = [name for name, _ in AXIS_COLUMNS]
         for row in rows:
-            index = row["cell"]
-            if not 0 <= index < len(self.cells) or _axes(row_of(self.cells[index], _EMPTY), axes) != _axes(row, axes):
-                raise GisynthError(f"row of cell {index} does not match the plan", Location(results),
+            index = renumbering.get(row["cell"], -1)
+            renumbered = row | {"cell": index}
+            if index < 0 or _axes(row_of(self.cells[index], _EMPTY), axes) != _axes(renumbered, axes):
+                raise GisynthError(f"row of cell {row['cell']} does not match the plan", Location(results),
                                    "remove the folder to start over")
-            self.rows[index] = row
+            self.rows[index] = renumbered
         timings = self.folder / TIMINGS
         if timings.is_file():
             known = read_timings_csv(timings.read_text(encoding="utf-8", errors="replace"))
-            self.seconds = {cell: s for cell, s in known.items() if cell in self.rows}
+            self.seconds = {renumbering[cell]: s for cell, s in known.items() if renumbering.get(cell, -1) in self.rows}
         self.resumed = len(self.rows)
 
     def missing(self) -> list[Cell]:

@@ -122,3 +122,15 @@ def test_a_damaged_folder_of_an_interrupted_run_is_one_error_or_resumed(small_pl
 def test_an_output_name_too_long_for_the_file_system_is_one_error(small_plan, tmp_path):
     with pytest.raises(GisynthError, match=r"x{300}: cannot create: File name too long"):
         run_sweep(small_plan, tmp_path / ("x" * 300), InterruptedEngine(0, 0))
+
+
+def test_more_seeds_and_agents_reuse_the_finished_cells(door_plan, tmp_path, reference_csv):
+    """A plan extended by a seed and an agent (the earlier cells renumbered: the agent varies
+    fastest) runs only the new cells and writes the table of the extended plan run from scratch."""
+    out = tmp_path / "out"
+    first = run_sweep(door_plan(seeds={"first": 0, "count": 2}, games=3, agents=["learning"]), out,
+                      InterruptedEngine(10**6, 0))
+    extended = door_plan("extended.yaml", seeds={"first": 0, "count": 3}, games=3, agents=["learning", "full-knowledge"])
+    second = run_sweep(extended, out, InterruptedEngine(10**6, 0))
+    assert (first.ran, second.resumed, second.ran) == (2, 2, 4)
+    assert (out / RESULTS).read_text() == reference_csv(extended, tmp_path / "whole")
