@@ -18,7 +18,7 @@ from rich.console import Console
 from rich.table import Table
 
 from gisynth.errors import GisynthError
-from gisynth.report.files import write_atomic
+from gisynth.files import write_atomic
 from gisynth.report.wording import count_text
 from gisynth.sweep.results import Row
 
