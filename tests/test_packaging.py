@@ -101,6 +101,14 @@ def test_every_install_hint_names_an_extra_of_this_checkout():
     assert named and named <= _extras() - {"test"}
 
 
+def test_every_install_the_docs_name_is_the_checkouts():
+    # `pip install 'gisynth[extra]'` asks the package index for a project that is not there
+    pages = [ROOT / "README.md", ROOT / "pyproject.toml", *(ROOT / "docs").glob("*.md")]
+    index = re.compile(r"pip install(\s+[^\s&;|`]+)*?\s+'?gisynth(?![-\w])")
+    assert not [f"{page.name}:{n}" for page in pages for n, line in enumerate(page.read_text().splitlines(), 1)
+                if index.search(line) and "@ git+" not in line]
+
+
 def test_the_readme_install_serves_every_command():
     readme = (ROOT / "README.md").read_text()
     main_command = next(line for line in readme.splitlines() if "gisynth solve" in line and "pip install" in line)
