@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import inspect
 import re
 import sys
 from collections.abc import Callable, Iterator
@@ -48,6 +49,7 @@ def usage_diagnostic(error: click.ClickException) -> str:
         name = error.param.opts[0] if error.param.param_type_name == "option" else error.param.name
         message = f"{name}: {message}"
     context = getattr(error, "ctx", None)
+    message = " ".join(message.split())  # click lists a missing option's choices one a line
     return diagnostic("error", message.rstrip("."), Location(),
                       f"{context.command_path} -h lists the options" if context is not None else None)
 
@@ -73,6 +75,14 @@ class _OneLineErrors(TyperGroup):
     def list_commands(self, ctx: typer.Context) -> list[str]:  # type: ignore[override]
         names = super().list_commands(ctx)
         return sorted(names, key=lambda name: WORKFLOW.index(name) if name in WORKFLOW else len(WORKFLOW))
+
+    def get_command(self, ctx: typer.Context, name: str) -> Any:  # type: ignore[override]
+        """A command whose listed description is its first paragraph as one text: typer's rich
+        help keeps the docstring's line breaks there, which cut sentences at the source's width."""
+        command = super().get_command(ctx, name)
+        if command is not None and command.short_help is None and command.help:
+            command.short_help = " ".join(inspect.cleandoc(command.help).split("\n\n")[0].split())
+        return command
 
     def main(self, args: Any = None, prog_name: str | None = None, complete_var: str | None = None,  # type: ignore[override]
              standalone_mode: bool = True, **kwargs: Any) -> Any:

@@ -133,6 +133,8 @@ def test_one_turn_play_is_singular(tmp_path):
     (["export", "dot", "--what", "foo"], "gisynth: error: --what: 'foo' is not one of 'agent', 'environment', 'task', "
                                          "'product', 'game', 'strategy' (gisynth export dot -h lists the options)\n"),
     (["sweep"], "gisynth: error: Missing argument 'plan' (gisynth sweep -h lists the options)\n"),
+    (["infer", "words.txt", "--k", "2"], "gisynth: error: Missing option '--class'. Choose from: sl, sp, tsl "
+                                         "(gisynth infer -h lists the options)\n"),
     (["solve", "--bogus"], "gisynth: error: No such option: --bogus (gisynth solve -h lists the options)\n"),
 ])
 def test_an_option_error_is_one_line_like_every_error(args, line):
@@ -147,3 +149,11 @@ def test_help_lists_the_commands_in_workflow_order_and_flags_without_a_type():
     assert listed == ["solve", "view", "learn", "sweep", "infer", "simulate", "export", "control", "check", "schema"]
     for command in ([], ["solve"], ["learn"], ["export", "dot"], ["check"]):
         assert "<bool>" not in runner.invoke(app, [*command, "--help"], env={"COLUMNS": "120"}).stdout, command
+
+
+def test_help_lists_each_command_with_its_whole_first_paragraph_reflowed():
+    # typer kept the docstring's line breaks, cutting "...as the task says)," from "show the winning ..."
+    shown = runner.invoke(app, ["--help"], env={"COLUMNS": "250"}).stdout
+    rows = {line.split()[1]: line for line in shown.splitlines() if re.match(r"^│ [a-z]+ ", line)}
+    assert "as the task says), show the winning initial states and a winning play" in rows["solve"]
+    assert "shows SPEC's world, which initial states win, the plays" in rows["view"]
