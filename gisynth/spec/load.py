@@ -5,6 +5,7 @@ Every problem becomes one ``SpecError`` naming file:line:column, the spec path a
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any, get_args
 
@@ -49,6 +50,10 @@ _MODEL_TAGS = frozenset(name for name, value in vars(models).items()
                         if isinstance(value, type) and issubclass(value, BaseModel))
 
 
+# "a mapping or instance of GridSpec": the class is no word of the user's.
+_MODEL_BRANCH = re.compile(r" or instance of \w+")
+
+
 def _data_path(data: Any, loc: tuple) -> tuple:
     """Keep the parts of a pydantic ``loc`` that index the user's data (drop union branch tags)."""
     path: list = []
@@ -80,6 +85,7 @@ def _describe(error: ErrorDetails, path: tuple) -> tuple[str, str | None]:
     if message.startswith("Value error, "):
         message = message[len("Value error, "):]
     message = message.replace("a valid tuple", "a list").replace("a valid dictionary", "a mapping")
+    message = _MODEL_BRANCH.sub("", message).replace("a valid boolean", "true or false")
     return message[0].lower() + message[1:], None
 
 
@@ -134,7 +140,10 @@ def spec_from_data(data: Any, source: SourceMap) -> models.Spec:
         best = max(errors, key=lambda e: len(_data_path(data, e["loc"])))
         path = _data_path(data, best["loc"])
         message, hint = _describe(best, path)
-        others = [e for e in errors if e is not best]
+        # A union's scalar branch ("agent.grid: should be a valid string") says nothing once the
+        # data went deeper into its mapping branch.
+        others = [e for e in errors if e is not best and not (
+            e["loc"][-1:] and e["loc"][-1] in _UNION_TAGS and len(_data_path(data, e["loc"])) < len(path))]
         if others and best["type"] not in ("missing", "extra_forbidden"):
             message += f" (and {_listed(others, data)})"
         raise SpecError(message, _map_cell(best, path, data, source) or source.locate(path), hint) from None

@@ -18,7 +18,7 @@ def as_name(value: Any) -> str:
     if isinstance(value, float) and value.is_integer():
         value = int(value)
     if isinstance(value, bool) or not isinstance(value, (str, int)):
-        raise ValueError("a name must be a string or an integer (quote words such as 'yes' or 'on')")
+        raise ValueError("a name must be a string or an integer (quote 'true' or 'false' to use the word)")
     text = str(value)
     if not text.strip():
         raise ValueError("a name must not be empty")

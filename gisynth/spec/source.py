@@ -33,6 +33,11 @@ _SURROGATE = re.compile("[\ud800-\udfff]")
 # YAML also breaks lines at U+0085, U+2028 and U+2029; editors break only at these.
 _EDITOR_BREAK = re.compile(r"\r\n|\r|\n")
 
+# The booleans of YAML 1.2 (and of JSON Schema's view of a spec): a flag is true or false. YAML 1.1,
+# which PyYAML reads, also makes yes, no, on and off booleans; those are refused, with the field.
+_BOOL_TAG = "tag:yaml.org,2002:bool"
+_BOOLEANS = frozenset({"true", "True", "TRUE", "false", "False", "FALSE"})
+
 _STANDARD_TAGS = {
     STR_TAG,
     "tag:yaml.org,2002:int",
@@ -194,6 +199,9 @@ class _Builder:
         kind, tag, value = node[KIND], node[TAG], node[VALUE]
         if tag not in _STANDARD_TAGS:
             raise self.fail(node, f"YAML tag {tag!r} is not allowed", loc, "specs are data: only plain YAML values are read")
+        if tag == _BOOL_TAG and value not in _BOOLEANS:
+            raise self.fail(node, f"{value} is a boolean only in YAML 1.1: write true or false (a flag) "
+                                  f"or '{value}' (the word)", loc)
         if kind == MAPPING:
             result: dict[Any, Any] = {}
             for key_node, value_node in value:

@@ -76,12 +76,30 @@ def test_robot_and_obstacle_never_share_a_cell():
     assert not any(same[i] for i in range(len(same)) if i >= len(game.initial))
 
 
-@pytest.mark.parametrize("stay", ['"true"', "1"])
-def test_stay_is_a_flag_named_by_its_field(stay):
-    # docs/spec.md: flags are true or false; the message names the spec field, never a model class
-    with pytest.raises(SpecError, match=r"^<string>:2:\d+: environment\.grid\.stay: input should be a valid boolean") as raised:
+@pytest.mark.parametrize("stay, message", [
+    ('"true"', "input should be true or false"), ("1", "input should be true or false"),
+    ("yes", "yes is a boolean only in YAML 1.1: write true or false (a flag) or 'yes' (the word)"),
+    ("no", "no is a boolean only in YAML 1.1"), ("on", "on is a boolean only in YAML 1.1")])
+def test_stay_is_a_flag_named_by_its_field(stay, message):
+    # docs/spec.md: flags are true or false; the message names the spec field, never a model class,
+    # and no other branch of the grid's union (a map given as a string)
+    with pytest.raises(SpecError) as raised:
         loads_spec(f"agent: {{grid: 'A.'}}\nenvironment: {{grid: {{map: 'A.', stay: {stay}}}}}\ntask: {{reach: [A]}}\n")
-    assert "GridSpec" not in str(raised.value)
+    assert str(raised.value).startswith(f"<string>:2:39: environment.grid.stay: {message}"), str(raised.value)
+    assert "Spec" not in str(raised.value) and "valid string" not in str(raised.value)
+
+
+@pytest.mark.parametrize("value", ["yes", "no", "off"])
+def test_interaction_resources_is_true_or_false(value):
+    with pytest.raises(SpecError, match=rf"^<string>:3:\d+: interaction\.resources: {value} is a boolean only in YAML 1\.1"):
+        loads_spec(f"agent: {{grid: 'A.'}}\nenvironment: {{states: [x]}}\ninteraction: {{resources: {value}}}\n"
+                   "task: {reach: [A]}\n")
+
+
+def test_a_section_of_the_wrong_kind_names_no_class():
+    with pytest.raises(SpecError) as raised:
+        loads_spec("agent: {grid: 'A.'}\nenvironment: {states: [x]}\ntask: 3\n")
+    assert str(raised.value) == "<string>:3:7: task: input should be a mapping"
 
 
 @pytest.mark.parametrize("grid, where", [
