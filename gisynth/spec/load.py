@@ -104,6 +104,10 @@ def _listed(errors: list[ErrorDetails], data: Any) -> str:
     return text + (f"; {rest} more not shown" if rest > 0 else "")
 
 
+# What may stand before a block scalar's indicator: an anchor (``grid: &map |``) or a tag.
+_PROPERTIES = re.compile(r"^(?:[&!]\S*\s+)*")
+
+
 def _map_cell(error: ErrorDetails, path: tuple, data: Any, source: SourceMap) -> Location | None:
     """Where a map's bad cell is in the file: its row's line, when the map is a block scalar
     (``grid: |``) whose rows are the file's lines; None otherwise."""
@@ -117,7 +121,7 @@ def _map_cell(error: ErrorDetails, path: tuple, data: Any, source: SourceMap) ->
     at = path + ("grid",) if isinstance(grid, str) else path + ("grid", "map")
     line, column = source.marks.get(at, (None, None))
     lines = source.text.splitlines()
-    if line is None or column is None or not lines[line - 1][column - 1:].startswith(("|", ">")):
+    if line is None or column is None or not _PROPERTIES.sub("", lines[line - 1][column - 1:]).startswith(("|", ">")):
         return None
     rows = [n for n in range(line, len(lines)) if lines[n].strip()]
     if cause.row >= len(rows):

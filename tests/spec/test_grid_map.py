@@ -105,6 +105,8 @@ def test_a_section_of_the_wrong_kind_names_no_class():
 @pytest.mark.parametrize("grid, where", [
     ("|\n    A.\n    .A", "<string>:4:6: agent.grid: grid map names cell 'A' twice"),        # the second A, at its row
     ("\n    map: |\n      ##\n      A?", "<string>:5:8: agent.grid: grid map row 1 column 1: '?'"),
+    ("&map |\n    A.\n    .A", "<string>:4:6: agent.grid: grid map names cell 'A' twice"),   # docs/spec.md's anchor
+    ("!!str |\n    A.\n    .A", "<string>:4:6: agent.grid: grid map names cell 'A' twice"),
 ])
 def test_a_bad_map_cell_is_reported_at_its_row(grid, where):
     with pytest.raises(SpecError) as raised:
