@@ -14,7 +14,7 @@ from rich.markup import escape
 
 from gisynth.explain.spoiling import Spoiling
 from gisynth.game.compiled import AGENT, Game
-from gisynth.report.wording import counted
+from gisynth.report.wording import counted, play_text
 from gisynth.solve.solution import Solution
 
 Explanations = list[tuple[int, Spoiling | None]]
@@ -22,11 +22,9 @@ Repairs = dict[int, list[tuple[str, ...]]] | None
 
 
 def _path(game: Game, play: Spoiling, start: int, stop: int) -> str:
-    text = game.label(play.states[start])
-    for e, q in zip(play.edges[start:stop], play.states[start + 1:stop + 1]):
-        arrow = "-{}->" if game.turn[game.source[e]] == AGENT else "={}=>"
-        text += f" {arrow.format(game.action_names[game.actions[e]])} {game.label(q)}"
-    return text
+    steps = [("-{}->" if game.turn[game.source[e]] == AGENT else "={}=>").format(game.action_names[game.actions[e]])
+             + f" {game.label(q)}" for e, q in zip(play.edges[start:stop], play.states[start + 1:stop + 1])]
+    return play_text(game.label(play.states[start]), steps, start, indent="    ")
 
 
 def _repair_lines(console: Console, found: list[tuple[str, ...]] | None) -> None:
@@ -55,12 +53,12 @@ def show_explanations(console: Console, solution: Solution, explanations: Explan
         console.print(f"[red]{escape(game.label(q))}[/]: {escape(play.cause)}", soft_wrap=True)
         turns = len(play.edges)
         if play.cycle_start is None:
-            console.print(f"  spoiling play ({counted(turns, 'turn')}, then {play.end}): {escape(_path(game, play, 0, turns))}",
+            console.print(f"  spoiling play ({counted(turns, 'turn')}, then {play.end}):{escape(_path(game, play, 0, turns))}",
                           soft_wrap=True)
         else:
             loop = play.cycle_start
-            console.print(f"  spoiling play: prefix of {loop:,} turns: {escape(_path(game, play, 0, loop))}", soft_wrap=True)
-            console.print(f"  then forever, a cycle of {turns - loop:,} turns: {escape(_path(game, play, loop, turns))}",
+            console.print(f"  spoiling play: prefix of {loop:,} turns:{escape(_path(game, play, 0, loop))}", soft_wrap=True)
+            console.print(f"  then forever, a cycle of {turns - loop:,} turns:{escape(_path(game, play, loop, turns))}",
                           soft_wrap=True)
         _repair_lines(console, None if repairs is None else repairs.get(q))
 

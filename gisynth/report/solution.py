@@ -16,7 +16,7 @@ from rich.table import Table
 
 from gisynth.game.compiled import AGENT
 from gisynth.report.columns import Choice, Const, Ints, json_strings, text_chunks
-from gisynth.report.wording import counted
+from gisynth.report.wording import counted, play_text
 from gisynth.solve.dead_ends import dead_end_states, won_by_dead_ends
 from gisynth.solve.solution import InitialStates, Solution
 
@@ -191,21 +191,13 @@ def _states(count: int, player: str) -> str:
     return f"{count:,} {player} state" + ("" if count == 1 else "s")
 
 
-# Past this many turns a play is printed one step a line (numbered by turn), not as one long line.
-LONG_PLAY = 10
-
-
 def _path(solution: Solution, start: int, stop: int) -> str:
-    """Turns ``start`` .. ``stop`` of the play, after a space on one line, or one step a line
-    (each on a new line) when there are more than ``LONG_PLAY``."""
+    """Turns ``start`` .. ``stop`` of the play, laid out by ``play_text``."""
     game, play = solution.game, solution.play
     assert play is not None
-    steps = [game.label(play.states[start])] + [f"-{game.action_names[game.actions[e]]}-> {game.label(q)}"
-                                                for e, q in zip(play.edges[start:stop], play.states[start + 1:stop + 1])]
-    if stop - start <= LONG_PLAY:
-        return " " + " ".join(steps)
-    width = len(f"{stop:,}")
-    return "".join(f"\n  {k:>{width},}  {step}" for k, step in enumerate(steps, start=start))
+    return play_text(game.label(play.states[start]), [
+        f"-{game.action_names[game.actions[e]]}-> {game.label(q)}"
+        for e, q in zip(play.edges[start:stop], play.states[start + 1:stop + 1])], start)
 
 
 def _show_lasso(console: Console, solution: Solution) -> None:

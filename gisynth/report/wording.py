@@ -1,4 +1,4 @@
-"""Numbers in sentences: counts with the right noun form, a verb agreeing with a count.
+"""Numbers in sentences: counts with the right noun form, a verb agreeing with a count, plays.
 
 Stage: used by every renderer (console, check findings), so "1 turn" and "2 turns" agree
 everywhere.
@@ -38,3 +38,23 @@ def number(value: float) -> int | float:
     (47, 6.5, 3)
     """
     return int(value) if float(value).is_integer() else value
+
+
+# Past this many turns a play is printed one step a line (numbered by turn), not as one long line.
+LONG_PLAY = 10
+
+
+def play_text(first: str, steps: list[str], start: int = 0, indent: str = "  ") -> str:
+    """A play from the state ``first`` through ``steps`` (each a move and the state it enters),
+    after a space on one line; one step a line, each numbered by its turn from ``start``, when
+    there are more than ``LONG_PLAY``.
+
+    >>> play_text("a", ["-x-> b"])
+    ' a -x-> b'
+    >>> play_text("a", [f"-x-> b{i}" for i in range(11)], indent="").splitlines()[:3]
+    ['', ' 0  a', ' 1  -x-> b0']
+    """
+    if len(steps) <= LONG_PLAY:
+        return " " + " ".join([first, *steps])
+    width = len(f"{start + len(steps):,}")
+    return "".join(f"\n{indent}{k:>{width},}  {step}" for k, step in enumerate([first, *steps], start=start))

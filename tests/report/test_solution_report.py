@@ -80,7 +80,8 @@ def test_random_reports_are_the_plain_ones(game):
 def test_a_long_play_is_printed_one_step_a_line():
     from rich.console import Console
 
-    from gisynth.report.solution import LONG_PLAY, show_solution
+    from gisynth.report.solution import show_solution
+    from gisynth.report.wording import LONG_PLAY
     from gisynth.spec.load import loads_spec
 
     corridor = loads_spec("agent: {grid: 'S.....G', initial: [S]}\nenvironment: {states: [x], silent: wait}\n"
