@@ -212,7 +212,7 @@ def spec_plan(spec: Spec | Path | str, start_room: str | None = None) -> tuple[W
     if start_room is not None:
         row = next((s for s in solution.initial_states if s.agent == start_room and s.winning), None)
         if row is None:
-            raise SolveError(f"no winning initial state has the agent in {start_room!r}", Location(model.spec.source.file))
+            raise SolveError(f"no winning initial state has the agent in {start_room!r}", Location(path="start_room"))
         solution = replace(solution, play=fastest_play(solution.game, solution.region, row.state))
     return world, plan_of(solution, world, model)
 

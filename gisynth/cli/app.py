@@ -16,6 +16,7 @@ conventions live here and only here, so a new command gets them by using these h
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import functools
 import inspect
 import re
@@ -127,6 +128,19 @@ def user_errors() -> Iterator[None]:
     except GisynthError as error:
         err_console.print(error.diagnostic(), markup=False, emoji=False)
         raise typer.Exit(error.exit_code) from None
+
+
+@contextlib.contextmanager
+def as_option(parameter: str, option: str) -> Iterator[None]:
+    """An error the library locates at its ``parameter`` (``start``), named as the option that
+    set it (``--from``), as an option error is."""
+    try:
+        yield
+    except GisynthError as error:
+        if error.location.path == parameter and error.location.file is None:
+            error.location = dataclasses.replace(error.location, path=option)
+            error.args = (str(error),)
+        raise
 
 
 def quiet() -> bool:

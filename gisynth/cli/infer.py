@@ -24,7 +24,7 @@ def infer(
     file: Annotated[Path, typer.Argument(help="Training words, one per line (symbols separated by spaces; "
                                               "'λ' alone is the empty word; '#' starts a comment line).")],
     grammar_class: Annotated[GrammarClass, typer.Option("--class", help="Class of the grammar to learn.")],
-    k: Annotated[int, typer.Option("--k", help="Factor width k (at least 1).")],
+    k: Annotated[int, typer.Option("--k", help="Factor width k (at least 1).", min=1)],
     tier: Annotated[str | None, typer.Option(help="TSL tier symbols, separated by commas or spaces.")] = None,
     test: Annotated[Path | None, typer.Option(help="Words to test for membership, same format as FILE.")] = None,
     json_out: Annotated[Path | None, typer.Option("--json", help="Write grammar and membership as JSON ('-' for stdout).")] = None,

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from gisynth import limits
-from gisynth.cli.app import app, console, err_console, progress, quiet, read_spec, user_errors
+from gisynth.cli.app import app, as_option, console, err_console, progress, quiet, read_spec, user_errors
 from gisynth.cli.outputs import finite, write_each
 from gisynth.errors import GisynthError
 
@@ -54,7 +54,7 @@ def simulate(
         verdict,
     )
 
-    with user_errors():
+    with user_errors(), as_option("start_room", "--start"):
         plot_fmt = plot_format(plot) if plot is not None else None
         if gif is not None:
             require("matplotlib", "--gif")

@@ -2,19 +2,21 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from enum import Enum
 from pathlib import Path
-from collections.abc import Callable
 from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from gisynth.cli.app import app, console, progress, quiet, read_spec, user_errors
+from gisynth.cli.app import app, as_option, console, progress, quiet, read_spec, user_errors
 from gisynth.errors import GisynthError
 from gisynth.game.product import DEFAULT_MAX_STATES
 
 if TYPE_CHECKING:
     from gisynth.explain.spoiling import Spoiling
+    from gisynth.solve.solution import Solution
+
 
 class RequireChoice(str, Enum):
     any = "any"
@@ -54,7 +56,7 @@ def solve(
     from gisynth.symbolic.choice import Choice, choose_backend
     from gisynth.symbolic.solution import SymbolicSolution
 
-    with user_errors():
+    with user_errors(), as_option("start", "--from"):
         with progress("reading the spec") as advance:
             loaded = read_spec(spec)
             if explain and backend.value == "symbolic":

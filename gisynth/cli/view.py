@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from gisynth.cli.app import app, console, progress, quiet, read_spec, user_errors
+from gisynth.cli.app import app, as_option, console, progress, quiet, read_spec, user_errors
 from gisynth.game.product import DEFAULT_MAX_STATES
 
 
@@ -26,7 +26,7 @@ def view(
     from gisynth.view.html import page_name
     from gisynth.view.page import spec_page
 
-    with user_errors():
+    with user_errors(), as_option("start", "--from"):
         with progress("reading the spec") as advance:
             loaded = read_spec(spec)
             learning = None

@@ -157,3 +157,14 @@ def test_help_lists_each_command_with_its_whole_first_paragraph_reflowed():
     rows = {line.split()[1]: line for line in shown.splitlines() if re.match(r"^│ [a-z]+ ", line)}
     assert "as the task says), show the winning initial states and a winning play" in rows["solve"]
     assert "shows SPEC's world, which initial states win, the plays" in rows["view"]
+
+
+@pytest.mark.parametrize(("args", "line"), [
+    (["solve", "--from", "9,zz"], "gisynth: error: --from: '9,zz' is not an initial state"),
+    (["view", "--from", "9,zz"], "gisynth: error: --from: '9,zz' is not an initial state"),
+    (["simulate", "--start", "9"], "gisynth: error: --start: no winning initial state has the agent in '9'\n"),
+])
+def test_a_bad_option_value_found_by_the_library_is_named_by_its_option(args, line, tmp_path):
+    # the library says start (its parameter) or, for simulate, named the built-in spec's file
+    result = runner.invoke(app, [*args, "-o", str(tmp_path / "x")] if args[0] == "view" else args)
+    assert result.exit_code == 2 and result.stderr.startswith(line), result.stderr

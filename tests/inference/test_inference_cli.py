@@ -84,7 +84,7 @@ def test_tsl_without_a_tier_learns_it(file, tier, identified, heading):
 @pytest.mark.parametrize(("args", "message"), [
     (["missing.txt", "--class", "sl", "--k", "2"], "missing.txt: error: no such file"),
     ([".", "--class", "sl", "--k", "2"], "is a folder"),
-    ([str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "0"], "k must be a positive integer, got 0"),
+    ([str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "0"], "gisynth: error: --k: should be greater than or equal to 1"),
     ([str(DATA / "paper_sl3.txt"), "--class", "sl", "--k", "2", "--tier", "a"], "a tier applies only to the tsl class"),
     ([str(DATA / "empty_words.txt"), "--class", "tsl", "--k", "2"],
      "empty_words.txt: error: a tier is learned from the symbols of the data, and it has none"),
