@@ -36,7 +36,8 @@ if TYPE_CHECKING:
     from gisynth.spec.models import Spec
 
 # pydantic's wording of an option's bad value (typer validates with it), said as gisynth says it.
-_PYDANTIC_WORDING = ((re.compile(r"^Value error, "), ""), (re.compile(r"^Input should"), "should"))
+_PYDANTIC_WORDING = ((re.compile(r"^Value error, "), ""), (re.compile(r"^Input should"), "should"),
+                     (re.compile(r", unable to parse string as an? \w+$"), ""))
 
 
 def usage_diagnostic(error: click.ClickException) -> str:

@@ -132,6 +132,7 @@ def test_one_turn_play_is_singular(tmp_path):
                                 "(gisynth learn -h lists the options)\n"),
     (["export", "dot", "--what", "foo"], "gisynth: error: --what: 'foo' is not one of 'agent', 'environment', 'task', "
                                          "'product', 'game', 'strategy' (gisynth export dot -h lists the options)\n"),
+    (["learn", "--games", "abc"], "gisynth: error: --games: should be a valid integer (gisynth learn -h lists the options)\n"),
     (["sweep"], "gisynth: error: Missing argument 'plan' (gisynth sweep -h lists the options)\n"),
     (["infer", "words.txt", "--k", "2"], "gisynth: error: Missing option '--class'. Choose from: sl, sp, tsl "
                                          "(gisynth infer -h lists the options)\n"),
