@@ -247,8 +247,9 @@ def paused_gc() -> Iterator[None]:
             gc.enable()
 
 
-def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
-    """Read a spec file safely; return its data and where each value stands.
+def read_yaml(path: Path | str, what: str = "spec file") -> tuple[Any, SourceMap]:
+    """Read a spec file (or another YAML input: ``what`` names it) safely; return its data and
+    where each value stands.
 
     Raises
     ------
@@ -256,7 +257,7 @@ def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
         For a missing file, a folder, an oversize or undecodable file, a YAML syntax error, a
         non-standard tag or an alias bomb; the message names the file and, where known, the line.
     """
-    return parse_yaml(read_input(path), Path(path))
+    return parse_yaml(read_input(path, what), Path(path))
 
 
 def _compose(text: str, positions: TextPositions) -> Node | None:

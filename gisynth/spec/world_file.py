@@ -44,7 +44,7 @@ def world_spec_from_data(data: Any, source: Path | None = None, prefix: str = "w
 def load_world(path: Path | str) -> World:
     """Read a YAML file whose top level has a ``world:`` section (a spec or a fragment of one)
     safely, and compile it; errors name the file, line and spec path."""
-    data, source = read_yaml(path)
+    data, source = read_yaml(path, "world file")
     if not isinstance(data, dict) or "world" not in data:
         raise SpecError("no 'world:' section", Location(file=Path(path)))
     return compile_world(world_spec_from_data(data["world"], Path(path), locate=source.locate_path),

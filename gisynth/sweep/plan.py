@@ -176,7 +176,7 @@ def load_plan(path: Path | str) -> tuple[Plan, SourceMap]:
     SpecError
         With file, line, column and plan path for any problem.
     """
-    data, source = read_yaml(path)
+    data, source = read_yaml(path, "sweep plan")
     return plan_from_data(data, source), source
 
 

@@ -110,3 +110,8 @@ def test_values_that_change_no_session_are_located_warnings():
     ]
     assert plan_findings(plan_of("specs: a\nk: [2, 3]\ninitial_hypotheses: full\nmax_turns: 5\n"),
                          parse_yaml("{}")[1]) == []
+
+
+def test_a_folder_given_as_the_plan_is_called_a_folder_not_a_sweep_plan(tmp_path):
+    with pytest.raises(SpecError, match=r": is a folder, not a sweep plan$"):
+        load_plan(tmp_path)
