@@ -152,7 +152,7 @@ def sl_semiautomaton(alphabet: Sequence[str], k: int, max_states: int = MAX_DK_S
     m = len(alphabet)
     size = sum(m**i for i in range(k))
     if size > max_states:
-        raise CompileError(f"D_{k} over {m} symbols would have {size} states (limit {max_states})")
+        raise CompileError(f"D_{k} over {m} symbols would have {size:,} states (limit {max_states:,})")
     states = tuple(s for length in range(k) for s in itertools.product(alphabet, repeat=length))
     factor_index: dict[Factor, int] = {}
 

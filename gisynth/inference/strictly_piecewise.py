@@ -79,7 +79,7 @@ def sp_automaton(grammar: Iterable[Factor], k: int, alphabet: Sequence[str] | No
             target = state | {s for s in created if len(s) <= k - 1}
             if target not in index:
                 if len(order) >= max_states:
-                    raise CompileError(f"the SP-{k} automaton has more than {max_states} states")
+                    raise CompileError(f"the SP-{k} automaton has more than {max_states:,} states")
                 index[target] = len(order)
                 order.append(target)
             row.append(index[target])

@@ -302,8 +302,8 @@ def game_drawing(game: Game, region: Region, max_states: int, strategy_only: boo
             attributes += (("style", "dashed"), ("color", "#737373"))
         edges.append((_node_id(tail), _node_id(head), attributes))
     won = int(region.winning[game.initial].sum())
-    size = (f"attractor {int(region.winning.sum())}, max rank {region.max_rank}" if objective == "reach"
-            else f"{objective} objective, winning region {int(region.winning.sum())}")
+    size = (f"attractor {int(region.winning.sum()):,}, max rank {region.max_rank:,}" if objective == "reach"
+            else f"{objective} objective, winning region {int(region.winning.sum()):,}")
     title = (f"{what}: {int(keep.sum()):,} states, {size}, "
              f"{won:,} of {len(game.initial):,} initial states winning; boxes: agent moves, ellipses: environment")
     legend_nodes, legend_edges = legend(region.max_rank, strategy_only, objective)

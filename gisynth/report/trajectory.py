@@ -218,7 +218,7 @@ def execution_figure(execution: Execution) -> Any:
     overview.plot(tr.x[0], tr.y[0], "o", color="black", markersize=5, zorder=6)
     overview.plot(tr.x[-1], tr.y[-1], "s", color="black", markersize=5, zorder=6)
     verdict = "realized" if ex.realized else "NOT realized"
-    shown_moves = ", ".join(ex.moves[:8]) + (f", ... ({len(ex.moves)} moves)" if len(ex.moves) > 8 else "")
+    shown_moves = ", ".join(ex.moves[:8]) + (f", ... ({len(ex.moves):,} moves)" if len(ex.moves) > 8 else "")
     overview.set_title(_title(f"start {ex.start_room}, moves {shown_moves}: {verdict}"), fontsize=9)
     overview.legend(handles=[Line2D([], [], color=_OPEN, lw=1.5, label="open"),
                              Line2D([], [], color=_CLOSED, lw=4, label="closed"),

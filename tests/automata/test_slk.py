@@ -129,7 +129,7 @@ def test_mask_matches_the_grammar_fsa():
     (lambda: sl_semiautomaton(("a",), 0), "k must be at least 1, got 0"),
     (lambda: sl_semiautomaton(("a", "a"), 2), "repeated symbols"),
     (lambda: sl_semiautomaton(("a", RIGHT), 2), "boundary symbols"),
-    (lambda: sl_semiautomaton(tuple("abcdefghij"), 7), r"D_7 over 10 symbols would have 1111111 states"),
+    (lambda: sl_semiautomaton(tuple("abcdefghij"), 7), r"D_7 over 10 symbols would have 1,111,111 states"),
     (lambda: grammar_fsa({("a", "b")}, 2, ("a",)), r"grammar symbols \['b'\] are not in the alphabet"),
     (lambda: grammar_fsa({("a",)}, 2), r"\['a'\] are not SL_2 factors"),
     (lambda: grammar_fsa({("a", LEFT)}, 2), "are not SL_2 factors"),
