@@ -169,3 +169,24 @@ def test_a_bad_option_value_found_by_the_library_is_named_by_its_option(args, li
     # the library says start (its parameter) or, for simulate, named the built-in spec's file
     result = runner.invoke(app, [*args, "-o", str(tmp_path / "x")] if args[0] == "view" else args)
     assert result.exit_code == 2 and result.stderr.startswith(line), result.stderr
+
+
+@pytest.mark.parametrize("args", [["solve", "{f}"], ["check", "{f}"], ["export", "dot", "{f}"], ["view", "{f}"],
+                                  ["infer", "{f}", "--class", "sl", "--k", "2"], ["sweep", "{f}"],
+                                  ["learn", "--load-model", "{f}"], ["simulate", "--play", "{f}"]])
+def test_an_unreadable_file_is_one_line_naming_it(args, tmp_path, monkeypatch):
+    import os
+
+    unreadable = tmp_path / "unreadable.yaml"
+    unreadable.write_text("x")
+    real_open = os.open
+
+    def denied(path, *rest, **kwargs):  # the tests may run as root, whom no mode stops
+        if str(path) == str(unreadable):
+            raise PermissionError(13, "Permission denied")
+        return real_open(path, *rest, **kwargs)
+
+    monkeypatch.setattr(os, "open", denied)
+    result = runner.invoke(app, [arg.format(f=unreadable) for arg in args])
+    assert result.exit_code == 2
+    assert (result.stdout + result.stderr) == f"{unreadable}: error: cannot read: Permission denied\n"
