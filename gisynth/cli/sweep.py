@@ -69,7 +69,7 @@ def sweep(
     show_summary(console, outcome.rows, outcome.seconds,
                  f"{outcome.plan.name or plan.stem}: {outcome.cells:,} sessions, medians over {seeds:,} seeds")
     err_console.print(f"{folder}: {RESULTS}, {PARQUET}, {TIMINGS} ({outcome.ran:,} cells run now, "
-                      f"{outcome.resumed} from an earlier run)", soft_wrap=True, highlight=False)
+                      f"{outcome.resumed:,} from an earlier run)", soft_wrap=True, highlight=False)
     for message in outcome.errors:  # each a cell's one-line diagnostic, file:line:col: error: ...
         err_console.print(escape(message), soft_wrap=True, emoji=False, highlight=False)
     if outcome.errors:
