@@ -22,8 +22,8 @@ import yaml
 
 from gisynth import limits
 from gisynth.errors import GisynthError, Location, SpecError, one_line
-from gisynth.spec.compose import (COLUMN, KIND, LINE, MAPPING, SEQUENCE, STR_TAG, STYLE, TAG, VALUE, Node, compose,
-                                  scalar_value, start_of)
+from gisynth.spec.compose import (COLUMN, KIND, LINE, MAPPING, SCALAR, SEQUENCE, STR_TAG, STYLE, TAG, VALUE, Node,
+                                  compose, scalar_value, start_of)
 from gisynth.spec.input_files import read_input
 from gisynth.spec.marks import Marks, SpecPath, event_marks
 
@@ -199,7 +199,7 @@ class _Builder:
         kind, tag, value = node[KIND], node[TAG], node[VALUE]
         if tag not in _STANDARD_TAGS:
             raise self.fail(node, f"YAML tag {tag!r} is not allowed", loc, "specs are data: only plain YAML values are read")
-        if tag == _BOOL_TAG and value not in _BOOLEANS:
+        if tag == _BOOL_TAG and kind == SCALAR and value not in _BOOLEANS:
             raise self.fail(node, f"{value} is a boolean only in YAML 1.1: write true or false (a flag) "
                                   f"or '{value}' (the word)", loc)
         if kind == MAPPING:

@@ -96,6 +96,12 @@ def test_interaction_resources_is_true_or_false(value):
                    "task: {reach: [A]}\n")
 
 
+@pytest.mark.parametrize("value", ["!!bool [1]", "!!bool {a: 1}"])
+def test_a_collection_tagged_bool_is_one_error(value):
+    with pytest.raises(SpecError, match=r"^<string>:1:\d+: agent"):
+        loads_spec(f"agent: {value}\n")
+
+
 def test_a_section_of_the_wrong_kind_names_no_class():
     with pytest.raises(SpecError) as raised:
         loads_spec("agent: {grid: 'A.'}\nenvironment: {states: [x]}\ntask: 3\n")
