@@ -17,32 +17,47 @@ spec whose adversary follows a Strictly k-Local rule, the k-factors of its word 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
+from gisynth.explain.lassos import distances, lassos, walk
 from gisynth.pipeline import Solution, find_initial_state, initial_states
-from gisynth.solve.attractor import layered_ranks
 from gisynth.solve.counter import CounterStrategy, counter_strategy
-from gisynth.solve.objective import on_states
+from gisynth.solve.objective import first_per_source, on_states
 
 ENDS = ("cycle", "violation", "agent-stuck", "environment-stuck")
 
 
-@dataclass(frozen=True)
+@dataclass(eq=False)
 class Spoiling:
-    """A play from a lost ``start``: ``states[i] -edges[i]-> states[i+1]``; with ``end`` "cycle"
-    the last state is ``states[cycle_start]`` and the play repeats from there forever."""
+    """A play from a lost ``start`` of ``length`` turns: ``states[i] -edges[i]-> states[i+1]``;
+    with ``end`` "cycle" the last state is ``states[cycle_start]`` and the play repeats from
+    there forever. The states and edges are walked from the shared arrays when first asked."""
 
     start: int
-    states: tuple[int, ...]
-    edges: tuple[int, ...]
+    length: int
     cycle_start: int | None
     end: str
     cause: str
     environment_actions: tuple[str, ...]
-    factors: tuple[tuple[str, ...], ...] = ()
+    factors: tuple[tuple[str, ...], ...]
+    shared: Spoiler = field(repr=False)
+
+    @cached_property
+    def _walked(self) -> tuple[tuple[int, ...], tuple[int, ...]]:
+        states, edges = walk(self.shared.game, self.shared.step, self.start, self.length)
+        return tuple(states.tolist()), tuple(edges.tolist())
+
+    @property
+    def states(self) -> tuple[int, ...]:
+        return self._walked[0]
+
+    @property
+    def edges(self) -> tuple[int, ...]:
+        return self._walked[1]
 
 
 def _enabled(game: Game, mask: np.ndarray | None) -> np.ndarray:
@@ -55,7 +70,8 @@ def _goal(game: Game, solution: Solution) -> np.ndarray:
         return np.asarray(game.final, dtype=bool)
     acceptance = solution.outcome.acceptance
     if acceptance.kind == "parity":
-        return on_states(game, acceptance.priorities()) % 2 == 0
+        even: np.ndarray = on_states(game, acceptance.priorities()) % 2 == 0
+        return even
     return on_states(game, acceptance.marks)
 
 
@@ -63,8 +79,7 @@ def _agent_score(game: Game, solution: Solution, counter: CounterStrategy, enabl
     """Per state, how good it is for the agent to move there (higher is better)."""
     if counter.ranked:
         return counter.rank.astype(np.int64)
-    everyone = np.ones(game.n_states, dtype=bool)
-    distance = layered_ranks(game, _goal(game, solution), enabled, everyone, stuck_join=False).astype(np.int64)
+    distance = distances(game, _goal(game, solution), enabled)
     return np.where(distance >= 0, -distance, -np.int64(game.n_states) - 1)
 
 
@@ -73,113 +88,149 @@ def _names(game: Game, task_mask: np.ndarray) -> str:
     return ", ".join(names[:6]) + (", ..." if len(names) > 6 else "")
 
 
-def _factors(solution: Solution, actions: list[str], cycle: list[str] | None) -> tuple[tuple[str, ...], ...]:
-    """The k-factors of the adversary's word along the play, for a Strictly k-Local rule."""
+def _factors(solution: Solution, play: Spoiling) -> tuple[tuple[str, ...], ...]:
+    """The k-factors of the adversary's word along the play, for a Strictly k-Local rule (a walk
+    of the play: the rules' games are small)."""
     adversary = solution.spec.adversary
-    if adversary is None or adversary.language_class != "sl" or adversary.reads != "actions":
-        return ()
+    assert adversary is not None
+    game = solution.game
+    actions = [game.action_names[game.actions[e]] for e in play.edges if game.turn[game.source[e]] != AGENT]
     alphabet = set(adversary.alphabet or actions)
     word = ["⋊"] + [a for a in actions if a in alphabet]
-    if cycle:
-        word += [a for a in cycle if a in alphabet]  # once more round the cycle: the windows across its seam
+    if play.cycle_start is not None:  # once more round the cycle: the windows across its seam
+        cycle = play.edges[play.cycle_start:]
+        word += [game.action_names[game.actions[e]] for e in cycle
+                 if game.turn[game.source[e]] != AGENT and game.action_names[game.actions[e]] in alphabet]
     k = adversary.k
     return tuple(dict.fromkeys(tuple(word[i:i + k]) for i in range(max(len(word) - k + 1, 0))))
 
 
-def _cause(game: Game, solution: Solution, play: Spoiling, moves: str) -> str:
+def _cause(game: Game, solution: Solution, shared: Spoiler, end: str, last: int, length: int, top: int,
+           moves: str | None) -> str:
+    """The cause line of a play that ends (or cycles) so, from its last state and the
+    environment's moves it uses (None: none)."""
     kind = solution.objective
-    last = game.label(play.states[-1])
-    if play.end == "agent-stuck":
-        return f"the environment ({moves}) drives the play to a dead end: the agent cannot move at {last}"
-    if play.end == "environment-stuck":
-        return f"the environment ({moves}) stops at {last}, where it cannot move, and task.dead_ends is agent-loses"
-    if play.end == "violation":
-        task = game.task_states[int(game.components[play.states[-1], 3])]
-        if not play.edges:
-            return f"the avoided state is entered: the play starts in {task} at {last}"
-        if not play.environment_actions:
-            return f"the avoided state is entered: every move of the agent leads into {task} at {last}"
-        return f"the avoided state is entered: the environment ({moves}) forces the play into {task} at {last}"
-    assert solution.outcome is not None or kind == "reach"
+    named = moves or "no move"
+    if end == "agent-stuck":
+        return f"the environment ({named}) drives the play to a dead end: the agent cannot move at {game.label(last)}"
+    if end == "environment-stuck":
+        return f"the environment ({named}) stops at {game.label(last)}, where it cannot move, and task.dead_ends is agent-loses"
+    if end == "violation":
+        task = game.task_states[int(game.components[last, 3])]
+        if not length:
+            return f"the avoided state is entered: the play starts in {task} at {game.label(last)}"
+        if moves is None:
+            return f"the avoided state is entered: every move of the agent leads into {task} at {game.label(last)}"
+        return f"the avoided state is entered: the environment ({named}) forces the play into {task} at {game.label(last)}"
     if kind == "reach":
-        return f"the target is never reached: the environment ({moves}) keeps the play out of Attr(F) forever"
-    acceptance = solution.outcome.acceptance if solution.outcome is not None else None
-    assert acceptance is not None
+        return f"the target is never reached: the environment ({named}) keeps the play out of Attr(F) forever"
     if kind == "buchi":
-        return f"the Büchi set ({_names(game, acceptance.marks)}) is left for good: the environment ({moves}) keeps the play away from it"
+        return f"the Büchi set ({shared.goal_names}) is left for good: the environment ({named}) keeps the play away from it"
     if kind == "cobuchi":
-        return (f"the play never stays in the persist set ({_names(game, acceptance.marks)}): the environment ({moves}) "
+        return (f"the play never stays in the persist set ({shared.goal_names}): the environment ({named}) "
                 "keeps pushing it out")
-    cycle = list(play.states[play.cycle_start or 0:])
-    top = int(on_states(game, acceptance.priorities())[cycle].max())
-    return f"the highest priority seen forever is {top}, odd: the environment ({moves}) forces it"
+    return f"the highest priority seen forever is {top}, odd: the environment ({named}) forces it"
 
 
 @dataclass(frozen=True, eq=False)
 class Spoiler:
-    """What every spoiling play of one solution shares: the counter-strategy and the agent's
-    scores of its moves (module docstring), computed once."""
+    """What every spoiling play of one solution shares, as arrays over its game, computed once:
+    the counter-strategy, the agent's scores of its moves (module docstring), the edge each
+    state plays (``step``, -1 where the play ends) and how a play ending there ends (``ends``,
+    an index into ``ENDS``)."""
 
+    game: Game
     counter: CounterStrategy
     enabled: np.ndarray
     score: np.ndarray
+    step: np.ndarray
+    ends: np.ndarray
+    value: np.ndarray | None
+    goal_names: str
+
+
+def _best_moves(game: Game, enabled: np.ndarray, score: np.ndarray) -> np.ndarray:
+    """Per agent state, its enabled edge to the target of highest score (the lowest among
+    equals), -1 where it has none."""
+    src = game.source
+    mine = enabled & (game.turn[src] == AGENT)
+    worst = np.iinfo(np.int64).min
+    value = np.where(mine, score[game.targets], worst)
+    starts = np.minimum(np.asarray(game.indptr[:-1], dtype=np.int64), game.n_transitions)
+    best = np.maximum.reduceat(np.append(value, worst), starts)  # a state without edges gets a neighbour's: unused
+    return first_per_source(game, mine & (value == best[src]))
 
 
 def spoiler(solution: Solution) -> Spoiler:
-    """The counter-strategy and the agent's move scores of ``solution``."""
+    """The counter-strategy, the agent's move scores and both players' moves of ``solution``."""
     game = solution.game
     counter = counter_strategy(game, solution.region, solution.outcome)
     enabled = _enabled(game, counter.edge_mask)
-    return Spoiler(counter, enabled, _agent_score(game, solution, counter, enabled))
+    score = _agent_score(game, solution, counter, enabled)
+    environment = first_per_source(game, enabled & (game.turn[game.source] != AGENT))
+    environment = np.where(counter.move >= 0, counter.move, environment)
+    step = np.where(game.turn == AGENT, _best_moves(game, enabled, score), environment).astype(np.int64)
+    ends = np.where(game.turn == AGENT, ENDS.index("agent-stuck"), ENDS.index("environment-stuck")).astype(np.int8)
+    outcome = solution.outcome
+    if outcome is not None and outcome.acceptance.kind == "safety":
+        unsafe = on_states(game, outcome.acceptance.marks)
+        step[unsafe] = -1
+        ends[unsafe] = ENDS.index("violation")
+    value = None
+    goal_names = ""
+    if outcome is not None and outcome.acceptance.kind == "parity":
+        value = on_states(game, outcome.acceptance.priorities())
+    elif outcome is not None:
+        goal_names = _names(game, outcome.acceptance.marks)
+    return Spoiler(game, counter, enabled, score, step, ends, value, goal_names)
+
+
+def _plays(solution: Solution, starts: list[int], shared: Spoiler) -> list[Spoiling]:
+    """The spoiling plays of ``starts``, walked together (``explain.lassos``); the cause of a
+    cycle reads only the environment's moves and the top priority, so it is worded once for
+    each distinct pair of them."""
+    game = solution.game
+    found = lassos(game, shared.step, np.array(starts, dtype=np.int64), shared.value)
+    width = found.used.shape[1]
+    used = np.where(np.arange(width) < found.n_used[:, None], found.used, -1)
+    rows, which = np.unique(np.column_stack([used, found.top]), axis=0, return_inverse=True)
+    m1, names = game.n_agent_actions, game.action_names
+    moves = [tuple(names[m1 + a] for a in row[:-1] if a >= 0) for row in rows.tolist()]
+    cycle_causes = [_cause(game, solution, shared, "cycle", -1, 1, top, ", ".join(m) or None)
+                    for m, top in zip(moves, rows[:, -1].tolist())]
+    sl = _sl_rule(solution)
+    plays = []
+    for q, length, cycle, last, row in zip(starts, found.length.tolist(), found.cycle_start.tolist(),
+                                           found.last.tolist(), which.reshape(-1).tolist()):
+        if cycle >= 0:
+            play = Spoiling(q, length, cycle, "cycle", cycle_causes[row], moves[row], (), shared)
+        else:
+            end = ENDS[shared.ends[last]]
+            cause = _cause(game, solution, shared, end, last, length, -1, ", ".join(moves[row]) or None)
+            play = Spoiling(q, length, None, end, cause, moves[row], (), shared)
+        if sl:
+            factors = _factors(solution, play)
+            if factors:
+                play = Spoiling(q, length, play.cycle_start, play.end, play.cause + "; its rule's factors: "
+                                + ", ".join(" ".join(f) for f in factors), play.environment_actions, factors, shared)
+        plays.append(play)
+    return plays
+
+
+def _sl_rule(solution: Solution) -> bool:
+    adversary = solution.spec.adversary
+    return adversary is not None and adversary.language_class == "sl" and adversary.reads == "actions"
 
 
 def spoiling_play(solution: Solution, start: int, shared: Spoiler | None = None) -> Spoiling:
     """The counter-strategy against the agent's best try from the lost state ``start``."""
-    game = solution.game
-    shared = shared or spoiler(solution)
-    counter, enabled, score = shared.counter, shared.enabled, shared.score
-    outcome = solution.outcome
-    unsafe = on_states(game, outcome.acceptance.marks) if outcome is not None and outcome.acceptance.kind == "safety" else None
-    seen: dict[int, int] = {}
-    states, edges = [start], []
-    q, end, cycle_start = start, "cycle", None
-    while True:
-        if unsafe is not None and unsafe[q]:
-            end = "violation"
-            break
-        if q in seen:
-            cycle_start = seen[q]
-            break
-        seen[q] = len(states) - 1
-        options = [e for e in game.edges(q) if enabled[e]]
-        if not options:
-            end = "agent-stuck" if game.turn[q] == AGENT else "environment-stuck"
-            break
-        if game.turn[q] == AGENT:
-            e = max(options, key=lambda f: (score[game.targets[f]], -f))
-        else:
-            e = int(counter.move[q]) if counter.move[q] >= 0 else options[0]
-        edges.append(int(e))
-        q = int(game.targets[e])
-        states.append(q)
-    env_edges = [e for e in edges if game.turn[game.source[e]] != AGENT]
-    actions = [game.action_names[game.actions[e]] for e in env_edges]
-    distinct = tuple(dict.fromkeys(actions))
-    cycle_actions = None
-    if cycle_start is not None:
-        cycle_actions = [game.action_names[game.actions[e]] for e in edges[cycle_start:] if game.turn[game.source[e]] != AGENT]
-    play = Spoiling(start, tuple(states), tuple(edges), cycle_start, end, "", distinct,
-                    _factors(solution, actions, cycle_actions))
-    moves = ", ".join(distinct) or "no move"
-    cause = _cause(game, solution, play, moves)
-    if play.factors:
-        cause += "; its rule's factors: " + ", ".join(" ".join(f) for f in play.factors)
-    return Spoiling(**{**play.__dict__, "cause": cause})
+    return _plays(solution, [start], shared or spoiler(solution))[0]
 
 
 def explain(solution: Solution, start: str | None = None) -> list[tuple[int, Spoiling | None]]:
     """Each lost initial state with its spoiling play, or the one ``start`` names (with None
-    when it is won: the solution's play is its winning play); one counter-strategy for all.
+    when it is won: the solution's play is its winning play); one counter-strategy for all,
+    every play walked over its arrays together.
 
     Raises
     ------
@@ -191,5 +242,6 @@ def explain(solution: Solution, start: str | None = None) -> list[tuple[int, Spo
     else:
         initial = solution.game.initial
         starts = [int(q) for q in initial[~solution.region.winning[initial]]]
-    shared = spoiler(solution) if starts else None
-    return [(q, None if solution.region.winning[q] else spoiling_play(solution, q, shared)) for q in starts]
+    lost = [q for q in starts if not solution.region.winning[q]]
+    plays = iter(_plays(solution, lost, spoiler(solution)) if lost else [])
+    return [(q, None if solution.region.winning[q] else next(plays)) for q in starts]

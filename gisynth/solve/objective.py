@@ -76,8 +76,8 @@ def first_per_source(game: Game, mask: np.ndarray) -> np.ndarray:
     """The lowest edge of the edge mask ``mask`` from each state, -1 where none."""
     strategy = np.full(game.n_states, -1, dtype=np.int32)
     edges = np.flatnonzero(mask)
-    src = game.source[edges]
-    first = np.unique(src, return_index=True)[1]
+    src = game.source[edges]  # non-decreasing (CSR): a state's first edge is where src changes
+    first = np.flatnonzero(np.concatenate(([True], src[1:] != src[:-1]))) if len(src) else edges
     strategy[src[first]] = edges[first]
     return strategy
 

@@ -1,0 +1,155 @@
+"""Plays of two memoryless strategies, in bulk: each state's next edge, walked to a lasso.
+
+With both players' strategies fixed, a play is a path in a functional graph (``step[q]``: the
+edge played at q, -1 where the play ends), so every play is its start's walk to the first state
+it repeats (a lasso) or to an end. ``lassos`` walks all starts in one kernel (numba for large
+games, as ``game.kernels`` decides), in time the plays' total length and memory one int32 per
+state, and keeps per start only what a cause line needs: the length, where the cycle starts,
+the last state, the environment's actions in order of first use, the highest value (priority)
+on the cycle. ``walk`` gives one play's states and edges, again in time its length, and
+``distances`` the agent's best try where the environment has no ranks: every state's distance
+to a goal in the game where every move is the agent's (a backward breadth-first search).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from gisynth.game.compiled import AGENT, Game
+from gisynth.game.kernels import backend, jit
+
+CHUNK_CELLS = 1 << 22  # starts x environment actions of first use, per kernel call
+
+
+@dataclass(frozen=True, eq=False)
+class Lassos:
+    """Per start: ``length`` turns, ``cycle_start`` (-1: the play ends at ``last``), ``last``
+    state, ``top`` value on the cycle, ``used[i, :n_used[i]]`` the environment action ids
+    (counted from its first) in order of first use."""
+
+    length: np.ndarray
+    cycle_start: np.ndarray
+    last: np.ndarray
+    top: np.ndarray
+    used: np.ndarray
+    n_used: np.ndarray
+
+
+def _lassos_kernel(step: np.ndarray, targets: np.ndarray, actions: np.ndarray, turn: np.ndarray, m1: int,
+                   value: np.ndarray, starts: np.ndarray, position: np.ndarray, mark: np.ndarray,
+                   length: np.ndarray, cycle_start: np.ndarray, last: np.ndarray, top: np.ndarray,
+                   used: np.ndarray, n_used: np.ndarray) -> None:
+    for i in range(len(starts)):
+        q = starts[i]
+        n = 0
+        k = 0
+        while position[q] < 0:
+            position[q] = n
+            e = step[q]
+            if e < 0:
+                break
+            if turn[q] != AGENT:
+                a = actions[e] - m1
+                if mark[a] == 0:
+                    mark[a] = 1
+                    used[i, k] = a
+                    k += 1
+            n += 1
+            q = targets[e]
+        length[i] = n
+        last[i] = q
+        cycle_start[i] = position[q] if step[q] >= 0 else -1
+        best = -1
+        if step[q] >= 0:  # once round the cycle
+            p = q
+            for _ in range(n - position[q]):
+                best = max(best, value[p])
+                p = targets[step[p]]
+        top[i] = best
+        n_used[i] = k
+        for j in range(k):
+            mark[used[i, j]] = 0
+        p = starts[i]
+        for _ in range(n):
+            position[p] = -1
+            p = targets[step[p]]
+        position[p] = -1
+
+
+def _walk_kernel(step: np.ndarray, targets: np.ndarray, start: int, length: int,
+                 states: np.ndarray, edges: np.ndarray) -> None:
+    q = start
+    states[0] = q
+    for i in range(length):
+        e = step[q]
+        edges[i] = e
+        q = targets[e]
+        states[i + 1] = q
+
+
+def _distance_kernel(rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray, enabled: np.ndarray,
+                     goal: np.ndarray, distance: np.ndarray, queue: np.ndarray) -> None:
+    tail = 0
+    for q in range(len(goal)):
+        if goal[q]:
+            distance[q] = 0
+            queue[tail] = q
+            tail += 1
+    head = 0
+    while head < tail:
+        q = queue[head]
+        head += 1
+        for k in range(rindptr[q], rindptr[q + 1]):
+            e = redges[k]
+            p = source[e]
+            if enabled[e] and distance[p] < 0:
+                distance[p] = distance[q] + 1
+                queue[tail] = p
+                tail += 1
+
+
+def distances(game: Game, goal: np.ndarray, enabled: np.ndarray) -> np.ndarray:
+    """Turns from each state to ``goal`` over ``enabled`` edges, whoever moves (-1: never)."""
+    distance = np.full(game.n_states, -1, dtype=np.int64)
+    rindptr, redges = game.reverse
+    _kernel(game, _distance_kernel)(rindptr, redges, game.source, np.ascontiguousarray(enabled, dtype=bool),
+                                    np.ascontiguousarray(goal, dtype=bool), distance,
+                                    np.empty(game.n_states, dtype=np.int64))
+    return distance
+
+
+def _kernel(game: Game, function):  # type: ignore[no-untyped-def]
+    return jit(function) if backend(None, game.n_transitions) == "numba" else function
+
+
+def lassos(game: Game, step: np.ndarray, starts: np.ndarray, value: np.ndarray | None = None) -> Lassos:
+    """The lasso (or ended play) of every start under ``step`` (module docstring)."""
+    starts = np.ascontiguousarray(starts, dtype=np.int64)
+    n = len(starts)
+    width = max(game.n_environment_actions, 1)
+    value = np.zeros(game.n_states, dtype=np.int64) if value is None else np.asarray(value, dtype=np.int64)
+    out = Lassos(np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64),
+                 np.zeros((n, width), np.int32), np.zeros(n, np.int64))
+    position = np.full(game.n_states, -1, dtype=np.int64)
+    mark = np.zeros(width, dtype=np.int8)
+    kernel = _kernel(game, _lassos_kernel)
+    step = np.ascontiguousarray(step, dtype=np.int64)
+    turn = np.ascontiguousarray(game.turn)
+    chunk = max(CHUNK_CELLS // width, 1)
+    for lo in range(0, n, chunk):
+        hi = min(lo + chunk, n)
+        kernel(step, game.targets, game.actions, turn, game.n_agent_actions, value, starts[lo:hi], position, mark,
+               out.length[lo:hi], out.cycle_start[lo:hi], out.last[lo:hi], out.top[lo:hi], out.used[lo:hi],
+               out.n_used[lo:hi])
+    return out
+
+
+def walk(game: Game, step: np.ndarray, start: int, length: int) -> tuple[np.ndarray, np.ndarray]:
+    """The states (``length`` + 1) and edges (``length``) of the play from ``start``."""
+    states = np.empty(length + 1, dtype=np.int64)
+    edges = np.empty(length, dtype=np.int64)
+    _kernel(game, _walk_kernel)(np.ascontiguousarray(step, dtype=np.int64), game.targets, int(start), int(length),
+                                states, edges)
+    return states, edges
