@@ -4,7 +4,7 @@ With both players' strategies fixed, a play is a path in a functional graph (``s
 edge played at q, -1 where the play ends), so every play is its start's walk to the first state
 it repeats (a lasso) or to an end. ``lassos`` walks all starts in one kernel (numba for large
 games, as ``game.kernels`` decides), in time the plays' total length and memory one int32 per
-state, and keeps per start only what a cause line needs: the length, where the cycle starts,
+state (a stamp per state, never reset), and keeps per start only what a cause line needs: the length, where the cycle starts,
 the last state, the environment's actions in order of first use, the highest value (priority)
 on the cycle. ``walk`` gives one play's states and edges, again in time its length, and
 ``distances`` the agent's best try where the environment has no ranks: every state's distance
@@ -38,22 +38,25 @@ class Lassos:
 
 
 def _lassos_kernel(step: np.ndarray, targets: np.ndarray, actions: np.ndarray, turn: np.ndarray, m1: int,
-                   value: np.ndarray, starts: np.ndarray, position: np.ndarray, mark: np.ndarray,
-                   length: np.ndarray, cycle_start: np.ndarray, last: np.ndarray, top: np.ndarray,
-                   used: np.ndarray, n_used: np.ndarray) -> None:
+                   value: np.ndarray, starts: np.ndarray, first: int, seen: np.ndarray, position: np.ndarray,
+                   mark: np.ndarray, length: np.ndarray, cycle_start: np.ndarray, last: np.ndarray,
+                   top: np.ndarray, used: np.ndarray, n_used: np.ndarray) -> None:
+    # seen[q] == first + i + 1: q is on play i so far, at position[q] (stamps: nothing to reset)
     for i in range(len(starts)):
+        stamp = first + i + 1
         q = starts[i]
         n = 0
         k = 0
-        while position[q] < 0:
+        while seen[q] != stamp:
+            seen[q] = stamp
             position[q] = n
             e = step[q]
             if e < 0:
                 break
             if turn[q] != AGENT:
                 a = actions[e] - m1
-                if mark[a] == 0:
-                    mark[a] = 1
+                if mark[a] != stamp:
+                    mark[a] = stamp
                     used[i, k] = a
                     k += 1
             n += 1
@@ -69,13 +72,6 @@ def _lassos_kernel(step: np.ndarray, targets: np.ndarray, actions: np.ndarray, t
                 p = targets[step[p]]
         top[i] = best
         n_used[i] = k
-        for j in range(k):
-            mark[used[i, j]] = 0
-        p = starts[i]
-        for _ in range(n):
-            position[p] = -1
-            p = targets[step[p]]
-        position[p] = -1
 
 
 def _walk_kernel(step: np.ndarray, targets: np.ndarray, start: int, length: int,
@@ -132,15 +128,16 @@ def lassos(game: Game, step: np.ndarray, starts: np.ndarray, value: np.ndarray |
     value = np.zeros(game.n_states, dtype=np.int64) if value is None else np.asarray(value, dtype=np.int64)
     out = Lassos(np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64),
                  np.zeros((n, width), np.int32), np.zeros(n, np.int64))
-    position = np.full(game.n_states, -1, dtype=np.int64)
-    mark = np.zeros(width, dtype=np.int8)
+    seen = np.zeros(game.n_states, dtype=np.int64)
+    position = np.zeros(game.n_states, dtype=np.int64)
+    mark = np.zeros(width, dtype=np.int64)
     kernel = _kernel(game, _lassos_kernel)
     step = np.ascontiguousarray(step, dtype=np.int64)
     turn = np.ascontiguousarray(game.turn)
     chunk = max(CHUNK_CELLS // width, 1)
     for lo in range(0, n, chunk):
         hi = min(lo + chunk, n)
-        kernel(step, game.targets, game.actions, turn, game.n_agent_actions, value, starts[lo:hi], position, mark,
+        kernel(step, game.targets, game.actions, turn, game.n_agent_actions, value, starts[lo:hi], lo, seen, position, mark,
                out.length[lo:hi], out.cycle_start[lo:hi], out.last[lo:hi], out.top[lo:hi], out.used[lo:hi],
                out.n_used[lo:hi])
     return out

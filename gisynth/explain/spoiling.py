@@ -185,6 +185,18 @@ def spoiler(solution: Solution) -> Spoiler:
     return Spoiler(game, counter, enabled, score, step, ends, value, goal_names)
 
 
+def _distinct_rows(table: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct rows of ``table`` and each row's index among them (as ``np.unique(axis=0)``,
+    by one lexsort of the columns: the structured sort that does is many times slower)."""
+    order = np.lexsort(table.T[::-1])
+    ordered = table[order]
+    new = np.ones(len(table), dtype=bool)
+    new[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
+    which = np.empty(len(table), dtype=np.int64)
+    which[order] = np.cumsum(new) - 1
+    return ordered[new], which
+
+
 def _plays(solution: Solution, starts: list[int], shared: Spoiler) -> list[Spoiling]:
     """The spoiling plays of ``starts``, walked together (``explain.lassos``); the cause of a
     cycle reads only the environment's moves and the top priority, so it is worded once for
@@ -193,7 +205,7 @@ def _plays(solution: Solution, starts: list[int], shared: Spoiler) -> list[Spoil
     found = lassos(game, shared.step, np.array(starts, dtype=np.int64), shared.value)
     width = found.used.shape[1]
     used = np.where(np.arange(width) < found.n_used[:, None], found.used, -1)
-    rows, which = np.unique(np.column_stack([used, found.top]), axis=0, return_inverse=True)
+    rows, which = _distinct_rows(np.column_stack([used, found.top]))
     m1, names = game.n_agent_actions, game.action_names
     moves = [tuple(names[m1 + a] for a in row[:-1] if a >= 0) for row in rows.tolist()]
     cycle_causes = [_cause(game, solution, shared, "cycle", -1, 1, top, ", ".join(m) or None)
@@ -201,7 +213,7 @@ def _plays(solution: Solution, starts: list[int], shared: Spoiler) -> list[Spoil
     sl = _sl_rule(solution)
     plays = []
     for q, length, cycle, last, row in zip(starts, found.length.tolist(), found.cycle_start.tolist(),
-                                           found.last.tolist(), which.reshape(-1).tolist()):
+                                           found.last.tolist(), which.tolist()):
         if cycle >= 0:
             play = Spoiling(q, length, cycle, "cycle", cycle_causes[row], moves[row], (), shared)
         else:
@@ -242,6 +254,7 @@ def explain(solution: Solution, start: str | None = None) -> list[tuple[int, Spo
     else:
         initial = solution.game.initial
         starts = [int(q) for q in initial[~solution.region.winning[initial]]]
-    lost = [q for q in starts if not solution.region.winning[q]]
+    won = solution.region.winning[starts].tolist()
+    lost = [q for q, w in zip(starts, won) if not w]
     plays = iter(_plays(solution, lost, spoiler(solution)) if lost else [])
-    return [(q, None if solution.region.winning[q] else next(plays)) for q in starts]
+    return [(q, None if w else next(plays)) for q, w in zip(starts, won)]
