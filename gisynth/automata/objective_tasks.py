@@ -77,4 +77,5 @@ def with_avoid(task: TaskAutomaton, agent: Semiautomaton, bad: np.ndarray) -> Ta
     lost = np.zeros(n, dtype=bool) if task.lost is None else task.lost
     return TaskAutomaton(task.states + (VIOLATED,), task.symbols, task.reads, table, initial,
                          np.append(task.final, False), Acceptance(condition.kind, marks, priority),
-                         readonly(np.append(lost, True)))
+                         readonly(np.append(lost, True)), task.parts,
+                         None if task.visited is None else np.append(task.visited, 0))

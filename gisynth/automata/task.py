@@ -27,7 +27,10 @@ class TaskAutomaton:
     """``next[qs, symbol] == -1`` rejects; symbols index ``symbols`` (actions or agent states).
     ``acceptance`` is the winning condition over task states; None means reach ``final``.
     ``lost`` marks the task states whose play is lost whatever follows, dead ends included
-    (``avoid``'s "violated"); None: none."""
+    (``avoid``'s "violated"); None: none. For ``visit_all``, ``parts`` names the targets and
+    ``visited[qs]`` is the bitmask of those task state qs has visited (what a repair that drops
+    targets relaxes); None for other tasks (``visit_in_order``'s states cannot say which inner
+    target was skipped)."""
 
     states: tuple[str, ...]
     symbols: tuple[str, ...]
@@ -37,6 +40,8 @@ class TaskAutomaton:
     final: np.ndarray
     acceptance: Acceptance | None = None
     lost: np.ndarray | None = None
+    parts: tuple[str, ...] = ()
+    visited: np.ndarray | None = None
 
     @property
     def n_states(self) -> int:
@@ -128,7 +133,7 @@ def _visit_all(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]], wher
     full = (1 << len(order)) - 1
     if full in position:
         final[position[full]] = True
-    return TaskAutomaton(names, agent.states, "states", table, initial, final)
+    return TaskAutomaton(names, agent.states, "states", table, initial, final, parts=tuple(order), visited=values)
 
 
 def _visited_in_any_order(indptr: np.ndarray, successor: np.ndarray, bit_of: np.ndarray,
@@ -267,6 +272,7 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
             raise SpecError("avoid names agent states, but this task reads actions",
                             spec.source.locate(("task", "avoid")), "write the task over agent states, or drop avoid")
         built = with_avoid(built, agent, task_states(spec, agent, "avoid"))
-    for array in (built.next, built.initial, built.final):
-        readonly(array)
+    for array in (built.next, built.initial, built.final, built.visited):
+        if array is not None:
+            readonly(array)
     return built

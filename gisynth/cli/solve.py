@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from enum import Enum
 from pathlib import Path
-from collections.abc import Callable
 from typing import TYPE_CHECKING, Annotated
 
 import typer
@@ -15,7 +14,6 @@ from gisynth.game.product import DEFAULT_MAX_STATES
 
 if TYPE_CHECKING:
     from gisynth.explain.spoiling import Spoiling
-    from gisynth.pipeline import Solution
 
 class RequireChoice(str, Enum):
     any = "any"
@@ -48,7 +46,7 @@ def solve(
     show the winning initial states and a winning play (fastest for reach, a lasso otherwise)."""
     from gisynth import pipeline
     from gisynth.report.files import write_atomic
-    from gisynth.report.explanation import explanations_json, show_explanations
+    from gisynth.report.explanation import explained, explanations_json, show_explanations
     from gisynth.report.solution import show_solution, solution_json_chunks
     from gisynth.symbolic import report as symbolic_report
     from gisynth.symbolic.choice import Choice, choose_backend
@@ -75,7 +73,7 @@ def solve(
                 raise GisynthError("--repairs needs --explain (the repairs are of the lost states it explains)",
                                    hint="gisynth solve --explain --repairs N")
             if explain and isinstance(solution, pipeline.Solution):
-                plays, fixes = _explained(solution, start, repairs, advance)
+                plays, fixes = explained(solution, start, repairs, lambda name: advance(0, name))
         if json_out is not None:
             if isinstance(solution, SymbolicSolution):
                 write_atomic(json_out, [symbolic_report.solution_json(solution)])
@@ -92,23 +90,6 @@ def solve(
             console.print(choice.reason, markup=False)
     if require is not None and not realized(solution.winning_fraction, require.value):
         raise typer.Exit(UNREALIZABLE)
-
-
-def _explained(solution: Solution, start: str | None, repairs: int | None,
-               advance: Callable[..., None]) -> tuple[list[tuple[int, Spoiling | None]], dict[int, list[tuple[str, ...]]] | None]:
-    """The spoiling play of each lost initial state (or of ``start``), and up to ``repairs``
-    repairs of each, for ``solve --explain``."""
-    from gisynth.explain.repairs import Resolver
-    from gisynth.explain.repairs import repairs as find_repairs
-    from gisynth.explain.spoiling import explain as spoiling_plays
-
-    advance(0, "explaining the lost states")
-    plays = spoiling_plays(solution, start)
-    if repairs is None:
-        return plays, None
-    advance(0, "searching repairs")
-    resolver = Resolver(solution)
-    return plays, {q: find_repairs(solution, q, repairs, resolver) for q, play in plays if play is not None}
 
 
 def realized(winning_fraction: float, require: str) -> bool:

@@ -7,18 +7,33 @@ Stage: ``Solution`` + ``explain.spoiling.explain`` -> text / the report's ``expl
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from rich.console import Console
 from rich.markup import escape
 
-from gisynth.explain.spoiling import Spoiling
+from gisynth.explain.repairs import Repair, Resolver, repairs
+from gisynth.explain.spoiling import Spoiling, explain
 from gisynth.game.compiled import AGENT, Game
 from gisynth.pipeline import Solution
 from gisynth.report.wording import counted
 
 Explanations = list[tuple[int, Spoiling | None]]
-Repairs = dict[int, list[tuple[str, ...]]] | None
+Repairs = dict[int, list[Repair]] | None
+
+
+def explained(solution: Solution, start: str | None, limit: int | None,
+              on_stage: Callable[[str], None]) -> tuple[Explanations, Repairs]:
+    """The spoiling play of each lost initial state (or of ``start``), and up to ``limit``
+    repairs of each (None: not asked), for ``solve --explain``."""
+    on_stage("explaining the lost states")
+    plays = explain(solution, start)
+    if limit is None:
+        return plays, None
+    on_stage("searching repairs")
+    resolver = Resolver(solution)
+    return plays, {q: repairs(solution, q, limit, resolver) for q, play in plays if play is not None}
 
 
 def _path(game: Game, play: Spoiling, start: int, stop: int) -> str:
@@ -29,14 +44,13 @@ def _path(game: Game, play: Spoiling, start: int, stop: int) -> str:
     return text
 
 
-def _repair_lines(console: Console, found: list[tuple[str, ...]] | None) -> None:
+def _repair_lines(console: Console, found: list[Repair] | None) -> None:
     if found is None:
         return
     if not found:
-        console.print("  no repair: forbidding environment actions does not win it")
+        console.print("  no repair: forbidding environment actions (or dropping the task's targets) does not win it")
     for repair in found:
-        console.print(f"  repair: forbid the environment's {', '.join(repair)} (checked by re-solving: then won)",
-                      soft_wrap=True)
+        console.print(f"  repair: {escape(repair.sentence())} (checked by re-solving: then won)", soft_wrap=True)
 
 
 def show_explanations(console: Console, solution: Solution, explanations: Explanations, repairs: Repairs = None) -> None:
@@ -68,7 +82,8 @@ def show_explanations(console: Console, solution: Solution, explanations: Explan
 def explanations_json(solution: Solution, explanations: Explanations, repairs: Repairs = None) -> list[dict[str, Any]]:
     """The report's ``explain`` list: per state its names, whether it is won, and for a lost
     one the spoiling play (moves with ``player`` 1 or 2), how it ends, its cause and, with
-    ``--repairs``, the repairs (lists of environment actions to forbid)."""
+    ``--repairs``, the repairs (``kind`` and ``changes``: environment actions to forbid, targets
+    to drop)."""
     game = solution.game
     out: list[dict[str, Any]] = []
     for q, play in explanations:
@@ -85,6 +100,6 @@ def explanations_json(solution: Solution, explanations: Explanations, repairs: R
                 "factors": [list(f) for f in play.factors],
             }
             if repairs is not None:
-                item["repairs"] = [list(r) for r in repairs.get(q, [])]
+                item["repairs"] = [{"kind": r.kind, "changes": list(r.changes)} for r in repairs.get(q, [])]
         out.append(item)
     return out

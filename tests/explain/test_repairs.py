@@ -3,6 +3,7 @@ and no proper subset of it does; the door game's (1, ae) has the repairs docs/ex
 
 from __future__ import annotations
 
+import copy
 import itertools
 import sys
 from pathlib import Path
@@ -16,8 +17,11 @@ from hypothesis import strategies as st
 sys.path.insert(0, str(Path(__file__).parents[1] / "solve"))
 from test_counter import KINDS, solved  # noqa: E402
 from test_objective import objective_games  # noqa: E402
+from random_specs import hoa_folder, random_specs  # noqa: E402, F401 (a fixture)
 
-from gisynth.explain.repairs import Resolver, repairs  # noqa: E402
+import gisynth  # noqa: E402
+from gisynth.explain.repairs import Repair, Resolver, repairs  # noqa: E402
+from gisynth.families import to_spec  # noqa: E402
 from gisynth.pipeline import builtin_spec_path, solve_spec  # noqa: E402
 from gisynth.solve.attractor import DEAD_END_RULES  # noqa: E402
 
@@ -31,8 +35,9 @@ def test_every_repair_wins_and_no_proper_subset_does(kind, case, dead_ends):
     check = Resolver(solution)
     names = {name: a for a, name in enumerate(game.action_names)}
     for q in np.flatnonzero(~region.winning)[:3]:
-        for repair in repairs(solution, int(q), 3):
-            ids = frozenset(names[n] for n in repair)
+        for repair in repairs(solution, int(q), 3, kinds=("forbid",)):
+            assert repair.kind == "forbid"
+            ids = frozenset(names[n] for n in repair.changes)
             assert check.wins(int(q), ids)
             for size in range(len(ids)):
                 for subset in itertools.combinations(sorted(ids), size):
@@ -44,8 +49,9 @@ def test_the_door_games_lost_start_has_three_minimal_repairs():
     q = solution.initial_states[solution.initial_states.find("1,ae")].state
     resolver = Resolver(solution)
     found = repairs(solution, q, 3, resolver)
-    assert found == [("af", "ef"), ("ae",), ("af", "ce")]
-    assert resolver.solves <= 30
+    assert [r.changes for r in found] == [("af", "ef"), ("ae",), ("af", "ce")]
+    assert {r.kind for r in found} == {"forbid"}
+    assert resolver.solves <= 20
 
 
 def test_cli_repairs_in_text_and_json_and_bad_counts_exit_2():
@@ -59,9 +65,44 @@ def test_cli_repairs_in_text_and_json_and_bad_counts_exit_2():
     assert "repair: forbid the environment's af, ef (checked by re-solving: then won)" in result.output
     import json
     report = json.loads(runner.invoke(app, ["solve", "--explain", "--from", "1,ae", "--repairs", "2", "--json", "-"]).output)
-    assert report["explain"][0]["repairs"] == [["af", "ef"], ["ae"]]
+    assert report["explain"][0]["repairs"] == [{"kind": "forbid", "changes": ["af", "ef"]},
+                                               {"kind": "forbid", "changes": ["ae"]}]
     for bad in ("0", "-1"):
         result = runner.invoke(app, ["solve", "--explain", "--repairs", bad])
         assert result.exit_code == 2 and "Traceback" not in result.output
     result = runner.invoke(app, ["solve", "--repairs", "1"])
     assert result.exit_code == 2 and "--repairs needs --explain" in result.output
+
+
+@settings(max_examples=40, deadline=None)
+@given(data=st.data())
+def test_every_relaxation_wins_in_a_fresh_solve_and_no_proper_subset_does(hoa_folder, data):
+    spec, form, _ = data.draw(random_specs(hoa_folder, ("visit_all",), avoiding=data.draw(st.booleans())))
+    solution = gisynth.solve_spec(to_spec(spec))
+    game = solution.game
+
+    def won_without(q: int, dropped: set[str]) -> bool:
+        """From a fresh compile of the spec with ``dropped`` left out of its targets."""
+        relaxed = copy.deepcopy(spec)
+        relaxed["task"][form] = [t for t in spec["task"][form] if t not in dropped]
+        fresh = gisynth.solve_spec(to_spec(relaxed))
+        name = game.describe(q)
+        row = fresh.initial_states[fresh.initial_states.find(f"{name['agent']},{name['environment']}")]
+        return bool(fresh.region.winning[row.state])
+
+    for q in [int(q) for q in game.initial[~solution.region.winning[game.initial]]][:2]:
+        for repair in repairs(solution, q, 2, kinds=("relax",)):
+            assert repair.kind == "relax"
+            if len(repair.changes) == len(spec["task"][form]):
+                continue  # no targets left: not a spec
+            assert won_without(q, set(repair.changes)), (spec, repair)
+            for size in range(len(repair.changes)):
+                for subset in itertools.combinations(repair.changes, size):
+                    assert not won_without(q, set(subset)), (spec, repair, subset)
+
+
+def test_the_door_games_lost_start_wins_if_it_need_not_visit_rooms_2_and_4():
+    solution = solve_spec(builtin_spec_path())
+    q = solution.initial_states[solution.initial_states.find("1,ae")].state
+    assert repairs(solution, q, 3, kinds=("relax",)) == [Repair("relax", ("2", "4"))]
+    assert Repair("relax", ("2", "4")).sentence() == "drop the task's targets 2, 4"
