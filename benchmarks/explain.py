@@ -18,6 +18,7 @@ import time
 from pathlib import Path
 
 from gisynth import pipeline
+from gisynth.automata.model import build_model
 from gisynth.explain.repairs import Resolver, repairs
 from gisynth.explain.spoiling import explain
 from gisynth.spec.load import load_spec
@@ -32,7 +33,7 @@ def cpu() -> float:
 
 
 def measure(spec: Path) -> None:
-    model = pipeline.build_model(load_spec(spec))
+    model = build_model(load_spec(spec))
     began = cpu()
     solution = pipeline.solve_spec(model)
     solve_s = cpu() - began

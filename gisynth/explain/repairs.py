@@ -36,10 +36,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gisynth.automata.model import build_model
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
-from gisynth.pipeline import Solution, build_model
 from gisynth.solve.attractor import attractor, stuck_environment_won
 from gisynth.solve.objective import on_states, solve_objective
+from gisynth.solve.solution import Solution
 
 KINDS = ("forbid", "relax")
 

@@ -24,9 +24,9 @@ import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
 from gisynth.explain.lassos import distances, lassos, walk
-from gisynth.pipeline import Solution, find_initial_state, initial_states
 from gisynth.solve.counter import CounterStrategy, counter_strategy
 from gisynth.solve.objective import first_per_source, on_states
+from gisynth.solve.solution import Solution, find_initial_state, initial_states
 
 ENDS = ("cycle", "violation", "agent-stuck", "environment-stuck")
 
