@@ -19,7 +19,8 @@ from pathlib import Path
 
 from gisynth import pipeline
 from gisynth.automata.model import build_model
-from gisynth.explain.repairs import Resolver, repairs
+from gisynth.explain.repair_kinds import Resolver
+from gisynth.explain.repairs import repairs
 from gisynth.explain.spoiling import explain
 from gisynth.spec.load import load_spec
 

@@ -193,8 +193,9 @@ def _written_out(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -
     return TaskAutomaton(states, tuple(symbols), fsa.reads, table, initial, final)
 
 
-def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
-    """The task automaton of ``spec`` over the built players' names."""
+def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton, avoid: bool = True) -> TaskAutomaton:
+    """The task automaton of ``spec`` over the built players' names; ``avoid=False``: without
+    its ``avoid`` set (a repair that relaxes it marks the avoided states lost itself)."""
     # late: these builders make TaskAutomaton objects, as hoa_task does
     from gisynth.automata.conditions import task_states, task_targets
     from gisynth.automata.objective_tasks import patrol_task, persist_task, safe_task, with_avoid
@@ -228,7 +229,7 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
         )
 
         built = spec_hoa_task(spec, agent, environment)
-    if task.avoid is not None:
+    if task.avoid is not None and avoid:
         if built.reads != "states":
             raise SpecError("avoid names agent states, but this task reads actions",
                             spec.source.locate(("task", "avoid")), "write the task over agent states, or drop avoid")

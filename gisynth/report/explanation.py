@@ -13,7 +13,8 @@ from typing import Any
 from rich.console import Console
 from rich.markup import escape
 
-from gisynth.explain.repairs import Repair, Resolver, repairs
+from gisynth.explain.repair_kinds import Resolver
+from gisynth.explain.repairs import Repair, repairs
 from gisynth.explain.spoiling import Spoiling, explain
 from gisynth.game.compiled import AGENT, Game
 from gisynth.report.wording import counted
@@ -48,7 +49,7 @@ def _repair_lines(console: Console, found: list[Repair] | None) -> None:
     if found is None:
         return
     if not found:
-        console.print("  no repair: forbidding environment actions (or dropping the task's targets) does not win it")
+        console.print("  no repair found: no set of environment actions to forbid, task targets to drop, avoided states to allow or world doors to add wins it")
     for repair in found:
         console.print(f"  repair: {escape(repair.sentence())} (checked by re-solving: then won)", soft_wrap=True)
 

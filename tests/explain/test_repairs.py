@@ -20,7 +20,8 @@ from test_objective import objective_games  # noqa: E402
 from random_specs import hoa_folder, random_specs  # noqa: E402, F401 (a fixture)
 
 import gisynth  # noqa: E402
-from gisynth.explain.repairs import Repair, Resolver, repairs  # noqa: E402
+from gisynth.explain.repair_kinds import Resolver  # noqa: E402
+from gisynth.explain.repairs import Repair, repairs  # noqa: E402
 from gisynth.families import to_spec  # noqa: E402
 from gisynth.pipeline import builtin_spec_path, solve_spec  # noqa: E402
 from gisynth.solve.attractor import DEAD_END_RULES  # noqa: E402
@@ -91,8 +92,8 @@ def test_every_relaxation_wins_in_a_fresh_solve_and_no_proper_subset_does(hoa_fo
         return bool(fresh.region.winning[row.state])
 
     for q in [int(q) for q in game.initial[~solution.region.winning[game.initial]]][:2]:
-        for repair in repairs(solution, q, 2, kinds=("relax",)):
-            assert repair.kind == "relax"
+        for repair in repairs(solution, q, 2, kinds=("drop",)):
+            assert repair.kind == "drop"
             if len(repair.changes) == len(spec["task"][form]):
                 continue  # no targets left: not a spec
             assert won_without(q, set(repair.changes)), (spec, repair)
@@ -104,5 +105,70 @@ def test_every_relaxation_wins_in_a_fresh_solve_and_no_proper_subset_does(hoa_fo
 def test_the_door_games_lost_start_wins_if_it_need_not_visit_rooms_2_and_4():
     solution = solve_spec(builtin_spec_path())
     q = solution.initial_states[solution.initial_states.find("1,ae")].state
-    assert repairs(solution, q, 3, kinds=("relax",)) == [Repair("relax", ("2", "4"))]
-    assert Repair("relax", ("2", "4")).sentence() == "drop the task's targets 2, 4"
+    assert repairs(solution, q, 3, kinds=("drop",)) == [Repair("drop", ("2", "4"))]
+    assert Repair("drop", ("2", "4")).sentence() == "drop the task's targets 2, 4"
+
+
+def _won_in_fresh(data: dict, name: str) -> bool:
+    """Whether the initial state ``name`` (``agent,environment``) is won, by a fresh compile of ``data``."""
+    fresh = gisynth.solve_spec(to_spec(data))
+    return bool(fresh.initial_states[fresh.initial_states.find(name)].winning)
+
+
+def _check_in_fresh(found: list[Repair], name: str, changed) -> None:
+    """Each repair wins ``name`` in a fresh compile of the spec ``changed`` makes of it; no proper subset does."""
+    for repair in found:
+        assert _won_in_fresh(changed(set(repair.changes)), name), repair
+        for size in range(len(repair.changes)):
+            for subset in itertools.combinations(repair.changes, size):
+                assert not _won_in_fresh(changed(set(subset)), name), (repair, subset)
+
+
+@settings(max_examples=40, deadline=None)
+@given(data=st.data())
+def test_every_allowed_set_of_avoided_states_wins_in_a_fresh_solve_and_no_proper_subset_does(hoa_folder, data):
+    spec, form, avoid = data.draw(random_specs(hoa_folder, avoiding=True))
+    solution = gisynth.solve_spec(to_spec(spec))
+    game = solution.game
+
+    def allowing(allowed: set[str]) -> dict:
+        relaxed = copy.deepcopy(spec)
+        relaxed["task"]["avoid"] = [s for s in avoid if s not in allowed]
+        if not relaxed["task"]["avoid"]:
+            del relaxed["task"]["avoid"]
+        return relaxed
+
+    for q in [int(q) for q in game.initial[~solution.region.winning[game.initial]]][:2]:
+        found = repairs(solution, q, 2, kinds=("allow",))
+        assert {r.kind for r in found} <= {"allow"}
+        if form == "avoid":  # allowing every avoided state leaves no task to compile
+            found = [r for r in found if len(r.changes) < len(avoid)]
+        name = game.describe(q)
+        _check_in_fresh(found, f"{name['agent']},{name['environment']}", allowing)
+
+
+def test_the_worlds_doors_the_agent_lacks_are_repairs_checked_in_a_fresh_solve():
+    import yaml
+
+    spec = yaml.safe_load(builtin_spec_path().read_text(encoding="utf-8"))
+    spec["world"] = yaml.safe_load((builtin_spec_path().parent / "door_world.yaml").read_text(encoding="utf-8"))["world"]
+    world_doors = spec["world"]["doors"]
+    for door in ("d", "e"):
+        del spec["agent"]["links"][door]
+    solution = gisynth.solve_spec(to_spec(spec))
+    game = solution.game
+
+    def adding(doors: set[str]) -> dict:
+        wider = copy.deepcopy(spec)
+        wider["agent"]["links"] |= {door: world_doors[door]["between"] for door in doors}
+        return wider
+
+    resolver = Resolver(solution)
+    seen = set()
+    for q in [int(q) for q in game.initial[~solution.region.winning[game.initial]]]:
+        found = repairs(solution, q, 3, resolver, kinds=("add",))
+        seen |= {r.changes for r in found}
+        name = game.describe(q)
+        _check_in_fresh(found, f"{name['agent']},{name['environment']}", adding)
+    assert seen == {("d", "e"), ("d",), ("e",)}
+    assert Repair("add", ("d",)).sentence() == "give the agent the world's door d (the moves through it)"
