@@ -3,9 +3,10 @@
 With both players' strategies fixed, a play is a path in a functional graph (``step[q]``: the
 edge played at q, -1 where the play ends), so every play is its start's walk to the first state
 it repeats (a lasso) or to an end. ``lassos`` walks all starts in one kernel (numba for large
-games, as ``game.kernels`` decides), in time the plays' total length and memory one int32 per
-state (a stamp per state, never reset), and keeps per start only what a cause line needs: the length, where the cycle starts,
-the last state, the environment's actions in order of first use, the highest value (priority)
+games, as ``game.kernels`` decides), in time the plays' total length and memory four int32 per
+state (the state each plays to, its environment action, a stamp never reset and a position;
+arrays of states, not of edges, for the cache), and keeps per start only what a cause line
+needs: the length, where the cycle starts, the last state, the environment's actions in order of first use, the highest value (priority)
 on the cycle. ``walk`` gives one play's states and edges, again in time its length, and
 ``distances`` the agent's best try where the environment has no ranks: every state's distance
 to a goal in the game where every move is the agent's (a backward breadth-first search).
@@ -37,10 +38,10 @@ class Lassos:
     n_used: np.ndarray
 
 
-def _lassos_kernel(step: np.ndarray, targets: np.ndarray, actions: np.ndarray, turn: np.ndarray, m1: int,
-                   value: np.ndarray, starts: np.ndarray, first: int, seen: np.ndarray, position: np.ndarray,
-                   mark: np.ndarray, length: np.ndarray, cycle_start: np.ndarray, last: np.ndarray,
-                   top: np.ndarray, used: np.ndarray, n_used: np.ndarray) -> None:
+def _lassos_kernel(following: np.ndarray, acted: np.ndarray, value: np.ndarray, starts: np.ndarray, first: int,
+                   seen: np.ndarray, position: np.ndarray, mark: np.ndarray, length: np.ndarray,
+                   cycle_start: np.ndarray, last: np.ndarray, top: np.ndarray, used: np.ndarray,
+                   n_used: np.ndarray) -> None:
     # seen[q] == first + i + 1: q is on play i so far, at position[q] (stamps: nothing to reset)
     for i in range(len(starts)):
         stamp = first + i + 1
@@ -50,26 +51,25 @@ def _lassos_kernel(step: np.ndarray, targets: np.ndarray, actions: np.ndarray, t
         while seen[q] != stamp:
             seen[q] = stamp
             position[q] = n
-            e = step[q]
-            if e < 0:
+            p = following[q]
+            if p < 0:
                 break
-            if turn[q] != AGENT:
-                a = actions[e] - m1
-                if mark[a] != stamp:
-                    mark[a] = stamp
-                    used[i, k] = a
-                    k += 1
+            a = acted[q]
+            if a >= 0 and mark[a] != stamp:
+                mark[a] = stamp
+                used[i, k] = a
+                k += 1
             n += 1
-            q = targets[e]
+            q = p
         length[i] = n
         last[i] = q
-        cycle_start[i] = position[q] if step[q] >= 0 else -1
+        cycle_start[i] = position[q] if following[q] >= 0 else -1
         best = -1
-        if step[q] >= 0:  # once round the cycle
+        if following[q] >= 0:  # once round the cycle
             p = q
             for _ in range(n - position[q]):
                 best = max(best, value[p])
-                p = targets[step[p]]
+                p = following[p]
         top[i] = best
         n_used[i] = k
 
@@ -128,18 +128,23 @@ def lassos(game: Game, step: np.ndarray, starts: np.ndarray, value: np.ndarray |
     value = np.zeros(game.n_states, dtype=np.int64) if value is None else np.asarray(value, dtype=np.int64)
     out = Lassos(np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64), np.zeros(n, np.int64),
                  np.zeros((n, width), np.int32), np.zeros(n, np.int64))
-    seen = np.zeros(game.n_states, dtype=np.int64)
-    position = np.zeros(game.n_states, dtype=np.int64)
-    mark = np.zeros(width, dtype=np.int64)
+    # per state, not per edge: the state played to and the environment's action there (-1: none),
+    # so that the walk touches a few arrays of |Q| int32 (int64 past 2^31 states), not those of the edges
+    wide = np.int32 if game.n_states < 2**31 and n < 2**31 - 1 else np.int64
+    moves = step >= 0
+    played = np.where(moves, step, 0)
+    following = np.where(moves, game.targets[played], -1).astype(wide)
+    acted = np.where(moves & (game.turn != AGENT), game.actions[played].astype(np.int64) - game.n_agent_actions,
+                     -1).astype(np.int32)
+    seen = np.zeros(game.n_states, dtype=wide)
+    position = np.zeros(game.n_states, dtype=wide)
+    mark = np.zeros(width, dtype=wide)
     kernel = _kernel(game, _lassos_kernel)
-    step = np.ascontiguousarray(step, dtype=np.int64)
-    turn = np.ascontiguousarray(game.turn)
     chunk = max(CHUNK_CELLS // width, 1)
     for lo in range(0, n, chunk):
         hi = min(lo + chunk, n)
-        kernel(step, game.targets, game.actions, turn, game.n_agent_actions, value, starts[lo:hi], lo, seen, position, mark,
-               out.length[lo:hi], out.cycle_start[lo:hi], out.last[lo:hi], out.top[lo:hi], out.used[lo:hi],
-               out.n_used[lo:hi])
+        kernel(following, acted, value, starts[lo:hi], lo, seen, position, mark, out.length[lo:hi],
+               out.cycle_start[lo:hi], out.last[lo:hi], out.top[lo:hi], out.used[lo:hi], out.n_used[lo:hi])
     return out
 
 

@@ -86,7 +86,9 @@ class Resolver:
 
     def wins(self, state: int, forbidden: frozenset[int]) -> bool:
         """Whether ``state`` is won once the environment's edges of ``forbidden`` actions are off."""
-        return self.won(state, ~(self.environment_edge & np.isin(self.game.actions, list(forbidden))))
+        off = np.zeros(len(self.game.action_names), dtype=bool)
+        off[list(forbidden)] = True
+        return self.won(state, ~(self.environment_edge & off[self.game.actions]))
 
 
 @dataclass(frozen=True)
@@ -99,20 +101,21 @@ class Kind:
     wins: Callable[[int, frozenset[int]], bool]
 
 
-def environment_actions(game: Game) -> list[int]:
-    """The environment's action ids that label some edge, in the spec's order."""
-    return [int(a) for a in np.unique(game.actions[game.turn[game.source] != AGENT])]
+def _actions_on(game: Game, edges: np.ndarray) -> list[int]:
+    """The action ids that label some of ``edges``, in the spec's order (a count, not a sort:
+    the game may have 10^7 edges)."""
+    return np.flatnonzero(np.bincount(game.actions[edges], minlength=len(game.action_names))).tolist()
 
 
 def forbid(resolver: Resolver, monotone: bool) -> Kind | None:
     """Environment actions to forbid; when winning is monotone, only those the environment has
     at a state the agent loses: forbidding a move where the agent wins already cannot help."""
     solution, game = resolver.solution, resolver.game
-    ids = environment_actions(game)
+    ids = _actions_on(game, resolver.environment_edge)
     if monotone:
         winning = solution.region.winning if solution.outcome is None else solution.outcome.winning
         lost_edge = resolver.environment_edge & ~np.asarray(winning, dtype=bool)[game.source]
-        ids = [int(a) for a in np.unique(game.actions[lost_edge])]
+        ids = _actions_on(game, lost_edge)
     return Kind("forbid", tuple(game.action_names[a] for a in ids),
                 lambda q, chosen: resolver.wins(q, frozenset(ids[i] for i in chosen)))
 
@@ -222,7 +225,9 @@ def add(resolver: Resolver, monotone: bool) -> Kind | None:
 
     def wins(q: int, chosen: frozenset[int]) -> bool:
         state = _same_state(solution.game, game, q)
-        return state is not None and wider.won(state, (door_of < 0) | np.isin(door_of, list(chosen)))
+        on = np.zeros(len(names) + 1, dtype=bool)
+        on[[-1, *chosen]] = True  # -1: every edge but the doors' (door_of[e] == -1)
+        return state is not None and wider.won(state, on[door_of])
 
     return Kind("add", names, wins)
 
