@@ -7,7 +7,8 @@ games, as ``game.kernels`` decides), in time the plays' total length and memory 
 state (the state each plays to, its environment action, a stamp never reset and a position;
 arrays of states, not of edges, for the cache), and keeps per start only what a cause line
 needs: the length, where the cycle starts, the last state, the environment's actions in order of first use, the highest value (priority)
-on the cycle. ``walk`` gives one play's states and edges, again in time its length, and
+on the cycle. ``walk`` gives one play's states and edges, again in time its length,
+``best_steps`` both players' first moves (the agent's best by a score) in one pass, and
 ``distances`` the agent's best try where the environment has no ranks: every state's distance
 to a goal in the game where every move is the agent's (a backward breadth-first search).
 """
@@ -104,6 +105,29 @@ def _distance_kernel(rindptr: np.ndarray, redges: np.ndarray, source: np.ndarray
                 distance[p] = distance[q] + 1
                 queue[tail] = p
                 tail += 1
+
+
+def _step_kernel(indptr: np.ndarray, targets: np.ndarray, enabled: np.ndarray, turn: np.ndarray,
+                 score: np.ndarray, step: np.ndarray) -> None:
+    for q in range(len(step)):
+        best = -1
+        for e in range(indptr[q], indptr[q + 1]):
+            if enabled[e]:
+                if turn[q] != AGENT:
+                    best = e
+                    break
+                if best < 0 or score[targets[e]] > score[targets[best]]:
+                    best = e
+        step[q] = best
+
+
+def best_steps(game: Game, enabled: np.ndarray, score: np.ndarray) -> np.ndarray:
+    """Per state its first ``enabled`` edge, and at the agent's the one to the target of highest
+    ``score`` (the first among equals); -1 where none is enabled. One pass over the edges."""
+    step = np.empty(game.n_states, dtype=np.int64)
+    _kernel(game, _step_kernel)(game.indptr, game.targets, np.ascontiguousarray(enabled, dtype=bool),
+                                np.ascontiguousarray(game.turn), np.ascontiguousarray(score, dtype=np.int64), step)
+    return step
 
 
 def distances(game: Game, goal: np.ndarray, enabled: np.ndarray) -> np.ndarray:

@@ -23,9 +23,9 @@ from functools import cached_property
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
-from gisynth.explain.lassos import distances, lassos, walk
+from gisynth.explain.lassos import best_steps, distances, lassos, walk
 from gisynth.solve.counter import CounterStrategy, counter_strategy
-from gisynth.solve.objective import first_per_source, on_states
+from gisynth.solve.objective import on_states
 from gisynth.solve.solution import Solution, find_initial_state, initial_states
 
 ENDS = ("cycle", "violation", "agent-stuck", "environment-stuck")
@@ -149,27 +149,15 @@ class Spoiler:
     goal_names: str
 
 
-def _best_moves(game: Game, enabled: np.ndarray, score: np.ndarray) -> np.ndarray:
-    """Per agent state, its enabled edge to the target of highest score (the lowest among
-    equals), -1 where it has none."""
-    src = game.source
-    mine = enabled & (game.turn[src] == AGENT)
-    worst = np.iinfo(np.int64).min
-    value = np.where(mine, score[game.targets], worst)
-    starts = np.minimum(np.asarray(game.indptr[:-1], dtype=np.int64), game.n_transitions)
-    best = np.maximum.reduceat(np.append(value, worst), starts)  # a state without edges gets a neighbour's: unused
-    return first_per_source(game, mine & (value == best[src]))
-
-
 def spoiler(solution: Solution) -> Spoiler:
     """The counter-strategy, the agent's move scores and both players' moves of ``solution``."""
     game = solution.game
     counter = counter_strategy(game, solution.region, solution.outcome)
     enabled = _enabled(game, counter.edge_mask)
     score = _agent_score(game, solution, counter, enabled)
-    environment = first_per_source(game, enabled & (game.turn[game.source] != AGENT))
-    environment = np.where(counter.move >= 0, counter.move, environment)
-    step = np.where(game.turn == AGENT, _best_moves(game, enabled, score), environment).astype(np.int64)
+    step = best_steps(game, enabled, score)  # the agent's best try; the environment's first move
+    countered = (counter.move >= 0) & (game.turn != AGENT)
+    step = np.where(countered, counter.move, step)  # but for its counter-strategy's, where it wins
     ends = np.where(game.turn == AGENT, ENDS.index("agent-stuck"), ENDS.index("environment-stuck")).astype(np.int8)
     outcome = solution.outcome
     if outcome is not None and outcome.acceptance.kind == "safety":
