@@ -27,7 +27,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from gisynth.arrays import readonly
+from gisynth.arrays import narrowest_int, readonly
 from gisynth.automata.acceptance import Acceptance
 from gisynth.automata.conditions import task_states
 from gisynth.automata.model import Model, build_model
@@ -56,6 +56,11 @@ class Resolver:
         if own:
             self.mask = solution.region.edge_mask if solution.outcome is None else solution.outcome.edge_mask
         self.environment_edge = self.game.turn[self.game.source] != AGENT
+        # each edge's action if the environment's, else one past the last: a try's mask is one lookup
+        past = len(self.game.action_names)
+        wide = narrowest_int(past + 1)  # cast first: np.where would wrap ``past`` into int8
+        self._environment_action = np.where(self.environment_edge, self.game.actions.astype(wide, copy=False),
+                                            wide(past))
         self._count = [0] if count is None else count
 
     @property
@@ -86,9 +91,9 @@ class Resolver:
 
     def wins(self, state: int, forbidden: frozenset[int]) -> bool:
         """Whether ``state`` is won once the environment's edges of ``forbidden`` actions are off."""
-        off = np.zeros(len(self.game.action_names), dtype=bool)
-        off[list(forbidden)] = True
-        return self.won(state, ~(self.environment_edge & off[self.game.actions]))
+        keep = np.ones(len(self.game.action_names) + 1, dtype=bool)  # the last: the agent's edges
+        keep[list(forbidden)] = False
+        return self.won(state, keep[self._environment_action])
 
 
 @dataclass(frozen=True)
