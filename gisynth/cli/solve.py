@@ -38,7 +38,9 @@ def solve(
     explain: Annotated[bool, typer.Option("--explain", help="Why each lost initial state (or the --from one) is lost: "
                                                             "the environment's spoiling play and its cause (docs/explain.md).")] = False,
     repairs: Annotated[int | None, typer.Option("--repairs", min=1, help="With --explain: up to N inclusion-minimal sets of "
-                                                                     "environment actions whose removal wins each lost state.")] = None,
+                                                                     "changes that win each lost state: environment actions to "
+                                                                     "forbid, visit_all targets to drop, avoided states to allow, "
+                                                                     "world doors to add (docs/explain.md).")] = None,
     backend: Annotated[BackendChoice, typer.Option(help="explicit (every state), symbolic (BDDs, docs/symbolic.md) "
                                                    "or auto (symbolic for large products it supports).")] = BackendChoice.auto,
 ) -> None:
