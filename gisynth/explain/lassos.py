@@ -15,6 +15,7 @@ to a goal in the game where every move is the agent's (a backward breadth-first 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -140,7 +141,7 @@ def distances(game: Game, goal: np.ndarray, enabled: np.ndarray) -> np.ndarray:
     return distance
 
 
-def _kernel(game: Game, function):  # type: ignore[no-untyped-def]
+def _kernel(game: Game, function: Callable[..., None]) -> Callable[..., None]:
     return jit(function) if backend(None, game.n_transitions) == "numba" else function
 
 
