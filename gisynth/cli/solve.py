@@ -41,7 +41,8 @@ def solve(
     repairs: Annotated[int | None, typer.Option("--repairs", min=1, help="With --explain: up to N inclusion-minimal sets of "
                                                                      "changes that win each lost state: environment actions to "
                                                                      "forbid, visit_all targets to drop, avoided states to allow, "
-                                                                     "world doors to add (docs/explain.md).")] = None,
+                                                                     "world doors to add, environment moves at one state to switch "
+                                                                     "off (docs/explain.md).")] = None,
     backend: Annotated[BackendChoice, typer.Option(help="explicit (every state), symbolic (BDDs, docs/symbolic.md) "
                                                    "or auto (symbolic for large products it supports).")] = BackendChoice.auto,
 ) -> None:

@@ -13,7 +13,10 @@ target or lost set, never a recompile per try:
   the ``avoid`` set, the states still avoided marked lost (``Game.lost``) and their edges off;
 * ``add``: agent moves through doors of the spec's ``world`` (its physical model) that the
   agent's ``links`` lack: the game compiled once more with those links, their edges off but
-  for the doors a try adds. Only doors neither of whose moves the agent already has by name.
+  for the doors a try adds. Only doors neither of whose moves the agent already has by name;
+* ``switch``: the environment's move b at its state q2, switched off (the switching mask's pairs
+  sw(q2, b) = 0, eq. extendsw), on the solution's game: for a Strictly 2-Local rule over actions
+  named by the states they enter (the door game's), each pair is the 2-factor "q2 b".
 
 The last two map a state of the solution's game to the other game by its components' names
 (an initial state in an avoided room: by the other game's initial state of the same rooms).
@@ -237,4 +240,27 @@ def add(resolver: Resolver, monotone: bool) -> Kind | None:
     return Kind("add", names, wins)
 
 
-BUILDERS: tuple[Callable[[Resolver, bool], Kind | None], ...] = (forbid, drop, allow, add)
+def switch(resolver: Resolver, monotone: bool) -> Kind | None:
+    """The environment's moves at one of its states to switch off (``q2``, ``b``): the switching
+    mask's pairs, finer than ``forbid``'s actions everywhere; for a Strictly 2-Local rule over
+    actions named by the states they enter, its 2-factors. When winning is monotone, only the
+    pairs the environment has at a state the agent loses."""
+    solution, game = resolver.solution, resolver.game
+    edges = resolver.environment_edge
+    if monotone:
+        winning = solution.region.winning if solution.outcome is None else solution.outcome.winning
+        edges = edges & ~np.asarray(winning, dtype=bool)[game.source]
+    pairs = np.flatnonzero(np.bincount(game.switch[edges], minlength=1)).tolist()
+    m1, m2 = game.n_agent_actions, game.n_environment_actions
+    names = tuple(f"{game.action_names[m1 + pair % m2]} at {game.environment_states[pair // m2]}" for pair in pairs)
+    shape = len(game.environment_states) * m2
+
+    def wins(q: int, chosen: frozenset[int]) -> bool:
+        on = np.ones(shape, dtype=bool)
+        on[[pairs[i] for i in chosen]] = False
+        return resolver.won(q, game.switch_mask(on))
+
+    return Kind("switch", names, wins) if pairs else None
+
+
+BUILDERS: tuple[Callable[[Resolver, bool], Kind | None], ...] = (forbid, drop, allow, add, switch)

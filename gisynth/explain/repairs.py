@@ -3,8 +3,9 @@
 Stage: ``Solution`` + a lost state -> ``Repair`` objects. The kinds of change and how a try is
 re-solved (on a game compiled once, under an edge mask, never a recompile per try) are
 ``explain.repair_kinds``'s: environment actions to ``forbid``, ``visit_all`` targets to
-``drop``, avoided states to ``allow``, agent moves through the world's doors to ``add``. They
-are searched one kind at a time, in that order, until the number asked is found.
+``drop``, avoided states to ``allow``, agent moves through the world's doors to ``add``, the
+environment's moves at one of its states to ``switch`` off (for the door game's SL-2 rule, its
+2-factors). They are searched one kind at a time, in that order, until the number asked is found.
 
 The search is QuickXplain's (Junker 2004) on the candidates of one kind, in reverse spec order so
 that it finds the same set as deleting them one by one in the spec's order while the state stays
@@ -19,8 +20,9 @@ one change of a found repair left out, breadth first, up to the number asked: th
 distinct and each minimal within its kind, but not necessarily all of them, and no repair mixes
 kinds.
 
-Limits: actions are forbidden everywhere (not per state or after some history); an adversary
-rule's factors are not proposed; ``visit_in_order`` targets and infinite objectives' parts are
+Limits: a change is everywhere or at one environment state, never after some history, so an
+adversary rule's factors are proposed only where they are such pairs (SL-2 over actions named by
+the states they enter); ``visit_in_order`` targets and infinite objectives' parts are
 not relaxed.
 """
 
@@ -33,10 +35,11 @@ from gisynth.explain.repair_kinds import BUILDERS, Kind, Resolver
 from gisynth.solve.attractor import stuck_environment_won
 from gisynth.solve.solution import Solution
 
-KINDS = tuple(build.__name__ for build in BUILDERS)  # forbid, drop, allow, add
+KINDS = tuple(build.__name__ for build in BUILDERS)  # forbid, drop, allow, add, switch
 _SENTENCES = {"forbid": "forbid the environment's {}", "drop": "drop the task's target{s} {}",
               "allow": "let the agent enter {} (drop {them} from avoid)",
-              "add": "give the agent the world's door{s} {} (the moves through {them})"}
+              "add": "give the agent the world's door{s} {} (the moves through {them})",
+              "switch": "switch off the environment's move{s} {}"}
 
 
 @dataclass(frozen=True)

@@ -49,7 +49,7 @@ def _repair_lines(console: Console, found: list[Repair] | None) -> None:
     if found is None:
         return
     if not found:
-        console.print("  no repair found: no set of environment actions to forbid, task targets to drop, avoided states to allow or world doors to add wins it")
+        console.print("  no repair found: no set of environment actions to forbid, task targets to drop, avoided states to allow, world doors to add or environment moves to switch off wins it")
     for repair in found:
         console.print(f"  repair: {escape(repair.sentence())} (checked by re-solving: then won)", soft_wrap=True)
 

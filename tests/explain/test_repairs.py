@@ -24,7 +24,8 @@ from gisynth.explain.repair_kinds import Resolver  # noqa: E402
 from gisynth.explain.repairs import Repair, repairs  # noqa: E402
 from gisynth.families import to_spec  # noqa: E402
 from gisynth.pipeline import builtin_spec_path, solve_spec  # noqa: E402
-from gisynth.solve.attractor import DEAD_END_RULES  # noqa: E402
+from gisynth.solve.attractor import DEAD_END_RULES, attractor  # noqa: E402
+from gisynth.solve.objective import solve_objective  # noqa: E402
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -43,6 +44,32 @@ def test_every_repair_wins_and_no_proper_subset_does(kind, case, dead_ends):
             for size in range(len(ids)):
                 for subset in itertools.combinations(sorted(ids), size):
                     assert not check.wins(int(q), frozenset(subset)), (repair, subset)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+@settings(max_examples=30, deadline=None)
+@given(case=objective_games(max_states=7), dead_ends=st.sampled_from(DEAD_END_RULES))
+def test_every_switched_off_set_of_moves_wins_by_a_plain_solve_and_no_proper_subset_does(kind, case, dead_ends):
+    game, acceptance, region, outcome = solved(case[0], kind, case[1], case[2], "numpy", dead_ends)
+    solution = SimpleNamespace(game=game, region=region, outcome=outcome)
+    m2 = game.n_environment_actions
+    pair = {f"{game.action_names[game.n_agent_actions + b]} at {e}": i * m2 + b
+            for i, e in enumerate(game.environment_states) for b in range(m2)}
+
+    def won(q: int, off: tuple[str, ...]) -> bool:
+        on = np.ones(len(game.environment_states) * m2, dtype=bool)
+        on[[pair[name] for name in off]] = False
+        mask = game.switch_mask(on) & (np.ones(game.n_transitions, dtype=bool) if case[2] is None else case[2])
+        if outcome is None:
+            return bool(attractor(game, None, mask, dead_ends=dead_ends).winning[q])
+        return bool(solve_objective(game, acceptance, mask, dead_ends=dead_ends).winning[q])
+
+    for q in np.flatnonzero(~region.winning)[:2]:
+        for repair in repairs(solution, int(q), 2, kinds=("switch",)):
+            assert repair.kind == "switch" and won(int(q), repair.changes)
+            for size in range(len(repair.changes)):
+                for subset in itertools.combinations(repair.changes, size):
+                    assert not won(int(q), subset), (repair, subset)
 
 
 def test_the_door_games_lost_start_has_three_minimal_repairs():
@@ -172,3 +199,11 @@ def test_the_worlds_doors_the_agent_lacks_are_repairs_checked_in_a_fresh_solve()
         _check_in_fresh(found, f"{name['agent']},{name['environment']}", adding)
     assert seen == {("d", "e"), ("d",), ("e",)}
     assert Repair("add", ("d",)).sentence() == "give the agent the world's door d (the moves through it)"
+
+
+def test_the_door_games_switched_off_moves_are_the_opposite_rules_2_factors():
+    solution = solve_spec(builtin_spec_path())
+    q = solution.initial_states[solution.initial_states.find("1,ae")].state
+    found = repairs(solution, q, 1, kinds=("switch",))
+    assert found == [Repair("switch", ("ad at af", "ce at ef"))]
+    assert found[0].sentence() == "switch off the environment's moves ad at af, ce at ef"
