@@ -150,6 +150,18 @@ def drop(resolver: Resolver, monotone: bool) -> Kind | None:
     return Kind("drop", task.parts, wins)
 
 
+def _mapper(game: Game, other: Game) -> Callable[[int], int | None]:
+    """``_same_state`` from ``game`` to ``other``, once per state (each try of a search asks again)."""
+    known: dict[int, int | None] = {}
+
+    def same(q: int) -> int | None:
+        if q not in known:
+            known[q] = _same_state(game, other, q)
+        return known[q]
+
+    return same
+
+
 def _compiled(resolver: Resolver, model: Model) -> Resolver | None:
     """A resolver of ``model``'s game, or None where it does not compile (over the state limit)."""
     try:
@@ -186,11 +198,12 @@ def allow(resolver: Resolver, monotone: bool) -> Kind | None:
     if base is None:
         return None
     ids = np.flatnonzero(bad)
+    same = _mapper(solution.game, base.game)
     agent_of = base.game.components[:, 0]
     final = base.game.final
 
     def wins(q: int, chosen: frozenset[int]) -> bool:
-        state = _same_state(solution.game, base.game, q)
+        state = same(q)
         if state is None:
             return False
         still = bad.copy()
@@ -225,6 +238,7 @@ def add(resolver: Resolver, monotone: bool) -> Kind | None:
     names = tuple(doors)
     agent_index = {name: i for i, name in enumerate(game.agent_states)}
     action_index = {name: a for a, name in enumerate(game.action_names[:game.n_agent_actions])}
+    same = _mapper(solution.game, game)
     door_of = np.full(game.n_transitions, -1, dtype=np.int64)
     source_agent = game.components[game.source, 0]
     for k, (one, other) in enumerate(doors.values()):
@@ -232,7 +246,7 @@ def add(resolver: Resolver, monotone: bool) -> Kind | None:
             door_of[(source_agent == agent_index[at]) & (game.actions == action_index[entered])] = k
 
     def wins(q: int, chosen: frozenset[int]) -> bool:
-        state = _same_state(solution.game, game, q)
+        state = same(q)
         on = np.zeros(len(names) + 1, dtype=bool)
         on[[-1, *chosen]] = True  # -1: every edge but the doors' (door_of[e] == -1)
         return state is not None and wider.won(state, on[door_of])
