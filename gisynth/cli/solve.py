@@ -78,7 +78,7 @@ def solve(
                 raise GisynthError("--repairs needs --explain (the repairs are of the lost states it explains)",
                                    hint="gisynth solve --explain --repairs N")
             if explain and isinstance(solution, Solution):
-                plays, fixes = explained(solution, start, repairs, lambda name: advance(0, name))
+                plays, fixes = explained(solution, start, repairs, lambda name: advance(0, name), max_states)
         if json_out is not None:
             if isinstance(solution, SymbolicSolution):
                 write_atomic(json_out, [symbolic_report.solution_json(solution)])

@@ -37,6 +37,7 @@ from gisynth.automata.model import Model, build_model
 from gisynth.automata.task import build_task
 from gisynth.errors import GisynthError
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
+from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.true_game import compile_game
 from gisynth.solve.attractor import attractor
 from gisynth.solve.objective import on_states, solve_objective
@@ -47,11 +48,13 @@ from gisynth.spec.expand import expand_transitions
 class Resolver:
     """Re-solves ``game`` (default the solution's, under its own edge mask if it has one) with
     some changes made; ``acceptance`` None is reach (F, or the target a try gives). ``solves``
-    counts the re-solves of this resolver and of those it derives for other kinds of change."""
+    counts the re-solves of this resolver and of those it derives for other kinds of change;
+    a game compiled for those has at most ``max_states`` states (``--max-states``)."""
 
     def __init__(self, solution: Solution, game: Game | None = None, acceptance: Acceptance | None = None,
-                 count: list[int] | None = None):
+                 count: list[int] | None = None, max_states: int = DEFAULT_MAX_STATES):
         self.solution = solution
+        self.max_states = max_states  # for the games the ``allow`` and ``add`` kinds compile
         own = game is None
         self.game = solution.game if game is None else game
         self.acceptance = (None if solution.outcome is None else solution.outcome.acceptance) if own else acceptance
@@ -76,7 +79,7 @@ class Resolver:
 
     def derived(self, game: Game, acceptance: Acceptance | None) -> Resolver:
         """A resolver of another game of the same spec, counting into this one's ``solves``."""
-        return Resolver(self.solution, game, acceptance, self._count)
+        return Resolver(self.solution, game, acceptance, self._count, self.max_states)
 
     def won(self, state: int, edge_mask: np.ndarray | None = None, target: np.ndarray | None = None,
             game: Game | None = None) -> bool:
@@ -165,7 +168,7 @@ def _mapper(game: Game, other: Game) -> Callable[[int], int | None]:
 def _compiled(resolver: Resolver, model: Model) -> Resolver | None:
     """A resolver of ``model``'s game, or None where it does not compile (over the state limit)."""
     try:
-        game = compile_game(model)
+        game = compile_game(model, resolver.max_states)
     except GisynthError:
         return None
     condition = model.task.condition()

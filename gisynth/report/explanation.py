@@ -24,16 +24,17 @@ Explanations = list[tuple[int, Spoiling | None]]
 Repairs = dict[int, list[Repair]] | None
 
 
-def explained(solution: Solution, start: str | None, limit: int | None,
-              on_stage: Callable[[str], None]) -> tuple[Explanations, Repairs]:
+def explained(solution: Solution, start: str | None, limit: int | None, on_stage: Callable[[str], None],
+              max_states: int) -> tuple[Explanations, Repairs]:
     """The spoiling play of each lost initial state (or of ``start``), and up to ``limit``
-    repairs of each (None: not asked), for ``solve --explain``."""
+    repairs of each (None: not asked; a game a repair compiles has at most ``max_states``
+    states), for ``solve --explain``."""
     on_stage("explaining the lost states")
     plays = explain(solution, start)
     if limit is None:
         return plays, None
     on_stage("searching repairs")
-    resolver = Resolver(solution)
+    resolver = Resolver(solution, max_states=max_states)
     return plays, {q: repairs(solution, q, limit, resolver) for q, play in plays if play is not None}
 
 
