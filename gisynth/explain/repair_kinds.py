@@ -179,6 +179,8 @@ def _same_state(game: Game, other: Game, q: int) -> int | None:
     """The state of ``other`` with ``game``'s state ``q``'s names; for an initial state of ``q``'s
     rooms and turn that ``other`` names no such way (its task state), ``other``'s only one."""
     d = game.describe(q)
+    if d["agent"] not in other.agent_states or d["environment"] not in other.environment_states:
+        return None
     rooms = (other.agent_states.index(str(d["agent"])), other.environment_states.index(str(d["environment"])), d["turn"])
     if d["task"] in other.task_states:
         key = np.array(rooms + (other.task_states.index(str(d["task"])),))
