@@ -16,7 +16,9 @@ conventions live here and only here, so a new command gets them by using these h
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import functools
+import inspect
 import re
 import sys
 from collections.abc import Callable, Iterator
@@ -34,7 +36,8 @@ if TYPE_CHECKING:
     from gisynth.spec.models import Spec
 
 # pydantic's wording of an option's bad value (typer validates with it), said as gisynth says it.
-_PYDANTIC_WORDING = ((re.compile(r"^Value error, "), ""), (re.compile(r"^Input should"), "should"))
+_PYDANTIC_WORDING = ((re.compile(r"^Value error, "), ""), (re.compile(r"^Input should"), "should"),
+                     (re.compile(r", unable to parse string as an? \w+$"), ""))
 
 
 def usage_diagnostic(error: click.ClickException) -> str:
@@ -48,6 +51,7 @@ def usage_diagnostic(error: click.ClickException) -> str:
         name = error.param.opts[0] if error.param.param_type_name == "option" else error.param.name
         message = f"{name}: {message}"
     context = getattr(error, "ctx", None)
+    message = " ".join(message.split())  # click lists a missing option's choices one a line
     return diagnostic("error", message.rstrip("."), Location(),
                       f"{context.command_path} -h lists the options" if context is not None else None)
 
@@ -73,6 +77,14 @@ class _OneLineErrors(TyperGroup):
     def list_commands(self, ctx: typer.Context) -> list[str]:  # type: ignore[override]  # typer passes its Context
         names = super().list_commands(ctx)
         return sorted(names, key=lambda name: WORKFLOW.index(name) if name in WORKFLOW else len(WORKFLOW))
+
+    def get_command(self, ctx: typer.Context, name: str) -> Any:  # type: ignore[override]
+        """A command whose listed description is its first paragraph as one text: typer's rich
+        help keeps the docstring's line breaks there, which cut sentences at the source's width."""
+        command = super().get_command(ctx, name)
+        if command is not None and command.short_help is None and command.help:
+            command.short_help = " ".join(inspect.cleandoc(command.help).split("\n\n")[0].split())
+        return command
 
     def main(self, args: Any = None, prog_name: str | None = None, complete_var: str | None = None,  # type: ignore[override]
              standalone_mode: bool = True, **kwargs: Any) -> Any:
@@ -117,6 +129,19 @@ def user_errors() -> Iterator[None]:
     except GisynthError as error:
         err_console.print(error.diagnostic(), markup=False, emoji=False)
         raise typer.Exit(error.exit_code) from None
+
+
+@contextlib.contextmanager
+def as_option(parameter: str, option: str) -> Iterator[None]:
+    """An error the library locates at its ``parameter`` (``start``), named as the option that
+    set it (``--from``), as an option error is."""
+    try:
+        yield
+    except GisynthError as error:
+        if error.location.path == parameter and error.location.file is None:
+            error.location = dataclasses.replace(error.location, path=option)
+            error.args = (str(error),)
+        raise
 
 
 def quiet() -> bool:

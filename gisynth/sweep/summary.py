@@ -20,6 +20,7 @@ from rich.table import Table
 
 from gisynth.errors import GisynthError
 from gisynth.files import write_atomic
+from gisynth.report.wording import count_text
 from gisynth.sweep.results import Row
 
 # The axes a summary can group by (result column names); seeds are what medians run over.
@@ -80,8 +81,8 @@ def show_summary(console: Console, rows: Sequence[Row], seconds: Mapping[int, fl
         entry = group_medians(group, seconds)
         counted, failed = cast(int, entry["cells"]), cast(int, entry["failed"])  # group_medians counts them
         ran = counted > failed
-        cells = f"{counted - failed}/{counted}" if failed else str(counted)
-        numbers = [("-" if not ran else "never" if entry[name] is None else f"{entry[name]:g}") for name in SHOWN]
+        cells = f"{counted - failed:,}/{counted:,}" if failed else f"{counted:,}"
+        numbers = [("-" if not ran else count_text(entry[name])) for name in SHOWN]
         head = [agent] if axis is None else [_label(value), agent]
         tail = ["-" if entry["seconds"] is None else f"{entry['seconds']:.3f}"] if axis is None else []
         tables[axis].add_row(*head, cells, *numbers, *tail)
