@@ -33,7 +33,7 @@ larger target, so "identified" is a statement about the data, not a proof about 
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 from gisynth.automata.dfa import DFA
 from gisynth.automata.slk import LEFT, RIGHT
@@ -90,9 +90,15 @@ def allowed_windows(grammar: set[Factor], k: int) -> set[Factor]:
 def learn_tier(words: Iterable[Word], k: int, alphabet: Iterable[str]) -> tuple[tuple[str, ...], set[Factor], bool]:
     """The learned tier (sorted), its grammar ``F_k`` and whether the data identifies them."""
     words = list(words)
+    return settle(alphabet, k, lambda tier: window_sets(words, k, tier))
+
+
+def settle(alphabet: Iterable[str], k: int,
+           windows: Callable[[list[str]], tuple[set[Factor], set[Factor]]]) -> tuple[tuple[str, ...], set[Factor], bool]:
+    """``learn_tier`` on the data whose ``window_sets`` on a tier ``windows`` gives."""
     tier = sorted(set(alphabet))
     while True:
-        narrow, wide = window_sets(words, k, tier)
+        narrow, wide = windows(tier)
         holding: dict[str, list[Factor]] = {}
         for factor in wide:
             for s in set(factor):
@@ -106,6 +112,8 @@ def learn_tier(words: Iterable[Word], k: int, alphabet: Iterable[str]) -> tuple[
 class TierLearner:
     """A TSL-k learner that learns the tier too: the hypothesis is recomputed from the distinct
     words seen whenever a new one arrives (the tier may shrink, so the grammar is not a union).
+    The window sets of each tier tried are kept and grown with the new words only, so that a
+    stream of words (``learn`` feeds every prefix of a play) costs in proportion to its length.
 
     ``alphabet`` holds symbols known before any data (an adversary's actions): they start on
     the tier, so a symbol never seen is forbidden, as a string extension learner would have it.
@@ -123,6 +131,7 @@ class TierLearner:
         self.k = check_k(k)
         self.alphabet = tuple(sorted(set(alphabet)))
         self._words: dict[Word, None] = {}
+        self._windows: dict[tuple[str, ...], tuple[set[Factor], set[Factor]]] = {}
         self._tier, self._grammar, self._identified = learn_tier((), self.k, self.alphabet)
 
     def observe(self, word: Sequence[str] | object | None) -> bool:
@@ -136,11 +145,23 @@ class TierLearner:
         new = [w for w in new if w not in self._words]
         if not new:
             return False
+        new = list(dict.fromkeys(new))
         self._words.update(dict.fromkeys(new))
+        for tier, (narrow, wide) in self._windows.items():
+            more_narrow, more_wide = window_sets(new, self.k, tier)
+            narrow |= more_narrow
+            wide |= more_wide
         symbols = sorted(set(self.alphabet) | {s for w in self._words for s in w})
         before = (self._tier, self._grammar)
-        self._tier, self._grammar, self._identified = learn_tier(self._words, self.k, symbols)
+        self._tier, self._grammar, self._identified = settle(symbols, self.k, self._windows_on)
         return (self._tier, self._grammar) != before
+
+    def _windows_on(self, tier: list[str]) -> tuple[set[Factor], set[Factor]]:
+        key = tuple(tier)
+        if key not in self._windows:
+            self._windows[key] = window_sets(self._words, self.k, tier)
+        narrow, wide = self._windows[key]
+        return set(narrow), wide
 
     @property
     def tier(self) -> tuple[str, ...]:
