@@ -32,7 +32,7 @@ from gisynth.automata.acceptors import Acceptor, forbids
 from gisynth.automata.environment_product import announced, environment_product
 from gisynth.check.findings import ERROR, INFO, WARNING, Finding
 from gisynth.errors import CompileError, GisynthError
-from gisynth.learn.rule import adversary_symbols, spec_acceptor, true_environment
+from gisynth.learn.rule import adversary_symbols, rule_tier, spec_acceptor, true_environment
 from gisynth.pipeline import Model
 from gisynth.spec.models import Spec
 
@@ -124,23 +124,28 @@ def class_fit(spec: Spec, model: Model) -> list[Finding]:
                         spec.source.locate(()), hint)]
     where = spec.source.locate(("adversary", "k"))
     k, name = adversary.k, adversary.language_class.upper()
+    # The tier learned: the fit is that of the rule's tier (what the learner should find), or of
+    # every symbol when there is no rule (a TSL language on the whole alphabet is SL).
+    tier = rule_tier(adversary) or (symbols if adversary.language_class == "tsl" else None)
+    learned = adversary.language_class == "tsl" and adversary.tier is None
+    label = f"{name}_{k}" + (f" (tier learned; fit checked on {{{', '.join(tier or ())}}})" if learned else "")
     smallest = None
     for j in range(1, k + 1):
         fits = moves_follow_acceptor(table, initial, first, possible,
-                                     spec_acceptor(spec, symbols, adversary.language_class, j, adversary.tier))
+                                     spec_acceptor(spec, symbols, adversary.language_class, j, tier))
         if fits is None:
-            return [Finding(INFO, f"declared {name}_{k}: not decided (more than {FIT_LIMIT:,} histories "
+            return [Finding(INFO, f"declared {label}: not decided (more than {FIT_LIMIT:,} histories "
                             f"at k = {j})", where)]
         if fits:
             smallest = j
             break
     if smallest is None:  # a rule written in the class fits it (module docstring): checked, not assumed
-        return [Finding(ERROR, f"declared {name}_{k} does not fit", where,
+        return [Finding(ERROR, f"declared {label} does not fit", where,
                         "the learner would switch on moves the adversary never makes")]
     if smallest < k:
-        return [Finding(INFO, f"declared {name}_{k} fits; the smallest k is {smallest}", where,
+        return [Finding(INFO, f"declared {label} fits; the smallest k is {smallest}", where,
                         "a smaller k needs fewer observations")]
-    return [Finding(INFO, f"declared {name}_{k} fits and is the smallest k", where)]
+    return [Finding(INFO, f"declared {label} fits and is the smallest k", where)]
 
 
 def idle_rule_factors(spec: Spec, model: Model) -> list[Finding]:
@@ -152,7 +157,7 @@ def idle_rule_factors(spec: Spec, model: Model) -> list[Finding]:
         return []
     env = model.environment
     acceptor = spec_acceptor(spec, adversary_symbols(spec, env, adversary), adversary.language_class,
-                             adversary.k, adversary.tier)
+                             adversary.k, rule_tier(adversary))
     completed = set(environment_product(env, acceptor, adversary.reads).factors)
     key = "permitted" if adversary.permitted is not None else "forbidden"
     findings = []

@@ -9,7 +9,7 @@ what pydantic cannot see from the types:
   models read it as its digits, so the schema accepts strings and integers there;
 * a transition may be written compactly as ``[from, action, to]`` and a room as its vertex
   list (model validators accept them), so the schema offers those array forms beside the mapping;
-* the rules the model validators enforce across fields: exactly one task form (or ``avoid`` alone), ``tier`` exactly
+* the rules the model validators enforce across fields: exactly one task form (or ``avoid`` alone), ``tier`` only
   with class ``tsl``, no ``silent`` action for the agent, a player written in one of its three
   forms (listed ``states``, parametric ``vars``, a ``grid`` map);
 * (each field's description, for hover help in editors, is its docstring in the models.)
@@ -75,7 +75,6 @@ class _SpecSchema(GenerateJsonSchema):
             generated["oneOf"] = [_present(form) for form in _TASK_FORMS] + [alone]
         if cls is models.AdversarySpec:
             generated["if"] = {"properties": {"class": {"const": "tsl"}}}
-            generated["then"] = {"required": ["tier"], "properties": {"tier": {"type": "array"}}}
             generated["else"] = {"properties": {"tier": {"type": "null"}}}
         return generated
 

@@ -75,6 +75,12 @@ def learn(
         for warning in assumption_warnings(loaded, language_class.value if language_class else None, k, tiers):
             err_console.print(warning, markup=False, emoji=False)
         hypothesis = setup.hypothesis
+        given = next((name for name, used in (("--load-model", load_model is not None), ("--save-model", save_model is not None),
+                                              ("--initial-hypothesis full", initial_hypothesis.value == "full")) if used), None)
+        if setup.tier_games is not None and given is not None:
+            raise LearnError(f"{given} needs the tier: a model is a switching function of one tier's A2^(0), and this "
+                             "agent learns the tier", loaded.source.locate(("adversary", "class")),
+                             "give adversary.tier or --tier")
         if load_model is not None:
             initial = read_model(load_model, hypothesis)
         elif initial_hypothesis.value == "full":

@@ -11,21 +11,26 @@ start and the same adversary replies, the controller makes the moves ``gisynth l
 learning`` makes. The controller never sees the true game: the client reports what the
 environment did, and a report G^(0) cannot have (no such action there, or a move the
 interaction blocks) is refused with a ``ControlError`` that leaves the play as it was.
+
+With the tier learned (``learn.learned_tier``) the controller reads each play's word as
+``gisynth learn`` does; when the tier changes it plans on that tier's G^(0) and follows every
+running play there by replaying its moves from its start.
 """
 
 from __future__ import annotations
 
 import os
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from gisynth.errors import GisynthError, did_you_mean
+from gisynth.errors import GisynthError, LearnError, did_you_mean
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
+from gisynth.learn.learned_tier import tier_games_for
 from gisynth.learn.model_file import load_model, save_model
 from gisynth.learn.planner import Planner
 from gisynth.learn.rule import true_environment
@@ -48,6 +53,9 @@ class Play:
     state: int | None = None
     turns: int = 0
     outcome: str | None = None
+    origin: tuple[str, str, str] = ("", "", "")  # the start's agent, environment and task states
+    history: list[int] = field(default_factory=list)  # the actions since the start
+    word: list[str] = field(default_factory=list)  # what the tier learner has read of the play
 
 
 def _valuation_name(values: Mapping[str, int | bool]) -> dict[str, str]:
@@ -88,24 +96,60 @@ class Controller:
         model = build_model(spec)
         self.spec = spec
         self.physical = model.environment
-        self.hypothesis: Hypothesis = build_hypothesis(model, true_environment(spec, model.environment),
-                                                       language_class, k, tier, max_states)
-        h = self.hypothesis
+        truth = true_environment(spec, model.environment)
+        h = build_hypothesis(model, truth, language_class, k, tier, max_states)
+        self.tier_games = tier_games_for(model, truth, h, tier, max_states)
+        self._tiers = None if self.tier_games is None else self.tier_games.learner()
+        if model_path is not None and self.tier_games is not None:
+            raise LearnError("--model needs the tier: a model is a switching function of one tier's A2^(0), and this "
+                             "agent learns the tier", spec.source.locate(("adversary", "class")),
+                             "give adversary.tier or --tier")
         self.model_path = model_path
         # os.path.exists, not Path.exists: a name too long for the file system is "not there", not a crash
         self.resumed = model_path is not None and os.path.exists(model_path)
-        switching = load_model(model_path, h) if model_path is not None and self.resumed else h.static_switching()
-        self.switching = switching  # the planner's own array: learning updates it in place
-        self.planner = Planner(h.game, switching, FactorSwitching(h, switching), dead_ends=spec.task.dead_ends,
-                               acceptance=model.task.condition())
+        self._dead_ends, self._acceptance = spec.task.dead_ends, model.task.condition()
+        self._plays: list[Play] = []
+        if self.tier_games is not None and self._tiers is not None:
+            h = self.tier_games.hypothesis(self._tiers.tier)
+            self._plan_on(h, self.tier_games.switching(h, self._tiers))
+        else:
+            self._plan_on(h, load_model(model_path, h) if model_path is not None and self.resumed else h.static_switching())
         self.rng: np.random.Generator = agent_stream(seed, "learning")
         self.games = 0
+
+    def _plan_on(self, h: Hypothesis, switching: np.ndarray) -> None:
+        """Plan on ``h`` with ``switching`` (the planner's own array: learning updates it in place)."""
+        self.hypothesis, self.switching = h, switching
+        self.planner = Planner(h.game, switching, FactorSwitching(h, switching), dead_ends=self._dead_ends,
+                               acceptance=self._acceptance)
         game = h.game
         self._env_names = tuple(self.physical.states[int(u)] for u in h.stands_for)
         self._starts: dict[tuple[str, str], list[int]] = {}
         for p in game.initial:
             a, u = (int(x) for x in game.components[p, :2])
             self._starts.setdefault((game.agent_states[a], self._env_names[u]), []).append(int(p))
+
+    def _learn(self, word: list[str]) -> bool:
+        """Give the tier learner a play's word so far; when its tier changes, plan on that tier's
+        game, follow every running play there, and return True."""
+        if self._tiers is None or self.tier_games is None:
+            return False
+        before = self._tiers.tier
+        self._tiers.observe(tuple(word))
+        if self._tiers.tier == before:
+            return False
+        h = self.tier_games.hypothesis(self._tiers.tier)
+        self._plan_on(h, self.tier_games.switching(h, self._tiers))
+        game = self.game
+        for play in self._plays:
+            if play.state is None:
+                continue
+            a, e, task = play.origin
+            p = next(s for s in self._starts[(a, e)] if game.task_states[game.components[s, 3]] == task)
+            for action in play.history:
+                p = int(game.targets[game.edge_labelled(p, action)])
+            play.state = p
+        return True
 
     @property
     def game(self) -> Game:
@@ -139,8 +183,15 @@ class Controller:
             tasks = ", ".join(game.task_states[game.components[p, 3]] for p in candidates)
             raise ControlError(f"{what} is the start of several games: give the task state ({tasks})")
         self.games += 1
-        play.state, play.turns, play.outcome = candidates[0], 0, None
         p = candidates[0]
+        play.state, play.turns, play.outcome, play.history = p, 0, None, []
+        play.origin = (a, e, game.task_states[game.components[p, 3]])
+        if play not in self._plays:
+            self._plays.append(play)
+        if self.tier_games is not None:
+            play.word = self.tier_games.first_word(int(self.hypothesis.stands_for[game.components[p, 1]]))
+            if play.word and self._learn(play.word):
+                p = play.state
         return {"state": self.describe(p), "winning": self.planner.wins(p), "rank": self.planner.rank(p),
                 **self._ending(play, p)}
 
@@ -177,6 +228,7 @@ class Controller:
         e = plan.choose(p, self.rng)
         q = play.state = int(self.game.targets[e])
         play.turns += 1
+        play.history.append(int(self.game.actions[e]))
         return {"move": self.game.action_names[int(self.game.actions[e])], "rank": rank, "resign": False,
                 "state": self.describe(q), **self._ending(play, q)}
 
@@ -215,8 +267,16 @@ class Controller:
             raise ControlError(f"{game.action_names[b]} is blocked at (agent {where['agent']}, environment "
                                f"{where['environment']}): the interaction allows no such move")
         env = self.hypothesis.environment
-        switched = self.planner.observe(p, b)
-        q = play.state = int(game.targets[game.edge_labelled(p, b)])
+        q = int(game.targets[game.edge_labelled(p, b)])
+        play.history.append(b)
+        symbol = None if self.tier_games is None else self.tier_games.symbol(
+            int(self.hypothesis.stands_for[game.components[p, 1]]), b - game.n_agent_actions)
+        play.word += [] if symbol is None else [symbol]
+        rebuilt = symbol is not None and self._learn(play.word)  # a new tier: the play, moved on, is in its game
+        switched = [] if rebuilt else self.planner.observe(p, b)
+        if rebuilt and play.state is not None:  # a running play: _learn followed it
+            game, q = self.game, play.state
+        play.state = q
         play.turns += 1
         if switched and self.model_path is not None:
             try:

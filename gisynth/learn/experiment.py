@@ -19,6 +19,7 @@ from gisynth.errors import LearnError, diagnostic
 from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
+from gisynth.learn.learned_tier import TierGames, tier_games_for
 from gisynth.learn.objective import solve_truth
 from gisynth.learn.rule import true_environment
 from gisynth.learn.session import (
@@ -39,13 +40,15 @@ from gisynth.spec.models import Spec
 class LearningSetup:
     """The true game with its winning region (the attractor, for reach) and the agent's
     precompiled hypothesis; ``true_outcome`` is the true game solved for an objective other
-    than reach (None for reach)."""
+    than reach (None for reach); ``tier_games`` is set when the learning agent learns the tier
+    (``learn.learned_tier``; ``hypothesis`` is then the one on every symbol, where it starts)."""
 
     spec: Spec
     true_game: Game
     true_region: Region
     hypothesis: Hypothesis
     true_outcome: Outcome | None = None
+    tier_games: TierGames | None = None
 
 
 def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: str | None = None,
@@ -53,9 +56,10 @@ def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: st
     """Compile the true game and G^(0) once (for the spec's class, or the class, k, tier given)."""
     model = build_model(spec)
     game = compile_game(model, max_states)
-    hypothesis = build_hypothesis(model, true_environment(spec, model.environment), language_class, k, tier, max_states)
+    truth = true_environment(spec, model.environment)
+    hypothesis = build_hypothesis(model, truth, language_class, k, tier, max_states)
     region, outcome = solve_truth(game, model.task.condition(), spec.task.dead_ends)
-    return LearningSetup(spec, game, region, hypothesis, outcome)
+    return LearningSetup(spec, game, region, hypothesis, outcome, tier_games_for(model, truth, hypothesis, tier, max_states))
 
 
 def check_policy(spec: Spec, setup: LearningSetup, adversary: str, no_learning: str = "replan") -> None:
@@ -135,7 +139,7 @@ class Experiment:
         for agent in self.agents:
             session = Session(s.true_game, s.true_region, s.hypothesis, agent, self.adversary, self.seed,
                               self.max_turns_per_game, self.initial_switching, no_learning=self.no_learning,
-                              true_outcome=s.true_outcome)
+                              true_outcome=s.true_outcome, tier_games=s.tier_games)
             if self.on_move is not None:
                 session.on_move = lambda move, agent=agent, hear=self.on_move: hear(agent, move)
             self.sessions.append(session)

@@ -84,7 +84,8 @@ class Hypothesis:
 def build_hypothesis(model: Model, truth: EnvironmentProduct | None = None, language_class: str | None = None,
                      k: int | None = None, tier: tuple[str, ...] | None = None,
                      max_states: int = DEFAULT_MAX_STATES) -> Hypothesis:
-    """A2^(0) and G^(0) for the spec's adversary class, or the class, k and tier given.
+    """A2^(0) and G^(0) for the spec's adversary class, or the class, k and tier given; a tsl
+    class with no tier (the tier learned, ``learn.learned_tier``) starts on every symbol.
 
     ``truth`` is the true adversary (``rule.true_environment``; None: the physical environment).
     """
@@ -93,11 +94,19 @@ def build_hypothesis(model: Model, truth: EnvironmentProduct | None = None, lang
     if adversary is None and (language_class is None or k is None):
         raise LearnError("the spec has no 'adversary' section: say which class the agent assumes (e.g. class: sl, k: 2)",
                          spec.source.locate(()))
-    language_class = language_class or adversary.language_class
-    k = k if k is not None else adversary.k
-    tier = tier if tier is not None else (adversary.tier if adversary is not None and language_class == "tsl" else None)
+    language_class = language_class or adversary.language_class  # type: ignore[union-attr]  # checked above
+    k = k if k is not None else adversary.k  # type: ignore[union-attr]  # checked above
+    symbols = adversary_symbols(spec, env, adversary)
+    if language_class == "tsl" and tier is None:
+        tier = adversary.tier if adversary is not None and adversary.tier is not None else symbols
     reads = adversary.reads if adversary is not None else "actions"
-    acceptor = spec_acceptor(spec, adversary_symbols(spec, env, adversary), language_class, k, tier)
+    return hypothesis_for(model, truth, spec_acceptor(spec, symbols, language_class, k, tier), reads, max_states)
+
+
+def hypothesis_for(model: Model, truth: EnvironmentProduct | None, acceptor: Acceptor, reads: str,
+                   max_states: int = DEFAULT_MAX_STATES) -> Hypothesis:
+    """A2^(0) and G^(0) for ``acceptor`` over what the adversary ``reads``."""
+    env = model.environment
     product = environment_product(env, acceptor, reads)
     game = compile_game(model.agent, product.environment, model.interaction, model.task, max_states,
                         environment_projection=product.projection)

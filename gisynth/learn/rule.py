@@ -53,6 +53,17 @@ def spec_acceptor(spec: Spec, symbols: tuple[str, ...], language_class: str, k: 
     return Acceptor(language_class, k, symbols, frozenset(tier or ()))
 
 
+def rule_tier(adversary: AdversarySpec) -> tuple[str, ...] | None:
+    """The tier the rule is written on: ``tier``, else (tsl with the tier learned) the symbols its
+    factors name, in the order they first appear; None for another class."""
+    if adversary.language_class != "tsl":
+        return None
+    if adversary.tier is not None:
+        return tuple(adversary.tier)
+    factors = adversary.permitted or adversary.forbidden or ()
+    return tuple(dict.fromkeys(s for f in factors for s in f if s not in (LEFT, RIGHT)))
+
+
 def true_environment(spec: Spec, env: Semiautomaton) -> EnvironmentProduct | None:
     """The environment the adversary really is: the physical ``env`` restricted by the spec's
     rule, or None when the spec writes no rule (then the physical environment is the truth)."""
@@ -60,7 +71,7 @@ def true_environment(spec: Spec, env: Semiautomaton) -> EnvironmentProduct | Non
     if adversary is None or (adversary.permitted is None and adversary.forbidden is None):
         return None
     symbols = adversary_symbols(spec, env, adversary)
-    acceptor = spec_acceptor(spec, symbols, adversary.language_class, adversary.k, adversary.tier)
+    acceptor = spec_acceptor(spec, symbols, adversary.language_class, adversary.k, rule_tier(adversary))
     key = "permitted" if adversary.permitted is not None else "forbidden"
     factors = frozenset(tuple(f) for f in getattr(adversary, key))
     for i, factor in enumerate(getattr(adversary, key)):

@@ -25,10 +25,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.game.compiled import AGENT, Game
 from gisynth.learn.exactness import OverGeneral, over_general
 from gisynth.learn.hypothesis import Hypothesis
 from gisynth.learn.judge import Judge
+from gisynth.learn.learned_tier import TierGames
 from gisynth.learn.objective import counter_replies, optimal_replies
 from gisynth.learn.planner import Planner
 from gisynth.learn.switching import FactorSwitching
@@ -57,7 +59,11 @@ class AgentReport:
     """What one agent did in a session; ``curve`` holds (turn, fraction identified in A2, in G)
     at the start and at every turn where the fraction changed (a step function). Identified
     means the model allows exactly the adversary's moves; ``over_general`` says how many moves
-    the final model allows that the adversary cannot make (``learn.exactness``), with an example."""
+    the final model allows that the adversary cannot make (``learn.exactness``), with an example.
+    With the tier learned (``learn.learned_tier``), ``tier`` is the tier learner's last tier and
+    ``tier_identified_at_turn`` the turn since which it has held its last tier and grammar, when
+    the data identifies them (``TierLearner.identified``; None: not yet); ``identified_at_turn``
+    is then about the switching function on that tier's A2^(0) (a new tier can undo it)."""
 
     agent: str
     games: int
@@ -78,13 +84,16 @@ class AgentReport:
     solves: int
     over_general: int = 0
     over_general_example: OverGeneral | None = None
+    tier: tuple[str, ...] | None = None
+    tier_identified_at_turn: int | None = None
 
 
 @dataclass(frozen=True)
 class Move:
     """One turn, as reported to ``Session.on_move``: who moved, the action, the true and the
     planning states it was taken from, the adversary pair it switched on (if any) and the other
-    pairs that learning its factors switched on with it."""
+    pairs that learning its factors switched on with it; ``environment`` is the A2^(0) those
+    pairs are of when the tier is learned (None: the setup's)."""
 
     player: int
     action: int
@@ -92,6 +101,7 @@ class Move:
     plan_state: int
     switched_on: tuple[int, int] | None
     also_switched_on: tuple[tuple[int, int], ...] = ()
+    environment: Semiautomaton | None = None
 
 
 @dataclass(frozen=True)
@@ -134,6 +144,7 @@ class Session:
     incremental: bool = True
     no_learning: str = "replan"
     true_outcome: Outcome | None = None  # the true game solved for an objective other than reach
+    tier_games: TierGames | None = None  # the tier learned: the learning agent's games by tier
     _outcomes: list[str] = field(default_factory=list)
     _won: list[bool] = field(default_factory=list)
     _game_turns: list[int] = field(default_factory=list)
@@ -142,6 +153,7 @@ class Session:
     _wins_from_winning_starts: int = 0
     _identified: tuple[int, int] | None = None
     _curve: list[tuple[int, float, float]] = field(default_factory=list)
+    _tier_turn: int = 0  # the turn the tier learner's hypothesis last changed
 
     def __post_init__(self) -> None:
         if self.agent not in AGENTS:
@@ -151,16 +163,21 @@ class Session:
         if self.no_learning not in NO_LEARNING:
             raise ValueError(f"unknown no-learning reading {self.no_learning!r}")
         h = self.hypothesis
-        acceptance = None if self.true_outcome is None else self.true_outcome.acceptance
+        self._acceptance = None if self.true_outcome is None else self.true_outcome.acceptance
         self._judge = Judge(self.true_game, self.true_outcome)
+        self._tiers = self.tier_games.learner() if self.tier_games is not None and self.agent == "learning" else None
         if self.agent == "full-knowledge":
             self.planner = Planner(self.true_game, None, None, self.true_region, self.incremental,
-                                   dead_ends=self.true_region.dead_ends, acceptance=acceptance, outcome=self.true_outcome)
+                                   dead_ends=self.true_region.dead_ends, acceptance=self._acceptance,
+                                   outcome=self.true_outcome)
+        elif self._tiers is not None and self.tier_games is not None:
+            h = self.tier_games.hypothesis(self._tiers.tier)
+            self._plan_on(h, self.tier_games.switching(h, self._tiers))
         else:
             sw = h.static_switching() if self.switching is None or self.agent == "no-learning" else self.switching.copy()
             learner = FactorSwitching(h, sw) if self.agent == "learning" else None
             self.planner = Planner(h.game, sw, learner, incremental=self.incremental,
-                                    dead_ends=self.true_region.dead_ends, acceptance=acceptance)
+                                   dead_ends=self.true_region.dead_ends, acceptance=self._acceptance)
         # The blind reading does not track the adversary: its model stays where the silent
         # action would leave it (``experiment.check_policy`` refuses it without one).
         self._blind = self.agent == "no-learning" and self.no_learning == "blind"
@@ -176,6 +193,18 @@ class Session:
             self._replies = game.turn[game.source] != AGENT
         else:
             self._replies = game.actions == self._silent_action
+        self._measure()
+        self._record()
+
+    def _plan_on(self, h: Hypothesis, switching: np.ndarray) -> None:
+        """Plan on ``h`` (a learned tier's hypothesis) with ``switching``."""
+        self.hypothesis = h
+        self.planner = Planner(h.game, switching, FactorSwitching(h, switching), incremental=self.incremental,
+                               dead_ends=self.true_region.dead_ends, acceptance=self._acceptance)
+
+    def _measure(self) -> None:
+        """What the identified fractions count on the hypothesis planned on, and where it starts."""
+        h = self.hypothesis
         observable = np.ones(h.truth.shape, dtype=bool)
         if h.silent is not None:
             observable[:, h.silent] = False
@@ -191,7 +220,6 @@ class Session:
             self._known = [int(known.sum()), int(self._edges_per_pair[known].sum())]
             self._impossible_allowed = int((self.planner.switching & h.joint.impossible).sum())
         self._plan_starts = self._map_starts()
-        self._record()
 
     def _map_starts(self) -> dict[int, int]:
         """Each true initial state's counterpart in the game the agent plans on."""
@@ -222,6 +250,8 @@ class Session:
         if not self._curve or self._curve[-1][1:] != fractions:
             self._curve.append((self._turns, *fractions))
         exact = fractions[0] == 1.0 and self._impossible_allowed == 0
+        if not exact and self._tiers is not None:
+            self._identified = None  # a new tier's model may allow less, or more, than the last
         if self._identified is None and exact and self.agent != "no-learning":
             # The game it happened in, counting from 1; 0 means known before the first game.
             self._identified = (self._turns, len(self._outcomes) + (1 if self._turns else 0))
@@ -233,6 +263,10 @@ class Session:
         """Play one game from a random q0; return its outcome (one of ``OUTCOMES``)."""
         true, plan = self.true_game, self.planner
         q = int(true.initial[self._starts.integers(len(true.initial))])
+        start, played, word = q, [], self._first_word(q)
+        if word and self._learn(word, self._turns):
+            self._record()
+        plan = self.planner
         p = self._plan_starts[q]
         starts_winning = bool(self.true_region.winning[q])
         self._winning_starts += starts_winning
@@ -262,18 +296,26 @@ class Session:
                     outcome = ENVIRONMENT_STUCK
                     break
                 action = int(true.actions[self._choose(options)])
-                switched = plan.observe(p, action)
+                symbol = self._symbol(p, action - true.n_agent_actions)
+                rebuilt = symbol is not None and self._learn(word + [symbol], self._turns + 1)
+                word += [] if symbol is None else [symbol]
+                switched = [] if rebuilt else plan.observe(p, action)
                 for pair in switched:
                     if self._observable[pair]:
                         self._known[0] += 1
                         self._known[1] += int(self._edges_per_pair[pair])
                     self._impossible_allowed += int(self.hypothesis.joint.impossible[pair])
             if self.on_move is not None:
-                self.on_move(Move(1 if true.turn[q] == AGENT else 2, action, q, p,
-                                  switched[0] if switched else None, tuple(switched[1:])))
+                self.on_move(Move(1 if true.turn[q] == AGENT else 2, action, q, p, switched[0] if switched else None,
+                                  tuple(switched[1:]), None if self._tiers is None else self.hypothesis.environment))
             tracked = self._silent_action if self._blind and true.turn[q] != AGENT else action
             q = int(true.targets[true.edge_labelled(q, action)])
-            p = int(plan.game.targets[plan.game.edge_labelled(p, tracked)])
+            played.append(action)
+            if plan is not self.planner:  # a new tier: the same play, followed in its game
+                plan = self.planner
+                p = self._replay(start, played)
+            else:
+                p = int(plan.game.targets[plan.game.edge_labelled(p, tracked)])
             turns += 1
             self._turns += 1
             self._record()
@@ -288,6 +330,43 @@ class Session:
         self._game_turns.append(turns)
         self._wins_from_winning_starts += starts_winning and won
         return outcome
+
+    def _symbol(self, p: int, b: int) -> str | None:
+        """What the tier learner reads of the adversary's move ``b`` at planning state ``p``
+        (None: nothing, or the tier is not learned)."""
+        if self._tiers is None or self.tier_games is None:
+            return None
+        return self.tier_games.symbol(int(self.hypothesis.stands_for[self.planner.game.components[p, 1]]), b)
+
+    def _first_word(self, q: int) -> list[str]:
+        """What the tier learner reads of a play from true state ``q`` before any move."""
+        if self._tiers is None or self.tier_games is None:
+            return []
+        h = self.hypothesis
+        return self.tier_games.first_word(int(h.stands_for[h.start[self.true_game.components[q, 1]]]))
+
+    def _learn(self, word: list[str], turn: int) -> bool:
+        """Give the tier learner the play's word so far (read at ``turn``); when its tier
+        changes, plan on that tier's game and return True."""
+        games, learner = self.tier_games, self._tiers
+        assert games is not None and learner is not None
+        before = learner.tier
+        if learner.observe(tuple(word)):
+            self._tier_turn = turn
+        if learner.tier == before:
+            return False
+        h = games.hypothesis(learner.tier)
+        self._plan_on(h, games.switching(h, learner))
+        self._measure()
+        return True
+
+    def _replay(self, start: int, played: list[int]) -> int:
+        """Where the play from true start ``start`` through ``played`` is in the game planned on."""
+        game = self.planner.game
+        p = self._plan_starts[start]
+        for action in played:
+            p = int(game.targets[game.edge_labelled(p, action)])
+        return p
 
     def run(self, games: int, max_turns: int | None = None,
             on_game: Callable[[str, int, str], None] | None = None) -> AgentReport:
@@ -332,6 +411,8 @@ class Session:
             solves=self.planner.solves,
             over_general=0 if wrong is None else wrong.count,
             over_general_example=wrong,
+            tier=None if self._tiers is None else self._tiers.tier,
+            tier_identified_at_turn=self._tier_turn if self._tiers is not None and self._tiers.identified else None,
         )
 
     @property

@@ -32,6 +32,9 @@ def _agent_json(report: AgentReport) -> dict[str, Any]:
     example = report.over_general_example
     document["over_general_example"] = None if example is None else {
         "start": example.start, "history": list(example.history), "state": example.state, "move": example.move}
+    if report.tier is not None:  # the tier learned (learn.learned_tier)
+        document["tier"] = list(report.tier)
+        document["tier_identified_at_turn"] = report.tier_identified_at_turn
     document["curve"] = [[turn, round(a2, 6)] for turn, a2, _ in report.curve]
     document["curve_game_automaton"] = [[turn, round(g, 6)] for turn, _, g in report.curve]
     return document
@@ -79,6 +82,19 @@ def learning_csv(reports: Sequence[ExperimentReport]) -> str:
     return out.getvalue()
 
 
+def tier_line(agent: str, report: AgentReport) -> str:
+    """What an agent that learns the tier found: the tier, the turn since which the data has
+    identified it with its grammar (``TierLearner.identified``), and the turn the switching
+    function on it was identified (``learn.exactness``), or that they are not yet."""
+    tier = "{" + ", ".join(report.tier or ()) + "}"
+    if report.tier_identified_at_turn is None:
+        return f"{agent}: learned tier {tier}: tier and grammar not yet identified by the data"
+    model = ("the model not yet identified" if report.identified_at_turn is None
+             else f"the model identified at turn {report.identified_at_turn}")
+    return (f"{agent}: learned tier {tier}: tier and grammar identified by the data at turn "
+            f"{report.tier_identified_at_turn}; {model}")
+
+
 def show_learning(console: Console, reports: Sequence[ExperimentReport]) -> None:
     """The paper's comparison table (games and wins per agent) with the identification turn."""
     several = len(reports) > 1
@@ -110,6 +126,10 @@ def show_learning(console: Console, reports: Sequence[ExperimentReport]) -> None
             console.print(f"{agent}: not identified: its model is consistent with every move seen but over-general, "
                           f"allowing {row['over_general']:g} moves the adversary cannot make{median}, e.g. "
                           f"{example.describe()}")
+    for report in reports:
+        for agent, r in report.agents.items():
+            if r.tier is not None:
+                console.print(tier_line(agent, r) + (f" (seed {report.seed})" if several else ""))
     if any(r.interrupted for r in reports):
         console.print("[yellow]interrupted: the figures cover the games played so far[/]")
 

@@ -269,10 +269,10 @@ class AdversarySpec(Frozen):
     """The language class: sl (Strictly k-Local), sp (Strictly k-Piecewise) or tsl (Tier-based SL)."""
     k: Annotated[int, Field(ge=1, le=12), NUMBERS_ONLY]
     """The k of the class."""
-    alphabet: Names | None = None
+    alphabet: Names | None = Field(default=None, min_length=1)
     """The adversary's alphabet; default: the environment's actions other than the silent one."""
     tier: Names | None = None
-    """The tier of a tsl class."""
+    """The tier of a tsl class; without it the agent learns the tier (and a rule's tier is the symbols its factors name)."""
     reads: Literal["actions", "states"] = "actions"
     """What the adversary's words are over: its actions, or the environment states its moves enter."""
     permitted: tuple[Names, ...] | None = None
@@ -282,8 +282,8 @@ class AdversarySpec(Frozen):
 
     @model_validator(mode="after")
     def _tier(self) -> AdversarySpec:
-        if (self.tier is not None) != (self.language_class == "tsl"):
-            raise ValueError("'tier' is given exactly when class is tsl")
+        if self.tier is not None and self.language_class != "tsl":
+            raise ValueError("'tier' is given only when class is tsl")
         if self.permitted is not None and self.forbidden is not None:
             raise ValueError("give the true rule as 'permitted' or as 'forbidden', not both")
         return self

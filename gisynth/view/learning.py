@@ -24,8 +24,8 @@ class FactorLog:
     factors: list[dict[str, Any]] = field(default_factory=list)
     turns: int = 0
 
-    def _pair(self, pair: tuple[int, int]) -> dict[str, str]:
-        env = self.setup.hypothesis.environment
+    def _pair(self, pair: tuple[int, int], move: Move) -> dict[str, str]:
+        env = move.environment or self.setup.hypothesis.environment
         return {"state": env.states[pair[0]], "action": env.actions[pair[1]]}
 
     def __call__(self, agent: str, move: Move | Resignation) -> None:
@@ -33,8 +33,8 @@ class FactorLog:
             return
         self.turns += 1
         if move.switched_on is not None:
-            self.factors.append({"turn": self.turns, "learned": self._pair(move.switched_on),
-                                 "also": [self._pair(p) for p in move.also_switched_on]})
+            self.factors.append({"turn": self.turns, "learned": self._pair(move.switched_on, move),
+                                 "also": [self._pair(p, move) for p in move.also_switched_on]})
 
 
 def trace(experiment: Experiment) -> FactorLog:

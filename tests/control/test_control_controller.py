@@ -57,7 +57,7 @@ def assert_same_games(spec, seed, games, adversary, max_turns):
     controller = Controller(setup.spec, seed)
     got = play_session(in_process(controller), setup, seed, games, adversary, max_turns)
     session = Session(setup.true_game, setup.true_region, setup.hypothesis, "learning", adversary, seed, max_turns,
-                      true_outcome=setup.true_outcome)
+                      true_outcome=setup.true_outcome, tier_games=setup.tier_games)
     report = session.run(games)
     expected = list(report.outcomes)
     if setup.true_outcome is not None:  # learn judges a cut game by the agent's strategy, which the client
@@ -67,6 +67,16 @@ def assert_same_games(spec, seed, games, adversary, max_turns):
     if setup.true_outcome is None:
         assert sum(g[2] for g in got) == report.wins
     assert np.array_equal(controller.planner.switching, session.learned)
+
+
+def test_with_the_tier_learned_the_controller_follows_the_session_through_each_new_tier():
+    """tier_learned.yaml's keeper: the tier shrinks from every door to {close_a, close_b} within
+    40 games, and the controller, rebuilding its game as the session does, plays the same games."""
+    spec = ROOT / "specs" / "learning" / "tier_learned.yaml"
+    assert_same_games(spec, seed=0, games=40, adversary="random", max_turns=60)
+    controller = Controller(setup_of(spec).spec, 0)
+    play_session(in_process(controller), setup_of(spec), 0, 40, "random")
+    assert controller.hypothesis.acceptor.tier == {"close_a", "close_b"}
 
 
 def test_an_adversary_with_no_reply_ends_the_game_as_the_session_does(monkeypatch):

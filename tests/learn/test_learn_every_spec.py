@@ -71,7 +71,7 @@ def test_class_k_and_tier_on_the_command_line_override_the_spec():
     assert as_sl.exit_code == 0, as_sl.output
     no_tier = runner.invoke(app, ["learn", str(ROOT / "specs" / "door_robot" / "opposite.yaml"), "--class", "tsl",
                                   "--games", "1"])
-    assert one_line_error(no_tier) and "class tsl needs a tier" in no_tier.output
+    assert no_tier.exit_code == 0 and "learning: learned tier {" in no_tier.output, no_tier.output  # the tier learned
     tier = runner.invoke(app, ["learn", str(ROOT / "specs" / "door_robot" / "opposite.yaml"), "--class", "tsl",
                                "--tier", "ad,ae", "--k", "2", "--games", "1"])
     assert tier.exit_code == 0, tier.output

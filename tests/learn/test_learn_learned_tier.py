@@ -1,0 +1,63 @@
+"""``learn`` with the tier of a TSL adversary learned (``class: tsl`` without ``tier``): the agent
+starts on every symbol, rebuilds its game when the tier shrinks, and its report says the tier and
+the turn at which the data identified it, or that it is not yet identified."""
+
+from __future__ import annotations
+
+from functools import cache
+
+from conftest import ROOT
+from typer.testing import CliRunner
+
+import gisynth
+from gisynth.cli import app
+from gisynth.learn.experiment import prepare
+from gisynth.learn.session import Session
+from gisynth.report.learning import tier_line
+
+SPEC = ROOT / "specs" / "learning" / "tier_learned.yaml"
+
+
+@cache
+def setup():
+    return prepare(gisynth.load_spec(SPEC))
+
+
+def session(games: int, agent: str = "learning"):
+    s = setup()
+    run = Session(s.true_game, s.true_region, s.hypothesis, agent, "random", 0, tier_games=s.tier_games)
+    return run, run.run(games)
+
+
+def test_the_agent_learns_the_tier_and_the_grammar_and_says_when():
+    run, report = session(40)
+    assert report.tier == ("close_a", "close_b")  # close_c is free: the keeper's rule never looks at it
+    assert report.tier_identified_at_turn is not None and report.identified_at_turn is not None
+    assert 0 < report.tier_identified_at_turn <= report.identified_at_turn <= report.turns
+    assert report.over_general == 0
+    assert run.hypothesis.acceptor.tier == {"close_a", "close_b"}  # the game it plans on is the tier's
+    assert "identified by the data at turn" in tier_line("learning", report)
+
+
+def test_before_the_data_identifies_the_tier_the_report_says_so():
+    run, report = session(1)
+    assert report.tier == ("close_a", "close_b", "close_c")  # still every door
+    assert report.tier_identified_at_turn is None
+    assert tier_line("learning", report) == ("learning: learned tier {close_a, close_b, close_c}: "
+                                             "tier and grammar not yet identified by the data")
+
+
+def test_only_the_learning_agent_learns_the_tier():
+    assert session(3, "no-learning")[1].tier is None and session(3, "full-knowledge")[1].tier is None
+
+
+def test_the_cli_prints_the_tier_line_and_refuses_a_model_file(tmp_path):
+    runner = CliRunner()
+    done = runner.invoke(app, ["learn", str(SPEC), "--games", "40", "--adversary", "random", "--agent", "learning",
+                               "--json", str(tmp_path / "r.json")])
+    assert done.exit_code == 0, done.output
+    assert "learning: learned tier {close_a, close_b}: tier and grammar identified by the data at turn" in done.output
+    assert '"tier_identified_at_turn"' in (tmp_path / "r.json").read_text()
+    refused = runner.invoke(app, ["learn", str(SPEC), "--games", "1", "--save-model", str(tmp_path / "m.json")])
+    assert refused.exit_code == 2 and len(refused.output.strip().splitlines()) == 1, refused.output
+    assert "--save-model needs the tier" in refused.output
