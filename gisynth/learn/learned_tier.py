@@ -19,10 +19,10 @@ import numpy as np
 
 from gisynth.automata.acceptors import Acceptor, allowed
 from gisynth.automata.environment_product import EnvironmentProduct, announced, move_symbols
+from gisynth.automata.model import Model
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.inference.tier_learning import TierLearner
 from gisynth.learn.hypothesis import Hypothesis, hypothesis_for
-from gisynth.pipeline import Model
 
 
 def tier_games_for(model: Model, truth: EnvironmentProduct | None, hypothesis: Hypothesis,
