@@ -42,10 +42,15 @@ def adversary_symbols(spec: Spec, env: Semiautomaton, adversary: AdversarySpec |
 
 def spec_acceptor(spec: Spec, symbols: tuple[str, ...], language_class: str, k: int,
                   tier: tuple[str, ...] | None) -> Acceptor:
-    """The acceptor of a class; a tsl tier must be made of the adversary's symbols."""
+    """The acceptor of a class; a tsl tier must be made of the adversary's symbols, and not empty."""
     if language_class == "tsl":
+        if not symbols:
+            raise LearnError("class tsl over an empty alphabet: the adversary has no symbol a tier could hold",
+                             spec.source.locate(("adversary", "alphabet")), "give the environment actions other than the silent one")
         if not tier:
-            raise LearnError("class tsl needs a tier (adversary.tier, or --tier)", spec.source.locate(("adversary",)))
+            raise LearnError("class tsl with an empty tier: no move of the adversary would count",
+                             spec.source.locate(("adversary", "tier")),
+                             "name the symbols its rule looks at, or leave 'tier' out to learn the tier")
         outside = [t for t in tier if t not in symbols]
         if outside:
             raise LearnError(f"tier symbols {', '.join(outside)} are not symbols of the adversary",

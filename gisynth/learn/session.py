@@ -418,4 +418,5 @@ class Session:
     @property
     def learned(self) -> np.ndarray | None:
         """The agent's current switching function (None for the full-knowledge agent)."""
-        return None if self.agent == "full-knowledge" else self.planner.switching.copy()
+        switching = self.planner.switching  # None for the full-knowledge agent
+        return None if switching is None else switching.copy()

@@ -6,6 +6,8 @@ from __future__ import annotations
 
 from functools import cache
 
+import pytest
+
 from conftest import ROOT
 from typer.testing import CliRunner
 
@@ -61,3 +63,48 @@ def test_the_cli_prints_the_tier_line_and_refuses_a_model_file(tmp_path):
     refused = runner.invoke(app, ["learn", str(SPEC), "--games", "1", "--save-model", str(tmp_path / "m.json")])
     assert refused.exit_code == 2 and len(refused.output.strip().splitlines()) == 1, refused.output
     assert "--save-model needs the tier" in refused.output
+
+
+SMALL = """agent:
+  states: [1, 2]
+  transitions: [[1, go, 2]]
+environment:
+  states: [x, y]
+  transitions: {moves}
+  silent: eps
+task:
+  reach: [2]
+adversary:
+  class: tsl
+  k: 2
+"""
+MOVES = "[[x, a, y], [y, b, x]]"
+
+
+@pytest.mark.parametrize(("extra", "message"), [
+    ("  tier: [a, eps]\n",  # the silent action is no symbol of the adversary
+     "small.yaml:13:13: error: adversary.tier[1]: unknown environment action 'eps' (known: a, b)"),
+    ("  tier: [a, z]\n", "small.yaml:13:13: error: adversary.tier[1]: unknown environment action 'z'"),
+    ("--tier a,z", "small.yaml:11:3: error: adversary.tier: tier symbols z are not symbols of the adversary"),
+    ("  alphabet: []\n", "small.yaml:13:13: error: adversary.alphabet: tuple should have at least 1 item"),
+    ("  tier: []\n", "small.yaml:13:9: error: adversary.tier: class tsl with an empty tier"),
+    ("", None),  # the tier is learned
+])
+def test_bad_tiers_and_alphabets_get_one_line(tmp_path, extra, message):
+    path = tmp_path / "small.yaml"
+    flag = extra.startswith("--")
+    path.write_text(SMALL.format(moves=MOVES) + ("" if flag else extra))
+    result = CliRunner().invoke(app, ["learn", str(path), "--games", "1", *(extra.split() if flag else ())])
+    if message is None:
+        assert result.exit_code == 0, result.output
+        return
+    assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1, result.output
+    assert result.output.startswith(str(tmp_path / message)), result.output
+
+
+def test_class_tsl_over_an_empty_alphabet_gets_one_line(tmp_path):
+    path = tmp_path / "only_silent.yaml"
+    path.write_text(SMALL.format(moves="[]"))
+    result = CliRunner().invoke(app, ["learn", str(path), "--games", "1"])
+    assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1, result.output
+    assert "only_silent.yaml:11:3: error: adversary.alphabet: class tsl over an empty alphabet" in result.output
