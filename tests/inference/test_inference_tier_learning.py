@@ -5,6 +5,8 @@ consistent with the data, and it says when the data does not identify it."""
 from __future__ import annotations
 
 import itertools
+import tempfile
+from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
@@ -14,8 +16,10 @@ from gisynth.automata.dfa import DFA, equivalent, is_empty, minimize
 from gisynth.automata.slk import LEFT, RIGHT
 from gisynth.inference import TierStrictlyLocalLearner
 from gisynth.inference.characteristic import window_sample
-from gisynth.inference.tier_learning import TierLearner, learn_tier
+from gisynth.inference.infer import infer_file
+from gisynth.inference.tier_learning import TierLearner, learn_tier, window_sets
 from gisynth.inference.tier_local import tsl_automaton
+from gisynth.report.grammar import title
 
 SIGMA = ("a", "b", "c")
 
@@ -94,6 +98,42 @@ def test_on_less_data_the_hypothesis_is_consistent_and_says_so(language, data):
         # the data is a characteristic sample of the hypothesis too: positive data cannot tell the
         # two languages apart, and both hold every word seen
         assert all(dfa.accepts(w) and got.accepts(w) for w in part)
+
+
+def windows_seen_in(dfa: DFA, tier: tuple[str, ...], k: int, longest: int = 5) -> set[tuple[str, ...]]:
+    """The (k+1)-factors of the words over ``tier`` of ``L(dfa)`` up to ``longest`` symbols: a
+    brute-force part of what a characteristic sample of ``L(dfa)`` on ``tier`` must show."""
+    words = (w for n in range(longest + 1) for w in itertools.product(tier, repeat=n))
+    return set().union(*(window_sets([w], k, tier)[1] for w in words if dfa.accepts(w)))
+
+
+@settings(max_examples=100, deadline=None)
+@given(tsl_languages(), st.data())
+def test_data_that_misses_a_factor_of_the_hypothesis_is_reported_as_not_identifying_it(language, data):
+    """The learner's word on the data, checked from outside: if some word of the hypothesis shows
+    a (k+1)-factor the data never showed, the data is no characteristic sample of it, and
+    ``infer``'s report says the tier is not yet identified."""
+    k, alphabet, tier, grammar = language
+    dfa, _ = target(k, alphabet, tier, grammar)
+    if is_empty(dfa):
+        return
+    sample = sorted(characteristic_sample(dfa, k, [tuple(sorted(alphabet))]))
+    part = data.draw(st.lists(st.sampled_from(sample), max_size=len(sample)))
+    if not any(part):
+        return  # no symbol to learn a tier from: infer refuses it (test_inference_cli)
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "part.txt"
+        path.write_text("".join((" ".join(w) or "λ") + "\n" for w in part), encoding="utf-8")
+        result = infer_file(path, "tsl", k)
+    gim = TierLearner(k)
+    gim.extend(part)
+    assert (result.grammar.tier, result.grammar.factors, result.tier_identified) == (gim.tier, gim.grammar.factors,
+                                                                                      gim.identified)
+    assert all(gim.accepts(w) for w in part)
+    hypothesis = learned_dfa(gim.tier, gim.grammar.factors, k, tuple(sorted({s for w in part for s in w})))
+    if windows_seen_in(hypothesis, gim.tier, k) - window_sets(part, k, gim.tier)[1]:
+        assert not gim.identified
+    assert ("(not yet identified by the data)" in title(result)) == (not gim.identified)
 
 
 def test_the_paper_style_example_and_what_changes_turn_by_turn():
