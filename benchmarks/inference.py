@@ -140,7 +140,8 @@ def training(cls: str, size, k: int, dfa: DFA, walk: Walker) -> list[tuple[str, 
     return sorted(window_sample(dfa, (k, k + 1), tiers))
 
 
-def row(cls: str, k: int, n_symbols: int, size, languages: int, seed: int) -> str:
+def row(cls: str, k: int, n_symbols: int, size, languages: int, seed: int) -> tuple[str, int]:
+    """One row of the table, and how many of its languages were identified."""
     alphabet = tuple("abcdefgh"[:n_symbols])
     rng = np.random.default_rng([seed, CLASSES.index(cls), k, n_symbols])
     identified, correct, total = 0, {"short": 0, "long": 0, "adversarial": 0}, {"short": 0, "long": 0, "adversarial": 0}
@@ -170,7 +171,8 @@ def row(cls: str, k: int, n_symbols: int, size, languages: int, seed: int) -> st
             total[name] += len(tests)
     accuracy = "".join(f"{100 * correct[n] / max(total[n], 1):>12.1f}" for n in correct)
     return (f"{cls:<12}{k:>3}{n_symbols:>4}{size!s:>7}{identified:>6}/{languages:<4}{accuracy}"
-            f"{1e6 * learn_time / max(learn_symbols, 1):>12.2f}{1e6 * score_time / max(score_symbols, 1):>12.3f}")
+            f"{1e6 * learn_time / max(learn_symbols, 1):>14.2f}{1e6 * score_time / max(score_symbols, 1):>14.3f}",
+            identified)
 
 
 def cli_run(lines: int, seed: int) -> str:
@@ -202,9 +204,18 @@ def main() -> None:
     parser.add_argument("--cli-lines", type=int, default=100_000, help="0: skip the infer run")
     args = parser.parse_args()
     print(f"{'class':<12}{'k':>3}{'|Σ|':>4}{'train':>7}{'ident.':>11}{'short %':>12}{'long %':>12}"
-          f"{'adv. %':>12}{'learn µs/sym':>12}{'score µs/sym':>12}")
+          f"{'adv. %':>12}{'learn µs/sym':>14}{'score µs/sym':>14}")
+    short: list[str] = []  # rows where the data did not identify every language
     for cls, k, n_symbols, size in itertools.product(CLASSES, (2, 3), (3, 5), SIZES):
-        print(row(cls, k, n_symbols, size, args.languages, args.seed), flush=True)
+        text, identified = row(cls, k, n_symbols, size, args.languages, args.seed)
+        print(text, flush=True)
+        if identified < args.languages:
+            short.append(f"{cls} k={k} |Σ|={n_symbols} {'characteristic sample' if size == 'char' else f'{size} words'}"
+                         f" ({identified}/{args.languages})")
+    failed = [r for r in short if "characteristic" in r]
+    print("characteristic samples: " + (f"NOT identified: {'; '.join(failed)}" if failed
+                                        else "every language identified, 100 % on every test set"))
+    print(f"data insufficient in {len(short) - len(failed)} rows: " + "; ".join(r for r in short if r not in failed))
     if args.cli_lines:
         print(cli_run(args.cli_lines, args.seed))
 
