@@ -48,6 +48,7 @@ def learn(
     from gisynth.errors import LearnError, Location
     from gisynth.files import write_atomic
     from gisynth.learn.experiment import Experiment, assumption_warnings, check_policy, prepare
+    from gisynth.learn.learned_tier import needs_tier
     from gisynth.learn.model_file import load_model as read_model
     from gisynth.learn.model_file import save_model as write_model
     from gisynth.report.figures import plot_format
@@ -78,9 +79,7 @@ def learn(
         given = next((name for name, used in (("--load-model", load_model is not None), ("--save-model", save_model is not None),
                                               ("--initial-hypothesis full", initial_hypothesis.value == "full")) if used), None)
         if setup.tier_games is not None and given is not None:
-            raise LearnError(f"{given} needs the tier: a model is a switching function of one tier's A2^(0), and this "
-                             "agent learns the tier", loaded.source.locate(("adversary", "class")),
-                             "give adversary.tier or --tier")
+            raise needs_tier(loaded, given)
         if load_model is not None:
             initial = read_model(load_model, hypothesis)
         elif initial_hypothesis.value == "full":

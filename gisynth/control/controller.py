@@ -28,11 +28,11 @@ import numpy as np
 
 from gisynth.automata.adversary import true_environment
 from gisynth.automata.model import build_model
-from gisynth.errors import GisynthError, LearnError, did_you_mean
+from gisynth.errors import GisynthError, did_you_mean
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
-from gisynth.learn.learned_tier import tier_games_for
+from gisynth.learn.learned_tier import needs_tier, tier_games_for
 from gisynth.learn.model_file import load_model, save_model
 from gisynth.learn.planner import Planner
 from gisynth.learn.session import DEAD_ENDS, RESIGNED, WIN, agent_stream, dead_end
@@ -101,9 +101,7 @@ class Controller:
         self.tier_games = tier_games_for(model, truth, h, tier, max_states)
         self._tiers = None if self.tier_games is None else self.tier_games.learner()
         if model_path is not None and self.tier_games is not None:
-            raise LearnError("--model needs the tier: a model is a switching function of one tier's A2^(0), and this "
-                             "agent learns the tier", spec.source.locate(("adversary", "class")),
-                             "give adversary.tier or --tier")
+            raise needs_tier(spec, "--model")
         self.model_path = model_path
         # os.path.exists, not Path.exists: a name too long for the file system is "not there", not a crash
         self.resumed = model_path is not None and os.path.exists(model_path)

@@ -22,7 +22,7 @@ from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.true_game import compile_game
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
-from gisynth.learn.learned_tier import TierGames, tier_games_for
+from gisynth.learn.learned_tier import TierGames, needs_tier, tier_games_for
 from gisynth.learn.objective import solve_truth
 from gisynth.learn.session import (
     AGENTS,
@@ -137,6 +137,8 @@ class Experiment:
             on_game: Callable[[str, int, str], None] | None = None) -> ExperimentReport:
         self.games = games
         s = self.setup
+        if s.tier_games is not None and self.initial_switching is not None and "learning" in self.agents:
+            raise needs_tier(s.spec, "an initial switching function (a full or loaded model)")
         for agent in self.agents:
             session = Session(s.true_game, s.true_region, s.hypothesis, agent, self.adversary, self.seed,
                               self.max_turns_per_game, self.initial_switching, no_learning=self.no_learning,

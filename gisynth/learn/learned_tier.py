@@ -20,9 +20,11 @@ import numpy as np
 from gisynth.automata.acceptors import Acceptor, allowed
 from gisynth.automata.environment_product import EnvironmentProduct, announced, move_symbols
 from gisynth.automata.model import Model
+from gisynth.errors import LearnError
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.inference.tier_learning import TierLearner
 from gisynth.learn.hypothesis import Hypothesis, hypothesis_for
+from gisynth.spec.models import Spec
 
 
 def tier_games_for(model: Model, truth: EnvironmentProduct | None, hypothesis: Hypothesis,
@@ -33,6 +35,13 @@ def tier_games_for(model: Model, truth: EnvironmentProduct | None, hypothesis: H
     if hypothesis.acceptor.language_class != "tsl" or tier is not None or (adversary is not None and adversary.tier is not None):
         return None
     return TierGames(model, truth, hypothesis.k, hypothesis.acceptor.symbols, hypothesis.reads, max_states)
+
+
+def needs_tier(spec: Spec, what: str) -> LearnError:
+    """The refusal of ``what`` (a model file, an initial switching function) for an agent that
+    learns the tier: a switching function belongs to one tier's A2^(0)."""
+    return LearnError(f"{what} needs the tier: a model is a switching function of one tier's A2^(0), and this "
+                      "agent learns the tier", spec.source.locate(("adversary", "class")), "give adversary.tier or --tier")
 
 
 class TierGames:

@@ -79,6 +79,11 @@ def test_with_the_tier_learned_the_controller_follows_the_session_through_each_n
     assert controller.hypothesis.acceptor.tier == {"close_a", "close_b"}
 
 
+def test_with_the_tier_learned_a_model_file_is_refused(tmp_path):
+    with pytest.raises(gisynth.errors.LearnError, match="--model needs the tier"):
+        Controller(setup_of(ROOT / "specs" / "learning" / "tier_learned.yaml").spec, 0, tmp_path / "m.json")
+
+
 def test_an_adversary_with_no_reply_ends_the_game_as_the_session_does(monkeypatch):
     """Where the adversary's policy allows no move (its replies all switched off here), the client
     ends the game as ``environment-stuck``, as ``learn``'s session does."""

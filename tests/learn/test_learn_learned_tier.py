@@ -13,7 +13,8 @@ from typer.testing import CliRunner
 
 import gisynth
 from gisynth.cli import app
-from gisynth.learn.experiment import prepare
+from gisynth.errors import LearnError
+from gisynth.learn.experiment import Experiment, prepare
 from gisynth.learn.session import Session
 from gisynth.report.learning import tier_line
 
@@ -108,3 +109,9 @@ def test_class_tsl_over_an_empty_alphabet_gets_one_line(tmp_path):
     result = CliRunner().invoke(app, ["learn", str(path), "--games", "1"])
     assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1, result.output
     assert "only_silent.yaml:11:3: error: adversary.alphabet: class tsl over an empty alphabet" in result.output
+
+
+def test_a_sweep_or_any_caller_with_an_initial_model_is_refused_too():
+    s = setup()
+    with pytest.raises(LearnError, match="an initial switching function .* needs the tier"):
+        Experiment(s, initial_switching=s.hypothesis.full_switching()).run(1)
