@@ -138,7 +138,7 @@ class Experiment:
         self.games = games
         s = self.setup
         if s.tier_games is not None and self.initial_switching is not None and "learning" in self.agents:
-            raise needs_tier(s.spec, "an initial switching function (a full or loaded model)")
+            raise needs_tier(s.tier_games.spec, "an initial switching function (a full or loaded model)")
         for agent in self.agents:
             session = Session(s.true_game, s.true_region, s.hypothesis, agent, self.adversary, self.seed,
                               self.max_turns_per_game, self.initial_switching, no_learning=self.no_learning,

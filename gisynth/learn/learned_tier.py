@@ -57,6 +57,11 @@ class TierGames:
         self._announced = {int(q): announced(env, reads, symbols, int(q)) for q in env.initial}
         self._games: dict[tuple[str, ...], Hypothesis] = {}
 
+    @property
+    def spec(self) -> Spec:
+        """The spec whose adversary says the tier is learned (a sweep's plan may have said it)."""
+        return self._model.spec
+
     def learner(self) -> TierLearner:
         """A learner that has seen the empty play: a play is cut, so every prefix is a word of
         the adversary, λ too (without it no symbol could be free: deleting the only symbol of

@@ -31,6 +31,7 @@ from gisynth.errors import GisynthError, LearnError, Location, SpecError
 from gisynth.game.true_game import compile_game
 from gisynth.learn.experiment import Experiment, LearningSetup
 from gisynth.learn.hypothesis import build_hypothesis
+from gisynth.learn.learned_tier import tier_games_for
 from gisynth.learn.objective import solve_truth
 from gisynth.spec.input_files import read_input
 from gisynth.spec.load import spec_from_data
@@ -220,8 +221,10 @@ class SetupCache:
             _trim(self._models, self.size)
         model, game, (region, outcome) = self._models[game_key]
         truth = true_environment(model.spec, model.environment)  # the spec's rule, as learn's prepare reads it
-        hypothesis = build_hypothesis(_with_class(model, cell), truth, k=cell.k, max_states=cell.max_states)
-        return LearningSetup(model.spec, game, region, hypothesis, outcome)
+        classed = _with_class(model, cell)
+        hypothesis = build_hypothesis(classed, truth, k=cell.k, max_states=cell.max_states)
+        return LearningSetup(model.spec, game, region, hypothesis, outcome,
+                             tier_games_for(classed, truth, hypothesis, None, cell.max_states))
 
 
 def _trim(cache: OrderedDict, size: int) -> None:

@@ -75,6 +75,8 @@ def test_a_spec_is_compiled_once_per_worker(door_plan):
 def test_an_axis_value_the_learner_cannot_run_is_the_cells_located_error(door_plan):
     plan = door_plan(classes=[None, "sp", "tsl"], agents="learning", games=3)
     results = [run_cell(cell, SetupCache()) for cell in cells_of(plan)]
-    assert results[0].error is None and results[1].error is None  # the learner runs every class (issue 10)
-    assert "classes[2]: class tsl on" in results[2].error and "tier" in results[2].error
-    assert results[2].counts is None
+    assert all(r.error is None for r in results)  # the learner runs every class (issue 10), tsl learning the tier
+    full = door_plan("full.yaml", classes=["tsl"], initial_hypotheses=["full"], agents="learning", games=3)
+    refused = run_cell(cells_of(full)[0], SetupCache())
+    assert "full.yaml:3:3: error: classes[0]: an initial switching function" in refused.error
+    assert "needs the tier" in refused.error and refused.counts is None

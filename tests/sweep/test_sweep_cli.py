@@ -68,10 +68,10 @@ def test_bad_plans_and_options_are_one_line_and_exit_2(door_plan, tmp_path):
 
 
 def test_cells_the_learner_cannot_run_are_reported_and_exit_2(door_plan, tmp_path):
-    plan = door_plan(classes=[None, "tsl"], agents="learning", games=5)
+    plan = door_plan(classes=["tsl"], initial_hypotheses=["static", "full"], agents="learning", games=5)
     result = runner.invoke(app, ["sweep", str(plan), "-o", str(tmp_path / "out"), "--workers", "1"])
     assert result.exit_code == 2
-    assert f"{plan}:" in result.stderr and ": error: classes[1]: class tsl on" in result.stderr
+    assert f"{plan}:" in result.stderr and ": error: classes[0]: an initial switching function" in result.stderr
     rows = rows_of(tmp_path / "out")
     assert [row["error"] == "" for row in rows] == [True, False]
 

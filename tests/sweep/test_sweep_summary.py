@@ -24,10 +24,11 @@ def test_agent_medians_are_those_of_learn_repeat(door_plan, tmp_path):
 
 
 def test_other_axes_are_split_by_agent_and_failures_left_out(door_plan, tmp_path):
-    outcome = run_sweep(door_plan(classes=["sl", "tsl"], agents=["learning", "full-knowledge"], games=5),
-                        tmp_path / "out", LocalEngine(1))  # tsl without a tier cannot run
+    outcome = run_sweep(door_plan(classes=["sl", "tsl"], agents=["learning", "full-knowledge"], games=5,
+                                  initial_hypotheses=["full"]),
+                        tmp_path / "out", LocalEngine(1))  # a full model of tsl without a tier cannot run
     labels = [(axis, value, agent) for axis, value, agent, _ in summary_groups(outcome.rows)]
     assert labels == [(None, None, "learning"), (None, None, "full-knowledge"), ("class", "sl", "learning"),
                       ("class", "sl", "full-knowledge"), ("class", "tsl", "learning"), ("class", "tsl", "full-knowledge")]
-    failed = group_medians(summary_groups(outcome.rows)[-1][3], outcome.seconds)
+    failed = group_medians(summary_groups(outcome.rows)[-2][3], outcome.seconds)
     assert failed["failed"] == 1 and failed["wins"] is None
