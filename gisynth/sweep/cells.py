@@ -235,6 +235,8 @@ def _trim(cache: OrderedDict, size: int) -> None:
 class _PlanOverrides(SourceMap):
     """A spec's source map that places the adversary values a plan overrode at the plan's lines."""
 
+    overrides: dict[tuple[str | int, ...], Location]
+
     def __init__(self, spec_source: SourceMap, overrides: dict[tuple, Location]):
         super().__init__(spec_source.file, spec_source.text)
         object.__setattr__(self, "overrides", overrides)
