@@ -74,7 +74,8 @@ class Hypothesis:
         adversary's moves off its tier): the paper's naive, static hypothesis."""
         indptr = self.product.factor_indptr
         free = (indptr[1:] == indptr[:-1]).reshape(self.environment.next.shape)
-        return free & (self.environment.next >= 0)
+        silent: np.ndarray = free & (self.environment.next >= 0)
+        return silent
 
     def full_switching(self) -> np.ndarray:
         """Every move of A2^(0) switched on (the agent assumes the adversary can do anything)."""
@@ -87,15 +88,16 @@ def build_hypothesis(model: Model, truth: EnvironmentProduct | None = None, lang
     """A2^(0) and G^(0) for the spec's adversary class, or the class, k and tier given; a tsl
     class with no tier (the tier learned, ``learn.learned_tier``) starts on every symbol.
 
-    ``truth`` is the true adversary (``rule.true_environment``; None: the physical environment).
+    ``truth`` is the true adversary (``adversary.true_environment``; None: the physical environment).
     """
     spec, env = model.spec, model.environment
     adversary = spec.adversary
-    if adversary is None and (language_class is None or k is None):
-        raise LearnError("the spec has no 'adversary' section: say which class the agent assumes (e.g. class: sl, k: 2)",
-                         spec.source.locate(()))
-    language_class = language_class or adversary.language_class  # type: ignore[union-attr]  # checked above
-    k = k if k is not None else adversary.k  # type: ignore[union-attr]  # checked above
+    if language_class is None or k is None:
+        if adversary is None:
+            raise LearnError("the spec has no 'adversary' section: say which class the agent assumes (e.g. class: sl, k: 2)",
+                             spec.source.locate(()))
+        language_class = language_class or adversary.language_class
+        k = k if k is not None else adversary.k
     symbols = adversary_symbols(spec, env, adversary)
     if language_class == "tsl" and tier is None:
         tier = adversary.tier if adversary is not None and adversary.tier is not None else symbols

@@ -71,7 +71,7 @@ class InitialStates(Sequence[InitialState]):
             return NotImplemented
         return len(other) == len(self) and all(a == b for a, b in zip(self, other))
 
-    __hash__ = None  # type: ignore[assignment]
+    __hash__ = None  # type: ignore[assignment]  # unhashable, as the list it equals (the data model's idiom)
 
     @overload
     def __getitem__(self, index: int) -> InitialState: ...
@@ -102,7 +102,8 @@ class InitialStates(Sequence[InitialState]):
     def by_dead_end(self) -> np.ndarray:
         """Per initial state, whether it is won only because the environment can get stuck
         (computed once for the whole of Q0: each report asks)."""
-        return self._by_dead_end[self.game.initial]
+        won: np.ndarray = self._by_dead_end[self.game.initial]
+        return won
 
     def find(self, name: str) -> int | None:
         """The position of the best initial state named ``agent,environment[,task]``, or None:
