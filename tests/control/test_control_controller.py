@@ -79,6 +79,17 @@ def test_with_the_tier_learned_the_controller_follows_the_session_through_each_n
     assert controller.hypothesis.acceptor.tier == {"close_a", "close_b"}
 
 
+def test_a_play_waiting_while_the_tier_changes_is_followed_into_the_new_game():
+    spec = ROOT / "specs" / "learning" / "tier_learned.yaml"
+    controller = Controller(setup_of(spec).spec, 0)
+    waiting = Play()
+    before = controller.start(waiting, "1", "c")["state"]
+    play_session(in_process(controller), setup_of(spec), 0, 40, "random")  # another play: the tier shrinks
+    assert controller.hypothesis.acceptor.tier == {"close_a", "close_b"}
+    assert controller.describe(waiting.state) == before  # the same start, in the new tier's game
+    assert "move" in controller.move(waiting)
+
+
 def test_with_the_tier_learned_a_model_file_is_refused(tmp_path):
     with pytest.raises(gisynth.errors.LearnError, match="--model needs the tier"):
         Controller(setup_of(ROOT / "specs" / "learning" / "tier_learned.yaml").spec, 0, tmp_path / "m.json")
