@@ -70,7 +70,7 @@ def sp_automaton(grammar: Iterable[Factor], k: int, alphabet: Sequence[str] | No
 
     # Ends: the states are subsets of the finite set Sigma^{<=k-1}.
     rows, order = explore(start, len(symbols), step, max_states,
-                          f"the SP-{k} automaton has more than {max_states} states")
+                          f"the SP-{k} automaton has more than {max_states:,} states")
     table = np.array(rows, dtype=np.int32).reshape(len(order), len(symbols))
     final = np.full(len(order), () in g, dtype=bool)
     return DFA(symbols, table, 0, final, tuple(_set_name(s) for s in order))

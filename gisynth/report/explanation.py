@@ -7,36 +7,50 @@ Stage: ``Solution`` + ``explain.spoiling.explain`` -> text / the report's ``expl
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from rich.console import Console
 from rich.markup import escape
 
-from gisynth.explain.spoiling import Spoiling
+from gisynth.explain.repair_kinds import Resolver
+from gisynth.explain.repairs import Repair, repairs
+from gisynth.explain.spoiling import Spoiling, explain
 from gisynth.game.compiled import AGENT, Game
-from gisynth.report.wording import counted
+from gisynth.report.wording import counted, play_text
 from gisynth.solve.solution import Solution
 
 Explanations = list[tuple[int, Spoiling | None]]
-Repairs = dict[int, list[tuple[str, ...]]] | None
+Repairs = dict[int, list[Repair]] | None
+
+
+def explained(solution: Solution, start: str | None, limit: int | None, on_stage: Callable[[str], None],
+              max_states: int) -> tuple[Explanations, Repairs]:
+    """The spoiling play of each lost initial state (or of ``start``), and up to ``limit``
+    repairs of each (None: not asked; a game a repair compiles has at most ``max_states``
+    states), for ``solve --explain``."""
+    on_stage("explaining the lost states")
+    plays = explain(solution, start)
+    if limit is None:
+        return plays, None
+    on_stage("searching repairs")
+    resolver = Resolver(solution, max_states=max_states)
+    return plays, {q: repairs(solution, q, limit, resolver) for q, play in plays if play is not None}
 
 
 def _path(game: Game, play: Spoiling, start: int, stop: int) -> str:
-    text = game.label(play.states[start])
-    for e, q in zip(play.edges[start:stop], play.states[start + 1:stop + 1]):
-        arrow = "-{}->" if game.turn[game.source[e]] == AGENT else "={}=>"
-        text += f" {arrow.format(game.action_names[game.actions[e]])} {game.label(q)}"
-    return text
+    steps = [("-{}->" if game.turn[game.source[e]] == AGENT else "={}=>").format(game.action_names[game.actions[e]])
+             + f" {game.label(q)}" for e, q in zip(play.edges[start:stop], play.states[start + 1:stop + 1])]
+    return play_text(game.label(play.states[start]), steps, start, indent="    ")
 
 
-def _repair_lines(console: Console, found: list[tuple[str, ...]] | None) -> None:
+def _repair_lines(console: Console, found: list[Repair] | None) -> None:
     if found is None:
         return
     if not found:
-        console.print("  no repair: forbidding environment actions does not win it")
+        console.print("  no repair found: no set of environment actions to forbid, task targets to drop, avoided states to allow, world doors to add or environment moves to switch off wins it")
     for repair in found:
-        console.print(f"  repair: forbid the environment's {', '.join(repair)} (checked by re-solving: then won)",
-                      soft_wrap=True)
+        console.print(f"  repair: {escape(repair.sentence())} (checked by re-solving: then won)", soft_wrap=True)
 
 
 def show_explanations(console: Console, solution: Solution, explanations: Explanations, repairs: Repairs = None) -> None:
@@ -55,12 +69,12 @@ def show_explanations(console: Console, solution: Solution, explanations: Explan
         console.print(f"[red]{escape(game.label(q))}[/]: {escape(play.cause)}", soft_wrap=True)
         turns = len(play.edges)
         if play.cycle_start is None:
-            console.print(f"  spoiling play ({counted(turns, 'turn')}, then {play.end}): {escape(_path(game, play, 0, turns))}",
+            console.print(f"  spoiling play ({counted(turns, 'turn')}, then {play.end}):{escape(_path(game, play, 0, turns))}",
                           soft_wrap=True)
         else:
             loop = play.cycle_start
-            console.print(f"  spoiling play: prefix of {loop} turns: {escape(_path(game, play, 0, loop))}", soft_wrap=True)
-            console.print(f"  then forever, a cycle of {turns - loop} turns: {escape(_path(game, play, loop, turns))}",
+            console.print(f"  spoiling play: prefix of {loop:,} turns:{escape(_path(game, play, 0, loop))}", soft_wrap=True)
+            console.print(f"  then forever, a cycle of {turns - loop:,} turns:{escape(_path(game, play, loop, turns))}",
                           soft_wrap=True)
         _repair_lines(console, None if repairs is None else repairs.get(q))
 
@@ -68,7 +82,8 @@ def show_explanations(console: Console, solution: Solution, explanations: Explan
 def explanations_json(solution: Solution, explanations: Explanations, repairs: Repairs = None) -> list[dict[str, Any]]:
     """The report's ``explain`` list: per state its names, whether it is won, and for a lost
     one the spoiling play (moves with ``player`` 1 or 2), how it ends, its cause and, with
-    ``--repairs``, the repairs (lists of environment actions to forbid)."""
+    ``--repairs``, the repairs (``kind`` and ``changes``: environment actions to forbid, targets
+    to drop)."""
     game = solution.game
     out: list[dict[str, Any]] = []
     for q, play in explanations:
@@ -85,6 +100,6 @@ def explanations_json(solution: Solution, explanations: Explanations, repairs: R
                 "factors": [list(f) for f in play.factors],
             }
             if repairs is not None:
-                item["repairs"] = [list(r) for r in repairs.get(q, [])]
+                item["repairs"] = [{"kind": r.kind, "changes": list(r.changes)} for r in repairs.get(q, [])]
         out.append(item)
     return out
