@@ -42,15 +42,31 @@ def adversary_symbols(spec: Spec, env: Semiautomaton, adversary: AdversarySpec |
 
 def spec_acceptor(spec: Spec, symbols: tuple[str, ...], language_class: str, k: int,
                   tier: tuple[str, ...] | None) -> Acceptor:
-    """The acceptor of a class; a tsl tier must be made of the adversary's symbols."""
+    """The acceptor of a class; a tsl tier must be made of the adversary's symbols, and not empty."""
     if language_class == "tsl":
+        if not symbols:
+            raise LearnError("class tsl over an empty alphabet: the adversary has no symbol a tier could hold",
+                             spec.source.locate(("adversary", "alphabet")), "give the environment actions other than the silent one")
         if not tier:
-            raise LearnError("class tsl needs a tier (adversary.tier, or --tier)", spec.source.locate(("adversary",)))
+            raise LearnError("class tsl with an empty tier: no move of the adversary would count",
+                             spec.source.locate(("adversary", "tier")),
+                             "name the symbols its rule looks at, or leave 'tier' out to learn the tier")
         outside = [t for t in tier if t not in symbols]
         if outside:
             raise LearnError(f"tier symbols {', '.join(outside)} are not symbols of the adversary",
                              spec.source.locate(("adversary", "tier")))
     return Acceptor(language_class, k, symbols, frozenset(tier or ()))
+
+
+def rule_tier(adversary: AdversarySpec) -> tuple[str, ...] | None:
+    """The tier the rule is written on: ``tier``, else (tsl with the tier learned) the symbols its
+    factors name, in the order they first appear; None for another class."""
+    if adversary.language_class != "tsl":
+        return None
+    if adversary.tier is not None:
+        return tuple(adversary.tier)
+    factors = adversary.permitted or adversary.forbidden or ()
+    return tuple(dict.fromkeys(s for f in factors for s in f if s not in (LEFT, RIGHT)))
 
 
 def true_environment(spec: Spec, env: Semiautomaton) -> EnvironmentProduct | None:
@@ -60,7 +76,7 @@ def true_environment(spec: Spec, env: Semiautomaton) -> EnvironmentProduct | Non
     if adversary is None or (adversary.permitted is None and adversary.forbidden is None):
         return None
     symbols = adversary_symbols(spec, env, adversary)
-    acceptor = spec_acceptor(spec, symbols, adversary.language_class, adversary.k, adversary.tier)
+    acceptor = spec_acceptor(spec, symbols, adversary.language_class, adversary.k, rule_tier(adversary))
     key = "permitted" if adversary.permitted is not None else "forbidden"
     factors = frozenset(tuple(f) for f in getattr(adversary, key))
     for i, factor in enumerate(getattr(adversary, key)):
