@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from gisynth.automata.acceptance import Acceptance
+from gisynth.automata.adversary import true_environment
 from gisynth.automata.model import Model, build_model
 from gisynth.errors import Location, SolveError
 from gisynth.game.compiled import Game
@@ -142,8 +143,12 @@ def spec_dot(spec: Spec | Path | str, what: str, max_states: int) -> str:
     if what == "product":
         return drawing_dot(product_drawing(compile_game(model), max_states))
     solution = solve_spec(model)  # the task's objective and dead-end rule
+    # Under an adversary rule the game's environment states are the true adversary's (physical
+    # state, history) pairs: the drawing reads their blocks and uses from that product.
+    truth = true_environment(model.spec, model.environment)
+    drawn = model if truth is None else replace(model, environment=truth.environment)
     return drawing_dot(game_drawing(solution.game, solution.region, max_states, strategy_only=what == "strategy",
-                                    model=model, outcome=solution.outcome))
+                                    model=drawn, outcome=solution.outcome))
 
 
 def world_of(model: Model) -> World:

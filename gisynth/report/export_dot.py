@@ -105,7 +105,8 @@ def _start_edges(initial: Iterable[int], labels: Iterable[str] | None = None) ->
 def _check_size(count: int, what: str, max_states: int) -> None:
     if count > max_states:
         raise ExportError(f"the {what} has {count:,} states, more than --max-states {max_states:,} to draw",
-                          hint="raise --max-states, draw --what strategy, or export json instead")
+                          hint="raise --max-states, draw --what strategy, or export json instead"
+                          if what == "game" else "raise --max-states, or export json instead")
 
 
 def _uses(label: str, resources: frozenset[str]) -> str:

@@ -6,6 +6,7 @@ Graphviz tests are skipped when its ``dot`` program is not installed.
 """
 
 import os
+from pathlib import Path
 import re
 import shutil
 import subprocess
@@ -194,3 +195,15 @@ def test_task_start_arrows_name_the_agent_start_when_I_s_depends_on_it():
 
 def test_byte_stable():
     assert spec_dot(DOOR_SPECS / "opposite.yaml", "game", 2000) == spec_dot(DOOR_SPECS / "opposite.yaml", "game", 2000)
+
+
+@pytest.mark.parametrize("what", ["game", "strategy"])
+def test_a_game_under_an_adversary_rule_names_the_physical_blocks(what):
+    # The game's environment states are (physical state, history) pairs of the true adversary:
+    # the drawing reads each pair's blocks (it indexed the physical player and failed before).
+    path = Path(gisynth.__file__).parent.parent / "specs" / "learning" / "keeper_parity.yaml"
+    spec = gisynth.load_spec(path)
+    assert spec.adversary is not None and (spec.adversary.permitted or spec.adversary.forbidden)
+    found = statements(spec_dot(path, what, 2000))
+    labels = [a["label"] for tail, head, a in found if head is None and tail.startswith("q")]
+    assert labels and any("\nblocks " in label for label in labels)
