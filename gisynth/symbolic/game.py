@@ -20,7 +20,7 @@ from gisynth.symbolic.bdd import BDD, Manager
 from gisynth.symbolic.encoding import Field, current, following, to_current, to_next
 from gisynth.symbolic.interaction import blocked
 from gisynth.symbolic.players import SymbolicPlayer, build_player, declare_player
-from gisynth.symbolic.task import SymbolicTask, build_task, task_fields
+from gisynth.symbolic.task import SymbolicTask, build_task, check_task, plan_task
 
 TURN = Field("turn#", 0, 1)
 MAX_DOMAIN = 1 << 16
@@ -82,9 +82,9 @@ class SymbolicGame:
         return self.agent.name(assignment), self.environment.name(assignment), self.task.name(assignment)
 
 
-def check_supported(spec: Spec) -> tuple[Field, ...]:
-    """The task's fields, or a ``CompileError`` naming the first spec feature this backend lacks."""
-    fields = task_fields(spec)
+def check_supported(spec: Spec) -> None:
+    """A ``CompileError`` naming the first spec feature this backend lacks."""
+    check_task(spec)
     rule = spec.adversary is not None and (spec.adversary.permitted is not None or spec.adversary.forbidden is not None)
     if rule:
         raise CompileError("the symbolic backend does not play an adversary's true rule (permitted/forbidden) yet",
@@ -97,7 +97,6 @@ def check_supported(spec: Spec) -> tuple[Field, ...]:
                 raise CompileError(f"{section} variable {v.name!r} has {v.size:,} values, more than the symbolic backend's "
                                    f"{MAX_DOMAIN:,} (its value maps list a domain's values)",
                                    spec.source.locate((section, "vars", v.name)), "narrow the domain, or use --backend explicit")
-    return fields
 
 
 def compile_symbolic(spec: Spec) -> SymbolicGame:
@@ -109,16 +108,17 @@ def compile_symbolic(spec: Spec) -> SymbolicGame:
         For a spec feature the symbolic backend does not support (named, with its place), or
         when oxidd is not installed.
     """
-    fields = check_supported(spec)
+    check_supported(spec)
+    plan = plan_task(spec)
     m = Manager()
     TURN.declare(m)
     agent_fields, agent_source = declare_player(m, spec, "agent")
-    for f in fields:
+    for f in plan.fields:
         f.declare(m)
     env_fields, env_source = declare_player(m, spec, "environment")
     agent = build_player(m, spec, "agent", agent_fields, agent_source)
     env = build_player(m, spec, "environment", env_fields, env_source)
-    task = build_task(m, spec, agent, fields)
+    task = build_task(m, spec, agent, plan)
     return SymbolicGame(m, agent, env, task, _step(m, spec, agent, env) & task.step, _step(m, spec, env, agent),
                         m.var(TURN.bits()[0]) & agent.initial & env.initial & task.initial, spec.task.dead_ends)
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from gisynth.errors import Location, SolveError
 from gisynth.spec.models import Spec
 from gisynth.symbolic.game import SymbolicGame, compile_symbolic
-from gisynth.symbolic.solve import attractor, safety
+from gisynth.symbolic.solve import solve_game
 
 MAX_LISTED = 10_000
 
@@ -30,7 +30,7 @@ class SymbolicInitialState:
 @dataclass(frozen=True)
 class SymbolicSolution:
     name: str | None
-    objective: str                 # "reach" or "safety"
+    objective: str                 # reach, safety, buchi, cobuchi or parity
     states: int                    # reachable states of the game
     winning_states: int            # of them, won by the agent
     n_initial: int
@@ -62,14 +62,7 @@ def solve_symbolic(spec: Spec, game: SymbolicGame | None = None) -> SymbolicSolu
 def _solve(spec: Spec, game: SymbolicGame) -> SymbolicSolution:
     m = game.manager
     states = game.reachable()
-    rings: list = []
-    if game.task.kind == "reach":
-        rings = attractor(game, states & ~game.turn & game.task.final, states)
-        won = m.false
-        for ring in rings:
-            won = won | ring
-    else:
-        won = safety(game, game.task.unsafe, states)
+    won, rings = solve_game(game, states)
     n_initial = game.count(game.initial)
     listed: list[SymbolicInitialState] = []
     if n_initial <= MAX_LISTED:
@@ -81,5 +74,5 @@ def _solve(spec: Spec, game: SymbolicGame) -> SymbolicSolution:
             winning = (won & cube) != m.false
             listed.append(SymbolicInitialState(*game.describe(assignment), winning, rank if winning else None))
     return SymbolicSolution(spec.name, game.task.kind, game.count(states), game.count(won), n_initial,
-                            game.count(game.initial & won), len(rings) - 1 if rings and game.task.kind == "reach" else None,
+                            game.count(game.initial & won), len(rings) - 1 if rings else None,
                             tuple(listed), game.dead_ends)

@@ -1,47 +1,54 @@
-"""Solving a ``SymbolicGame``: the attractor as onion rings, and safety as its dual.
+"""Solve a ``SymbolicGame`` for its task's objective: the one entry point over the solvers.
 
-Stage: ``SymbolicGame`` + target or unsafe states -> winning states (BDDs). The rings are the
-layers V_i = W_i \\ W_{i-1} of eq. (attractor): W_0 = F, W_{i+1} adds the agent states with a move
-into W_i and the environment states with every move into W_i; the rank of a state is its ring.
-Dead ends follow docs/spec.md: an environment state with no move joins W_1 under the paper's
-rule (``agent-wins``: "every move" holds vacuously) and never under ``agent-loses``; an agent
-state with no move never joins. Safety is the complement of the environment's attractor of the
-unsafe states and the agent's dead ends (as ``solve.safety``).
+Stage: ``SymbolicGame`` + its reachable states -> the agent's winning states, and the attractor's
+rings when the objective is reach (ranks; the infinite objectives have none). Reach is the
+attractor and safety its dual (``symbolic.attractor``). Büchi, co-Büchi and parity first settle
+the dead ends as ``solve.objective`` does: under the paper's rule the agent wins what it forces
+into a stuck environment (not in a lost state, ``SymbolicTask.lost``); then the environment wins
+what it forces into a stuck agent, into a stuck environment under ``agent-loses``, and into a
+lost state, stuck or not. What is left is a total subgame, a trap for both players, on which
+``symbolic.buchi`` and ``symbolic.parity`` run.
 """
 
 from __future__ import annotations
 
+from gisynth.symbolic.attractor import attract, attractor, safety
 from gisynth.symbolic.bdd import BDD
+from gisynth.symbolic.buchi import buchi, cobuchi
 from gisynth.symbolic.game import SymbolicGame
+from gisynth.symbolic.parity import zielonka
 
 
-def attractor(game: SymbolicGame, target: BDD, states: BDD) -> list[BDD]:
-    """The rings V_0 = target, V_1, ... of Attr(target) inside ``states`` (closed under moves)."""
+def solve_game(game: SymbolicGame, states: BDD) -> tuple[BDD, list[BDD]]:
+    """(the winning states among ``states``, the reach rings or [])."""
+    m, task = game.manager, game.task
+    if task.kind == "reach":
+        rings = attractor(game, states & ~game.turn & task.final, states)
+        won = m.false
+        for ring in rings:
+            won = won | ring
+        return won, rings
+    if task.kind == "safety":
+        return safety(game, task.marks, states), []
+    won, rest = settle_dead_ends(game, states)
+    if task.kind == "buchi":
+        return won | buchi(game, "agent", task.marks, rest), []
+    if task.kind == "cobuchi":
+        return won | cobuchi(game, "agent", task.marks, rest), []
+    return won | zielonka(game, task.priorities, rest), []
+
+
+def settle_dead_ends(game: SymbolicGame, states: BDD) -> tuple[BDD, BDD]:
+    """(the states the agent wins by the dead-end rule, the total subgame left); module docstring."""
     m = game.manager
-    stuck_wins = game.dead_ends == "agent-wins"
-    rings, won = [target & states], target & states
-    while True:
-        agent = game.pre("agent", won)
-        env = ~game.turn & ~game.pre("environment", ~won)
-        if not stuck_wins:
-            env = env & game.pre("environment", won)
-        ring = (agent | env) & states & ~won
-        if ring == m.false:
-            return rings
-        rings.append(ring)
-        won = won | ring
-
-
-def safety(game: SymbolicGame, unsafe: BDD, states: BDD) -> BDD:
-    """The states of ``states`` from which the agent keeps the play out of ``unsafe`` forever."""
-    m = game.manager
-    moves = game.pre("agent", m.true) | game.pre("environment", m.true)
-    stuck = states & ~moves
-    seeds = (unsafe | (stuck & game.turn)) if game.dead_ends == "agent-wins" else (unsafe | stuck)
-    lost = seeds & states
-    while True:
-        more = (game.pre("environment", lost) | (game.turn & ~game.pre("agent", ~lost))) & states
-        grown = lost | more
-        if grown == lost:
-            return states & ~lost
-        lost = grown
+    stuck = states & ~(game.pre("agent", states) | game.pre("environment", states))
+    lost = states & game.task.lost
+    environment_stuck = stuck & ~game.turn & ~lost
+    won = m.false
+    seeds = (stuck & game.turn) | lost
+    if game.dead_ends == "agent-wins":
+        won = attract(game, "agent", environment_stuck, states)
+        states = states & ~won
+    else:
+        seeds = seeds | environment_stuck
+    return won, states & ~attract(game, "environment", seeds, states)

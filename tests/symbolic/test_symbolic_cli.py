@@ -44,16 +44,18 @@ def test_auto_says_which_backend_it_chose() -> None:
 
 def test_auto_keeps_the_explicit_backend_for_a_task_symbolic_lacks(tmp_path: Path) -> None:
     data = obstacle_spec(64, 2)
-    data["task"] = {"ltlf": "F true"}
+    data["task"] = {"ltlf": {"formula": "F true", "reads": "actions"}}
     choice = choose_backend(to_spec(data), "auto")
     assert choice.backend == "explicit" and "task.ltlf" in choice.reason and f"{AUTO_STATES:,}" not in choice.reason
 
 
-def test_an_unsupported_feature_is_one_line_not_a_switch() -> None:
-    result = runner.invoke(app, ["solve", str(OPPOSITE), "--backend", "symbolic"])
+def test_an_unsupported_feature_is_one_line_not_a_switch(tmp_path: Path) -> None:
+    spec = tmp_path / "opposite.yaml"
+    spec.write_text(OPPOSITE.read_text().replace("visit_all: [1, 2, 3, 4]", "ltlf: {formula: F at_4, reads: actions}"))
+    result = runner.invoke(app, ["solve", str(spec), "--backend", "symbolic"])
     assert result.exit_code == 2
     lines = result.output.strip().splitlines()
-    assert len(lines) == 1 and "opposite.yaml:25:14: error: task.visit_all: the symbolic backend does not support" in lines[0]
+    assert len(lines) == 1 and "opposite.yaml:25:9: error: task.ltlf: the symbolic backend does not support" in lines[0]
     assert "Traceback" not in result.output
 
 
