@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from typing import Any
 
+import pytest
 from agreement import verdicts
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -15,23 +16,49 @@ from gisynth.families.obstacles import obstacle_spec
 SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
+FORMS = ("reach", "visit_all", "visit_in_order", "patrol", "persist", "fsa", "ltlf", None)
+
+
 @st.composite
-def listed_specs(draw: st.DrawFn) -> dict[str, Any]:
-    """Two listed players with random moves, resources, silent moves, and a reach, avoid or
-    reach-avoid task (some players may get stuck, so dead ends occur)."""
+def tasks(draw: st.DrawFn, states: list[str], form: str | None) -> dict[str, Any]:
+    """A task of the form ``form`` (None: avoid alone), with or without avoid, under either
+    dead-end rule."""
+    task: dict[str, Any] = {"dead_ends": draw(st.sampled_from(["agent-wins", "agent-loses"]))}
+    some = st.lists(st.sampled_from(states), min_size=1, max_size=3)
+    if form == "fsa":
+        fsa = ["s0", "s1", "s2"]
+        task["fsa"] = {"states": fsa, "initial": ["s0"], "final": draw(st.lists(st.sampled_from(fsa), min_size=1, unique=True)),
+                       "reads": "states", "missing": draw(st.sampled_from(["stay", "reject"])),
+                       "transitions": [[a, q, draw(st.sampled_from(fsa))] for a in fsa for q in states if draw(st.booleans())]}
+    elif form == "ltlf":
+        p, q = draw(st.sampled_from(states)), draw(st.sampled_from(states))
+        task["ltlf"] = draw(st.sampled_from([f"F at_{p} & G !at_{q}", f"F (at_{p} & X F at_{q})", f"at_{p} U at_{q}"]))
+    elif form is not None:
+        task[form] = draw(some)
+    if form is None or draw(st.booleans()):
+        task["avoid"] = draw(st.lists(st.sampled_from(states), min_size=1, max_size=2, unique=True))
+    return task
+
+
+@st.composite
+def listed_specs(draw: st.DrawFn, form: str | None = "reach") -> dict[str, Any]:
+    """Two listed players with random moves, resources, silent moves, and a task of the form
+    ``form`` (``tasks``; some players may get stuck, so dead ends occur)."""
     n1, n2 = draw(st.integers(1, 4)), draw(st.integers(1, 3))
     agent_states = [f"q{i}" for i in range(n1)]
     env_states = [f"e{i}" for i in range(n2)]
     resources = ["x", "y"]
 
-    def moves(states: list[str], actions: list[str]) -> list[dict[str, Any]]:
+    def moves(states: list[str], actions: list[str], every: str | None = None) -> list[dict[str, Any]]:
         out = []
         for q in states:
             for a in actions:
-                if draw(st.booleans()):
+                if a == every or draw(st.booleans()):
                     out.append({"from": q, "action": a, "to": draw(st.sampled_from(states)),
                                 "uses": draw(st.lists(st.sampled_from(resources), max_size=1, unique=True))})
         return out
+
+    live = "a0" if form in ("patrol", "persist") else None   # a move everywhere: fewer dead ends
 
     def blocks(states: list[str]) -> dict[str, list[str]]:
         return {q: draw(st.lists(st.sampled_from(resources), max_size=2, unique=True)) for q in states}
@@ -40,14 +67,9 @@ def listed_specs(draw: st.DrawFn) -> dict[str, Any]:
                                    "blocks": blocks(env_states)}
     if draw(st.booleans()):
         environment["silent"] = None
-    task: dict[str, Any] = {"dead_ends": draw(st.sampled_from(["agent-wins", "agent-loses"]))}
-    form = draw(st.sampled_from(["reach", "avoid", "reach-avoid"]))
-    if form != "avoid":
-        task["reach"] = draw(st.lists(st.sampled_from(agent_states), min_size=1, max_size=2, unique=True))
-    if form != "reach":
-        task["avoid"] = draw(st.lists(st.sampled_from(agent_states), min_size=1, max_size=2, unique=True))
+    task = draw(tasks(agent_states, form))
     return {
-        "agent": {"states": agent_states, "transitions": moves(agent_states, ["a0", "a1"]), "blocks": blocks(agent_states),
+        "agent": {"states": agent_states, "transitions": moves(agent_states, ["a0", "a1"], live), "blocks": blocks(agent_states),
                   "initial": draw(st.lists(st.sampled_from(agent_states), min_size=1, unique=True))},
         "environment": environment,
         "interaction": {"resources": draw(st.booleans())},
@@ -80,11 +102,15 @@ def parametric_specs(draw: st.DrawFn) -> dict[str, Any]:
             "task": {"reach": reach, "dead_ends": draw(st.sampled_from(["agent-wins", "agent-loses"]))}}
 
 
-@SETTINGS
-@given(listed_specs())
-def test_listed_specs_agree(data: dict[str, Any]) -> None:
-    explicit, symbolic = verdicts(to_spec(data))
-    assert symbolic == explicit
+@pytest.mark.parametrize("form", FORMS)
+def test_listed_specs_agree(form: str | None) -> None:
+    @settings(SETTINGS, max_examples=8)
+    @given(listed_specs(form))
+    def agree(data: dict[str, Any]) -> None:
+        explicit, symbolic = verdicts(to_spec(data))
+        assert symbolic == explicit
+
+    agree()
 
 
 @SETTINGS
