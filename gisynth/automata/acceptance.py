@@ -15,6 +15,9 @@ the compiled ``Game`` needs nothing new; the objective sits beside it.
 * ``cobuchi``: ``marks`` are where the play eventually stays forever.
 * ``parity``: ``priority`` per task state, max-parity, the agent wins when the highest priority
   seen infinitely often is even (PGSolver's and oink's convention, the agent being Even).
+* ``gr1``: ``marks`` (the guarantee) are visited infinitely often unless some assumption holds
+  only finitely often; ``assume`` holds, per assumption, the environment states where it holds
+  (the one condition not over task states: the task reads the agent only; ``solve.gr1``).
 """
 
 from __future__ import annotations
@@ -26,8 +29,8 @@ import numpy as np
 
 from gisynth.arrays import readonly
 
-KINDS = ("reach", "safety", "buchi", "cobuchi", "parity")
-INFINITE = ("buchi", "cobuchi", "parity")
+KINDS = ("reach", "safety", "buchi", "cobuchi", "parity", "gr1")
+INFINITE = ("buchi", "cobuchi", "parity", "gr1")
 
 
 @dataclass(frozen=True, eq=False)
@@ -37,6 +40,7 @@ class Acceptance:
     kind: str
     marks: np.ndarray                 # [n_task] bool; what they mean depends on ``kind``
     priority: np.ndarray | None = None  # [n_task] int32, parity only
+    assume: tuple[np.ndarray, ...] = ()  # gr1 only: [n_environment] bool per assumption
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
@@ -57,7 +61,7 @@ class Acceptance:
             return ~np.asarray(self.marks)
         if self.kind == "parity":
             assert self.priority is not None
-            return self.priority % 2 == 0
+            return np.asarray(self.priority % 2 == 0)
         return np.asarray(self.marks)
 
     def priorities(self) -> np.ndarray:

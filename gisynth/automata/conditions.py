@@ -36,9 +36,10 @@ def states_where(spec: Spec, agent: Semiautomaton, text: str, loc: tuple[str | i
         raise located_error(spec.source, loc, exc) from None
 
 
-def task_targets(spec: Spec, agent: Semiautomaton, key: str) -> list[tuple[str, np.ndarray]]:
+def task_targets(spec: Spec, agent: Semiautomaton, key: str, who: str = "agent") -> list[tuple[str, np.ndarray]]:
     """(entry, the agent states it names) for each entry of ``task.<key>``; a whole condition
-    (``reach: "x == 2"``) is one entry.
+    (``reach: "x == 2"``) is one entry. ``who`` names the player whose states ``agent`` holds
+    (``task.assume`` names the environment's).
 
     Raises
     ------
@@ -49,7 +50,7 @@ def task_targets(spec: Spec, agent: Semiautomaton, key: str) -> list[tuple[str, 
     if isinstance(given, str):
         return [(given, states_where(spec, agent, given, ("task", key)))]
     index = {q: i for i, q in enumerate(agent.states)}
-    return [(entry, _entry_states(spec, agent, index, entry, ("task", key, i))) for i, entry in enumerate(given)]
+    return [(entry, _entry_states(spec, agent, index, entry, ("task", key, i), who)) for i, entry in enumerate(given)]
 
 
 def task_states(spec: Spec, agent: Semiautomaton, key: str) -> np.ndarray:
@@ -61,14 +62,14 @@ def task_states(spec: Spec, agent: Semiautomaton, key: str) -> np.ndarray:
 
 
 def _entry_states(spec: Spec, agent: Semiautomaton, index: dict[str, int], entry: str,
-                  loc: tuple[str | int, ...]) -> np.ndarray:
+                  loc: tuple[str | int, ...], who: str) -> np.ndarray:
     mask = np.zeros(agent.n_states, dtype=bool)
     if entry in index:
         mask[index[entry]] = True
         return mask
     where = spec.source.locate(loc)
     if agent.variables is None:
-        raise SpecError(f"unknown agent state {entry!r}", where, did_you_mean(entry, agent.states))
+        raise SpecError(f"unknown {who} state {entry!r}", where, did_you_mean(entry, agent.states))
     pairs = [part.partition("=") for part in entry.split(",")]
     if not all(sep and name.strip().isidentifier() and not value.startswith("=") for name, sep, value in pairs):
         return states_where(spec, agent, entry, loc)
@@ -76,7 +77,7 @@ def _entry_states(spec: Spec, agent: Semiautomaton, index: dict[str, int], entry
     values = {name.strip(): value.strip() for name, _, value in pairs}
     for name in values:
         if name not in kinds:
-            raise SpecError(f"the valuation {entry!r} names {name!r}, no variable of the agent", where,
+            raise SpecError(f"the valuation {entry!r} names {name!r}, no variable of the {who}", where,
                             did_you_mean(name, kinds))
     missing = [name for name in kinds if name not in values]
     if missing:
@@ -86,7 +87,7 @@ def _entry_states(spec: Spec, agent: Semiautomaton, index: dict[str, int], entry
     for name, value in values.items():
         mask &= _equals(agent.variables.values[name], kinds[name] == BOOL, value)
     if not mask.any():
-        raise SpecError(f"no agent state has the values {entry!r}", where,
+        raise SpecError(f"no {who} state has the values {entry!r}", where,
                         "a state is a valuation inside the domains where 'where' holds")
     return mask
 
@@ -96,6 +97,6 @@ def _equals(column: np.ndarray, boolean: bool, value: str) -> np.ndarray:
     if boolean:
         return column == (value == "true") if value in ("true", "false") else np.zeros(len(column), dtype=bool)
     try:
-        return column == int(value)
+        return np.asarray(column == int(value))
     except ValueError:
         return np.zeros(len(column), dtype=bool)

@@ -8,6 +8,8 @@ entered, and the starting state counts as entered.
   counter: state j waits for r_j; entering it moves to j + 1, and the last one to the marked
   state "round", which waits for r_0 again. A run is marked infinitely often exactly when it
   enters every r_j infinitely often.
+  Beside ``assume: [A...]`` (environment states or conditions) it is GR(1): the mark infinitely
+  often, unless the environment sees some A_i only finitely often (``solve.gr1``).
 * ``persist: [P...]``: co-Büchi: the task state says whether the agent is inside P.
 * ``avoid: [U...]``: every task gets one more state, "violated", entered (for good) by entering
   a state of U. It is unsafe for safety and never accepting for the other objectives, and it is
@@ -16,6 +18,8 @@ entered, and the starting state counts as entered.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 
@@ -34,8 +38,11 @@ def _starts(table: np.ndarray, agent: Semiautomaton, start: int) -> np.ndarray:
     return initial
 
 
-def patrol_task(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]]) -> TaskAutomaton:
-    """Visit each of ``targets`` (name, agent states) infinitely often (module docstring)."""
+def patrol_task(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]],
+                assume: tuple[np.ndarray, ...] = ()) -> TaskAutomaton:
+    """Visit each of ``targets`` (name, agent states) infinitely often (module docstring); with
+    ``assume`` (environment states, per assumption), only while every assumption holds
+    infinitely often (GR(1))."""
     k = len(targets)
     table = np.empty((k + 1, agent.n_states), dtype=np.int32)
     for j in range(k + 1):
@@ -45,8 +52,9 @@ def patrol_task(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]]) -> 
     names = tuple(f"next {name}" for name, _ in targets) + ("round",)
     marks = np.zeros(k + 1, dtype=bool)
     marks[k] = True
+    condition = Acceptance("gr1", marks, assume=assume) if assume else Acceptance("buchi", marks)
     return TaskAutomaton(names, agent.states, "states", table, _starts(table, agent, 0),
-                         np.zeros(k + 1, dtype=bool), Acceptance("buchi", marks))
+                         np.zeros(k + 1, dtype=bool), condition)
 
 
 def persist_task(agent: Semiautomaton, inside: np.ndarray) -> TaskAutomaton:
@@ -76,5 +84,5 @@ def with_avoid(task: TaskAutomaton, agent: Semiautomaton, bad: np.ndarray) -> Ta
     priority = None if condition.priority is None else np.append(condition.priority, 1).astype(np.int32)
     lost = np.zeros(n, dtype=bool) if task.lost is None else task.lost
     return TaskAutomaton(task.states + (VIOLATED,), task.symbols, task.reads, table, initial,
-                         np.append(task.final, False), Acceptance(condition.kind, marks, priority),
+                         np.append(task.final, False), replace(condition, marks=marks, priority=priority),
                          readonly(np.append(lost, True)))

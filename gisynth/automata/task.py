@@ -247,7 +247,9 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
     elif task.fsa is not None:
         built = _written_out(spec, agent, environment)
     elif task.patrol is not None:
-        built = patrol_task(agent, task_targets(spec, agent, "patrol"))
+        assume = () if task.assume is None else tuple(
+            mask for _, mask in task_targets(spec, environment, "assume", "environment"))
+        built = patrol_task(agent, task_targets(spec, agent, "patrol"), assume)
     elif task.persist is not None:
         built = persist_task(agent, task_states(spec, agent, "persist"))
     elif task.ltlf is not None:

@@ -13,8 +13,8 @@ lifted to game states through the task component (``automata.acceptance``), and:
   environment loses under the paper's rule (``dead_ends="agent-wins"``: Attr_agent(environment
   dead ends) is won) and wins under ``"agent-loses"`` (they join the lost seeds); the lost
   states (``Game.lost``: an avoided state was entered) are lost seeds under both, stuck or not.
-  What is left is a total subgame, a trap for both players, on which ``solve.buchi`` and
-  ``solve.parity`` run.
+  What is left is a total subgame, a trap for both players, on which ``solve.buchi``,
+  ``solve.parity`` and ``solve.gr1`` run.
 
 The strategy is memoryless on the product (its memory is the task state): ``strategy[q]`` is the
 edge q's owner plays when it wins from q, -1 where it loses. A play of both strategies (the
@@ -34,6 +34,7 @@ from gisynth.errors import SolveError
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor, stuck_environment_won
 from gisynth.solve.buchi import buchi, cobuchi
+from gisynth.solve.gr1 import gr1
 from gisynth.solve.parity import zielonka
 from gisynth.solve.safety import safety
 from gisynth.solve.strategy import Play, environment_replies, optimal_strategy
@@ -69,7 +70,8 @@ def reach_acceptance(game: Game) -> Acceptance:
 
 def on_states(game: Game, values: np.ndarray) -> np.ndarray:
     """A per-task-state array lifted to game states (the task component of each state)."""
-    return np.asarray(values)[game.components[:, 3]]
+    lifted: np.ndarray = np.asarray(values)[game.components[:, 3]]
+    return lifted
 
 
 def first_per_source(game: Game, mask: np.ndarray) -> np.ndarray:
@@ -141,6 +143,9 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
             result = cobuchi(sub, AGENT, marks)
             winning |= result.winning
             iterations = result.iterations
+        elif acceptance.kind == "gr1":
+            environment = game.components[:, 1]
+            winning |= gr1(sub, marks, [np.asarray(a)[environment] for a in acceptance.assume])
         else:
             winning |= zielonka(sub, on_states(game, acceptance.priorities()))
     strategy = sub.strategy
@@ -170,7 +175,7 @@ def lasso(game: Game, outcome: Outcome, start: int) -> Lasso:
         raise SolveError(f"state {game.label(start)} is not winning for the agent: no winning play")
     enabled = outcome.edge_mask
     seen: dict[int, int] = {}
-    states, edges = [start], []
+    states, edges = [start], list[int]()
     q = start
     while q not in seen:
         seen[q] = len(states) - 1

@@ -251,6 +251,10 @@ class TaskSpec(Frozen):
     avoid: Annotated[Names, Field(min_length=1)] | Annotated[str, Field(min_length=1)] | None = None
     """Never enter these agent states (or, parametric agent, where this condition holds): safety
     alone, or beside a task that reads agent states."""
+    assume: Names | None = Field(default=None, min_length=1)
+    """Beside patrol (GR(1)): environment states (or, parametric environment, valuations or
+    conditions) each of which a behaving environment enters infinitely often; the agent must
+    patrol only while every one of them holds infinitely often."""
 
     @model_validator(mode="after")
     def _exactly_one(self) -> TaskSpec:
@@ -259,6 +263,8 @@ class TaskSpec(Frozen):
         if len(given) > 1 or (not given and self.avoid is None):
             raise ValueError(f"give exactly one of {', '.join(forms)} (or avoid alone)"
                              + (f" (got {', '.join(given)})" if given else ""))
+        if self.assume is not None and self.patrol is None:
+            raise ValueError("assume (the environment's liveness, GR(1)) goes beside patrol only")
         return self
 
 

@@ -17,16 +17,16 @@ class _Checker:
     def __init__(self, spec: Spec):
         self.spec = spec
 
-    def fail(self, loc: tuple, message: str, hint: str | None = None) -> None:
+    def fail(self, loc: tuple[str | int, ...], message: str, hint: str | None = None) -> None:
         raise SpecError(message, self.spec.source.locate(loc), hint)
 
-    def known(self, name: str, choices: dict[str, None], what: str, loc: tuple) -> None:
+    def known(self, name: str, choices: dict[str, None], what: str, loc: tuple[str | int, ...]) -> None:
         """``choices`` is an ordered dict (``dict.fromkeys``): membership in O(1), so checking a
         spec is linear in its size, and hints in spec order."""
         if name not in choices:
             self.fail(loc, f"unknown {what} {name!r}", did_you_mean(name, choices))
 
-    def unique(self, names: Iterable[str], what: str, loc: tuple) -> None:
+    def unique(self, names: Iterable[str], what: str, loc: tuple[str | int, ...]) -> None:
         seen: set[str] = set()
         for index, name in enumerate(names):
             if name in seen:
@@ -48,9 +48,9 @@ class _Checker:
                 self.fail((section, "initial"), "no initial state", "list at least one, or write 'all'")
             for i, q in enumerate(player.initial):
                 self.known(q, states, "initial state", (section, "initial", i))
-        for i, t in enumerate(player.transitions):
-            self.known(t.source, states, "state", (section, "transitions", i, "from"))
-            self.known(t.target, states, "state", (section, "transitions", i, "to"))
+        for i, written in enumerate(player.transitions):
+            self.known(written.source, states, "state", (section, "transitions", i, "from"))
+            self.known(written.target, states, "state", (section, "transitions", i, "to"))
         for link, ends in player.links.items():
             for j, q in enumerate(ends):
                 self.known(q, states, "state", (section, "links", link, j))
@@ -105,6 +105,10 @@ class _Checker:
                 # a parametric agent's states are known once built: automata.conditions checks them
                 for i, q in enumerate(names):
                     self.known(q, agent_states, "agent state", ("task", key, i))
+        if task.assume is not None and self.spec.environment.vars is None:
+            env_states = dict.fromkeys(self.spec.environment.states)
+            for i, q in enumerate(task.assume):
+                self.known(q, env_states, "environment state", ("task", "assume", i))
         fsa = task.fsa
         if fsa is None:
             return

@@ -154,3 +154,29 @@ def _mask(game: Game, states: set[int]) -> np.ndarray:
     out = np.zeros(game.n_states, dtype=bool)
     out[list(states)] = True
     return out
+
+
+def gr1_reference(game: Game, guarantee: np.ndarray, assumptions: list[np.ndarray], mask: np.ndarray | None = None,
+                  stuck_wins: bool = True) -> np.ndarray:
+    """GR(1) (J infinitely often, or some A_i finitely often) reduced to parity: beside each state
+    a counter c waits for A_c and marks a round of all of them (c = m); priority 2 at J, else 1 at a
+    round, else 0, so the agent wins exactly when J recurs or the rounds stop. The objective
+    ignores prefixes, so a state wins as (state, c = 0) does."""
+    from gisynth.game.build import game_from_edges
+
+    m, n = len(assumptions), game.n_states
+    succ = successors(game, mask)
+
+    def after(c: int, t: int) -> int:
+        awaited = 0 if c == m else c
+        return awaited + 1 if m and assumptions[awaited][t] else awaited
+
+    edges = [(q * (m + 1) + c, t * (m + 1) + after(c, t)) for q in range(n) for c in range(m + 1) for t in succ[q]]
+    product = game_from_edges(np.repeat(np.asarray(game.turn), m + 1), edges, [False] * (n * (m + 1)))
+    components = product.components.copy()
+    components[:, 3] = np.arange(product.n_states)
+    lost = None if game.lost is None else np.repeat(np.asarray(game.lost), m + 1)
+    product = replace(product, components=components, task_states=tuple(map(str, range(product.n_states))),
+                      task_lost=lost)
+    priority = np.array([2 if guarantee[q] else int(c == m) for q in range(n) for c in range(m + 1)])
+    return parity_reference(product, priority, None, stuck_wins).reshape(n, m + 1)[:, 0]
