@@ -118,7 +118,7 @@ def compile_symbolic(spec: Spec) -> SymbolicGame:
     env_fields, env_source = declare_player(m, spec, "environment")
     agent = build_player(m, spec, "agent", agent_fields, agent_source)
     env = build_player(m, spec, "environment", env_fields, env_source)
-    task = build_task(m, spec, agent, plan)
+    task = build_task(m, spec, agent, env, plan)
     return SymbolicGame(m, agent, env, task, _step(m, spec, agent, env) & task.step, _step(m, spec, env, agent),
                         m.var(TURN.bits()[0]) & agent.initial & env.initial & task.initial, spec.task.dead_ends)
 

@@ -7,7 +7,7 @@ the dead ends as ``solve.objective`` does: under the paper's rule the agent wins
 into a stuck environment (not in a lost state, ``SymbolicTask.lost``); then the environment wins
 what it forces into a stuck agent, into a stuck environment under ``agent-loses``, and into a
 lost state, stuck or not. What is left is a total subgame, a trap for both players, on which
-``symbolic.buchi`` and ``symbolic.parity`` run.
+``symbolic.buchi``, ``symbolic.parity`` and ``symbolic.gr1`` run.
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from gisynth.symbolic.attractor import attract, attractor, safety
 from gisynth.symbolic.bdd import BDD
 from gisynth.symbolic.buchi import buchi, cobuchi
 from gisynth.symbolic.game import SymbolicGame
+from gisynth.symbolic.gr1 import gr1
 from gisynth.symbolic.parity import zielonka
 
 
@@ -35,6 +36,8 @@ def solve_game(game: SymbolicGame, states: BDD) -> tuple[BDD, list[BDD]]:
         return won | buchi(game, "agent", task.marks, rest), []
     if task.kind == "cobuchi":
         return won | cobuchi(game, "agent", task.marks, rest), []
+    if task.kind == "gr1":
+        return won | gr1(game, task.marks, task.assume, rest), []
     return won | zielonka(game, task.priorities, rest), []
 
 

@@ -6,7 +6,8 @@ built here without a table, so a condition on a parametric agent is never enumer
 ``reached`` is set for good by entering a target; ``violated`` by entering an avoided state (it
 wins over the others, which it resets, as the sink "violated" does); ``patrol``'s counter j
 waits for target j (the last value, "round", is the Büchi mark and waits for target 0 again);
-``persist``'s bit says whether the agent is inside. The forms whose automaton is built over the
+``persist``'s bit says whether the agent is inside; beside ``assume`` (GR(1)) the patrol's
+assumptions are sets of environment states. The forms whose automaton is built over the
 agent's states (``visit_all``, ``visit_in_order``, ``fsa``, ``ltlf``, ``hoa``) are that
 automaton's table as bits (``symbolic.task_table``). The starting state counts as entered, and
 the task reads the agent state entered, so its step is over the agent's next bits. A task over
@@ -31,7 +32,7 @@ from gisynth.spec.parametric import Located, located_error, spec_constants
 from gisynth.symbolic.bdd import BDD, Manager
 from gisynth.symbolic.encoding import Field, to_next
 from gisynth.symbolic.players import SymbolicPlayer, compile_condition
-from gisynth.symbolic.task_table import agent_codes, code_set, encode, states_of, table_field
+from gisynth.symbolic.task_table import code_set, encode, state_codes, states_of, table_field
 
 REACHED = Field("task#reached", 0, 1)
 VIOLATED = Field("task#violated", 0, 1)
@@ -50,6 +51,7 @@ class SymbolicTask:
     lost: BDD                  # the task state "violated" (false without avoid)
     priorities: tuple[tuple[int, BDD], ...]   # parity: (priority, its task states)
     namer: Callable[[dict[str, int]], str]    # the task state's name, from its fields' values
+    assume: tuple[BDD, ...] = ()              # gr1: per assumption, the environment states where it holds
 
     def name(self, assignment: Mapping[str, bool]) -> str:
         return self.namer({f.name: f.decode(dict(assignment)) for f in self.fields})
@@ -83,7 +85,7 @@ def plan_task(spec: Spec) -> TaskPlan:
     if not any(getattr(task, form) is not None for form in TABLE_FORMS):
         own = ((REACHED,) if task.reach is not None else ()) + ((INSIDE,) if task.persist is not None else ())
         if task.patrol is not None:
-            own = (Field("task#patrol", 0, len(task.patrol) if not isinstance(task.patrol, str) else 1),)
+            own = (Field("task#patrol", 0, len(task.patrol)),)
         return TaskPlan(own + avoid, None, None)
     agent = build_player(spec, "agent")
     # the environment is read only by a task over actions, which check_task refused
@@ -94,10 +96,10 @@ def plan_task(spec: Spec) -> TaskPlan:
     return TaskPlan((table_field(table.n_states),), table, agent)
 
 
-def build_task(m: Manager, spec: Spec, agent: SymbolicPlayer, plan: TaskPlan) -> SymbolicTask:
+def build_task(m: Manager, spec: Spec, agent: SymbolicPlayer, environment: SymbolicPlayer, plan: TaskPlan) -> SymbolicTask:
     if plan.table is not None:
         assert plan.agent is not None
-        return _from_table(m, agent, plan.fields[0], plan.table, agent_codes(agent, plan.agent))
+        return _from_table(m, agent, plan.fields[0], plan.table, state_codes(agent, plan.agent))
     task = spec.task
     bad = m.false if task.avoid is None else _states(m, spec, agent, "avoid")
     rename = to_next(agent.fields)
@@ -136,8 +138,9 @@ def build_task(m: Manager, spec: Spec, agent: SymbolicPlayer, plan: TaskPlan) ->
         for j in range(counter.high + 1):
             step &= ~counter.equals(m, j) | _counter(m, counter, entered, j, m.rename(bad, rename), nxt=True)
         names = [f"next {name}" for name, _ in targets] + ["round"]
-        return SymbolicTask("buchi", fields, initial, step, final, counter.equals(m, counter.high) & ~v, lost, (),
-                            named(lambda values: names[values[counter.name]]))
+        assume = () if task.assume is None else tuple(s for _, s in _targets(m, spec, environment, "assume", "environment"))
+        return SymbolicTask("gr1" if assume else "buchi", fields, initial, step, final, counter.equals(m, counter.high) & ~v,
+                            lost, (), named(lambda values: names[values[counter.name]]), assume)
     return SymbolicTask("safety", fields, initial, step, final, marks, lost, (), named(lambda values: "safe"))
 
 
@@ -178,22 +181,35 @@ def _states(m: Manager, spec: Spec, agent: SymbolicPlayer, key: str) -> BDD:
     return out
 
 
-def _targets(m: Manager, spec: Spec, agent: SymbolicPlayer, key: str) -> list[tuple[str, BDD]]:
-    """(entry, the agent states it names) for each entry of ``task.<key>``: a whole condition is
-    compiled over the agent's bits; a list is read as the explicit backend reads it
-    (``automata.conditions``), over the agent's states, listed for a parametric agent alone."""
+def _targets(m: Manager, spec: Spec, player: SymbolicPlayer, key: str, who: str = "agent") -> list[tuple[str, BDD]]:
+    """(entry, the states it names) for each entry of ``task.<key>``: a condition on a parametric
+    player is compiled over its bits; anything else (a name, a valuation ``x=2,y=0``) is read as
+    the explicit backend reads it (``automata.conditions``), over the player's states, listed for a
+    parametric player alone."""
     given = getattr(spec.task, key)
     if isinstance(given, str):
-        if agent.parametric is None:
+        if player.parametric is None:
             raise SpecError("a task written as a condition needs a parametric agent (vars)",
                             spec.source.locate(("task", key)), "list the agent states instead")
-        try:
-            expression = parse_expression(given, agent.parametric.kinds(), spec_constants(spec), BOOL)
-        except ExpressionError as exc:
-            raise located_error(spec.source, ("task", key), exc) from None
-        located = Located(expression, ("task", key))
-        return [(given, agent.states & compile_condition(m, spec, located, agent.where(False), agent.states))]
-    table = agent.listed if agent.listed is not None else build_player(spec, "agent")
-    codes = agent_codes(agent, table)
-    bits = [b for f in agent.fields for b in f.bits()]
-    return [(name, code_set(m, bits, codes[mask])) for name, mask in task_targets(spec, table, key)]
+        return [(given, _condition(m, spec, player, given, ("task", key), strict=True))]
+    if player.parametric is not None:
+        compiled = [_condition(m, spec, player, entry, ("task", key, i), strict=False) for i, entry in enumerate(given)]
+        if all(c is not None for c in compiled):
+            return list(zip(given, compiled))
+    table = player.listed if player.listed is not None else build_player(spec, player.section)
+    codes = state_codes(player, table)
+    bits = [b for f in player.fields for b in f.bits()]
+    return [(name, code_set(m, bits, codes[mask])) for name, mask in task_targets(spec, table, key, who)]
+
+
+def _condition(m: Manager, spec: Spec, player: SymbolicPlayer, text: str, loc: tuple[str | int, ...],
+               strict: bool) -> BDD | None:
+    """The player's states where ``text`` holds; None when it is no condition and not ``strict``."""
+    assert player.parametric is not None
+    try:
+        expression = parse_expression(text, player.parametric.kinds(), spec_constants(spec), BOOL)
+    except ExpressionError as exc:
+        if not strict:
+            return None
+        raise located_error(spec.source, loc, exc) from None
+    return player.states & compile_condition(m, spec, Located(expression, loc), player.where(False), player.states)

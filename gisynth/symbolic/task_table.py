@@ -25,13 +25,14 @@ def table_field(n_states: int) -> Field:
     return Field("task#", 0, n_states - 1)
 
 
-def agent_codes(agent: SymbolicPlayer, table: Semiautomaton) -> np.ndarray:
-    """Each agent state's code: its fields' bits read as one number (the first field's most significant)."""
-    if agent.listed is not None:
+def state_codes(player: SymbolicPlayer, table: Semiautomaton) -> np.ndarray:
+    """Each state's code in the player's ``table``: its fields' bits read as one number (the first
+    field's most significant)."""
+    if player.listed is not None:
         return np.arange(table.n_states, dtype=np.int64)
     assert table.variables is not None
     code = np.zeros(table.n_states, dtype=np.int64)
-    for f in agent.fields:
+    for f in player.fields:
         code = (code << f.width) | (table.variables.values[f.name].astype(np.int64) - f.low)
     return code
 
