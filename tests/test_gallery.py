@@ -25,6 +25,7 @@ FIGURES = {
     GALLERY / "warehouse.yaml": (8, 8, 2319, True),
     GALLERY / "patrol.yaml": (1, 24, 188, True),
     GALLERY / "robot_and_obstacle.yaml": (1, 29, 3305, True),
+    GALLERY / "patrol_assume.yaml": (1, 1, 1056, False),
 }
 
 

@@ -38,6 +38,9 @@ GUARANTEES = {
               "task's unsafe states, " + _FOREVER,
     "buchi": "from every start listed, every play in which the agent follows these moves visits the task's "
              "accepting states infinitely often, " + _FOREVER,
+    "gr1": "from every start listed, every play in which the agent follows these moves visits the task's "
+           "accepting states infinitely often, or sees one of the environment's assumptions (task.assume) only "
+           "finitely often, " + _FOREVER,
     "cobuchi": "from every start listed, every play in which the agent follows these moves eventually stays in "
                "the task's persist states forever, " + _FOREVER,
     "parity": "from every start listed, every play in which the agent follows these moves sees an even highest "
@@ -142,7 +145,7 @@ def _at(values: np.ndarray, index: np.ndarray) -> np.ndarray:
     """``values[index]``, with any valid value where ``index`` is -1 (cells a ``where`` leaves out)."""
     if not len(values):
         return np.zeros(len(index), dtype=np.int64)
-    return values[np.maximum(index, 0)]
+    return np.asarray(values[np.maximum(index, 0)])
 
 
 def _quoted_json(names: Sequence[str]) -> list[bytes]:
@@ -155,7 +158,7 @@ def _action_json(rows: _Rows) -> list[bytes]:
 
 def _move_actions(rows: _Rows) -> np.ndarray:
     game = rows.table.game
-    return game.actions[rows.table.move[rows.moves]].astype(np.int64)
+    return np.asarray(game.actions[rows.table.move[rows.moves]], dtype=np.int64)
 
 
 def strategy_json(table: StrategyTable, spec_name: str | None = None) -> str:
@@ -295,7 +298,10 @@ def strategy_mealy(table: StrategyTable, spec_name: str | None = None) -> str:
     """
     rows = _rows(table)
     q = json.dumps
-    ascii_names = lambda names: [q(name).encode() for name in names]  # noqa: E731  (json.dumps: ASCII escapes)
+
+    def ascii_names(names: Sequence[str]) -> list[bytes]:
+        return [q(name).encode() for name in names]  # json.dumps: ASCII escapes
+
     actions = ascii_names(table.game.action_names)
     head = [f"gisynth-mealy {VERSION}", f"spec {q(spec_name)}", f"objective {table.objective}",
             f"guarantee {q(guarantee(table))}",

@@ -15,7 +15,8 @@ Stage: ``TaskAutomaton`` -> text. The conventions are the ones ``gisynth.automat
   ``Inf(0)`` with ``gisynth-words: finite`` (a word is accepted when its run ends in set 0),
   Büchi as ``Inf(0)``, co-Büchi as ``Fin(0)`` (set 0: the states outside the persist set),
   safety as ``Fin(0)`` (set 0: the unsafe states, which the task builders make absorbing),
-  parity as ``parity max even``;
+  parity as ``parity max even``; GR(1) (patrol beside ``task.assume``) not at all, as its
+  assumptions read the environment, which the task automaton does not (a ``CompileError``);
 * every task initial state on a ``Start:`` line; when the start depends on the agent's initial
   state (I_s, as for ``visit_all``) the ignorable header ``gisynth-initial:`` maps each agent
   state to its start.
@@ -27,6 +28,7 @@ import numpy as np
 
 from gisynth.automata.hoa import INITIAL_HEADER, READS_HEADER, STATE_PREFIX, WORDS_HEADER
 from gisynth.automata.task_automaton import TaskAutomaton
+from gisynth.errors import CompileError
 
 
 def quote(text: str) -> str:
@@ -104,6 +106,9 @@ def _sets(task: TaskAutomaton) -> tuple[list[str], list[tuple[int, ...]]]:
         return ([f"acc-name: parity max even {top}", f"Acceptance: {top} {_parity_max_even(top)}"],
                 [(int(p),) for p in priority])
     marks = condition.marks
+    if condition.kind == "gr1":
+        raise CompileError("a GR(1) task (task.assume) reads the environment's states in its assumptions, "
+                           "which a HOA file of the task automaton cannot say", hint="drop task.assume to export the patrol as Büchi")
     if condition.kind == "reach":
         head = ["acc-name: Buchi", "Acceptance: 1 Inf(0)", f"{WORDS_HEADER}: finite"]
     elif condition.kind == "buchi":

@@ -12,6 +12,8 @@ Stage: ``Game`` (+ the task's ``Acceptance``) -> text (``gisynth export pgsolver
 * **Büchi, co-Büchi, parity**: each state has its task state's priority
   (``Acceptance.priorities``: Büchi marks 2, others 1; co-Büchi persist states 0, others 1;
   parity as given) and its moves.
+* **GR(1)** (patrol beside ``task.assume``) is no parity condition on these states (the
+  assumptions need a counter of their own): a ``CompileError`` says so.
 * A state without moves would end the play, which a parity game does not allow. As in the
   solvers (a player who cannot move loses), an agent dead end moves to the losing sink ``n``
   (priority 1, self-loop) and an environment dead end to the winning sink ``n + 1``
@@ -34,6 +36,7 @@ from collections.abc import Iterator
 import numpy as np
 
 from gisynth.automata.acceptance import Acceptance
+from gisynth.errors import CompileError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds
 from gisynth.report.columns import Choice, Const, Ints, text_chunks
@@ -66,6 +69,10 @@ def node_priorities(game: Game, acceptance: Acceptance | None = None) -> tuple[n
     marks = np.asarray(acceptance.marks)[game.components[:, 3]]
     if kind == "safety":
         return np.where(marks, LOSING, 0).astype(np.int64), marks
+    if kind == "gr1":
+        raise CompileError("a GR(1) task (task.assume) is no parity condition on the game's states: the "
+                           "assumptions need a counter of their own, which export pgsolver does not add",
+                           hint="drop task.assume to export the patrol as Büchi")
     priority = np.asarray(acceptance.priorities(), dtype=np.int64)[game.components[:, 3]]
     return priority, np.zeros(game.n_states, dtype=bool)
 
@@ -90,13 +97,19 @@ def pgsolver_text(game: Game, acceptance: Acceptance | None = None, names: bool 
 def pgsolver_chunks(game: Game, acceptance: Acceptance | None = None, names: bool = True, *,
                     dead_ends: DeadEnds = PAPERS_RULE) -> Iterator[bytes | bytearray]:
     """``pgsolver_text`` as UTF-8 chunks, streamed from the arrays (a file of 10^7 edges is
-    never held whole)."""
+    never held whole); a condition with no parity form fails here, before the first chunk."""
+    columns, n_lines = _columns(game, acceptance, names, dead_ends)
+    return _chunks(game, acceptance, columns, n_lines, names)
+
+
+def _columns(game: Game, acceptance: Acceptance | None, names: bool,
+             dead_ends: DeadEnds) -> tuple[list[Const | Ints | Choice], int]:
+    """The line elements of the nodes' lines (``report.columns``) and how many there are."""
     n = game.n_states
     lose, win = n, n + 1
     agent = game.turn == AGENT
     degree = np.diff(game.indptr)
     priority, absorbing = node_priorities(game, acceptance)
-    win_priority = WINNING if acceptance is None or acceptance.kind == "reach" else 0
     moving = ~absorbing & (degree > 0)
     kept = first_successors(game) & moving[game.source]
     # One entry (node, successor) per line element: the kept moves, absorbing self-loops, dead ends' sinks.
@@ -127,7 +140,14 @@ def pgsolver_chunks(game: Game, acceptance: Acceptance | None = None, names: boo
             Choice(components[:, 3], [_clean(s) for s in game.task_states], last), Const(b')";\n', last)]
     else:
         columns.append(Const(b";\n", last))
+    return columns, len(node)
+
+
+def _chunks(game: Game, acceptance: Acceptance | None, columns: list[Const | Ints | Choice], n_lines: int,
+            names: bool) -> Iterator[bytes | bytearray]:
+    lose, win = game.n_states, game.n_states + 1
+    win_priority = WINNING if acceptance is None or acceptance.kind == "reach" else 0
     yield f"parity {win};\n".encode()
-    yield from text_chunks(columns, len(node))
+    yield from text_chunks(columns, n_lines)
     yield (f"{lose} {LOSING} {ODD} {lose}" + (' "lose";\n' if names else ";\n")
            + f"{win} {win_priority} {EVEN} {win}" + (' "win";\n' if names else ";\n")).encode()

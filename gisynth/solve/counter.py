@@ -13,7 +13,10 @@ the same). It comes from the dual game, whose objective is the environment's:
   its region it can always push the play out again, ``rank`` the turns it needs at most (the
   attractor to those states within its region, a trap for the agent);
 * patrol (Büchi) and parity: the solver's own strategy for the environment (the opponent's
-  strategy of the nested-attractor loop and of Zielonka's recursion), without ranks.
+  strategy of the nested-attractor loop and of Zielonka's recursion), without ranks;
+* patrol beside ``assume`` (GR(1)): none yet. The environment must see every assumption again
+  and again while keeping the guarantee away, so its strategy needs a memory (which assumption
+  it owes next) that the product's states do not hold; a ``SolveError`` says so.
 
 The environment's strategy is memoryless on the product (the task state is its memory too);
 ``move[q]`` is the edge it plays at its state q in its region, -1 elsewhere and where it has no
@@ -27,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gisynth.arrays import readonly
+from gisynth.errors import SolveError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.solve.attractor import Region, layered_ranks, stuck_environment_won
 from gisynth.solve.objective import Outcome, first_per_source, on_states
@@ -55,7 +59,7 @@ def _enabled(game: Game, edge_mask: np.ndarray | None) -> np.ndarray:
 
 
 def _stuck(game: Game, enabled: np.ndarray) -> np.ndarray:
-    return np.bincount(game.source[enabled], minlength=game.n_states) == 0
+    return np.asarray(np.bincount(game.source[enabled], minlength=game.n_states) == 0)
 
 
 def _by_rank(game: Game, enabled: np.ndarray, winning: np.ndarray, target: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -81,6 +85,10 @@ def counter_strategy(game: Game, region: Region, outcome: Outcome | None = None)
     [True, True, False]
     """
     kind = "reach" if outcome is None else outcome.acceptance.kind
+    if kind == "gr1":
+        raise SolveError("the environment's winning strategy against GR(1) (task.assume) needs a memory of the "
+                         "assumption it owes next, which gisynth does not extract yet: no counter-strategy, "
+                         "explanation or counter adversary for this task")
     edge_mask = region.edge_mask if outcome is None else outcome.edge_mask
     enabled = _enabled(game, edge_mask)
     environment = game.turn != AGENT

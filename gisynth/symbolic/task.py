@@ -22,8 +22,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from gisynth.automata.conditions import task_targets
-from gisynth.automata.semiautomaton import Semiautomaton, build_player
-from gisynth.automata.task import TaskAutomaton
+from gisynth.automata.model import build_player
+from gisynth.automata.semiautomaton import Semiautomaton
+from gisynth.automata.task_automaton import TaskAutomaton
 from gisynth.automata.task import build_task as build_table_task
 from gisynth.errors import CompileError, SpecError
 from gisynth.spec.expressions import BOOL, ExpressionError, parse_expression

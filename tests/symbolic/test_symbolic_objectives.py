@@ -1,5 +1,5 @@
 """The symbolic backend's infinite objectives against the explicit one: parity from random HOA
-files (Zielonka on BDDs), and the shipped keeper specs of every objective played against the
+files (Zielonka on BDDs), GR(1) (patrol beside random assumptions, listed and parametric), and the shipped keeper specs of every objective played against the
 physical keeper (their adversary's rule dropped: the symbolic backend does not play one)."""
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ from agreement import verdicts
 from conftest import ROOT
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from test_symbolic_agrees import listed_specs
+from test_symbolic_agrees import listed_specs, parametric_specs
 
 from gisynth.families import to_spec
 from gisynth.spec.load import load_spec
@@ -53,6 +53,26 @@ def test_parity_tasks_agree(data: dict[str, Any], draw: st.DataObject) -> None:
         if "avoid" in data["task"] and draw.draw(st.booleans()):
             task["avoid"] = data["task"]["avoid"]
         explicit, symbolic = verdicts(to_spec({**data, "task": task}))
+    assert symbolic == explicit
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(listed_specs("patrol"), st.data())
+def test_gr1_tasks_agree(data: dict[str, Any], draw: st.DataObject) -> None:
+    env_states = data["environment"]["states"]
+    assume = draw.draw(st.lists(st.sampled_from(env_states), min_size=1, max_size=2))
+    explicit, symbolic = verdicts(to_spec({**data, "task": {**data["task"], "assume": assume}}))
+    assert symbolic == explicit
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(parametric_specs(), st.data())
+def test_parametric_gr1_agrees(data: dict[str, Any], draw: st.DataObject) -> None:
+    # conditions and valuations on both sides: the environment's compiled over its bits
+    patrol = draw.draw(st.sampled_from([["x == 0", "x == 1"], ["x=0,lit=true", "x > 0"], ["lit", "not lit"]]))
+    assume = draw.draw(st.sampled_from([["y == 0"], ["y=0"], ["y == 0", "y > 0"], ["y != 1"]]))
+    task = {"patrol": patrol, "assume": assume, "dead_ends": data["task"]["dead_ends"]}
+    explicit, symbolic = verdicts(to_spec({**data, "task": task}))
     assert symbolic == explicit
 
 

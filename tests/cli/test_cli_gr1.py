@@ -1,0 +1,46 @@
+"""GR(1) (patrol beside ``task.assume``) through the commands: both backends solve the gallery
+spec the same way, the assumption is what wins it, the strategy exports with its guarantee, and
+what gisynth cannot write for GR(1) (HOA, PGSolver, the environment's strategy) is one line,
+exit 2."""
+
+import json
+
+import pytest
+from conftest import ROOT
+from typer.testing import CliRunner
+
+from gisynth.cli import app
+
+runner = CliRunner()
+PATROL = ROOT / "specs" / "gallery" / "patrol_assume.yaml"
+
+
+@pytest.mark.parametrize("backend", ["explicit", "symbolic"])
+def test_the_assumption_wins_the_patrol(backend, tmp_path):
+    won = runner.invoke(app, ["solve", str(PATROL), "--backend", backend])
+    assert won.exit_code == 0, won.output
+    assert "winning initial states: 1 of 1" in won.output
+    bare = tmp_path / "bare.yaml"
+    bare.write_text(PATROL.read_text().replace("  assume: [H]\n", ""))
+    lost = runner.invoke(app, ["solve", str(bare), "--backend", backend])
+    assert "winning initial states: 0 of 1" in lost.output, lost.output
+
+
+def test_the_strategy_exports_with_the_gr1_guarantee():
+    table = json.loads(runner.invoke(app, ["export", "strategy", str(PATROL)]).output)
+    assert table["objective"]["kind"] == "gr1" and "assumptions" in table["objective"]["guarantee"]
+    assert table["starts"] and table["covers"]["game_states"] == 1056
+    check = runner.invoke(app, ["check", str(PATROL)])
+    assert check.exit_code == 0 and "the initial state is winning" in check.output
+
+
+@pytest.mark.parametrize("command", [["export", "hoa"], ["export", "pgsolver"], ["export", "counterstrategy"],
+                                     ["solve", "--explain"]])
+def test_what_gr1_cannot_write_is_one_line(command, tmp_path):
+    spec = tmp_path / "parked.yaml"   # the obstacle may park between A and B: the agent loses
+    spec.write_text("agent:\n  grid: {map: &map \"#####\\n#A.B#\\n#####\\n\", stay: true}\n  initial: [A]\n"
+                    "environment:\n  grid: {map: *map}\n  silent: wait\n  initial: [r1c2]\n"
+                    "task:\n  patrol: [A, B]\n  assume: [r1c2]\n")
+    result = runner.invoke(app, [command[0], *command[1:], str(spec)])
+    assert result.exit_code == 2, result.output
+    assert result.output.strip().count("\n") == 0 and "GR(1)" in result.output
