@@ -9,9 +9,10 @@ what pydantic cannot see from the types:
   models read it as its digits, so the schema accepts strings and integers there;
 * a transition may be written compactly as ``[from, action, to]`` and a room as its vertex
   list (model validators accept them), so the schema offers those array forms beside the mapping;
-* the rules the model validators enforce across fields: exactly one task form (or ``avoid`` alone), ``tier`` exactly
-  with class ``tsl``, no ``silent`` action for the agent, a player written in one of its three
-  forms (listed ``states``, parametric ``vars``, a ``grid`` map);
+* the rules the model validators enforce across fields: exactly one task form (or ``avoid`` alone),
+  ``assume`` beside ``patrol`` only, ``tier`` exactly with class ``tsl``, no ``silent`` action for
+  the agent, a player written in one of its three forms (listed ``states``, parametric ``vars``, a
+  ``grid`` map);
 * (each field's description, for hover help in editors, is its docstring in the models.)
 
 Validation beyond shape (references between names, determinism, the expressions of parametric
@@ -73,6 +74,7 @@ class _SpecSchema(GenerateJsonSchema):
         if cls is models.TaskSpec:  # exactly one form, or avoid alone (TaskSpec._exactly_one)
             alone = {"allOf": [_present("avoid"), {"not": {"anyOf": [_present(form) for form in _TASK_FORMS]}}]}
             generated["oneOf"] = [_present(form) for form in _TASK_FORMS] + [alone]
+            generated["if"], generated["then"] = _present("assume"), _present("patrol")  # GR(1): beside patrol only
         if cls is models.AdversarySpec:
             generated["if"] = {"properties": {"class": {"const": "tsl"}}}
             generated["then"] = {"required": ["tier"], "properties": {"tier": {"type": "array"}}}

@@ -86,8 +86,10 @@ FSA = sections({
 
 @st.composite
 def tasks(draw: st.DrawFn) -> dict:
-    form = draw(st.sampled_from(["visit_all", "visit_in_order", "reach", "fsa", "hoa"]))
+    form = draw(st.sampled_from(["visit_all", "visit_in_order", "reach", "fsa", "hoa", "patrol"]))
     task = {form: draw({"fsa": FSA, "hoa": st.just("task.hoa")}.get(form, names()))}
+    if draw(st.integers(0, 3)) == 0:  # GR(1)'s assumptions, beside patrol only (refused beside the others)
+        task["assume"] = draw(st.one_of(names(), st.none()))
     if draw(st.booleans()):
         task["dead_ends"] = draw(st.sampled_from(["agent-wins", "agent-loses"]))
     return task

@@ -44,3 +44,17 @@ def test_what_gr1_cannot_write_is_one_line(command, tmp_path):
     result = runner.invoke(app, [command[0], *command[1:], str(spec)])
     assert result.exit_code == 2, result.output
     assert result.output.strip().count("\n") == 0 and "GR(1)" in result.output
+
+
+@pytest.mark.parametrize("change, message", [
+    (("assume: [H]", "assume: [Hx]"), "24:12: error: task.assume[0]: unknown environment state 'Hx' (did you mean 'H'?)"),
+    (("patrol: [A, B]", "reach: [A]"), "23:3: error: task: assume (the environment's liveness, GR(1)) goes beside patrol only"),
+])
+def test_check_and_both_backends_refuse_a_bad_assumption_alike(change, message, tmp_path):
+    spec = tmp_path / "bad.yaml"
+    spec.write_text(PATROL.read_text().replace(*change))
+    check = runner.invoke(app, ["check", str(spec)])
+    assert check.exit_code == 1 and f"bad.yaml:{message}" in check.output, check.output
+    for backend in ("explicit", "symbolic"):
+        solve = runner.invoke(app, ["solve", str(spec), "--backend", backend])
+        assert solve.exit_code == 2 and solve.output.strip() == f"{spec}:{message}", solve.output
