@@ -14,13 +14,18 @@ goes into S. The agent's objective is a Rabin condition, so a memoryless strateg
 any move that stays in Z; elsewhere, with (r, i) the least ring Y_r and the least i with the state
 in X_{r,i}, a move into Y_{r-1} if it has one, else into X_{r,i}. Along a play the rank (r, i) never
 grows until J, so a play that does not see J infinitely often ends in one X_{r,i} outside A_i.
+
+The innermost νX is "stay outside A_i until R" (R the ring's start), the complement of the
+environment's attractor of A_i ∖ R in which no state of R may join: one linear attractor (the
+``Subgame`` kernel, on a copy whose edges out of R are switched off) instead of a fixpoint of
+cpre steps, each a pass over every edge.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from gisynth.game.compiled import AGENT
+from gisynth.game.compiled import AGENT, ENVIRONMENT
 from gisynth.solve.subgame import Subgame
 
 
@@ -33,7 +38,17 @@ def cpre(sub: Subgame, target: np.ndarray) -> np.ndarray:
     return sub.alive & np.where(sub.turn == AGENT, into > 0, (into == moves) & (moves > 0))
 
 
-def _rings(sub: Subgame, z: np.ndarray, guarantee: np.ndarray,
+def _until(work: Subgame, base: np.ndarray, reach: np.ndarray, avoided: np.ndarray) -> np.ndarray:
+    """νX. reach ∨ (¬avoided ∧ cpre(X)): the alive states outside Attr_env(avoided ∖ reach), with
+    the edges out of ``reach`` switched off so that no state of it joins (module docstring)."""
+    work.enabled[:] = base & ~reach[work.game.source]
+    spoiled = work.attract(ENVIRONMENT, np.flatnonzero(work.alive & avoided & ~reach))
+    x = work.alive.copy()
+    x[spoiled] = False
+    return x
+
+
+def _rings(sub: Subgame, work: Subgame, z: np.ndarray, guarantee: np.ndarray,
            assumptions: list[np.ndarray]) -> tuple[list[np.ndarray], list[list[np.ndarray]]]:
     """μY of the fixpoint under a fixed Z: the rings Y_0 = ∅ ⊆ Y_1 ⊆ ... and each ring's X_i."""
     start = guarantee & cpre(sub, z)
@@ -41,14 +56,7 @@ def _rings(sub: Subgame, z: np.ndarray, guarantee: np.ndarray,
     while True:
         reach = start | cpre(sub, ys[-1])
         level = [reach] if not assumptions else []   # no assumption: Büchi
-        for avoided in assumptions:
-            x = sub.alive.copy()
-            while True:
-                shrunk = reach | (~avoided & cpre(sub, x))
-                if (shrunk == x).all():
-                    break
-                x = shrunk
-            level.append(x)
+        level += [_until(work, sub.enabled, reach, avoided) for avoided in assumptions]
         y = np.logical_or.reduce(level)
         if (y == ys[-1]).all():
             return ys, xs
@@ -59,8 +67,10 @@ def _rings(sub: Subgame, z: np.ndarray, guarantee: np.ndarray,
 def gr1(sub: Subgame, guarantee: np.ndarray, assumptions: list[np.ndarray]) -> np.ndarray:
     """The alive states the agent wins (module docstring); its strategy goes to ``sub.strategy``."""
     z = sub.alive.copy()
+    work = Subgame(sub.game, sub.enabled.copy(), sub.backend, track_degrees=False)
+    work.remove(np.flatnonzero(~sub.alive).astype(np.int32))
     while True:
-        ys, xs = _rings(sub, z, guarantee, assumptions)
+        ys, xs = _rings(sub, work, z, guarantee, assumptions)
         if (ys[-1] == z).all():
             break
         z = ys[-1]

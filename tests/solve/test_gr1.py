@@ -8,10 +8,11 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from objective_reference import gr1_reference, successors
-from test_objective import check_strategy, objective_games, own_task_states
+from test_objective import BACKENDS, check_strategy, objective_games, own_task_states
 
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.build import game_from_edges
@@ -51,16 +52,18 @@ def own_environment_states(game: Game) -> Game:
     return replace(game, components=components, environment_states=tuple(map(str, range(game.n_states))))
 
 
+@pytest.mark.parametrize("backend", BACKENDS)
 @settings(max_examples=150, deadline=None)
 @given(case=objective_games(max_states=8), dead_ends=st.sampled_from(DEAD_END_RULES), data=st.data())
-def test_gr1_matches_reference(case, dead_ends, data):
+def test_gr1_matches_reference(case, dead_ends, backend, data):
     game, values, mask = case
     game = own_environment_states(game)
     n = game.n_states
     guarantee = values % 2 == 1
     m = data.draw(st.integers(0, 2))
     assumptions = [np.array(data.draw(st.lists(st.booleans(), min_size=n, max_size=n))) for _ in range(m)]
-    outcome = solve_objective(game, Acceptance("gr1", guarantee, assume=tuple(assumptions)), mask, dead_ends=dead_ends)
+    outcome = solve_objective(game, Acceptance("gr1", guarantee, assume=tuple(assumptions)), mask, backend=backend,
+                              dead_ends=dead_ends)
     expected = gr1_reference(game, guarantee, assumptions, mask, stuck_wins=dead_ends == PAPERS_RULE)
     assert outcome.winning.tolist() == expected.tolist()
     check_strategy(game, outcome, mask)
