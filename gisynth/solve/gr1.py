@@ -25,17 +25,39 @@ from __future__ import annotations
 
 import numpy as np
 
+from gisynth.arrays import csr_positions
 from gisynth.game.compiled import AGENT, ENVIRONMENT
 from gisynth.solve.subgame import Subgame
 
 
-def cpre(sub: Subgame, target: np.ndarray) -> np.ndarray:
-    """The alive states whose player to move can force the next state into ``target``."""
-    game = sub.game
-    live = sub.enabled & sub.alive[game.source] & sub.alive[game.targets]
-    moves = np.bincount(game.source[live], minlength=game.n_states)
-    into = np.bincount(game.source[live & target[game.targets]], minlength=game.n_states)
-    return sub.alive & np.where(sub.turn == AGENT, into > 0, (into == moves) & (moves > 0))
+class _Forcing:
+    """cpre over the subgame's live edges (fixed while ``gr1`` runs): per state, how many of its
+    moves go into the target; ``grow`` counts the edges into new target states only, so the rings
+    of one μY cost the edges into them, not a pass over every edge per ring."""
+
+    def __init__(self, sub: Subgame):
+        game = sub.game
+        self.sub = sub
+        self.live = sub.enabled & sub.alive[game.source] & sub.alive[game.targets]
+        self.moves = np.bincount(game.source[self.live], minlength=game.n_states)
+        self.into = np.zeros(game.n_states, dtype=np.int64)
+
+    def of(self, target: np.ndarray) -> np.ndarray:
+        """cpre(target), from scratch; the count starts again from ``target``."""
+        game = self.sub.game
+        self.into = np.bincount(game.source[self.live & target[game.targets]], minlength=game.n_states)
+        return self.forced()
+
+    def grow(self, new: np.ndarray) -> None:
+        """The target gains the states of mask ``new``."""
+        game = self.sub.game
+        rindptr, order = game.reverse
+        edges = order[csr_positions(rindptr, np.flatnonzero(new))]
+        self.into += np.bincount(game.source[edges[self.live[edges]]], minlength=game.n_states)
+
+    def forced(self) -> np.ndarray:
+        sub = self.sub
+        return sub.alive & np.where(sub.turn == AGENT, self.into > 0, (self.into == self.moves) & (self.moves > 0))
 
 
 def _until(work: Subgame, base: np.ndarray, reach: np.ndarray, avoided: np.ndarray) -> np.ndarray:
@@ -48,20 +70,27 @@ def _until(work: Subgame, base: np.ndarray, reach: np.ndarray, avoided: np.ndarr
     return x
 
 
-def _rings(sub: Subgame, work: Subgame, z: np.ndarray, guarantee: np.ndarray,
-           assumptions: list[np.ndarray]) -> tuple[list[np.ndarray], list[list[np.ndarray]]]:
-    """μY of the fixpoint under a fixed Z: the rings Y_0 = ∅ ⊆ Y_1 ⊆ ... and each ring's X_i."""
-    start = guarantee & cpre(sub, z)
-    ys, xs = [np.zeros_like(z)], list[list[np.ndarray]]()
-    while True:
-        reach = start | cpre(sub, ys[-1])
-        level = [reach] if not assumptions else []   # no assumption: Büchi
-        level += [_until(work, sub.enabled, reach, avoided) for avoided in assumptions]
-        y = np.logical_or.reduce(level)
-        if (y == ys[-1]).all():
-            return ys, xs
-        ys.append(y)
-        xs.append(level)
+class _Rings:
+    """μY of the fixpoint under a fixed Z: the rings Y_0 = ∅ ⊆ Y_1 ⊆ ..., each ring's start
+    (J ∧ cpre(Z), or a forced move into the ring below) and its X_i."""
+
+    def __init__(self, sub: Subgame, work: Subgame, z: np.ndarray, guarantee: np.ndarray,
+                 assumptions: list[np.ndarray]):
+        forcing = _Forcing(sub)
+        start = guarantee & forcing.of(z)
+        forcing.into[:] = 0   # the rings count from Y_0 = ∅
+        self.ys, self.starts, self.xs = [np.zeros_like(z)], list[np.ndarray](), list[list[np.ndarray]]()
+        while True:
+            reach = start | forcing.forced()
+            level = [reach] if not assumptions else []   # no assumption: Büchi
+            level += [_until(work, sub.enabled, reach, avoided) for avoided in assumptions]
+            y = np.logical_or.reduce(level)
+            if (y == self.ys[-1]).all():
+                return
+            forcing.grow(y & ~self.ys[-1])
+            self.ys.append(y)
+            self.starts.append(reach)
+            self.xs.append(level)
 
 
 def gr1(sub: Subgame, guarantee: np.ndarray, assumptions: list[np.ndarray]) -> np.ndarray:
@@ -70,18 +99,17 @@ def gr1(sub: Subgame, guarantee: np.ndarray, assumptions: list[np.ndarray]) -> n
     work = Subgame(sub.game, sub.enabled.copy(), sub.backend, track_degrees=False)
     work.remove(np.flatnonzero(~sub.alive).astype(np.int32))
     while True:
-        ys, xs = _rings(sub, work, z, guarantee, assumptions)
-        if (ys[-1] == z).all():
+        rings = _Rings(sub, work, z, guarantee, assumptions)
+        if (rings.ys[-1] == z).all():
             break
-        z = ys[-1]
+        z = rings.ys[-1]
     agents = z & (sub.turn == AGENT)
     sub.keep_inside(np.flatnonzero(agents & guarantee), z)
-    done = agents & guarantee
-    for r in range(1, len(ys)):
-        for x in xs[r - 1]:
-            here = agents & x & ys[r] & ~done
+    done = agents & guarantee   # J ∧ Z is in the first ring's start: it plays into Z
+    for r in range(1, len(rings.ys)):
+        for x in rings.xs[r - 1]:
+            here = agents & x & rings.ys[r] & ~done
             sub.keep_inside(np.flatnonzero(here), x)
-            down = here & cpre(sub, ys[r - 1])
-            sub.keep_inside(np.flatnonzero(down), ys[r - 1])
+            sub.keep_inside(np.flatnonzero(here & rings.starts[r - 1]), rings.ys[r - 1])
             done |= here
     return z
