@@ -145,7 +145,8 @@ def _at(values: np.ndarray, index: np.ndarray) -> np.ndarray:
     """``values[index]``, with any valid value where ``index`` is -1 (cells a ``where`` leaves out)."""
     if not len(values):
         return np.zeros(len(index), dtype=np.int64)
-    return np.asarray(values[np.maximum(index, 0)])
+    picked: np.ndarray = values[np.maximum(index, 0)]
+    return picked
 
 
 def _quoted_json(names: Sequence[str]) -> list[bytes]:
@@ -158,7 +159,8 @@ def _action_json(rows: _Rows) -> list[bytes]:
 
 def _move_actions(rows: _Rows) -> np.ndarray:
     game = rows.table.game
-    return np.asarray(game.actions[rows.table.move[rows.moves]], dtype=np.int64)
+    actions: np.ndarray = game.actions[rows.table.move[rows.moves]].astype(np.int64)
+    return actions
 
 
 def strategy_json(table: StrategyTable, spec_name: str | None = None) -> str:

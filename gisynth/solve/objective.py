@@ -175,7 +175,8 @@ def lasso(game: Game, outcome: Outcome, start: int) -> Lasso:
         raise SolveError(f"state {game.label(start)} is not winning for the agent: no winning play")
     enabled = outcome.edge_mask
     seen: dict[int, int] = {}
-    states, edges = [start], list[int]()
+    states: list[int] = [start]
+    edges: list[int] = []
     q = start
     while q not in seen:
         seen[q] = len(states) - 1

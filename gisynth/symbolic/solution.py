@@ -30,7 +30,7 @@ class SymbolicInitialState:
 @dataclass(frozen=True)
 class SymbolicSolution:
     name: str | None
-    objective: str                 # reach, safety, buchi, cobuchi or parity
+    objective: str                 # reach, safety, buchi, cobuchi, parity or gr1
     states: int                    # reachable states of the game
     winning_states: int            # of them, won by the agent
     n_initial: int

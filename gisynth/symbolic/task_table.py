@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from gisynth.automata.semiautomaton import Semiautomaton
-from gisynth.automata.task import TaskAutomaton
+from gisynth.automata.task_automaton import TaskAutomaton
 from gisynth.symbolic.bdd import BDD, Manager
 from gisynth.symbolic.encoding import Field
 from gisynth.symbolic.players import SymbolicPlayer
