@@ -76,6 +76,11 @@ def _by_rank(game: Game, enabled: np.ndarray, winning: np.ndarray, target: np.nd
     return rank, move
 
 
+def has_counter_strategy(kind: str) -> bool:
+    """Whether ``counter_strategy`` answers for an objective of ``kind`` (all but GR(1), module docstring)."""
+    return kind != "gr1"
+
+
 def counter_strategy(game: Game, region: Region, outcome: Outcome | None = None) -> CounterStrategy:
     """The environment's winning region and strategy for the agent's objective (module docstring).
 
@@ -86,7 +91,7 @@ def counter_strategy(game: Game, region: Region, outcome: Outcome | None = None)
     [True, True, False]
     """
     kind = "reach" if outcome is None else outcome.acceptance.kind
-    if kind == "gr1":
+    if not has_counter_strategy(kind):
         raise SolveError("the environment's winning strategy against GR(1) (task.assume) needs a memory of the "
                          "assumption it owes next, which gisynth does not extract yet: no counter-strategy, "
                          "explanation or counter adversary for this task")

@@ -34,13 +34,26 @@ def test_the_strategy_exports_with_the_gr1_guarantee():
     assert check.exit_code == 0 and "the initial state is winning" in check.output
 
 
-@pytest.mark.parametrize("command", [["export", "hoa"], ["export", "pgsolver"], ["export", "counterstrategy"],
-                                     ["solve", "--explain"]])
-def test_what_gr1_cannot_write_is_one_line(command, tmp_path):
-    spec = tmp_path / "parked.yaml"   # the obstacle may park between A and B: the agent loses
+def parked(folder):
+    """A GR(1) spec the agent loses: the obstacle may park between A and B, which it is assumed to visit."""
+    spec = folder / "parked.yaml"
     spec.write_text("agent:\n  grid: {map: &map \"#####\\n#A.B#\\n#####\\n\", stay: true}\n  initial: [A]\n"
                     "environment:\n  grid: {map: *map}\n  silent: wait\n  initial: [r1c2]\n"
                     "task:\n  patrol: [A, B]\n  assume: [r1c2]\n")
+    return spec
+
+
+def test_view_shows_a_lost_gr1_spec_without_spoiling_plays(tmp_path):
+    page = tmp_path / "page.html"
+    result = runner.invoke(app, ["view", str(parked(tmp_path)), "-o", str(page)])
+    assert result.exit_code == 0, result.output
+    assert page.stat().st_size > 0
+
+
+@pytest.mark.parametrize("command", [["export", "hoa"], ["export", "pgsolver"], ["export", "counterstrategy"],
+                                     ["solve", "--explain"]])
+def test_what_gr1_cannot_write_is_one_line(command, tmp_path):
+    spec = parked(tmp_path)
     result = runner.invoke(app, [command[0], *command[1:], str(spec)])
     assert result.exit_code == 2, result.output
     assert result.output.strip().count("\n") == 0 and "GR(1)" in result.output
