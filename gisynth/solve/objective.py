@@ -144,8 +144,7 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
             winning |= result.winning
             iterations = result.iterations
         elif acceptance.kind == "gr1":
-            environment = game.components[:, 1]
-            winning |= gr1(sub, marks, [np.asarray(a)[environment] for a in acceptance.assume])
+            winning |= gr1(sub, marks, _assumptions(game, acceptance))
         else:
             winning |= zielonka(sub, on_states(game, acceptance.priorities()))
     strategy = sub.strategy
@@ -153,6 +152,21 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
     strategy[~owner_wins] = -1
     mask = None if edge_mask is None else readonly(sub.enabled.copy())
     return Outcome(acceptance, readonly(winning), readonly(strategy), mask, iterations=iterations)
+
+
+def _assumptions(game: Game, acceptance: Acceptance) -> list[np.ndarray]:
+    """GR(1)'s assumptions (over the spec's environment states) lifted to game states.
+
+    Raises
+    ------
+    SolveError
+        If the game's environment is another one (a learner's hypothesis over its own states).
+    """
+    if any(len(a) != len(game.environment_states) for a in acceptance.assume):
+        raise SolveError("GR(1) (task.assume) is solved on the spec's own environment only: learning on a GR(1) "
+                         "task is not supported yet")
+    environment = game.components[:, 1]
+    return [np.asarray(a)[environment] for a in acceptance.assume]
 
 
 def region_of(outcome: Outcome, dead_ends: DeadEnds = PAPERS_RULE) -> Region:

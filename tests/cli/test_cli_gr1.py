@@ -71,3 +71,12 @@ def test_check_and_both_backends_refuse_a_bad_assumption_alike(change, message, 
     for backend in ("explicit", "symbolic"):
         solve = runner.invoke(app, ["solve", str(spec), "--backend", backend])
         assert solve.exit_code == 2 and solve.output.strip() == f"{spec}:{message}", solve.output
+
+
+def test_learn_refuses_a_gr1_task_in_one_line(tmp_path):
+    spec = tmp_path / "learn.yaml"
+    spec.write_text(PATROL.read_text() + "adversary: {class: sl, k: 2}\n")
+    result = runner.invoke(app, ["learn", str(spec), "--games", "1"])
+    assert result.exit_code == 2, result.output
+    assert result.output.strip().count("\n") == 0
+    assert "learn.yaml:24:11: error: task.assume: learning on a GR(1) task" in result.output
