@@ -21,7 +21,10 @@ class TaskAutomaton:
     """``next[qs, symbol] == -1`` rejects; symbols index ``symbols`` (actions or agent states).
     ``acceptance`` is the winning condition over task states; None means reach ``final``.
     ``lost`` marks the task states whose play is lost whatever follows, dead ends included
-    (``avoid``'s "violated"); None: none."""
+    (``avoid``'s "violated"); None: none. For ``visit_all``, ``parts`` names the targets and
+    ``visited[qs]`` is the bitmask of those task state qs has visited (what a repair that drops
+    targets relaxes); None for other tasks (``visit_in_order``'s states cannot say which inner
+    target was skipped)."""
 
     states: tuple[str, ...]
     symbols: tuple[str, ...]
@@ -31,6 +34,8 @@ class TaskAutomaton:
     final: np.ndarray
     acceptance: Acceptance | None = None
     lost: np.ndarray | None = None
+    parts: tuple[str, ...] = ()
+    visited: np.ndarray | None = None
 
     @property
     def n_states(self) -> int:

@@ -5,6 +5,7 @@ Every problem becomes one ``SpecError`` naming file:line:column, the spec path a
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any, get_args
 
@@ -50,6 +51,10 @@ _MODEL_TAGS = frozenset(name for name, value in vars(models).items()
                         if isinstance(value, type) and issubclass(value, BaseModel))
 
 
+# "a mapping or instance of GridSpec": the class is no word of the user's.
+_MODEL_BRANCH = re.compile(r" or instance of \w+")
+
+
 def _data_path(data: Any, loc: SpecPath) -> SpecPath:
     """Keep the parts of a pydantic ``loc`` that index the user's data (drop union branch tags)."""
     path: list[str | int] = []
@@ -81,6 +86,7 @@ def _describe(error: ErrorDetails, path: SpecPath) -> tuple[str, str | None]:
     if message.startswith("Value error, "):
         message = message[len("Value error, "):]
     message = message.replace("a valid tuple", "a list").replace("a valid dictionary", "a mapping")
+    message = _MODEL_BRANCH.sub("", message).replace("a valid boolean", "true or false")
     return message[0].lower() + message[1:], None
 
 
@@ -99,6 +105,10 @@ def _listed(errors: list[ErrorDetails], data: Any) -> str:
     return text + (f"; {rest} more not shown" if rest > 0 else "")
 
 
+# What may stand before a block scalar's indicator: an anchor (``grid: &map |``) or a tag.
+_PROPERTIES = re.compile(r"^(?:[&!]\S*\s+)*")
+
+
 def _map_cell(error: ErrorDetails, path: SpecPath, data: Any, source: SourceMap) -> Location | None:
     """Where a map's bad cell is in the file: its row's line, when the map is a block scalar
     (``grid: |``) whose rows are the file's lines; None otherwise."""
@@ -112,7 +122,7 @@ def _map_cell(error: ErrorDetails, path: SpecPath, data: Any, source: SourceMap)
     at = path + ("grid",) if isinstance(grid, str) else path + ("grid", "map")
     line, column = source.marks.get(at, (None, None))
     lines = source.text.splitlines()
-    if line is None or column is None or not lines[line - 1][column - 1:].startswith(("|", ">")):
+    if line is None or column is None or not _PROPERTIES.sub("", lines[line - 1][column - 1:]).startswith(("|", ">")):
         return None
     rows = [n for n in range(line, len(lines)) if lines[n].strip()]
     if cause.row >= len(rows):
@@ -135,7 +145,10 @@ def spec_from_data(data: Any, source: SourceMap) -> models.Spec:
         best = max(errors, key=lambda e: len(_data_path(data, e["loc"])))
         path = _data_path(data, best["loc"])
         message, hint = _describe(best, path)
-        others = [e for e in errors if e is not best]
+        # A union's scalar branch ("agent.grid: should be a valid string") says nothing once the
+        # data went deeper into its mapping branch.
+        others = [e for e in errors if e is not best and not (
+            e["loc"][-1:] and e["loc"][-1] in _UNION_TAGS and len(_data_path(data, e["loc"])) < len(path))]
         if others and best["type"] not in ("missing", "extra_forbidden"):
             message += f" (and {_listed(others, data)})"
         raise SpecError(message, _map_cell(best, path, data, source) or source.locate(path), hint) from None
