@@ -53,16 +53,16 @@ def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: st
             k: int | None = None, tier: tuple[str, ...] | None = None) -> LearningSetup:
     """Compile the true game and G^(0) once (for the spec's class, or the class, k, tier given).
 
-    Raises ``LearnError`` for a GR(1) task: its assumptions read the spec's environment states,
-    which the learner's hypothesis does not have.
+    Raises ``LearnError`` for a GR(1) task (once the adversary is known, as ``check`` reports it):
+    its assumptions read the spec's environment states, which the learner's hypothesis does not have.
     """
+    model = build_model(spec)
+    game = compile_game(model, max_states)
+    hypothesis = build_hypothesis(model, true_environment(spec, model.environment), language_class, k, tier, max_states)
     if spec.task.assume is not None:
         raise LearnError("learning on a GR(1) task (task.assume) is not supported yet: the assumptions read the "
                          "environment's states, which the learner's hypothesis does not have",
                          spec.source.locate(("task", "assume")), "solve it with gisynth solve, or drop task.assume")
-    model = build_model(spec)
-    game = compile_game(model, max_states)
-    hypothesis = build_hypothesis(model, true_environment(spec, model.environment), language_class, k, tier, max_states)
     region, outcome = solve_truth(game, model.task.condition(), spec.task.dead_ends)
     return LearningSetup(spec, game, region, hypothesis, outcome)
 
