@@ -49,9 +49,9 @@ class _Checker:
                 self.fail((section, "initial"), "no initial state", "list at least one, or write 'all'")
             for i, q in enumerate(player.initial):
                 self.known(q, states, "initial state", (section, "initial", i))
-        for i, t in enumerate(player.transitions):
-            self.known(t.source, states, "state", (section, "transitions", i, "from"))
-            self.known(t.target, states, "state", (section, "transitions", i, "to"))
+        for i, written in enumerate(player.transitions):
+            self.known(written.source, states, "state", (section, "transitions", i, "from"))
+            self.known(written.target, states, "state", (section, "transitions", i, "to"))
         for link, ends in player.links.items():
             for j, q in enumerate(ends):
                 self.known(q, states, "state", (section, "links", link, j))
@@ -106,6 +106,10 @@ class _Checker:
                 # a parametric agent's states are known once built: automata.conditions checks them
                 for i, q in enumerate(names):
                     self.known(q, agent_states, "agent state", ("task", key, i))
+        if task.assume is not None and self.spec.environment.vars is None:
+            env_states = dict.fromkeys(self.spec.environment.states)
+            for i, q in enumerate(task.assume):
+                self.known(q, env_states, "environment state", ("task", "assume", i))
         fsa = task.fsa
         if fsa is None:
             return
