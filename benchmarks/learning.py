@@ -24,7 +24,8 @@ from gisynth.automata.model import build_model
 from gisynth.families import rooms_spec, to_spec
 from gisynth.learn.experiment import prepare
 from gisynth.learn.hypothesis import build_hypothesis
-from gisynth.learn.session import AGENTS, Session
+from gisynth.learn.outcomes import AGENTS
+from gisynth.learn.session import Session
 from gisynth.pipeline import builtin_spec_path
 
 

@@ -12,7 +12,7 @@ from gisynth.cli.app import app, console, err_console, progress, quiet, read_spe
 from gisynth.cli.outputs import write_each
 from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
+from gisynth.learn.outcomes import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
 
 
 # Spelled out for the type checker (an Enum built from a tuple has no members it can see); the

@@ -6,7 +6,7 @@ class, or the class, k and tier given), plans with ``learn.planner.Planner`` and
 ``Planner.observe`` (eq. updatesw). A ``Play`` is one game's position in G^(0); several plays (one
 per TCP client) share one controller, so what any of them sees updates the one hypothesis.
 
-The agent's tie-breaks come from ``learn.session.agent_stream``: with the same seed, the same
+The agent's tie-breaks come from ``learn.outcomes.agent_stream``: with the same seed, the same
 start and the same adversary replies, the controller makes the moves ``gisynth learn --agent
 learning`` makes. The controller never sees the true game: the client reports what the
 environment did, and a report G^(0) cannot have (no such action there, or a move the
@@ -35,7 +35,7 @@ from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
 from gisynth.learn.learned_tier import needs_tier, tier_games_for
 from gisynth.learn.model_file import load_model, save_model
 from gisynth.learn.planner import Planner
-from gisynth.learn.session import DEAD_ENDS, RESIGNED, WIN, agent_stream, dead_end
+from gisynth.learn.outcomes import DEAD_ENDS, RESIGNED, WIN, agent_stream, dead_end
 from gisynth.learn.switching import FactorSwitching
 from gisynth.spec.models import Spec
 

@@ -21,7 +21,8 @@ from typing import IO, Any
 from gisynth.automata.model import build_model
 from gisynth.control.controller import ControlError
 from gisynth.learn.experiment import LearningSetup
-from gisynth.learn.session import DEFAULT_MAX_TURNS_PER_GAME, Session
+from gisynth.learn.outcomes import DEFAULT_MAX_TURNS_PER_GAME
+from gisynth.learn.session import Session
 
 Send = Callable[[dict[str, Any]], dict[str, Any]]
 

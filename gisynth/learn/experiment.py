@@ -24,14 +24,8 @@ from gisynth.game.true_game import compile_game
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
 from gisynth.learn.learned_tier import TierGames, needs_tier, tier_games_for
 from gisynth.learn.objective import solve_truth
-from gisynth.learn.session import (
-    AGENTS,
-    DEFAULT_MAX_TURNS_PER_GAME,
-    AgentReport,
-    Move,
-    Resignation,
-    Session,
-)
+from gisynth.learn.outcomes import AGENTS, DEFAULT_MAX_TURNS_PER_GAME, AgentReport, Move, Resignation
+from gisynth.learn.session import Session
 from gisynth.solve.attractor import Region
 from gisynth.solve.objective import Outcome
 from gisynth.spec.models import Spec

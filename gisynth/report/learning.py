@@ -18,7 +18,7 @@ from rich.console import Console
 from rich.table import Table
 
 from gisynth.learn.experiment import ExperimentReport
-from gisynth.learn.session import AgentReport
+from gisynth.learn.outcomes import AgentReport
 from gisynth.report.wording import count_text, number
 
 REPORT_VERSION = 1

@@ -18,7 +18,7 @@ from pydantic_core import ErrorDetails
 from gisynth.check.findings import WARNING, Finding
 from gisynth.errors import SpecError, did_you_mean
 from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.learn.session import AGENTS, DEFAULT_MAX_TURNS_PER_GAME, Adversary, Agent
+from gisynth.learn.outcomes import AGENTS, DEFAULT_MAX_TURNS_PER_GAME, Adversary, Agent
 from gisynth.spec.load import _data_path, _describe
 from gisynth.spec.models import LanguageClass
 from gisynth.spec.scalars import NUMBERS_ONLY

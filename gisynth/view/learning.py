@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from gisynth.learn.experiment import Experiment, LearningSetup
-from gisynth.learn.session import Move, Resignation
+from gisynth.learn.outcomes import Move, Resignation
 
 
 @dataclass

@@ -108,7 +108,7 @@ def test_a_k_below_the_spec_warns_and_the_over_general_model_is_not_identified()
 def test_the_choices_are_the_sessions_values():
     # The CLI spells the choices out for the type checker; learn.session's tuples are the truth.
     from gisynth.cli.learn import AdversaryChoice, AgentChoice, ClassChoice, NoLearningChoice
-    from gisynth.learn.session import ADVERSARIES, AGENTS, NO_LEARNING
+    from gisynth.learn.outcomes import ADVERSARIES, AGENTS, NO_LEARNING
     from gisynth.spec.models import LanguageClass
 
     assert [c.value for c in AgentChoice] == [*AGENTS, "all"]

@@ -19,7 +19,8 @@ from gisynth.control.session_client import play_session
 from gisynth.families import parametric_grid_spec, to_yaml
 from gisynth.learn.experiment import prepare
 from gisynth.learn.model_file import save_model
-from gisynth.learn.session import TIMEOUT, WIN, Session
+from gisynth.learn.outcomes import TIMEOUT, WIN
+from gisynth.learn.session import Session
 from gisynth.pipeline import builtin_spec_path
 
 SPECS = (builtin_spec_path(), ROOT / "specs" / "door_robot" / "adjacent.yaml",

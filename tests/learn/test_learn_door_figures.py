@@ -1,6 +1,6 @@
 """The door game's session figures, pinned (seeds 0-2). They were first measured on the Myhill-graph
 construction the general hypothesis replaced; since the agent's tie-breaks and the adversary's
-replies draw from separate streams (``learn.session.agent_stream``, ``adversary_stream``) they are
+replies draw from separate streams (``learn.outcomes.agent_stream``, ``adversary_stream``) they are
 re-measured: the learning and the full-knowledge agents' figures are unchanged for these seeds,
 the no-learning agent's (whose adversary replies among many moves) are new."""
 

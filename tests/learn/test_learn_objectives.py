@@ -19,7 +19,8 @@ from gisynth.game.compiled import AGENT
 from gisynth.learn.experiment import Experiment, prepare
 from gisynth.learn.judge import Judge
 from gisynth.learn.planner import Planner
-from gisynth.learn.session import Move, Session
+from gisynth.learn.outcomes import Move
+from gisynth.learn.session import Session
 from gisynth.learn.switching import FactorSwitching
 from gisynth.solve.objective import on_states, solve_objective
 

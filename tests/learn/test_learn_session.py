@@ -9,7 +9,8 @@ from conftest import DOOR_SPECS
 import gisynth
 from gisynth.learn.experiment import Experiment, prepare
 from gisynth.learn.model_file import load_model, save_model
-from gisynth.learn.session import Move, Resignation, Session
+from gisynth.learn.outcomes import Move, Resignation
+from gisynth.learn.session import Session
 from gisynth.solve.attractor import attractor
 from gisynth.solve.strategy import optimal_strategy
 
