@@ -8,12 +8,21 @@ import subprocess
 import sys
 
 import pytest
+from conftest import HANG_SECONDS
+from typer.testing import CliRunner
 
+from gisynth.cli import app
 from gisynth.control.auth import greet, is_loopback, read_token
 from gisynth.control.server import Pace
 from gisynth.errors import GisynthError
 
 GISYNTH = [sys.executable, "-m", "gisynth", "control"]
+
+
+def control(*options: str):
+    """``gisynth control`` in-process (the app ``python -m gisynth`` runs): its start-up checks, without
+    the 2 CPU s of a Python start; the stdin protocol below keeps a true subprocess."""
+    return CliRunner().invoke(app, ["control", *options], input=b"")
 
 
 @pytest.mark.parametrize("host, loopback", [("127.0.0.1", True), ("127.5.6.7", True), ("::1", True),
@@ -25,10 +34,10 @@ def test_loopback_addresses(host, loopback):
 
 @pytest.mark.parametrize("listen", ["0.0.0.0:0", "[::]:0", "192.0.2.1:7000"])
 def test_no_service_on_a_non_loopback_address_without_a_token(listen):
-    result = subprocess.run([*GISYNTH, "--listen", listen], input=b"", capture_output=True, timeout=60)
-    assert result.returncode == 2
-    assert result.stderr.decode().startswith(f"gisynth: error: --listen {listen}: ")
-    assert "is not a loopback address" in result.stderr.decode() and result.stderr.count(b"\n") == 1
+    result = control("--listen", listen)
+    assert result.exit_code == 2
+    assert result.stderr.startswith(f"gisynth: error: --listen {listen}: ")
+    assert "is not a loopback address" in result.stderr and result.stderr.count("\n") == 1
 
 
 @pytest.mark.parametrize("content, message", [("", "the token file is empty"), (" \n\t\n", "the token file is empty"),
@@ -39,15 +48,13 @@ def test_an_unusable_token_file_is_one_located_error(tmp_path, content, message)
     with pytest.raises(GisynthError, match=message) as raised:
         read_token(path)
     assert raised.value.diagnostic().startswith(f"{path}: error: ")
-    result = subprocess.run([*GISYNTH, "--listen", "127.0.0.1:0", "--token-file", str(path)], input=b"",
-                            capture_output=True, timeout=60)
-    assert result.returncode == 2 and result.stderr.decode() == raised.value.diagnostic() + "\n"
+    result = control("--listen", "127.0.0.1:0", "--token-file", str(path))
+    assert result.exit_code == 2 and result.stderr == raised.value.diagnostic() + "\n"
 
 
 def test_a_missing_token_file_is_refused_before_listening(tmp_path):
-    result = subprocess.run([*GISYNTH, "--listen", "127.0.0.1:0", "--token-file", str(tmp_path / "nope")],
-                            input=b"", capture_output=True, timeout=60)
-    assert result.returncode == 2 and result.stderr.decode() == f"{tmp_path / 'nope'}: error: no such file\n"
+    result = control("--listen", "127.0.0.1:0", "--token-file", str(tmp_path / "nope"))
+    assert result.exit_code == 2 and result.stderr == f"{tmp_path / 'nope'}: error: no such file\n"
 
 
 def test_the_first_line(tmp_path):
@@ -67,14 +74,14 @@ def test_the_first_line(tmp_path):
 
 def test_a_hello_on_stdin_is_welcomed_once():
     lines = b'{"type": "hello"}\n{"type": "start", "agent": "1", "environment": "ad"}\n{"type": "hello"}\n'
-    result = subprocess.run(GISYNTH, input=lines, capture_output=True, timeout=60)
+    result = subprocess.run(GISYNTH, input=lines, capture_output=True, timeout=HANG_SECONDS)
     assert [json.loads(line)["type"] for line in result.stdout.splitlines()] == ["welcome", "started", "error"]
 
 
 def test_a_token_file_without_listen_is_a_warning(tmp_path):
-    result = subprocess.run([*GISYNTH, "--token-file", str(tmp_path / "t")], input=b"", capture_output=True, timeout=60)
-    assert result.returncode == 0
-    assert result.stderr == b"gisynth: warning: --token-file has no effect without --listen\n"
+    result = control("--token-file", str(tmp_path / "t"))
+    assert result.exit_code == 0
+    assert result.stderr == "gisynth: warning: --token-file has no effect without --listen\n"
 
 
 class Clock:

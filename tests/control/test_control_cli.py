@@ -11,6 +11,7 @@ import subprocess
 import sys
 
 import pytest
+from conftest import HANG_SECONDS
 
 import gisynth
 from gisynth.control.session_client import pipe_sender, play_session
@@ -36,10 +37,10 @@ def test_300_games_against_learns_adversary_are_learns_games(door_setup, tmp_pat
     process = controller("--seed", str(seed), "--model", str(tmp_path / "control.json"))
     got = play_session(pipe_sender(process.stdin, process.stdout), door_setup, seed, 300)
     process.stdin.close()
-    assert process.wait(timeout=30) == 0, process.stderr.read()
+    assert process.wait(timeout=HANG_SECONDS) == 0, process.stderr.read()
     learned = subprocess.run([*GISYNTH, "--quiet", "learn", "--agent", "learning", "--seed", str(seed), "--games", "300",
                               "--save-model", str(tmp_path / "learn.json"), "--csv", str(tmp_path / "learn.csv")],
-                             capture_output=True, text=True, timeout=120)
+                             capture_output=True, text=True, timeout=HANG_SECONDS)
     assert learned.returncode == 0, learned.stderr
     with open(tmp_path / "learn.csv", newline="") as rows:
         games = [(row["outcome"], int(row["turns"])) for row in csv.DictReader(rows)]
@@ -73,7 +74,7 @@ def test_a_model_survives_sigkill_mid_game(door_setup, tmp_path):
     assert not send({"type": "environment", "action": "ae"})["over"]  # mid-game
     assert expected.sum() > h.static_switching().sum()
     process.kill()
-    process.wait(timeout=10)
+    process.wait(timeout=HANG_SECONDS)
     assert (load_model(model, h) == expected).all()
     # Killed while it may be writing: the file is the last model or the next one, never half of one.
     process = controller("--seed", "1", "--model", str(model))
@@ -82,7 +83,7 @@ def test_a_model_survives_sigkill_mid_game(door_setup, tmp_path):
     process.stdin.write(b'{"type": "move"}\n{"type": "environment", "action": "ef"}\n')
     process.stdin.flush()
     process.send_signal(signal.SIGKILL)
-    process.wait(timeout=10)
+    process.wait(timeout=HANG_SECONDS)
     assert (load_model(model, h) >= expected).all()
 
 
@@ -118,7 +119,7 @@ def test_10000_malformed_lines_each_get_an_error_and_the_controller_goes_on():
     assert not any(b"\n" in line for line in lines)
     payload = b"\n".join(lines) + b'\n{"type": "start", "agent": "1", "environment": "ad"}\n'
     result = subprocess.run([*GISYNTH, "control", "--max-line-bytes", "512"], input=payload, capture_output=True,
-                            timeout=120)
+                            timeout=HANG_SECONDS)
     assert result.returncode == 0, result.stderr
     replies = [json.loads(line) for line in result.stdout.splitlines()]
     assert len(replies) == len(lines) + 1
@@ -130,28 +131,28 @@ def test_10000_malformed_lines_each_get_an_error_and_the_controller_goes_on():
 def test_a_bad_spec_is_one_line_and_exit_2(tmp_path):
     spec = tmp_path / "bad.yaml"
     spec.write_text("agent:\n  states: [1]\n  bogus: 2\n")
-    result = subprocess.run([*GISYNTH, "control", str(spec)], input=b"", capture_output=True, timeout=60)
+    result = subprocess.run([*GISYNTH, "control", str(spec)], input=b"", capture_output=True, timeout=HANG_SECONDS)
     assert result.returncode == 2
     assert result.stderr.decode().count("\n") == 1 and result.stderr.startswith(str(spec).encode() + b":")
 
 
 def test_a_model_for_another_k_is_refused_at_start_up(tmp_path):
     model = tmp_path / "m.json"
-    subprocess.run([*GISYNTH, "control", "--k", "3", "--model", str(model)], input=b"", check=True, timeout=60)
-    result = subprocess.run([*GISYNTH, "control", "--model", str(model)], input=b"", capture_output=True, timeout=60)
+    subprocess.run([*GISYNTH, "control", "--k", "3", "--model", str(model)], input=b"", check=True, timeout=HANG_SECONDS)
+    result = subprocess.run([*GISYNTH, "control", "--model", str(model)], input=b"", capture_output=True, timeout=HANG_SECONDS)
     assert result.returncode == 2
     assert b"error: model is for class sl, k=3" in result.stderr
 
 
 def test_a_tcp_limit_without_listen_is_a_warning():
-    result = subprocess.run([*GISYNTH, "control", "--max-clients", "3"], input=b"", capture_output=True, timeout=60)
+    result = subprocess.run([*GISYNTH, "control", "--max-clients", "3"], input=b"", capture_output=True, timeout=HANG_SECONDS)
     assert result.returncode == 0
     assert result.stderr == b"gisynth: warning: --max-clients has no effect without --listen\n"
 
 
 def test_a_model_path_too_long_for_the_file_system_is_one_line(tmp_path):
     model = tmp_path / ("m" * 300)
-    result = subprocess.run([*GISYNTH, "control", "--model", str(model)], input=b"", capture_output=True, timeout=60)
+    result = subprocess.run([*GISYNTH, "control", "--model", str(model)], input=b"", capture_output=True, timeout=HANG_SECONDS)
     assert result.returncode == 2
     assert result.stderr.decode() == f"{model}: error: cannot write: File name too long\n"
 
@@ -159,6 +160,6 @@ def test_a_model_path_too_long_for_the_file_system_is_one_line(tmp_path):
 @pytest.mark.parametrize("value", ["99999999999999999999999", str(2**30 + 1)])
 def test_a_line_limit_past_what_memory_holds_is_a_usage_error(value):
     result = subprocess.run([*GISYNTH, "control", "--max-line-bytes", value], input=b'{"type": "move"}\n',
-                            capture_output=True, timeout=60)
+                            capture_output=True, timeout=HANG_SECONDS)
     assert result.returncode == 2 and b"Traceback" not in result.stderr
     assert b"--max-line-bytes" in result.stderr

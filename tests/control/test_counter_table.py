@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import HANG_SECONDS
 from typer.testing import CliRunner
 
 from gisynth.cli import app
@@ -55,7 +56,7 @@ def test_the_python_counter_controller_runs_alone(tmp_path):
     (tmp_path / "adversary.py").write_text(strategy_python(table, "door"))
     (tmp_path / "driver.py").write_text(DRIVER)
     run = subprocess.run([sys.executable, "-I", "-S", str(tmp_path / "driver.py"), str(tmp_path)],
-                         capture_output=True, text=True, timeout=60)
+                         capture_output=True, text=True, timeout=HANG_SECONDS)
     assert run.returncode == 0, run.stderr
     assert run.stdout.strip() in table.game.action_names[table.game.n_agent_actions:]
 

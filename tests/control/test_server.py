@@ -11,6 +11,7 @@ import sys
 import time
 
 import pytest
+from conftest import HANG_SECONDS
 
 
 @pytest.fixture
@@ -29,12 +30,12 @@ def serve():
     for process in started:
         if process.poll() is None:
             process.kill()
-        process.wait(timeout=10)
+        process.wait(timeout=HANG_SECONDS)
 
 
 class Client:
     def __init__(self, port: int):
-        self.socket = socket.create_connection(("127.0.0.1", port), timeout=10)
+        self.socket = socket.create_connection(("127.0.0.1", port), timeout=HANG_SECONDS)
         self.file = self.socket.makefile("rwb")
 
     def send(self, request: dict | bytes) -> dict:
@@ -66,7 +67,7 @@ def test_clients_play_their_own_games_on_one_model(serve):
     a.close()
     b.close()
     process.send_signal(signal.SIGTERM)
-    assert process.wait(timeout=10) == 0
+    assert process.wait(timeout=HANG_SECONDS) == 0
 
 
 def test_the_client_limit_and_a_slot_freed_mid_game(serve):
@@ -79,17 +80,18 @@ def test_the_client_limit_and_a_slot_freed_mid_game(serve):
     assert second.receive() == {}  # and closed
     second.close()
     first.close()  # mid-game
-    for _ in range(50):
+    deadline = time.monotonic() + HANG_SECONDS  # 50 tries 0.1 s apart were too few on a busy machine
+    while True:
         third = Client(port)
         reply = third.send(START)
-        if reply.get("type") == "started":
+        if reply.get("type") == "started" or time.monotonic() > deadline:
             break
         third.close()
         time.sleep(0.1)
     assert reply["type"] == "started"
     third.close()
     process.send_signal(signal.SIGINT)
-    assert process.wait(timeout=10) == 0
+    assert process.wait(timeout=HANG_SECONDS) == 0
 
 
 def test_a_line_over_the_limit_gets_an_error_and_the_client_goes_on(serve):
@@ -105,7 +107,7 @@ def test_a_line_over_the_limit_gets_an_error_and_the_client_goes_on(serve):
 def test_an_address_in_use_is_one_line(serve):
     process, port = serve()
     result = subprocess.run([sys.executable, "-m", "gisynth", "control", "--listen", f"127.0.0.1:{port}"],
-                            capture_output=True, text=True, timeout=60)
+                            capture_output=True, text=True, timeout=HANG_SECONDS)
     assert result.returncode == 2
     assert result.stderr.startswith(f"gisynth: error: cannot listen on 127.0.0.1:{port}: ")
     assert result.stderr.count("\n") == 1
@@ -143,7 +145,7 @@ def test_a_client_without_or_with_a_wrong_token_changes_nothing(serve, token_fil
     assert client.send(HELLO)["type"] == "error"  # hello is the first line only
     client.close()
     process.send_signal(signal.SIGTERM)
-    assert process.wait(timeout=10) == 0
+    assert process.wait(timeout=HANG_SECONDS) == 0
     log = process.stderr.read().decode().splitlines()
     assert [line.rsplit(": ", 1)[1] for line in log] == ["no hello", "no token", "wrong token", "wrong token"]
     assert all(line.startswith("gisynth: warning: refused 127.0.0.1:") for line in log)

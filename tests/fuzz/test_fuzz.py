@@ -22,6 +22,7 @@ from pathlib import Path
 
 import jsonschema
 import pytest
+from conftest import HANG_SECONDS
 from hostile import Case, load_seeds, make_case, make_dev_zero_case
 from typer.testing import CliRunner
 
@@ -30,10 +31,10 @@ from gisynth.control.protocol import control_schema
 
 CASES = int(os.environ.get("GISYNTH_FUZZ_CASES", "150"))
 SEED = int(os.environ.get("GISYNTH_FUZZ_SEED", "16"))
-SECONDS_PER_CASE = 20          # a hang, not a speed target: the slowest valid case takes ~2 s
-# A subprocess also starts Python and imports gisynth: 8.6 s for `solve /dev/zero` at a load of 18 on
-# 2 cores, and over 30 s once (seed 1), so its limit leaves room for a busy machine.
-SUBPROCESS_SECONDS = 90
+# A hang, not a speed target: the slowest valid case takes ~2 s on a quiet machine, and a subprocess
+# (which also starts Python and imports gisynth) took 8.6 s for `solve /dev/zero` at a load of 18 on
+# 2 cores and over 30 s once (seed 1); 20 s and 90 s were limits a busy machine could trip.
+SECONDS_PER_CASE = SUBPROCESS_SECONDS = HANG_SECONDS
 MEMORY_LIMIT = 400 * 2**20     # the interpreter with numpy maps ~170 MiB; 200 MiB on top, and margin
 
 

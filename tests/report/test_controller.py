@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import HANG_SECONDS
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from plain_controller import plain_strategy_json, plain_strategy_mealy, plain_strategy_python
@@ -84,7 +85,7 @@ def test_the_python_controller_replays_every_play_in_a_bare_interpreter(tmp_path
     (tmp_path / "driver.py").write_text(DRIVER)
     # -I -S: no site-packages, no environment, no current folder: only the standard library.
     run = subprocess.run([sys.executable, "-I", "-S", str(tmp_path / "driver.py"), str(tmp_path),
-                          str(tmp_path / "plays.json")], capture_output=True, text=True, timeout=60)
+                          str(tmp_path / "plays.json")], capture_output=True, text=True, timeout=HANG_SECONDS)
     assert run.returncode == 0, run.stderr
     results = json.loads(run.stdout)
     for (start, steps), (moves, done) in zip(plays, results):

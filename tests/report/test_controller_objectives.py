@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import HANG_SECONDS
 from plain_controller import plain_strategy_json, plain_strategy_mealy, plain_strategy_python
 from typer.testing import CliRunner
 
@@ -109,7 +110,7 @@ def test_every_lasso_of_a_standalone_controller_keeps_the_objective(tmp_path, pa
     (tmp_path / "driver.py").write_text(DRIVER)
     # -I -S: no site-packages, no environment, no current folder: only the standard library.
     run = subprocess.run([sys.executable, "-I", "-S", str(tmp_path / "driver.py"), str(tmp_path),
-                          str(tmp_path / "plays.json")], capture_output=True, text=True, timeout=60)
+                          str(tmp_path / "plays.json")], capture_output=True, text=True, timeout=HANG_SECONDS)
     assert run.returncode == 0, run.stderr
     for (_, steps, states, cycle), (moves, seen, done) in zip(plays, json.loads(run.stdout), strict=True):
         assert moves == [m for m, _ in steps]

@@ -8,6 +8,7 @@ import sys
 import time
 
 import pytest
+from conftest import HANG_SECONDS
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -95,7 +96,7 @@ def test_a_killed_sweep_process_resumes_to_the_same_bytes(door_plan, tmp_path, r
     process = subprocess.Popen([sys.executable, "-m", "gisynth", "sweep", str(plan), "-o", str(out), "--workers", "1"],
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     results = out / RESULTS
-    deadline = time.monotonic() + 60
+    deadline = time.monotonic() + HANG_SECONDS
     while time.monotonic() < deadline and process.poll() is None:
         if results.is_file():  # the first cell is written at once, the next ones every 2 s
             break

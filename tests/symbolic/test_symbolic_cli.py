@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 import pytest
-from conftest import ROOT
+from conftest import HANG_SECONDS, ROOT
 from typer.testing import CliRunner
 
 from gisynth.cli import app
@@ -99,7 +99,7 @@ def test_an_address_space_limit_is_a_one_line_error_not_an_abort() -> None:
         resource.setrlimit(resource.RLIMIT_AS, (400 << 20, 400 << 20))
 
     done = subprocess.run([sys.executable, "-m", "gisynth", "solve", str(GRID), "--backend", "symbolic"],
-                          capture_output=True, text=True, preexec_fn=limit, cwd=ROOT, timeout=120)
+                          capture_output=True, text=True, preexec_fn=limit, cwd=ROOT, timeout=HANG_SECONDS)
     assert done.returncode == 2, done.stderr
     assert len(done.stderr.strip().splitlines()) == 1 and "MiB of address space" in done.stderr
 
