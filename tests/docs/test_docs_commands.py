@@ -28,11 +28,15 @@ import re
 import shutil
 import subprocess
 import sys
+import tempfile
+import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
-from conftest import ROOT
+from conftest import HANG_SECONDS, ROOT
+from zygote import SHIM
 
 RUN = {"sh": "bash", "bash": "bash", "shell": "bash", "python": "python", "py": "python"}
 DEFAULT_TIMEOUT = 900
@@ -95,9 +99,26 @@ def _snapshot(folder: Path) -> dict[str, tuple[int, int]]:
             for p in folder.rglob("*") if p.is_file() and ".venv" not in p.parts}
 
 
+def _environment(folder: Path, server: Path) -> Path:
+    """This environment as a venv of its own whose ``bin/gisynth`` is the client of ``server``."""
+    folder.mkdir()
+    for entry in Path(sys.prefix).iterdir():
+        if entry.name != "bin":
+            (folder / entry.name).symlink_to(entry)
+    (folder / "bin").mkdir()
+    for entry in (Path(sys.prefix) / "bin").iterdir():
+        if entry.name != "gisynth":
+            (folder / "bin" / entry.name).symlink_to(entry)
+    shim = folder / "bin" / "gisynth"
+    shim.write_text(f"#!{sys.executable} -IS\n" + SHIM.format(socket=str(server)))
+    shim.chmod(0o755)
+    return folder
+
+
 @pytest.fixture(scope="module")
-def checkout(tmp_path_factory) -> Path:
-    """A copy of the tracked files with this environment as its ``.venv``: the README's set-up."""
+def checkout(tmp_path_factory) -> Iterator[Path]:
+    """A copy of the tracked files with this environment as its ``.venv``: the README's set-up,
+    with ``.venv/bin/gisynth`` served by a pre-imported gisynth of the copy (tests/docs/zygote.py)."""
     if shutil.which("bash") is None:
         pytest.skip("bash is not installed")
     folder = tmp_path_factory.mktemp("checkout")
@@ -106,8 +127,22 @@ def checkout(tmp_path_factory) -> Path:
         if source.is_file():
             (folder / name).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(source, folder / name)
-    (folder / ".venv").symlink_to(Path(sys.prefix), target_is_directory=True)
-    return folder
+    with tempfile.TemporaryDirectory(prefix="gisynth-docs-") as sockets:  # short: a socket's path is at most 107 bytes
+        socket = Path(sockets) / "gisynth"
+        venv = _environment(tmp_path_factory.mktemp("venv") / ".venv", socket)
+        (folder / ".venv").symlink_to(venv, target_is_directory=True)
+        server = subprocess.Popen([sys.executable, str(Path(__file__).with_name("zygote.py")), str(socket)], cwd=folder,
+                                  env={**os.environ, "COLUMNS": "100", "PYTHONPATH": str(folder), "PYTHONDONTWRITEBYTECODE": "1"},
+                                  stdin=subprocess.DEVNULL)
+        try:
+            deadline = time.monotonic() + HANG_SECONDS  # a guard against a hang, not a speed check
+            while not socket.exists():
+                assert server.poll() is None and time.monotonic() < deadline, "the gisynth server did not start"
+                time.sleep(0.05)
+            yield folder
+        finally:
+            server.kill()
+            server.wait(timeout=HANG_SECONDS)
 
 
 def block_text(block: Block, page_tmp: Path) -> str:
@@ -164,6 +199,12 @@ def test_markers_are_read():
 def test_the_time_limit_only_guards_against_a_hang():
     # a block is never failed for being slow on a busy machine: 60 s failed three blocks under load (issue 26)
     assert min(block.timeout for block in BLOCKS) >= 900
+
+
+def test_every_tmp_of_a_block_is_the_pages():
+    # a bare /tmp (no slash after it) is the machine's, where another run's files may lie: control.md's
+    # controller import passed on a stale /tmp/door_controller.py, and failed once that was gone
+    assert not [b.name for b in BLOCKS if re.search(r"/tmp\b(?!/)", b.text)]
 
 
 def test_a_pages_tmp_is_its_own(tmp_path):
