@@ -2,6 +2,7 @@
 it plays or refuses in one line (exit 2), never a traceback; and it refuses exactly where
 ``gisynth check`` says it cannot run (the agreement of issue 10)."""
 
+import functools
 from pathlib import Path
 
 import pytest
@@ -12,6 +13,7 @@ from gisynth.cli.app import app
 
 ROOT = Path(__file__).resolve().parent.parent.parent
 SPECS = sorted([*ROOT.glob("specs/**/*.yaml"), *ROOT.glob("tests/data/**/*.yaml")])
+LARGE = "tulip_gridworld_40"  # 3.8 M states: its check alone is 20 s of CPU, so its cases are slow
 POLICIES = [["--adversary", "optimal"], ["--adversary", "random"], ["--adversary", "static"],
             ["--agent", "no-learning", "--no-learning", "blind"]]
 runner = CliRunner()
@@ -26,6 +28,7 @@ def one_line_error(result) -> bool:
     return result.exit_code == 2 and len(lines) == 1 and (": error: " in lines[0] or lines[0].startswith("gisynth: error:"))
 
 
+@functools.cache
 def refusals(spec: Path) -> tuple[list[str], bool]:
     """What check says learn cannot do: the messages, and whether it refuses only the policies
     that need a silent action."""
@@ -40,17 +43,18 @@ def refusals(spec: Path) -> tuple[list[str], bool]:
 
 
 def test_the_specs_cover_every_reason_learn_can_refuse():
-    assert len(SPECS) >= 20
-    reasons = {m for spec in SPECS for m in refusals(spec)[0]}
+    specs = [spec for spec in SPECS if spec.stem != LARGE]  # its own (slow) case checks it
+    assert len(specs) >= 20
+    reasons = {m for spec in specs for m in refusals(spec)[0]}
     for expected in ("no 'adversary' section", "actions outside the declared alphabet", "states outside the declared",
                      "more than k", "not on the tier",
                      "⋊ may only open", "unknown environment state", "YAML syntax error"):
         assert any(expected in r for r in reasons), expected
-    assert any(refusals(spec)[1] for spec in SPECS)
+    assert any(refusals(spec)[1] for spec in specs)
 
 
-@pytest.mark.parametrize("spec", [pytest.param(p, marks=pytest.mark.slow) if p.stem == "tulip_gridworld_40" else p
-                                  for p in SPECS], ids=[str(p.relative_to(ROOT)) for p in SPECS])  # 3.8 M states: slow
+@pytest.mark.parametrize("spec", [pytest.param(p, marks=pytest.mark.slow) if p.stem == LARGE else p for p in SPECS],
+                         ids=[str(p.relative_to(ROOT)) for p in SPECS])
 def test_learn_runs_or_refuses_in_one_line_where_check_says(spec):
     cannot, static_only = refusals(spec)
     for options in POLICIES:

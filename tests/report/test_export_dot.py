@@ -5,6 +5,7 @@ Goldens live beside their specs in tests/data/export/; regenerate after an inten
 Graphviz tests are skipped when its ``dot`` program is not installed.
 """
 
+import functools
 import os
 import re
 import shutil
@@ -14,7 +15,7 @@ import networkx as nx
 import pydot
 import pytest
 from conftest import DATA, DOOR_SPECS
-from networkx.drawing.nx_pydot import read_dot
+from networkx.drawing.nx_pydot import from_pydot
 
 import gisynth
 from gisynth.pipeline import spec_dot
@@ -53,6 +54,7 @@ def attribute(item, key):
     return attributes.get(key, attributes.get(f'"{key}"'))
 
 
+@functools.cache  # pydot's parse is slow (8 s of CPU for the door game's strategy); the tests only read it
 def parsed(text):
     graphs = pydot.graph_from_dot_data(text)
     assert graphs is not None and len(graphs) == 1
@@ -73,13 +75,12 @@ PARSED = [(spec, what) for spec in ("corridor", "evil") for what in WHATS] + \
 
 
 @pytest.mark.parametrize("spec, what", PARSED)
-def test_drawings_parse_with_pydot_and_networkx(tmp_path, spec, what):
+def test_drawings_parse_with_pydot_and_networkx(spec, what):
     path = DOOR_SPECS / "opposite.yaml" if spec == "opposite" else EXPORT / f"{spec}.yaml"
-    text = spec_dot(path, what, 2000)
-    graph = parsed(text)
+    graph = parsed(spec_dot(path, what, 2000))
     assert graph.get_type() == "digraph"
-    (tmp_path / "g.dot").write_text(text, encoding="utf-8")
-    loaded = read_dot(tmp_path / "g.dot")
+    # networkx's read_dot is pydot's parse then from_pydot: the parse above, once (it is most of the cost)
+    loaded = from_pydot(graph)
     assert isinstance(loaded, nx.MultiDiGraph) and loaded.number_of_nodes() > 1
 
 
