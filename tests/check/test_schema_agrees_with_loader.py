@@ -171,7 +171,7 @@ def loader_accepts(data: Any) -> bool:
     return True
 
 
-@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture,
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture,
                                                                    HealthCheck.too_slow])
 @given(data=specs())
 def test_schema_and_loader_agree(validator: jsonschema.Draft202012Validator, data: dict) -> None:

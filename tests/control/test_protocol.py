@@ -40,7 +40,7 @@ documents = st.dictionaries(st.sampled_from(["type", "agent", "environment", "ta
                             st.sampled_from(["hello", "start", "move", "environment", "end", "stop"]) | values, max_size=5)
 
 
-@settings(max_examples=400, deadline=None)
+@settings(max_examples=200, deadline=None)  # 15 ms each: 400 cost 6 CPU s (issue 26)
 @given(document=documents | values)
 def test_the_schema_accepts_exactly_what_the_parser_accepts(document):
     document = loads(json.dumps(document))

@@ -23,7 +23,7 @@ from gisynth.solve.attractor import DEAD_END_RULES  # noqa: E402
 
 
 @pytest.mark.parametrize("kind", KINDS)
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=60, deadline=None)  # per objective: 300 random games in all (150 each cost 21 CPU s)
 @given(case=objective_games(max_states=7), dead_ends=st.sampled_from(DEAD_END_RULES))
 def test_every_repair_wins_and_no_proper_subset_does(kind, case, dead_ends):
     game, acceptance, region, outcome = solved(case[0], kind, case[1], case[2], "numpy", dead_ends)

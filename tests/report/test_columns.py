@@ -36,7 +36,7 @@ def tables(draw):
     return fields, n, expected
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=100, deadline=None)  # 40 ms each (numpy tables of up to 5 columns)
 @given(tables(), st.integers(1, 64))
 def test_rows_equal_the_per_row_reference(case, chunk_bytes):
     fields, n, expected = case  # small chunks: many of them, the last one short, the buffer reused
