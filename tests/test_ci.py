@@ -23,5 +23,5 @@ def test_ci_runs_the_readmes_test_command_then_the_slow_cases():
 def test_ci_fails_the_default_suite_past_its_budget():
     ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8")
     budget = int(re.search(r"BUDGET=\$\{GISYNTH_SUITE_BUDGET:-(\d+)\}", ci)[1])
-    assert budget <= 600  # the goal is 300 (issue 26); the suite measured 400-442 s on a quiet machine
+    assert budget <= 300  # 5 minutes on 2 cores (issue 26)
     assert re.search(r"if \(\( took > BUDGET \)\); then\n.*\n\s*exit 1", ci)
