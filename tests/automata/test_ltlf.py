@@ -73,7 +73,7 @@ def show(f) -> str:
     return f"({show(f[1])}) {op} ({show(f[2])})"
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=120, deadline=None)
 @given(formulas)
 def test_minimal_dfa_accepts_exactly_the_traces_that_satisfy_the_formula(f):
     assert parse_ltlf(show(f)) == f

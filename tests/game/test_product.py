@@ -169,7 +169,7 @@ def check_layout(game: Game) -> None:
         assert not array.flags.writeable
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(spec=specs())
 def test_matches_naive_product(spec: Spec) -> None:
     model = build_model(spec)

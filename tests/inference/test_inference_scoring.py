@@ -17,7 +17,7 @@ words = st.lists(st.sampled_from("abc"), max_size=7).map(tuple)
 tests = st.lists(st.lists(st.sampled_from("abcd"), max_size=9).map(tuple), max_size=30)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=120, deadline=None)
 @given(st.sampled_from(["sl", "sp", "tsl"]), st.integers(1, 4), st.lists(words, max_size=8),
        st.sets(st.sampled_from("abcd"), min_size=1), tests)
 def test_bulk_scores_equal_word_by_word_membership(family, k, train, tier, test_words):

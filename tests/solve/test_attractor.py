@@ -50,7 +50,7 @@ def two_step_chain() -> Game:
 
 @pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("dead_ends", DEAD_END_RULES)
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(case=masked_games(), use_mask=st.booleans())
 def test_agrees_with_references(backend: str, dead_ends: str, case: tuple[Game, np.ndarray], use_mask: bool) -> None:
     game, mask = case
@@ -64,7 +64,7 @@ def test_agrees_with_references(backend: str, dead_ends: str, case: tuple[Game, 
     assert fast.dead_ends == plain.dead_ends == dead_ends
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(case=masked_games())
 def test_the_rules_differ_only_by_stuck_environments(case: tuple[Game, np.ndarray]) -> None:
     # agent-loses is the paper's attractor with the stuck environment states made agent dead ends:

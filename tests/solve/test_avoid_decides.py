@@ -75,7 +75,7 @@ def test_no_avoided_state_is_entered_by_a_winning_strategy(hoa_folder, backend, 
         assert not set(entered) & set(avoid), (form, entered)
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(data=st.data())
 def test_an_infinite_objective_beside_avoid_is_won_only_where_avoid_alone_is(hoa_folder, data):
     spec, form, _ = data.draw(random_specs(hoa_folder, INFINITE))

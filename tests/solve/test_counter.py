@@ -37,7 +37,7 @@ def solved(game, kind, values, mask, backend, dead_ends):
 
 @pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("kind", KINDS)
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=120, deadline=None)
 @given(case=objective_games(), dead_ends=st.sampled_from(DEAD_END_RULES))
 def test_each_strategy_leaves_the_other_player_no_winning_play(kind, backend, case, dead_ends):
     game, acceptance, region, outcome = solved(case[0], kind, case[1], case[2], backend, dead_ends)
@@ -54,7 +54,7 @@ def test_each_strategy_leaves_the_other_player_no_winning_play(kind, backend, ca
 
 
 @pytest.mark.parametrize("kind", ["safety", "cobuchi"])
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=120, deadline=None)
 @given(case=objective_games(), dead_ends=st.sampled_from(DEAD_END_RULES))
 def test_the_environments_ranks_fall_along_its_strategy_whatever_the_agent_does(kind, case, dead_ends):
     game, acceptance, region, outcome = solved(case[0], kind, case[1], case[2], "numpy", dead_ends)

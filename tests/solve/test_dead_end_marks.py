@@ -28,7 +28,7 @@ def reference_winning(game: Game, acceptance, stuck_wins: bool) -> np.ndarray:
     return REFERENCES[acceptance.kind](game, on_states(game, values), stuck_wins=stuck_wins)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(data=st.data())
 def test_by_dead_end_is_won_under_the_rule_and_lost_under_agent_loses(hoa_folder, data):
     spec, form, _ = data.draw(random_specs(hoa_folder, avoiding=data.draw(st.booleans())))

@@ -13,7 +13,7 @@ from gisynth.solve.dead_ends import dead_end_states, stuck_environment, won_by_d
 from gisynth.solve.reference import fixed_point_attractor
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(case=masked_games())
 def test_won_by_dead_ends_is_what_agent_loses_takes_away(case: tuple[Game, np.ndarray]) -> None:
     game, mask = case

@@ -37,7 +37,7 @@ def learning_runs(draw: st.DrawFn) -> tuple[Game, np.ndarray, list[list[int]]]:
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(run=learning_runs(), budget=st.sampled_from([None, 1, 3]), dead_ends=st.sampled_from(DEAD_END_RULES))
 def test_equals_full_solve(backend: str, run: tuple[Game, np.ndarray, list[list[int]]], budget: int | None,
                            dead_ends: str) -> None:

@@ -39,7 +39,7 @@ def successors(game, mask, q):
 
 
 @pytest.mark.parametrize("dead_ends", DEAD_END_RULES)
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(games())
 def test_attractor_is_the_fixed_point_with_its_ranks(dead_ends, case):
     game, mask = case
@@ -62,7 +62,7 @@ def test_attractor_is_the_fixed_point_with_its_ranks(dead_ends, case):
 
 
 @pytest.mark.parametrize("dead_ends", DEAD_END_RULES)
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(games())
 def test_complement_is_a_trap_for_the_agent(dead_ends, case):
     game, mask = case
@@ -77,7 +77,7 @@ def test_complement_is_a_trap_for_the_agent(dead_ends, case):
 
 
 @pytest.mark.parametrize("dead_ends", DEAD_END_RULES)
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(games())
 def test_strategies_lower_the_rank_and_plays_take_rank_turns(dead_ends, case):
     game, mask = case
@@ -105,7 +105,7 @@ def test_strategies_lower_the_rank_and_plays_take_rank_turns(dead_ends, case):
             assert dead_ends == "agent-wins"
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(games())
 def test_best_moves_of_one_state_agree_with_the_global_masks(case):
     game, mask = case

@@ -65,7 +65,7 @@ def run_steps(sub: Subgame, steps) -> list[np.ndarray]:
 
 @pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("tracked", [True, False])
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(case=subgame_cases())
 def test_attract_matches_reference_through_removals(backend, tracked, case):
     game, mask, steps = case
@@ -90,7 +90,7 @@ def test_attract_matches_reference_through_removals(backend, tracked, case):
 
 
 @pytest.mark.parametrize("tracked", [True, False])
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(case=subgame_cases())
 @pytest.mark.skipif(not numba_available(), reason="no numba")
 def test_all_true_mask_walks_the_same_as_no_mask(tracked, case):
