@@ -50,6 +50,7 @@ def test_an_unreachable_scheduler_is_one_error(busy_plan, tmp_path):
         run_sweep(busy_plan, tmp_path / "out", DaskEngine("tcp://127.0.0.1:9", timeout=1))
 
 
+@pytest.mark.slow  # a scheduler, two nannies and their workers, each importing gisynth: 19 CPU s
 def test_a_dask_cluster_with_a_killed_worker_gives_the_local_table(busy_plan, tmp_path, reference_csv):
     distributed = pytest.importorskip("distributed", reason="the Dask engine needs dask.distributed")
     expected = reference_csv(busy_plan, tmp_path / "local")
