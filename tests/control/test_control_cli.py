@@ -1,5 +1,6 @@
 """``gisynth control`` as a subprocess (the acceptance of issue 14): it plays ``gisynth learn``'s
-learning agent game for game, its model file survives a SIGKILL, and no line breaks it."""
+learning agent game for game, its model file survives a SIGKILL, and no line breaks it; its
+start-up checks (in-process)."""
 
 from __future__ import annotations
 
@@ -12,8 +13,10 @@ import sys
 
 import pytest
 from conftest import HANG_SECONDS
+from typer.testing import CliRunner
 
 import gisynth
+from gisynth.cli import app
 from gisynth.control.session_client import pipe_sender, play_session
 from gisynth.learn.experiment import prepare
 from gisynth.learn.model_file import load_model
@@ -128,38 +131,43 @@ def test_10000_malformed_lines_each_get_an_error_and_the_controller_goes_on():
     assert sum("longer than the limit of 512 bytes" in r["error"] for r in replies[:-1]) > 500
 
 
+def control(*options: str, stdin: bytes = b""):
+    """``gisynth control`` in-process (the app ``python -m gisynth`` runs): the start-up checks below
+    are not about the process boundary, and a Python start costs 1.4 CPU s each."""
+    return CliRunner().invoke(app, ["control", *options], input=stdin)
+
+
 def test_a_bad_spec_is_one_line_and_exit_2(tmp_path):
     spec = tmp_path / "bad.yaml"
     spec.write_text("agent:\n  states: [1]\n  bogus: 2\n")
-    result = subprocess.run([*GISYNTH, "control", str(spec)], input=b"", capture_output=True, timeout=HANG_SECONDS)
-    assert result.returncode == 2
-    assert result.stderr.decode().count("\n") == 1 and result.stderr.startswith(str(spec).encode() + b":")
+    result = control(str(spec))
+    assert result.exit_code == 2
+    assert result.stderr.count("\n") == 1 and result.stderr.startswith(f"{spec}:")
 
 
 def test_a_model_for_another_k_is_refused_at_start_up(tmp_path):
     model = tmp_path / "m.json"
-    subprocess.run([*GISYNTH, "control", "--k", "3", "--model", str(model)], input=b"", check=True, timeout=HANG_SECONDS)
-    result = subprocess.run([*GISYNTH, "control", "--model", str(model)], input=b"", capture_output=True, timeout=HANG_SECONDS)
-    assert result.returncode == 2
-    assert b"error: model is for class sl, k=3" in result.stderr
+    assert control("--k", "3", "--model", str(model)).exit_code == 0
+    result = control("--model", str(model))
+    assert result.exit_code == 2
+    assert "error: model is for class sl, k=3" in result.stderr
 
 
 def test_a_tcp_limit_without_listen_is_a_warning():
-    result = subprocess.run([*GISYNTH, "control", "--max-clients", "3"], input=b"", capture_output=True, timeout=HANG_SECONDS)
-    assert result.returncode == 0
-    assert result.stderr == b"gisynth: warning: --max-clients has no effect without --listen\n"
+    result = control("--max-clients", "3")
+    assert result.exit_code == 0
+    assert result.stderr == "gisynth: warning: --max-clients has no effect without --listen\n"
 
 
 def test_a_model_path_too_long_for_the_file_system_is_one_line(tmp_path):
     model = tmp_path / ("m" * 300)
-    result = subprocess.run([*GISYNTH, "control", "--model", str(model)], input=b"", capture_output=True, timeout=HANG_SECONDS)
-    assert result.returncode == 2
-    assert result.stderr.decode() == f"{model}: error: cannot write: File name too long\n"
+    result = control("--model", str(model))
+    assert result.exit_code == 2
+    assert result.stderr == f"{model}: error: cannot write: File name too long\n"
 
 
 @pytest.mark.parametrize("value", ["99999999999999999999999", str(2**30 + 1)])
 def test_a_line_limit_past_what_memory_holds_is_a_usage_error(value):
-    result = subprocess.run([*GISYNTH, "control", "--max-line-bytes", value], input=b'{"type": "move"}\n',
-                            capture_output=True, timeout=HANG_SECONDS)
-    assert result.returncode == 2 and b"Traceback" not in result.stderr
-    assert b"--max-line-bytes" in result.stderr
+    result = control("--max-line-bytes", value, stdin=b'{"type": "move"}\n')
+    assert result.exit_code == 2 and isinstance(result.exception, SystemExit)  # no traceback
+    assert "--max-line-bytes" in result.stderr
