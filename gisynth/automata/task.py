@@ -12,6 +12,10 @@ import numpy as np
 
 from gisynth import limits
 from gisynth.arrays import csr_positions, readonly
+from gisynth.automata.conditions import task_states, task_targets
+from gisynth.automata.hoa_task import spec_hoa_task
+from gisynth.automata.ltlf import spec_ltlf_task
+from gisynth.automata.objective_tasks import patrol_task, persist_task, safe_task, with_avoid
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task_automaton import TaskAutomaton, check_table_size
 from gisynth.errors import Location, SpecError
@@ -94,7 +98,7 @@ def _visit_all(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]], wher
     full = (1 << len(order)) - 1
     if full in position:
         final[position[full]] = True
-    return TaskAutomaton(names, agent.states, "states", table, initial, final)
+    return TaskAutomaton(names, agent.states, "states", table, initial, final, parts=tuple(order), visited=values)
 
 
 def _visited_in_any_order(indptr: np.ndarray, successor: np.ndarray, bit_of: np.ndarray,
@@ -193,12 +197,9 @@ def _written_out(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -
     return TaskAutomaton(states, tuple(symbols), fsa.reads, table, initial, final)
 
 
-def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
-    """The task automaton of ``spec`` over the built players' names."""
-    # late: these builders make TaskAutomaton objects, as hoa_task does
-    from gisynth.automata.conditions import task_states, task_targets
-    from gisynth.automata.objective_tasks import patrol_task, persist_task, safe_task, with_avoid
-
+def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton, avoid: bool = True) -> TaskAutomaton:
+    """The task automaton of ``spec`` over the built players' names; ``avoid=False``: without
+    its ``avoid`` set (a repair that relaxes it marks the avoided states lost itself)."""
     task = spec.task
     if task.visit_all is not None:
         where = spec.source.locate(("task", "visit_all"))
@@ -217,22 +218,17 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
     elif task.persist is not None:
         built = persist_task(agent, task_states(spec, agent, "persist"))
     elif task.ltlf is not None:
-        from gisynth.automata.ltlf import spec_ltlf_task
-
         built = spec_ltlf_task(spec, agent, environment)
     elif task.hoa is None:
         built = safe_task(agent)
     else:
-        from gisynth.automata.hoa_task import (
-            spec_hoa_task,  # late: hoa_task.py builds a TaskAutomaton
-        )
-
         built = spec_hoa_task(spec, agent, environment)
-    if task.avoid is not None:
+    if task.avoid is not None and avoid:
         if built.reads != "states":
             raise SpecError("avoid names agent states, but this task reads actions",
                             spec.source.locate(("task", "avoid")), "write the task over agent states, or drop avoid")
         built = with_avoid(built, agent, task_states(spec, agent, "avoid"))
-    for array in (built.next, built.initial, built.final):
-        readonly(array)
+    for array in (built.next, built.initial, built.final, built.visited):
+        if array is not None:
+            readonly(array)
     return built

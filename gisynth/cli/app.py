@@ -16,7 +16,9 @@ conventions live here and only here, so a new command gets them by using these h
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import functools
+import inspect
 import re
 import sys
 from collections.abc import Callable, Iterator
@@ -34,7 +36,8 @@ if TYPE_CHECKING:
     from gisynth.spec.models import Spec
 
 # pydantic's wording of an option's bad value (typer validates with it), said as gisynth says it.
-_PYDANTIC_WORDING = ((re.compile(r"^Value error, "), ""), (re.compile(r"^Input should"), "should"))
+_PYDANTIC_WORDING = ((re.compile(r"^Value error, "), ""), (re.compile(r"^Input should"), "should"),
+                     (re.compile(r", unable to parse string as an? \w+$"), ""))
 
 
 def usage_diagnostic(error: click.ClickException) -> str:
@@ -48,6 +51,7 @@ def usage_diagnostic(error: click.ClickException) -> str:
         name = error.param.opts[0] if error.param.param_type_name == "option" else error.param.name
         message = f"{name}: {message}"
     context = getattr(error, "ctx", None)
+    message = " ".join(message.split())  # click lists a missing option's choices one a line
     return diagnostic("error", message.rstrip("."), Location(),
                       f"{context.command_path} -h lists the options" if context is not None else None)
 
@@ -62,7 +66,7 @@ def _flag_type(option: TyperOption, ctx: Any) -> str | None:
 
 
 _typed = TyperOption.display_type_rich
-TyperOption.display_type_rich = _flag_type  # type: ignore[method-assign, assignment]
+TyperOption.display_type_rich = _flag_type  # type: ignore[method-assign, assignment]  # typer's help hook, replaced
 
 
 class _OneLineErrors(TyperGroup):
@@ -70,9 +74,17 @@ class _OneLineErrors(TyperGroup):
     one line every gisynth error is, instead of a boxed framework message; exit code 2. The
     commands are listed in ``WORKFLOW`` order."""
 
-    def list_commands(self, ctx: typer.Context) -> list[str]:  # type: ignore[override]
+    def list_commands(self, ctx: typer.Context) -> list[str]:  # type: ignore[override]  # typer passes its Context
         names = super().list_commands(ctx)
         return sorted(names, key=lambda name: WORKFLOW.index(name) if name in WORKFLOW else len(WORKFLOW))
+
+    def get_command(self, ctx: typer.Context, name: str) -> Any:  # type: ignore[override]
+        """A command whose listed description is its first paragraph as one text: typer's rich
+        help keeps the docstring's line breaks there, which cut sentences at the source's width."""
+        command = super().get_command(ctx, name)
+        if command is not None and command.short_help is None and command.help:
+            command.short_help = " ".join(inspect.cleandoc(command.help).split("\n\n")[0].split())
+        return command
 
     def main(self, args: Any = None, prog_name: str | None = None, complete_var: str | None = None,  # type: ignore[override]
              standalone_mode: bool = True, **kwargs: Any) -> Any:
@@ -119,6 +131,19 @@ def user_errors() -> Iterator[None]:
         raise typer.Exit(error.exit_code) from None
 
 
+@contextlib.contextmanager
+def as_option(parameter: str, option: str) -> Iterator[None]:
+    """An error the library locates at its ``parameter`` (``start``), named as the option that
+    set it (``--from``), as an option error is."""
+    try:
+        yield
+    except GisynthError as error:
+        if error.location.path == parameter and error.location.file is None:
+            error.location = dataclasses.replace(error.location, path=option)
+            error.args = (str(error),)
+        raise
+
+
 def quiet() -> bool:
     """Whether ``--quiet`` was given (stdout carries no report, stderr no progress)."""
     return console.quiet
@@ -128,13 +153,13 @@ def read_spec(spec: Path | None) -> Spec:
     """Load a spec argument: a file, ``-`` for stdin, or None for the built-in door game."""
     from gisynth import pipeline
     from gisynth.spec.input_files import read_stream
-    from gisynth.spec.load import loads_spec
+    from gisynth.spec.load import load_spec, loads_spec
 
     if spec is None:
-        return pipeline.load_spec(pipeline.builtin_spec_path())
+        return load_spec(pipeline.builtin_spec_path())
     if str(spec) == STDIN:
         return loads_spec(read_stream(sys.stdin.buffer, Path(STDIN_NAME)), STDIN_NAME)
-    return pipeline.load_spec(spec)
+    return load_spec(spec)
 
 
 @contextlib.contextmanager
@@ -176,4 +201,4 @@ def _root(
     """Symbolic planning and control with game theory and grammatical inference."""
     console.quiet = quiet_option
     # A terminal's width is the user's; a pipe or a log has no width, so nothing is cut or wrapped.
-    console.width = None if console.is_terminal else PIPE_WIDTH  # type: ignore[assignment]
+    console.width = None if console.is_terminal else PIPE_WIDTH  # type: ignore[assignment]  # typed int; None is rich's own default (detect)

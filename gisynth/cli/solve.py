@@ -2,19 +2,21 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from enum import Enum
 from pathlib import Path
-from collections.abc import Callable
 from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from gisynth.cli.app import app, console, progress, quiet, read_spec, user_errors
+from gisynth.cli.app import app, as_option, console, progress, quiet, read_spec, user_errors
 from gisynth.errors import GisynthError
 from gisynth.game.product import DEFAULT_MAX_STATES
 
 if TYPE_CHECKING:
     from gisynth.explain.spoiling import Spoiling
+    from gisynth.solve.solution import Solution
+
 
 class RequireChoice(str, Enum):
     any = "any"
@@ -39,7 +41,10 @@ def solve(
     explain: Annotated[bool, typer.Option("--explain", help="Why each lost initial state (or the --from one) is lost: "
                                                             "the environment's spoiling play and its cause (docs/explain.md).")] = False,
     repairs: Annotated[int | None, typer.Option("--repairs", min=1, help="With --explain: up to N inclusion-minimal sets of "
-                                                                     "environment actions whose removal wins each lost state.")] = None,
+                                                                     "changes that win each lost state: environment actions to "
+                                                                     "forbid, visit_all targets to drop, avoided states to allow, "
+                                                                     "world doors to add, environment moves at one state to switch "
+                                                                     "off (docs/explain.md).")] = None,
     backend: Annotated[BackendChoice, typer.Option(help="explicit (every state), symbolic (BDDs, docs/symbolic.md) "
                                                    "or auto (symbolic for large products it supports).")] = BackendChoice.auto,
 ) -> None:
@@ -47,14 +52,14 @@ def solve(
     show the winning initial states and a winning play (fastest for reach, a lasso otherwise)."""
     from gisynth import pipeline
     from gisynth.files import write_atomic
-    from gisynth.report.explanation import explanations_json, show_explanations
+    from gisynth.report.explanation import explained, explanations_json, show_explanations
     from gisynth.report.solution import show_solution, solution_json_chunks
     from gisynth.solve.solution import Solution
     from gisynth.symbolic import report as symbolic_report
     from gisynth.symbolic.choice import Choice, choose_backend
     from gisynth.symbolic.solution import SymbolicSolution
 
-    with user_errors():
+    with user_errors(), as_option("start", "--from"):
         with progress("reading the spec") as advance:
             loaded = read_spec(spec)
             if explain and backend.value == "symbolic":
@@ -75,7 +80,7 @@ def solve(
                 raise GisynthError("--repairs needs --explain (the repairs are of the lost states it explains)",
                                    hint="gisynth solve --explain --repairs N")
             if explain and isinstance(solution, Solution):
-                plays, fixes = _explained(solution, start, repairs, advance)
+                plays, fixes = explained(solution, start, repairs, lambda name: advance(0, name), max_states)
         if json_out is not None:
             if isinstance(solution, SymbolicSolution):
                 write_atomic(json_out, [symbolic_report.solution_json(solution)])
@@ -92,23 +97,6 @@ def solve(
             console.print(choice.reason, markup=False)
     if require is not None and not realized(solution.winning_fraction, require.value):
         raise typer.Exit(UNREALIZABLE)
-
-
-def _explained(solution: Solution, start: str | None, repairs: int | None,
-               advance: Callable[..., None]) -> tuple[list[tuple[int, Spoiling | None]], dict[int, list[tuple[str, ...]]] | None]:
-    """The spoiling play of each lost initial state (or of ``start``), and up to ``repairs``
-    repairs of each, for ``solve --explain``."""
-    from gisynth.explain.repairs import Resolver
-    from gisynth.explain.repairs import repairs as find_repairs
-    from gisynth.explain.spoiling import explain as spoiling_plays
-
-    advance(0, "explaining the lost states")
-    plays = spoiling_plays(solution, start)
-    if repairs is None:
-        return plays, None
-    advance(0, "searching repairs")
-    resolver = Resolver(solution)
-    return plays, {q: find_repairs(solution, q, repairs, resolver) for q, play in plays if play is not None}
 
 
 def realized(winning_fraction: float, require: str) -> bool:

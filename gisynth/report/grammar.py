@@ -9,8 +9,9 @@ string.
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping
 
-from rich.console import Console, Group
+from rich.console import Console, Group, RenderableType
 from rich.table import Table
 from rich.text import Text
 
@@ -38,7 +39,7 @@ def title(result: InferenceResult) -> str:
         tier = tier.replace("on tier", "on learned tier") + \
             (" (identified by the data)" if result.tier_identified else " (not yet identified by the data)")
     return (f"{CLASS_NAMES.get(grammar.family, grammar.family)}-{grammar.k} grammar{tier} from "
-            f"{result.sample.path}: {len(grammar)} factors, {result.n_words} words")
+            f"{result.sample.path}: {len(grammar):,} factors, {result.n_words:,} words")
 
 
 def grammar_table(result: InferenceResult) -> Table:
@@ -73,7 +74,7 @@ def summary_table(result: InferenceResult) -> Table:
     labeled, agree = result.labeled()
     if labeled:
         table.add_row("labeled", str(labeled))
-        table.add_row("accuracy", f"{agree / labeled:.2%} ({agree} of {labeled})")
+        table.add_row("accuracy", f"{agree / labeled:.2%} ({agree:,} of {labeled:,})")
     return table
 
 
@@ -93,10 +94,10 @@ def render_inference(console: Console, result: InferenceResult, lines: bool = Fa
     """Print the grammar and, if there was a test file, the summary of its lines, the first
     ``rejections`` rejected lines with their factors and, with ``lines``, every line's verdict;
     each under a one-line heading (a table title would wrap at the width of a narrow table)."""
-    parts: list = [Text(title(result), style="bold"), grammar_table(result)]
+    parts: list[RenderableType] = [Text(title(result), style="bold"), grammar_table(result)]
     if result.test_path is not None:
         n = result.n_tests
-        heading = f"membership of {result.test_path}: {result.n_accepted} of {n} in L(G)"
+        heading = f"membership of {result.test_path}: {result.n_accepted:,} of {n:,} in L(G)"
         parts += [Text(heading, style="bold"), summary_table(result)]
         if result.n_accepted < n:
             parts += [Text(f"first rejections (of {n - result.n_accepted})", style="bold"),
@@ -128,7 +129,7 @@ def inference_json(result: InferenceResult) -> str:
     return _dumps(document)
 
 
-def _dumps(document: dict) -> str:
+def _dumps(document: Mapping[str, object]) -> str:
     """JSON with sorted keys, one top-level entry per line and one factor or test per line."""
     def dump(value: object) -> str:
         return json.dumps(value, ensure_ascii=False, sort_keys=True)

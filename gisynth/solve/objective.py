@@ -69,15 +69,16 @@ def reach_acceptance(game: Game) -> Acceptance:
 
 def on_states(game: Game, values: np.ndarray) -> np.ndarray:
     """A per-task-state array lifted to game states (the task component of each state)."""
-    return np.asarray(values)[game.components[:, 3]]
+    lifted: np.ndarray = np.asarray(values)[game.components[:, 3]]
+    return lifted
 
 
 def first_per_source(game: Game, mask: np.ndarray) -> np.ndarray:
     """The lowest edge of the edge mask ``mask`` from each state, -1 where none."""
     strategy = np.full(game.n_states, -1, dtype=np.int32)
     edges = np.flatnonzero(mask)
-    src = game.source[edges]
-    first = np.unique(src, return_index=True)[1]
+    src = game.source[edges]  # non-decreasing (CSR): a state's first edge is where src changes
+    first = np.flatnonzero(np.concatenate(([True], src[1:] != src[:-1]))) if len(src) else edges
     strategy[src[first]] = edges[first]
     return strategy
 
@@ -170,7 +171,8 @@ def lasso(game: Game, outcome: Outcome, start: int) -> Lasso:
         raise SolveError(f"state {game.label(start)} is not winning for the agent: no winning play")
     enabled = outcome.edge_mask
     seen: dict[int, int] = {}
-    states, edges = [start], []
+    states: list[int] = [start]
+    edges: list[int] = []
     q = start
     while q not in seen:
         seen[q] = len(states) - 1

@@ -22,16 +22,21 @@ import yaml
 
 from gisynth import limits
 from gisynth.errors import GisynthError, Location, SpecError, one_line
-from gisynth.spec.compose import (COLUMN, KIND, LINE, MAPPING, SEQUENCE, STR_TAG, STYLE, TAG, VALUE, Node, compose,
-                                  scalar_value, start_of)
+from gisynth.spec.compose import (COLUMN, KIND, LINE, MAPPING, SCALAR, SEQUENCE, STR_TAG, STYLE, TAG, VALUE, Node,
+                                  compose, scalar_value, start_of)
 from gisynth.spec.input_files import read_input
-from gisynth.spec.marks import Marks, event_marks
+from gisynth.spec.marks import Marks, SpecPath, event_marks
 
 # What YAML 1.1 allows in a stream (its "printable" set), plus the lone surrogates it forbids.
 _NOT_PRINTABLE = re.compile("[^\x09\x0A\x0D\x20-\x7E\x85\xA0-\uD7FF\uE000-\uFFFD\U00010000-\U0010FFFF]")
 _SURROGATE = re.compile("[\ud800-\udfff]")
 # YAML also breaks lines at U+0085, U+2028 and U+2029; editors break only at these.
 _EDITOR_BREAK = re.compile(r"\r\n|\r|\n")
+
+# The booleans of YAML 1.2 (and of JSON Schema's view of a spec): a flag is true or false. YAML 1.1,
+# which PyYAML reads, also makes yes, no, on and off booleans; those are refused, with the field.
+_BOOL_TAG = "tag:yaml.org,2002:bool"
+_BOOLEANS = frozenset({"true", "True", "TRUE", "false", "False", "FALSE"})
 
 _STANDARD_TAGS = {
     STR_TAG,
@@ -179,7 +184,7 @@ class _Builder:
         self.nodes = 0
         self.constructor = yaml.SafeLoader("")
 
-    def fail(self, node: Node, message: str, loc: tuple, hint: str | None = None) -> SpecError:
+    def fail(self, node: Node, message: str, loc: SpecPath, hint: str | None = None) -> SpecError:
         return SpecError(message, Location(self.file, node[LINE], node[COLUMN], format_path(loc) or None), hint)
 
     def build(self, node: Node, loc: tuple[str | int, ...], key: bool = False) -> Any:
@@ -194,6 +199,9 @@ class _Builder:
         kind, tag, value = node[KIND], node[TAG], node[VALUE]
         if tag not in _STANDARD_TAGS:
             raise self.fail(node, f"YAML tag {tag!r} is not allowed", loc, "specs are data: only plain YAML values are read")
+        if tag == _BOOL_TAG and kind == SCALAR and value not in _BOOLEANS:
+            raise self.fail(node, f"{value} is a boolean only in YAML 1.1: write true or false (a flag) "
+                                  f"or '{value}' (the word)", loc)
         if kind == MAPPING:
             result: dict[Any, Any] = {}
             for key_node, value_node in value:
@@ -239,8 +247,9 @@ def paused_gc() -> Iterator[None]:
             gc.enable()
 
 
-def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
-    """Read a spec file safely; return its data and where each value stands.
+def read_yaml(path: Path | str, what: str = "spec file") -> tuple[Any, SourceMap]:
+    """Read a spec file (or another YAML input: ``what`` names it) safely; return its data and
+    where each value stands.
 
     Raises
     ------
@@ -248,7 +257,7 @@ def read_yaml(path: Path | str) -> tuple[Any, SourceMap]:
         For a missing file, a folder, an oversize or undecodable file, a YAML syntax error, a
         non-standard tag or an alias bomb; the message names the file and, where known, the line.
     """
-    return parse_yaml(read_input(path), Path(path))
+    return parse_yaml(read_input(path, what), Path(path))
 
 
 def _compose(text: str, positions: TextPositions) -> Node | None:
