@@ -22,6 +22,7 @@ from gisynth.game.compiled import Game
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.game.true_game import compile_game
 from gisynth.learn.hypothesis import Hypothesis, build_hypothesis
+from gisynth.learn.learned_tier import TierGames, needs_tier, tier_games_for
 from gisynth.learn.objective import solve_truth
 from gisynth.learn.session import (
     AGENTS,
@@ -40,23 +41,34 @@ from gisynth.spec.models import Spec
 class LearningSetup:
     """The true game with its winning region (the attractor, for reach) and the agent's
     precompiled hypothesis; ``true_outcome`` is the true game solved for an objective other
-    than reach (None for reach)."""
+    than reach (None for reach); ``tier_games`` is set when the learning agent learns the tier
+    (``learn.learned_tier``; ``hypothesis`` is then the one on every symbol, where it starts)."""
 
     spec: Spec
     true_game: Game
     true_region: Region
     hypothesis: Hypothesis
     true_outcome: Outcome | None = None
+    tier_games: TierGames | None = None
 
 
 def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: str | None = None,
             k: int | None = None, tier: tuple[str, ...] | None = None) -> LearningSetup:
-    """Compile the true game and G^(0) once (for the spec's class, or the class, k, tier given)."""
+    """Compile the true game and G^(0) once (for the spec's class, or the class, k, tier given).
+
+    Raises ``LearnError`` for a GR(1) task (once the adversary is known, as ``check`` reports it):
+    its assumptions read the spec's environment states, which the learner's hypothesis does not have.
+    """
     model = build_model(spec)
     game = compile_game(model, max_states)
-    hypothesis = build_hypothesis(model, true_environment(spec, model.environment), language_class, k, tier, max_states)
+    truth = true_environment(spec, model.environment)
+    hypothesis = build_hypothesis(model, truth, language_class, k, tier, max_states)
+    if spec.task.assume is not None:
+        raise LearnError("learning on a GR(1) task (task.assume) is not supported yet: the assumptions read the "
+                         "environment's states, which the learner's hypothesis does not have",
+                         spec.source.locate(("task", "assume")), "solve it with gisynth solve, or drop task.assume")
     region, outcome = solve_truth(game, model.task.condition(), spec.task.dead_ends)
-    return LearningSetup(spec, game, region, hypothesis, outcome)
+    return LearningSetup(spec, game, region, hypothesis, outcome, tier_games_for(model, truth, hypothesis, tier, max_states))
 
 
 def check_policy(spec: Spec, setup: LearningSetup, adversary: str, no_learning: str = "replan") -> None:
@@ -133,10 +145,12 @@ class Experiment:
             on_game: Callable[[str, int, str], None] | None = None) -> ExperimentReport:
         self.games = games
         s = self.setup
+        if s.tier_games is not None and self.initial_switching is not None and "learning" in self.agents:
+            raise needs_tier(s.tier_games.spec, "an initial switching function (a full or loaded model)")
         for agent in self.agents:
             session = Session(s.true_game, s.true_region, s.hypothesis, agent, self.adversary, self.seed,
                               self.max_turns_per_game, self.initial_switching, no_learning=self.no_learning,
-                              true_outcome=s.true_outcome)
+                              true_outcome=s.true_outcome, tier_games=s.tier_games)
             if self.on_move is not None:
                 session.on_move = lambda move, agent=agent, hear=self.on_move: hear(agent, move)
             self.sessions.append(session)

@@ -13,8 +13,8 @@ lifted to game states through the task component (``automata.acceptance``), and:
   environment loses under the paper's rule (``dead_ends="agent-wins"``: Attr_agent(environment
   dead ends) is won) and wins under ``"agent-loses"`` (they join the lost seeds); the lost
   states (``Game.lost``: an avoided state was entered) are lost seeds under both, stuck or not.
-  What is left is a total subgame, a trap for both players, on which ``solve.buchi`` and
-  ``solve.parity`` run.
+  What is left is a total subgame, a trap for both players, on which ``solve.buchi``,
+  ``solve.parity`` and ``solve.gr1`` run.
 
 The strategy is memoryless on the product (its memory is the task state): ``strategy[q]`` is the
 edge q's owner plays when it wins from q, -1 where it loses. A play of both strategies (the
@@ -34,6 +34,7 @@ from gisynth.errors import SolveError
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
 from gisynth.solve.attractor import PAPERS_RULE, DeadEnds, Region, attractor, stuck_environment_won
 from gisynth.solve.buchi import buchi, cobuchi
+from gisynth.solve.gr1 import gr1
 from gisynth.solve.parity import zielonka
 from gisynth.solve.safety import safety
 from gisynth.solve.strategy import Play, environment_replies, optimal_strategy
@@ -142,6 +143,8 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
             result = cobuchi(sub, AGENT, marks)
             winning |= result.winning
             iterations = result.iterations
+        elif acceptance.kind == "gr1":
+            winning |= gr1(sub, marks, _assumptions(game, acceptance))
         else:
             winning |= zielonka(sub, on_states(game, acceptance.priorities()))
     strategy = sub.strategy
@@ -149,6 +152,21 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
     strategy[~owner_wins] = -1
     mask = None if edge_mask is None else readonly(sub.enabled.copy())
     return Outcome(acceptance, readonly(winning), readonly(strategy), mask, iterations=iterations)
+
+
+def _assumptions(game: Game, acceptance: Acceptance) -> list[np.ndarray]:
+    """GR(1)'s assumptions (over the spec's environment states) lifted to game states.
+
+    Raises
+    ------
+    SolveError
+        If the game's environment is another one (a learner's hypothesis over its own states).
+    """
+    if any(len(a) != len(game.environment_states) for a in acceptance.assume):
+        raise SolveError("GR(1) (task.assume) is solved on the spec's own environment only: learning on a GR(1) "
+                         "task is not supported yet")
+    environment = game.components[:, 1]
+    return [np.asarray(a)[environment] for a in acceptance.assume]
 
 
 def region_of(outcome: Outcome, dead_ends: DeadEnds = PAPERS_RULE) -> Region:
