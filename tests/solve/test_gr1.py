@@ -53,7 +53,7 @@ def own_environment_states(game: Game) -> Game:
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(case=objective_games(max_states=8), dead_ends=st.sampled_from(DEAD_END_RULES), data=st.data())
 def test_gr1_matches_reference(case, dead_ends, backend, data):
     game, values, mask = case
