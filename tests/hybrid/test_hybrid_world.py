@@ -122,7 +122,7 @@ def test_world_validation_errors(change, message):
     ({"rooms": {"A": [[0, 0], [1, 0]]}}, r"^world\.rooms\.A\.polygon: Tuple should have at least 3 items"),
     ({"rooms": {"A": {"polygon": [[0, 0], [1, 0], [0, 1]], "colour": "red"}}},
      r"^world\.rooms\.A\.colour: Extra inputs are not permitted$"),
-    ({"rooms": {True: [[0, 0], [1, 0], [0, 1]]}}, r"^world\.rooms\.True: a name must be a string or an integer \(quote words"),
+    ({"rooms": {True: [[0, 0], [1, 0], [0, 1]]}}, r"^world\.rooms\.True: a name must be a string or an integer \(quote 'true' or 'false' to use the word\)$"),
     ({"rooms": {"A": [[0, 0], [1, 0], [0, "x"]]}}, r"^world\.rooms\.A\.polygon\[2\]\[1\]: Input should be a valid number"),
     ({"rooms": {"A": [[0, 0], [1, 0], [0, 1]]}, "robot": {"gain": -1}},
      r"^world\.robot\.gain: Input should be greater than 0$"),
