@@ -16,7 +16,7 @@ from gisynth.learn.outcomes import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
 
 
 # Spelled out for the type checker (an Enum built from a tuple has no members it can see); the
-# values are learn.session's AGENTS, ADVERSARIES and NO_LEARNING, which tests/cli checks they match.
+# values are learn.outcomes' AGENTS, ADVERSARIES and NO_LEARNING, which tests/cli checks they match.
 class AgentChoice(str, Enum):
     learning = "learning"
     no_learning = "no-learning"
