@@ -15,7 +15,8 @@ Each case runs in a fresh subprocess (its peak memory is its own), kernels warme
 table gives, per transition of the game (the unit of the issue's figures; ``walked`` says how
 many predecessor edges the attractor's states have, which is what both passes read): the warm attractor (``attractor`` on a
 game whose predecessor lists are cached), the cold one (predecessor lists built too, as a first
-solve does), the floor build of the predecessor CSR (a counting sort), both floor kernels, and the ratios the
+solve does), the build of the predecessor CSR (``game.kernels.predecessor_lists``: already the floor's
+counting sort, count, prefix and scatter, with no other work), both floor kernels, and the ratios the
 issue's acceptance reads (warm / floor random; cold / (CSR build + floor random)). Timings are
 medians of ``--repeat`` runs, interleaved (attractor, floor, floor, ...) so that a load change
 hits them alike; the machine and its load average are printed beside them.
@@ -31,6 +32,8 @@ import statistics
 import subprocess
 import sys
 import time
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -56,22 +59,7 @@ def _floor_kernel(rindptr: np.ndarray, ids: np.ndarray, queue: np.ndarray, lengt
     return tail
 
 
-def _floor_csr_kernel(indptr: np.ndarray, targets: np.ndarray, rindptr: np.ndarray, preds: np.ndarray) -> None:
-    # A counting sort of the edges by target, the least a reverse CSR costs: count, prefix, scatter.
-    n = len(indptr) - 1
-    for e in range(len(targets)):
-        rindptr[targets[e] + 1] += 1
-    for q in range(n):
-        rindptr[q + 1] += rindptr[q]
-    fill = rindptr[:n].copy()
-    for q in range(n):
-        for e in range(indptr[q], indptr[q + 1]):
-            t = targets[e]
-            preds[fill[t]] = q
-            fill[t] += 1
-
-
-def _machine() -> dict:
+def _machine() -> dict[str, Any]:
     model = ""
     try:
         with open("/proc/cpuinfo", encoding="ascii", errors="replace") as cpuinfo:
@@ -81,22 +69,22 @@ def _machine() -> dict:
     return {"cpu": model or platform.processor(), "cores": os.cpu_count(), "load": os.getloadavg()[0]}
 
 
-def _time(function) -> float:
+def _time(function: Callable[[], object]) -> float:
     t0 = time.perf_counter()
     function()
     return time.perf_counter() - t0
 
 
-def run_case(family: str, tier: str, repeat: int) -> dict:
+def run_case(family: str, tier: str, repeat: int) -> dict[str, Any]:
     """One (family, size) in this process; a JSON-able dict of seconds and sizes."""
     from benchmarks.phases import rss_mib, warm_up_kernels
-    from gisynth.game.kernels import jit, numba_available
+    from gisynth.game.kernels import jit, numba_available, predecessor_lists
     from gisynth.solve.attractor import attractor
 
     if not numba_available():
         raise SystemExit("error: the floor benchmark needs numba (pip install '.[fast]')")
     warm_up_kernels()
-    kernel, csr_kernel = jit(_floor_kernel), jit(_floor_csr_kernel)
+    kernel = jit(_floor_kernel)
     game, _ = _build(family, CASES[family][tier])
     load_before = os.getloadavg()[0]
     region = attractor(game, backend="numba")
@@ -114,12 +102,13 @@ def run_case(family: str, tier: str, repeat: int) -> dict:
         kernel(rindptr, ids, queue, len(queue), counter, pushed)
 
     def floor_csr() -> None:
-        csr_kernel(game.indptr, game.targets, np.zeros(n + 1, dtype=np.int32), np.empty(m, dtype=np.int32))
+        predecessor_lists(game.indptr, game.targets, kernel="numba")
 
     # One untimed round first: numba compiles a kernel once per argument layout (a read-only
     # array is its own), and no compilation may be timed.
-    for function in (lambda: floor(preds), lambda: floor(local), floor_csr):
-        function()
+    floor(preds)
+    floor(local)
+    floor_csr()
     timings: dict[str, list[float]] = {"warm": [], "cold": [], "csr": [], "floor_random": [], "floor_local": []}
     for _ in range(repeat):
         timings["warm"].append(_time(lambda: attractor(game, backend="numba")))
@@ -135,15 +124,16 @@ def run_case(family: str, tier: str, repeat: int) -> dict:
             "load": [load_before, os.getloadavg()[0]]}
 
 
-def _child(family: str, tier: str, repeat: int) -> dict:
+def _child(family: str, tier: str, repeat: int) -> dict[str, Any]:
     command = [sys.executable, "-m", "benchmarks.floor", "--case", f"{family}:{tier}", "--repeat", str(repeat)]
     done = subprocess.run(command, capture_output=True, text=True, check=False)
     if done.returncode != 0:
         raise RuntimeError(f"{family} {tier} failed:\n{done.stderr}")
-    return json.loads(done.stdout.strip().splitlines()[-1])
+    row: dict[str, Any] = json.loads(done.stdout.strip().splitlines()[-1])
+    return row
 
 
-def print_table(rows: list[dict]) -> None:
+def print_table(rows: list[dict[str, Any]]) -> None:
     """Nanoseconds per transition, and the acceptance's ratios."""
     print(f"{'family':7} {'size':>5} {'transitions':>12} {'walked':>12} {'warm':>6} {'cold':>6} {'CSR':>6} "
           f"{'floor':>6} {'local':>6} {'warm/floor':>10} {'cold/(CSR+floor)':>16} {'load':>9}")
