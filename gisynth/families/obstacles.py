@@ -1,16 +1,16 @@
 """Issue 28's family: an agent among k moving obstacles on an N x N grid, as parametric players.
 
 Stage: (N, k) -> spec data. The agent (r, c) starts in the top left corner and must reach the
-bottom right one; the k obstacles are one environment player (their cells ``o1r, o1c``, ...)
-whose every move moves each obstacle one cell or keeps it (5^k moves, all keeping it being the
-silent one); no obstacle enters the goal or another obstacle's cell (``where``) or the agent's
-cell, and the agent never enters an obstacle's cell (``blocked_when``); the agent moves first.
-Both backends read it; the explicit one while its player tables fit (5^k moves x N^(2k) cells).
+bottom right one; the k obstacles are ``count: k`` copies of one environment player (their cells
+``o1_row, o1_col``, ...), each moving one cell or staying in every environment turn, all at once
+(docs/spec.md "Several environment players"); no obstacle enters the goal (its ``where``),
+another obstacle's cell (the environment's ``where``) or the agent's cell (its ``blocked_when``),
+and the agent never enters an obstacle's cell; the agent moves first. Both backends read it; the
+explicit one while the product's tables fit (5^k joint moves x N^(2k) cells).
 """
 
 from __future__ import annotations
 
-from itertools import product
 from typing import Any
 
 from gisynth.families.text import Flow
@@ -34,24 +34,24 @@ def obstacle_spec(size: int, k: int) -> dict[str, Any]:
     """Spec data of the (N, k) instance (module docstring).
 
     >>> spec = obstacle_spec(8, 2)
-    >>> len(spec["environment"]["moves"]), spec["environment"]["silent"]
-    (24, 'stay')
+    >>> spec["environment"]["players"][0]["count"], spec["environment"]["players"][0]["silent"]
+    (2, 'stay')
     """
     obstacles = [f"o{i + 1}" for i in range(k)]
-    moves: dict[str, Flow] = {}
-    for choice in product(["stay", *STEPS], repeat=k):
-        if all(step == "stay" for step in choice):
-            continue
-        guards, updates = [], {}
-        for o, step in zip(obstacles, choice):
-            if step != "stay":
-                axis, sign = STEPS[step]
-                guards.append(_guard(o + axis, sign))
-                updates[o + axis] = f"{o + axis} {sign} 1"
-        name = "_".join(f"{o}{step}" for o, step in zip(obstacles, choice) if step != "stay")
-        moves[name] = Flow({"when": " and ".join(guards), "then": Flow(updates)})
-    apart = [f"not ({a}r == {b}r and {a}c == {b}c)" for i, a in enumerate(obstacles) for b in obstacles[i + 1:]]
-    off_goal = [f"not ({o}r == N - 1 and {o}c == N - 1)" for o in obstacles]
+    apart = [f"not ({a}_row == {b}_row and {a}_col == {b}_col)" for i, a in enumerate(obstacles) for b in obstacles[i + 1:]]
+    axes = {"r": "row", "c": "col"}
+    environment: dict[str, Any] = {"players": [{
+        "name": "o", "count": k,
+        "vars": Flow({"row": "0..N-1", "col": "0..N-1"}),
+        "where": "not (row == N - 1 and col == N - 1)",
+        "initial": [Flow({"row": r, "col": c}) for r, c in _starts(size, k)],
+        "moves": {step: Flow({"when": _guard(axes[axis], sign), "then": Flow({axes[axis]: f"{axes[axis]} {sign} 1"})})
+                  for step, (axis, sign) in STEPS.items()},
+        "silent": "stay",
+        "blocked_when": "row == r and col == c",
+    }]}
+    if apart:
+        environment["where"] = " and ".join(apart)
     return {
         "name": f"obstacles-{size}x{size}-k{k}",
         "description": f"An agent reaches the far corner of a {size} x {size} grid among {k} moving obstacles.",
@@ -61,15 +61,8 @@ def obstacle_spec(size: int, k: int) -> dict[str, Any]:
             "initial": Flow({"r": 0, "c": 0}),
             "moves": {step: Flow({"when": _guard(axis, sign), "then": Flow({axis: f"{axis} {sign} 1"})})
                       for step, (axis, sign) in STEPS.items()},
-            "blocked_when": " or ".join(f"(r == {o}r and c == {o}c)" for o in obstacles),
+            "blocked_when": " or ".join(f"(r == {o}_row and c == {o}_col)" for o in obstacles),
         },
-        "environment": {
-            "vars": Flow({f"{o}{axis}": "0..N-1" for o in obstacles for axis in "rc"}),
-            "where": " and ".join(off_goal + apart),
-            "initial": Flow({f"{o}{axis}": v for o, cell in zip(obstacles, _starts(size, k)) for axis, v in zip("rc", cell)}),
-            "moves": moves,
-            "silent": "stay",
-            "blocked_when": " or ".join(f"({o}r == r and {o}c == c)" for o in obstacles),
-        },
+        "environment": environment,
         "task": {"reach": "r == N - 1 and c == N - 1"},
     }

@@ -144,13 +144,52 @@ class AgentSpec(PlayerSpec):
         return self
 
 
+class EnvironmentPlayerSpec(Frozen):
+    """One of several environment players (docs/spec.md "Several environment players"): a
+    parametric player, or ``count`` identical copies of one, each with its own initial state."""
+
+    name: Name
+    """The player's name; with count, the copies are name1 .. namek. Variable v is name_v in the product."""
+    count: Annotated[int, Field(ge=1, le=16), NUMBERS_ONLY] | None = None
+    """How many copies of this player move in the environment."""
+    vars: dict[Name, str] = Field(min_length=1)
+    """Finite-domain variables, each 'lo..hi' or 'bool' (its own expressions read them unprefixed)."""
+    where: str | None = None
+    """The valuations that are states of this player."""
+    initial: dict[Name, int | bool] | str | tuple[dict[Name, int | bool] | str, ...] = "all"
+    """A valuation, a condition or 'all'; with count, also a list of them, one per copy."""
+    moves: dict[Name, GuardedMove] = Field(default_factory=dict)
+    """Guarded moves action: {when, then, blocked_when}."""
+    silent: Name | None = None
+    """This player's stay (it keeps its values); when every player has one, all staying is the environment's silent action."""
+    blocked_when: str | None = None
+    """A condition over the values a move enters and the agent's current values that blocks the move."""
+
+    @model_validator(mode="after")
+    def _per_copy(self) -> EnvironmentPlayerSpec:
+        if isinstance(self.initial, tuple) and (self.count is None or len(self.initial) != self.count):
+            raise ValueError("a list of initial states gives one per copy: as many as 'count'")
+        if self.silent is not None and self.silent in self.moves:
+            raise ValueError(f"the stay {self.silent!r} keeps the player's values already: rename the move")
+        return self
+
+
 class EnvironmentSpec(PlayerSpec):
     """Player 2. ``silent`` (default ``epsilon``) is a self-loop at every state; null disables it."""
 
     silent: Name | None = "epsilon"
     """The silent action, a self-loop at every state (environment only; null for none)."""
+    players: tuple[EnvironmentPlayerSpec, ...] | None = Field(default=None, min_length=1)
+    """Several environment players moving at once (their product is this player's vars and moves)."""
 
     _grid_prefix: ClassVar[str] = "o"
+
+    @model_validator(mode="before")
+    @classmethod
+    def _players(cls, value: Any) -> Any:
+        from gisynth.spec.environment_players import expand_environment_players
+
+        return expand_environment_players(value)
 
 
 class BlockedActions(Frozen):

@@ -18,8 +18,9 @@ from gisynth.spec.models import Spec
 from gisynth.spec.parametric import parse_player
 from gisynth.symbolic.bdd import BDD, Manager
 from gisynth.symbolic.encoding import Field, current, following, to_current, to_next
-from gisynth.symbolic.interaction import blocked
-from gisynth.symbolic.players import SymbolicPlayer, build_player, declare_player
+from gisynth.symbolic.interaction import moves_unblocked
+from gisynth.symbolic.partition import Schedule, schedule
+from gisynth.symbolic.players import SymbolicPlayer, build_player, declare_player, product_only
 from gisynth.symbolic.task import SymbolicTask, build_task, task_fields
 
 TURN = Field("turn#", 0, 1)
@@ -33,7 +34,7 @@ class SymbolicGame:
     environment: SymbolicPlayer
     task: SymbolicTask
     agent_step: BDD          # agent current/next, task current/next, environment current
-    environment_step: BDD    # environment current/next, agent current
+    environment_steps: Schedule  # environment current/next, agent current: a conjunction of parts
     initial: BDD             # Q0 = I1 x I2 x {agent to move} x I_s
     dead_ends: str
 
@@ -54,16 +55,17 @@ class SymbolicGame:
         m, fields = self.manager, self._moved(who)
         agent = who == "agent"
         after = m.rename(m.restrict(target, {TURN.bits()[0]: not agent}), to_next(fields))
-        step = self.agent_step if agent else self.environment_step
-        return m.and_exists(step, after, following(fields)) & (self.turn if agent else ~self.turn)
+        if agent:
+            return m.and_exists(self.agent_step, after, following(fields)) & self.turn
+        return self.environment_steps.pre(m, after) & self.environment.states & self.agent.states & ~self.turn
 
     def post(self, who: str, source: BDD) -> BDD:
         """The states ``who`` moves to from ``source``."""
         m, fields = self.manager, self._moved(who)
         agent = who == "agent"
         before = m.restrict(source, {TURN.bits()[0]: agent})
-        step = self.agent_step if agent else self.environment_step
-        moved = m.and_exists(before, step, current(fields))
+        moved = (m.and_exists(before, self.agent_step, current(fields)) if agent else
+                 self.environment_steps.post(m, before & self.environment.states))
         return m.rename(moved, to_current(fields)) & (~self.turn if agent else self.turn)
 
     def reachable(self) -> BDD:
@@ -92,7 +94,7 @@ def check_supported(spec: Spec) -> tuple[Field, ...]:
     for section in ("agent", "environment"):
         if getattr(spec, section).vars is None:
             continue
-        for v in parse_player(spec, section).variables:
+        for v in parse_player(product_only(spec), section).variables:
             if v.size > MAX_DOMAIN:
                 raise CompileError(f"{section} variable {v.name!r} has {v.size:,} values, more than the symbolic backend's "
                                    f"{MAX_DOMAIN:,} (its value maps list a domain's values)",
@@ -119,13 +121,9 @@ def compile_symbolic(spec: Spec) -> SymbolicGame:
     agent = build_player(m, spec, "agent", agent_fields, agent_source)
     env = build_player(m, spec, "environment", env_fields, env_source)
     task = build_task(m, spec, agent, fields)
-    return SymbolicGame(m, agent, env, task, _step(m, spec, agent, env) & task.step, _step(m, spec, env, agent),
+    several = spec.environment.players is not None
+    steps = schedule(m, spec, env, agent, None if several else moves_unblocked(m, spec, env, agent))
+    return SymbolicGame(m, agent, env, task, moves_unblocked(m, spec, agent, env) & task.step, steps,
                         m.var(TURN.bits()[0]) & agent.initial & env.initial & task.initial, spec.task.dead_ends)
 
 
-def _step(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer) -> BDD:
-    """The mover's moves not blocked by the other player, one disjunct per action."""
-    out = m.false
-    for move, stop in zip(mover.moves, blocked(m, spec, mover, other)):
-        out = out | (move & ~stop)
-    return out & other.states

@@ -82,3 +82,11 @@ def _blocked_when(m: Manager, spec: Spec, mover: SymbolicPlayer, other: Symbolic
         out[a] = out[a] | common
     return out
 
+
+
+def moves_unblocked(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer) -> BDD:
+    """The mover's moves not blocked by the other player, one disjunct per action."""
+    out = m.false
+    for move, stop in zip(mover.moves, blocked(m, spec, mover, other)):
+        out = out | (move & ~stop)
+    return out & other.states

@@ -59,7 +59,7 @@ def declare_player(m: Manager, spec: Spec, section: str) -> tuple[tuple[Field, .
     """Declare the player's fields in ``m`` (players grouped: all its bits together)."""
     player = getattr(spec, section)
     if player.vars is not None:
-        parsed = parse_player(spec, section)
+        parsed = parse_player(product_only(spec) if section == "environment" else spec, section)
         fields = tuple(Field(v.name, v.low, v.high) for v in parsed.variables)
         source: ParametricPlayer | Semiautomaton = parsed
     else:
@@ -68,6 +68,14 @@ def declare_player(m: Manager, spec: Spec, section: str) -> tuple[tuple[Field, .
     for f in fields:
         f.declare(m)
     return fields, source
+
+
+def product_only(spec: Spec) -> Spec:
+    """``spec`` without the joint moves of several environment players (``symbolic.partition``
+    compiles each player's own moves; parsing their product would cost 5^k moves)."""
+    if spec.environment.players is None:
+        return spec
+    return spec.model_copy(update={"environment": spec.environment.model_copy(update={"moves": {}})})
 
 
 def build_player(m: Manager, spec: Spec, section: str, fields: tuple[Field, ...],
