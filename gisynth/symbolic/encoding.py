@@ -1,7 +1,7 @@
 """Bit vectors: a finite integer domain as BDD variables, current and next bit side by side.
 
 Stage: a name and a domain ``low..high`` -> ``Field``, whose bits (most significant first) are
-declared in the manager as ``name.i`` and ``name.i'``, interleaved, so that a relation between a
+declared in the manager as ``name.i`` and ``name.i'``, side by side, so that a relation between a
 field's current and next value stays as small as the field. A value ``v`` is stored as ``v -
 low``; codes past ``high - low`` are not values (``Field.domain`` excludes them).
 """
@@ -77,3 +77,18 @@ def to_next(fields: tuple[Field, ...]) -> dict[str, str]:
 
 def to_current(fields: tuple[Field, ...]) -> dict[str, str]:
     return dict(zip(following(fields), current(fields)))
+
+
+def declare(m: Manager, groups: list[tuple[Field, ...]]) -> None:
+    """Declare the fields in order, each field's bits together, except the last group's (the
+    players'), declared bit by bit: every field's most significant bit, then the next, ... So
+    ``r == o1_row`` (the agent on an obstacle's row) is a chain as long as a field, where with each
+    player's bits grouped it grows with every bit in between (docs/symbolic.md: 100x fewer nodes)."""
+    for group in groups[:-1]:
+        for f in group:
+            f.declare(m)
+    players = groups[-1]
+    for i in range(max((f.width for f in players), default=0)):
+        for f in players:
+            if i < f.width:
+                m.declare([f.bits()[i], f.bits(True)[i]])

@@ -1,12 +1,12 @@
 """The game automaton G = (A1 ∘ A2) x A_s as BDDs, its relation kept partitioned by player.
 
 Stage: ``Spec`` -> ``SymbolicGame``. A state is the bits of the turn (true: the agent moves),
-the agent, the task and the environment, declared in that order, each player's bits grouped
-and every current bit beside its next bit. There is no monolithic relation: an agent move
-changes the agent and the task, an environment move the environment only, so each player's
-step is a relation over its own current and next bits, the task bits, and the other player's
-current bits (which it reads for blocking), and a predecessor or successor renames only the bits
-the mover changes. The moves are those of the turn-based product of docs/spec.md "The game".
+the task, and the players' variables interleaved bit by bit (``symbolic.encoding.declare``),
+every current bit beside its next bit. There is no monolithic relation: an agent move changes
+the agent and the task, an environment move the environment only, so each player's step is a
+``symbolic.partition.Schedule`` over its own current and next bits, the task bits, and the other
+player's current bits (which it reads for blocking), and a predecessor or successor renames only
+the bits the mover changes. The moves are those of the turn-based product of docs/spec.md "The game".
 """
 
 from __future__ import annotations
@@ -17,9 +17,8 @@ from gisynth.errors import CompileError
 from gisynth.spec.models import Spec
 from gisynth.spec.parametric import parse_player
 from gisynth.symbolic.bdd import BDD, Manager
-from gisynth.symbolic.encoding import Field, current, following, to_current, to_next
-from gisynth.symbolic.interaction import moves_unblocked
-from gisynth.symbolic.partition import Schedule, schedule
+from gisynth.symbolic.encoding import Field, current, declare, following, to_current, to_next
+from gisynth.symbolic.partition import Schedule, several, single
 from gisynth.symbolic.players import SymbolicPlayer, build_player, declare_player, product_only
 from gisynth.symbolic.task import SymbolicTask, build_task, task_fields
 
@@ -33,8 +32,8 @@ class SymbolicGame:
     agent: SymbolicPlayer
     environment: SymbolicPlayer
     task: SymbolicTask
-    agent_step: BDD          # agent current/next, task current/next, environment current
-    environment_steps: Schedule  # environment current/next, agent current: a conjunction of parts
+    agent_steps: Schedule        # agent current/next, task current/next, environment current
+    environment_steps: Schedule  # environment current/next, agent current
     initial: BDD             # Q0 = I1 x I2 x {agent to move} x I_s
     dead_ends: str
 
@@ -55,17 +54,16 @@ class SymbolicGame:
         m, fields = self.manager, self._moved(who)
         agent = who == "agent"
         after = m.rename(m.restrict(target, {TURN.bits()[0]: not agent}), to_next(fields))
-        if agent:
-            return m.and_exists(self.agent_step, after, following(fields)) & self.turn
-        return self.environment_steps.pre(m, after) & self.environment.states & self.agent.states & ~self.turn
+        steps = self.agent_steps if agent else self.environment_steps
+        return steps.pre(m, after) & self.agent.states & self.environment.states & (self.turn if agent else ~self.turn)
 
     def post(self, who: str, source: BDD) -> BDD:
         """The states ``who`` moves to from ``source``."""
         m, fields = self.manager, self._moved(who)
         agent = who == "agent"
         before = m.restrict(source, {TURN.bits()[0]: agent})
-        moved = (m.and_exists(before, self.agent_step, current(fields)) if agent else
-                 self.environment_steps.post(m, before & self.environment.states))
+        steps = self.agent_steps if agent else self.environment_steps
+        moved = steps.post(m, before & self.agent.states & self.environment.states)
         return m.rename(moved, to_current(fields)) & (~self.turn if agent else self.turn)
 
     def reachable(self) -> BDD:
@@ -113,17 +111,14 @@ def compile_symbolic(spec: Spec) -> SymbolicGame:
     """
     fields = check_supported(spec)
     m = Manager()
-    TURN.declare(m)
-    agent_fields, agent_source = declare_player(m, spec, "agent")
-    for f in fields:
-        f.declare(m)
-    env_fields, env_source = declare_player(m, spec, "environment")
+    agent_fields, agent_source = declare_player(spec, "agent")
+    env_fields, env_source = declare_player(spec, "environment")
+    declare(m, [(TURN,), fields, agent_fields + env_fields])
     agent = build_player(m, spec, "agent", agent_fields, agent_source)
     env = build_player(m, spec, "environment", env_fields, env_source)
     task = build_task(m, spec, agent, fields)
-    several = spec.environment.players is not None
-    steps = schedule(m, spec, env, agent, None if several else moves_unblocked(m, spec, env, agent))
-    return SymbolicGame(m, agent, env, task, moves_unblocked(m, spec, agent, env) & task.step, steps,
+    steps = several(m, spec, env, agent) if spec.environment.players is not None else single(m, spec, env, agent, env.fields, m.true)
+    return SymbolicGame(m, agent, env, task, single(m, spec, agent, env, agent.fields + task.fields, task.step), steps,
                         m.var(TURN.bits()[0]) & agent.initial & env.initial & task.initial, spec.task.dead_ends)
 
 

@@ -15,13 +15,14 @@ from gisynth.symbolic.bdd import BDD, Manager
 from gisynth.symbolic.players import SymbolicPlayer, compile_condition
 
 
-def blocked(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer) -> tuple[BDD, ...]:
-    """Per action of ``mover``: where that move is blocked by ``other``."""
+def blocked(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer, common: bool = True) -> tuple[BDD, ...]:
+    """Per action of ``mover``: where that move is blocked by ``other`` (without the player's own
+    ``blocked_when`` unless ``common``: ``symbolic.partition`` keeps it as conjuncts of its own)."""
     out = [m.false] * len(mover.actions)
     if spec.interaction.resources and mover.listed is not None and other.listed is not None:
         out = _resources(m, mover, other, out)
     out = _tables(m, spec, mover, other, out)
-    return tuple(_blocked_when(m, spec, mover, other, out))
+    return tuple(_blocked_when(m, spec, mover, other, out, common))
 
 
 def _resources(m: Manager, mover: SymbolicPlayer, other: SymbolicPlayer, out: list[BDD]) -> list[BDD]:
@@ -64,7 +65,8 @@ def _tables(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer
     return out
 
 
-def _blocked_when(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer, out: list[BDD]) -> list[BDD]:
+def _blocked_when(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer, out: list[BDD],
+                  with_common: bool) -> list[BDD]:
     player = mover.parametric
     if player is None:
         return out
@@ -74,7 +76,8 @@ def _blocked_when(m: Manager, spec: Spec, mover: SymbolicPlayer, other: Symbolic
     if any(c is not None and c.expression.names - own and other.parametric is None for c in conditions):
         raise SpecError("blocked_when reads the other player's variables, but its states are not given by values",
                         spec.source.locate((mover.section, "blocked_when")))
-    common = m.false if player.blocked_when is None else compile_condition(m, spec, player.blocked_when, reads, m.true)
+    common = (m.false if player.blocked_when is None or not with_common else
+              compile_condition(m, spec, player.blocked_when, reads, m.true))
     for a, move in enumerate(player.moves):
         owncompile_condition = m.false if move.blocked_when is None else compile_condition(m, spec, move.blocked_when, reads, m.true)
         out[a] = out[a] | common | owncompile_condition
@@ -84,9 +87,9 @@ def _blocked_when(m: Manager, spec: Spec, mover: SymbolicPlayer, other: Symbolic
 
 
 
-def moves_unblocked(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer) -> BDD:
+def moves_unblocked(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer, common: bool = True) -> BDD:
     """The mover's moves not blocked by the other player, one disjunct per action."""
     out = m.false
-    for move, stop in zip(mover.moves, blocked(m, spec, mover, other)):
+    for move, stop in zip(mover.moves, blocked(m, spec, mover, other, common)):
         out = out | (move & ~stop)
     return out & other.states

@@ -28,32 +28,44 @@ from gisynth.symbolic.players import SymbolicPlayer, build_player, compile_condi
 
 @dataclass(frozen=True, eq=False)
 class Schedule:
-    """``relations[i]`` with the current bits (``drop_now[i]``) and next bits (``drop_next[i]``)
-    that no later relation reads; their conjunction is the environment's step."""
+    """A successor conjoins ``relations`` in order, dropping ``drop_now[i]`` (current bits no later
+    relation reads) at relation i; a predecessor conjoins them in reverse, so the constraints on
+    the entered values alone narrow the target first, and drops ``drop_next[i]`` at relation i
+    (next bits no relation before it reads). Their conjunction is the mover's step."""
 
     relations: tuple[BDD, ...]
     drop_now: tuple[tuple[str, ...], ...]
     drop_next: tuple[tuple[str, ...], ...]
 
     def pre(self, m: Manager, after: BDD) -> BDD:
-        """∃ next. step ∧ after (``after`` over the environment's next bits)."""
+        """∃ next. step ∧ after (``after`` over the mover's next bits)."""
         out = after
-        for rel, bits in zip(self.relations, self.drop_next):
+        for rel, bits in reversed(list(zip(self.relations, self.drop_next))):
             out = m.and_exists(out, rel, bits)
         return out
 
     def post(self, m: Manager, before: BDD) -> BDD:
-        """∃ current. before ∧ step (over the environment's next bits)."""
+        """∃ current. before ∧ step (over the mover's next bits)."""
         out = before
         for rel, bits in zip(self.relations, self.drop_now):
             out = m.and_exists(out, rel, bits)
         return out
 
 
-def schedule(m: Manager, spec: Spec, env: SymbolicPlayer, agent: SymbolicPlayer, step: BDD | None) -> Schedule:
-    """The environment's schedule: ``step`` alone (one player), else the players' partition."""
-    if step is not None:
-        return Schedule((step,), (tuple(current(env.fields)),), (tuple(following(env.fields)),))
+def single(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer, moved: tuple[Field, ...],
+           also: BDD) -> Schedule:
+    """One player's schedule: its moves (and ``also``, the task's step for the agent), then one
+    relation per disjunct of its ``blocked_when``, which each read the other player's fields."""
+    relations = [moves_unblocked(m, spec, mover, other, common=False) & also]
+    if mover.parametric is not None:
+        reads = {**other.where(False), **mover.where(True)}
+        relations += [~compile_condition(m, spec, d, reads, m.true) for d in _split(mover.parametric.blocked_when, "or")]
+    none: tuple[tuple[str, ...], ...] = ((),) * (len(relations) - 1)
+    return Schedule(tuple(relations), (tuple(current(moved)),) + none, (tuple(following(moved)),) + none)
+
+
+def several(m: Manager, spec: Spec, env: SymbolicPlayer, agent: SymbolicPlayer) -> Schedule:
+    """The schedule of several environment players (module docstring)."""
     assert spec.environment.players is not None and env.parametric is not None
     by_name = {f.name: f for f in env.fields}
     groups: list[tuple[frozenset[int], BDD]] = []
@@ -72,20 +84,19 @@ def schedule(m: Manager, spec: Spec, env: SymbolicPlayer, agent: SymbolicPlayer,
     for located, negate in [(c, False) for c in _split(product.where, "and")] + [(d, True) for d in _split(product.blocked_when, "or")]:
         holds = compile_condition(m, spec, located, reads_next, m.true)
         groups.append((frozenset(owner[n] for n in located.expression.names if n in owner), ~holds if negate else holds))
-    return _ordered(m, groups, parts)
+    return _ordered(groups, parts)
 
 
-def _ordered(m: Manager, groups: list[tuple[frozenset[int], BDD]], parts: list[tuple[Field, ...]]) -> Schedule:
-    """Copy i's own relation, then every group whose last copy is i; bits dropped at their last reader."""
+def _ordered(groups: list[tuple[frozenset[int], BDD]], parts: list[tuple[Field, ...]]) -> Schedule:
+    """Each copy's own relation (with the groups reading that copy alone), then the groups of several
+    copies (or none), which read next bits only: a copy's bits are dropped at its own relation."""
     merged: dict[frozenset[int], BDD] = {}
     for copies_read, rel in groups:
         merged[copies_read] = merged[copies_read] & rel if copies_read in merged else rel
-    order = sorted(merged, key=lambda g: (max(g, default=-1), len(g)))
-    last = {i: max(n for n, g in enumerate(order) if i in g) for i in range(len(parts))}
-    relations = tuple(merged[g] for g in order)
-    drop_now = tuple(tuple(current(parts[min(g)])) if len(g) == 1 else () for g in order)  # only a copy's own reads its current bits
-    drop_next = tuple(tuple(b for i in sorted(g) if last[i] == n for b in following(parts[i])) for n, g in enumerate(order))
-    return Schedule(relations, drop_now, drop_next)
+    order = [frozenset([i]) for i in range(len(parts))] + sorted((g for g in merged if len(g) != 1), key=sorted)
+    own = [tuple(parts[min(g)]) if len(g) == 1 else () for g in order]
+    return Schedule(tuple(merged[g] for g in order), tuple(tuple(current(f)) for f in own),
+                    tuple(tuple(following(f)) for f in own))
 
 
 def _split(located: Located | None, word: str) -> Iterator[Located]:

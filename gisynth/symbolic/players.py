@@ -55,8 +55,8 @@ def valuation_name(fields: tuple[Field, ...], player: ParametricPlayer, assignme
     return ",".join(f"{v.name}={('true' if x else 'false') if v.kind == BOOL else x}" for v, x in values)
 
 
-def declare_player(m: Manager, spec: Spec, section: str) -> tuple[tuple[Field, ...], ParametricPlayer | Semiautomaton]:
-    """Declare the player's fields in ``m`` (players grouped: all its bits together)."""
+def declare_player(spec: Spec, section: str) -> tuple[tuple[Field, ...], ParametricPlayer | Semiautomaton]:
+    """The player's fields (``symbolic.encoding.declare`` puts them in the manager's order)."""
     player = getattr(spec, section)
     if player.vars is not None:
         parsed = parse_player(product_only(spec) if section == "environment" else spec, section)
@@ -65,8 +65,6 @@ def declare_player(m: Manager, spec: Spec, section: str) -> tuple[tuple[Field, .
     else:
         source = build_semiautomaton(player, section, spec.source)
         fields = (Field(f"{section}#", 0, source.n_states - 1),)
-    for f in fields:
-        f.declare(m)
     return fields, source
 
 
