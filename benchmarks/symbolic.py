@@ -4,9 +4,11 @@ The family is ``gisynth.families.obstacles`` (an agent on an N x N grid among k 
 each move or stay, reach the far corner, nobody enters another's cell, the agent first). Each
 instance runs in a fresh process for its CPU seconds and peak memory, under a CPU-time limit and an
 address-space limit (so an explicit run past the machine's memory is "out of memory", not a
-swapping machine); both backends must report the same reachable states and verdict.
+swapping machine); both backends must report the same reachable states and verdict. TuLiP 1.4
+(omega over dd) solves the same game as a GR(1) spec (``benchmarks/tulip_obstacles.py``, in its
+own venv, ``--tulip-python``); it reports the verdict only.
 
-    python -m benchmarks.symbolic --sizes 8:1 16:1 32:1 16:2 8:3 --backends symbolic explicit
+    python -m benchmarks.symbolic --sizes 8:1 16:1 32:1 16:2 8:3 --backends symbolic explicit tulip
 """
 
 from __future__ import annotations
@@ -19,7 +21,10 @@ import subprocess
 import sys
 import time
 from collections.abc import Callable, Iterable
+from pathlib import Path
 from typing import Any
+
+TULIP_PYTHON = "/work/tulipvenv/bin/python"   # the default of --tulip-python (benchmarks/README.md installs it)
 
 
 def run_one(backend: str, n: int, k: int) -> dict[str, Any]:
@@ -36,14 +41,14 @@ def run_one(backend: str, n: int, k: int) -> dict[str, Any]:
         states, won, total = solution.states, solution.n_winning_initial, solution.n_initial
     else:
         explicit = pipeline.solve_spec(spec, max_states=2_000_000_000)
-        states, won, total = explicit.game.n_states, int(explicit.initial_states.winning.sum()), len(explicit.initial_states)
+        states, won, total = explicit.game.n_states, sum(s.winning for s in explicit.initial_states), len(explicit.initial_states)
     usage = resource.getrusage(resource.RUSAGE_SELF)
     return {"backend": backend, "n": n, "k": k, "states": states, "won": f"{won}/{total}",
             "wall": round(time.perf_counter() - start, 2), "cpu": round(usage.ru_utime + usage.ru_stime, 2),
             "peak_mib": round(usage.ru_maxrss / 1024)}
 
 
-def measure(backend: str, size: str, timeout: float, memory_gib: float) -> dict[str, Any]:
+def measure(backend: str, size: str, timeout: float, memory_gib: float, tulip_python: str = TULIP_PYTHON) -> dict[str, Any]:
     """One instance in a child process, limited; its figures or what stopped it."""
     n, k = (int(x) for x in size.split(":"))
 
@@ -52,9 +57,14 @@ def measure(backend: str, size: str, timeout: float, memory_gib: float) -> dict[
         resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
         resource.setrlimit(resource.RLIMIT_CPU, (int(timeout), int(timeout) + 5))
 
+    if backend == "tulip":
+        from gisynth.families.obstacles import starts
+
+        command = [tulip_python, str(Path(__file__).with_name("tulip_obstacles.py")), str(n), str(k), json.dumps(starts(n, k))]
+    else:
+        command = [sys.executable, "-m", "benchmarks.symbolic", "--one", f"{backend}:{size}"]
     try:  # the CPU limit is the real one; the wall limit only guards against a hang on a loaded machine
-        done = subprocess.run([sys.executable, "-m", "benchmarks.symbolic", "--one", f"{backend}:{size}"],
-                              capture_output=True, text=True, timeout=8 * timeout, preexec_fn=limit)
+        done = subprocess.run(command, capture_output=True, text=True, timeout=8 * timeout, preexec_fn=limit)
     except subprocess.TimeoutExpired:
         return {"backend": backend, "n": n, "k": k, "stopped": f"no answer in {8 * timeout:g} s of wall time"}
     if done.returncode == -signal.SIGXCPU:
@@ -63,7 +73,7 @@ def measure(backend: str, size: str, timeout: float, memory_gib: float) -> dict[
         last = (done.stderr.strip().splitlines() or ["?"])[-1]
         why = "out of memory" if "MemoryError" in done.stderr or "memory" in last.lower() else last[:120]
         return {"backend": backend, "n": n, "k": k, "stopped": f"{why} (limit {memory_gib:g} GiB)"}
-    return json.loads(done.stdout)
+    return json.loads(done.stdout.strip().splitlines()[-1])
 
 
 def family_arguments(doc: str, axis: str, choices: list[str]) -> argparse.ArgumentParser:
@@ -90,9 +100,10 @@ def table(header: list[str], rows: Iterable[list[object]]) -> None:
 
 
 def main(argv: list[str] | None = None) -> None:
-    parser = family_arguments(__doc__, "backends", ["symbolic", "explicit"])
+    parser = family_arguments(__doc__, "backends", ["symbolic", "explicit", "tulip"])
     parser.add_argument("--timeout", type=float, default=900.0, help="CPU seconds per instance")
     parser.add_argument("--memory-gib", type=float, default=8.0, help="address-space limit per instance")
+    parser.add_argument("--tulip-python", default=TULIP_PYTHON, help="the python of a venv with TuLiP and omega")
     args = parser.parse_args(argv)
     if args.one:
         return run_here(args.one, run_one)
@@ -100,10 +111,11 @@ def main(argv: list[str] | None = None) -> None:
     def row(r: dict[str, Any]) -> list[object]:
         if "stopped" in r:
             return [f"{r['n']}, {r['k']}", r["backend"], "", "", r["stopped"], "", ""]
-        return [f"{r['n']}, {r['k']}", r["backend"], f"{r['states']:,}", r["won"], r["cpu"], r["wall"], r["peak_mib"]]
+        states = f"{r['states']:,}" if "states" in r else ""
+        return [f"{r['n']}, {r['k']}", r["backend"], states, r["won"], r["cpu"], r["wall"], r["peak_mib"]]
 
-    table(["N, k", "backend", "reachable states", "won", "CPU s", "wall s", "peak MiB"],
-          (row(measure(backend, size, args.timeout, args.memory_gib)) for size in args.sizes for backend in args.backends))
+    table(["N, k", "backend", "reachable states (TuLiP: none)", "won", "CPU s", "wall s", "peak MiB"],
+          (row(measure(backend, size, args.timeout, args.memory_gib, args.tulip_python)) for size in args.sizes for backend in args.backends))
 
 
 if __name__ == "__main__":

@@ -23,7 +23,7 @@ def _guard(var: str, sign: str) -> str:
     return f"{var} > 0" if sign == "-" else f"{var} < N - 1"
 
 
-def _starts(size: int, k: int) -> list[tuple[int, int]]:
+def starts(size: int, k: int) -> list[tuple[int, int]]:
     cells = [(size - 1, 0), (0, size - 1), (size // 2, size // 2), (size - 1, size // 2)]
     if k > len(cells) or size < 3:
         raise ValueError(f"the family has N >= 3 and at most {len(cells)} obstacles (got N={size}, k={k})")
@@ -44,7 +44,7 @@ def obstacle_spec(size: int, k: int) -> dict[str, Any]:
         "name": "o", "count": k,
         "vars": Flow({"row": "0..N-1", "col": "0..N-1"}),
         "where": "not (row == N - 1 and col == N - 1)",
-        "initial": [Flow({"row": r, "col": c}) for r, c in _starts(size, k)],
+        "initial": [Flow({"row": r, "col": c}) for r, c in starts(size, k)],
         "moves": {step: Flow({"when": _guard(axes[axis], sign), "then": Flow({axes[axis]: f"{axes[axis]} {sign} 1"})})
                   for step, (axis, sign) in STEPS.items()},
         "silent": "stay",
