@@ -1,10 +1,12 @@
 """Which backend solves a spec: ``--backend explicit|symbolic|auto``.
 
 Stage: ``Spec`` + the option -> ``Choice`` (the backend and the sentence a report prints).
-``auto`` estimates the explicit product from the spec alone (listed states, or the product of a
-parametric player's domains; two turns; the task's states) without building anything, and takes
-the symbolic backend past ``AUTO_STATES`` when it supports the spec and dd.cudd is installed;
-otherwise, and below it, the explicit one, saying why. ``symbolic`` on a spec it cannot
+``auto`` estimates the explicit product's transitions from the spec alone (its states: listed
+states, or the product of a parametric player's domains, two turns, the task's states; times
+the mean of the players' moves per state) without building anything, since the explicit cost
+is per transition and the symbolic one is not; it takes the symbolic backend past
+``AUTO_TRANSITIONS`` when it supports the spec and oxidd is installed; otherwise, and below it,
+the explicit one, saying why. ``symbolic`` on a spec it cannot
 handle is the backend's one-line error, never a silent switch.
 """
 
@@ -19,7 +21,7 @@ from gisynth.symbolic.bdd import INSTALL_HINT, available
 from gisynth.symbolic.game import check_supported
 
 BACKENDS = ("auto", "explicit", "symbolic")
-AUTO_STATES = 2_000_000   # explicit solves about 1 M states a second on the family (docs/symbolic.md)
+AUTO_TRANSITIONS = 200_000   # where the obstacle family's backends cross over (docs/symbolic.md)
 
 
 @dataclass(frozen=True)
@@ -33,6 +35,24 @@ def estimated_states(spec: Spec) -> int:
     avoid tasks; 2 for any other form, the least task a product has)."""
     task = 1 + (spec.task.reach is not None) + (spec.task.avoid is not None)
     return _player_states(spec, "agent") * _player_states(spec, "environment") * 2 * max(task, 2)
+
+
+def estimated_transitions(spec: Spec) -> int:
+    """An estimate of the explicit game's transitions: its states x the mean of the two players'
+    moves per state (half the states are each player's turn)."""
+    return estimated_states(spec) * (_moves_per_state(spec.agent) + _moves_per_state(spec.environment)) // 2
+
+
+def _moves_per_state(player: PlayerSpec) -> int:
+    """The most moves a state has (guarded moves, a rule) or the mean (listed moves); the silent one counted."""
+    silent = player.silent is not None
+    if isinstance(player.moves, dict):
+        return len(player.moves) + silent
+    n = max(len(player.states), 1)
+    if player.moves is not None:   # 'complete' and 'swap-one': at most every other state
+        return n - 1 + silent
+    listed = len(player.transitions) + 2 * len(player.links) + sum(len(r) for r in player.adjacency.values())
+    return max(-(-listed // n) + silent, 1)
 
 
 def _player_states(spec: Spec, section: str) -> int:
@@ -58,10 +78,10 @@ def choose_backend(spec: Spec, backend: str) -> Choice:
     """The backend that solves ``spec`` under ``--backend`` (module docstring)."""
     if backend != "auto":
         return Choice(backend, f"backend: {backend} (as asked)")
-    estimate = estimated_states(spec)
-    if estimate <= AUTO_STATES:
-        return Choice("explicit", f"backend: explicit (auto: an estimated {estimate:,} states, not past {AUTO_STATES:,})")
+    estimate = estimated_transitions(spec)
+    if estimate <= AUTO_TRANSITIONS:
+        return Choice("explicit", f"backend: explicit (auto: an estimated {estimate:,} transitions, not past {AUTO_TRANSITIONS:,})")
     why = unsupported(spec) or (None if available() else f"oxidd is not installed ({INSTALL_HINT})")
     if why is not None:
-        return Choice("explicit", f"backend: explicit (auto: an estimated {estimate:,} states, but {why})")
-    return Choice("symbolic", f"backend: symbolic (auto: an estimated {estimate:,} states, past {AUTO_STATES:,})")
+        return Choice("explicit", f"backend: explicit (auto: an estimated {estimate:,} transitions, but {why})")
+    return Choice("symbolic", f"backend: symbolic (auto: an estimated {estimate:,} transitions, past {AUTO_TRANSITIONS:,})")

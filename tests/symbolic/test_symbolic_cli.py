@@ -15,7 +15,7 @@ from gisynth.errors import CompileError
 from gisynth.families import to_spec
 from gisynth.families.obstacles import obstacle_spec
 from gisynth.spec.load import load_spec
-from gisynth.symbolic.choice import AUTO_STATES, choose_backend
+from gisynth.symbolic.choice import AUTO_TRANSITIONS, choose_backend
 from gisynth.symbolic.game import compile_symbolic
 
 runner = CliRunner()
@@ -42,11 +42,17 @@ def test_auto_says_which_backend_it_chose() -> None:
     assert choose_backend(load_spec(OPPOSITE), "auto").backend == "explicit"
 
 
+def test_auto_follows_the_family_crossover() -> None:
+    """Measured (benchmarks/symbolic.py): explicit is faster up to (8, 1), symbolic from (12, 1) and (5, 2) on."""
+    picked = {(n, k): choose_backend(to_spec(obstacle_spec(n, k)), "auto").backend for n, k in [(8, 1), (12, 1), (3, 3), (5, 2)]}
+    assert picked == {(8, 1): "explicit", (12, 1): "symbolic", (3, 3): "symbolic", (5, 2): "symbolic"}
+
+
 def test_auto_keeps_the_explicit_backend_for_a_task_symbolic_lacks(tmp_path: Path) -> None:
     data = obstacle_spec(64, 2)
     data["task"] = {"ltlf": "F true"}
     choice = choose_backend(to_spec(data), "auto")
-    assert choice.backend == "explicit" and "task.ltlf" in choice.reason and f"{AUTO_STATES:,}" not in choice.reason
+    assert choice.backend == "explicit" and "task.ltlf" in choice.reason and f"{AUTO_TRANSITIONS:,}" not in choice.reason
 
 
 def test_an_unsupported_feature_is_one_line_not_a_switch() -> None:
