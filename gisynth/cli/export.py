@@ -14,6 +14,7 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, progress, read_spec, user_errors
+from gisynth.cli.solve import BackendChoice
 from gisynth.errors import in_file
 from gisynth.files import write_atomic
 from gisynth.game.product import DEFAULT_MAX_STATES
@@ -108,24 +109,42 @@ class StrategyFormat(str, Enum):
     json = "json"
     python = "python"
     mealy = "mealy"
+    bdd = "bdd"
 
 
 @export_app.command("strategy")
 def export_strategy(spec: SpecArgument = None,
-                    output_format: Annotated[StrategyFormat, typer.Option("--format", help="json table, standalone Python module, or Mealy machine.")] = StrategyFormat("json"),
+                    output_format: Annotated[StrategyFormat, typer.Option("--format", help="json table, standalone Python module, Mealy machine, "
+                                                                                           "or the strategy as BDDs (symbolic backend).")] = StrategyFormat("json"),
                     output: OutputOption = Path("-"),
-                    max_states: MaxStatesOption = DEFAULT_MAX_STATES) -> None:
+                    max_states: MaxStatesOption = DEFAULT_MAX_STATES,
+                    backend: Annotated[BackendChoice, typer.Option(help="explicit, symbolic (BDDs: docs/symbolic.md) or auto "
+                                                                        "(symbolic for large products it supports; always for --format bdd).")] = BackendChoice.auto) -> None:
     """Write the agent's winning strategy as a controller that runs without gisynth (docs/control.md)."""
     from gisynth import pipeline
     from gisynth.control.strategy_table import strategy_table
+    from gisynth.control.symbolic_table import symbolic_strategy_table
+    from gisynth.errors import GisynthError
     from gisynth.report.controller import strategy_json, strategy_mealy, strategy_python
+    from gisynth.report.strategy_bdd import strategy_bdd
+    from gisynth.symbolic.choice import choose_backend
+    from gisynth.symbolic.game import compile_symbolic
+    from gisynth.symbolic.strategy import winning_strategy
 
-    render = {"json": strategy_json, "python": strategy_python, "mealy": strategy_mealy}[output_format.value]
+    render = {"json": strategy_json, "python": strategy_python, "mealy": strategy_mealy}.get(output_format.value)
     with user_errors():
         loaded = read_spec(spec)
-        solution = pipeline.solve_spec(loaded, max_states=max_states)  # the task's objective and dead-end rule
-        table = strategy_table(solution.game, solution.region, solution.outcome)
-        write_atomic(output, render(table, loaded.name))
+        if render is None and backend.value == "explicit":
+            raise GisynthError("--format bdd writes the symbolic backend's strategy, and --backend explicit was asked for",
+                               hint="leave --backend auto, or pass --backend symbolic")
+        chosen = "symbolic" if render is None else choose_backend(loaded, backend.value).backend
+        if render is not None and chosen == "explicit":
+            solution = pipeline.solve_spec(loaded, max_states=max_states)  # the task's objective and dead-end rule
+            write_atomic(output, render(strategy_table(solution.game, solution.region, solution.outcome), loaded.name))
+            return
+        strategy = winning_strategy(compile_symbolic(loaded))
+        text = strategy_bdd(strategy, loaded.name) if render is None else render(symbolic_strategy_table(strategy, max_states), loaded.name)
+        write_atomic(output, text)
 
 
 CounterFormat = Enum("CounterFormat", {"json": "json", "python": "python", "mealy": "mealy", "dot": "dot"}, type=str)

@@ -49,6 +49,8 @@ class StrategyTable:
     objective: str = "reach"
     player: int = AGENT
     """Whose strategy: the agent's, or the environment's (a counter-strategy, ``control.counter_table``)."""
+    game_states: int | None = None
+    """The whole game's states when ``game`` holds the covered ones only (``control.symbolic_table``)."""
 
     @property
     def agent_states(self) -> np.ndarray:

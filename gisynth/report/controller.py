@@ -96,7 +96,7 @@ def _rows(table: StrategyTable) -> _Rows:
 def _covers(rows: _Rows) -> dict[str, int]:
     mine, theirs = len(rows.moves), len(rows.replies)
     agent, environment = (mine, theirs) if rows.table.player == AGENT else (theirs, mine)
-    return {"agent_states": agent, "environment_states": environment, "game_states": rows.table.game.n_states}
+    return {"agent_states": agent, "environment_states": environment, "game_states": rows.table.game_states or rows.table.game.n_states}
 
 
 def _name_columns(rows: _Rows, states: np.ndarray, quote: Callable[[Sequence[str]], list[bytes]],

@@ -117,6 +117,30 @@ class Manager:
         """How many assignments of ``names`` (a superset of f's support) satisfy f."""
         return int(f.sat_count(len(list(names))))
 
+    def nodes(self, roots: Iterable[BDD]) -> tuple[list[tuple[str, int, int]], list[int]]:
+        """The BDDs of ``roots`` as plain nodes (variable, low id, high id), without complement
+        edges, each after its children; ids 0 and 1 are false and true, node i is id i + 2. Also
+        each root's id. For a file a controller evaluates without oxidd (``report.strategy_bdd``)."""
+        names = {index: name for name, index in self._index.items()}
+        ids: dict[Any, int] = {self.false: 0, self.true: 1}
+        out: list[tuple[str, int, int]] = []
+        for root in roots:
+            stack = [root]
+            while stack:
+                f = stack[-1]
+                if f in ids:
+                    stack.pop()
+                    continue
+                high, low = f.cofactor_true(), f.cofactor_false()
+                waiting = [g for g in (high, low) if g not in ids]
+                if waiting:
+                    stack.extend(waiting)
+                    continue
+                stack.pop()
+                ids[f] = len(out) + 2
+                out.append((names[f.node_var()], ids[low], ids[high]))
+        return out, [ids[root] for root in roots]
+
     def assignments(self, f: BDD, names: Iterable[str]) -> Iterator[dict[str, bool]]:
         """Every assignment of ``names`` that satisfies f (f's support must lie inside them)."""
         names = list(names)

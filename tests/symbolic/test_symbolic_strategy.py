@@ -1,0 +1,85 @@
+"""The symbolic backend's winning strategy: the same table as the explicit one, and a BDD file that evaluates."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import pytest
+from conftest import ROOT
+from typer.testing import CliRunner
+
+from gisynth import pipeline
+from gisynth.cli import app
+from gisynth.control.strategy_table import strategy_table
+from gisynth.control.symbolic_table import symbolic_strategy_table
+from gisynth.report.controller import strategy_json
+from gisynth.spec.load import load_spec
+from gisynth.symbolic.game import compile_symbolic
+from gisynth.symbolic.strategy import winning_strategy
+
+pytest.importorskip("oxidd")
+runner = CliRunner()
+GRID = ROOT / "specs" / "grid" / "grid_5x5.yaml"
+AVOID = ROOT / "specs" / "objectives" / "avoid.yaml"
+
+
+def _canonical(text: str) -> tuple[Any, ...]:
+    """A strategy json without its row order: each row by its state's names."""
+    data = json.loads(text)
+    moves, replies = data["moves"], data["replies"]
+
+    def key(row: dict[str, Any]) -> tuple[str, str, str]:
+        return row["agent"], row["environment"], row["task"]
+
+    return (data["objective"], data["covers"], sorted(key(moves[i]) for i in data["starts"]),
+            sorted((key(r), r["rank"], r["move"], None if r["after"] is None else key(replies[r["after"]])) for r in moves),
+            sorted((key(r), r["done"], sorted((a, None if i is None else key(moves[i])) for a, i in r["next"].items()))
+                   for r in replies))
+
+
+@pytest.mark.parametrize("path", [GRID, AVOID], ids=["reach", "safety"])
+def test_the_symbolic_strategy_table_is_the_explicit_one(path: Path) -> None:
+    spec = load_spec(path)
+    solution = pipeline.solve_spec(spec)
+    explicit = strategy_json(strategy_table(solution.game, solution.region, solution.outcome), spec.name)
+    symbolic = strategy_json(symbolic_strategy_table(winning_strategy(compile_symbolic(spec)), 10_000), spec.name)
+    assert _canonical(symbolic) == _canonical(explicit)
+
+
+def _evaluate(data: dict[str, Any], root: str, bits: dict[str, bool]) -> bool:
+    node = data["roots"][root]
+    while node > 1:
+        var, low, high = data["nodes"][node - 2]
+        node = high if bits[var] else low
+    return node == 1
+
+
+def test_the_bdd_file_holds_the_strategy(tmp_path: Path) -> None:
+    out = tmp_path / "strategy.bdd.json"
+    result = runner.invoke(app, ["export", "strategy", str(GRID), "--format", "bdd", "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    data = json.loads(out.read_text())
+    fields = {f["name"]: f for f in data["fields"]}
+    spec = load_spec(GRID)
+    game = compile_symbolic(spec)
+    start = next(game.manager.assignments(game.initial, game.state_bits))
+    assert all(b in start for f in fields.values() for b in f["bits"])
+    assert _evaluate(data, "winning", start) and _evaluate(data, "covered", start)
+    moved = [f for f in data["fields"] if f["owner"] in ("agent", "task")]
+    allowed = 0
+    for values in _next_values(moved):
+        allowed += _evaluate(data, "moves", {**start, **values})
+    assert allowed == 2   # from the corner, both moves toward the goal are WS1*
+
+
+def _next_values(fields: list[dict[str, Any]]) -> list[dict[str, bool]]:
+    bits = [b for f in fields for b in f["next_bits"]]
+    return [{b: bool(n >> i & 1) for i, b in enumerate(bits)} for n in range(1 << len(bits))]
+
+
+def test_bdd_needs_the_symbolic_backend() -> None:
+    result = runner.invoke(app, ["export", "strategy", str(GRID), "--format", "bdd", "--backend", "explicit"])
+    assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
+    assert "--format bdd writes the symbolic backend's strategy" in result.output
