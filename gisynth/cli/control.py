@@ -10,6 +10,7 @@ import typer
 
 from gisynth.cli.app import app, err_console, read_spec, user_errors
 from gisynth.cli.learn import ClassChoice
+from gisynth.cli.solve import BackendChoice, BackendOption, explicit_only
 from gisynth.control.protocol import DEFAULT_MAX_LINE_BYTES, MAX_LINE_BYTES
 from gisynth.control.server import DEFAULT_MAX_CLIENTS, DEFAULT_MAX_RATE
 from gisynth.errors import GisynthError, Location, diagnostic, in_file
@@ -48,6 +49,7 @@ def control(
     language_class: Annotated[ClassChoice | None, typer.Option("--class", help="The class the agent assumes (overrides adversary.class).")] = None,
     k: Annotated[int | None, typer.Option("--k", help="The k the agent assumes (overrides adversary.k).", min=1, max=12)] = None,
     tier: Annotated[str | None, typer.Option(help="The tier of a tsl class, comma-separated (overrides adversary.tier).")] = None,
+    backend: BackendOption = BackendChoice.auto,
 ) -> None:
     """Play the learning agent online: one JSON request per line in, one reply per line out (docs/control.md)."""
     from gisynth.control.auth import greet, read_token
@@ -63,6 +65,7 @@ def control(
             if given is not None and given.name != "DEFAULT":
                 _warn(f"--{option.replace('_', '-')} has no effect without --listen")
     with user_errors():
+        explicit_only("control", backend)
         address = _address(listen, token_file) if listen is not None else None
         token = read_token(token_file) if token_file is not None and listen is not None else None
         loaded = read_spec(spec)

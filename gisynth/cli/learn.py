@@ -10,6 +10,7 @@ import typer
 
 from gisynth.cli.app import app, console, err_console, progress, quiet, read_spec, user_errors
 from gisynth.cli.outputs import write_each
+from gisynth.cli.solve import BackendChoice, BackendOption, explicit_only
 from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.session import ADVERSARIES, AGENTS, DEFAULT_MAX_TURNS_PER_GAME, NO_LEARNING
@@ -43,6 +44,7 @@ def learn(
     k: Annotated[int | None, typer.Option("--k", help="The k the agent assumes (overrides adversary.k).", min=1, max=12)] = None,
     tier: Annotated[str | None, typer.Option(help="The tier of a tsl class, comma-separated (overrides adversary.tier).")] = None,
     no_learning: Annotated[NoLearningChoice, typer.Option(help="The non-learning agent: replan (tracks the adversary, replans on the static model) or blind (keeps its initial plan).")] = NoLearningChoice("replan"),
+    backend: BackendOption = BackendChoice.auto,
 ) -> None:
     """Play repeated games and compare how often each agent wins (the paper's Sec. VI-B)."""
     from gisynth.errors import LearnError, Location
@@ -62,6 +64,7 @@ def learn(
 
     agents = AGENTS if agent.value == "all" else (agent.value,)
     with user_errors():
+        explicit_only("learn", backend)
         if save_model is not None and "learning" not in agents:
             raise LearnError(f"--agent {agent.value} learns nothing to save (use --agent learning or all)",
                              Location(path="--save-model"))

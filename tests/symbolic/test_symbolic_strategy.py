@@ -83,3 +83,10 @@ def test_bdd_needs_the_symbolic_backend() -> None:
     result = runner.invoke(app, ["export", "strategy", str(GRID), "--format", "bdd", "--backend", "explicit"])
     assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
     assert "--format bdd writes the symbolic backend's strategy" in result.output
+
+
+@pytest.mark.parametrize("command", ["learn", "control"])
+def test_the_learner_commands_refuse_the_symbolic_backend_in_one_line(command: str) -> None:
+    result = runner.invoke(app, [command, "--backend", "symbolic"], input="")
+    assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
+    assert f"gisynth {command} runs on the explicit backend only" in result.output
