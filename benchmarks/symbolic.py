@@ -73,7 +73,8 @@ def measure(backend: str, size: str, timeout: float, memory_gib: float, tulip_py
         last = (done.stderr.strip().splitlines() or ["?"])[-1]
         why = "out of memory" if "MemoryError" in done.stderr or "memory" in last.lower() else last[:120]
         return {"backend": backend, "n": n, "k": k, "stopped": f"{why} (limit {memory_gib:g} GiB)"}
-    return json.loads(done.stdout.strip().splitlines()[-1])
+    figures: dict[str, Any] = json.loads(done.stdout.strip().splitlines()[-1])
+    return figures
 
 
 def family_arguments(doc: str, axis: str, choices: list[str]) -> argparse.ArgumentParser:

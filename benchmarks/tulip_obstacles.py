@@ -25,7 +25,7 @@ from typing import Any
 
 
 def grspec(n: int, starts: list[list[int]]) -> Any:  # a tulip.spec.GRSpec (TuLiP has no type stubs)
-    from tulip.spec import GRSpec
+    from tulip.spec import GRSpec  # type: ignore[import-not-found]  # TuLiP lives in its own venv
 
     k = len(starts)
     obstacles = [f"o{i + 1}" for i in range(k)]
@@ -65,7 +65,7 @@ def grspec(n: int, starts: list[list[int]]) -> Any:  # a tulip.spec.GRSpec (TuLi
 def main() -> None:
     n, k_given, starts = int(sys.argv[1]), int(sys.argv[2]), json.loads(sys.argv[3])
     assert len(starts) == k_given
-    from tulip import synth
+    from tulip import synth  # type: ignore[import-not-found]  # TuLiP lives in its own venv
 
     start = time.perf_counter()
     won = synth.is_realizable(grspec(n, starts), solver="omega")
