@@ -6,7 +6,9 @@ instance runs in a fresh process for its CPU seconds and peak memory, under a CP
 address-space limit (so an explicit run past the machine's memory is "out of memory", not a
 swapping machine); both backends must report the same reachable states and verdict. TuLiP 1.4
 (omega over dd) solves the same game as a GR(1) spec (``benchmarks/tulip_obstacles.py``, in its
-own venv, ``--tulip-python``); it reports the verdict only.
+own venv, ``--tulip-python``); it reports the verdict only. The family's task is reach-avoid only:
+GR(1) patrol under an environment assumption needs the ``assume:`` task form (issue 28 item 3,
+another branch), so that column is not run yet.
 
     python -m benchmarks.symbolic --sizes 8:1 16:1 32:1 16:2 8:3 --backends symbolic explicit tulip
 """
@@ -59,6 +61,9 @@ def measure(backend: str, size: str, timeout: float, memory_gib: float, tulip_py
 
     if backend == "tulip":
         from gisynth.families.obstacles import starts
+
+        if not Path(tulip_python).exists():
+            return {"backend": backend, "n": n, "k": k, "stopped": f"no TuLiP venv at {tulip_python} (benchmarks/README.md)"}
 
         command = [tulip_python, str(Path(__file__).with_name("tulip_obstacles.py")), str(n), str(k), json.dumps(starts(n, k))]
     else:
