@@ -76,8 +76,9 @@ def measure(backend: str, size: str, timeout: float, memory_gib: float, tulip_py
         return {"backend": backend, "n": n, "k": k, "stopped": f"no answer in {timeout:g} CPU s"}
     if done.returncode != 0:
         last = (done.stderr.strip().splitlines() or ["?"])[-1]
-        why = "out of memory" if "MemoryError" in done.stderr or "memory" in last.lower() else last[:120]
-        return {"backend": backend, "n": n, "k": k, "stopped": f"{why} (limit {memory_gib:g} GiB)"}
+        memory = "MemoryError" in done.stderr or "memory" in last.lower()
+        why = f"out of memory (limit {memory_gib:g} GiB)" if memory else last[:120]
+        return {"backend": backend, "n": n, "k": k, "stopped": why}
     figures: dict[str, Any] = json.loads(done.stdout.strip().splitlines()[-1])
     return figures
 
