@@ -98,7 +98,7 @@ def _visit_all(agent: Semiautomaton, targets: list[tuple[str, np.ndarray]], wher
     full = (1 << len(order)) - 1
     if full in position:
         final[position[full]] = True
-    return TaskAutomaton(names, agent.states, "states", table, initial, final)
+    return TaskAutomaton(names, agent.states, "states", table, initial, final, parts=tuple(order), visited=values)
 
 
 def _visited_in_any_order(indptr: np.ndarray, successor: np.ndarray, bit_of: np.ndarray,
@@ -197,8 +197,9 @@ def _written_out(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -
     return TaskAutomaton(states, tuple(symbols), fsa.reads, table, initial, final)
 
 
-def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> TaskAutomaton:
-    """The task automaton of ``spec`` over the built players' names."""
+def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton, avoid: bool = True) -> TaskAutomaton:
+    """The task automaton of ``spec`` over the built players' names; ``avoid=False``: without
+    its ``avoid`` set (a repair that relaxes it marks the avoided states lost itself)."""
     task = spec.task
     if task.visit_all is not None:
         where = spec.source.locate(("task", "visit_all"))
@@ -213,7 +214,9 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
     elif task.fsa is not None:
         built = _written_out(spec, agent, environment)
     elif task.patrol is not None:
-        built = patrol_task(agent, task_targets(spec, agent, "patrol"))
+        assume = () if task.assume is None else tuple(
+            mask for _, mask in task_targets(spec, environment, "assume", "environment"))
+        built = patrol_task(agent, task_targets(spec, agent, "patrol"), assume)
     elif task.persist is not None:
         built = persist_task(agent, task_states(spec, agent, "persist"))
     elif task.ltlf is not None:
@@ -222,11 +225,12 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton) -> 
         built = safe_task(agent)
     else:
         built = spec_hoa_task(spec, agent, environment)
-    if task.avoid is not None:
+    if task.avoid is not None and avoid:
         if built.reads != "states":
             raise SpecError("avoid names agent states, but this task reads actions",
                             spec.source.locate(("task", "avoid")), "write the task over agent states, or drop avoid")
         built = with_avoid(built, agent, task_states(spec, agent, "avoid"))
-    for array in (built.next, built.initial, built.final):
-        readonly(array)
+    for array in (built.next, built.initial, built.final, built.visited):
+        if array is not None:
+            readonly(array)
     return built

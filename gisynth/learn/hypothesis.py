@@ -85,9 +85,10 @@ class Hypothesis:
 def build_hypothesis(model: Model, truth: EnvironmentProduct | None = None, language_class: str | None = None,
                      k: int | None = None, tier: tuple[str, ...] | None = None,
                      max_states: int = DEFAULT_MAX_STATES) -> Hypothesis:
-    """A2^(0) and G^(0) for the spec's adversary class, or the class, k and tier given.
+    """A2^(0) and G^(0) for the spec's adversary class, or the class, k and tier given; a tsl
+    class with no tier (the tier learned, ``learn.learned_tier``) starts on every symbol.
 
-    ``truth`` is the true adversary (``rule.true_environment``; None: the physical environment).
+    ``truth`` is the true adversary (``adversary.true_environment``; None: the physical environment).
     """
     spec, env = model.spec, model.environment
     adversary = spec.adversary
@@ -97,9 +98,17 @@ def build_hypothesis(model: Model, truth: EnvironmentProduct | None = None, lang
                              spec.source.locate(()))
         language_class = language_class or adversary.language_class
         k = k if k is not None else adversary.k
-    tier = tier if tier is not None else (adversary.tier if adversary is not None and language_class == "tsl" else None)
+    symbols = adversary_symbols(spec, env, adversary)
+    if language_class == "tsl" and tier is None:
+        tier = adversary.tier if adversary is not None and adversary.tier is not None else symbols
     reads = adversary.reads if adversary is not None else "actions"
-    acceptor = spec_acceptor(spec, adversary_symbols(spec, env, adversary), language_class, k, tier)
+    return hypothesis_for(model, truth, spec_acceptor(spec, symbols, language_class, k, tier), reads, max_states)
+
+
+def hypothesis_for(model: Model, truth: EnvironmentProduct | None, acceptor: Acceptor, reads: str,
+                   max_states: int = DEFAULT_MAX_STATES) -> Hypothesis:
+    """A2^(0) and G^(0) for ``acceptor`` over what the adversary ``reads``."""
+    env = model.environment
     product = environment_product(env, acceptor, reads)
     game = compile_game(model.agent, product.environment, model.interaction, model.task, max_states,
                         environment_projection=product.projection)

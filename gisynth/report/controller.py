@@ -38,6 +38,9 @@ GUARANTEES = {
               "task's unsafe states, " + _FOREVER,
     "buchi": "from every start listed, every play in which the agent follows these moves visits the task's "
              "accepting states infinitely often, " + _FOREVER,
+    "gr1": "from every start listed, every play in which the agent follows these moves visits the task's "
+           "accepting states infinitely often, or sees one of the environment's assumptions (task.assume) only "
+           "finitely often, " + _FOREVER,
     "cobuchi": "from every start listed, every play in which the agent follows these moves eventually stays in "
                "the task's persist states forever, " + _FOREVER,
     "parity": "from every start listed, every play in which the agent follows these moves sees an even highest "

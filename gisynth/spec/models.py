@@ -317,6 +317,10 @@ class TaskSpec(Frozen):
     avoid: Annotated[Names, Field(min_length=1)] | Annotated[str, Field(min_length=1)] | None = None
     """Never enter these agent states (or, parametric agent, where this condition holds): safety
     alone, or beside a task that reads agent states."""
+    assume: Names | None = Field(default=None, min_length=1)
+    """Beside patrol (GR(1)): environment states (or, parametric environment, valuations or
+    conditions) each of which a behaving environment enters infinitely often; the agent must
+    patrol only while every one of them holds infinitely often."""
 
     @model_validator(mode="after")
     def _exactly_one(self) -> TaskSpec:
@@ -325,6 +329,8 @@ class TaskSpec(Frozen):
         if len(given) > 1 or (not given and self.avoid is None):
             raise ValueError(f"give exactly one of {', '.join(forms)} (or avoid alone)"
                              + (f" (got {', '.join(given)})" if given else ""))
+        if self.assume is not None and self.patrol is None:
+            raise ValueError("assume (the environment's liveness, GR(1)) goes beside patrol only")
         return self
 
 
@@ -335,10 +341,10 @@ class AdversarySpec(Frozen):
     """The language class: sl (Strictly k-Local), sp (Strictly k-Piecewise) or tsl (Tier-based SL)."""
     k: Annotated[int, Field(ge=1, le=12), NUMBERS_ONLY]
     """The k of the class."""
-    alphabet: Names | None = None
+    alphabet: Names | None = Field(default=None, min_length=1)
     """The adversary's alphabet; default: the environment's actions other than the silent one."""
     tier: Names | None = None
-    """The tier of a tsl class."""
+    """The tier of a tsl class; without it the agent learns the tier (and a rule's tier is the symbols its factors name)."""
     reads: Literal["actions", "states"] = "actions"
     """What the adversary's words are over: its actions, or the environment states its moves enter."""
     permitted: tuple[Names, ...] | None = None
@@ -348,8 +354,8 @@ class AdversarySpec(Frozen):
 
     @model_validator(mode="after")
     def _tier(self) -> AdversarySpec:
-        if (self.tier is not None) != (self.language_class == "tsl"):
-            raise ValueError("'tier' is given exactly when class is tsl")
+        if self.tier is not None and self.language_class != "tsl":
+            raise ValueError("'tier' is given only when class is tsl")
         if self.permitted is not None and self.forbidden is not None:
             raise ValueError("give the true rule as 'permitted' or as 'forbidden', not both")
         return self

@@ -16,7 +16,8 @@ from dataclasses import dataclass
 from gisynth.symbolic.bdd import BDD
 from gisynth.symbolic.encoding import current, to_current, to_next
 from gisynth.symbolic.game import TURN, SymbolicGame
-from gisynth.symbolic.solve import attractor, safety
+from gisynth.errors import CompileError
+from gisynth.symbolic.attractor import attractor, safety
 
 
 @dataclass(frozen=True, eq=False)
@@ -40,8 +41,17 @@ class SymbolicStrategy:
 
 
 def winning_strategy(game: SymbolicGame) -> SymbolicStrategy:
-    """The strategy of the game's task (reach or safety) and its covered states (module docstring)."""
+    """The strategy of the game's task (reach or safety) and its covered states (module docstring).
+
+    Raises
+    ------
+    CompileError
+        For another objective, whose strategy this module does not build yet.
+    """
     m = game.manager
+    if game.task.kind not in ("reach", "safety"):
+        raise CompileError(f"the symbolic backend exports the strategy of reach and safety tasks only, not {game.task.kind}",
+                           hint="use --backend explicit")
     states = game.reachable()
     moved = game.agent.fields + game.task.fields
     step = game.turn & game.agent.states & game.environment.states
@@ -61,7 +71,7 @@ def winning_strategy(game: SymbolicGame) -> SymbolicStrategy:
         ends = rings[0] | (won & stuck)
     else:
         rings = ()
-        won = safety(game, game.task.unsafe, states)
+        won = safety(game, game.task.marks, states)
         moves, ends = won & into(won), won & stuck
     strategy = SymbolicStrategy(game, won, rings, moves, ends, m.false)
     covered = frontier = game.initial & won

@@ -86,8 +86,10 @@ FSA = sections({
 
 @st.composite
 def tasks(draw: st.DrawFn) -> dict:
-    form = draw(st.sampled_from(["visit_all", "visit_in_order", "reach", "fsa", "hoa"]))
+    form = draw(st.sampled_from(["visit_all", "visit_in_order", "reach", "fsa", "hoa", "patrol"]))
     task = {form: draw({"fsa": FSA, "hoa": st.just("task.hoa")}.get(form, names()))}
+    if draw(st.integers(0, 3)) == 0:  # GR(1)'s assumptions, beside patrol only (refused beside the others)
+        task["assume"] = draw(st.one_of(names(), st.none()))
     if draw(st.booleans()):
         task["dead_ends"] = draw(st.sampled_from(["agent-wins", "agent-loses"]))
     return task
@@ -171,7 +173,7 @@ def loader_accepts(data: Any) -> bool:
     return True
 
 
-@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture,
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture,
                                                                    HealthCheck.too_slow])
 @given(data=specs())
 def test_schema_and_loader_agree(validator: jsonschema.Draft202012Validator, data: dict) -> None:

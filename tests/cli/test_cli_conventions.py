@@ -132,7 +132,10 @@ def test_one_turn_play_is_singular(tmp_path):
                                 "(gisynth learn -h lists the options)\n"),
     (["export", "dot", "--what", "foo"], "gisynth: error: --what: 'foo' is not one of 'agent', 'environment', 'task', "
                                          "'product', 'game', 'strategy' (gisynth export dot -h lists the options)\n"),
+    (["learn", "--games", "abc"], "gisynth: error: --games: should be a valid integer (gisynth learn -h lists the options)\n"),
     (["sweep"], "gisynth: error: Missing argument 'plan' (gisynth sweep -h lists the options)\n"),
+    (["infer", "words.txt", "--k", "2"], "gisynth: error: Missing option '--class'. Choose from: sl, sp, tsl "
+                                         "(gisynth infer -h lists the options)\n"),
     (["solve", "--bogus"], "gisynth: error: No such option: --bogus (gisynth solve -h lists the options)\n"),
 ])
 def test_an_option_error_is_one_line_like_every_error(args, line):
@@ -147,3 +150,43 @@ def test_help_lists_the_commands_in_workflow_order_and_flags_without_a_type():
     assert listed == ["solve", "view", "learn", "sweep", "infer", "simulate", "export", "control", "check", "schema"]
     for command in ([], ["solve"], ["learn"], ["export", "dot"], ["check"]):
         assert "<bool>" not in runner.invoke(app, [*command, "--help"], env={"COLUMNS": "120"}).stdout, command
+
+
+def test_help_lists_each_command_with_its_whole_first_paragraph_reflowed():
+    # typer kept the docstring's line breaks, cutting "...as the task says)," from "show the winning ..."
+    shown = runner.invoke(app, ["--help"], env={"COLUMNS": "250"}).stdout
+    rows = {line.split()[1]: line for line in shown.splitlines() if re.match(r"^│ [a-z]+ ", line)}
+    assert "as the task says), show the winning initial states and a winning play" in rows["solve"]
+    assert "shows SPEC's world, which initial states win, the plays" in rows["view"]
+
+
+@pytest.mark.parametrize(("args", "line"), [
+    (["solve", "--from", "9,zz"], "gisynth: error: --from: '9,zz' is not an initial state"),
+    (["view", "--from", "9,zz"], "gisynth: error: --from: '9,zz' is not an initial state"),
+    (["simulate", "--start", "9"], "gisynth: error: --start: no winning initial state has the agent in '9'\n"),
+])
+def test_a_bad_option_value_found_by_the_library_is_named_by_its_option(args, line, tmp_path):
+    # the library says start (its parameter) or, for simulate, named the built-in spec's file
+    result = runner.invoke(app, [*args, "-o", str(tmp_path / "x")] if args[0] == "view" else args)
+    assert result.exit_code == 2 and result.stderr.startswith(line), result.stderr
+
+
+@pytest.mark.parametrize("args", [["solve", "{f}"], ["check", "{f}"], ["export", "dot", "{f}"], ["view", "{f}"],
+                                  ["infer", "{f}", "--class", "sl", "--k", "2"], ["sweep", "{f}"],
+                                  ["learn", "--load-model", "{f}"], ["simulate", "--play", "{f}"]])
+def test_an_unreadable_file_is_one_line_naming_it(args, tmp_path, monkeypatch):
+    import os
+
+    unreadable = tmp_path / "unreadable.yaml"
+    unreadable.write_text("x")
+    real_open = os.open
+
+    def denied(path, *rest, **kwargs):  # the tests may run as root, whom no mode stops
+        if str(path) == str(unreadable):
+            raise PermissionError(13, "Permission denied")
+        return real_open(path, *rest, **kwargs)
+
+    monkeypatch.setattr(os, "open", denied)
+    result = runner.invoke(app, [arg.format(f=unreadable) for arg in args])
+    assert result.exit_code == 2
+    assert (result.stdout + result.stderr) == f"{unreadable}: error: cannot read: Permission denied\n"
