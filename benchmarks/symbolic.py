@@ -7,8 +7,8 @@ address-space limit (so an explicit run past the machine's memory is "out of mem
 swapping machine); both backends must report the same reachable states and verdict. TuLiP 1.4
 (omega over dd) solves the same game as a GR(1) spec (``benchmarks/tulip_obstacles.py``, in its
 own venv, ``--tulip-python``); it reports the verdict only. The family's task is reach-avoid only:
-GR(1) patrol under an environment assumption needs the ``assume:`` task form (issue 28 item 3,
-another branch), so that column is not run yet.
+GR(1) patrol under an environment assumption (the ``assume:`` task form, docs/symbolic.md) is not
+a column yet.
 
     python -m benchmarks.symbolic --sizes 8:1 16:1 32:1 16:2 8:3 --backends symbolic explicit tulip
 """
