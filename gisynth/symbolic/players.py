@@ -55,19 +55,25 @@ def valuation_name(fields: tuple[Field, ...], player: ParametricPlayer, assignme
     return ",".join(f"{v.name}={('true' if x else 'false') if v.kind == BOOL else x}" for v, x in values)
 
 
-def declare_player(m: Manager, spec: Spec, section: str) -> tuple[tuple[Field, ...], ParametricPlayer | Semiautomaton]:
-    """Declare the player's fields in ``m`` (players grouped: all its bits together)."""
+def declare_player(spec: Spec, section: str) -> tuple[tuple[Field, ...], ParametricPlayer | Semiautomaton]:
+    """The player's fields (``symbolic.encoding.declare`` puts them in the manager's order)."""
     player = getattr(spec, section)
     if player.vars is not None:
-        parsed = parse_player(spec, section)
+        parsed = parse_player(product_only(spec) if section == "environment" else spec, section)
         fields = tuple(Field(v.name, v.low, v.high) for v in parsed.variables)
         source: ParametricPlayer | Semiautomaton = parsed
     else:
         source = build_semiautomaton(player, section, spec.source)
         fields = (Field(f"{section}#", 0, source.n_states - 1),)
-    for f in fields:
-        f.declare(m)
     return fields, source
+
+
+def product_only(spec: Spec) -> Spec:
+    """``spec`` without the joint moves of several environment players (``symbolic.partition``
+    compiles each player's own moves; parsing their product would cost 5^k moves)."""
+    if spec.environment.players is None:
+        return spec
+    return spec.model_copy(update={"environment": spec.environment.model_copy(update={"moves": {}})})
 
 
 def build_player(m: Manager, spec: Spec, section: str, fields: tuple[Field, ...],
