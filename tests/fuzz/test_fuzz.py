@@ -140,9 +140,13 @@ def seeds():
     return load_seeds()
 
 
-def test_hostile_inputs_to_every_command(seeds, tmp_path, monkeypatch):
+SHARDS = 4  # the cases in shards, so that the parallel run spreads them over its workers
+
+
+@pytest.mark.parametrize("shard", range(SHARDS))
+def test_hostile_inputs_to_every_command(shard, seeds, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # outputs of default-named files stay in the temp folder
-    rng = random.Random(SEED)
+    rng = random.Random(SEED)  # every shard draws all the cases (the same ones) and runs its own
     runner = CliRunner()
     failures = []
     cases = [(make_dev_zero_case(), tmp_path / "none")] if Path("/dev/zero").exists() else []
@@ -151,6 +155,8 @@ def test_hostile_inputs_to_every_command(seeds, tmp_path, monkeypatch):
         folder.mkdir()
         cases.append((make_case(rng, seeds, folder), folder))
     for index, (case, folder) in enumerate(cases):
+        if index % SHARDS != shard:
+            continue
         if case.subprocess:
             code, stdout, stderr = _run_in_subprocess(case, tmp_path)
         else:

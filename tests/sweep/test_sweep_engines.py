@@ -22,6 +22,7 @@ def busy_plan(tmp_path_factory):
     return write(seeds={"first": 0, "count": 6}, agents=["no-learning", "learning"], games=300)
 
 
+@pytest.mark.slow  # 12 s: the killed-worker case below runs the same engine and table by default
 def test_two_local_workers_give_the_in_process_table(busy_plan, tmp_path, reference_csv):
     expected = reference_csv(busy_plan, tmp_path / "one")
     outcome = run_sweep(busy_plan, tmp_path / "two", LocalEngine(2))

@@ -90,6 +90,7 @@ def test_another_plan_on_the_same_folder_is_refused(small_plan, door_plan, tmp_p
         run_sweep(small_plan, out, InterruptedEngine(0, 0))
 
 
+@pytest.mark.slow  # 14 s: a real process killed mid-sweep (the in-process interruptions above run by default)
 def test_a_killed_sweep_process_resumes_to_the_same_bytes(door_plan, tmp_path, reference_csv):
     plan = door_plan(seeds={"first": 0, "count": 10}, agents="no-learning", games=150)
     out = tmp_path / "out"
