@@ -17,14 +17,25 @@ def as_name(value: Any) -> str:
     """
     if isinstance(value, float) and value.is_integer():
         value = int(value)
-    if isinstance(value, bool) or not isinstance(value, (str, int)):
+    if isinstance(value, bool):
         raise ValueError("a name must be a string or an integer (quote 'true' or 'false' to use the word)")
+    if not isinstance(value, (str, int)):
+        raise ValueError(f"a name must be a string or an integer, not a {_kind(value)}")
     text = str(value)
     if not text.strip():
         raise ValueError("a name must not be empty")
     if text != text.strip():
         raise ValueError(f"the name {text!r} begins or ends with a space; write it without")
     return text
+
+
+def _kind(value: Any) -> str:
+    """What a YAML value is, in YAML's words."""
+    if isinstance(value, (list, tuple)):
+        return "list"
+    if isinstance(value, dict):
+        return "mapping"
+    return "number" if isinstance(value, float) else ("null" if value is None else type(value).__name__)
 
 
 Name = Annotated[str, BeforeValidator(as_name)]

@@ -30,7 +30,8 @@ def test_tiny_spec_loads(two_rooms_text):
      r"environment.intial: unknown field 'intial' \(did you mean 'initial'"),
     ("states: [x, y]", 'states: [x, " y"]', r"environment.states\[1\]: the name ' y' begins or ends with a space"),
     ("states: [1, 2]", "states: [1, 2]\n  silent: eps", r"agent: the agent may not give up its turn"),
-    ("states: [x, y]", "states: [x, true]", r"environment.states\[1\]: a name must be a string or an integer"),
+    ("states: [x, y]", "states: [x, true]", r"environment.states\[1\]: a name must be a string or an integer \(quote 'true'"),
+    ("states: [x, y]", "states: [x, [y]]", r"environment.states\[1\]: a name must be a string or an integer, not a list$"),
     ("states: [x, y]", "states: [x, yes]", r"t.yaml:7:15: environment.states\[1\]: yes is a boolean only in YAML 1.1: "
                                            r"write true or false \(a flag\) or 'yes' \(the word\)"),
     ("reach: [2]", "reach: [3]", r"task.reach\[0\]: unknown agent state '3'"),
