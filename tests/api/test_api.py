@@ -32,6 +32,7 @@ def test_the_package_says_it_is_typed():
     assert (Path(gisynth.__file__).parent / "py.typed").is_file()
 
 
+@pytest.mark.slow  # 8.5 s of mypy; .ci/run runs it after the default suite, beside the package check
 def test_public_api_type_checks(tmp_path):
     if importlib.util.find_spec("mypy") is None:
         pytest.skip("mypy is not installed (it is a test dependency: pip install -e '.[test]')")

@@ -151,6 +151,7 @@ def test_a_client_without_or_with_a_wrong_token_changes_nothing(serve, token_fil
     assert all(line.startswith("gisynth: warning: refused 127.0.0.1:") for line in log)
 
 
+@pytest.mark.slow  # 7 s of real connections; the refusals and the served games run by default
 def test_a_flood_of_connections_and_lines_leaves_the_served_games_answering(serve, token_file):
     process, port = serve("--token-file", str(token_file), "--max-clients", "4", "--max-rate", "50")
     player = Client(port)
