@@ -40,8 +40,9 @@ def symbolic_strategy_table(strategy: SymbolicStrategy, max_states: int) -> Stra
     starts = game.initial & strategy.winning
     if starts == m.false:
         raise SolveError("no initial state is winning: there is no winning strategy to export")
-    if game.count(strategy.covered) > max_states:
-        raise SolveError(f"the strategy's winning moves cover {game.count(strategy.covered):,} states, more than --max-states "
+    covered = game.count(strategy.covered)
+    if covered > max_states:
+        raise SolveError(f"the strategy's winning moves cover {covered:,} states, more than --max-states "
                          f"{max_states:,}", hint="raise --max-states, or export --format bdd")
     bits = game.state_bits
     turn = TURN.bits()[0]
