@@ -80,15 +80,20 @@ def test_a_characteristic_sample_gives_the_true_tier_and_grammar(language):
     assert got_grammar == true_grammar and identified
 
 
+def part_of_a_characteristic_sample(dfa: DFA, k: int, alphabet, data: st.DataObject) -> list:
+    """Some words (any number, repeats allowed) of a characteristic sample of ``L(dfa)``."""
+    sample = sorted(characteristic_sample(dfa, k, [tuple(sorted(alphabet))]))
+    return data.draw(st.lists(st.sampled_from(sample), max_size=len(sample)))
+
+
 @settings(max_examples=150, deadline=None)
 @given(tsl_languages(), st.data())
 def test_on_less_data_the_hypothesis_is_consistent_and_says_so(language, data):
     k, alphabet, tier, grammar = language
-    dfa, true_tier = target(k, alphabet, tier, grammar)
+    dfa, _ = target(k, alphabet, tier, grammar)
     if is_empty(dfa):
         return
-    sample = sorted(characteristic_sample(dfa, k, [tuple(sorted(alphabet))]))
-    part = data.draw(st.lists(st.sampled_from(sample), max_size=len(sample)))
+    part = part_of_a_characteristic_sample(dfa, k, alphabet, data)
     gim = TierLearner(k, alphabet)
     for word in part:
         gim.observe(word)
@@ -117,8 +122,7 @@ def test_data_that_misses_a_factor_of_the_hypothesis_is_reported_as_not_identify
     dfa, _ = target(k, alphabet, tier, grammar)
     if is_empty(dfa):
         return
-    sample = sorted(characteristic_sample(dfa, k, [tuple(sorted(alphabet))]))
-    part = data.draw(st.lists(st.sampled_from(sample), max_size=len(sample)))
+    part = part_of_a_characteristic_sample(dfa, k, alphabet, data)
     if not any(part):
         return  # no symbol to learn a tier from: infer refuses it (test_inference_cli)
     with tempfile.TemporaryDirectory() as folder:
