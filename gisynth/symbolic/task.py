@@ -137,7 +137,7 @@ def build_task(m: Manager, spec: Spec, agent: SymbolicPlayer, environment: Symbo
         entered = [m.rename(states, rename) for states in now]
         initial &= _counter(m, counter, now, 0, bad, nxt=False)
         for j in range(counter.high + 1):
-            step &= ~counter.equals(m, j) | _counter(m, counter, entered, j, m.rename(bad, rename), nxt=True)
+            step &= ~counter.equals(m, j) | _counter(m, counter, entered, j, v_next, nxt=True)
         names = [f"next {name}" for name, _ in targets] + ["round"]
         assume = () if task.assume is None else tuple(s for _, s in _targets(m, spec, environment, "assume", "environment"))
         return SymbolicTask("gr1" if assume else "buchi", fields, initial, step, final, counter.equals(m, counter.high) & ~v,
@@ -148,7 +148,7 @@ def build_task(m: Manager, spec: Spec, agent: SymbolicPlayer, environment: Symbo
 def _counter(m: Manager, counter: Field, targets: list[BDD], j: int, bad: BDD, nxt: bool) -> BDD:
     """patrol's counter (its current or next bits) after reading the state entered (``targets``
     and ``bad`` over the same bits) from value j: on to j + 1 when it enters the awaited target,
-    0 once violated."""
+    0 while violated (``bad``: the play violated, now or before, as the explicit sink is one state)."""
     awaited = 0 if j == counter.high else j
     hit = targets[awaited]
     moved = counter.equals(m, awaited + 1, nxt) & hit
