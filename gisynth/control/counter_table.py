@@ -7,7 +7,9 @@ environment moves second: its controller starts after the agent's first move fro
 initial state (``starts``: those environment states). Its rows are the covered environment
 states with their moves; the replies are the agent's states, each with every move the agent
 has (its region is a trap for the agent). A play is over, won by the environment, where the
-agent cannot move or, for an avoid task, where the avoided state is entered (rank 0).
+agent cannot move or, for an avoid task, where the avoided state is entered (rank 0). Against
+GR(1) the table is over the game beside the environment's counter (``solve.gr1_counter``): each
+row's task column names the assumption it heads for next, and a play starts at counter 0.
 """
 
 from __future__ import annotations
@@ -30,6 +32,8 @@ def counter_table(game: Game, counter: CounterStrategy, dead_ends: DeadEnds) -> 
     SolveError
         When every initial state is won by the agent: the environment has no winning strategy.
     """
+    if counter.memory is not None:  # GR(1): the rows are the game's states beside the counter
+        game = counter.memory.game
     lost = game.initial[counter.winning[game.initial]].astype(np.int64)
     if len(lost) == 0:
         raise SolveError("every initial state is won by the agent: the environment has no winning strategy to export")

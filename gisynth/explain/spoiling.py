@@ -25,6 +25,7 @@ import numpy as np
 from gisynth.game.compiled import AGENT, Game
 from gisynth.explain.lassos import best_steps, distances, lassos, walk
 from gisynth.solve.counter import CounterStrategy, counter_strategy
+from gisynth.solve.gr1_counter import Memory
 from gisynth.solve.objective import on_states
 from gisynth.solve.solution import Solution, find_initial_state, initial_states
 
@@ -48,8 +49,9 @@ class Spoiling:
 
     @cached_property
     def _walked(self) -> tuple[tuple[int, ...], tuple[int, ...]]:
-        states, edges = walk(self.shared.game, self.shared.step, self.start, self.length)
-        return tuple(states.tolist()), tuple(edges.tolist())
+        shared = self.shared
+        states, edges = walk(shared.game, shared.step, self.start * shared.memory.size, self.length)
+        return tuple(shared.memory.states(states).tolist()), tuple(shared.memory.edges(edges).tolist())
 
     @property
     def states(self) -> tuple[int, ...]:
@@ -75,11 +77,11 @@ def _goal(game: Game, solution: Solution) -> np.ndarray:
     return on_states(game, acceptance.marks)
 
 
-def _agent_score(game: Game, solution: Solution, counter: CounterStrategy, enabled: np.ndarray) -> np.ndarray:
+def _agent_score(game: Game, goal: np.ndarray, counter: CounterStrategy, enabled: np.ndarray) -> np.ndarray:
     """Per state, how good it is for the agent to move there (higher is better)."""
     if counter.ranked:
         return counter.rank.astype(np.int64)
-    distance = distances(game, _goal(game, solution), enabled)
+    distance = distances(game, goal, enabled)
     return np.where(distance >= 0, -distance, -np.int64(game.n_states) - 1)
 
 
@@ -129,6 +131,9 @@ def _cause(game: Game, solution: Solution, shared: Spoiler, end: str, last: int,
     if kind == "cobuchi":
         return (f"the play never stays in the persist set ({shared.goal_names}): the environment ({named}) "
                 "keeps pushing it out")
+    if kind == "gr1":
+        return (f"the patrol's round ({shared.goal_names}) is seen only finitely often: the environment ({named}) "
+                "keeps the play away from it while it sees every assumption (task.assume) again and again")
     return f"the highest priority seen forever is {top}, odd: the environment ({named}) forces it"
 
 
@@ -137,9 +142,11 @@ class Spoiler:
     """What every spoiling play of one solution shares, as arrays over its game, computed once:
     the counter-strategy, the agent's scores of its moves (module docstring), the edge each
     state plays (``step``, -1 where the play ends) and how a play ending there ends (``ends``,
-    an index into ``ENDS``)."""
+    an index into ``ENDS``). They are over ``game``: the solution's, or against GR(1) its product
+    with the environment's counter (``memory``, which leads back to the solution's states)."""
 
     game: Game
+    memory: Memory
     counter: CounterStrategy
     enabled: np.ndarray
     score: np.ndarray
@@ -151,10 +158,11 @@ class Spoiler:
 
 def spoiler(solution: Solution) -> Spoiler:
     """The counter-strategy, the agent's move scores and both players' moves of ``solution``."""
-    game = solution.game
-    counter = counter_strategy(game, solution.region, solution.outcome)
+    counter = counter_strategy(solution.game, solution.region, solution.outcome)
+    memory = counter.memory or Memory(solution.game)
+    game = memory.game
     enabled = _enabled(game, counter.edge_mask)
-    score = _agent_score(game, solution, counter, enabled)
+    score = _agent_score(game, memory.lift(_goal(solution.game, solution)), counter, enabled)
     step = best_steps(game, enabled, score)  # the agent's best try; the environment's first move
     countered = (counter.move >= 0) & (game.turn != AGENT)
     step = np.where(countered, counter.move, step)  # but for its counter-strategy's, where it wins
@@ -169,8 +177,8 @@ def spoiler(solution: Solution) -> Spoiler:
     if outcome is not None and outcome.acceptance.kind == "parity":
         value = on_states(game, outcome.acceptance.priorities())
     elif outcome is not None:
-        goal_names = _names(game, outcome.acceptance.marks)
-    return Spoiler(game, counter, enabled, score, step, ends, value, goal_names)
+        goal_names = _names(solution.game, outcome.acceptance.marks)
+    return Spoiler(game, memory, counter, enabled, score, step, ends, value, goal_names)
 
 
 def _distinct_rows(table: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -190,7 +198,7 @@ def _plays(solution: Solution, starts: list[int], shared: Spoiler) -> list[Spoil
     cycle reads only the environment's moves and the top priority, so it is worded once for
     each distinct pair of them."""
     game = solution.game
-    found = lassos(game, shared.step, np.array(starts, dtype=np.int64), shared.value)
+    found = lassos(shared.game, shared.step, np.array(starts, dtype=np.int64) * shared.memory.size, shared.value)
     width = found.used.shape[1]
     used = np.where(np.arange(width) < found.n_used[:, None], found.used, -1)
     rows, which = _distinct_rows(np.column_stack([used, found.top]))
@@ -200,12 +208,13 @@ def _plays(solution: Solution, starts: list[int], shared: Spoiler) -> list[Spoil
                     for m, top in zip(moves, rows[:, -1].tolist())]
     sl = _sl_rule(solution)
     plays = []
-    for q, length, cycle, last, row in zip(starts, found.length.tolist(), found.cycle_start.tolist(),
-                                           found.last.tolist(), which.tolist()):
+    lasts = shared.memory.states(found.last).tolist()  # the solution's states, the product's for ``ends``
+    for q, length, cycle, end_at, last, row in zip(starts, found.length.tolist(), found.cycle_start.tolist(),
+                                                   found.last.tolist(), lasts, which.tolist()):
         if cycle >= 0:
             play = Spoiling(q, length, cycle, "cycle", cycle_causes[row], moves[row], (), shared)
         else:
-            end = ENDS[shared.ends[last]]
+            end = ENDS[shared.ends[end_at]]
             cause = _cause(game, solution, shared, end, last, length, -1, ", ".join(moves[row]) or None)
             play = Spoiling(q, length, None, end, cause, moves[row], (), shared)
         if sl:

@@ -14,9 +14,10 @@ the same). It comes from the dual game, whose objective is the environment's:
   attractor to those states within its region, a trap for the agent);
 * patrol (Büchi) and parity: the solver's own strategy for the environment (the opponent's
   strategy of the nested-attractor loop and of Zielonka's recursion), without ranks;
-* patrol beside ``assume`` (GR(1)): none yet. The environment must see every assumption again
-  and again while keeping the guarantee away, so its strategy needs a memory (which assumption
-  it owes next) that the product's states do not hold; a ``SolveError`` says so.
+* patrol beside ``assume`` (GR(1)): the environment must see every assumption again and again
+  while keeping the guarantee away, so its strategy needs a memory (the assumption it heads for
+  next) that the product's states do not hold: it is memoryless on the product of the game and
+  that counter (``solve.gr1_counter``), ``memory`` here, whose states its arrays index.
 
 The environment's strategy is memoryless on the product (the task state is its memory too);
 ``move[q]`` is the edge it plays at its state q in its region, -1 elsewhere and where it has no
@@ -30,9 +31,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from gisynth.arrays import readonly
-from gisynth.errors import SolveError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.solve.attractor import Region, layered_ranks, stuck_environment_won
+from gisynth.solve.gr1_counter import Memory, gr1_counter
 from gisynth.solve.objective import Outcome, first_per_source, on_states
 
 
@@ -47,6 +48,8 @@ class CounterStrategy:
     move: np.ndarray
     rank: np.ndarray
     edge_mask: np.ndarray | None
+    memory: Memory | None = None
+    """GR(1): the game beside the environment's counter, whose states and edges the arrays index."""
 
     @property
     def ranked(self) -> bool:
@@ -76,11 +79,6 @@ def _by_rank(game: Game, enabled: np.ndarray, winning: np.ndarray, target: np.nd
     return rank, move
 
 
-def has_counter_strategy(kind: str) -> bool:
-    """Whether ``counter_strategy`` answers for an objective of ``kind`` (all but GR(1), module docstring)."""
-    return kind != "gr1"
-
-
 def counter_strategy(game: Game, region: Region, outcome: Outcome | None = None) -> CounterStrategy:
     """The environment's winning region and strategy for the agent's objective (module docstring).
 
@@ -91,11 +89,13 @@ def counter_strategy(game: Game, region: Region, outcome: Outcome | None = None)
     [True, True, False]
     """
     kind = "reach" if outcome is None else outcome.acceptance.kind
-    if not has_counter_strategy(kind):
-        raise SolveError("the environment's winning strategy against GR(1) (task.assume) needs a memory of the "
-                         "assumption it owes next, which gisynth does not extract yet: no counter-strategy, "
-                         "explanation or counter adversary for this task")
     edge_mask = region.edge_mask if outcome is None else outcome.edge_mask
+    if kind == "gr1":
+        assert outcome is not None
+        memory, winning, move = gr1_counter(game, outcome.acceptance, edge_mask, region.dead_ends)
+        mask = None if edge_mask is None else readonly(memory.lift_edges(np.asarray(edge_mask, dtype=bool)))
+        rank = np.full(memory.game.n_states, -1, dtype=np.int32)
+        return CounterStrategy(kind, readonly(winning), readonly(move), readonly(rank), mask, memory)
     enabled = _enabled(game, edge_mask)
     environment = game.turn != AGENT
     no_rank = np.full(game.n_states, -1, dtype=np.int32)

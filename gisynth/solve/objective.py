@@ -92,7 +92,7 @@ def _reach(game: Game, acceptance: Acceptance, edge_mask: np.ndarray | None, bac
     return Outcome(acceptance, region.winning, readonly(strategy), region.edge_mask, region)
 
 
-def _settle_dead_ends(sub: Subgame, dead_ends: DeadEnds) -> np.ndarray:
+def settle_dead_ends(sub: Subgame, dead_ends: DeadEnds) -> np.ndarray:
     """Remove the dead ends' attractors from ``sub``, and the lost states' (``Game.lost``, stuck or
     not); return the agent's wins among them."""
     stuck = sub.stuck()
@@ -134,7 +134,7 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
     if acceptance.kind == "safety":
         winning = safety(sub, marks, stuck_environment_won(dead_ends))
     else:
-        winning = _settle_dead_ends(sub, dead_ends)
+        winning = settle_dead_ends(sub, dead_ends)
         if acceptance.kind == "buchi":
             result = buchi(sub, AGENT, marks)
             winning |= result.winning
@@ -144,7 +144,7 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
             winning |= result.winning
             iterations = result.iterations
         elif acceptance.kind == "gr1":
-            winning |= gr1(sub, marks, _assumptions(game, acceptance))
+            winning |= gr1(sub, marks, assumptions_on_states(game, acceptance))
         else:
             winning |= zielonka(sub, on_states(game, acceptance.priorities()))
     strategy = sub.strategy
@@ -154,7 +154,7 @@ def solve_objective(game: Game, acceptance: Acceptance | None = None, edge_mask:
     return Outcome(acceptance, readonly(winning), readonly(strategy), mask, iterations=iterations)
 
 
-def _assumptions(game: Game, acceptance: Acceptance) -> list[np.ndarray]:
+def assumptions_on_states(game: Game, acceptance: Acceptance) -> list[np.ndarray]:
     """GR(1)'s assumptions (over the spec's environment states) lifted to game states.
 
     Raises

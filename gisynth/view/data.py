@@ -19,7 +19,6 @@ from gisynth.errors import GisynthError
 from gisynth.explain.spoiling import Spoiler, spoiler, spoiling_play
 from gisynth.game.compiled import AGENT, Game
 from gisynth.pipeline import agent_grid, world_of
-from gisynth.solve.counter import has_counter_strategy
 from gisynth.solve.objective import lasso
 from gisynth.solve.solution import InitialStates, Solution, find_initial_state
 from gisynth.solve.strategies import agent_moves
@@ -102,8 +101,6 @@ def _plays(solution: Solution, model: Model, start: str | None) -> list[dict[str
     order = [first] + [int(q) for q in game.initial[won] if int(q) != first]
     order += [int(q) for q in game.initial[~won] if int(q) != first]
     chosen = order[:MAX_PLAYS] if first >= 0 else []
-    if solution.outcome is not None and not has_counter_strategy(solution.outcome.acceptance.kind):
-        chosen = [q for q in chosen if solution.region.winning[q]]   # GR(1): no spoiling plays yet
     shared = spoiler(solution) if any(not solution.region.winning[q] for q in chosen) else None
     plays = []
     for q in chosen:
