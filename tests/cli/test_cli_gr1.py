@@ -1,7 +1,7 @@
 """GR(1) (patrol beside ``task.assume``) through the commands: both backends solve the gallery
 spec the same way, the assumption is what wins it, the strategy exports with its guarantee, and
-what gisynth cannot write for GR(1) (HOA, PGSolver, the environment's strategy) is one line,
-exit 2."""
+the environment's counter-strategy (with its assumption counter) exports and explains a lost one,
+and what gisynth cannot write for GR(1) (HOA, PGSolver) is one line, exit 2."""
 
 import json
 
@@ -43,15 +43,33 @@ def parked(folder):
     return spec
 
 
-def test_view_shows_a_lost_gr1_spec_without_spoiling_plays(tmp_path):
+def test_view_shows_a_lost_gr1_spec_with_its_spoiling_play(tmp_path):
     page = tmp_path / "page.html"
     result = runner.invoke(app, ["view", str(parked(tmp_path)), "-o", str(page)])
     assert result.exit_code == 0, result.output
-    assert page.stat().st_size > 0
+    assert "spoiled-cycle" in page.read_text()
 
 
-@pytest.mark.parametrize("command", [["export", "hoa"], ["export", "pgsolver"], ["export", "counterstrategy"],
-                                     ["solve", "--explain"]])
+@pytest.mark.parametrize("output_format", ["json", "python", "mealy", "dot"])
+def test_the_counter_strategy_exports_against_gr1(output_format, tmp_path):
+    spec = parked(tmp_path)
+    spec.write_text(spec.read_text().replace("assume: [r1c2]", "assume: [r1c2, r1c2]"))  # two: a counter
+    result = runner.invoke(app, ["export", "counterstrategy", str(spec), "--format", output_format])
+    assert result.exit_code == 0, result.output
+    if output_format == "json":
+        table = json.loads(result.output)
+        assert table["objective"]["kind"] == "gr1" and table["starts"]
+        assert all(row["task"].endswith(("[assume 0]", "[assume 1]")) for row in table["moves"] + table["replies"])
+
+
+def test_solve_explains_a_lost_gr1_spec(tmp_path):
+    result = runner.invoke(app, ["solve", str(parked(tmp_path)), "--explain", "--repairs", "1"])
+    assert result.exit_code == 0, result.output
+    assert "the patrol's round" in result.output and "task.assume" in result.output
+    assert "then forever, a cycle" in result.output and "repair:" in result.output
+
+
+@pytest.mark.parametrize("command", [["export", "hoa"], ["export", "pgsolver"]])
 def test_what_gr1_cannot_write_is_one_line(command, tmp_path):
     spec = parked(tmp_path)
     result = runner.invoke(app, [command[0], *command[1:], str(spec)])
