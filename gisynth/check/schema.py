@@ -12,7 +12,7 @@ what pydantic cannot see from the types:
 * the rules the model validators enforce across fields: exactly one task form (or ``avoid`` alone),
   ``assume`` beside ``patrol`` only, ``tier`` only with class ``tsl``, no ``silent`` action for
   the agent, a player written in one of its three forms (listed ``states``, parametric ``vars``, a
-  ``grid`` map);
+  ``grid`` map), or the environment as several ``players``;
 * (each field's description, for hover help in editors, is its docstring in the models.)
 
 Validation beyond shape (references between names, determinism, the expressions of parametric
@@ -29,6 +29,7 @@ from pydantic.json_schema import GenerateJsonSchema, JsonSchemaValue
 from pydantic_core import core_schema
 
 from gisynth.spec import models
+from gisynth.spec.environment_players import PRODUCT_KEYS
 from gisynth.spec.grid_map import NOT_WITH_GRID
 from gisynth.spec.models import LISTED_ONLY
 from gisynth.spec.names import as_name
@@ -67,7 +68,7 @@ class _SpecSchema(GenerateJsonSchema):
             vertices.pop("title", None)
             return _or_compact(generated, cls, vertices)
         if isinstance(cls, type) and issubclass(cls, models.PlayerSpec):
-            generated["anyOf"] = list(_PLAYER_FORMS)
+            generated["anyOf"] = list(_PLAYER_FORMS) + ([_SEVERAL_PLAYERS] if cls is models.EnvironmentSpec else [])
         if cls is models.AgentSpec:
             generated["properties"]["silent"] = {"type": "null", "default": None,
                                                  "description": "The agent may not give up its turn: no silent action."}
@@ -103,6 +104,12 @@ _PLAYER_FORMS = (
     {"title": "grid map", "required": ["grid"], "properties": {"grid": {"not": _NULL}},
      "not": {"anyOf": [{"required": [key]} for key in NOT_WITH_GRID]}},
 )
+
+# The environment's fourth: several players, each giving its own product keys
+# (spec.environment_players.expand_environment_players); ``where`` and ``blocked_when`` are shared.
+_SEVERAL_PLAYERS = {"title": "several players", "required": ["players"],
+                    "properties": {"players": {"type": "array", "minItems": 1},
+                                   **{key: _NULL for key in PRODUCT_KEYS}}}
 
 
 def _or_compact(generated: JsonSchemaValue, cls: type, compact: JsonSchemaValue) -> JsonSchemaValue:
