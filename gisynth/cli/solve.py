@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from enum import Enum
 from pathlib import Path
@@ -70,6 +71,8 @@ def solve(
     from gisynth.solve.solution import Solution
     from gisynth.symbolic import report as symbolic_report
     from gisynth.symbolic.choice import Choice, choose_backend
+    from gisynth.report.symbolic_play import play_document, play_lines
+    from gisynth.symbolic.play import SymbolicPlay, play_from
     from gisynth.symbolic.solution import SymbolicSolution
 
     with user_errors(), as_option("start", "--from"):
@@ -83,9 +86,14 @@ def solve(
                 choice = Choice("explicit", choice.reason.replace("backend: symbolic", "backend: explicit, for --explain", 1))
             plays: list[tuple[int, Spoiling | None]] | None = None
             fixes = None
-            if choice.backend == "symbolic":
+            symbolic_play: SymbolicPlay | None = None
+            if choice.backend == "symbolic" and start is not None:
                 advance(0, "solving symbolically")
-                solution: Solution | SymbolicSolution = symbolic_report.solve_for_cli(loaded, start)
+                solution: Solution | SymbolicSolution
+                solution, symbolic_play = play_from(loaded, start)
+            elif choice.backend == "symbolic":
+                advance(0, "solving symbolically")
+                solution = symbolic_report.solve_for_cli(loaded, start)
             else:
                 solution = pipeline.solve_spec(loaded, start=start, max_states=max_states,
                                                on_stage=lambda name: advance(0, name))
@@ -95,14 +103,19 @@ def solve(
             if explain and isinstance(solution, Solution):
                 plays, fixes = explained(solution, start, repairs, lambda name: advance(0, name), max_states)
         if json_out is not None:
-            if isinstance(solution, SymbolicSolution):
+            if isinstance(solution, SymbolicSolution) and symbolic_play is not None:
+                document = {**symbolic_report.solution_document(solution), "play": play_document(symbolic_play)}
+                write_atomic(json_out, [(json.dumps(document, ensure_ascii=False) + "\n").encode("utf-8")])
+            elif isinstance(solution, SymbolicSolution):
                 write_atomic(json_out, [symbolic_report.solution_json(solution)])
             else:
                 write_atomic(json_out, solution_json_chunks(
                     solution, explanations_json(solution, plays, fixes) if plays is not None else None))
     if not (quiet() or (json_out is not None and str(json_out) == "-")):
         if isinstance(solution, SymbolicSolution):
-            symbolic_report.show_symbolic_solution(console, solution, choice.reason)
+            symbolic_report.show_symbolic_solution(console, solution, choice.reason, symbolic_play is None)
+            for line in play_lines(symbolic_play) if symbolic_play is not None else []:
+                console.print(line, markup=False, soft_wrap=True)
         else:  # the explicit report's first line stays the game's; the choice comes last
             show_solution(console, solution)
             if plays is not None:

@@ -157,10 +157,12 @@ def lassos(game: Game, step: np.ndarray, starts: np.ndarray, value: np.ndarray |
     # so that the walk touches a few arrays of |Q| int32 (int64 past 2^31 states), not those of the edges
     wide = np.int32 if game.n_states < 2**31 and n < 2**31 - 1 else np.int64
     moves = step >= 0
-    played = np.where(moves, step, 0)
-    following = np.where(moves, game.targets[played], -1).astype(wide)
-    acted = np.where(moves & (game.turn != AGENT), game.actions[played].astype(np.int64) - game.n_agent_actions,
-                     -1).astype(np.int32)
+    played = step[moves]   # indexed only where a move is (a game may have no edge at all)
+    following = np.full(game.n_states, -1, dtype=wide)
+    following[moves] = game.targets[played]
+    acted = np.full(game.n_states, -1, dtype=np.int32)
+    acting = moves & (game.turn != AGENT)
+    acted[acting] = game.actions[step[acting]].astype(np.int64) - game.n_agent_actions
     seen = np.zeros(game.n_states, dtype=wide)
     position = np.zeros(game.n_states, dtype=wide)
     mark = np.zeros(width, dtype=wide)

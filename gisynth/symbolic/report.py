@@ -47,8 +47,9 @@ def solve_for_cli(spec: Spec, start: str | None) -> SymbolicSolution:
     return solve_symbolic(spec)
 
 
-def show_symbolic_solution(console: Console, solution: SymbolicSolution, reason: str) -> None:
-    """The report; ``reason`` (which backend and why) is its first line."""
+def show_symbolic_solution(console: Console, solution: SymbolicSolution, reason: str, no_play: bool = True) -> None:
+    """The report; ``reason`` (which backend and why) is its first line; ``no_play`` says that no
+    play follows (``solve --from`` shows one: ``symbolic.play``)."""
     console.print(reason, markup=False)
     title = solution.name or "game"
     console.print(f"{title}: {solution.objective}, {solution.states:,} reachable states (symbolic), "
@@ -66,4 +67,5 @@ def show_symbolic_solution(console: Console, solution: SymbolicSolution, reason:
     console.print(table)
     if len(solution.initial) > MAX_TABLE_ROWS:
         console.print(f"... and {len(solution.initial) - MAX_TABLE_ROWS:,} more (--json lists them all)", markup=False)
-    console.print("no play: the symbolic backend does not extract one yet (--backend explicit shows it)", markup=False)
+    if no_play:
+        console.print("no play: the symbolic backend plays one from --from START only", markup=False)

@@ -65,9 +65,14 @@ def test_an_unsupported_feature_is_one_line_not_a_switch(tmp_path: Path) -> None
     assert "Traceback" not in result.output
 
 
-def test_from_needs_the_explicit_backend() -> None:
+def test_from_plays_on_the_symbolic_backend() -> None:
     result = runner.invoke(app, ["solve", str(GRID), "--backend", "symbolic", "--from", "r0c0,r4c4"])
-    assert result.exit_code == 2 and "does not extract plays yet" in result.output
+    assert result.exit_code == 0, result.output
+    assert "play (symbolic" in result.output and "no play" not in result.output
+    patrol = ROOT / "specs" / "objectives" / "patrol.yaml"
+    refused = runner.invoke(app, ["solve", str(patrol), "--backend", "symbolic", "--from", "1,open"])
+    assert refused.exit_code == 2 and "reach and safety tasks only" in refused.output
+    assert refused.output.strip().count("\n") == 0
 
 
 def test_a_missing_library_is_a_located_error(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -1,0 +1,212 @@
+"""Plays on BDDs: ``gisynth solve --from STATE --backend symbolic`` walks one play of the game.
+
+Stage: ``SymbolicGame`` + ``SymbolicStrategy`` (``symbolic.strategy``, reach and safety tasks) + an
+initial state -> ``SymbolicPlay``, the states as the explicit backend names them and the actions
+between them. From a won start the agent plays its strategy (reach: into the ring below; safety:
+inside the winning region) and the environment holds it off as long as it can (reach: into the
+highest ring it has; safety: any move), until the target, or the play repeats a state (a lasso:
+safety is won forever). From a lost start the environment spoils: under reach it keeps the play
+out of the agent's attractor, under safety it moves down the rings of its own attractor of the
+unsafe states (and the agent's dead ends), until the violation; the agent, lost anyway, takes any
+move. Nothing is enumerated but the play: each step is a few conjunctions of one state's cube
+with the partitioned relation, and where several successors qualify the least is taken (the
+least values of the agent's, then the environment's, then the task's fields, as the explicit
+backend orders its states; a field's bits are most significant first), so a play is the same on
+every run. The environment's joint moves of several players have no name on this backend
+(``JOINT``). The tests check every play against the explicit game: each step is one of its edges,
+and the play ends as reported.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+from gisynth.errors import Location, SolveError, did_you_mean
+from gisynth.spec.models import Spec
+from gisynth.symbolic.bdd import BDD
+from gisynth.symbolic.encoding import Field, current, to_current
+from gisynth.symbolic.game import TURN, SymbolicGame, compile_symbolic
+from gisynth.symbolic.interaction import blocked
+from gisynth.symbolic.solution import SymbolicSolution, solve_symbolic
+from gisynth.symbolic.strategy import SymbolicStrategy, winning_strategy
+
+JOINT = "(joint move)"
+ENDS = ("target", "cycle", "violation", "agent-stuck", "environment-stuck")
+
+
+@dataclass(frozen=True)
+class SymbolicPlay:
+    """A play ``states[0] -actions[0]-> states[1] ...`` (states as (agent, environment, turn,
+    task) names); ``won`` for the agent or not; with ``end`` "cycle", the last state repeats
+    ``states[cycle_start]`` and the play goes on from there forever."""
+
+    states: tuple[tuple[str, str, int, str], ...]
+    actions: tuple[str, ...]
+    won: bool
+    end: str
+    cycle_start: int | None = None
+
+    def label(self, i: int) -> str:
+        a, e, c, t = self.states[i]
+        return f"({a}, {e}, {c}, {t})"
+
+
+def _least(game: SymbolicGame, states: BDD) -> dict[str, bool]:
+    """The least state of ``states`` (module docstring), as a full assignment of the state bits."""
+    m = game.manager
+    picked: dict[str, bool] = {}
+    for field in (TURN,) + game.agent.fields + game.environment.fields + game.task.fields:
+        for bit in field.bits():
+            low = states & ~m.var(bit)
+            picked[bit] = low == m.false
+            states = states & m.var(bit) if picked[bit] else low
+    return picked
+
+
+class _Stepper:
+    """One state's successors, by action: the cube conjoined with the mover's relations and that
+    action's move where the other player does not block it (``symbolic.interaction.blocked``, so
+    that of two actions with one effect the one taken is one the state allows)."""
+
+    def __init__(self, spec: Spec, game: SymbolicGame):
+        self.game = game
+        self.joint = spec.environment.players is not None
+        m = game.manager
+        self.unblocked = {agent: tuple(move & ~stop for move, stop in zip(player.moves, blocked(m, spec, player, other, False)))
+                          for agent, player, other in ((True, game.agent, game.environment),
+                                                       (False, game.environment, game.agent))
+                          if not (self.joint and not agent)}
+
+    def successors(self, cube: BDD, agent: bool) -> list[tuple[str, BDD]]:
+        game, m = self.game, self.game.manager
+        player = game.agent if agent else game.environment
+        moved: tuple[Field, ...] = game.agent.fields + game.task.fields if agent else game.environment.fields
+        steps = game.agent_steps if agent else game.environment_steps
+        here = m.restrict(cube, {TURN.bits()[0]: agent})
+        for relation in steps.relations:
+            here = here & relation
+        flip = ~game.turn if agent else game.turn
+
+        def entered(move: BDD) -> BDD:
+            return m.rename(m.and_exists(here, move, current(moved)), to_current(moved)) & flip
+
+        if self.joint and not agent:   # several environment players: their joint moves are not named
+            return [(JOINT, entered(m.true))]
+        return [(name, entered(via)) for name, via in zip(player.actions, self.unblocked[agent])]
+
+
+def _environment_rings(game: SymbolicGame, states: BDD) -> list[BDD]:
+    """Safety lost: the rings of the environment's attractor of the unsafe states and the dead
+    ends it wins at (the complement of ``symbolic.attractor.safety``'s region, layer by layer)."""
+    m = game.manager
+    stuck = states & ~(game.pre("agent", m.true) | game.pre("environment", m.true))
+    seeds = game.task.marks | (stuck & game.turn) if game.dead_ends == "agent-wins" else game.task.marks | stuck
+    rings, lost = [seeds & states], seeds & states
+    while True:
+        ring = (game.pre("environment", lost) | (game.turn & ~game.pre("agent", ~lost))) & states & ~lost
+        if ring == m.false:
+            return rings
+        rings.append(ring)
+        lost = lost | ring
+
+
+def _ring(rings: Iterable[BDD], cube: BDD, false: BDD) -> int:
+    return next((i for i, ring in enumerate(rings) if (ring & cube) != false), -1)
+
+
+def symbolic_play(spec: Spec, strategy: SymbolicStrategy, start: dict[str, bool], max_turns: int = 100_000) -> SymbolicPlay:
+    """The play of ``spec``'s game from the initial state ``start`` (a full assignment; module docstring)."""
+    game, m = strategy.game, strategy.game.manager
+    reach = bool(strategy.rings)
+    stepper = _Stepper(spec, game)
+    cube = m.cube(start)
+    won = (strategy.winning & cube) != m.false
+    rings = list(strategy.rings) if reach else [] if won else _environment_rings(game, game.reachable())
+    violated = game.task.lost if reach else game.task.marks | game.task.lost
+    states = [_named(game, start)]
+    actions: list[str] = []
+    seen = {tuple(sorted(start.items())): 0}
+    assignment = start
+    while len(actions) < max_turns:
+        agent = assignment[TURN.bits()[0]]
+        if reach and (game.task.final & ~game.turn & cube) != m.false:   # F: V_0 (``symbolic.strategy``)
+            return SymbolicPlay(tuple(states), tuple(actions), True, "target")
+        if (violated & cube) != m.false:
+            return SymbolicPlay(tuple(states), tuple(actions), False, "violation")
+        moves = [(name, after) for name, after in stepper.successors(cube, agent) if after != m.false]
+        if not moves:
+            end = "agent-stuck" if agent else "environment-stuck"
+            return SymbolicPlay(tuple(states), tuple(actions), not agent and game.dead_ends == "agent-wins", end)
+        name, after = _choose(strategy, rings, moves, cube, agent, won, reach)
+        assignment = _least(game, after)
+        cube = m.cube(assignment)
+        actions.append(name)
+        states.append(_named(game, assignment))
+        key = tuple(sorted(assignment.items()))
+        if key in seen:
+            return SymbolicPlay(tuple(states), tuple(actions), won, "cycle", seen[key])
+        seen[key] = len(states) - 1
+    raise SolveError(f"the play from {states[0]} is longer than {max_turns:,} turns", Location(path="start"))
+
+
+def _choose(strategy: SymbolicStrategy, rings: list[BDD], moves: list[tuple[str, BDD]], cube: BDD, agent: bool,
+            won: bool, reach: bool) -> tuple[str, BDD]:
+    """The move taken (the first action, in the spec's order, that enters the chosen successors)."""
+    m = strategy.game.manager
+    if agent and won:
+        wanted = strategy.entered(cube)
+    elif won and reach:   # the environment delays: its successors of the highest ring
+        top = max(_ring(rings, after, m.false) for _, after in moves)
+        wanted = rings[top]
+    elif not won and reach:   # it keeps the play out of the agent's attractor
+        wanted = ~strategy.winning if not agent else m.true
+    elif not won and not agent:   # safety: down the environment's attractor
+        wanted = _union(rings[:_ring(rings, cube, m.false)], m.false)
+    else:
+        wanted = m.true
+    allowed = [(name, after & wanted) for name, after in moves if (after & wanted) != m.false]
+    least = _least(strategy.game, _union([after for _, after in allowed], m.false))
+    target = m.cube(least)
+    return next((name, target) for name, after in allowed if (after & target) != m.false)
+
+
+def _union(sets: list[BDD], false: BDD) -> BDD:
+    out = false
+    for s in sets:
+        out = out | s
+    return out
+
+
+def _named(game: SymbolicGame, assignment: dict[str, bool]) -> tuple[str, str, int, str]:
+    a, e, t = game.describe(assignment)
+    return a, e, int(assignment[TURN.bits()[0]]), t
+
+
+def play_from(spec: Spec, start: str) -> tuple[SymbolicSolution, SymbolicPlay]:
+    """``solve --from START --backend symbolic``: the solution and the play from the initial state
+    named ``agent,environment`` or ``agent,environment,task`` (of several, the winning one of
+    lowest rank, then the first in the explicit backend's order).
+
+    Raises
+    ------
+    SolveError
+        For a task other than reach or safety (no symbolic strategy to play yet), or a start that
+        names no initial state.
+    """
+    game = compile_symbolic(spec)
+    if game.task.kind not in ("reach", "safety"):
+        raise SolveError(f"the symbolic backend plays the strategies of reach and safety tasks only, not {game.task.kind}",
+                         Location(path="start"), "use --backend explicit")
+    solution = solve_symbolic(spec, game)
+    rows = [r for r in solution.initial if start in (f"{r.agent},{r.environment}", f"{r.agent},{r.environment},{r.task}")]
+    if not rows:
+        names = [f"{r.agent},{r.environment}" for r in solution.initial[:1000]]
+        raise SolveError(f"{start!r} is not an initial state (write agent,environment)", Location(path="start"),
+                         did_you_mean(start, names))
+    row = min(rows, key=lambda r: (not r.winning, r.rank or 0))
+    m = game.manager
+    chosen = next(a for a in m.assignments(game.initial, game.state_bits)
+                  if game.describe(a) == (row.agent, row.environment, row.task))
+    return solution, symbolic_play(spec, winning_strategy(game), chosen)
+
