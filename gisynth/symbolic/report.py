@@ -3,7 +3,7 @@
 Stage: ``SymbolicSolution`` -> terminal output / JSON text, in the shape of the explicit
 ``report.solution`` where the two say the same thing (``version``, ``spec``, ``game`` counts,
 ``initial_states`` with ``winning`` and ``rank``, ``winning_fraction``), plus ``backend``.
-It has no play: the symbolic backend does not extract one yet.
+A play (``solve --from``) is ``symbolic.play``'s, shown after the table by ``report.symbolic_play``.
 """
 
 from __future__ import annotations
