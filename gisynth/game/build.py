@@ -10,6 +10,7 @@ import numpy as np
 
 from gisynth.arrays import narrow_offsets, narrowest_int, readonly
 from gisynth.game.compiled import AGENT, Game
+from gisynth.game.heap import release_free_heap
 
 
 def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, final: np.ndarray,
@@ -29,9 +30,12 @@ def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, fin
     m1 = int(degree[turn == AGENT].max(initial=0))
     m2 = int(degree[turn != AGENT].max(initial=0))
     actions = np.where(is_agent, local, m1 + local).astype(narrowest_int(m1 + m2))
-    q = np.arange(n, dtype=np.int64)
-    components = np.stack([q % width, q // width, turn, np.zeros(n, dtype=np.int64)], axis=1).astype(np.int32)
-    return Game(
+    del src, local, is_agent
+    # Both names are below ``width``: int16 up to 2^30 states, 8 bytes per state instead of 16.
+    components: np.ndarray = np.zeros((n, 4), dtype=narrowest_int(max(width, 2)))
+    components[:, 1], components[:, 0] = np.divmod(np.arange(n, dtype=np.int32 if n < 2**31 else np.int64), width)
+    components[:, 2] = turn
+    game = Game(
         components=readonly(components),
         indptr=narrow_offsets(indptr.astype(np.int64)),
         targets=readonly(targets.astype(np.int32)),
@@ -44,6 +48,8 @@ def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, fin
         action_names=tuple(f"a{j}" for j in range(m1)) + tuple(f"b{j}" for j in range(m2)),
         n_agent_actions=m1,
     )
+    release_free_heap(m)
+    return game
 
 
 def game_from_edges(turn: list[int] | np.ndarray, edges: list[tuple[int, int]] | np.ndarray,

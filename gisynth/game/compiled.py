@@ -39,7 +39,7 @@ AGENT, ENVIRONMENT = 1, 0
 class Game:
     """A turn-based reachability game; see the module docstring for the layout."""
 
-    components: np.ndarray   # [n, 4] agent, environment, turn, task: int8, int16 or int32 (int32 from game.build)
+    components: np.ndarray   # [n, 4] agent, environment, turn, task: int8, int16 or int32 (arrays.narrowest_int)
     indptr: np.ndarray       # [n + 1] int32 (int64 from 2^31 edges on)
     targets: np.ndarray      # [m] int32
     actions: np.ndarray      # [m] int8, int16 or int32 (arrays.narrowest_int of the action count)

@@ -33,6 +33,7 @@ from gisynth.automata.task_automaton import TaskAutomaton
 from gisynth.errors import CompileError
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
 from gisynth.game.growable import Growable
+from gisynth.game.heap import release_free_heap
 from gisynth.game.kernels import backend as resolve_backend
 from gisynth.game.kernels import jit
 from gisynth.game.product_kernels import expand_chunk, number_keys
@@ -311,8 +312,8 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
             if len(new):
                 layer.append(new)
         frontier = np.concatenate(layer) if layer else frontier[:0]
-    del ids
-    return Game(
+    del ids, frontier, chunk, compiled  # chunk is a view that keeps the last frontier alive
+    game = Game(
         components=out.components.finish(),
         indptr=narrow_offsets(out.indptr.finish()),
         targets=out.targets.finish(),
@@ -326,3 +327,5 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
         n_agent_actions=m1,
         task_lost=task.lost,
     )
+    release_free_heap(game.n_transitions)  # the chunks' temporaries, before a solve allocates on top
+    return game
