@@ -24,13 +24,16 @@ def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, fin
     m = len(targets)
     width = max(1, math.isqrt(max(n - 1, 0)) + 1)
     degree = np.diff(indptr)
-    src = np.repeat(np.arange(n, dtype=np.int64), degree)
-    local = (np.arange(m, dtype=np.int64) - indptr[src]).astype(np.int32)
-    is_agent = turn[src] == AGENT
     m1 = int(degree[turn == AGENT].max(initial=0))
     m2 = int(degree[turn != AGENT].max(initial=0))
-    actions = np.where(is_agent, local, m1 + local).astype(narrowest_int(m1 + m2))
-    del src, local, is_agent
+    # Edge j of q is action j, or m1 + j at the environment's: built in one array of the edges'
+    # index type, a few bytes per edge at a time (the build's peak, at 10^8 random edges).
+    index = np.int32 if m < 2**31 else np.int64
+    local = np.arange(m, dtype=index)
+    local -= np.repeat(np.asarray(indptr[:-1], dtype=index), degree)
+    local += np.repeat(np.where(turn == AGENT, 0, m1).astype(index), degree)
+    actions = local.astype(narrowest_int(m1 + m2))
+    del local
     # Both names are below ``width``: int16 up to 2^30 states, 8 bytes per state instead of 16.
     components: np.ndarray = np.zeros((n, 4), dtype=narrowest_int(max(width, 2)))
     components[:, 1], components[:, 0] = np.divmod(np.arange(n, dtype=np.int32 if n < 2**31 else np.int64), width)
