@@ -28,11 +28,11 @@ def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, fin
     m2 = int(degree[turn != AGENT].max(initial=0))
     # Edge j of q is action j, or m1 + j at the environment's: built in one array of the edges'
     # index type, a few bytes per edge at a time (the build's peak, at 10^8 random edges).
-    index = np.int32 if m < 2**31 else np.int64
-    local = np.arange(m, dtype=index)
+    index: type = np.int32 if m < 2**31 else np.int64
+    local: np.ndarray = np.arange(m, dtype=index)
     local -= np.repeat(np.asarray(indptr[:-1], dtype=index), degree)
     local += np.repeat(np.where(turn == AGENT, 0, m1).astype(index), degree)
-    actions = local.astype(narrowest_int(m1 + m2))
+    actions: np.ndarray = local.astype(narrowest_int(m1 + m2))
     del local
     # Both names are below ``width``: int16 up to 2^30 states, 8 bytes per state instead of 16.
     components: np.ndarray = np.zeros((n, 4), dtype=narrowest_int(max(width, 2)))
