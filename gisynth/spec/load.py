@@ -110,8 +110,9 @@ _PROPERTIES = re.compile(r"^(?:[&!]\S*\s+)*")
 
 
 def _map_cell(error: ErrorDetails, path: SpecPath, data: Any, source: SourceMap) -> Location | None:
-    """Where a map's bad cell is in the file: its row's line, when the map is a block scalar
-    (``grid: |``) whose rows are the file's lines; None otherwise."""
+    """Where a map's bad cell is in the file: its row's line when the map is a block scalar
+    (``grid: |``) whose rows are the file's lines, else the map's own scalar (a quoted map's rows
+    are escapes, not lines); None when the map has no mark."""
     cause = (error.get("ctx") or {}).get("error")
     if not isinstance(cause, MapError) or source.text is None:
         return None
@@ -121,9 +122,11 @@ def _map_cell(error: ErrorDetails, path: SpecPath, data: Any, source: SourceMap)
     grid = player.get("grid") if isinstance(player, dict) else None
     at = path + ("grid",) if isinstance(grid, str) else path + ("grid", "map")
     line, column = source.marks.get(at, (None, None))
-    lines = source.text.splitlines()
-    if line is None or column is None or not _PROPERTIES.sub("", lines[line - 1][column - 1:]).startswith(("|", ">")):
+    if line is None or column is None:
         return None
+    lines = source.text.splitlines()
+    if not _PROPERTIES.sub("", lines[line - 1][column - 1:]).startswith(("|", ">")):
+        return Location(source.file, line, column, format_path(path + ("grid",)))
     rows = [n for n in range(line, len(lines)) if lines[n].strip()]
     if cause.row >= len(rows):
         return None

@@ -113,6 +113,8 @@ def test_a_section_of_the_wrong_kind_names_no_class():
     ("\n    map: |\n      ##\n      A?", "<string>:5:8: agent.grid: grid map row 1 column 1: '?'"),
     ("&map |\n    A.\n    .A", "<string>:4:6: agent.grid: grid map names cell 'A' twice"),   # docs/spec.md's anchor
     ("!!str |\n    A.\n    .A", "<string>:4:6: agent.grid: grid map names cell 'A' twice"),
+    ('"A.\\n.A"', "<string>:2:9: agent.grid: grid map names cell 'A' twice"),              # a quoted map: its scalar
+    ("\n    map: 'A?'", "<string>:3:10: agent.grid: grid map row 0 column 1: '?'"),
 ])
 def test_a_bad_map_cell_is_reported_at_its_row(grid, where):
     with pytest.raises(SpecError) as raised:
