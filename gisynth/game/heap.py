@@ -21,7 +21,7 @@ TRIM_MIN_TRANSITIONS = 1 << 20  # below this the heap is a few MiB: trimming is 
 def _malloc_trim() -> Callable[[int], int] | None:
     try:
         libc = ctypes.CDLL(None)
-    except OSError:  # pragma: no cover - a platform without a C library to load
+    except (OSError, TypeError):  # pragma: no cover - no C library to load by name (Windows)
         return None
     trim: Callable[[int], int] | None = getattr(libc, "malloc_trim", None)
     return trim
