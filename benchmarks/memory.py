@@ -98,7 +98,7 @@ def run_cli(tier: str) -> dict[str, Any]:
                 raise RuntimeError(f"gisynth solve grid {size} exited {status}:\n{output}")
             peaks[name] = peak
             summary = output.splitlines()[0] if output else ""
-    return {"tier": tier, "size": E2E_GRID[tier], "baseline_mib": peaks["baseline"],
+    return {"tier": tier, "size": E2E_GRID[tier], "baseline_mib": peaks["baseline"], "absolute_mib": peaks["run"],
             "peak_mib": peaks["run"] - peaks["baseline"], "summary": summary, "load": os.getloadavg()[0]}
 
 
@@ -148,7 +148,7 @@ def main() -> None:
     for tier in [t for t in args.cli.split(",") if t]:
         row = _child("--cli-case", tier)
         print(f"gisynth solve grid {row['size']} ({tier}): peak {row['peak_mib']:.0f} MiB over a tiny grid's "
-              f"{row['baseline_mib']:.0f} MiB; {row['summary']} (load {row['load']:.1f})")
+              f"{row['baseline_mib']:.0f} MiB ({row['absolute_mib']:.0f} in all); {row['summary']} (load {row['load']:.1f})")
 
 
 if __name__ == "__main__":
