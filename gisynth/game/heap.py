@@ -4,8 +4,9 @@ Stage: called by the game's builders (``game.product``, ``game.build``). glibc r
 threshold to the size of each large block freed (up to 32 MiB), so a build's growing arrays and
 per-chunk temporaries end up on the brk heap, where freed blocks stay resident until the top of
 the heap is free: measured at 10^7 transitions, 24 MiB beyond the game's own arrays after one
-build and 73 after a second in the same process, held through the solve that follows. ``malloc_trim(0)`` returns every free page of the heap (glibc
-2.8 and later); where there is no glibc this does nothing.
+build and 73 after a second in the same process, held through the solve that follows.
+``malloc_trim(0)`` returns every free page of the heap (glibc 2.8 and later); where there is no
+glibc this does nothing.
 """
 
 from __future__ import annotations
