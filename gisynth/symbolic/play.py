@@ -28,7 +28,7 @@ from gisynth.symbolic.bdd import BDD
 from gisynth.symbolic.encoding import Field, current, to_current
 from gisynth.symbolic.game import TURN, SymbolicGame, compile_symbolic
 from gisynth.symbolic.interaction import blocked
-from gisynth.symbolic.solution import SymbolicSolution, solve_symbolic
+from gisynth.symbolic.solution import MAX_LISTED, SymbolicSolution, solve_symbolic
 from gisynth.symbolic.strategy import SymbolicStrategy, winning_strategy
 
 JOINT = "(joint move)"
@@ -184,9 +184,7 @@ def _named(game: SymbolicGame, assignment: dict[str, bool]) -> tuple[str, str, i
 
 
 def play_from(spec: Spec, start: str) -> tuple[SymbolicSolution, SymbolicPlay]:
-    """``solve --from START --backend symbolic``: the solution and the play from the initial state
-    named ``agent,environment`` or ``agent,environment,task`` (of several, the winning one of
-    lowest rank, then the first in the explicit backend's order).
+    """``solve --from START --backend symbolic``: the solution and the play from ``start``.
 
     Raises
     ------
@@ -199,14 +197,28 @@ def play_from(spec: Spec, start: str) -> tuple[SymbolicSolution, SymbolicPlay]:
         raise SolveError(f"the symbolic backend plays the strategies of reach and safety tasks only, not {game.task.kind}",
                          Location(path="start"), "use --backend explicit")
     solution = solve_symbolic(spec, game)
+    chosen = find_start(game, solution, start)
+    return solution, symbolic_play(spec, winning_strategy(game), chosen)
+
+
+def find_start(game: SymbolicGame, solution: SymbolicSolution, start: str) -> dict[str, bool]:
+    """The initial state named ``agent,environment`` or ``agent,environment,task`` (of several,
+    the winning one of lowest rank, then the first in the explicit backend's order), as a full
+    assignment.
+
+    Raises
+    ------
+    SolveError
+        If it names no initial state.
+    """
+    if solution.n_initial and not solution.initial:
+        raise SolveError(f"the game has {solution.n_initial:,} initial states, more than the {MAX_LISTED:,} the symbolic "
+                         "backend lists to find --from among", Location(path="start"), "use --backend explicit")
     rows = [r for r in solution.initial if start in (f"{r.agent},{r.environment}", f"{r.agent},{r.environment},{r.task}")]
     if not rows:
         names = [f"{r.agent},{r.environment}" for r in solution.initial[:1000]]
         raise SolveError(f"{start!r} is not an initial state (write agent,environment)", Location(path="start"),
                          did_you_mean(start, names))
     row = min(rows, key=lambda r: (not r.winning, r.rank or 0))
-    m = game.manager
-    chosen = next(a for a in m.assignments(game.initial, game.state_bits)
-                  if game.describe(a) == (row.agent, row.environment, row.task))
-    return solution, symbolic_play(spec, winning_strategy(game), chosen)
-
+    return next(a for a in game.manager.assignments(game.initial, game.state_bits)
+                if game.describe(a) == (row.agent, row.environment, row.task))

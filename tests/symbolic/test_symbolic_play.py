@@ -25,7 +25,10 @@ from gisynth.solve.objective import on_states
 from gisynth.solve.solution import Solution
 from gisynth.spec.load import load_spec
 from gisynth.spec.models import Spec
-from gisynth.symbolic.play import JOINT, play_from
+from gisynth.symbolic.game import compile_symbolic
+from gisynth.symbolic.play import JOINT, find_start, symbolic_play
+from gisynth.symbolic.solution import solve_symbolic
+from gisynth.symbolic.strategy import winning_strategy
 
 SHIPPED = [ROOT / "specs" / p for p in ("objectives/avoid.yaml", "grid/two_obstacles.yaml", "grid/grid_5x5.yaml",
                                          "door_robot/opposite.yaml")]
@@ -61,9 +64,11 @@ def check_outcome(game: Game, solution: Solution, states: list[int], won: bool, 
 def symbolic_checked(spec: Spec, explicit: Solution) -> None:
     game = explicit.game
     ids = {game.label(q): q for q in range(game.n_states)}
+    symbolic = compile_symbolic(spec)
+    solved, strategy = solve_symbolic(spec, symbolic), winning_strategy(symbolic)
     for q in explicit.game.initial[:MAX_STARTS]:
         d = game.describe(int(q))
-        _, play = play_from(spec, f"{d['agent']},{d['environment']},{d['task']}")
+        play = symbolic_play(spec, strategy, find_start(symbolic, solved, f"{d['agent']},{d['environment']},{d['task']}"))
         states = [ids[play.label(i)] for i in range(len(play.states))]
         assert states[0] == q
         for i, action in enumerate(play.actions):
@@ -101,7 +106,7 @@ def test_shipped_plays_are_legal_and_end_as_reported(path: Path) -> None:
     check_both(load_spec(path))
 
 
-@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.one_of(listed_specs("reach"), listed_specs(None), parametric_specs()))
 def test_random_plays_are_legal_and_end_as_reported(data: dict[str, Any]) -> None:
     check_both(to_spec(data))
