@@ -89,10 +89,14 @@ def explicit_checked(spec: Spec, explicit: Solution) -> None:
                                       for e, s, t in zip(spoiled.edges, states, states[1:]))
         end = {"cycle": "cycle", "violation": "violation"}.get(spoiled.end, spoiled.end)
         check_outcome(game, explicit, states, False, end, spoiled.cycle_start)
-    if explicit.play is not None and explicit.objective == "reach":
+    if explicit.play is not None:   # the winning play solve prints: reach ends in F, safety is a lasso of safe states
         states = list(explicit.play.states)
+        assert explicit.region.winning[states[0]]
         assert all(game.source[e] == s and game.targets[e] == t for e, s, t in zip(explicit.play.edges, states, states[1:]))
-        assert game.final[states[-1]] or not any(True for _ in game.edges(states[-1]))
+        if explicit.objective == "reach":
+            assert game.final[states[-1]] or not any(True for _ in game.edges(states[-1]))
+        else:
+            assert not _bad(game, explicit)[states].any()
 
 
 def check_both(spec: Spec) -> None:
