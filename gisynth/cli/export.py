@@ -154,18 +154,28 @@ CounterFormat = Enum("CounterFormat", {"json": "json", "python": "python", "meal
 def export_counterstrategy(spec: SpecArgument = None,
                            output_format: Annotated[CounterFormat, typer.Option("--format", help="json table, standalone Python module, Mealy machine, or a DOT drawing.")] = CounterFormat("json"),
                            output: OutputOption = Path("-"),
-                           max_states: MaxStatesOption = DEFAULT_MAX_STATES) -> None:
+                           max_states: MaxStatesOption = DEFAULT_MAX_STATES,
+                           backend: Annotated[BackendChoice, typer.Option(help="explicit, symbolic (BDDs: docs/symbolic.md) or auto "
+                                                                               "(symbolic for large products it supports).")] = BackendChoice.auto) -> None:
     """Write the environment's winning strategy (the worst-case adversary) as a controller (docs/explain.md)."""
     from gisynth import pipeline
     from gisynth.control.counter_table import counter_table
+    from gisynth.control.symbolic_table import symbolic_strategy_table
     from gisynth.report.controller import strategy_json, strategy_mealy, strategy_python
     from gisynth.report.export_dot import table_dot
     from gisynth.solve.counter import counter_strategy
+    from gisynth.symbolic.choice import choose_backend
+    from gisynth.symbolic.counter import counter_strategy as symbolic_counter
+    from gisynth.symbolic.game import compile_symbolic
 
     render = {"json": strategy_json, "python": strategy_python, "mealy": strategy_mealy,
               "dot": table_dot}[output_format.value]
     with user_errors():
         loaded = read_spec(spec)
+        if choose_backend(loaded, backend.value).backend == "symbolic":
+            table = symbolic_strategy_table(symbolic_counter(compile_symbolic(loaded)), max_states)
+            write_atomic(output, render(table, loaded.name))
+            return
         solution = pipeline.solve_spec(loaded, max_states=max_states)
         counter = counter_strategy(solution.game, solution.region, solution.outcome)
         write_atomic(output, render(counter_table(solution.game, counter, loaded.task.dead_ends), loaded.name))
