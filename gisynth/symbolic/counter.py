@@ -3,8 +3,11 @@
 Stage: ``SymbolicGame`` -> ``SymbolicStrategy`` with ``player`` "environment", the dual game's
 strategy as ``solve.counter`` builds it on arrays: against reach it keeps the play outside
 Attr(F); against safety it attracts to the unsafe states and the stuck players it wins (its
-rings are its ranks, ring 0 where the agent has lost already); against Büchi, co-Büchi and parity
-the strategies of ``symbolic.strategy_infinite`` (co-Büchi, Büchi, Zielonka's). Against GR(1) it
+rings are its ranks, ring 0 where the agent has lost already); against persist (co-Büchi) it
+attracts, inside its region, to the states outside the persist set (and the lost and stuck
+ones), and from there stays in its region: its rings are the turns it needs at most to push the
+play out again, as the explicit ranks; against Büchi and parity the strategies of
+``symbolic.strategy_infinite`` (co-Büchi, Zielonka's). Against GR(1) it
 refuses, as the explicit backend does. Its controller starts after the agent's first move from a
 lost initial state (the environment moves second), as ``control.counter_table``'s does.
 """
@@ -41,6 +44,10 @@ def counter_strategy(game: SymbolicGame) -> SymbolicStrategy:
         rings = tuple(attract_rings(game, "environment", region & (task.marks | stuck), states))
         region = union(list(rings), m.false)
         moves, ends = env.descend(list(rings)), rings[0] | (region & stuck)
+    elif task.kind == "cobuchi":
+        region = states & ~solve_game(game, states)[0]
+        rings = tuple(attract_rings(game, "environment", region & (~task.marks | task.lost | stuck), region))
+        moves, ends = env.descend(list(rings)) | env.stay(rings[0], region), region & stuck
     else:
         split = infinite_split(game, states, "environment")
         region, moves = split.won["environment"], split.moves["environment"]

@@ -8,7 +8,7 @@ states it wins, the environment to its seeds (a stuck agent, a lost state, a stu
 under ``agent-loses``), and from a lost state anywhere (every move stays lost). Then, on the total
 subgame left:
 
-* Büchi for player p (the agent's patrol, the environment against persist): attract to B inside
+* Büchi for player p (the agent's patrol; ``symbolic.counter`` ranks the environment's against persist): attract to B inside
   p's region, and from B stay in it;
 * co-Büchi for p (the agent's persist, the environment against patrol), from the opponent's
   Büchi rounds (``symbolic.buchi.buchi_rounds``): in each round's trap T stay in T (T avoids the

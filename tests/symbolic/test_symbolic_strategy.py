@@ -12,10 +12,13 @@ from typer.testing import CliRunner
 
 from gisynth import pipeline
 from gisynth.cli import app
+from gisynth.control.counter_table import counter_table
 from gisynth.control.strategy_table import strategy_table
 from gisynth.control.symbolic_table import symbolic_strategy_table
 from gisynth.report.controller import strategy_json
+from gisynth.solve.counter import counter_strategy
 from gisynth.spec.load import load_spec
+from gisynth.symbolic.counter import counter_strategy as symbolic_counter
 from gisynth.symbolic.game import compile_symbolic
 from gisynth.symbolic.strategy import winning_strategy
 
@@ -23,6 +26,9 @@ pytest.importorskip("oxidd")
 runner = CliRunner()
 GRID = ROOT / "specs" / "grid" / "grid_5x5.yaml"
 AVOID = ROOT / "specs" / "objectives" / "avoid.yaml"
+OBJECTIVES = ROOT / "specs" / "objectives"
+COUNTERED = [ROOT / "specs" / "door_robot" / "opposite.yaml"] + sorted(OBJECTIVES.glob("*.yaml"))
+GR1 = ROOT / "specs" / "gallery" / "patrol_assume.yaml"
 
 
 def _canonical(text: str) -> tuple[Any, ...]:
@@ -46,6 +52,36 @@ def test_the_symbolic_strategy_table_is_the_explicit_one(path: Path) -> None:
     explicit = strategy_json(strategy_table(solution.game, solution.region, solution.outcome), spec.name)
     symbolic = strategy_json(symbolic_strategy_table(winning_strategy(compile_symbolic(spec)), 10_000), spec.name)
     assert _canonical(symbolic) == _canonical(explicit)
+
+
+@pytest.mark.parametrize("path", COUNTERED, ids=lambda p: p.stem)
+def test_the_symbolic_counter_strategy_table_is_the_explicit_one(path: Path) -> None:
+    spec = load_spec(path)
+    solution = pipeline.solve_spec(spec)
+    counter = counter_strategy(solution.game, solution.region, solution.outcome)
+    explicit = strategy_json(counter_table(solution.game, counter, spec.task.dead_ends), spec.name)
+    symbolic = strategy_json(symbolic_strategy_table(symbolic_counter(compile_symbolic(spec)), 10_000), spec.name)
+    assert _canonical(symbolic) == _canonical(explicit)
+
+
+@pytest.mark.parametrize("path", sorted(OBJECTIVES.glob("*.yaml")) + [GR1], ids=lambda p: p.stem)
+def test_every_objective_exports_its_symbolic_strategy(path: Path, tmp_path: Path) -> None:
+    for output_format in ("json", "bdd"):   # python and mealy are written from the same table as json
+        out = tmp_path / f"strategy.{output_format}"
+        result = runner.invoke(app, ["export", "strategy", str(path), "--backend", "symbolic", "--format", output_format,
+                                     "-o", str(out)])
+        assert result.exit_code == 0, result.output
+    if path != GR1:
+        for output_format in ("json", "dot"):
+            result = runner.invoke(app, ["export", "counterstrategy", str(path), "--backend", "symbolic",
+                                         "--format", output_format])
+            assert result.exit_code == 0 and "digraph" in result.output if output_format == "dot" else result.exit_code == 0
+
+
+def test_the_counter_strategy_against_gr1_is_refused_in_one_line() -> None:
+    result = runner.invoke(app, ["export", "counterstrategy", str(GR1), "--backend", "symbolic"])
+    assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
+    assert "against GR(1)" in result.output
 
 
 def _evaluate(data: dict[str, Any], root: str, bits: dict[str, bool]) -> bool:
