@@ -4,7 +4,7 @@ Stage: ``SymbolicStrategy`` -> JSON text (format ``gisynth-strategy-bdd``, versi
 the state's bits in the manager's order; each field (the turn, the players' variables, the task)
 with its bits, most significant first (a value v is stored as v - low; a listed player's field
 holds its state's index into ``values``); and four BDDs without complement edges over those bits
-and their next (primed) bits: ``moves`` (every move WS1* allows, or safety's staying moves:
+and their next (primed) bits: ``moves`` (every move the strategy allows, e.g. WS1*'s:
 current bits x the agent's and the task's next bits), ``winning``, ``covered`` and ``ends``. Node
 ids 0 and 1 are false and true; node i of ``nodes`` is ``[variable, low, high]``, id i + 2, after
 its children. To evaluate a root, follow ``high`` where the node's variable is set, ``low`` where
