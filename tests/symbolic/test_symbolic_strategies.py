@@ -22,6 +22,7 @@ from test_symbolic_objectives import parity_hoa
 from gisynth import pipeline
 from gisynth.automata.acceptance import Acceptance
 from gisynth.families import to_spec
+from gisynth.families.obstacles import obstacle_spec
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
 from gisynth.solve.counter import counter_strategy as explicit_counter
 from gisynth.solve.objective import on_states
@@ -165,3 +166,11 @@ def test_the_parity_strategies_win(data: dict[str, Any], draw: st.DataObject) ->
 def test_the_gr1_strategy_wins(data: dict[str, Any], draw: st.DataObject) -> None:
     assume = draw.draw(st.lists(st.sampled_from(data["environment"]["states"]), min_size=1, max_size=2))
     check_strategies(to_spec(distinct({**data, "task": {**data["task"], "assume": assume}})))
+
+
+@pytest.mark.parametrize("task", [{"reach": "r == N - 1 and c == N - 1"},
+                                  {"patrol": ["r == N - 1 and c == N - 1", "r == 0 and c == 0"],
+                                   "assume": ["o1_row == 1 and o1_col == 1"]}], ids=["reach", "gr1"])
+def test_the_strategies_among_two_obstacles_win(task: dict[str, Any]) -> None:
+    data = obstacle_spec(3, 2)   # several environment players: their joint moves never named
+    check_strategies(to_spec({**data, "agent": {**data["agent"], "initial": "all"}, "task": task}))
