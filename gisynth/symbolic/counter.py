@@ -6,10 +6,11 @@ Attr(F); against safety it attracts to the unsafe states and the stuck players i
 rings are its ranks, ring 0 where the agent has lost already); against persist (co-Büchi) it
 attracts, inside its region, to the states outside the persist set (and the lost and stuck
 ones), and from there stays in its region: its rings are the turns it needs at most to push the
-play out again, as the explicit ranks; against Büchi and parity the strategies of
-``symbolic.strategy_infinite`` (co-Büchi, Zielonka's). Against GR(1) it
-refuses, as the explicit backend does. Its controller starts after the agent's first move from a
-lost initial state (the environment moves second), as ``control.counter_table``'s does.
+play out again, as the explicit ranks; against Büchi, parity and GR(1) with one assumption the
+strategies of ``symbolic.strategy_infinite`` (co-Büchi, Zielonka's twice). Against GR(1) with
+several assumptions it refuses (that strategy needs a memory). Its controller starts after the
+agent's first move from a lost initial state (the environment moves second), as
+``control.counter_table``'s does.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ def counter_strategy(game: SymbolicGame) -> SymbolicStrategy:
     Raises
     ------
     CompileError
-        Against GR(1) (``symbolic.strategy_infinite``).
+        Against GR(1) with several assumptions (``symbolic.strategy_infinite``).
     """
     m, task = game.manager, game.task
     states = game.reachable()

@@ -15,10 +15,13 @@ subgame left:
   opponent's marks), and attract to T from the rest of what the round removed; a play only ever
   moves to a round removed earlier, so it ends in one trap;
 * parity: Zielonka's strategies (``symbolic.parity.zielonka_split``);
-* GR(1), the agent only: from J, stay in Z; elsewhere, at the least ring Y_r and the least i
-  with the state in X_{r,i}, from the ring's start move down into Y_{r-1}, else stay in X_{r,i}
+* GR(1), the agent: from J, stay in Z; elsewhere, at the least ring Y_r and the least i with
+  the state in X_{r,i}, from the ring's start move down into Y_{r-1}, else stay in X_{r,i}
   (where assumption i is violated), as omega and slugs extract it (``symbolic.gr1.gr1_rings``).
-  The rank (r, i) never grows until J, so a play that stops seeing J stays outside A_i.
+  The rank (r, i) never grows until J, so a play that stops seeing J stays outside A_i. The
+  environment, against one assumption A: Zielonka's strategy for the parity game J 2, A 1, else 0
+  (see J finitely often, A infinitely often: memoryless); against several it must remember the
+  assumption it owes next, which the product's states do not hold, so it is refused.
 """
 
 from __future__ import annotations
@@ -44,10 +47,10 @@ def infinite_split(game: SymbolicGame, states: BDD, player: str) -> Split:
         For the environment's strategy against GR(1), which needs a memory the product lacks.
     """
     m, task = game.manager, game.task
-    if player == "environment" and task.kind == "gr1":
-        raise CompileError("the environment's winning strategy against GR(1) (task.assume) needs a memory of the "
-                           "assumption it owes next, which the symbolic backend does not build yet",
-                           hint="drop task.assume for a counter-strategy against patrol")
+    if player == "environment" and task.kind == "gr1" and len(task.assume) > 1:
+        raise CompileError("the environment's winning strategy against GR(1) with several assumptions (task.assume) "
+                           "needs a memory of the assumption it owes next, which the symbolic backend does not build yet",
+                           hint="keep one assumption for a counter-strategy")
     mover = Mover(game, player)
     won, rest = settle_dead_ends(game, states)
     stuck = states & ~(game.pre("agent", states) | game.pre("environment", states))
@@ -57,10 +60,10 @@ def infinite_split(game: SymbolicGame, states: BDD, player: str) -> Split:
         moves = mover.descend(attract_rings(game, "agent", won & stuck, states))
     else:
         moves = mover.descend(spoiling) | mover.stay(spoiling[0], lost)
-    if task.kind == "gr1":
+    if task.kind == "gr1" and player == "agent":
         region, core = _gr1(game, mover, rest)
-    elif task.kind == "parity":
-        split = zielonka_split(game, task.priorities, rest)
+    elif task.kind in ("gr1", "parity"):
+        split = zielonka_split(game, task.priorities if task.kind == "parity" else _one_assumption(game), rest)
         region, core = split.won["agent"], split.moves[player]
     else:
         buchi_player, marks = ("agent", task.marks) if task.kind == "buchi" else ("environment", ~task.marks)
@@ -70,6 +73,13 @@ def infinite_split(game: SymbolicGame, states: BDD, player: str) -> Split:
     won_by = {"agent": won | region, "environment": lost | (rest & ~region)}
     moves_by = {p: moves | core if p == player else m.false for p in PLAYERS}
     return Split(won_by, moves_by)
+
+
+def _one_assumption(game: SymbolicGame) -> tuple[tuple[int, BDD], ...]:
+    """GR(1) with one assumption A as max-parity: J 2, A outside J 1, the rest 0 (the environment
+    wins by seeing J finitely often and A infinitely often), so Zielonka's strategy is its own."""
+    guarantee, (assumption,) = game.task.marks, game.task.assume
+    return (2, guarantee), (1, assumption & ~guarantee), (0, ~assumption & ~guarantee)
 
 
 def _buchi_moves(game: SymbolicGame, mover: Mover, accepting: BDD, region: BDD) -> BDD:

@@ -21,6 +21,7 @@ from test_symbolic_objectives import parity_hoa
 
 from gisynth import pipeline
 from gisynth.automata.acceptance import Acceptance
+from gisynth.errors import CompileError
 from gisynth.families import to_spec
 from gisynth.families.obstacles import obstacle_spec
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
@@ -73,9 +74,15 @@ def _allowed(strategy: SymbolicStrategy, game: Game) -> tuple[list[list[int]], l
     return succ, covered, moveless
 
 
-def _environment_wins_gr1(game: Game, succ: list[list[int]], start: int, acceptance: Acceptance, stuck_wins: bool) -> bool:
-    """Whether the environment, choosing every move of ``succ``, wins some play against GR(1): a
-    terminal state it wins, or a cycle that avoids J and meets every assumption."""
+def _cycles(graph: nx.DiGraph[int]) -> list[set[int]]:
+    """The strongly connected components of ``graph`` that hold a cycle."""
+    return [c for c in nx.strongly_connected_components(graph) if len(c) > 1 or any(q in graph[q] for q in c)]
+
+
+def _wins_gr1(game: Game, succ: list[list[int]], start: int, acceptance: Acceptance, who: int, stuck_wins: bool) -> bool:
+    """Whether ``who``, choosing every move of ``succ``, wins some play of GR(1): a terminal state
+    it wins, or a cycle it wins (the environment's avoids J and meets every assumption; the
+    agent's meets J or avoids an assumption)."""
     guarantee = on_states(game, acceptance.marks)
     assume = [np.asarray(a)[game.components[:, 1]] for a in acceptance.assume]
     seen, stack = {start}, [start]
@@ -85,16 +92,22 @@ def _environment_wins_gr1(game: Game, succ: list[list[int]], start: int, accepta
             if t not in seen:
                 seen.add(t)
                 stack.append(t)
-    for q in seen:
-        if (game.lost is not None and game.lost[q]) or (not succ[q] and (game.turn[q] == AGENT or not stuck_wins)):
+    live = {q for q in seen if succ[q] and not (game.lost is not None and game.lost[q])}
+    for q in seen - live:
+        environment_won = (game.lost is not None and game.lost[q]) or game.turn[q] == AGENT or not stuck_wins
+        if environment_won == (who == ENVIRONMENT):
             return True
-    graph: nx.DiGraph[int] = nx.DiGraph()
-    graph.add_edges_from((q, t) for q in seen if not guarantee[q] for t in succ[q] if not guarantee[t])
-    for component in nx.strongly_connected_components(graph):
-        if len(component) > 1 or any(q in graph[q] for q in component):
-            if all(any(a[q] for q in component) for a in assume):
-                return True
-    return False
+
+    def graph(keep: Any) -> nx.DiGraph[int]:
+        out: nx.DiGraph[int] = nx.DiGraph()
+        out.add_edges_from((q, t) for q in live if keep(q) for t in succ[q] if t in live and keep(t))
+        return out
+
+    if who == ENVIRONMENT:
+        return any(all(a[list(c)].any() for a in assume) for c in _cycles(graph(lambda q: not guarantee[q])))
+    if any(guarantee[list(c)].any() for c in _cycles(graph(lambda q: True))):
+        return True
+    return any(_cycles(graph(lambda q, a=a: not a[q])) for a in assume)
 
 
 def distinct(data: dict[str, Any]) -> dict[str, Any]:
@@ -116,18 +129,24 @@ def check_strategies(spec: Spec) -> None:
     assert region.winning[covered].all() and not moveless
     for q in _states(strategy, strategy.starts, _keys(game)):
         if acceptance.kind == "gr1":
-            assert not _environment_wins_gr1(game, succ, q, acceptance, stuck_wins), game.label(q)
+            assert not _wins_gr1(game, succ, q, acceptance, ENVIRONMENT, stuck_wins), game.label(q)
         else:
             assert not can_win(game, succ, q, acceptance, ENVIRONMENT, stuck_wins), game.label(q)
-    if acceptance.kind == "gr1":
+    if acceptance.kind == "gr1" and len(acceptance.assume) > 1:
+        with pytest.raises(CompileError, match="several assumptions"):
+            counter_strategy(symbolic)
         return
     counter = counter_strategy(symbolic)
     succ, covered, moveless = _allowed(counter, game)
     assert not region.winning[covered].any() and not moveless
     for q in _states(counter, counter.starts, _keys(game)):
-        assert not can_win(game, succ, q, acceptance, AGENT, stuck_wins), game.label(q)
-    explicit = explicit_counter(game, region, outcome)
-    lost = sorted(int(q) for q in game.initial if explicit.winning[q])
+        if acceptance.kind == "gr1":
+            assert not _wins_gr1(game, succ, q, acceptance, AGENT, stuck_wins), game.label(q)
+        else:
+            assert not can_win(game, succ, q, acceptance, AGENT, stuck_wins), game.label(q)
+    # the explicit backend has no counter-strategy against GR(1): its region is the complement
+    lost_region = ~region.winning if acceptance.kind == "gr1" else explicit_counter(game, region, outcome).winning
+    lost = sorted(int(q) for q in game.initial if lost_region[q])
     assert sorted(_states(counter, symbolic.initial & counter.winning, _keys(game))) == lost
 
 

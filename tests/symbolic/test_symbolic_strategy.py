@@ -71,17 +71,19 @@ def test_every_objective_exports_its_symbolic_strategy(path: Path, tmp_path: Pat
         result = runner.invoke(app, ["export", "strategy", str(path), "--backend", "symbolic", "--format", output_format,
                                      "-o", str(out)])
         assert result.exit_code == 0, result.output
-    if path != GR1:
+    if path != GR1:   # every initial state of it is won: no counter-strategy
         for output_format in ("json", "dot"):
             result = runner.invoke(app, ["export", "counterstrategy", str(path), "--backend", "symbolic",
                                          "--format", output_format])
             assert result.exit_code == 0 and "digraph" in result.output if output_format == "dot" else result.exit_code == 0
 
 
-def test_the_counter_strategy_against_gr1_is_refused_in_one_line() -> None:
-    result = runner.invoke(app, ["export", "counterstrategy", str(GR1), "--backend", "symbolic"])
+def test_the_counter_strategy_against_gr1_of_several_assumptions_is_refused_in_one_line(tmp_path: Path) -> None:
+    spec = tmp_path / "two.yaml"
+    spec.write_text(GR1.read_text().replace("assume: [H]", "assume: [H, r1c4]"))
+    result = runner.invoke(app, ["export", "counterstrategy", str(spec), "--backend", "symbolic"])
     assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
-    assert "against GR(1)" in result.output
+    assert "against GR(1) with several assumptions" in result.output
 
 
 def _evaluate(data: dict[str, Any], root: str, bits: dict[str, bool]) -> bool:
