@@ -128,3 +128,15 @@ def test_the_learner_commands_refuse_the_symbolic_backend_in_one_line(command: s
     result = runner.invoke(app, [command, "--backend", "symbolic"], input="")
     assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
     assert f"gisynth {command} runs on the explicit backend only" in result.output
+
+
+def test_the_environment_parks_against_a_gr1_patrol_of_one_assumption(tmp_path: Path) -> None:
+    # the obstacle waits between A and B for ever: on the cell the assumption says it visits
+    spec = tmp_path / "parked.yaml"
+    spec.write_text("agent:\n  grid: {map: &map \"#####\\n#A.B#\\n#####\\n\", stay: true}\n  initial: [A]\n"
+                    "environment:\n  grid: {map: *map}\n  silent: wait\n  initial: [r1c2]\n"
+                    "task:\n  patrol: [A, B]\n  assume: [r1c2]\n")
+    result = runner.invoke(app, ["export", "counterstrategy", str(spec), "--backend", "symbolic"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert data["objective"]["kind"] == "gr1" and {row["move"] for row in data["moves"]} == {"wait"}
