@@ -21,7 +21,7 @@ from gisynth.solve.attractor import DEAD_END_RULES, Region
 from gisynth.symbolic.bdd import BDD
 from gisynth.symbolic.game import TURN
 from gisynth.symbolic.strategy import SymbolicStrategy
-from gisynth.symbolic.strategy_moves import Mover
+from gisynth.symbolic.strategy_moves import Mover, union
 from gisynth.control.strategy_table import StrategyTable
 
 
@@ -33,12 +33,15 @@ def symbolic_strategy_table(strategy: SymbolicStrategy, max_states: int) -> Stra
     SolveError
         When the player wins no initial state, or more than ``max_states`` states are covered.
     CompileError
-        For several environment players, whose joint moves the symbolic backend never names.
+        For several environment players, whose joint moves the symbolic backend never names (a
+        move of the environment that none of its actions' relations holds).
     """
     game, m = strategy.game, strategy.game.manager
-    if not game.environment.actions:
+    movers = {"agent": Mover(game, "agent"), "environment": Mover(game, "environment")}
+    if (movers["environment"].step & ~union(list(game.environment.moves), m.false)) != m.false:
         raise CompileError("a strategy table of several environment players needs their joint moves, which the "
-                           "symbolic backend never lists", hint="export strategy --format bdd, or --backend explicit")
+                           "symbolic backend never lists",
+                           hint="export strategy --format bdd, or --backend explicit" if strategy.player == "agent" else "use --backend explicit")
     if (game.initial & strategy.winning) == m.false:
         raise SolveError("no initial state is winning: there is no winning strategy to export" if strategy.player == "agent"
                          else "every initial state is won by the agent: the environment has no winning strategy to export")
@@ -48,7 +51,6 @@ def symbolic_strategy_table(strategy: SymbolicStrategy, max_states: int) -> Stra
                          f"{max_states:,}", hint="raise --max-states, or export --format bdd")
     bits = game.state_bits
     turn = TURN.bits()[0]
-    movers = {"agent": Mover(game, "agent"), "environment": Mover(game, "environment")}
     actions = {"agent": (0, game.agent.moves), "environment": (len(game.agent.actions), game.environment.moves)}
     ids: dict[tuple[bool, ...], int] = {}
     states: list[dict[str, bool]] = []

@@ -7,12 +7,14 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+import yaml
 from conftest import ROOT
 from typer.testing import CliRunner
 
 from gisynth import pipeline
 from gisynth.cli import app
 from gisynth.control.counter_table import counter_table
+from gisynth.families.obstacles import obstacle_spec
 from gisynth.control.strategy_table import strategy_table
 from gisynth.control.symbolic_table import symbolic_strategy_table
 from gisynth.report.controller import strategy_json
@@ -140,3 +142,15 @@ def test_the_environment_parks_against_a_gr1_patrol_of_one_assumption(tmp_path: 
     assert result.exit_code == 0, result.output
     data = json.loads(result.output)
     assert data["objective"]["kind"] == "gr1" and {row["move"] for row in data["moves"]} == {"wait"}
+
+
+@pytest.mark.parametrize("command", ["strategy", "counterstrategy"])
+def test_a_table_among_several_obstacles_is_refused_in_one_line(command: str, tmp_path: Path) -> None:
+    # their joint moves are never named; before, a spec whose obstacles all stay silently listed
+    # only that reply (the one action the environment's player has)
+    data = obstacle_spec(3, 2)
+    spec = tmp_path / "obstacles.yaml"
+    spec.write_text(yaml.safe_dump(json.loads(json.dumps({**data, "agent": {**data["agent"], "initial": "all"}}))))
+    result = runner.invoke(app, ["export", command, str(spec), "--backend", "symbolic"])
+    assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
+    assert "several environment players needs their joint moves" in result.output
