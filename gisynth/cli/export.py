@@ -129,7 +129,7 @@ def export_strategy(spec: SpecArgument = None,
     from gisynth.report.strategy_bdd import strategy_bdd
     from gisynth.symbolic.choice import choose_backend
     from gisynth.symbolic.game import compile_symbolic
-    from gisynth.symbolic.strategy import winning_strategy
+    from gisynth.symbolic.strategy import bounded, winning_strategy
 
     render = {"json": strategy_json, "python": strategy_python, "mealy": strategy_mealy}.get(output_format.value)
     with user_errors():
@@ -142,7 +142,7 @@ def export_strategy(spec: SpecArgument = None,
             solution = pipeline.solve_spec(loaded, max_states=max_states)  # the task's objective and dead-end rule
             write_atomic(output, render(strategy_table(solution.game, solution.region, solution.outcome), loaded.name))
             return
-        strategy = winning_strategy(compile_symbolic(loaded))
+        strategy = bounded(winning_strategy, compile_symbolic(loaded))
         text = strategy_bdd(strategy, loaded.name) if render is None else render(symbolic_strategy_table(strategy, max_states), loaded.name)
         write_atomic(output, text)
 
@@ -167,13 +167,14 @@ def export_counterstrategy(spec: SpecArgument = None,
     from gisynth.symbolic.choice import choose_backend
     from gisynth.symbolic.counter import counter_strategy as symbolic_counter
     from gisynth.symbolic.game import compile_symbolic
+    from gisynth.symbolic.strategy import bounded
 
     render = {"json": strategy_json, "python": strategy_python, "mealy": strategy_mealy,
               "dot": table_dot}[output_format.value]
     with user_errors():
         loaded = read_spec(spec)
         if choose_backend(loaded, backend.value).backend == "symbolic":
-            table = symbolic_strategy_table(symbolic_counter(compile_symbolic(loaded)), max_states)
+            table = symbolic_strategy_table(bounded(symbolic_counter, compile_symbolic(loaded)), max_states)
             write_atomic(output, render(table, loaded.name))
             return
         solution = pipeline.solve_spec(loaded, max_states=max_states)

@@ -14,8 +14,10 @@ as ``control.strategy_table`` covers the explicit strategy. Nothing is enumerate
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
+from gisynth.errors import Location, SolveError
 from gisynth.symbolic.attractor import PLAYERS, attractor, safety
 from gisynth.symbolic.bdd import BDD
 from gisynth.symbolic.game import SymbolicGame
@@ -74,3 +76,19 @@ def winning_strategy(game: SymbolicGame) -> SymbolicStrategy:
         won, moves = split.won["agent"], split.moves["agent"]
         ends = won & stuck
     return covering(game, "agent", won, rings, moves, ends, game.initial & won)
+
+
+def bounded(build: Callable[[SymbolicGame], SymbolicStrategy], game: SymbolicGame) -> SymbolicStrategy:
+    """``build(game)`` (``winning_strategy``, ``symbolic.counter.counter_strategy``), a full node
+    table as the one-line error ``symbolic.solution.solve_symbolic`` gives.
+
+    Raises
+    ------
+    SolveError
+        When the BDDs outgrow the manager's node table.
+    """
+    try:
+        return build(game)
+    except MemoryError:  # oxidd's DDMemoryError
+        raise SolveError("the symbolic game outgrew the BDD manager's node table", Location(path="task"),
+                         "shrink the instance") from None

@@ -14,15 +14,16 @@ from typer.testing import CliRunner
 from gisynth import pipeline
 from gisynth.cli import app
 from gisynth.control.counter_table import counter_table
-from gisynth.families.obstacles import obstacle_spec
 from gisynth.control.strategy_table import strategy_table
 from gisynth.control.symbolic_table import symbolic_strategy_table
+from gisynth.errors import SolveError
+from gisynth.families.obstacles import obstacle_spec
 from gisynth.report.controller import strategy_json
 from gisynth.solve.counter import counter_strategy
 from gisynth.spec.load import load_spec
 from gisynth.symbolic.counter import counter_strategy as symbolic_counter
 from gisynth.symbolic.game import compile_symbolic
-from gisynth.symbolic.strategy import winning_strategy
+from gisynth.symbolic.strategy import bounded, winning_strategy
 
 pytest.importorskip("oxidd")
 runner = CliRunner()
@@ -154,3 +155,11 @@ def test_a_table_among_several_obstacles_is_refused_in_one_line(command: str, tm
     result = runner.invoke(app, ["export", command, str(spec), "--backend", "symbolic"])
     assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
     assert "several environment players needs their joint moves" in result.output
+
+
+def test_a_full_node_table_is_the_one_line_error() -> None:
+    def outgrow(game: Any) -> Any:
+        raise MemoryError("DDMemoryError")
+
+    with pytest.raises(SolveError, match="outgrew the BDD manager's node table"):
+        bounded(outgrow, compile_symbolic(load_spec(GRID)))
