@@ -44,7 +44,8 @@ def infinite_split(game: SymbolicGame, states: BDD, player: str) -> Split:
     Raises
     ------
     CompileError
-        For the environment's strategy against GR(1), which needs a memory the product lacks.
+        For the environment's strategy against GR(1) with several assumptions, which needs a
+        memory the product lacks.
     """
     m, task = game.manager, game.task
     if player == "environment" and task.kind == "gr1" and len(task.assume) > 1:
