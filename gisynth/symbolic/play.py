@@ -1,20 +1,21 @@
 """Plays on BDDs: ``gisynth solve --from STATE --backend symbolic`` walks one play of the game.
 
-Stage: ``SymbolicGame`` + ``SymbolicStrategy`` (``symbolic.strategy``, reach and safety tasks) + an
-initial state -> ``SymbolicPlay``, the states as the explicit backend names them and the actions
-between them. From a won start the agent plays its strategy (reach: into the ring below; safety:
-inside the winning region) and the environment holds it off as long as it can (reach: into the
-highest ring it has; safety: any move), until the target, or the play repeats a state (a lasso:
-safety is won forever). From a lost start the environment spoils: under reach it keeps the play
-out of the agent's attractor, under safety it moves down the rings of its own attractor of the
-unsafe states (and the agent's dead ends), until the violation; the agent, lost anyway, takes any
-move. Nothing is enumerated but the play: each step is a few conjunctions of one state's cube
-with the partitioned relation, and where several successors qualify the least is taken (the
-least values of the agent's, then the environment's, then the task's fields, as the explicit
-backend orders its states; a field's bits are most significant first), so a play is the same on
-every run. The environment's joint moves of several players have no name on this backend
-(``JOINT``). The tests check every play against the explicit game: each step is one of its edges,
-and the play ends as reported.
+Stage: ``SymbolicGame`` + the agent's ``SymbolicStrategy`` (``symbolic.strategy``) and, from a
+lost start, the environment's (``symbolic.counter``) + an initial state -> ``SymbolicPlay``, the
+states as the explicit backend names them and the actions between them. The winner of the start
+plays its strategy: the agent's down the rings (reach), inside its region (safety) or its
+infinite objective's moves; the environment's out of Attr(F), down its attractor of the unsafe
+states, or its dual objective's moves. The loser takes any move, but for the environment of a
+won reach start, which holds the play off as long as it can (into the highest ring it has). The
+play ends at the target, in an avoided (or unsafe) state, at a dead end, or where it repeats a
+state (a lasso). Nothing is enumerated but the play: each step is a few conjunctions of one
+state's cube with the partitioned relation, and where several successors qualify the least is
+taken (the least values of the agent's, then the environment's, then the task's fields, as the
+explicit backend orders its states; a field's bits are most significant first), so a play is
+the same on every run. The environment's joint moves of several players have no name on this
+backend (``JOINT``). Against GR(1) with several assumptions a lost start has no play (no
+symbolic counter-strategy: ``symbolic.counter`` refuses in one line). The tests check every play
+against the explicit game: each step is one of its edges, and the play ends as reported.
 """
 
 from __future__ import annotations
@@ -29,7 +30,9 @@ from gisynth.symbolic.encoding import Field, current, to_current
 from gisynth.symbolic.game import TURN, SymbolicGame, compile_symbolic
 from gisynth.symbolic.interaction import blocked
 from gisynth.symbolic.solution import MAX_LISTED, SymbolicSolution, solve_symbolic
-from gisynth.symbolic.strategy import SymbolicStrategy, winning_strategy
+from gisynth.symbolic.counter import counter_strategy
+from gisynth.symbolic.strategy import SymbolicStrategy, bounded, winning_strategy
+from gisynth.symbolic.strategy_moves import union
 
 JOINT = "(joint move)"
 ENDS = ("target", "cycle", "violation", "agent-stuck", "environment-stuck")
@@ -96,34 +99,23 @@ class _Stepper:
         return [(name, entered(via)) for name, via in zip(player.actions, self.unblocked[agent])]
 
 
-def _environment_rings(game: SymbolicGame, states: BDD) -> list[BDD]:
-    """Safety lost: the rings of the environment's attractor of the unsafe states and the dead
-    ends it wins at (the complement of ``symbolic.attractor.safety``'s region, layer by layer)."""
-    m = game.manager
-    stuck = states & ~(game.pre("agent", m.true) | game.pre("environment", m.true))
-    seeds = game.task.marks | (stuck & game.turn) if game.dead_ends == "agent-wins" else game.task.marks | stuck
-    rings, lost = [seeds & states], seeds & states
-    while True:
-        ring = (game.pre("environment", lost) | (game.turn & ~game.pre("agent", ~lost))) & states & ~lost
-        if ring == m.false:
-            return rings
-        rings.append(ring)
-        lost = lost | ring
-
-
 def _ring(rings: Iterable[BDD], cube: BDD, false: BDD) -> int:
     return next((i for i, ring in enumerate(rings) if (ring & cube) != false), -1)
 
 
-def symbolic_play(spec: Spec, strategy: SymbolicStrategy, start: dict[str, bool], max_turns: int = 100_000) -> SymbolicPlay:
-    """The play of ``spec``'s game from the initial state ``start`` (a full assignment; module docstring)."""
+def symbolic_play(spec: Spec, strategy: SymbolicStrategy, counter: SymbolicStrategy | None, start: dict[str, bool],
+                  max_turns: int = 100_000) -> SymbolicPlay:
+    """The play of ``spec``'s game from the initial state ``start`` (a full assignment; module
+    docstring), under the agent's ``strategy`` where it wins and the environment's ``counter``
+    (``symbolic.counter``, needed only from a lost start) where it loses."""
     game, m = strategy.game, strategy.game.manager
-    reach = bool(strategy.rings)
+    reach = game.task.kind == "reach"
     stepper = _Stepper(spec, game)
     cube = m.cube(start)
     won = (strategy.winning & cube) != m.false
-    rings = list(strategy.rings) if reach else [] if won else _environment_rings(game, game.reachable())
-    violated = game.task.lost if reach else game.task.marks | game.task.lost
+    winner = strategy if won else counter
+    assert winner is not None, "a lost start needs the environment's counter-strategy"
+    violated = game.task.marks | game.task.lost if game.task.kind == "safety" else game.task.lost
     states = [_named(game, start)]
     actions: list[str] = []
     seen = {tuple(sorted(start.items())): 0}
@@ -138,7 +130,7 @@ def symbolic_play(spec: Spec, strategy: SymbolicStrategy, start: dict[str, bool]
         if not moves:
             end = "agent-stuck" if agent else "environment-stuck"
             return SymbolicPlay(tuple(states), tuple(actions), not agent and game.dead_ends == "agent-wins", end)
-        name, after = _choose(strategy, rings, moves, cube, agent, won, reach)
+        name, after = _choose(winner, moves, cube, agent, won, reach)
         assignment = _least(game, after)
         cube = m.cube(assignment)
         actions.append(name)
@@ -150,32 +142,23 @@ def symbolic_play(spec: Spec, strategy: SymbolicStrategy, start: dict[str, bool]
     raise SolveError(f"the play from {states[0]} is longer than {max_turns:,} turns", Location(path="start"))
 
 
-def _choose(strategy: SymbolicStrategy, rings: list[BDD], moves: list[tuple[str, BDD]], cube: BDD, agent: bool,
-            won: bool, reach: bool) -> tuple[str, BDD]:
-    """The move taken (the first action, in the spec's order, that enters the chosen successors)."""
+def _choose(strategy: SymbolicStrategy, moves: list[tuple[str, BDD]], cube: BDD, agent: bool, won: bool,
+            reach: bool) -> tuple[str, BDD]:
+    """The move taken (the first action, in the spec's order, that enters the chosen successors)
+    under the winner's ``strategy``: its own move where it is to move, the other's delay (reach
+    won: into the highest ring) or any move else."""
     m = strategy.game.manager
-    if agent and won:
+    if agent == won:   # the winner moves
         wanted = strategy.entered(cube)
     elif won and reach:   # the environment delays: its successors of the highest ring
-        top = max(_ring(rings, after, m.false) for _, after in moves)
-        wanted = rings[top]
-    elif not won and reach:   # it keeps the play out of the agent's attractor
-        wanted = ~strategy.winning if not agent else m.true
-    elif not won and not agent:   # safety: down the environment's attractor
-        wanted = _union(rings[:_ring(rings, cube, m.false)], m.false)
+        rings = strategy.rings
+        wanted = rings[max(_ring(rings, after, m.false) for _, after in moves)]
     else:
         wanted = m.true
-    allowed = [(name, after & wanted) for name, after in moves if (after & wanted) != m.false]
-    least = _least(strategy.game, _union([after for _, after in allowed], m.false))
+    allowed = [(name, after & wanted) for name, after in moves if (after & wanted) != m.false] or moves
+    least = _least(strategy.game, union([after for _, after in allowed], m.false))
     target = m.cube(least)
     return next((name, target) for name, after in allowed if (after & target) != m.false)
-
-
-def _union(sets: list[BDD], false: BDD) -> BDD:
-    out = false
-    for s in sets:
-        out = out | s
-    return out
 
 
 def _named(game: SymbolicGame, assignment: dict[str, bool]) -> tuple[str, str, int, str]:
@@ -193,12 +176,11 @@ def play_from(spec: Spec, start: str) -> tuple[SymbolicSolution, SymbolicPlay]:
         names no initial state.
     """
     game = compile_symbolic(spec)
-    if game.task.kind not in ("reach", "safety"):
-        raise SolveError(f"the symbolic backend plays the strategies of reach and safety tasks only, not {game.task.kind}",
-                         Location(path="start"), "use --backend explicit")
     solution = solve_symbolic(spec, game)
     chosen = find_start(game, solution, start)
-    return solution, symbolic_play(spec, winning_strategy(game), chosen)
+    strategy = bounded(winning_strategy, game)
+    won = (strategy.winning & game.manager.cube(chosen)) != game.manager.false
+    return solution, symbolic_play(spec, strategy, None if won else bounded(counter_strategy, game), chosen)
 
 
 def find_start(game: SymbolicGame, solution: SymbolicSolution, start: str) -> dict[str, bool]:

@@ -65,13 +65,15 @@ def test_an_unsupported_feature_is_one_line_not_a_switch(tmp_path: Path) -> None
     assert "Traceback" not in result.output
 
 
-def test_from_plays_on_the_symbolic_backend() -> None:
-    result = runner.invoke(app, ["solve", str(GRID), "--backend", "symbolic", "--from", "r0c0,r4c4"])
-    assert result.exit_code == 0, result.output
-    assert "play (symbolic" in result.output and "no play" not in result.output
-    patrol = ROOT / "specs" / "objectives" / "patrol.yaml"
-    refused = runner.invoke(app, ["solve", str(patrol), "--backend", "symbolic", "--from", "1,open"])
-    assert refused.exit_code == 2 and "reach and safety tasks only" in refused.output
+def test_from_plays_on_the_symbolic_backend(tmp_path: Path) -> None:
+    for spec, start in ((GRID, "r0c0,r4c4"), (ROOT / "specs" / "objectives" / "patrol.yaml", "1,open")):
+        result = runner.invoke(app, ["solve", str(spec), "--backend", "symbolic", "--from", start])
+        assert result.exit_code == 0, result.output
+        assert "play (symbolic" in result.output and "no play" not in result.output
+    parked = tmp_path / "parked.yaml"   # lost, and GR(1) of two assumptions: no symbolic counter-strategy
+    parked.write_text((ROOT / "specs" / "gallery" / "patrol_assume.yaml").read_text().replace("assume: [H]", "assume: [A, A]"))
+    refused = runner.invoke(app, ["solve", str(parked), "--backend", "symbolic", "--from", "H,r1c4"])
+    assert refused.exit_code == 2 and "several assumptions" in refused.output
     assert refused.output.strip().count("\n") == 0
 
 

@@ -25,6 +25,7 @@ from gisynth.solve.objective import on_states
 from gisynth.solve.solution import Solution
 from gisynth.spec.load import load_spec
 from gisynth.spec.models import Spec
+from gisynth.symbolic.counter import counter_strategy
 from gisynth.symbolic.game import compile_symbolic
 from gisynth.symbolic.play import JOINT, find_start, symbolic_play
 from gisynth.symbolic.solution import solve_symbolic
@@ -43,6 +44,18 @@ def _bad(game: Game, solution: Solution) -> np.ndarray:
     return bad
 
 
+def _cycle_won(game: Game, solution: Solution, cycle: list[int]) -> bool:
+    """Whether the agent wins the play that repeats ``cycle`` forever (infinite objectives)."""
+    assert solution.outcome is not None
+    acceptance = solution.outcome.acceptance
+    if game.lost is not None and game.lost[cycle].any():
+        return False
+    if acceptance.kind == "gr1":   # J seen again and again, or some assumption never on the cycle
+        guarantee = on_states(game, acceptance.marks)[cycle].any()
+        return bool(guarantee or any(not np.asarray(a)[game.components[cycle, 1]].any() for a in acceptance.assume))
+    return bool(on_states(game, acceptance.priorities())[cycle].max() % 2 == 0)
+
+
 def check_outcome(game: Game, solution: Solution, states: list[int], won: bool, end: str, cycle: int | None) -> None:
     """The play over explicit ``states`` ends as ``end`` says, with the agent winning iff ``won``."""
     reach = solution.objective == "reach"
@@ -54,8 +67,11 @@ def check_outcome(game: Game, solution: Solution, states: list[int], won: bool, 
         assert not won and bad[last] and not bad[states[:-1]].any()
     elif end == "cycle":
         assert cycle is not None and states[-1] == states[cycle]
-        assert won != reach   # reach is won by the target, safety by a cycle
-        assert not bad[states].any() if won else not game.final[states].any()   # a lost reach play may sit in "violated"
+        if solution.objective in ("reach", "safety"):
+            assert won != reach   # reach is won by the target, safety by a cycle
+            assert not bad[states].any() if won else not game.final[states].any()   # a lost reach play may sit in "violated"
+        else:
+            assert won == _cycle_won(game, solution, states[cycle:])
     else:
         assert not any(True for _ in game.edges(last) if solution.region.edge_mask is None)
         assert (game.turn[last] == AGENT) == (end == "agent-stuck")
@@ -65,10 +81,11 @@ def symbolic_checked(spec: Spec, explicit: Solution) -> None:
     game = explicit.game
     ids = {game.label(q): q for q in range(game.n_states)}
     symbolic = compile_symbolic(spec)
-    solved, strategy = solve_symbolic(spec, symbolic), winning_strategy(symbolic)
+    solved, strategy, counter = solve_symbolic(spec, symbolic), winning_strategy(symbolic), counter_strategy(symbolic)
     for q in explicit.game.initial[:MAX_STARTS]:
         d = game.describe(int(q))
-        play = symbolic_play(spec, strategy, find_start(symbolic, solved, f"{d['agent']},{d['environment']},{d['task']}"))
+        start = find_start(symbolic, solved, f"{d['agent']},{d['environment']},{d['task']}")
+        play = symbolic_play(spec, strategy, counter, start)
         states = [ids[play.label(i)] for i in range(len(play.states))]
         assert states[0] == q
         for i, action in enumerate(play.actions):
@@ -113,4 +130,12 @@ def test_shipped_plays_are_legal_and_end_as_reported(path: Path) -> None:
 @settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.one_of(listed_specs("reach"), listed_specs(None), parametric_specs()))
 def test_random_plays_are_legal_and_end_as_reported(data: dict[str, Any]) -> None:
+    check_both(to_spec(data))
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.one_of(listed_specs("patrol"), listed_specs("persist")), st.data())
+def test_random_infinite_plays_are_legal_and_end_as_reported(data: dict[str, Any], draw: st.DataObject) -> None:
+    if "patrol" in data["task"] and draw.draw(st.booleans()):   # GR(1), one assumption
+        data["task"]["assume"] = [draw.draw(st.sampled_from(data["environment"]["states"]))]
     check_both(to_spec(data))
