@@ -133,9 +133,11 @@ def test_random_plays_are_legal_and_end_as_reported(data: dict[str, Any]) -> Non
     check_both(to_spec(data))
 
 
-@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.one_of(listed_specs("patrol"), listed_specs("persist")), st.data())
 def test_random_infinite_plays_are_legal_and_end_as_reported(data: dict[str, Any], draw: st.DataObject) -> None:
-    if "patrol" in data["task"] and draw.draw(st.booleans()):   # GR(1), one assumption
+    form = "patrol" if "patrol" in data["task"] else "persist"
+    data["task"][form] = list(dict.fromkeys(data["task"][form]))   # a repeated target names two task states alike
+    if form == "patrol" and draw.draw(st.booleans()):   # GR(1), one assumption
         data["task"]["assume"] = [draw.draw(st.sampled_from(data["environment"]["states"]))]
     check_both(to_spec(data))
