@@ -15,8 +15,9 @@ environment is not a win either: only F is, so a play must end in F (docs/spec.m
 Under neither rule is a stuck environment won in a lost state (``Game.lost``: an avoided state
 was entered, and the violation decides).
 
-Two implementations give identical results (the tests check it). ``numba``: a FIFO queue, each
-reverse edge looked at once, as compiled kernels (~5-50 ns per transition). Unmasked, they walk
+Two implementations give identical results (the tests check it). ``numba``: a queue walked layer
+by layer, each reverse edge looked at once, as compiled kernels (~5-25 ns per transition), on
+both cores for a large game (``solve.parallel_attractor``). Unmasked, they walk
 the predecessor lists (``Game.predecessors``: state ids, one random read per reverse edge, of
 the predecessor's counter, which also says who owns it); under a mask, the reverse CSR of edge
 ids, to look the mask up. ``numpy``: one BFS
@@ -39,6 +40,7 @@ from gisynth.game.kernels import jit
 DeadEnds = Literal["agent-wins", "agent-loses"]
 PAPERS_RULE: DeadEnds = "agent-wins"
 DEAD_END_RULES: tuple[DeadEnds, ...] = ("agent-wins", "agent-loses")
+SORTED_LAYER = 64  # a layer of more than 1/64 of the states is put in state order (one scan of a byte per state)
 
 
 @dataclass(frozen=True, eq=False)
@@ -154,40 +156,49 @@ def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray,
 
 def _propagate_kernel(rindptr: np.ndarray, items: np.ndarray, source: np.ndarray, enabled: np.ndarray,
                       masked: bool, counter: np.ndarray, queue: np.ndarray, targets: int, tail: int,
-                      starts: np.ndarray) -> tuple[int, np.ndarray, int]:
-    # FIFO over the queue: each reverse edge costs one read of its predecessor's counter. Unmasked,
-    # ``items`` are the predecessor lists (state ids); masked, the reverse CSR of edge ids, read
-    # through ``enabled`` and ``source`` (the test is loop-invariant: measured no slower than two
-    # kernels). The queue holds the states in rank order; ``starts`` gets where each rank begins.
-    head = 0
-    levels = 1
-    level_end = targets
-    while head < tail:
-        if head == level_end:  # rank ``levels`` begins here
-            if levels == len(starts):
-                grown = np.empty(2 * levels, dtype=starts.dtype)
-                grown[:levels] = starts
-                starts = grown
-            starts[levels] = head
-            levels += 1
-            level_end = tail
-        v = queue[head]
-        head += 1
-        for k in range(rindptr[v], rindptr[v + 1]):
-            if masked:
-                e = items[k]
-                if not enabled[e]:
-                    continue
-                u = source[e]
-            else:
-                u = items[k]
-            c = counter[u]
-            if c == 0:
-                continue
-            counter[u] = c - 1
-            if c == 1:
-                queue[tail] = u
-                tail += 1
+                      starts: np.ndarray, fresh: np.ndarray) -> tuple[int, np.ndarray, int]:
+    # Layer by layer: queue[lo:hi] is rank ``levels - 1`` and its predecessors that run out of
+    # moves are appended, so the next layer is queue[hi:tail]. Each reverse edge costs one read
+    # of its predecessor's counter and an unconditional write (a 0 stays 0: measured 20% under
+    # a branch on it, whose outcome waits on the read). Unmasked, ``items`` are the predecessor
+    # lists (state ids); masked, the reverse CSR of edge ids, read through ``enabled`` and
+    # ``source`` (a loop-invariant test). A large layer is put in state order by a scan of
+    # ``fresh`` (a byte per state, 0 on entry and on return), so that the next pass reads the
+    # predecessor lists nearly in order: 1.6x faster on random games (``SORTED_LAYER``).
+    n = len(counter)
+    lo, hi, levels = 0, targets, 1
+    while lo < tail:
+        for head in range(lo, hi):
+            v = queue[head]
+            for k in range(rindptr[v], rindptr[v + 1]):
+                if masked:
+                    e = items[k]
+                    if not enabled[e]:
+                        continue
+                    u = source[e]
+                else:
+                    u = items[k]
+                c = counter[u]
+                counter[u] = c - (c != 0)
+                if c == 1:
+                    queue[tail] = u
+                    tail += 1
+        if (tail - hi) * SORTED_LAYER > n:
+            for i in range(hi, tail):
+                fresh[queue[i]] = 1
+            j = hi
+            for q in range(n):
+                if fresh[q]:
+                    fresh[q] = 0
+                    queue[j] = q
+                    j += 1
+        if levels == len(starts):
+            grown = np.empty(2 * levels, dtype=starts.dtype)
+            grown[:levels] = starts
+            starts = grown
+        starts[levels] = hi  # rank ``levels`` begins here
+        levels += 1
+        lo, hi = hi, tail
     return tail, starts, levels
 
 
@@ -201,8 +212,9 @@ def _ranks_kernel(queue: np.ndarray, tail: int, starts: np.ndarray, rank: np.nda
 
 
 def _counter_type(max_degree: int) -> type:
-    """The narrowest unsigned type that holds every counter (at most a state's out-degree)."""
-    for kind in (np.uint8, np.uint16, np.uint32):
+    """The narrowest signed type that holds every counter (at most a state's out-degree; signed
+    for the parallel kernel, where racing decrements may take a won state's counter below 0)."""
+    for kind in (np.int8, np.int16, np.int32):
         if max_degree <= np.iinfo(kind).max:
             return kind
     return np.int64
@@ -212,8 +224,9 @@ def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None,
                      keep_reverse: bool) -> np.ndarray:
     n = game.n_states
     counter: np.ndarray = np.empty(n, dtype=_counter_type(game.max_degree))  # mostly a byte per state
-    queue = np.empty(n, dtype=np.int32)  # states in order of rank (FIFO)
+    queue = np.empty(n, dtype=np.int32)  # states in order of rank
     starts = np.zeros(64, dtype=np.int64)  # where each rank begins in the queue
+    fresh = np.zeros(n, dtype=np.uint8)
     mask = np.ones(1, dtype=bool) if enabled is None else enabled
     lost = np.zeros(1, dtype=bool) if game.lost is None else game.lost
     targets, tail = jit(_seed_kernel)(game.indptr, game.components, target, mask, enabled is not None, stuck_wins,
@@ -224,10 +237,10 @@ def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None,
     else:
         (rindptr, items), source = game.reverse, game.source
     tail, starts, levels = jit(_propagate_kernel)(rindptr, items, source, mask, enabled is not None, counter, queue,
-                                                  targets, tail, starts)
+                                                  targets, tail, starts, fresh)
     # The ranks are written once the propagation is over and what it alone needed is freed, so
     # that a solve never holds the rank array beside the reverse structure and the counters.
-    del rindptr, items, source, counter
+    del rindptr, items, source, counter, fresh
     if not keep_reverse:
         game.drop_reverse()
     rank = np.full(n, -1, dtype=np.int32)
