@@ -41,6 +41,8 @@ DeadEnds = Literal["agent-wins", "agent-loses"]
 PAPERS_RULE: DeadEnds = "agent-wins"
 DEAD_END_RULES: tuple[DeadEnds, ...] = ("agent-wins", "agent-loses")
 SORTED_LAYER = 64  # a layer of more than 1/64 of the states is put in state order (one scan of a byte per state)
+PARALLEL_MIN_TRANSITIONS = 2_000_000  # below this, one thread: starting the others costs more than they save
+SERIAL_LAYER = 4096  # with several threads, a layer of fewer states is still walked by one (a parallel loop's start costs more)
 
 
 @dataclass(frozen=True, eq=False)
@@ -156,7 +158,7 @@ def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray,
 
 def _propagate_kernel(rindptr: np.ndarray, items: np.ndarray, source: np.ndarray, enabled: np.ndarray,
                       masked: bool, counter: np.ndarray, queue: np.ndarray, targets: int, tail: int,
-                      starts: np.ndarray, fresh: np.ndarray) -> tuple[int, np.ndarray, int]:
+                      starts: np.ndarray, fresh: np.ndarray, sorted_layer: int) -> tuple[int, np.ndarray, int]:
     # Layer by layer: queue[lo:hi] is rank ``levels - 1`` and its predecessors that run out of
     # moves are appended, so the next layer is queue[hi:tail]. Each reverse edge costs one read
     # of its predecessor's counter and an unconditional write (a 0 stays 0: measured 20% under
@@ -164,7 +166,8 @@ def _propagate_kernel(rindptr: np.ndarray, items: np.ndarray, source: np.ndarray
     # lists (state ids); masked, the reverse CSR of edge ids, read through ``enabled`` and
     # ``source`` (a loop-invariant test). A large layer is put in state order by a scan of
     # ``fresh`` (a byte per state, 0 on entry and on return), so that the next pass reads the
-    # predecessor lists nearly in order: 1.6x faster on random games (``SORTED_LAYER``).
+    # predecessor lists nearly in order: 1.6x faster on random games (``SORTED_LAYER``, passed
+    # as ``sorted_layer``).
     n = len(counter)
     lo, hi, levels = 0, targets, 1
     while lo < tail:
@@ -183,7 +186,7 @@ def _propagate_kernel(rindptr: np.ndarray, items: np.ndarray, source: np.ndarray
                 if c == 1:
                     queue[tail] = u
                     tail += 1
-        if (tail - hi) * SORTED_LAYER > n:
+        if (tail - hi) * sorted_layer > n:
             for i in range(hi, tail):
                 fresh[queue[i]] = 1
             j = hi
@@ -220,6 +223,16 @@ def _counter_type(max_degree: int) -> type:
     return np.int64
 
 
+def _threads(n_transitions: int) -> int:
+    """The threads the propagation runs on: numba's (``NUMBA_NUM_THREADS``, else the cores) for
+    a game of at least ``PARALLEL_MIN_TRANSITIONS`` transitions, else one."""
+    if n_transitions < PARALLEL_MIN_TRANSITIONS:
+        return 1
+    import numba
+
+    return int(numba.get_num_threads())
+
+
 def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool,
                      keep_reverse: bool) -> np.ndarray:
     n = game.n_states
@@ -236,8 +249,15 @@ def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None,
         source = np.zeros(1, dtype=np.int32)
     else:
         (rindptr, items), source = game.reverse, game.source
-    tail, starts, levels = jit(_propagate_kernel)(rindptr, items, source, mask, enabled is not None, counter, queue,
-                                                  targets, tail, starts, fresh)
+    arrays = (rindptr, items, source, mask, enabled is not None, counter, queue, targets, tail, starts, fresh,
+              SORTED_LAYER)
+    threads = _threads(game.n_transitions)
+    if threads > 1:
+        from gisynth.solve.parallel_attractor import propagate
+        tail, starts, levels = propagate(*arrays, threads, SERIAL_LAYER)
+    else:
+        tail, starts, levels = jit(_propagate_kernel)(*arrays)
+    del arrays
     # The ranks are written once the propagation is over and what it alone needed is freed, so
     # that a solve never holds the rank array beside the reverse structure and the counters.
     del rindptr, items, source, counter, fresh
