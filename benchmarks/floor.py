@@ -13,13 +13,21 @@ the order the attractor reads them (its queue: the states it won, rank by rank):
 
 Each case runs in a fresh subprocess (its peak memory is its own), kernels warmed first. The
 table gives, per transition of the game (the unit of the issue's figures; ``walked`` says how
-many predecessor edges the attractor's states have, which is what both passes read): the warm attractor (``attractor`` on a
-game whose predecessor lists are cached), the cold one (predecessor lists built too, as a first
-solve does), the build of the predecessor CSR (``game.kernels.predecessor_lists``: already the floor's
-counting sort, count, prefix and scatter, with no other work), both floor kernels, and the ratios the
+many predecessor edges the attractor's states have, which is what both passes read): the warm
+attractor (``attractor`` on a game whose predecessor lists are cached) on one numba thread and
+on two (``warm 2T``, the parallel kernel of ``solve.parallel_attractor``; ``1T/2T`` is the
+speedup), the cold one (predecessor lists built too, as a first solve does, on all threads), the
+build of the predecessor CSR (``game.kernels.predecessor_lists``: already the floor's counting
+sort, count, prefix and scatter, with no other work), both floor kernels, and the ratios the
 issue's acceptance reads (warm / floor random; cold / (CSR build + floor random)). Timings are
 medians of ``--repeat`` runs, interleaved (attractor, floor, floor, ...) so that a load change
 hits them alike; the machine and its load average are printed beside them.
+
+A second table gives the solvers of infinite objectives (``solve.objective``: safety, Büchi,
+co-Büchi, parity) on the same game, its states spread over random task states
+(``benchmarks.objectives.spread``) with 2% of them marked (parity: priorities 0..7): each runs
+``attractors`` attractors (``Subgame.attract`` calls) that walk ``walked`` predecessor edges in
+all, and its time per walked edge is set against the floor's (floor random / its walked edges).
 """
 
 from __future__ import annotations
@@ -40,6 +48,7 @@ import numpy as np
 from benchmarks.run import CASES, _build, _forget_solver_structures
 
 DEFAULT_SIZES = ("1e7",)
+OBJECTIVES = ("safety", "buchi", "cobuchi", "parity")
 
 
 def _floor_kernel(rindptr: np.ndarray, ids: np.ndarray, queue: np.ndarray, length: int, counter: np.ndarray,
@@ -75,7 +84,48 @@ def _time(function: Callable[[], object]) -> float:
     return time.perf_counter() - t0
 
 
-def run_case(family: str, tier: str, repeat: int) -> dict[str, Any]:
+def _threads(count: int) -> None:
+    import numba
+
+    numba.set_num_threads(min(count, numba.config.NUMBA_NUM_THREADS))
+
+
+def _objective_rows(game: Any, repeat: int) -> list[dict[str, Any]]:
+    """Each objective's median seconds, its attractors and the predecessor edges they walk."""
+    from benchmarks.objectives import TASK_STATES, spread
+    from gisynth.automata.acceptance import Acceptance
+    from gisynth.solve.objective import solve_objective
+    from gisynth.solve.subgame import Subgame
+
+    rng = np.random.default_rng(7)
+    marks = rng.random(TASK_STATES) < 0.02
+    priority = rng.integers(0, 8, TASK_STATES).astype(np.int32)
+    spread_game = spread(game, seed=8)
+    rindptr = spread_game.predecessors[0]
+    attract = Subgame.attract
+    counted = {"calls": 0, "walked": 0}
+
+    def counting(sub: Subgame, player: int, seeds: np.ndarray) -> np.ndarray:
+        states = attract(sub, player, seeds)
+        counted["calls"] += 1
+        counted["walked"] += int((rindptr[states + 1] - rindptr[states]).sum())
+        return states
+
+    rows = []
+    for kind in OBJECTIVES:
+        acceptance = Acceptance(kind, marks, priority if kind == "parity" else None)
+        counted.update(calls=0, walked=0)
+        Subgame.attract = counting  # type: ignore[method-assign]
+        try:
+            solve_objective(spread_game, acceptance, backend="numba")
+        finally:
+            Subgame.attract = attract  # type: ignore[method-assign]
+        seconds = [_time(lambda: solve_objective(spread_game, acceptance, backend="numba")) for _ in range(repeat)]
+        rows.append({"kind": kind, "seconds": statistics.median(seconds), **counted})
+    return rows
+
+
+def run_case(family: str, tier: str, repeat: int, objectives: bool) -> dict[str, Any]:
     """One (family, size) in this process; a JSON-able dict of seconds and sizes."""
     from benchmarks.phases import rss_mib, warm_up_kernels
     from gisynth.game.kernels import jit, numba_available, predecessor_lists
@@ -104,28 +154,42 @@ def run_case(family: str, tier: str, repeat: int) -> dict[str, Any]:
     def floor_csr() -> None:
         predecessor_lists(game.indptr, game.targets, kernel="numba")
 
+    def warm(threads: int) -> float:
+        _threads(threads)
+        return _time(lambda: attractor(game, backend="numba"))
+
     # One untimed round first: numba compiles a kernel once per argument layout (a read-only
     # array is its own), and no compilation may be timed.
     floor(preds)
     floor(local)
     floor_csr()
-    timings: dict[str, list[float]] = {"warm": [], "cold": [], "csr": [], "floor_random": [], "floor_local": []}
+    warm(2)
+    timings: dict[str, list[float]] = {"warm": [], "warm2": [], "cold": [], "csr": [], "floor_random": [],
+                                       "floor_local": []}
     for _ in range(repeat):
-        timings["warm"].append(_time(lambda: attractor(game, backend="numba")))
+        timings["warm"].append(warm(1))
+        timings["warm2"].append(warm(2))
         timings["floor_random"].append(_time(lambda: floor(preds)))
         timings["floor_local"].append(_time(lambda: floor(local)))
         timings["csr"].append(_time(floor_csr))
         _forget_solver_structures(game)
+        _threads(os.cpu_count() or 1)
         timings["cold"].append(_time(lambda: attractor(game, backend="numba")))
     arrays = {"forward ids": game.targets.nbytes, "predecessor ids": preds.nbytes, "state byte": n, "ranks": 4 * n}
-    return {"family": family, "tier": tier, "states": n, "transitions": m, "walked": walked, "repeat": repeat,
-            **{key: statistics.median(values) for key, values in timings.items()},
-            "arrays_mib": sum(arrays.values()) / 2**20, "rss_mib": rss_mib(),
-            "load": [load_before, os.getloadavg()[0]]}
+    row = {"family": family, "tier": tier, "states": n, "transitions": m, "walked": walked, "repeat": repeat,
+           **{key: statistics.median(values) for key, values in timings.items()},
+           "arrays_mib": sum(arrays.values()) / 2**20, "rss_mib": rss_mib(),
+           "load": [load_before, os.getloadavg()[0]]}
+    if objectives:
+        del region, rindptr, preds, local, start, pushed
+        _forget_solver_structures(game)
+        row["objectives"] = _objective_rows(game, repeat)
+    return row
 
 
-def _child(family: str, tier: str, repeat: int) -> dict[str, Any]:
+def _child(family: str, tier: str, repeat: int, objectives: bool) -> dict[str, Any]:
     command = [sys.executable, "-m", "benchmarks.floor", "--case", f"{family}:{tier}", "--repeat", str(repeat)]
+    command += [] if objectives else ["--no-objectives"]
     done = subprocess.run(command, capture_output=True, text=True, check=False)
     if done.returncode != 0:
         raise RuntimeError(f"{family} {tier} failed:\n{done.stderr}")
@@ -135,15 +199,28 @@ def _child(family: str, tier: str, repeat: int) -> dict[str, Any]:
 
 def print_table(rows: list[dict[str, Any]]) -> None:
     """Nanoseconds per transition, and the acceptance's ratios."""
-    print(f"{'family':7} {'size':>5} {'transitions':>12} {'walked':>12} {'warm':>6} {'cold':>6} {'CSR':>6} "
-          f"{'floor':>6} {'local':>6} {'warm/floor':>10} {'cold/(CSR+floor)':>16} {'load':>9}")
+    print(f"{'family':7} {'size':>5} {'transitions':>12} {'walked':>12} {'warm':>6} {'warm 2T':>7} {'1T/2T':>6} "
+          f"{'cold':>6} {'CSR':>6} {'floor':>6} {'local':>6} {'warm/floor':>10} {'cold/(CSR+floor)':>16} {'load':>9}")
     for row in rows:
-        per = {key: 1e9 * row[key] / max(row["transitions"], 1) for key in ("warm", "cold", "csr", "floor_random", "floor_local")}
+        keys = ("warm", "warm2", "cold", "csr", "floor_random", "floor_local")
+        per = {key: 1e9 * row[key] / max(row["transitions"], 1) for key in keys}
         print(f"{row['family']:7} {row['tier']:>5} {row['transitions']:>12,} {row['walked']:>12,} {per['warm']:>6.1f} "
-              f"{per['cold']:>6.1f} {per['csr']:>6.1f} {per['floor_random']:>6.1f} {per['floor_local']:>6.1f} "
-              f"{row['warm'] / row['floor_random']:>9.2f}x {row['cold'] / (row['csr'] + row['floor_random']):>15.2f}x "
-              f"{row['load'][0]:>4.1f}-{row['load'][1]:<4.1f}")
+              f"{per['warm2']:>7.1f} {row['warm'] / row['warm2']:>5.2f}x {per['cold']:>6.1f} {per['csr']:>6.1f} "
+              f"{per['floor_random']:>6.1f} {per['floor_local']:>6.1f} {row['warm'] / row['floor_random']:>9.2f}x "
+              f"{row['cold'] / (row['csr'] + row['floor_random']):>15.2f}x {row['load'][0]:>4.1f}-{row['load'][1]:<4.1f}")
     print("(ns per transition; medians of", rows[0]["repeat"] if rows else 0, "interleaved runs)")
+    solved = [row for row in rows if row.get("objectives")]
+    if not solved:
+        return
+    print(f"\n{'family':7} {'size':>5} {'objective':>9} {'seconds':>8} {'attractors':>10} {'walked':>13} "
+          f"{'ns/walked':>9} {'floor':>6} {'ratio':>7}")
+    for row in solved:
+        floor = 1e9 * row["floor_random"] / max(row["walked"], 1)
+        for objective in row["objectives"]:
+            per = 1e9 * objective["seconds"] / max(objective["walked"], 1)
+            print(f"{row['family']:7} {row['tier']:>5} {objective['kind']:>9} {objective['seconds']:>8.3f} "
+                  f"{objective['calls']:>10} {objective['walked']:>13,} {per:>9.1f} {floor:>6.1f} {per / floor:>6.2f}x")
+    print("(ns per predecessor edge the attractors walk, against the floor's per edge it walks)")
 
 
 def main() -> None:
@@ -151,15 +228,18 @@ def main() -> None:
     parser.add_argument("--sizes", default=",".join(DEFAULT_SIZES), help="comma-separated tiers from 1e4 ... 1e8")
     parser.add_argument("--families", default="grid,random", help="comma-separated, from grid, random")
     parser.add_argument("--repeat", type=int, default=3, help="runs per timing (medians)")
+    parser.add_argument("--no-objectives", dest="objectives", action="store_false",
+                        help="leave out the table of the objectives' solvers")
     parser.add_argument("--case", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.case:
         family, tier = args.case.split(":")
-        print(json.dumps(run_case(family, tier, args.repeat)))
+        print(json.dumps(run_case(family, tier, args.repeat, args.objectives)))
         return
     machine = _machine()
     print(f"machine: {machine['cpu']}, {machine['cores']} cores, load average {machine['load']:.2f}")
-    rows = [_child(family, tier, args.repeat) for tier in args.sizes.split(",") for family in args.families.split(",")]
+    rows = [_child(family, tier, args.repeat, args.objectives) for tier in args.sizes.split(",")
+            for family in args.families.split(",")]
     print_table(rows)
 
 
