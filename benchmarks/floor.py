@@ -42,6 +42,7 @@ import sys
 import time
 from collections.abc import Callable
 from typing import Any
+from unittest import mock
 
 import numpy as np
 
@@ -87,7 +88,8 @@ def _time(function: Callable[[], object]) -> float:
 def _threads(count: int) -> None:
     import numba
 
-    numba.set_num_threads(min(count, numba.config.NUMBA_NUM_THREADS))
+    config: Any = numba.config
+    numba.set_num_threads(min(count, config.NUMBA_NUM_THREADS))
 
 
 def _objective_rows(game: Any, repeat: int) -> list[dict[str, Any]]:
@@ -115,11 +117,8 @@ def _objective_rows(game: Any, repeat: int) -> list[dict[str, Any]]:
     for kind in OBJECTIVES:
         acceptance = Acceptance(kind, marks, priority if kind == "parity" else None)
         counted.update(calls=0, walked=0)
-        Subgame.attract = counting  # type: ignore[method-assign]
-        try:
+        with mock.patch.object(Subgame, "attract", counting):
             solve_objective(spread_game, acceptance, backend="numba")
-        finally:
-            Subgame.attract = attract  # type: ignore[method-assign]
         seconds = [_time(lambda: solve_objective(spread_game, acceptance, backend="numba")) for _ in range(repeat)]
         rows.append({"kind": kind, "seconds": statistics.median(seconds), **counted})
     return rows
