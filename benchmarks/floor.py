@@ -90,6 +90,7 @@ def _threads(count: int) -> None:
 
     config: Any = numba.config
     numba.set_num_threads(min(count, config.NUMBA_NUM_THREADS))
+    os.environ["GISYNTH_THREADS"] = str(count)  # whatever the load: the table compares one and two
 
 
 def _objective_rows(game: Any, repeat: int) -> list[dict[str, Any]]:

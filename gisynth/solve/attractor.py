@@ -27,6 +27,7 @@ layer per step, vectorised, with no sort (a scatter picks each layer's distinct 
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from typing import Literal
 
@@ -224,13 +225,24 @@ def _counter_type(max_degree: int) -> type:
 
 
 def _threads(n_transitions: int) -> int:
-    """The threads the propagation runs on: numba's (``NUMBA_NUM_THREADS``, else the cores) for
-    a game of at least ``PARALLEL_MIN_TRANSITIONS`` transitions, else one."""
+    """The threads the propagation runs on: one below ``PARALLEL_MIN_TRANSITIONS``; else
+    ``GISYNTH_THREADS`` when it is a number, and by default (``auto``) as many of numba's
+    (``NUMBA_NUM_THREADS``, else the cores) as the load average leaves idle cores, this process
+    included: a layer's threads wait for each other, so a thread without a core of its own
+    slows them all (on a machine with a load of 20, two threads took 3-7x as long as one).
+    The results do not depend on it."""
     if n_transitions < PARALLEL_MIN_TRANSITIONS:
         return 1
+    asked = os.environ.get("GISYNTH_THREADS", "auto").strip().lower() or "auto"
+    if asked != "auto" and not asked.isdigit():
+        raise ValueError(f"GISYNTH_THREADS must be auto or a number of threads, not {asked!r}")
     import numba
 
-    return int(numba.get_num_threads())
+    available = int(numba.get_num_threads())
+    if asked != "auto":
+        return max(1, min(available, int(asked)))
+    idle = (os.cpu_count() or 1) - os.getloadavg()[0] + 1 if hasattr(os, "getloadavg") else available
+    return max(1, min(available, int(idle + 0.5)))
 
 
 def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool,

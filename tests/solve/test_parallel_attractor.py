@@ -45,6 +45,7 @@ def threads(count: int, sorted_layer: int = attractor_module.SORTED_LAYER) -> It
         patch.setattr(attractor_module, "PARALLEL_MIN_TRANSITIONS", 0)
         patch.setattr(attractor_module, "SERIAL_LAYER", 1)
         patch.setattr(attractor_module, "SORTED_LAYER", sorted_layer)
+        patch.setenv("GISYNTH_THREADS", str(count))
         numba.set_num_threads(count)
         try:
             yield
@@ -79,3 +80,22 @@ def test_identical_arrays_across_thread_counts(sorted_layer: int) -> None:
             assert two.rank.tobytes() == one.rank.tobytes()
             assert two.winning.tobytes() == one.winning.tobytes()
         assert one.max_rank > 3
+
+
+def test_the_thread_setting() -> None:
+    import numba
+
+    available = numba.get_num_threads()
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(attractor_module, "PARALLEL_MIN_TRANSITIONS", 0)
+        for asked, threads in (("1", 1), ("2", 2), (" 4096 ", available), ("0", 1)):
+            patch.setenv("GISYNTH_THREADS", asked)
+            assert attractor_module._threads(1) == threads
+        patch.setenv("GISYNTH_THREADS", "auto")
+        assert 1 <= attractor_module._threads(1) <= available
+        patch.setenv("GISYNTH_THREADS", "many")
+        with pytest.raises(ValueError, match="GISYNTH_THREADS must be auto or a number of threads, not 'many'"):
+            attractor_module._threads(1)
+        patch.setattr(attractor_module, "PARALLEL_MIN_TRANSITIONS", 2)
+        patch.setenv("GISYNTH_THREADS", "2")
+        assert attractor_module._threads(1) == 1
