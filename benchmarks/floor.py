@@ -27,7 +27,9 @@ A second table gives the solvers of infinite objectives (``solve.objective``: sa
 co-Büchi, parity) on the same game, its states spread over random task states
 (``benchmarks.objectives.spread``) with 2% of them marked (parity: priorities 0..7): each runs
 ``attractors`` attractors (``Subgame.attract`` calls) that walk ``walked`` predecessor edges in
-all, and its time per walked edge is set against the floor's (floor random / its walked edges).
+all, and its time per walked edge is set against the floor's (floor random / its walked edges);
+``ns/(i*m)`` is its time per attractor and per transition of the game (what a solve that walks
+the whole game i times would cost per edge).
 """
 
 from __future__ import annotations
@@ -213,14 +215,17 @@ def print_table(rows: list[dict[str, Any]]) -> None:
     if not solved:
         return
     print(f"\n{'family':7} {'size':>5} {'objective':>9} {'seconds':>8} {'attractors':>10} {'walked':>13} "
-          f"{'ns/walked':>9} {'floor':>6} {'ratio':>7}")
+          f"{'ns/walked':>9} {'floor':>6} {'ratio':>7} {'ns/(i*m)':>8}")
     for row in solved:
         floor = 1e9 * row["floor_random"] / max(row["walked"], 1)
         for objective in row["objectives"]:
             per = 1e9 * objective["seconds"] / max(objective["walked"], 1)
+            per_pass = 1e9 * objective["seconds"] / max(objective["calls"] * row["transitions"], 1)
             print(f"{row['family']:7} {row['tier']:>5} {objective['kind']:>9} {objective['seconds']:>8.3f} "
-                  f"{objective['calls']:>10} {objective['walked']:>13,} {per:>9.1f} {floor:>6.1f} {per / floor:>6.2f}x")
-    print("(ns per predecessor edge the attractors walk, against the floor's per edge it walks)")
+                  f"{objective['calls']:>10} {objective['walked']:>13,} {per:>9.1f} {floor:>6.1f} {per / floor:>6.2f}x "
+                  f"{per_pass:>8.1f}")
+    print("(ns per predecessor edge the attractors walk, against the floor's per edge it walks; ns/(i*m): the\n"
+          " solver's time per transition of the game and per attractor it runs, the whole solve included)")
 
 
 def main() -> None:
