@@ -81,10 +81,14 @@ def _machine() -> dict[str, Any]:
     return {"cpu": model or platform.processor(), "cores": os.cpu_count(), "load": os.getloadavg()[0]}
 
 
+CLOCKS: dict[str, Callable[[], float]] = {"wall": time.perf_counter, "cpu": time.process_time}
+_clock = CLOCKS["wall"]
+
+
 def _time(function: Callable[[], object]) -> float:
-    t0 = time.perf_counter()
+    t0 = _clock()
     function()
-    return time.perf_counter() - t0
+    return _clock() - t0
 
 
 def _threads(count: int) -> None:
@@ -189,10 +193,12 @@ def run_case(family: str, tier: str, repeat: int, objectives: bool) -> dict[str,
     return row
 
 
-def _child(family: str, tier: str, repeat: int, objectives: bool) -> dict[str, Any]:
+def _child(family: str, tier: str, repeat: int, objectives: bool, clock: str) -> dict[str, Any]:
     command = [sys.executable, "-m", "benchmarks.floor", "--case", f"{family}:{tier}", "--repeat", str(repeat)]
-    command += [] if objectives else ["--no-objectives"]
-    done = subprocess.run(command, capture_output=True, text=True, check=False)
+    command += ([] if objectives else ["--no-objectives"]) + ["--clock", clock]
+    # CPU seconds count a waiting OpenMP thread's spinning too, unless it sleeps instead.
+    env = {**os.environ, "OMP_WAIT_POLICY": "PASSIVE"} if clock == "cpu" else None
+    done = subprocess.run(command, capture_output=True, text=True, check=False, env=env)
     if done.returncode != 0:
         raise RuntimeError(f"{family} {tier} failed:\n{done.stderr}")
     row: dict[str, Any] = json.loads(done.stdout.strip().splitlines()[-1])
@@ -235,15 +241,21 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3, help="runs per timing (medians)")
     parser.add_argument("--no-objectives", dest="objectives", action="store_false",
                         help="leave out the table of the objectives' solvers")
+    parser.add_argument("--clock", choices=tuple(CLOCKS), default="wall",
+                        help="wall (the default, the acceptance's) or cpu: the process's CPU seconds, what a loaded "
+                             "machine measures better (with two threads, both threads' sum: the work, not the speedup)")
     parser.add_argument("--case", help=argparse.SUPPRESS)
     args = parser.parse_args()
+    global _clock
+    _clock = CLOCKS[args.clock]
     if args.case:
         family, tier = args.case.split(":")
         print(json.dumps(run_case(family, tier, args.repeat, args.objectives)))
         return
     machine = _machine()
-    print(f"machine: {machine['cpu']}, {machine['cores']} cores, load average {machine['load']:.2f}")
-    rows = [_child(family, tier, args.repeat, args.objectives) for tier in args.sizes.split(",")
+    print(f"machine: {machine['cpu']}, {machine['cores']} cores, load average {machine['load']:.2f}, "
+          f"{args.clock} clock")
+    rows = [_child(family, tier, args.repeat, args.objectives, args.clock) for tier in args.sizes.split(",")
             for family in args.families.split(",")]
     print_table(rows)
 
