@@ -80,13 +80,13 @@ def _sort_layer(queue: np.ndarray, lo: int, hi: int, fresh: np.ndarray, threads:
     for i in prange(lo, hi):
         fresh[queue[i]] = 1
     n = len(fresh)
-    offsets = np.zeros(threads + 1, dtype=np.int64)
+    counts = np.zeros(threads + 1, dtype=np.int64)
     for t in prange(threads):
         count = 0
         for q in range(n * t // threads, n * (t + 1) // threads):
             count += fresh[q]
-        offsets[t + 1] = count
-    offsets = np.cumsum(offsets)
+        counts[t + 1] = count
+    offsets = np.cumsum(counts)
     for t in prange(threads):
         j = lo + offsets[t]
         for q in range(n * t // threads, n * (t + 1) // threads):
@@ -97,24 +97,33 @@ def _sort_layer(queue: np.ndarray, lo: int, hi: int, fresh: np.ndarray, threads:
 
 
 @numba.njit(cache=True, nogil=True, parallel=True)
+def _split_layer(rindptr: np.ndarray, items: np.ndarray, source: np.ndarray, enabled: np.ndarray, masked: bool,
+                 counter: np.ndarray, queue: np.ndarray, lo: int, hi: int, tail: np.ndarray, threads: int) -> None:
+    # queue[lo:hi] in ``threads`` slices, one a thread, each with its own buffer.
+    width = hi - lo
+    for t in prange(threads):
+        _walk(rindptr, items, source, enabled, masked, counter, queue, lo + width * t // threads,
+              lo + width * (t + 1) // threads, np.empty(BUFFER, dtype=queue.dtype), tail)
+
+
+@numba.njit(cache=True, nogil=True)
 def propagate(rindptr: np.ndarray, items: np.ndarray, source: np.ndarray, enabled: np.ndarray, masked: bool,
               counter: np.ndarray, queue: np.ndarray, targets: int, tail: int, starts: np.ndarray,
               fresh: np.ndarray, sorted_layer: int, threads: int, serial_layer: int) -> tuple[int, np.ndarray, int]:
     """``solve.attractor._propagate_kernel`` on ``threads`` threads, with the same arguments and
     results (the queue's order within a small layer aside); a layer of fewer than
-    ``serial_layer`` states is walked by one thread."""
+    ``serial_layer`` states is walked by one thread. The loop over the layers is serial code
+    calling the parallel loops (in a ``parallel=True`` function, an array rebound in a loop, as
+    ``starts`` is when it grows, was read stale past its second growth: out of bounds)."""
     n = len(counter)
     shared = np.full(1, tail, dtype=np.int64)
     buffer = np.empty(BUFFER, dtype=queue.dtype)
     lo, hi, levels = 0, targets, 1
     while lo < tail:
-        width = hi - lo
-        if width < serial_layer:
+        if hi - lo < serial_layer:
             _walk(rindptr, items, source, enabled, masked, counter, queue, lo, hi, buffer, shared)
         else:
-            for t in prange(threads):
-                _walk(rindptr, items, source, enabled, masked, counter, queue, lo + width * t // threads,
-                      lo + width * (t + 1) // threads, np.empty(BUFFER, dtype=queue.dtype), shared)
+            _split_layer(rindptr, items, source, enabled, masked, counter, queue, lo, hi, shared, threads)
         tail = shared[0]
         if (tail - hi) * sorted_layer > n:
             _sort_layer(queue, hi, tail, fresh, threads)

@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 from test_attractor import masked_games
 
 from gisynth.families import random_game
+from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import Game
 from gisynth.game.kernels import numba_available
 from gisynth.solve import attractor as attractor_module
@@ -80,6 +81,15 @@ def test_identical_arrays_across_thread_counts(sorted_layer: int) -> None:
             assert two.rank.tobytes() == one.rank.tobytes()
             assert two.winning.tobytes() == one.winning.tobytes()
         assert one.max_rank > 3
+
+
+def test_a_long_chain() -> None:
+    # 300 layers of one state: the queue's starts grow past their second doubling (64, 128, 256).
+    n = 300
+    game = game_from_edges([1] * n, [(i, i + 1) for i in range(n - 1)] + [(n - 1, n - 1)], [False] * (n - 1) + [True])
+    with threads(2):
+        region = attractor(game, backend="numba")
+    assert region.rank.tolist() == list(range(n - 1, -1, -1))
 
 
 def test_the_thread_setting() -> None:
