@@ -3,7 +3,9 @@
 Every reader and builder checks its limit before it takes the memory or time the input asks
 for, so that a small hostile file (``States: 2000000000``, ``/dev/zero``, an alias bomb) is one
 located error instead of a hang or an out-of-memory kill. ``--max-states`` (solve, check, learn,
-export) bounds the game; the limits here bound everything read or built before the game.
+export) bounds the game; the limits here bound everything read or built before the game. The
+defaults of the options that bound a run live here too, so that a command's ``--help`` shows them
+without importing the module that enforces them (numpy, pydantic: ``tests/cli/test_cli_startup.py``).
 """
 
 from __future__ import annotations
@@ -35,3 +37,16 @@ MAX_WORLD_ROOMS = 4096
 MAX_STEPS_PER_MOVE = 1_000_000
 #: Largest world coordinate or robot size, in metres, either sign.
 MAX_COORDINATE = 1e6
+
+#: Reachable states of a game (``--max-states``' default).
+DEFAULT_MAX_STATES = 20_000_000
+#: Turns of one learning game, both players' (``--max-turns-per-game``' default).
+DEFAULT_MAX_TURNS_PER_GAME = 60
+#: Bytes of one ``control`` request line (``--max-line-bytes``' default), and its ceiling: a line
+#: is held in memory whole.
+DEFAULT_MAX_LINE_BYTES = 65536
+MAX_LINE_BYTES = 1 << 30
+#: TCP clients ``control --listen`` serves at a time, and the requests a second of each: far above
+#: a robot's, far below a flood's.
+DEFAULT_MAX_CLIENTS = 8
+DEFAULT_MAX_RATE = 1000

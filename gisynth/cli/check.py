@@ -10,8 +10,7 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import STDIN, STDIN_NAME, app, quiet, user_errors
-from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.spec.input_files import read_stream
+from gisynth.limits import DEFAULT_MAX_STATES
 
 
 class FormatChoice(str, Enum):
@@ -42,6 +41,7 @@ def check(
     from gisynth import __version__
     from gisynth.check import check_spec, exit_code, github_line, text_line
     from gisynth.report.findings import findings_json, findings_sarif
+    from gisynth.spec.input_files import read_stream
 
     with user_errors():  # stdin that cannot be read at all (over the size limit, not UTF-8)
         stdin = read_stream(sys.stdin.buffer, Path(STDIN_NAME)) if any(str(p) == STDIN for p in specs) else ""

@@ -11,10 +11,8 @@ import typer
 from gisynth.cli.app import app, err_console, read_spec, user_errors
 from gisynth.cli.learn import ClassChoice
 from gisynth.cli.solve import BackendChoice, BackendOption, explicit_only
-from gisynth.control.protocol import DEFAULT_MAX_LINE_BYTES, MAX_LINE_BYTES
-from gisynth.control.server import DEFAULT_MAX_CLIENTS, DEFAULT_MAX_RATE
 from gisynth.errors import GisynthError, Location, diagnostic, in_file
-from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.limits import DEFAULT_MAX_CLIENTS, DEFAULT_MAX_LINE_BYTES, DEFAULT_MAX_RATE, DEFAULT_MAX_STATES, MAX_LINE_BYTES
 
 
 def _address(value: str, token_file: Path | None) -> tuple[str, int]:

@@ -17,7 +17,7 @@ from gisynth.cli.app import app, progress, read_spec, user_errors
 from gisynth.cli.solve import BackendChoice
 from gisynth.errors import in_file
 from gisynth.files import write_atomic
-from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.limits import DEFAULT_MAX_STATES
 
 export_app = typer.Typer(name="export", help="Write automata and games as DOT, JSON, PGSolver or HOA.",
                          no_args_is_help=True)

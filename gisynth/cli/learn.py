@@ -12,8 +12,7 @@ from gisynth.cli.app import app, console, err_console, progress, quiet, read_spe
 from gisynth.cli.outputs import write_each
 from gisynth.cli.solve import BackendChoice, BackendOption, explicit_only
 from gisynth.errors import in_file
-from gisynth.game.product import DEFAULT_MAX_STATES
-from gisynth.learn.outcomes import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
+from gisynth.limits import DEFAULT_MAX_STATES, DEFAULT_MAX_TURNS_PER_GAME
 
 
 # Spelled out for the type checker (an Enum built from a tuple has no members it can see); the
@@ -79,6 +78,7 @@ def learn(
     from gisynth.learn.learned_tier import needs_tier
     from gisynth.learn.model_file import load_model as read_model
     from gisynth.learn.model_file import save_model as write_model
+    from gisynth.learn.outcomes import AGENTS
     from gisynth.report.figures import plot_format
     from gisynth.report.learning import (
         learning_csv,

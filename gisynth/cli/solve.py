@@ -11,7 +11,7 @@ import typer
 
 from gisynth.cli.app import app, as_option, console, progress, quiet, read_spec, user_errors
 from gisynth.errors import GisynthError
-from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.limits import DEFAULT_MAX_STATES
 
 if TYPE_CHECKING:
     from gisynth.explain.spoiling import Spoiling

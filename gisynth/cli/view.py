@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from gisynth.cli.app import app, as_option, console, progress, quiet, read_spec, user_errors
-from gisynth.game.product import DEFAULT_MAX_STATES
+from gisynth.limits import DEFAULT_MAX_STATES
 
 
 @app.command()

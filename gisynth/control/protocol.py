@@ -17,10 +17,9 @@ from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError,
 
 from gisynth.control.controller import Controller, ControlError, Play
 from gisynth.errors import one_line
+from gisynth.limits import DEFAULT_MAX_LINE_BYTES, MAX_LINE_BYTES
 
 PROTOCOL_VERSION = 1
-DEFAULT_MAX_LINE_BYTES = 65536
-MAX_LINE_BYTES = 1 << 30  # a line is held in memory whole: --max-line-bytes stays below this
 MAX_TOKEN_CHARS = 1000
 
 Name = Annotated[str, Field(min_length=1, max_length=1000)]

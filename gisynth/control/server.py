@@ -24,9 +24,8 @@ from gisynth.control.auth import greet
 from gisynth.control.controller import Controller, Play
 from gisynth.control.lines import bounded_lines
 from gisynth.control.protocol import error_reply, reply_line, respond
+from gisynth.limits import DEFAULT_MAX_RATE
 
-DEFAULT_MAX_CLIENTS = 8
-DEFAULT_MAX_RATE = 1000  # requests a second per client: far above a robot's, far below a flood's
 HELLO_SECONDS = 5.0
 _END = b"\x00end"  # next()'s default: not a line bounded_lines can give
 

@@ -38,7 +38,7 @@ from gisynth.game.kernels import jit
 from gisynth.game.product_kernels import expand_chunk, number_keys
 from gisynth.game.state_ids import DenseIds, HashIds
 
-DEFAULT_MAX_STATES = 20_000_000
+from gisynth.limits import DEFAULT_MAX_STATES as DEFAULT_MAX_STATES
 DENSE_MAX_SPACE = 1 << 26       # a dense id map of at most 256 MiB (int32 per key of the space)
 MAX_PRODUCT_SPACE = 1 << 62     # keys are int64
 CHUNK_STATES = 1 << 15          # states expanded at once: temporaries of a few MiB, reused, not faulted in afresh

@@ -12,13 +12,13 @@ import numpy as np
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.game.compiled import AGENT, Game
 from gisynth.learn.exactness import OverGeneral
+from gisynth.limits import DEFAULT_MAX_TURNS_PER_GAME as DEFAULT_MAX_TURNS_PER_GAME
 
 Agent = Literal["learning", "no-learning", "full-knowledge"]
 AGENTS: tuple[Agent, ...] = get_args(Agent)
 Adversary = Literal["optimal", "counter", "random", "static"]
 ADVERSARIES: tuple[Adversary, ...] = get_args(Adversary)
 NO_LEARNING = ("replan", "blind")
-DEFAULT_MAX_TURNS_PER_GAME = 60
 WIN, RESIGNED, TIMEOUT = "win", "resigned", "timeout"
 ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED = "environment-stuck", "agent-stuck", "blocked"
 OUTCOMES = (WIN, RESIGNED, TIMEOUT, ENVIRONMENT_STUCK, AGENT_STUCK, BLOCKED)

@@ -1,7 +1,7 @@
 """A pre-imported ``gisynth`` for the docs blocks: each command forks it instead of starting Python.
 
 A docs page runs about 75 ``gisynth`` commands, and each start of Python with gisynth's imports
-costs 1.4 s of CPU (issue 26: the docs blocks were a third of the default suite). ``serve`` imports
+costs up to a second of CPU (issue 26: the docs blocks were a third of the default suite). ``serve`` imports
 the CLI once, then forks a child per command; the checkout's ``.venv/bin/gisynth`` is ``SHIM``, a
 bare interpreter that hands the server its argv, cwd, environment and its stdin, stdout and stderr
 (as file descriptors), and exits with the child's code. The child runs what the console script runs
@@ -86,9 +86,23 @@ def _reap(signum: int, frame: object) -> None:
         pass
 
 
+def _preload() -> None:
+    """Import every gisynth module once, here: a command imports what it needs when it runs (so a
+    process pays only for its own command), which in a forked child would be afresh each time."""
+    import importlib
+    import pkgutil
+
+    import gisynth
+
+    for module in pkgutil.walk_packages(gisynth.__path__, "gisynth."):
+        if module.name != "gisynth.__main__":  # which would run the CLI
+            importlib.import_module(module.name)
+
+
 def serve(path: str) -> None:
     from gisynth.cli import main
 
+    _preload()
     sys.stdout.flush()
     signal.signal(signal.SIGCHLD, _reap)
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
