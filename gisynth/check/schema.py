@@ -13,7 +13,9 @@ what pydantic cannot see from the types:
   ``assume`` beside ``patrol`` only, ``tier`` only with class ``tsl``, no ``silent`` action for
   the agent, a player written in one of its three forms (listed ``states``, parametric ``vars``, a
   ``grid`` map);
-* (each field's description, for hover help in editors, is its docstring in the models.)
+* each field's description, for hover help in editors, is its docstring in the models (read
+  here from their source, only when a schema is written: pydantic's ``use_attribute_docstrings``
+  would read them at every import of the models, most of what that import costs).
 
 Validation beyond shape (references between names, determinism, the expressions of parametric
 players) needs gisynth itself:
@@ -22,9 +24,15 @@ players) needs gisynth itself:
 
 from __future__ import annotations
 
+import ast
+import inspect
 import json
+import sys
+from functools import cache
+from pathlib import Path
 from typing import Any
 
+from pydantic import BaseModel
 from pydantic.json_schema import GenerateJsonSchema, JsonSchemaValue
 from pydantic_core import core_schema
 
@@ -57,6 +65,7 @@ class _SpecSchema(GenerateJsonSchema):
     def model_schema(self, schema: core_schema.ModelSchema) -> JsonSchemaValue:
         generated = super().model_schema(schema)
         cls = schema["cls"]
+        _describe(generated, cls)
         if cls in (models.Transition, models.SymbolTransition):
             middle = "action" if cls is models.Transition else "symbol"
             triple = {"type": "array", "prefixItems": [dict(_NAME)] * 3, "minItems": 3, "maxItems": 3,
@@ -79,6 +88,47 @@ class _SpecSchema(GenerateJsonSchema):
             generated["if"] = {"properties": {"class": {"const": "tsl"}}}
             generated["else"] = {"properties": {"tier": {"type": "null"}}}
         return generated
+
+
+def _describe(generated: JsonSchemaValue, cls: type[BaseModel]) -> None:
+    """Each field's docstring as its property's description, where the field gives none itself."""
+    properties = generated.get("properties", {})
+    docstrings = field_docstrings(cls)
+    for name, field in cls.model_fields.items():
+        key = field.alias or name  # the schema is by alias
+        if name in docstrings and field.description is None and key in properties:
+            properties[key]["description"] = docstrings[name]
+
+
+def field_docstrings(cls: type) -> dict[str, str]:
+    """The docstring below each field of ``cls`` (a string right after the annotated name), as
+    pydantic's ``use_attribute_docstrings`` reads it: a field keeps the docstring of the class
+    that declares it last."""
+    found: dict[str, str] = {}
+    for declaring in reversed(cls.__mro__):
+        for name in vars(declaring).get("__annotations__", {}):
+            text = _class_docstrings(declaring.__module__, declaring.__qualname__).get(name)
+            if text is None:
+                found.pop(name, None)
+            else:
+                found[name] = text
+    return found
+
+
+@cache
+def _class_docstrings(module: str, qualname: str) -> dict[str, str]:
+    """Field name -> docstring in the body of the top-level class ``qualname`` of ``module``."""
+    source = sys.modules[module].__file__
+    if source is None:
+        return {}
+    tree = ast.parse(Path(source).read_text(encoding="utf-8"))
+    body = next((node.body for node in tree.body if isinstance(node, ast.ClassDef) and node.name == qualname), [])
+    docstrings = {}
+    for before, node in zip(body, body[1:], strict=False):
+        if (isinstance(before, ast.AnnAssign) and isinstance(before.target, ast.Name) and isinstance(node, ast.Expr)
+                and isinstance(node.value, ast.Constant) and isinstance(node.value.value, str)):
+            docstrings[before.target.id] = inspect.cleandoc(node.value.value)
+    return docstrings
 
 
 _TASK_FORMS = ("visit_all", "visit_in_order", "reach", "fsa", "hoa", "patrol", "persist", "ltlf")

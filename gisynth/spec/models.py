@@ -58,8 +58,9 @@ def check_player_forms(player: PlayerSpec) -> None:
 
 
 class Frozen(BaseModel):
-    # Field docstrings become the JSON Schema's descriptions (``gisynth schema``).
-    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True, use_attribute_docstrings=True)
+    # Field docstrings become the JSON Schema's descriptions (``gisynth schema``): check.schema reads
+    # them from this file, as pydantic's use_attribute_docstrings would at every import.
+    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True)
 
 
 class Transition(Frozen):

@@ -91,3 +91,22 @@ def test_compact_transitions_and_integer_names_are_accepted(validator):
 def test_schema_text_is_json_and_stable():
     assert json.loads(spec_schema_json()) == spec_schema()
     assert spec_schema_json() == spec_schema_json()
+
+
+def test_field_descriptions_are_the_docstrings_pydantic_would_read():
+    """check.schema reads the models' field docstrings itself (so that importing the models does
+    not): it finds what pydantic's use_attribute_docstrings finds, class by class, and a field
+    keeps the docstring of the class that declares it."""
+    from pydantic import BaseModel
+    from pydantic._internal._docs_extraction import extract_docstrings_from_cls
+
+    from gisynth.check.schema import _class_docstrings, field_docstrings
+    from gisynth.spec import models
+
+    classes = [c for c in vars(models).values() if isinstance(c, type) and issubclass(c, BaseModel)
+               and c.__module__ == models.__name__]
+    assert len(classes) > 10
+    for cls in classes:
+        assert _class_docstrings(cls.__module__, cls.__qualname__) == extract_docstrings_from_cls(cls, use_inspect=True), cls
+    assert field_docstrings(models.AgentSpec)["states"] == field_docstrings(models.PlayerSpec)["states"]
+    assert field_docstrings(models.Transition)["source"] == "The state the move leaves."
