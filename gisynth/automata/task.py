@@ -14,7 +14,6 @@ from gisynth import limits
 from gisynth.arrays import csr_positions, readonly
 from gisynth.automata.conditions import task_states, task_targets
 from gisynth.automata.hoa_task import spec_hoa_task
-from gisynth.automata.ltlf import spec_ltlf_task
 from gisynth.automata.objective_tasks import patrol_task, persist_task, safe_task, with_avoid
 from gisynth.automata.semiautomaton import Semiautomaton
 from gisynth.automata.task_automaton import TaskAutomaton, check_table_size
@@ -220,6 +219,8 @@ def build_task(spec: Spec, agent: Semiautomaton, environment: Semiautomaton, avo
     elif task.persist is not None:
         built = persist_task(agent, task_states(spec, agent, "persist"))
     elif task.ltlf is not None:
+        from gisynth.automata.ltlf import spec_ltlf_task  # its parser is lark's: only an ltlf task pays for it
+
         built = spec_ltlf_task(spec, agent, environment)
     elif task.hoa is None:
         built = safe_task(agent)

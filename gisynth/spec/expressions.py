@@ -17,12 +17,14 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cache
+from typing import TYPE_CHECKING
 
 import numpy as np
-from lark import Lark, Token, Tree
-from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from gisynth.errors import did_you_mean
+
+if TYPE_CHECKING:  # lark is imported by the first parse: a spec without parametric players never needs it
+    from lark import Lark, Token, Tree
 
 INT, BOOL = "integer", "boolean"
 
@@ -96,10 +98,14 @@ class Expression:
 
 @cache
 def _parser() -> Lark:
+    from lark import Lark
+
     return Lark(_GRAMMAR, start=["expr", "range"], parser="lalr", propagate_positions=True)
 
 
 def _syntax(text: str, start: str) -> Tree[Token]:
+    from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+
     try:
         return _parser().parse(text, start=start)
     except UnexpectedEOF:
@@ -116,6 +122,8 @@ def _syntax(text: str, start: str) -> Tree[Token]:
 
 
 def _offset(tree: Tree[Token] | Token) -> int:
+    from lark import Token
+
     if isinstance(tree, Token):
         return tree.start_pos or 0
     return tree.meta.start_pos if not tree.meta.empty else 0
@@ -134,6 +142,8 @@ class _Typer:
         return node
 
     def node(self, tree: Tree[Token] | Token) -> Node:
+        from lark import Tree
+
         assert isinstance(tree, Tree), "the grammar wraps every token in a rule"
         at = _offset(tree)
         rule, kids = tree.data, tree.children  # the grammar wraps every token in a rule

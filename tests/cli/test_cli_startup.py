@@ -16,6 +16,9 @@ from conftest import HANG_SECONDS, ROOT
 HEAVY = ("numpy", "numba", "lark", "networkx", "matplotlib", "dask", "distributed", "pyarrow", "dd", "oxidd", "yaml",
          "gisynth.spec.models", "gisynth.pipeline")
 PYDANTIC = "pydantic.main"  # typer validates a command's options with pydantic, so only the root --help goes without
+# What solving the door game (a listed spec, a visit_all task, a small game) has no use for.
+NOT_FOR_THE_DOOR_GAME = ("lark", "numba", "networkx", "matplotlib", "dask", "pyarrow", "dd", "oxidd", "gisynth.hybrid",
+                         "gisynth.learn.session", "gisynth.control.controller")
 
 _STEPS = """
 import contextlib, json, sys
@@ -32,14 +35,18 @@ for argv in (["--help"], ["--version"], ["solve", "--help"], ["check", "--help"]
     with contextlib.redirect_stdout(None), contextlib.suppress(SystemExit):
         main()
     steps["gisynth " + " ".join(argv)] = sorted(sys.modules)
-print(json.dumps(steps))
+sys.argv = ["gisynth", "solve", "specs/door_robot/opposite.yaml"]
+with contextlib.redirect_stdout(None), contextlib.suppress(SystemExit):
+    main()
+solved = sorted(sys.modules)
+print(json.dumps([steps, solved]))
 """
 
 
 def test_help_and_the_package_import_nothing_heavy():
     result = subprocess.run([sys.executable, "-c", _STEPS], cwd=ROOT, capture_output=True, text=True,
                             timeout=HANG_SECONDS, check=True)
-    steps = json.loads(result.stdout)
+    steps, solved = json.loads(result.stdout)
     for step, modules in steps.items():
         loaded = [name for name in HEAVY if name in modules]
         assert not loaded, f"{step} imports {loaded}"
@@ -47,3 +54,5 @@ def test_help_and_the_package_import_nothing_heavy():
                  "gisynth --version"):
         assert PYDANTIC not in steps[step], f"{step} imports pydantic"
     assert not [name for name in steps["import gisynth"] if name.startswith("gisynth.")]
+    assert "gisynth.pipeline" in solved
+    assert not [name for name in NOT_FOR_THE_DOOR_GAME if name in solved]
