@@ -1,12 +1,17 @@
 """Start-up cost: the CPU seconds a ``gisynth`` process pays before (and for) a small command.
 
-Run: ``.venv/bin/python benchmarks/startup.py [--runs 5]`` from a tree's root (its own code is
-imported: the children get ``PYTHONPATH`` set to the root). Each command runs ``--runs`` times in a
-fresh process, the commands interleaved round by round so a change of the machine's load hits
-them all alike; the CPU time (user + system) of each child comes from ``wait4``. Printed per
-command: the median and the fastest run, and the median over a bare ``python -c pass`` measured in
-the same rounds (the interpreter's own start-up, which no cut can remove); the load average is
-printed beside them, as figures taken on a busy machine are not a quiet one's.
+Run: ``.venv/bin/python benchmarks/startup.py [--runs 5] [--against OTHER_TREE]`` from a tree's
+root (its own code is imported: the children run in the tree with ``PYTHONPATH`` set to it). Each
+command runs ``--runs`` times in a fresh process, the commands (and the trees) interleaved round by
+round so that a change of the machine's load hits them all alike; the CPU time (user + system) of
+each child comes from ``wait4``. Printed per command: the median and the fastest run, and the
+median over a bare ``python -c pass`` measured in the same rounds (the interpreter's own start-up,
+which no cut can remove); with ``--against``, the other tree's median and this tree's over it.
+The load average is printed beside them: figures taken on a busy machine are not a quiet one's.
+
+The children may write bytecode (``PYTHONDONTWRITEBYTECODE`` is dropped from their environment)
+and a warm-up round runs first, so that the figures are an installed gisynth's, which does not
+compile its modules at every start.
 """
 
 from __future__ import annotations
@@ -34,8 +39,9 @@ COMMANDS: dict[str, list[str]] = {
 
 
 def cpu_seconds(args: list[str], root: Path) -> float:
-    """User + system CPU seconds of one ``python ARGS`` child (its output discarded)."""
+    """User + system CPU seconds of one ``python ARGS`` child in ``root`` (its output discarded)."""
     env = {**os.environ, "PYTHONPATH": str(root), "COLUMNS": "100"}
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     child = subprocess.Popen([sys.executable, *args], cwd=root, env=env, stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL)
     _, status, usage = os.wait4(child.pid, 0)
@@ -45,12 +51,13 @@ def cpu_seconds(args: list[str], root: Path) -> float:
     return usage.ru_utime + usage.ru_stime
 
 
-def measure(names: list[str], runs: int, root: Path) -> dict[str, list[float]]:
-    """``runs`` CPU times per command, one run of each per round."""
-    times: dict[str, list[float]] = {name: [] for name in names}
+def measure(names: list[str], runs: int, roots: list[Path]) -> dict[tuple[str, Path], list[float]]:
+    """``runs`` CPU times per command and tree, one run of each per round."""
+    times: dict[tuple[str, Path], list[float]] = {(name, root): [] for name in names for root in roots}
     for _ in range(runs):
         for name in names:
-            times[name].append(cpu_seconds(COMMANDS[name], root))
+            for root in roots:
+                times[name, root].append(cpu_seconds(COMMANDS[name], root))
     return times
 
 
@@ -58,19 +65,25 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=5, help="runs per command (the median is printed)")
     parser.add_argument("--only", action="append", help="only the commands containing this text (repeatable)")
+    parser.add_argument("--against", type=Path, help="another tree (a checkout of another commit) to measure beside this one")
     args = parser.parse_args()
     names = [name for name in COMMANDS if name == BARE or not args.only or any(o in name for o in args.only)]
     root = Path.cwd()
-    measure(names, 1, root)  # a warm-up round: the file cache, numba's kernel cache, .pyc files
+    roots = [root] if args.against is None else [root, args.against.resolve()]
+    measure(names, 1, roots)  # a warm-up round: the file cache, numba's kernel cache, .pyc files
     load_before = os.getloadavg()[0]
-    times = measure(names, args.runs, root)
-    bare = statistics.median(times[BARE])
+    times = measure(names, args.runs, roots)
+    bare = statistics.median(times[BARE, root])
     print(f"CPU seconds (user + system), median of {args.runs}; load average {load_before:.2f} -> "
-          f"{os.getloadavg()[0]:.2f}")
-    print(f"{'command':<56} {'median':>7} {'fastest':>7} {'x bare':>7}")
+          f"{os.getloadavg()[0]:.2f}" + (f"; against {args.against}" if args.against else ""))
+    print(f"{'command':<56} {'median':>7} {'fastest':>7} {'x bare':>7}" + (f" {'against':>7} {'ratio':>6}" if args.against else ""))
     for name in names:
-        median = statistics.median(times[name])
-        print(f"{name:<56} {median:7.3f} {min(times[name]):7.3f} {median / bare:7.1f}")
+        median = statistics.median(times[name, root])
+        line = f"{name:<56} {median:7.3f} {min(times[name, root]):7.3f} {median / bare:7.1f}"
+        if args.against is not None:
+            other = statistics.median(times[name, roots[1]])
+            line += f" {other:7.3f} {median / other:6.2f}"
+        print(line)
 
 
 if __name__ == "__main__":
