@@ -1,15 +1,9 @@
-"""Command-line interface: ``gisynth COMMAND``; each command is a thin layer over ``gisynth.pipeline``."""
+"""Command-line interface: ``gisynth COMMAND``; each command is a thin layer over ``gisynth.pipeline``.
 
-from gisynth.cli import check as _check  # noqa: F401  (each import registers its command)
-from gisynth.cli import control as _control  # noqa: F401
-from gisynth.cli import export as _export  # noqa: F401
-from gisynth.cli import infer as _infer  # noqa: F401
-from gisynth.cli import learn as _learn  # noqa: F401
-from gisynth.cli import schema as _schema  # noqa: F401
-from gisynth.cli import simulate as _simulate  # noqa: F401
-from gisynth.cli import solve as _solve  # noqa: F401
-from gisynth.cli import sweep as _sweep  # noqa: F401
-from gisynth.cli import view as _view  # noqa: F401
+A command's module (``gisynth.cli.solve`` ...) is imported when the command is looked up
+(``gisynth.cli.app.COMMANDS``), not here: ``gisynth solve`` does not pay for ``learn``'s options.
+"""
+
 from gisynth.cli.app import app
 
 

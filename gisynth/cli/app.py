@@ -1,7 +1,9 @@
 """The typer application and the conventions every command inherits.
 
-Each command lives in its own module of ``gisynth.cli`` and registers itself on ``app``. The
-conventions live here and only here, so a new command gets them by using these helpers:
+Each command lives in its own module of ``gisynth.cli`` and registers itself on ``app``; the
+module is imported when its command is first looked up (``COMMANDS``), so that a process pays only
+for its own command's options and imports. The conventions live here and only here, so a new
+command gets them by using these helpers:
 
 * ``user_errors``: a ``GisynthError`` becomes one line ``file:line:col: error: message`` on
   stderr and its exit code (2 bad input, 1 a negative answer); bugs keep their traceback.
@@ -18,16 +20,18 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import functools
+import importlib
 import inspect
 import re
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, MutableMapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 from rich.console import Console
 from typer._click import exceptions as click  # typer vendors click; its usage errors are these
+from typer._click.core import Command
 from typer.core import TyperGroup, TyperOption
 
 from gisynth.errors import PROGRAM, GisynthError, Location, diagnostic
@@ -56,8 +60,9 @@ def usage_diagnostic(error: click.ClickException) -> str:
                       f"{context.command_path} -h lists the options" if context is not None else None)
 
 
-# The commands in the order of the work (and of the README's table), not of their modules' imports.
-WORKFLOW = ("solve", "view", "learn", "sweep", "infer", "simulate", "export", "control", "check", "schema")
+# Each command's module, in the order of the work (and of the README's table).
+COMMANDS = {name: f"gisynth.cli.{name}" for name in
+            ("solve", "view", "learn", "sweep", "infer", "simulate", "export", "control", "check", "schema")}
 
 
 def _flag_type(option: TyperOption, ctx: Any) -> str | None:
@@ -69,14 +74,48 @@ _typed = TyperOption.display_type_rich
 TyperOption.display_type_rich = _flag_type  # type: ignore[method-assign, assignment]  # typer's help hook, replaced
 
 
+class _Commands(MutableMapping[str, Command]):
+    """The root group's commands by name, in ``COMMANDS`` order: each is built from its module when
+    it is first looked up (run, completed or listed by --help), as typer builds a registered one."""
+
+    def __init__(self, built: MutableMapping[str, Command]):
+        self._built = built
+
+    def __getitem__(self, name: str) -> Command:
+        if name not in self._built and name in COMMANDS:
+            importlib.import_module(COMMANDS[name])  # registers the command on ``app``
+            for info in app.registered_commands:
+                if info.callback is not None and (info.name or typer.main.get_command_name(info.callback.__name__)) == name:
+                    self._built[name] = typer.main.get_command_from_info(
+                        info, pretty_exceptions_short=app.pretty_exceptions_short, rich_markup_mode=app.rich_markup_mode)
+            for group in app.registered_groups:  # export's subcommands
+                if group.typer_instance is not None and group.typer_instance.info.name == name:
+                    self._built[name] = typer.main.get_group_from_info(
+                        group, pretty_exceptions_short=app.pretty_exceptions_short,
+                        rich_markup_mode=app.rich_markup_mode, suggest_commands=app.suggest_commands)
+        return self._built[name]
+
+    def __setitem__(self, name: str, command: Command) -> None:
+        self._built[name] = command
+
+    def __delitem__(self, name: str) -> None:
+        del self._built[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(dict.fromkeys([*COMMANDS, *self._built]))
+
+    def __len__(self) -> int:
+        return len(set(COMMANDS) | set(self._built))
+
+
 class _OneLineErrors(TyperGroup):
     """Click's usage errors (a bad option value, an unknown option, a missing argument) as the
     one line every gisynth error is, instead of a boxed framework message; exit code 2. The
-    commands are listed in ``WORKFLOW`` order."""
+    commands are listed in ``COMMANDS`` order and built when first looked up."""
 
-    def list_commands(self, ctx: typer.Context) -> list[str]:  # type: ignore[override]  # typer passes its Context
-        names = super().list_commands(ctx)
-        return sorted(names, key=lambda name: WORKFLOW.index(name) if name in WORKFLOW else len(WORKFLOW))
+    def __init__(self, *args: Any, **kwargs: Any):
+        super().__init__(*args, **kwargs)
+        self.commands = _Commands(self.commands)
 
     def get_command(self, ctx: typer.Context, name: str) -> Any:  # type: ignore[override]
         """A command whose listed description is its first paragraph as one text: typer's rich
