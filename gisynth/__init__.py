@@ -55,12 +55,18 @@ __all__ = [
 if not TYPE_CHECKING:  # mypy reads the imports above; a module __getattr__ would make every typo Any
 
     def __getattr__(name: str) -> Any:
-        if name not in _EXPORTS:
-            raise AttributeError(f"module 'gisynth' has no attribute {name!r}")
-        module, attribute = _EXPORTS[name]
-        value = getattr(importlib.import_module(module), attribute)
-        globals()[name] = value  # the next use is a plain lookup
-        return value
+        if name in _EXPORTS:
+            module, attribute = _EXPORTS[name]
+            value = getattr(importlib.import_module(module), attribute)
+            globals()[name] = value  # the next use is a plain lookup
+            return value
+        if not name.startswith("__"):  # a stage, as ``gisynth.solve.attractor`` after ``import gisynth``
+            try:
+                return importlib.import_module(f"{__name__}.{name}")
+            except ModuleNotFoundError as error:
+                if error.name != f"{__name__}.{name}":
+                    raise
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
     def __dir__() -> list[str]:
         return sorted({*globals(), *_EXPORTS})

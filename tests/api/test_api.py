@@ -41,3 +41,13 @@ def test_public_api_type_checks(tmp_path):
     result = subprocess.run([sys.executable, "-m", "mypy", "--cache-dir", str(tmp_path), "tests/api/api_usage.py"],
                             cwd=ROOT, capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_names_and_stages_load_on_first_use():
+    """``import gisynth`` imports nothing of the pipeline (tests/cli/test_cli_startup.py); a name or a
+    stage's package is imported when it is first used, and a misspelt one is an AttributeError."""
+    assert isinstance(gisynth.game, types.ModuleType) and gisynth.game.__name__ == "gisynth.game"
+    assert {"solve_game", "Spec", "__version__"} <= set(dir(gisynth))
+    assert not hasattr(gisynth, "solve_gam")
+    with pytest.raises(AttributeError, match="no attribute 'Sepc'"):
+        gisynth.Sepc  # noqa: B018
