@@ -30,7 +30,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from gisynth.arrays import readonly
+from gisynth.arrays import narrowest_int, readonly
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT, Game
@@ -99,7 +99,8 @@ def _certify(true: Game, acceptance: Acceptance, planner: Planner, root: tuple[i
         i += 1
     graph = game_from_edges(turn, edges, [False] * len(pairs))
     # Each pair is its own "task state", carrying the objective of its true state (and its loss).
-    components = graph.components.copy()
+    # (in a type that holds every pair's index: the built game's components are as narrow as its names)
+    components = graph.components.astype(np.promote_types(graph.components.dtype, narrowest_int(len(pairs))))
     components[:, 3] = np.arange(len(pairs))
     states = np.array([q for q, _ in pairs])
     graph = replace(graph, components=readonly(components), task_lost=None if true.lost is None else true.lost[states])
