@@ -11,7 +11,7 @@ from gisynth import limits
 from gisynth.errors import SpecError, did_you_mean
 from gisynth.spec.expand import ExpandedTransition, expand_transitions, player_actions
 from gisynth.spec.marks import SpecPath
-from gisynth.spec.models import PlayerSpec, Spec
+from gisynth.spec.models import GuardedMove, PlayerSpec, Spec
 
 
 class _Checker:
@@ -38,7 +38,7 @@ class _Checker:
         if player.vars is not None:
             from gisynth.spec.parametric import parse_player  # late: it imports the models' users
 
-            parse_player(self.spec, section)
+            parse_player(_own_moves(self.spec) if section == "environment" else self.spec, section)
             if not player.moves and player.silent is None:
                 self.fail((section,), "empty alphabet: no moves and no silent action")
             return
@@ -163,6 +163,21 @@ class _Checker:
                 for j, a in enumerate(factor):
                     if a not in ("⋊", "⋉"):  # the word boundaries of automata.slk
                         self.known(a, observable, what, ("adversary", key, i, j))
+
+
+def _own_moves(spec: Spec) -> Spec:
+    """``spec`` with the joint moves of several environment players replaced by each copy's own
+    moves (``p1.up``): a joint move's guard, updates and ``blocked_when`` are these joined, so they
+    type-check when these do, and checking costs k players' moves, not their 5^k combinations."""
+    from gisynth.spec.environment_players import copies
+
+    env = spec.environment
+    if env.players is None:
+        return spec
+    moves = {f"{c['name']}.{action}": GuardedMove.model_validate({k: v for k, v in move.items() if v is not None})
+             for player in env.players for c in copies(player.model_dump(exclude_none=True))
+             for action, move in c["moves"].items()}
+    return spec.model_copy(update={"environment": env.model_copy(update={"moves": moves})})
 
 
 def check_references(spec: Spec) -> None:

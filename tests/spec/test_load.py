@@ -79,3 +79,37 @@ def test_world_section_is_validated_with_lines(opposite_spec):
     text = opposite_spec.read_text() + "world:\n  rooms:\n    1: [[0, 0], [1, 0], [0, x]]\n"
     with pytest.raises(SpecError, match=r"t.yaml:\d+:\d+: world.rooms.1\[2\]\[1\]: input should be a valid number"):
         loads_spec(text, "t.yaml")
+
+
+SEVERAL = """agent:
+  vars: {x: 0..3}
+  initial: {x: 0}
+  moves:
+    up: {when: "x < 3", then: {x: "x + 1"}}
+environment:
+  players:
+    - name: p
+      count: 2
+      vars: {y: 0..3}
+      moves:
+        up: {when: "y < 3", then: {y: "y + 1"}, blocked_when: "y == x"}
+      silent: stay
+task:
+  reach: "x == 3"
+"""
+
+
+@pytest.mark.parametrize("old, new, pattern", [
+    ('"y < 3"', '"y < 3 and zz"', r"environment.moves.p1.up.when: unknown variable 'zz'"),
+    ('"y + 1"', '"y + true"', r"environment.moves.p1.up.then.p1_y: '\+' needs an integer"),
+    ('"y == x"', '"y + x"', r"environment.moves.p1.up.blocked_when: .*boolean"),
+    ('"y == x"', '"p2_y == x"', None),  # a copy's move may read another copy's variables
+])
+def test_several_players_moves_are_checked_once_per_copy(old, new, pattern):
+    """The joint moves are the copies' moves joined; the check reads each copy's own (k of them, not 2^k)."""
+    text = SEVERAL.replace(old, new)
+    if pattern is None:
+        assert len(loads_spec(text, "t.yaml").environment.moves) == 3
+        return
+    with pytest.raises(SpecError, match=pattern):
+        loads_spec(text, "t.yaml")
