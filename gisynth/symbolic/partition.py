@@ -57,9 +57,9 @@ def single(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer,
     """One player's schedule: its moves (and ``also``, the task's step for the agent), then one
     relation per disjunct of its ``blocked_when``, which each read the other player's fields."""
     relations = [moves_unblocked(m, spec, mover, other, common=False) & also]
-    if mover.parametric is not None:
+    if mover.parametric is not None and mover.parametric.blocked_when is not None:
         reads = {**other.where(False), **mover.where(True)}
-        relations += [~compile_condition(m, spec, d, reads, m.true) for d in _split(mover.parametric.blocked_when, "or")]
+        relations.append(~compile_condition(m, spec, mover.parametric.blocked_when, reads, m.true))
     none: tuple[tuple[str, ...], ...] = ((),) * (len(relations) - 1)
     return Schedule(tuple(relations), (tuple(current(moved)),) + none, (tuple(following(moved)),) + none)
 
@@ -93,10 +93,15 @@ def _ordered(groups: list[tuple[frozenset[int], BDD]], parts: list[tuple[Field, 
     merged: dict[frozenset[int], BDD] = {}
     for copies_read, rel in groups:
         merged[copies_read] = merged[copies_read] & rel if copies_read in merged else rel
-    order = [frozenset([i]) for i in range(len(parts))] + sorted((g for g in merged if len(g) != 1), key=sorted)
-    own = [tuple(parts[min(g)]) if len(g) == 1 else () for g in order]
-    return Schedule(tuple(merged[g] for g in order), tuple(tuple(current(f)) for f in own),
-                    tuple(tuple(following(f)) for f in own))
+    relations = [merged[frozenset([i])] for i in range(len(parts))]
+    shared = [rel for g, rel in sorted(merged.items(), key=lambda item: sorted(item[0])) if len(g) != 1]
+    if shared:
+        together = shared[0]
+        for rel in shared[1:]:
+            together = together & rel
+        relations.append(together)
+    own = [tuple(f) for f in parts] + [()] * bool(shared)
+    return Schedule(tuple(relations), tuple(tuple(current(f)) for f in own), tuple(tuple(following(f)) for f in own))
 
 
 def _split(located: Located | None, word: str) -> Iterator[Located]:
