@@ -27,10 +27,10 @@ def attractor(game: SymbolicGame, target: BDD, states: BDD) -> list[BDD]:
     while True:
         agent = game.pre("agent", won)
         env = ~game.turn & ~game.pre("environment", ~won)
-        if stuck_wins:
-            env = env & (game.pre("environment", won) | ~game.task.lost)
-        else:
+        if not stuck_wins:
             env = env & game.pre("environment", won)
+        elif game.task.lost != m.false:  # a stuck environment joins, unless the play is lost there
+            env = env & (game.pre("environment", won) | ~game.task.lost)
         ring = (agent | env) & states & ~won
         if ring == m.false:
             return rings
