@@ -3,12 +3,13 @@
 Stage: the environment's players (``environment.players``, or the one environment player) +
 the agent -> ``Schedule``: relations ``R_1 .. R_n`` whose conjunction is the environment's step,
 each with the bits that no later relation mentions. Several players give one relation per copy
-(its moves or stay, blocked by the agent as its moves' ``blocked_when`` says) and one per group
-of copies that a conjunct of the environment's ``where`` or a disjunct of its ``blocked_when``
-reads together (``not (o1_row == o2_row and ...)``: the pair o1, o2). The product of the
-players' moves, which the explicit backend lists (5^k moves for k obstacles), is never built: a
-predecessor conjoins the relations one by one with ``and_exists`` and drops each copy's next bits
-as soon as the last relation reading them is in, and a successor does the same with current bits.
+(its moves or stay, blocked by the agent as its moves' ``blocked_when`` says, and the conjuncts
+of the environment's ``where`` and disjuncts of its ``blocked_when`` that read that copy alone)
+and one for those that read several copies together (``not (o1_row == o2_row and ...)``). The
+product of the players' moves, which the explicit backend lists (5^k moves for k obstacles), is
+never built: a predecessor conjoins the relations one by one with ``and_exists`` and drops each
+copy's next bits as soon as the last relation reading them is in, and a successor does the same
+with current bits.
 """
 
 from __future__ import annotations
@@ -54,8 +55,8 @@ class Schedule:
 
 def single(m: Manager, spec: Spec, mover: SymbolicPlayer, other: SymbolicPlayer, moved: tuple[Field, ...],
            also: BDD) -> Schedule:
-    """One player's schedule: its moves (and ``also``, the task's step for the agent), then one
-    relation per disjunct of its ``blocked_when``, which each read the other player's fields."""
+    """One player's schedule: its moves (and ``also``, the task's step for the agent), then its
+    ``blocked_when``, which reads its entered values and the other player's current ones."""
     relations = [moves_unblocked(m, spec, mover, other, common=False) & also]
     if mover.parametric is not None and mover.parametric.blocked_when is not None:
         reads = {**other.where(False), **mover.where(True)}
@@ -84,23 +85,24 @@ def several(m: Manager, spec: Spec, env: SymbolicPlayer, agent: SymbolicPlayer) 
     for located, negate in [(c, False) for c in _split(product.where, "and")] + [(d, True) for d in _split(product.blocked_when, "or")]:
         holds = compile_condition(m, spec, located, reads_next, m.true)
         groups.append((frozenset(owner[n] for n in located.expression.names if n in owner), ~holds if negate else holds))
-    return _ordered(groups, parts)
+    return _ordered(m, groups, parts)
 
 
-def _ordered(groups: list[tuple[frozenset[int], BDD]], parts: list[tuple[Field, ...]]) -> Schedule:
-    """Each copy's own relation (with the groups reading that copy alone), then the groups of several
-    copies (or none), which read next bits only: a copy's bits are dropped at its own relation."""
-    merged: dict[frozenset[int], BDD] = {}
+def _ordered(m: Manager, groups: list[tuple[frozenset[int], BDD]], parts: list[tuple[Field, ...]]) -> Schedule:
+    """Each copy's own relation (with the constraints reading that copy alone), then one
+    conjunction of the constraints between copies (or reading none), which read next bits only:
+    a copy's bits are dropped at its own relation. One relational product per relation is the
+    cost of a step, and the conjunction stays small (138 nodes at (8, 3))."""
+    relations = [m.true] * len(parts)
+    shared = None
     for copies_read, rel in groups:
-        merged[copies_read] = merged[copies_read] & rel if copies_read in merged else rel
-    relations = [merged[frozenset([i])] for i in range(len(parts))]
-    shared = [rel for g, rel in sorted(merged.items(), key=lambda item: sorted(item[0])) if len(g) != 1]
-    if shared:
-        together = shared[0]
-        for rel in shared[1:]:
-            together = together & rel
-        relations.append(together)
-    own = [tuple(f) for f in parts] + [()] * bool(shared)
+        if len(copies_read) == 1:
+            relations[min(copies_read)] = relations[min(copies_read)] & rel
+        else:
+            shared = rel if shared is None else shared & rel
+    own = [tuple(f) for f in parts] + ([()] if shared is not None else [])
+    if shared is not None:
+        relations.append(shared)
     return Schedule(tuple(relations), tuple(tuple(current(f)) for f in own), tuple(tuple(following(f)) for f in own))
 
 
