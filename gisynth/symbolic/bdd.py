@@ -20,7 +20,12 @@ NODES = 1 << 26       # inner nodes the manager may hold, fewer under an address
 MIN_NODES = 1 << 16
 BYTES_PER_NODE = 64   # address space oxidd reserves per node of capacity (node and unique tables, cache)
 RESERVED = 2560 << 20  # and once, whatever the capacity (measured: 2.1 GiB for its worker pool and arenas)
-THREADS = 2
+# The apply cache is allocated and touched up front: 2^22 entries are 75 MiB and 0.2 CPU s before
+# the first operation, more than a small game needs; a large one needs them all (the obstacles'
+# (16, 3), 34 state bits, took 1.4x the time with 2^20 entries and 6x with 2^18: an evicted entry
+# makes an operation redo shared work). Games of up to SMALL_GAME state bits get 2^20.
+CACHE, SMALL_CACHE, SMALL_GAME = 1 << 22, 1 << 20, 28
+THREADS = 1  # two took 8-12% more CPU seconds on the obstacle family, (4, 4) to (16, 3)
 
 BDD = Any  # an oxidd.bcdd.BCDDFunction
 
@@ -59,7 +64,8 @@ def node_capacity() -> int:
 class Manager:
     """One oxidd manager: variables declared in order, the few operations the solvers use."""
 
-    def __init__(self) -> None:
+    def __init__(self, state_bits: int | None = None) -> None:
+        """``state_bits``: how many bits a game state has (sizes the cache; None: the largest)."""
         try:
             import oxidd.bcdd
             from oxidd.util import BooleanOperator
@@ -67,7 +73,8 @@ class Manager:
             raise CompileError("the symbolic backend needs oxidd, which is not installed", hint=INSTALL_HINT) from None
         self._and = BooleanOperator.AND
         nodes = node_capacity()
-        self.dd = oxidd.bcdd.BCDDManager(nodes, nodes // 16, THREADS)
+        cache = SMALL_CACHE if state_bits is not None and state_bits <= SMALL_GAME else CACHE
+        self.dd = oxidd.bcdd.BCDDManager(nodes, min(cache, nodes // 16), THREADS)
         self.true: BDD = self.dd.true()
         self.false: BDD = self.dd.false()
         self._index: dict[str, int] = {}

@@ -110,9 +110,9 @@ def compile_symbolic(spec: Spec) -> SymbolicGame:
     """
     check_supported(spec)
     plan = plan_task(spec)
-    m = Manager()
     agent_fields, agent_source = declare_player(spec, "agent")
     env_fields, env_source = declare_player(spec, "environment")
+    m = Manager(sum(f.width for f in (TURN,) + plan.fields + agent_fields + env_fields))
     declare(m, [(TURN,), plan.fields, agent_fields + env_fields])
     agent = build_player(m, spec, "agent", agent_fields, agent_source)
     env = build_player(m, spec, "environment", env_fields, env_source)
