@@ -15,8 +15,9 @@ environment is not a win either: only F is, so a play must end in F (docs/spec.m
 Under neither rule is a stuck environment won in a lost state (``Game.lost``: an avoided state
 was entered, and the violation decides).
 
-Two implementations give identical results (the tests check it). ``numba``: a FIFO queue, each
-reverse edge looked at once, as compiled kernels (~5-50 ns per transition). Unmasked, they walk
+Two implementations give identical results (the tests check it). ``numba``: a queue walked layer
+by layer, each reverse edge looked at once, as compiled kernels (~5-25 ns per transition), on
+both cores for a large game (``solve.parallel_attractor``). Unmasked, they walk
 the predecessor lists (``Game.predecessors``: state ids, one random read per reverse edge, of
 the predecessor's counter, which also says who owns it); under a mask, the reverse CSR of edge
 ids, to look the mask up. ``numpy``: one BFS
@@ -26,6 +27,7 @@ layer per step, vectorised, with no sort (a scatter picks each layer's distinct 
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from typing import Literal
 
@@ -39,6 +41,9 @@ from gisynth.game.kernels import jit
 DeadEnds = Literal["agent-wins", "agent-loses"]
 PAPERS_RULE: DeadEnds = "agent-wins"
 DEAD_END_RULES: tuple[DeadEnds, ...] = ("agent-wins", "agent-loses")
+SORTED_LAYER = 64  # a layer of more than 1/64 of the states is put in state order (one scan of a byte per state)
+PARALLEL_MIN_TRANSITIONS = 2_000_000  # below this, one thread: starting the others costs more than they save
+SERIAL_LAYER = 4096  # with several threads, a layer of fewer states is still walked by one (a parallel loop's start costs more)
 
 
 @dataclass(frozen=True, eq=False)
@@ -154,40 +159,50 @@ def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray,
 
 def _propagate_kernel(rindptr: np.ndarray, items: np.ndarray, source: np.ndarray, enabled: np.ndarray,
                       masked: bool, counter: np.ndarray, queue: np.ndarray, targets: int, tail: int,
-                      starts: np.ndarray) -> tuple[int, np.ndarray, int]:
-    # FIFO over the queue: each reverse edge costs one read of its predecessor's counter. Unmasked,
-    # ``items`` are the predecessor lists (state ids); masked, the reverse CSR of edge ids, read
-    # through ``enabled`` and ``source`` (the test is loop-invariant: measured no slower than two
-    # kernels). The queue holds the states in rank order; ``starts`` gets where each rank begins.
-    head = 0
-    levels = 1
-    level_end = targets
-    while head < tail:
-        if head == level_end:  # rank ``levels`` begins here
-            if levels == len(starts):
-                grown = np.empty(2 * levels, dtype=starts.dtype)
-                grown[:levels] = starts
-                starts = grown
-            starts[levels] = head
-            levels += 1
-            level_end = tail
-        v = queue[head]
-        head += 1
-        for k in range(rindptr[v], rindptr[v + 1]):
-            if masked:
-                e = items[k]
-                if not enabled[e]:
-                    continue
-                u = source[e]
-            else:
-                u = items[k]
-            c = counter[u]
-            if c == 0:
-                continue
-            counter[u] = c - 1
-            if c == 1:
-                queue[tail] = u
-                tail += 1
+                      starts: np.ndarray, fresh: np.ndarray, sorted_layer: int) -> tuple[int, np.ndarray, int]:
+    # Layer by layer: queue[lo:hi] is rank ``levels - 1`` and its predecessors that run out of
+    # moves are appended, so the next layer is queue[hi:tail]. Each reverse edge costs one read
+    # of its predecessor's counter and an unconditional write (a 0 stays 0: measured 20% under
+    # a branch on it, whose outcome waits on the read). Unmasked, ``items`` are the predecessor
+    # lists (state ids); masked, the reverse CSR of edge ids, read through ``enabled`` and
+    # ``source`` (a loop-invariant test). A large layer is put in state order by a scan of
+    # ``fresh`` (a byte per state, 0 on entry and on return), so that the next pass reads the
+    # predecessor lists nearly in order: 1.6x faster on random games (``SORTED_LAYER``, passed
+    # as ``sorted_layer``).
+    n = len(counter)
+    lo, hi, levels = 0, targets, 1
+    while lo < tail:
+        for head in range(lo, hi):
+            v = queue[head]
+            for k in range(rindptr[v], rindptr[v + 1]):
+                if masked:
+                    e = items[k]
+                    if not enabled[e]:
+                        continue
+                    u = source[e]
+                else:
+                    u = items[k]
+                c = counter[u]
+                counter[u] = c - (c != 0)
+                if c == 1:
+                    queue[tail] = u
+                    tail += 1
+        if (tail - hi) * sorted_layer > n:
+            for i in range(hi, tail):
+                fresh[queue[i]] = 1
+            j = hi
+            for q in range(n):
+                if fresh[q]:
+                    fresh[q] = 0
+                    queue[j] = q
+                    j += 1
+        if levels == len(starts):
+            grown = np.empty(2 * levels, dtype=starts.dtype)
+            grown[:levels] = starts
+            starts = grown
+        starts[levels] = hi  # rank ``levels`` begins here
+        levels += 1
+        lo, hi = hi, tail
     return tail, starts, levels
 
 
@@ -201,19 +216,42 @@ def _ranks_kernel(queue: np.ndarray, tail: int, starts: np.ndarray, rank: np.nda
 
 
 def _counter_type(max_degree: int) -> type:
-    """The narrowest unsigned type that holds every counter (at most a state's out-degree)."""
-    for kind in (np.uint8, np.uint16, np.uint32):
+    """The narrowest signed type that holds every counter (at most a state's out-degree; signed
+    for the parallel kernel, where racing decrements may take a won state's counter below 0)."""
+    for kind in (np.int8, np.int16, np.int32):
         if max_degree <= np.iinfo(kind).max:
             return kind
     return np.int64
+
+
+def _threads(n_transitions: int) -> int:
+    """The threads the propagation runs on: one below ``PARALLEL_MIN_TRANSITIONS``; else
+    ``GISYNTH_THREADS`` when it is a number, and by default (``auto``) as many of numba's
+    (``NUMBA_NUM_THREADS``, else the cores) as the load average leaves idle cores, this process
+    included: a layer's threads wait for each other, so a thread without a core of its own
+    slows them all (on a machine with a load of 20, two threads took 3-7x as long as one).
+    The results do not depend on it."""
+    if n_transitions < PARALLEL_MIN_TRANSITIONS:
+        return 1
+    asked = os.environ.get("GISYNTH_THREADS", "auto").strip().lower() or "auto"
+    if asked != "auto" and not asked.isdigit():
+        raise ValueError(f"GISYNTH_THREADS must be auto or a number of threads, not {asked!r}")
+    import numba
+
+    available = int(numba.get_num_threads())
+    if asked != "auto":
+        return max(1, min(available, int(asked)))
+    idle = (os.cpu_count() or 1) - os.getloadavg()[0] + 1 if hasattr(os, "getloadavg") else available
+    return max(1, min(available, int(idle + 0.5)))
 
 
 def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None, stuck_wins: bool,
                      keep_reverse: bool) -> np.ndarray:
     n = game.n_states
     counter: np.ndarray = np.empty(n, dtype=_counter_type(game.max_degree))  # mostly a byte per state
-    queue = np.empty(n, dtype=np.int32)  # states in order of rank (FIFO)
+    queue = np.empty(n, dtype=np.int32)  # states in order of rank
     starts = np.zeros(64, dtype=np.int64)  # where each rank begins in the queue
+    fresh = np.zeros(n, dtype=np.uint8)
     mask = np.ones(1, dtype=bool) if enabled is None else enabled
     lost = np.zeros(1, dtype=bool) if game.lost is None else game.lost
     targets, tail = jit(_seed_kernel)(game.indptr, game.components, target, mask, enabled is not None, stuck_wins,
@@ -223,11 +261,18 @@ def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None,
         source = np.zeros(1, dtype=np.int32)
     else:
         (rindptr, items), source = game.reverse, game.source
-    tail, starts, levels = jit(_propagate_kernel)(rindptr, items, source, mask, enabled is not None, counter, queue,
-                                                  targets, tail, starts)
+    arrays = (rindptr, items, source, mask, enabled is not None, counter, queue, targets, tail, starts, fresh,
+              SORTED_LAYER)
+    threads = _threads(game.n_transitions)
+    if threads > 1:
+        from gisynth.solve.parallel_attractor import propagate
+        tail, starts, levels = propagate(*arrays, threads, SERIAL_LAYER)
+    else:
+        tail, starts, levels = jit(_propagate_kernel)(*arrays)
+    del arrays
     # The ranks are written once the propagation is over and what it alone needed is freed, so
     # that a solve never holds the rank array beside the reverse structure and the counters.
-    del rindptr, items, source, counter
+    del rindptr, items, source, counter, fresh
     if not keep_reverse:
         game.drop_reverse()
     rank = np.full(n, -1, dtype=np.int32)
