@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from gisynth.errors import CompileError
 from gisynth.spec.models import Spec
 from gisynth.spec.parametric import parse_player
+from gisynth.symbolic.adversary import HistoryPlan, check_rule, plan_rule, with_history
 from gisynth.symbolic.bdd import BDD, Manager
 from gisynth.symbolic.encoding import Field, current, declare, following, to_current, to_next
 from gisynth.symbolic.partition import Schedule, several, single
@@ -85,10 +86,7 @@ class SymbolicGame:
 def check_supported(spec: Spec) -> None:
     """A ``CompileError`` naming the first spec feature this backend lacks."""
     check_task(spec)
-    rule = spec.adversary is not None and (spec.adversary.permitted is not None or spec.adversary.forbidden is not None)
-    if rule:
-        raise CompileError("the symbolic backend does not play an adversary's true rule (permitted/forbidden) yet",
-                           spec.source.locate(("adversary",)), "use --backend explicit")
+    check_rule(spec)
     for section in ("agent", "environment"):
         if getattr(spec, section).vars is None:
             continue
@@ -99,8 +97,9 @@ def check_supported(spec: Spec) -> None:
                                    spec.source.locate((section, "vars", v.name)), "narrow the domain, or use --backend explicit")
 
 
-def compile_symbolic(spec: Spec) -> SymbolicGame:
-    """Compile ``spec`` into a ``SymbolicGame``.
+def compile_symbolic(spec: Spec, history: HistoryPlan | None = None) -> SymbolicGame:
+    """Compile ``spec`` into a ``SymbolicGame``; the environment carries the adversary's
+    ``history`` (``symbolic.adversary``: the learner's hypothesis), else its true rule's, if any.
 
     Raises
     ------
@@ -110,12 +109,16 @@ def compile_symbolic(spec: Spec) -> SymbolicGame:
     """
     check_supported(spec)
     plan = plan_task(spec)
+    history = history if history is not None else plan_rule(spec)
     m = Manager()
     agent_fields, agent_source = declare_player(spec, "agent")
     env_fields, env_source = declare_player(spec, "environment")
-    declare(m, [(TURN,), plan.fields, agent_fields + env_fields])
+    switches, field = ((), ()) if history is None else (history.switches, (history.field,))
+    declare(m, [switches, (TURN,), plan.fields, field, agent_fields + env_fields])
     agent = build_player(m, spec, "agent", agent_fields, agent_source)
     env = build_player(m, spec, "environment", env_fields, env_source)
+    if history is not None:
+        env = with_history(m, history, env)
     task = build_task(m, spec, agent, env, plan)
     steps = several(m, spec, env, agent) if spec.environment.players is not None else single(m, spec, env, agent, env.fields, m.true)
     return SymbolicGame(m, agent, env, task, single(m, spec, agent, env, agent.fields + task.fields, task.step), steps,
