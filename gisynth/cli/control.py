@@ -10,7 +10,7 @@ import typer
 
 from gisynth.cli.app import app, err_console, read_spec, user_errors
 from gisynth.cli.learn import ClassChoice
-from gisynth.cli.solve import BackendChoice, BackendOption, explicit_only
+from gisynth.cli.solve import BackendChoice, BackendOption
 from gisynth.control.protocol import DEFAULT_MAX_LINE_BYTES, MAX_LINE_BYTES
 from gisynth.control.server import DEFAULT_MAX_CLIENTS, DEFAULT_MAX_RATE
 from gisynth.errors import GisynthError, Location, diagnostic, in_file
@@ -58,6 +58,7 @@ def control(
     from gisynth.control.protocol import respond
     from gisynth.control.server import ControlServer
     from gisynth.learn.model_file import save_model
+    from gisynth.learn.symbolic_planner import learn_choice
 
     if listen is None:
         for option in ("max_clients", "token_file", "max_rate"):
@@ -65,14 +66,13 @@ def control(
             if given is not None and given.name != "DEFAULT":
                 _warn(f"--{option.replace('_', '-')} has no effect without --listen")
     with user_errors():
-        explicit_only("control", backend)
         address = _address(listen, token_file) if listen is not None else None
         token = read_token(token_file) if token_file is not None and listen is not None else None
         loaded = read_spec(spec)
     with user_errors(), in_file(loaded.source.file):
         tiers = tuple(t.strip() for t in tier.split(",") if t.strip()) if tier is not None else None
         controller = Controller(loaded, seed, model, language_class.value if language_class else None, k, tiers,
-                                max_states)
+                                max_states, learn_choice(loaded, backend.value).backend)
         if model is not None and not controller.resumed:  # fail now, not at the first thing learned
             save_model(model, controller.hypothesis, controller.switching, loaded.name)
     if address is not None:

@@ -10,7 +10,7 @@ import typer
 
 from gisynth.cli.app import app, console, err_console, progress, quiet, read_spec, user_errors
 from gisynth.cli.outputs import write_each
-from gisynth.cli.solve import BackendChoice, BackendOption, explicit_only
+from gisynth.cli.solve import BackendChoice, BackendOption
 from gisynth.errors import in_file
 from gisynth.game.product import DEFAULT_MAX_STATES
 from gisynth.learn.outcomes import AGENTS, DEFAULT_MAX_TURNS_PER_GAME
@@ -79,6 +79,7 @@ def learn(
     from gisynth.learn.learned_tier import needs_tier
     from gisynth.learn.model_file import load_model as read_model
     from gisynth.learn.model_file import save_model as write_model
+    from gisynth.learn.symbolic_planner import learn_choice
     from gisynth.report.figures import plot_format
     from gisynth.report.learning import (
         learning_csv,
@@ -91,7 +92,6 @@ def learn(
 
     agents = AGENTS if agent.value == "all" else (agent.value,)
     with user_errors():
-        explicit_only("learn", backend)
         if save_model is not None and "learning" not in agents:
             raise LearnError(f"--agent {agent.value} learns nothing to save (use --agent learning or all)",
                              Location(path="--save-model"))
@@ -100,7 +100,8 @@ def learn(
         loaded = read_spec(spec)
     with user_errors(), in_file(loaded.source.file):
         tiers = tuple(t.strip() for t in tier.split(",") if t.strip()) if tier is not None else None
-        setup = prepare(loaded, max_states, language_class.value if language_class else None, k, tiers)
+        choice = learn_choice(loaded, backend.value)
+        setup = prepare(loaded, max_states, language_class.value if language_class else None, k, tiers, choice.backend)
         check_policy(loaded, setup, adversary.value, no_learning.value if agent.value in ("no-learning", "all") else "replan")
         for warning in assumption_warnings(loaded, language_class.value if language_class else None, k, tiers):
             err_console.print(warning, markup=False, emoji=False)
@@ -119,7 +120,7 @@ def learn(
     logs: list[FactorLog] = []
     silent = quiet() or (json_out is not None and str(json_out) == "-")
     try:
-        with progress("playing", total=games * len(agents) * repeat) as advance:
+        with user_errors(), progress("playing", total=games * len(agents) * repeat) as advance:
             for offset in range(repeat):
                 experiment = Experiment(setup, agents, seed + offset, adversary.value, max_turns_per_game, initial,
                                         no_learning.value)
@@ -146,5 +147,6 @@ def learn(
     ])
     if not silent:
         show_learning(console, reports)
+        console.print(choice.reason, markup=False)
     if reports[-1].interrupted:
         raise typer.Exit(130)

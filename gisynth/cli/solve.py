@@ -27,17 +27,8 @@ class BackendChoice(str, Enum):
     auto = "auto"
     explicit = "explicit"
     symbolic = "symbolic"
-BackendOption = Annotated[BackendChoice, typer.Option(help="explicit, or auto (explicit: the learner plays the explicit game); "
-                                                        "symbolic is refused in one line until it has a learner.")]
-
-
-def explicit_only(command: str, backend: BackendChoice) -> None:
-    """``learn`` and ``control`` play the learner on the explicit game: ``--backend symbolic`` is a
-    one-line error, never a silent switch (docs/symbolic.md)."""
-    if backend.value == "symbolic":
-        raise GisynthError(f"gisynth {command} runs on the explicit backend only: the symbolic one has no learner "
-                           "(the hypothesis and the switching function as BDDs) yet",
-                           hint=f"gisynth {command} --backend explicit, or leave --backend auto")
+BackendOption = Annotated[BackendChoice, typer.Option(help="explicit, symbolic (the agent's model as BDDs, reach tasks: "
+                                                        "docs/symbolic.md) or auto (as solve picks).")]
 
 
 UNREALIZABLE = 1  # Spot's ltlsynt: 0 realizable, 1 unrealizable, 2 error

@@ -2,7 +2,8 @@
 
 Stage: ``Spec`` -> ``Controller`` (consumed by ``control.protocol``). The controller builds the
 learner's hypothesis A2^(0) and G^(0) as ``learn.experiment.prepare`` does (the spec's adversary
-class, or the class, k and tier given), plans with ``learn.planner.Planner`` and learns with
+class, or the class, k and tier given), plans with ``learn.planner.Planner`` (on the symbolic
+backend ``learn.symbolic_planner``'s, the same answers from BDDs) and learns with
 ``Planner.observe`` (eq. updatesw). A ``Play`` is one game's position in G^(0); several plays (one
 per TCP client) share one controller, so what any of them sees updates the one hypothesis.
 
@@ -37,6 +38,7 @@ from gisynth.learn.model_file import load_model, save_model
 from gisynth.learn.planner import Planner
 from gisynth.learn.outcomes import DEAD_ENDS, RESIGNED, WIN, agent_stream, dead_end
 from gisynth.learn.switching import FactorSwitching
+from gisynth.learn.symbolic_planner import SymbolicModels
 from gisynth.spec.models import Spec
 
 StateName = str | Mapping[str, int | bool]
@@ -92,8 +94,9 @@ class Controller:
 
     def __init__(self, spec: Spec, seed: int = 0, model_path: Path | None = None,
                  language_class: str | None = None, k: int | None = None, tier: tuple[str, ...] | None = None,
-                 max_states: int = DEFAULT_MAX_STATES):
+                 max_states: int = DEFAULT_MAX_STATES, backend: str = "explicit"):
         model = build_model(spec)
+        self._symbolic = None if backend != "symbolic" else SymbolicModels(spec, model)
         self.spec = spec
         self.physical = model.environment
         truth = true_environment(spec, model.environment)
@@ -118,8 +121,9 @@ class Controller:
     def _plan_on(self, h: Hypothesis, switching: np.ndarray) -> None:
         """Plan on ``h`` with ``switching`` (the planner's own array: learning updates it in place)."""
         self.hypothesis, self.switching = h, switching
-        self.planner = Planner(h.game, switching, FactorSwitching(h, switching), dead_ends=self._dead_ends,
-                               acceptance=self._acceptance)
+        learner = FactorSwitching(h, switching)
+        self.planner = (Planner(h.game, switching, learner, dead_ends=self._dead_ends, acceptance=self._acceptance)
+                        if self._symbolic is None else self._symbolic.planner(h, switching, learner, True, self._dead_ends))
         game = h.game
         self._env_names = tuple(self.physical.states[int(u)] for u in h.stands_for)
         self._starts: dict[tuple[str, str], list[int]] = {}

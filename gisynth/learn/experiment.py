@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -30,6 +31,9 @@ from gisynth.solve.attractor import Region
 from gisynth.solve.objective import Outcome
 from gisynth.spec.models import Spec
 
+if TYPE_CHECKING:
+    from gisynth.learn.symbolic_planner import SymbolicModels
+
 
 @dataclass(frozen=True, eq=False)
 class LearningSetup:
@@ -44,11 +48,13 @@ class LearningSetup:
     hypothesis: Hypothesis
     true_outcome: Outcome | None = None
     tier_games: TierGames | None = None
+    symbolic: SymbolicModels | None = None  # the agents' models on BDDs (``learn.symbolic_planner``)
 
 
 def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: str | None = None,
-            k: int | None = None, tier: tuple[str, ...] | None = None) -> LearningSetup:
-    """Compile the true game and G^(0) once (for the spec's class, or the class, k, tier given).
+            k: int | None = None, tier: tuple[str, ...] | None = None, backend: str = "explicit") -> LearningSetup:
+    """Compile the true game and G^(0) once (for the spec's class, or the class, k, tier given);
+    on the ``symbolic`` backend the agents plan on G^(0) as BDDs, the true game staying explicit.
 
     Raises ``LearnError`` for a GR(1) task (once the adversary is known, as ``check`` reports it):
     its assumptions read the spec's environment states, which the learner's hypothesis does not have.
@@ -61,8 +67,14 @@ def prepare(spec: Spec, max_states: int = DEFAULT_MAX_STATES, language_class: st
         raise LearnError("learning on a GR(1) task (task.assume) is not supported yet: the assumptions read the "
                          "environment's states, which the learner's hypothesis does not have",
                          spec.source.locate(("task", "assume")), "solve it with gisynth solve, or drop task.assume")
+    symbolic = None
+    if backend == "symbolic":
+        from gisynth.learn.symbolic_planner import SymbolicModels
+        symbolic = SymbolicModels(spec, model)
+        symbolic.compiled(hypothesis)
     region, outcome = solve_truth(game, model.task.condition(), spec.task.dead_ends)
-    return LearningSetup(spec, game, region, hypothesis, outcome, tier_games_for(model, truth, hypothesis, tier, max_states))
+    return LearningSetup(spec, game, region, hypothesis, outcome, tier_games_for(model, truth, hypothesis, tier, max_states),
+                         symbolic)
 
 
 def check_policy(spec: Spec, setup: LearningSetup, adversary: str, no_learning: str = "replan") -> None:
@@ -144,7 +156,7 @@ class Experiment:
         for agent in self.agents:
             session = Session(s.true_game, s.true_region, s.hypothesis, agent, self.adversary, self.seed,
                               self.max_turns_per_game, self.initial_switching, no_learning=self.no_learning,
-                              true_outcome=s.true_outcome, tier_games=s.tier_games)
+                              true_outcome=s.true_outcome, tier_games=s.tier_games, symbolic=s.symbolic)
             if self.on_move is not None:
                 session.on_move = lambda move, agent=agent, hear=self.on_move: hear(agent, move)
             self.sessions.append(session)

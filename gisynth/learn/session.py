@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -56,6 +57,9 @@ from gisynth.learn.switching import FactorSwitching
 from gisynth.solve.attractor import Region
 from gisynth.solve.objective import Outcome
 
+if TYPE_CHECKING:
+    from gisynth.learn.symbolic_planner import SymbolicModels
+
 
 @dataclass
 class Session:
@@ -74,6 +78,7 @@ class Session:
     no_learning: str = "replan"
     true_outcome: Outcome | None = None  # the true game solved for an objective other than reach
     tier_games: TierGames | None = None  # the tier learned: the learning agent's games by tier
+    symbolic: SymbolicModels | None = None  # the agent's model on BDDs (learn --backend symbolic)
     _outcomes: list[str] = field(default_factory=list)
     _won: list[bool] = field(default_factory=list)
     _game_turns: list[int] = field(default_factory=list)
@@ -104,9 +109,7 @@ class Session:
             self._plan_on(h, self.tier_games.switching(h, self._tiers))
         else:
             sw = h.static_switching() if self.switching is None or self.agent == "no-learning" else self.switching.copy()
-            learner = FactorSwitching(h, sw) if self.agent == "learning" else None
-            self.planner = Planner(h.game, sw, learner, incremental=self.incremental,
-                                   dead_ends=self.true_region.dead_ends, acceptance=self._acceptance)
+            self.planner = self._planner(h, sw, FactorSwitching(h, sw) if self.agent == "learning" else None)
         # The blind reading does not track the adversary: its model stays where the silent
         # action would leave it (``experiment.check_policy`` refuses it without one).
         self._blind = self.agent == "no-learning" and self.no_learning == "blind"
@@ -128,8 +131,14 @@ class Session:
     def _plan_on(self, h: Hypothesis, switching: np.ndarray) -> None:
         """Plan on ``h`` (a learned tier's hypothesis) with ``switching``."""
         self.hypothesis = h
-        self.planner = Planner(h.game, switching, FactorSwitching(h, switching), incremental=self.incremental,
-                               dead_ends=self.true_region.dead_ends, acceptance=self._acceptance)
+        self.planner = self._planner(h, switching, FactorSwitching(h, switching))
+
+    def _planner(self, h: Hypothesis, switching: np.ndarray, learner: FactorSwitching | None) -> Planner:
+        """The agent's model of ``h``: explicit, or on BDDs when the session has ``symbolic`` models."""
+        if self.symbolic is not None:
+            return self.symbolic.planner(h, switching, learner, self.incremental, self.true_region.dead_ends)
+        return Planner(h.game, switching, learner, incremental=self.incremental,
+                       dead_ends=self.true_region.dead_ends, acceptance=self._acceptance)
 
     def _measure(self) -> None:
         """What the identified fractions count on the hypothesis planned on, and where it starts."""

@@ -151,6 +151,3 @@ def switch_values(plan: HistoryPlan, known: np.ndarray) -> dict[str, bool]:
     """The switches' values for the factors ``known`` (a hypothesis, as ``Manager.restrict`` reads it)."""
     return {f.bits()[0]: bool(k) for f, k in zip(plan.switches, known.tolist())}
 
-
-def restricted(m: Manager, relation: BDD, values: dict[str, bool]) -> BDD:
-    return m.restrict(relation, values) if values else relation

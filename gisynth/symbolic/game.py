@@ -113,8 +113,9 @@ def compile_symbolic(spec: Spec, history: HistoryPlan | None = None) -> Symbolic
     m = Manager()
     agent_fields, agent_source = declare_player(spec, "agent")
     env_fields, env_source = declare_player(spec, "environment")
-    switches, field = ((), ()) if history is None else (history.switches, (history.field,))
-    declare(m, [switches, (TURN,), plan.fields, field, agent_fields + env_fields])
+    declare(m, [(TURN,), plan.fields, () if history is None else (history.field,), agent_fields + env_fields])
+    for switch in () if history is None else history.switches:  # last: below the history they guard
+        switch.declare(m)
     agent = build_player(m, spec, "agent", agent_fields, agent_source)
     env = build_player(m, spec, "environment", env_fields, env_source)
     if history is not None:
