@@ -18,7 +18,7 @@ from itertools import product
 
 import numpy as np
 
-from gisynth.automata.model import Model, build_model
+from gisynth.automata.model import Model
 from gisynth.errors import LearnError
 from gisynth.game.compiled import AGENT, Game
 from gisynth.learn.hypothesis import Hypothesis
@@ -161,13 +161,12 @@ class SymbolicPlanner(Planner):
 
 def learn_choice(spec: Spec, backend: str) -> Choice:
     """The backend ``learn`` and ``control`` plan on: as ``solve`` picks (``symbolic.choice``),
-    except that ``auto`` keeps the explicit one for a task this module cannot learn on."""
+    except that ``auto`` stays explicit where solve's rule would go symbolic: this planner still
+    follows the play in the explicit G^(0), so it costs the explicit compile and more (module docstring)."""
     choice = choose_backend(spec, backend)
     if backend == "auto" and choice.backend == "symbolic":
-        kind = build_model(spec).task.condition().kind
-        if kind != "reach":
-            return Choice("explicit", choice.reason.replace("backend: symbolic", "backend: explicit", 1).rstrip(")")
-                          + f", but the symbolic learner plays reach tasks only, and this one is {kind})")
+        return Choice("explicit", choice.reason.replace("backend: symbolic", "backend: explicit", 1).rstrip(")")
+                      + ", but the symbolic learner also builds the explicit G^(0), so it is the slower one)")
     return choice
 
 

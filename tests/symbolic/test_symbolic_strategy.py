@@ -86,7 +86,8 @@ def test_bdd_needs_the_symbolic_backend() -> None:
 
 
 @pytest.mark.parametrize("command", ["learn", "control"])
-def test_the_learner_commands_refuse_the_symbolic_backend_in_one_line(command: str) -> None:
-    result = runner.invoke(app, [command, "--backend", "symbolic"], input="")
+def test_the_learner_commands_refuse_a_task_the_symbolic_learner_lacks_in_one_line(command: str) -> None:
+    spec = str(ROOT / "specs" / "learning" / "keeper_patrol.yaml")
+    result = runner.invoke(app, [command, spec, "--backend", "symbolic"], input="")
     assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
-    assert f"gisynth {command} runs on the explicit backend only" in result.output
+    assert "the symbolic backend learns on reach tasks only yet" in result.output
