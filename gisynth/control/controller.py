@@ -123,7 +123,7 @@ class Controller:
         self.hypothesis, self.switching = h, switching
         learner = FactorSwitching(h, switching)
         self.planner = (Planner(h.game, switching, learner, dead_ends=self._dead_ends, acceptance=self._acceptance)
-                        if self._symbolic is None else self._symbolic.planner(h, switching, learner, True, self._dead_ends))
+                        if self._symbolic is None else self._symbolic.planner(h, switching, learner, self._dead_ends))
         game = h.game
         self._env_names = tuple(self.physical.states[int(u)] for u in h.stands_for)
         self._starts: dict[tuple[str, str], list[int]] = {}

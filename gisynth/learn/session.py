@@ -136,7 +136,7 @@ class Session:
     def _planner(self, h: Hypothesis, switching: np.ndarray, learner: FactorSwitching | None) -> Planner:
         """The agent's model of ``h``: explicit, or on BDDs when the session has ``symbolic`` models."""
         if self.symbolic is not None:
-            return self.symbolic.planner(h, switching, learner, self.incremental, self.true_region.dead_ends)
+            return self.symbolic.planner(h, switching, learner, self.true_region.dead_ends)
         return Planner(h.game, switching, learner, incremental=self.incremental,
                        dead_ends=self.true_region.dead_ends, acceptance=self._acceptance)
 

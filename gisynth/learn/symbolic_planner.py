@@ -4,9 +4,9 @@ Stage: ``Spec`` + ``Hypothesis`` -> ``SymbolicModel`` (compiled once per hypothe
 ``SymbolicPlanner``, the ``learn.planner.Planner`` of ``learn --backend symbolic``. A hypothesis
 is the factors known: their switch variables set in the environment's relation (a cofactor,
 ``symbolic.adversary``), the switching function as a conjunction, so learning compiles nothing.
-Each change re-solves the attractor as onion rings, inside the last winning region when the
-hypothesis only grew (learning only switches moves on, so the agent's winning region only
-shrinks). The play is still tracked in the explicit G^(0), over whose state indices the session's
+Each change re-solves the attractor as onion rings on the cofactored relation. Bounding that by
+the last winning region (it only shrinks, as learning only switches moves on) was measured slower,
+not faster (docs/symbolic.md), so what is incremental is the compile. The play is still tracked in the explicit G^(0), over whose state indices the session's
 one loop runs: a state is asked as the cube of its components, so the agent's answers (resign,
 its WS1* moves and their ranks) are the explicit planner's, tie-breaks included. Reach tasks only.
 """
@@ -102,7 +102,6 @@ class SymbolicPlanner(Planner):
     """``Planner`` on a ``SymbolicModel``: the same answers, from the rings (module docstring)."""
 
     model: SymbolicModel | None = None
-    _won: BDD = None
     _rings: list[BDD] = field(default_factory=list)
 
     def solve(self) -> Region:
@@ -113,13 +112,8 @@ class SymbolicPlanner(Planner):
             return
         assert self.model is not None and self.switching is not None
         self.solves += 1
-        game = self.model.under(self._known())
-        within = self.model.reachable if not self._rings or not self.incremental else self._won
-        self._rings = attractor(game, within & ~game.turn & game.task.final, within)
-        won = game.manager.false
-        for ring in self._rings:
-            won = won | ring
-        self._won = won
+        game, states = self.model.under(self._known()), self.model.reachable
+        self._rings = attractor(game, states & ~game.turn & game.task.final, states)
         self._pending.clear()
 
     def _known(self) -> np.ndarray:
@@ -193,9 +187,8 @@ class SymbolicModels:
                                  hint="use --backend explicit") from None
         return self._compiled[h]
 
-    def planner(self, h: Hypothesis, switching: np.ndarray, learner: FactorSwitching | None, incremental: bool,
+    def planner(self, h: Hypothesis, switching: np.ndarray, learner: FactorSwitching | None,
                 dead_ends: DeadEnds) -> SymbolicPlanner:
-        planner = SymbolicPlanner(h.game, switching, learner, incremental=incremental, dead_ends=dead_ends,
-                                  model=self.compiled(h))
+        planner = SymbolicPlanner(h.game, switching, learner, dead_ends=dead_ends, model=self.compiled(h))
         planner._known()  # a model it cannot read is refused now, in one line
         return planner
