@@ -58,7 +58,7 @@ class Judge:
         agent), None when it follows the move made."""
         if self.acceptance is None:
             return False
-        planner.solve()
+        planner.wins(p)  # solved now, so that its count says whether the strategy changed
         if planner.solves != self._version:  # a new strategy: the old verdicts say nothing of it
             self._verdicts.clear()
             self._version = planner.solves

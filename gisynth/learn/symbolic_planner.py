@@ -8,7 +8,7 @@ Each change re-solves the attractor as onion rings on the cofactored relation. B
 the last winning region (it only shrinks, as learning only switches moves on) was measured slower,
 not faster (docs/symbolic.md), so what is incremental is the compile. The play is still tracked in the explicit G^(0), over whose state indices the session's
 one loop runs: a state is asked as the cube of its components, so the agent's answers (resign,
-its WS1* moves and their ranks) are the explicit planner's, tie-breaks included. Reach tasks only.
+its moves and ranks) are the explicit planner's, tie-breaks included. Reach and safety tasks.
 """
 
 from __future__ import annotations
@@ -27,13 +27,16 @@ from gisynth.learn.switching import FactorSwitching
 from gisynth.solve.attractor import DeadEnds, Region
 from gisynth.spec.models import Spec
 from gisynth.symbolic.adversary import HistoryPlan, HistoryPlayer, plan_history, switch_values
-from gisynth.symbolic.attractor import attractor
+from gisynth.symbolic.attractor import attractor, safety
 from gisynth.symbolic.bdd import BDD
 from gisynth.symbolic.choice import Choice, choose_backend
 from gisynth.symbolic.encoding import Field
 from gisynth.symbolic.game import TURN, SymbolicGame, compile_symbolic
 from gisynth.symbolic.partition import Schedule
 from gisynth.symbolic.task_table import state_codes
+
+
+OBJECTIVES = ("reach", "safety")   # those of ``symbolic.strategy``
 
 
 def _bits(fields: tuple[Field, ...], code: int) -> dict[str, bool]:
@@ -99,21 +102,29 @@ def symbolic_model(spec: Spec, model: Model, h: Hypothesis) -> SymbolicModel:
 
 @dataclass
 class SymbolicPlanner(Planner):
-    """``Planner`` on a ``SymbolicModel``: the same answers, from the rings (module docstring)."""
+    """``Planner`` on a ``SymbolicModel``: the same answers, from the rings (reach) or the safety
+    region (module docstring)."""
 
     model: SymbolicModel | None = None
+    _won: BDD = None
     _rings: list[BDD] = field(default_factory=list)
 
     def solve(self) -> Region:
-        raise TypeError("a symbolic planner has no explicit region: ask wins, rank or choose")
+        raise TypeError("a symbolic planner has no explicit region: ask wins, rank, choose or move")
 
     def _solved(self) -> None:
-        if self._rings and not self._pending:
+        if self._won is not None and not self._pending:
             return
         assert self.model is not None and self.switching is not None
         self.solves += 1
         game, states = self.model.under(self._known()), self.model.reachable
-        self._rings = attractor(game, states & ~game.turn & game.task.final, states)
+        if self.reach:
+            self._rings = attractor(game, states & ~game.turn & game.task.final, states)
+            self._won = game.manager.false
+            for ring in self._rings:
+                self._won = self._won | ring
+        else:
+            self._won = safety(game, game.task.marks, states)
         self._pending.clear()
 
     def _known(self) -> np.ndarray:
@@ -132,25 +143,42 @@ class SymbolicPlanner(Planner):
                              hint="use --backend explicit")
         return known
 
-    def _ring(self, p: int) -> int:
+    def _in(self, region: BDD, p: int) -> bool:
         assert self.model is not None
-        m, cube = self.model.game.manager, self.model.cube(p)
-        return next((i for i, ring in enumerate(self._rings) if (ring & cube) != m.false), -1)
+        return bool((region & self.model.cube(p)) != self.model.game.manager.false)
+
+    def _ring(self, p: int) -> int:
+        return next((i for i, ring in enumerate(self._rings) if self._in(ring, p)), -1)
+
+    def _edges(self, p: int) -> range:
+        return range(int(self.game.indptr[p]), int(self.game.indptr[p + 1]))
 
     def wins(self, p: int) -> bool:
         self._solved()
-        return self._ring(p) >= 0
+        return self._in(self._won, p)
 
     def rank(self, p: int) -> int:
+        """As ``Planner.rank``: -1 outside the attractor, and everywhere for safety."""
         self._solved()
         return self._ring(p)
 
     def choose(self, p: int, rng: np.random.Generator) -> int:
-        """A move of WS1* at agent state ``p``, as ``solve.strategy.best_moves`` picks them."""
+        """A move of WS1* at agent state ``p``, as ``solve.strategy.best_moves`` picks them; for
+        safety the strategy's move (``rng`` unused)."""
+        if not self.reach:
+            return self.move(p)
         r = self.rank(p)
-        lo, hi = int(self.game.indptr[p]), int(self.game.indptr[p + 1])
-        options = [e for e in range(lo, hi) if r >= 1 and self._ring(int(self.game.targets[e])) == r - 1]
+        options = [e for e in self._edges(p) if r >= 1 and self._ring(int(self.game.targets[e])) == r - 1]
         return options[int(rng.integers(len(options)))]
+
+    def move(self, p: int) -> int:
+        """Safety's move at agent state ``p``: its first edge into the winning region, as
+        ``solve.subgame.Subgame.keep_inside`` picks it (-1 where the agent does not win)."""
+        if self.reach:
+            raise ValueError("a reachability planner plays a move of WS1*: use choose")
+        if not self.wins(p):
+            return -1
+        return next((e for e in self._edges(p) if self._in(self._won, int(self.game.targets[e]))), -1)
 
 
 def learn_choice(spec: Spec, backend: str) -> Choice:
@@ -174,9 +202,9 @@ class SymbolicModels:
 
     def __post_init__(self) -> None:
         kind = self.model.task.condition().kind
-        if kind != "reach":
-            raise LearnError(f"the symbolic backend learns on reach tasks only yet, and this task's objective is {kind}",
-                             self.spec.source.locate(("task",)), "use --backend explicit")
+        if kind not in OBJECTIVES:
+            raise LearnError(f"the symbolic backend learns on reach and safety tasks only yet, and this task's objective "
+                             f"is {kind}", self.spec.source.locate(("task",)), "use --backend explicit")
 
     def compiled(self, h: Hypothesis) -> SymbolicModel:
         if h not in self._compiled:
@@ -189,6 +217,8 @@ class SymbolicModels:
 
     def planner(self, h: Hypothesis, switching: np.ndarray, learner: FactorSwitching | None,
                 dead_ends: DeadEnds) -> SymbolicPlanner:
-        planner = SymbolicPlanner(h.game, switching, learner, dead_ends=dead_ends, model=self.compiled(h))
+        acceptance = self.model.task.condition()
+        planner = SymbolicPlanner(h.game, switching, learner, dead_ends=dead_ends, model=self.compiled(h),
+                                  acceptance=None if acceptance.kind == "reach" else acceptance)
         planner._known()  # a model it cannot read is refused now, in one line
         return planner

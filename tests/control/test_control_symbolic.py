@@ -20,7 +20,7 @@ pytest.importorskip("oxidd")
 runner = CliRunner()
 
 
-@pytest.mark.parametrize("name", ["sp_doors", "tier_learned", pytest.param("grid_obstacle", marks=pytest.mark.slow)])
+@pytest.mark.parametrize("name", ["sp_doors", "tier_learned", "keeper_avoid", pytest.param("grid_obstacle", marks=pytest.mark.slow)])
 def test_the_symbolic_controller_plays_the_explicit_games(name: str) -> None:
     path = ROOT / "specs" / "learning" / f"{name}.yaml"
     setup = setup_of(path)
@@ -39,8 +39,8 @@ def test_the_cli_answers_the_same_lines(tmp_path: Path) -> None:
     assert out[0] == out[1] and '"move"' in out[0]
 
 
-def test_an_objective_other_than_reach_is_refused_in_one_line() -> None:
-    result = runner.invoke(app, ["control", str(ROOT / "specs" / "learning" / "keeper_avoid.yaml"), "--backend", "symbolic"],
+def test_another_objective_is_refused_in_one_line() -> None:
+    result = runner.invoke(app, ["control", str(ROOT / "specs" / "learning" / "keeper_parity.yaml"), "--backend", "symbolic"],
                            input="")
     assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
 

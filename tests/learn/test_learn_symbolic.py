@@ -1,6 +1,7 @@
 """``learn --backend symbolic`` against the explicit backend: the agent's model on BDDs
 (``learn.symbolic_planner``) must play the same games, tie-breaks included, on every shipped
-learning spec with a reach task and on the built-in door game; anything else is refused in one line."""
+learning spec with a reach or safety task and on the built-in door game; anything else is refused
+in one line."""
 
 from __future__ import annotations
 
@@ -21,7 +22,7 @@ from gisynth.pipeline import builtin_spec_path
 
 pytest.importorskip("oxidd")
 SLOW = ("grid_obstacle",)  # the largest G^(0) shipped: seconds of CPU per case
-REACH = ["grid_obstacle", "keeper_reach_avoid", "ring_guard", "sp_doors", "tier_learned", "tsl_doors"]
+LEARNED = ["grid_obstacle", "keeper_avoid", "keeper_reach_avoid", "ring_guard", "sp_doors", "tier_learned", "tsl_doors"]
 runner = CliRunner()
 
 
@@ -33,7 +34,7 @@ def setups(path: Path) -> tuple[LearningSetup, LearningSetup]:
 
 @pytest.mark.parametrize("path", [builtin_spec_path(), *(pytest.param(ROOT / "specs" / "learning" / f"{n}.yaml", id=n,
                                                                       marks=[pytest.mark.slow] if n in SLOW else [])
-                                                         for n in REACH)], ids=lambda p: p.stem)
+                                                         for n in LEARNED)], ids=lambda p: p.stem)
 @pytest.mark.parametrize("adversary", ["optimal", "random"])
 def test_the_symbolic_planner_plays_the_explicit_games(path: Path, adversary: str) -> None:
     explicit, symbolic = (Experiment(setup, seed=5, adversary=adversary) for setup in setups(path))
@@ -55,10 +56,10 @@ def test_the_cli_reports_differ_in_the_backend_line_only() -> None:
     assert out[0][:-1] == out[1][:-1]
 
 
-def test_an_objective_other_than_reach_is_refused_in_one_line() -> None:
-    result = runner.invoke(app, ["learn", str(ROOT / "specs" / "learning" / "keeper_avoid.yaml"), "--backend", "symbolic"])
+def test_another_objective_is_refused_in_one_line() -> None:
+    result = runner.invoke(app, ["learn", str(ROOT / "specs" / "learning" / "keeper_persist.yaml"), "--backend", "symbolic"])
     assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
-    assert "the symbolic backend learns on reach tasks only yet" in result.output
+    assert "the symbolic backend learns on reach and safety tasks only yet" in result.output
     with pytest.raises(LearnError, match="objective is buchi"):
         prepare(gisynth.load_spec(ROOT / "specs" / "learning" / "keeper_patrol.yaml"), backend="symbolic")
 

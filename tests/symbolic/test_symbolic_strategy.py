@@ -90,4 +90,4 @@ def test_the_learner_commands_refuse_a_task_the_symbolic_learner_lacks_in_one_li
     spec = str(ROOT / "specs" / "learning" / "keeper_patrol.yaml")
     result = runner.invoke(app, [command, spec, "--backend", "symbolic"], input="")
     assert result.exit_code == 2 and len(result.output.strip().splitlines()) == 1
-    assert "the symbolic backend learns on reach tasks only yet" in result.output
+    assert "the symbolic backend learns on reach and safety tasks only yet" in result.output
