@@ -1,6 +1,6 @@
 """The symbolic backend's infinite objectives against the explicit one: parity from random HOA
 files (Zielonka on BDDs), GR(1) (patrol beside random assumptions, listed and parametric), and the shipped keeper specs of every objective played against the
-physical keeper (their adversary's rule dropped: the symbolic backend does not play one)."""
+physical keeper (their adversary's rule dropped; test_symbolic_adversary.py plays the rules)."""
 
 from __future__ import annotations
 
