@@ -68,3 +68,4 @@ def test_auto_picks_as_solve_does_below_the_crossover() -> None:
     spec = gisynth.load_spec(ROOT / "specs" / "learning" / "sp_doors.yaml")
     assert learn_choice(spec, "auto").backend == "explicit"
     assert learn_choice(spec, "symbolic").backend == "symbolic"
+
