@@ -104,8 +104,7 @@ def physical_code(player: SymbolicPlayer, assignment: Mapping[str, bool]) -> int
 def with_history(m: Manager, plan: HistoryPlan, physical: SymbolicPlayer) -> HistoryPlayer:
     """``physical`` with the history field, its moves those of the product (module docstring)."""
     product, table, field = plan.product, plan.physical, plan.field
-    if tuple(table.actions) != tuple(physical.actions):
-        raise CompileError("the environment's actions differ between its table and its bits")
+    assert tuple(table.actions) == tuple(physical.actions)  # both list the moves, then the silent one
     codes = state_codes(physical, table)
     bits = current(physical.fields)
     projection, history, moves = product.projection, plan.history, product.environment.next

@@ -30,6 +30,7 @@ def test_learning_specs_agree(path: Path) -> None:
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(["sl", "sp", "tsl"]), st.integers(1, 3), st.booleans(), st.data())
 def test_random_rules_agree(language_class: str, k: int, permitted: bool, data: st.DataObject) -> None:
+    k = min(k, 2) if language_class == "sp" else k   # SP-3's histories over six doors: millions of sets
     states = language_class == "sl" and data.draw(st.booleans())
     spec = load_spec(ROOT / "specs" / "learning" / ("ring_guard.yaml" if states else "sp_doors.yaml"))
     symbols = CELLS if states else DOORS
