@@ -12,8 +12,10 @@ what pydantic cannot see from the types:
 * the rules the model validators enforce across fields: exactly one task form (or ``avoid`` alone),
   ``assume`` beside ``patrol`` only, ``tier`` only with class ``tsl``, no ``silent`` action for
   the agent, a player written in one of its three forms (listed ``states``, parametric ``vars``, a
-  ``grid`` map);
-* (each field's description, for hover help in editors, is its docstring in the models.)
+  ``grid`` map), or the environment as several ``players``;
+* each field's description, for hover help in editors, is its docstring in the models (read
+  here from their source, only when a schema is written: pydantic's ``use_attribute_docstrings``
+  would read them at every import of the models, most of what that import costs).
 
 Validation beyond shape (references between names, determinism, the expressions of parametric
 players) needs gisynth itself:
@@ -22,13 +24,20 @@ players) needs gisynth itself:
 
 from __future__ import annotations
 
+import ast
+import inspect
 import json
+import sys
+from functools import cache
+from pathlib import Path
 from typing import Any
 
+from pydantic import BaseModel
 from pydantic.json_schema import GenerateJsonSchema, JsonSchemaValue
 from pydantic_core import core_schema
 
 from gisynth.spec import models
+from gisynth.spec.environment_players import PRODUCT_KEYS
 from gisynth.spec.grid_map import NOT_WITH_GRID
 from gisynth.spec.models import LISTED_ONLY
 from gisynth.spec.names import as_name
@@ -57,6 +66,7 @@ class _SpecSchema(GenerateJsonSchema):
     def model_schema(self, schema: core_schema.ModelSchema) -> JsonSchemaValue:
         generated = super().model_schema(schema)
         cls = schema["cls"]
+        _describe(generated, cls)
         if cls in (models.Transition, models.SymbolTransition):
             middle = "action" if cls is models.Transition else "symbol"
             triple = {"type": "array", "prefixItems": [dict(_NAME)] * 3, "minItems": 3, "maxItems": 3,
@@ -67,7 +77,7 @@ class _SpecSchema(GenerateJsonSchema):
             vertices.pop("title", None)
             return _or_compact(generated, cls, vertices)
         if isinstance(cls, type) and issubclass(cls, models.PlayerSpec):
-            generated["anyOf"] = list(_PLAYER_FORMS)
+            generated["anyOf"] = list(_PLAYER_FORMS) + ([_SEVERAL_PLAYERS] if cls is models.EnvironmentSpec else [])
         if cls is models.AgentSpec:
             generated["properties"]["silent"] = {"type": "null", "default": None,
                                                  "description": "The agent may not give up its turn: no silent action."}
@@ -79,6 +89,47 @@ class _SpecSchema(GenerateJsonSchema):
             generated["if"] = {"properties": {"class": {"const": "tsl"}}}
             generated["else"] = {"properties": {"tier": {"type": "null"}}}
         return generated
+
+
+def _describe(generated: JsonSchemaValue, cls: type[BaseModel]) -> None:
+    """Each field's docstring as its property's description, where the field gives none itself."""
+    properties = generated.get("properties", {})
+    docstrings = field_docstrings(cls)
+    for name, field in cls.model_fields.items():
+        key = field.alias or name  # the schema is by alias
+        if name in docstrings and field.description is None and key in properties:
+            properties[key]["description"] = docstrings[name]
+
+
+def field_docstrings(cls: type) -> dict[str, str]:
+    """The docstring below each field of ``cls`` (a string right after the annotated name), as
+    pydantic's ``use_attribute_docstrings`` reads it: a field keeps the docstring of the class
+    that declares it last."""
+    found: dict[str, str] = {}
+    for declaring in reversed(cls.__mro__):
+        for name in vars(declaring).get("__annotations__", {}):
+            text = _class_docstrings(declaring.__module__, declaring.__qualname__).get(name)
+            if text is None:
+                found.pop(name, None)
+            else:
+                found[name] = text
+    return found
+
+
+@cache
+def _class_docstrings(module: str, qualname: str) -> dict[str, str]:
+    """Field name -> docstring in the body of the top-level class ``qualname`` of ``module``."""
+    source = sys.modules[module].__file__
+    if source is None:
+        return {}
+    tree = ast.parse(Path(source).read_text(encoding="utf-8"))
+    body = next((node.body for node in tree.body if isinstance(node, ast.ClassDef) and node.name == qualname), [])
+    docstrings = {}
+    for before, node in zip(body, body[1:], strict=False):
+        if (isinstance(before, ast.AnnAssign) and isinstance(before.target, ast.Name) and isinstance(node, ast.Expr)
+                and isinstance(node.value, ast.Constant) and isinstance(node.value.value, str)):
+            docstrings[before.target.id] = inspect.cleandoc(node.value.value)
+    return docstrings
 
 
 _TASK_FORMS = ("visit_all", "visit_in_order", "reach", "fsa", "hoa", "patrol", "persist", "ltlf")
@@ -103,6 +154,12 @@ _PLAYER_FORMS = (
     {"title": "grid map", "required": ["grid"], "properties": {"grid": {"not": _NULL}},
      "not": {"anyOf": [{"required": [key]} for key in NOT_WITH_GRID]}},
 )
+
+# The environment's fourth: several players, each giving its own product keys
+# (spec.environment_players.expand_environment_players); ``where`` and ``blocked_when`` are shared.
+_SEVERAL_PLAYERS = {"title": "several players", "required": ["players"],
+                    "properties": {"players": {"type": "array", "minItems": 1},
+                                   **{key: _NULL for key in PRODUCT_KEYS}}}
 
 
 def _or_compact(generated: JsonSchemaValue, cls: type, compact: JsonSchemaValue) -> JsonSchemaValue:
