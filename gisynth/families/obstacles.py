@@ -39,6 +39,13 @@ def starts(size: int, k: int) -> list[tuple[int, int]]:
     return cells[:k]
 
 
+def first_cells(size: int, k: int, task: str = "reach") -> list[tuple[int, int]]:
+    """The agent's cells after its first move (it moves first, from the top left corner): the
+    initial condition of the peers' GR(1) form, whose step is the environment's move then the agent's."""
+    cells = [(1, 0), (0, 1)] + ([(0, 0)] if task != "reach" else [])
+    return [cell for cell in cells if cell not in starts(size, k)]
+
+
 def _task(task: str, obstacles: list[str], docks: list[tuple[int, int]]) -> dict[str, Any]:
     goal = "r == N - 1 and c == N - 1"
     if task == "reach":
