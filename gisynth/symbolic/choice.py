@@ -5,8 +5,9 @@ Stage: ``Spec`` + the option -> ``Choice`` (the backend and the sentence a repor
 states, or the product of a parametric player's domains, two turns, the task's states; times
 the mean of the players' moves per state) without building anything, since the explicit cost
 is per transition and the symbolic one is not; it takes the symbolic backend past
-``AUTO_TRANSITIONS`` when it supports the spec and oxidd is installed; otherwise, and below it,
-the explicit one, saying why. ``symbolic`` on a spec it cannot
+``AUTO_TRANSITIONS`` (``AUTO_TRANSITIONS_GR1`` for a GR(1) task, whose symbolic fixpoint nests
+three deep and so pays off later) when it supports the spec and oxidd is installed; otherwise,
+and below it, the explicit one, saying why. ``symbolic`` on a spec it cannot
 handle is the backend's one-line error, never a silent switch.
 """
 
@@ -22,6 +23,7 @@ from gisynth.symbolic.game import check_supported
 
 BACKENDS = ("auto", "explicit", "symbolic")
 AUTO_TRANSITIONS = 200_000   # where the obstacle family's backends cross over (docs/symbolic.md)
+AUTO_TRANSITIONS_GR1 = 1_000_000   # the same on its GR(1) task (patrol under an assumption)
 
 
 @dataclass(frozen=True)
@@ -79,9 +81,10 @@ def choose_backend(spec: Spec, backend: str) -> Choice:
     if backend != "auto":
         return Choice(backend, f"backend: {backend} (as asked)")
     estimate = estimated_transitions(spec)
-    if estimate <= AUTO_TRANSITIONS:
-        return Choice("explicit", f"backend: explicit (auto: an estimated {estimate:,} transitions, not past {AUTO_TRANSITIONS:,})")
+    threshold = AUTO_TRANSITIONS_GR1 if spec.task.assume is not None else AUTO_TRANSITIONS
+    if estimate <= threshold:
+        return Choice("explicit", f"backend: explicit (auto: an estimated {estimate:,} transitions, not past {threshold:,})")
     why = unsupported(spec) or (None if available() else f"oxidd is not installed ({INSTALL_HINT})")
     if why is not None:
         return Choice("explicit", f"backend: explicit (auto: an estimated {estimate:,} transitions, but {why})")
-    return Choice("symbolic", f"backend: symbolic (auto: an estimated {estimate:,} transitions, past {AUTO_TRANSITIONS:,})")
+    return Choice("symbolic", f"backend: symbolic (auto: an estimated {estimate:,} transitions, past {threshold:,})")
