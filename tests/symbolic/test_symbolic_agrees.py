@@ -124,3 +124,13 @@ def test_the_obstacle_family_agrees() -> None:
     for n, k in [(3, 1), (4, 1), (3, 2)]:
         explicit, symbolic = verdicts(to_spec(obstacle_spec(n, k)))
         assert symbolic == explicit
+
+
+def test_the_obstacle_familys_assumption_decides() -> None:
+    """Without it an obstacle parks on the start corner; with it (it must return to its dock) the patrol is won."""
+    won = {}
+    for task in ("patrol", "gr1"):
+        explicit, symbolic = verdicts(to_spec(obstacle_spec(4, 1, task)))
+        assert symbolic == explicit
+        won[task] = [winning for winning, _ in explicit.values()]
+    assert won == {"patrol": [False], "gr1": [True]}
