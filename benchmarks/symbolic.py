@@ -110,10 +110,10 @@ def auto_row(size: str, task: str, measured: dict[str, dict[str, Any]]) -> list[
     n, k = (int(x) for x in size.split(":"))
     picked = choose_backend(to_spec(obstacle_spec(n, k, task)), "auto").backend
     times = {b: measured[b]["cpu"] for b in ("symbolic", "explicit") if b in measured and "stopped" not in measured[b]}
-    if not times:
-        verdict = "neither answered"
-    elif len(times) == 1 or len([b for b in ("symbolic", "explicit") if b in measured]) == 1:
-        verdict = "the faster" if picked in times else f"not the faster: {picked} did not answer or did not run"
+    if len([b for b in ("symbolic", "explicit") if b in measured]) == 1:
+        verdict = "(one gisynth backend measured)"
+    elif len(times) < 2:
+        verdict = "the one that answered" if picked in times else "neither answered" if not times else "not the one that answered"
     else:
         faster = min(times, key=lambda b: times[b])
         verdict = "the faster" if picked == faster else f"not the faster ({faster} {times[faster]} s)"
