@@ -23,7 +23,7 @@ from gisynth.symbolic.game import check_supported
 
 BACKENDS = ("auto", "explicit", "symbolic")
 AUTO_TRANSITIONS = 200_000   # where the obstacle family's backends cross over (docs/symbolic.md)
-AUTO_TRANSITIONS_GR1 = 1_000_000   # the same on its GR(1) task (patrol under an assumption)
+AUTO_TRANSITIONS_GR1 = 2_000_000   # the same on its GR(1) task (patrol under an assumption)
 
 
 @dataclass(frozen=True)
