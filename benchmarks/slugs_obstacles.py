@@ -1,10 +1,12 @@
-"""Issue 28's obstacle family in slugs' input format (.slugsin), solved by ``slugs --onlyRealizability``.
+"""Issue 28's obstacle family in slugs' input format (.slugsin), solved by slugs.
 
     python -m benchmarks.slugs_obstacles SLUGS N K TASK
 
 writes the (N, k) instance with TASK (reach, patrol, gr1: ``gisynth.families.obstacles``) to a
-temporary .slugsin file, runs the slugs binary on it and prints one JSON line: the verdict, and
-slugs' own CPU seconds and peak MiB (its process alone, as a child: not this wrapper's Python).
+temporary .slugsin file, runs the slugs binary on it (without options it checks realizability
+only: this slugs has no ``--onlyRealizability``) and prints one JSON line: the verdict, read from
+its ``RESULT:`` line, and slugs' own CPU seconds and peak MiB (its process alone, as a child:
+not this wrapper's Python).
 
 The game is the standard GR(1) form of ``benchmarks/tulip_obstacles.py`` (its docstring): a step
 is the obstacles' move (inputs) and then the agent's (outputs), which sees the obstacles' next
@@ -146,7 +148,7 @@ def solve(slugs: str, n: int, k: int, task: str) -> dict[str, Any]:
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / f"obstacles-{n}-{k}-{task}.slugsin"
         path.write_text(slugsin(n, k, task))
-        done = subprocess.run([slugs, "--onlyRealizability", str(path)], capture_output=True, text=True)
+        done = subprocess.run([slugs, str(path)], capture_output=True, text=True)
     usage = resource.getrusage(resource.RUSAGE_CHILDREN)
     verdicts = {"RESULT: Specification is realizable.": "1/1", "RESULT: Specification is unrealizable.": "0/1"}
     won = [verdicts[line.strip()] for line in done.stderr.splitlines() if line.strip() in verdicts]
