@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import resource
 import signal
 import subprocess
@@ -85,10 +86,14 @@ def measure(backend: str, size: str, task: str, timeout: float, memory_gib: floa
     command = command_of(backend, n, k, task, tulip_python, slugs)
     if isinstance(command, str):
         return base | {"stopped": command}
+    child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=limit, start_new_session=True)
     try:  # the CPU limit is the real one; the wall limit only guards against a hang on a loaded machine
-        done = subprocess.run(command, capture_output=True, text=True, timeout=8 * timeout, preexec_fn=limit)
+        stdout, stderr = child.communicate(timeout=8 * timeout)
     except subprocess.TimeoutExpired:
+        os.killpg(child.pid, signal.SIGKILL)   # its whole group: slugs runs under a wrapper
+        child.communicate()
         return base | {"stopped": f"no answer in {8 * timeout:g} s of wall time"}
+    done = subprocess.CompletedProcess(command, child.returncode, stdout, stderr)
     if done.returncode == -signal.SIGXCPU:
         return base | {"stopped": f"no answer in {timeout:g} CPU s"}
     if done.returncode != 0:
