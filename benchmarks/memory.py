@@ -43,7 +43,9 @@ def held_bytes(game: Any) -> dict[str, int]:
     """The nbytes of every array the game holds (cached derived arrays included)."""
     import numpy as np
 
-    held = {name: value.nbytes for name, value in vars(game).items() if isinstance(value, np.ndarray)}
+    from gisynth.game.packed import PackedStates
+
+    held = {name: value.nbytes for name, value in vars(game).items() if isinstance(value, (np.ndarray, PackedStates))}
     for name, value in vars(game).items():
         if isinstance(value, tuple) and value and all(isinstance(v, np.ndarray) for v in value):
             held[name] = sum(v.nbytes for v in value)

@@ -42,6 +42,7 @@ from gisynth.game.compiled import Game
 from gisynth.report.pgsolver import pgsolver_text
 from gisynth.solve.attractor import attractor
 from gisynth.solve.objective import on_states, solve_objective
+from gisynth.game.packed import PackedStates
 
 TASK_STATES = 1024
 OINK_FASTEST = ("--pp", "--npp", "--tl", "--fpj")
@@ -52,7 +53,7 @@ def spread(game: Game, seed: int) -> Game:
     """``game`` with each state in a random one of ``TASK_STATES`` task states."""
     components = game.components.copy()
     components[:, 3] = np.random.default_rng(seed).integers(0, TASK_STATES, game.n_states)
-    return replace(game, components=components, task_states=tuple(map(str, range(TASK_STATES))))
+    return replace(game, components=PackedStates.of(components), task_states=tuple(map(str, range(TASK_STATES))))
 
 
 def total_game(transitions: float, seed: int) -> Game:
@@ -154,7 +155,7 @@ def oink_check(count: int, binary: Path | None) -> None:
                 game = game_from_edges(rng.integers(0, 2, n), edges, [False] * n)
                 components = game.components.copy()
                 components[:, 3] = np.arange(n)
-                game = replace(game, components=components, task_states=tuple(map(str, range(n))))
+                game = replace(game, components=PackedStates.of(components), task_states=tuple(map(str, range(n))))
                 values = rng.integers(0, 6, n)
                 acceptance = (Acceptance("parity", np.zeros(n, dtype=bool), values.astype(np.int32))
                               if kind == "parity" else Acceptance(kind, values % 2 == 1))

@@ -15,6 +15,7 @@ import numpy as np
 
 from gisynth.errors import CompileError, SolveError
 from gisynth.game.compiled import Game
+from gisynth.game.packed import PackedStates
 from gisynth.solve.attractor import DEAD_END_RULES, Region
 from gisynth.symbolic.bdd import BDD
 from gisynth.symbolic.encoding import current, to_current
@@ -105,7 +106,7 @@ def _table(strategy: SymbolicStrategy, states: list[dict[str, bool]], edges: lis
     flat = [edge for out in edges for edge in out]
     actions = np.array([a for a, _ in flat], dtype=np.int32)
     targets = np.array([t for _, t in flat], dtype=np.int32)
-    compiled = Game(components, indptr, targets, actions, np.array(starts, dtype=np.int32), rank == 0,
+    compiled = Game(PackedStates.of(components), indptr, targets, actions, np.array(starts, dtype=np.int32), rank == 0,
                     tuple(names[0]), tuple(names[1]), tuple(names[2]), game.agent.actions + game.environment.actions,
                     len(game.agent.actions))
     move = np.full(len(states), -1, dtype=np.int64)

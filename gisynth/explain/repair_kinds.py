@@ -184,7 +184,7 @@ def _same_state(game: Game, other: Game, q: int) -> int | None:
     rooms = (other.agent_states.index(str(d["agent"])), other.environment_states.index(str(d["environment"])), d["turn"])
     if d["task"] in other.task_states:
         key = np.array(rooms + (other.task_states.index(str(d["task"])),))
-        hit = np.flatnonzero((other.components == key).all(axis=1))
+        hit = np.flatnonzero((other.components[:] == key).all(axis=1))
     else:
         hit = other.initial[(other.components[other.initial, :3] == np.array(rooms)).all(axis=1)]
         hit = hit if q in game.initial else hit[:0]

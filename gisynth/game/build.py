@@ -11,6 +11,7 @@ import numpy as np
 from gisynth.arrays import narrow_offsets, narrowest_int, readonly
 from gisynth.game.compiled import AGENT, Game
 from gisynth.game.heap import release_free_heap
+from gisynth.game.packed import PackedStates
 
 
 def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, final: np.ndarray,
@@ -34,19 +35,25 @@ def game_from_csr(turn: np.ndarray, indptr: np.ndarray, targets: np.ndarray, fin
     local += np.repeat(np.where(turn == AGENT, 0, m1).astype(index), degree)
     actions: np.ndarray = local.astype(narrowest_int(m1 + m2))
     del local
-    # Both names are below ``width``: int16 up to 2^30 states, 8 bytes per state instead of 16.
-    components: np.ndarray = np.zeros((n, 4), dtype=narrowest_int(max(width, 2)))
-    components[:, 1], components[:, 0] = np.divmod(np.arange(n, dtype=np.int32 if n < 2**31 else np.int64), width)
-    components[:, 2] = turn
+    # Packed, agent major: (q % width) * n_environment + q // width, one key per state.
+    n_environment = n // width + 1
+    wide = narrowest_int(max(width * n_environment, 1))
+    key: np.ndarray = np.arange(n, dtype=wide)
+    agent = key % width
+    key //= width
+    agent *= n_environment
+    key += agent
+    del agent
+    components = PackedStates(key, np.array(turn, dtype=np.int8), n_environment, 1, narrowest_int(max(width, 2)))
     game = Game(
-        components=readonly(components),
+        components=components,
         indptr=narrow_offsets(indptr.astype(np.int64)),
         targets=readonly(targets.astype(np.int32)),
         actions=readonly(actions),
         initial=readonly(np.asarray(initial, dtype=np.int32)),
         final=readonly(np.asarray(final, dtype=bool).copy()),
         agent_states=tuple(str(i) for i in range(width)),
-        environment_states=tuple(str(i) for i in range(n // width + 1)),
+        environment_states=tuple(str(i) for i in range(n_environment)),
         task_states=("0",),
         action_names=tuple(f"a{j}" for j in range(m1)) + tuple(f"b{j}" for j in range(m2)),
         n_agent_actions=m1,

@@ -1,16 +1,17 @@
 """The compiled game automaton G = P x A_s as read-only integer arrays (CSR), names in tables.
 
 Stage: produced by ``game.product``, consumed by ``solve`` and ``learn``. A state id indexes
-``components[q] = (agent state, environment state, turn, task state)``; ``turn`` is the paper's
-c: 1 = the agent (player 1) moves, 0 = the environment (player 2). Edge e goes from
+``components[q] = (agent state, environment state, turn, task state)``, held packed (a key and
+the turn byte, ``game.packed``) and decoded for the rows asked for; ``turn`` is the paper's c:
+1 = the agent (player 1) moves, 0 = the environment (player 2). Edge e goes from
 ``source[e]`` to ``targets[e]`` labelled ``actions[e]`` (agent actions first, then the
 environment's); ``switch[e]`` is the environment pair ``q2 * |Sigma2| + b`` of an environment
 edge (-1 for the agent's), so a switching function over A2 is one boolean array (eq. extendsw).
 It follows from the source's environment component and the action, so it is derived when asked
 for rather than stored.
 
-Memory is the arrays alone: 4 to 16 bytes per state (components, in the narrowest integer
-type holding the largest component's state count: 8 while each has fewer than 2^15) + 4
+Memory is the arrays alone: 2 to 9 bytes per state (the components' key, in the narrowest
+integer type holding ``|Q1| |Q2| |Qs|``: 4 below 2^31, and the turn byte) + 4
 (indptr, int32 below 2^31 edges, else 8) + 1 (final; 1 more for ``lost`` once a solver asks, only
 when the task has ``avoid``), 5 bytes per edge (targets, and actions in
 the narrowest integer type the action count allows: int8 up to 128 actions), 4 more per edge
@@ -30,6 +31,7 @@ import numpy as np
 
 from gisynth.arrays import readonly
 from gisynth.game.kernels import group_by, predecessor_lists
+from gisynth.game.packed import PackedStates
 
 AGENT, ENVIRONMENT = 1, 0
 
@@ -39,7 +41,7 @@ AGENT, ENVIRONMENT = 1, 0
 class Game:
     """A turn-based reachability game; see the module docstring for the layout."""
 
-    components: np.ndarray   # [n, 4] agent, environment, turn, task: int8, int16 or int32 (arrays.narrowest_int)
+    components: PackedStates  # [n, 4] agent, environment, turn, task, decoded as indexed
     indptr: np.ndarray       # [n + 1] int32 (int64 from 2^31 edges on)
     targets: np.ndarray      # [m] int32
     actions: np.ndarray      # [m] int8, int16 or int32 (arrays.narrowest_int of the action count)
@@ -64,10 +66,10 @@ class Game:
     def n_environment_actions(self) -> int:
         return len(self.action_names) - self.n_agent_actions
 
-    @cached_property
+    @property
     def turn(self) -> np.ndarray:
-        """1 where the agent moves, 0 where the environment does."""
-        return readonly(self.components[:, 2].copy())
+        """[n] int8: 1 where the agent moves, 0 where the environment does."""
+        return self.components.turn
 
     @cached_property
     def lost(self) -> np.ndarray | None:
@@ -75,7 +77,7 @@ class Game:
         no dead-end rule wins them; None when there are none (no array is made)."""
         if self.task_lost is None or not self.task_lost.any():
             return None
-        return readonly(np.asarray(self.task_lost)[self.components[:, 3]])
+        return readonly(self.components.lookup(self.task_lost, 3))
 
     @cached_property
     def max_degree(self) -> int:
@@ -87,7 +89,7 @@ class Game:
         """[m] int32: the pair ``q2 * |Sigma2| + b`` of each environment edge, -1 for the agent's."""
         m1, m2 = self.n_agent_actions, self.n_environment_actions
         wide = np.int32 if (len(self.environment_states) + 1) * max(m2, 1) < 2**31 else np.int64
-        pair = np.repeat(self.components[:, 1].astype(wide), np.diff(self.indptr))
+        pair = np.repeat(self.components.column(1).astype(wide), np.diff(self.indptr))
         pair *= m2
         pair += self.actions
         pair -= m1

@@ -36,6 +36,7 @@ from gisynth.game.growable import Growable
 from gisynth.game.heap import release_free_heap
 from gisynth.game.kernels import backend as resolve_backend
 from gisynth.game.kernels import jit
+from gisynth.game.packed import PackedStates
 from gisynth.game.product_kernels import expand_chunk, number_keys
 from gisynth.game.state_ids import DenseIds, HashIds
 
@@ -149,13 +150,23 @@ def _too_many(max_states: int) -> CompileError:
 class _Output:
     """The game's arrays as they are written, state by state in id order."""
 
-    def __init__(self, n_components: int, n_actions: int) -> None:
-        """``n_components``: the most states of one component (agent, environment or task)."""
-        self.components = Growable(narrowest_int(n_components), (4,))
+    def __init__(self, sizes: tuple[int, int, int], n_actions: int) -> None:
+        """``sizes``: the agent's, the environment's and the task's state counts."""
+        self.sizes = sizes
+        self.key, self.turn = Growable(narrowest_int(max(sizes[0] * sizes[1] * sizes[2], 1))), Growable(np.int8)
         self.final, self.indptr = Growable(bool), Growable(np.int64)
         self.targets, self.actions = Growable(np.int32), Growable(narrowest_int(n_actions))
         self.indptr.append([0])
         self.n_edges = 0
+
+    def add_states(self, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Views of the packed keys and turns of ``keys``'s states, to be written."""
+        return self.key.append_slots(len(keys)), self.turn.append_slots(len(keys))
+
+    def components(self) -> PackedStates:
+        """The states written, packed; the builder must not write more."""
+        n1, n2, ns = self.sizes
+        return PackedStates(self.key.finish(), self.turn.finish(), n2, ns, narrowest_int(max(n1, n2, ns, 2)))
 
     def add_edges(self, ends: np.ndarray, found: np.ndarray, act: np.ndarray) -> None:
         """A chunk's edges; ``ends[i]``: edges of the chunk's states up to and including i."""
@@ -169,9 +180,9 @@ def _expand(product: _Product, ids: DenseIds | HashIds, chunk: np.ndarray, out: 
             n_found: int, max_states: int) -> np.ndarray:
     """Expand ``chunk`` with numpy, any interaction; its new keys (numbered from ``n_found``)."""
     q1, q2, qs, c = product.decode(chunk)
-    rows = out.components.append_slots(len(chunk))
-    rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3] = q1, q2, c, qs
-    del rows
+    key, turn = out.add_states(chunk)
+    key[...], turn[...] = chunk // 2, c  # the product key is the packed one and the turn
+    del key, turn
     out.final.append((c == ENVIRONMENT) & product.task.final[qs])
     pos, dst, act = product.edges(q1, q2, qs, c)
     found, new = _number(ids, dst, n_found, max_states)
@@ -223,13 +234,13 @@ class _CompiledExpansion:
         p = self.product
         a, e = p.moves[AGENT], p.moves[ENVIRONMENT]
         projection = np.zeros(1, dtype=np.int64) if p.projection is None else p.projection
-        rows, final = out.components.append_slots(len(chunk)), out.final.append_slots(len(chunk))
+        (key, turn), final = out.add_states(chunk), out.final.append_slots(len(chunk))
         ends = self.ends[:len(chunk)]
         k = jit(expand_chunk)(chunk, p.n2, p.ns, p.m1, a.indptr, a.action, a.target, a.uses, a.blocking.blocks,
                               e.indptr, e.action, e.target, e.uses, e.blocking.blocks, projection,
                               p.projection is not None, p.task.next, p.task.reads == "states", p.task.final,
-                              rows, final, ends, self.dst, self.act)
-        del rows, final
+                              key, turn, final, ends, self.dst, self.act)
+        del key, turn, final
         dst = self.dst[:k]
         if isinstance(self.ids, DenseIds):
             limit = min(max_states, np.iinfo(np.int64).max)  # any larger limit is no limit
@@ -296,7 +307,7 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
                                         ENVIRONMENT: _Moves.of(env, interaction.environment, projection)},
                        task, projection)
     # State ids are expanded in order, so every array is written once, front to back.
-    out = _Output(max(n1, n2, ns, 2), m1 + len(env.actions))
+    out = _Output((n1, n2, ns), m1 + len(env.actions))
     compiled, kernel_can_expand = None, _kernel_can_expand(interaction)
     frontier = start_keys
     while len(frontier):
@@ -314,7 +325,7 @@ def compile_game(agent: Semiautomaton, env: Semiautomaton, interaction: Interact
         frontier = np.concatenate(layer) if layer else frontier[:0]
     del ids, frontier, chunk, compiled  # chunk is a view that keeps the last frontier alive
     game = Game(
-        components=out.components.finish(),
+        components=out.components(),
         indptr=narrow_offsets(out.indptr.finish()),
         targets=out.targets.finish(),
         actions=out.actions.finish(),

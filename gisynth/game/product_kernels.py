@@ -22,9 +22,9 @@ def expand_chunk(keys: np.ndarray, n2: int, ns: int, m1: int,
                    a_blocks: np.ndarray, e_indptr: np.ndarray, e_action: np.ndarray, e_target: np.ndarray,
                    e_uses: np.ndarray, e_blocks: np.ndarray, projection: np.ndarray, projected: bool,
                    task_next: np.ndarray, reads_states: bool, task_final: np.ndarray,
-                   components: np.ndarray, final: np.ndarray, ends: np.ndarray,
+                   packed: np.ndarray, turn: np.ndarray, final: np.ndarray, ends: np.ndarray,
                    dst: np.ndarray, act: np.ndarray) -> int:
-    """Fill the rows of ``keys`` (components, final), their edges (target key, action) and
+    """Fill the rows of ``keys`` (packed key and turn, ``game.packed``; final), their edges (target key, action) and
     ``ends[i]``, the edge count after state i; the number of edges."""
     k = 0
     for i in range(len(keys)):
@@ -35,10 +35,8 @@ def expand_chunk(keys: np.ndarray, n2: int, ns: int, m1: int,
         rest = rest // ns
         q2 = rest % n2
         q1 = rest // n2
-        components[i, 0] = q1
-        components[i, 1] = q2
-        components[i, 2] = c
-        components[i, 3] = qs
+        packed[i] = key // 2
+        turn[i] = c
         final[i] = c == ENVIRONMENT and task_final[qs]
         if c == AGENT:  # the mover's moves, and the other player's state, which may block them
             mover, other = q1, projection[q2] if projected else q2  # the interaction reads the physical state

@@ -30,10 +30,10 @@ from dataclasses import replace
 
 import numpy as np
 
-from gisynth.arrays import readonly
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT, Game
+from gisynth.game.packed import PackedStates
 from gisynth.learn.planner import Planner
 from gisynth.solve.objective import Outcome, on_states, solve_objective
 
@@ -102,7 +102,7 @@ def _certify(true: Game, acceptance: Acceptance, planner: Planner, root: tuple[i
     components = graph.components.copy()
     components[:, 3] = np.arange(len(pairs))
     states = np.array([q for q, _ in pairs])
-    graph = replace(graph, components=readonly(components), task_lost=None if true.lost is None else true.lost[states])
+    graph = replace(graph, components=PackedStates.of(components), task_lost=None if true.lost is None else true.lost[states])
     priority = None if acceptance.priority is None else on_states(true, acceptance.priority)[states]
     lifted = Acceptance(acceptance.kind, on_states(true, acceptance.marks)[states], priority)
     return pairs, solve_objective(graph, lifted, dead_ends=planner.dead_ends).winning

@@ -127,7 +127,7 @@ def _separators(n: int) -> Const:
 def _node_lines(game: Game, region: Region) -> Iterator[bytes | bytearray]:
     """``game_nodes`` as text, one node per line, written from the arrays (``report.columns``)."""
     n = game.n_states
-    c = game.components
+    c = game.components[:]  # decoded once: every column is written twice
     initial = np.zeros(n, dtype=bool)
     initial[game.initial] = True
     win = np.asarray(region.winning, dtype=bool)

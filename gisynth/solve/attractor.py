@@ -216,7 +216,9 @@ def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None,
     starts = np.zeros(64, dtype=np.int64)  # where each rank begins in the queue
     mask = np.ones(1, dtype=bool) if enabled is None else enabled
     lost = np.zeros(1, dtype=bool) if game.lost is None else game.lost
-    targets, tail = jit(_seed_kernel)(game.indptr, game.components, target, mask, enabled is not None, stuck_wins,
+    # The seed kernel reads the turn as ``components[q, 2]``: a view whose every column is the turn.
+    turn = np.lib.stride_tricks.as_strided(game.turn, (n, 3), (game.turn.strides[0], 0), writeable=False)
+    targets, tail = jit(_seed_kernel)(game.indptr, turn, target, mask, enabled is not None, stuck_wins,
                                       lost, game.lost is not None, counter, queue)
     if enabled is None:  # no mask to read: no edge ids, no ``source`` (4 bytes per edge) needed
         rindptr, items = game.predecessors

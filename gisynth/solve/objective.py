@@ -70,8 +70,7 @@ def reach_acceptance(game: Game) -> Acceptance:
 
 def on_states(game: Game, values: np.ndarray) -> np.ndarray:
     """A per-task-state array lifted to game states (the task component of each state)."""
-    lifted: np.ndarray = np.asarray(values)[game.components[:, 3]]
-    return lifted
+    return game.components.lookup(values, 3)
 
 
 def first_per_source(game: Game, mask: np.ndarray) -> np.ndarray:
@@ -165,8 +164,7 @@ def _assumptions(game: Game, acceptance: Acceptance) -> list[np.ndarray]:
     if any(len(a) != len(game.environment_states) for a in acceptance.assume):
         raise SolveError("GR(1) (task.assume) is solved on the spec's own environment only: learning on a GR(1) "
                          "task is not supported yet")
-    environment = game.components[:, 1]
-    return [np.asarray(a)[environment] for a in acceptance.assume]
+    return [game.components.lookup(a, 1) for a in acceptance.assume]
 
 
 def region_of(outcome: Outcome, dead_ends: DeadEnds = PAPERS_RULE) -> Region:

@@ -15,8 +15,9 @@ def hypothesis():
 
 def test_arrays_are_read_only_and_consistent(hypothesis):
     game = hypothesis.game
-    for name in ("components", "indptr", "targets", "actions", "switch", "initial", "final"):
+    for name in ("indptr", "targets", "actions", "switch", "initial", "final"):
         assert not getattr(game, name).flags.writeable, name
+    assert not game.components.key.flags.writeable and not game.components.turn.flags.writeable
     assert game.indptr[-1] == game.n_transitions
     rindptr, redges = game.reverse
     for q in range(0, game.n_states, 17):

@@ -165,7 +165,7 @@ def check_layout(game: Game) -> None:
     for q in range(game.n_states):  # each state's edges in action order, one per action
         assert np.all(np.diff(game.actions[game.indptr[q]:game.indptr[q + 1]]) > 0)
     assert len(set(map(tuple, game.components.tolist()))) == game.n_states
-    for array in (game.components, game.indptr, game.targets, game.actions, game.switch, game.final):
+    for array in (game.components.key, game.components.turn, game.indptr, game.targets, game.actions, game.switch, game.final):
         assert not array.flags.writeable
 
 

@@ -16,6 +16,7 @@ from dataclasses import replace
 import numpy as np
 
 from gisynth.game.compiled import AGENT, Game
+from gisynth.game.packed import PackedStates
 
 
 def with_lost(game: Game, seeds: list[int]) -> Game:
@@ -36,7 +37,7 @@ def with_lost(game: Game, seeds: list[int]) -> Game:
     lost[[q for q in closure if q not in hopeful]] = True
     components = game.components.copy()
     components[:, 3] = np.arange(game.n_states)
-    return replace(game, components=components, task_states=tuple(str(q) for q in range(game.n_states)),
+    return replace(game, components=PackedStates.of(components), task_states=tuple(str(q) for q in range(game.n_states)),
                    task_lost=lost)
 
 
@@ -176,7 +177,7 @@ def gr1_reference(game: Game, guarantee: np.ndarray, assumptions: list[np.ndarra
     components = product.components.copy()
     components[:, 3] = np.arange(product.n_states)
     lost = None if game.lost is None else np.repeat(np.asarray(game.lost), m + 1)
-    product = replace(product, components=components, task_states=tuple(map(str, range(product.n_states))),
+    product = replace(product, components=PackedStates.of(components), task_states=tuple(map(str, range(product.n_states))),
                       task_lost=lost)
     priority = np.array([2 if guarantee[q] else int(c == m) for q in range(n) for c in range(m + 1)])
     return parity_reference(product, priority, None, stuck_wins).reshape(n, m + 1)[:, 0]

@@ -14,6 +14,7 @@ import numpy as np
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT, ENVIRONMENT, Game
+from gisynth.game.packed import PackedStates
 
 NODE = re.compile(r"^\s*(\d+)\s+(\d+)\s+([01])\s+([\d,]+)(?:\s+\"[^\"]*\")?\s*;\s*$")
 
@@ -33,7 +34,7 @@ def game_of_pgsolver(text: str) -> tuple[Game, Acceptance]:
     game = game_from_edges(turn, edges, [False] * n)
     components = game.components.copy()
     components[:, 3] = np.arange(n)
-    game = replace(game, components=components, task_states=tuple(map(str, range(n))))
+    game = replace(game, components=PackedStates.of(components), task_states=tuple(map(str, range(n))))
     priority = np.array([rows[v][0] for v in range(n)], dtype=np.int32)
     return game, Acceptance("parity", np.zeros(n, dtype=bool), priority)
 

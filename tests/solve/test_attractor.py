@@ -19,6 +19,7 @@ from gisynth.game.true_game import compile_game
 from gisynth.solve.attractor import DEAD_END_RULES, attractor
 from gisynth.solve.dead_ends import stuck_environment
 from gisynth.solve.reference import counter_attractor, fixed_point_attractor
+from gisynth.game.packed import PackedStates
 
 BACKENDS = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(not numba_available(), reason="no numba"))]
 
@@ -242,7 +243,7 @@ def test_narrow_arrays_give_the_ranks_of_wide_ones(backend: str) -> None:
     # grid_spec(12) has 144 agent states: int16 components, int8 actions, int32 indptr.
     game = compile_game(build_model(to_spec(grid_spec(12))))
     assert (game.components.dtype, game.actions.dtype, game.indptr.dtype) == (np.int16, np.int8, np.int32)
-    wide = replace(game, components=game.components.astype(np.int32), actions=game.actions.astype(np.int32),
+    wide = replace(game, components=PackedStates.of(game.components.astype(np.int32)), actions=game.actions.astype(np.int32),
                    indptr=game.indptr.astype(np.int64))
     mask = np.random.default_rng(0).random(game.n_transitions) < 0.9
     for edge_mask in (None, mask):

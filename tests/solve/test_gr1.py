@@ -19,6 +19,7 @@ from gisynth.game.build import game_from_edges
 from gisynth.game.compiled import AGENT, Game
 from gisynth.solve.attractor import DEAD_END_RULES, PAPERS_RULE
 from gisynth.solve.objective import solve_objective
+from gisynth.game.packed import PackedStates
 
 
 def environment_escapes(game: Game, strategy: np.ndarray, winning: np.ndarray, mask: np.ndarray | None,
@@ -49,7 +50,7 @@ def own_environment_states(game: Game) -> Game:
     """The game with environment state q at state q, so the assumptions are per state."""
     components = game.components.copy()
     components[:, 1] = np.arange(game.n_states)
-    return replace(game, components=components, environment_states=tuple(map(str, range(game.n_states))))
+    return replace(game, components=PackedStates.of(components), environment_states=tuple(map(str, range(game.n_states))))
 
 
 @pytest.mark.parametrize("backend", BACKENDS)

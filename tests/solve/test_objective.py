@@ -18,6 +18,7 @@ from gisynth.game.compiled import AGENT, Game
 from gisynth.game.kernels import numba_available
 from gisynth.solve.attractor import DEAD_END_RULES, PAPERS_RULE
 from gisynth.solve.objective import lasso, solve_objective
+from gisynth.game.packed import PackedStates
 
 BACKENDS = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(not numba_available(), reason="no numba"))]
 
@@ -26,7 +27,7 @@ def own_task_states(game: Game) -> Game:
     """The game with task state q at state q, so an acceptance over task states is per state."""
     components = game.components.copy()
     components[:, 3] = np.arange(game.n_states)
-    return replace(game, components=components, task_states=tuple(str(q) for q in range(game.n_states)))
+    return replace(game, components=PackedStates.of(components), task_states=tuple(str(q) for q in range(game.n_states)))
 
 
 @st.composite
