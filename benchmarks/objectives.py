@@ -51,7 +51,7 @@ SOLVING = re.compile(r"total solving time: ([0-9.eE+-]+) sec")
 
 def spread(game: Game, seed: int) -> Game:
     """``game`` with each state in a random one of ``TASK_STATES`` task states."""
-    components = game.components.copy()
+    components = game.components.astype(np.int64)  # room for a column of state ids
     components[:, 3] = np.random.default_rng(seed).integers(0, TASK_STATES, game.n_states)
     return replace(game, components=PackedStates.of(components), task_states=tuple(map(str, range(TASK_STATES))))
 
@@ -153,7 +153,7 @@ def oink_check(count: int, binary: Path | None) -> None:
                 n = int(rng.integers(2, 30))
                 edges = [(int(rng.integers(n)), int(rng.integers(n))) for _ in range(int(rng.integers(n, 3 * n)))]
                 game = game_from_edges(rng.integers(0, 2, n), edges, [False] * n)
-                components = game.components.copy()
+                components = game.components.astype(np.int64)  # room for a column of state ids
                 components[:, 3] = np.arange(n)
                 game = replace(game, components=PackedStates.of(components), task_states=tuple(map(str, range(n))))
                 values = rng.integers(0, 6, n)

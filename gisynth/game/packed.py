@@ -43,6 +43,8 @@ class PackedStates:
         """Pack an [n, 4] array; ``sizes`` (agent, environment and task state counts) bound the
         columns, by default their largest values + 1. The decoded dtype is the array's."""
         components = np.asarray(components)
+        if len(components) and components.min() < 0:
+            raise ValueError("a component below 0 has no packed key (narrowed past its type?)")
         if sizes is None:
             top = components.max(axis=0, initial=0)
             sizes = (int(top[0]) + 1, int(top[1]) + 1, int(top[3]) + 1)

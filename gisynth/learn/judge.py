@@ -99,10 +99,11 @@ def _certify(true: Game, acceptance: Acceptance, planner: Planner, root: tuple[i
         i += 1
     graph = game_from_edges(turn, edges, [False] * len(pairs))
     # Each pair is its own "task state", carrying the objective of its true state (and its loss).
-    components = graph.components.copy()
+    components = graph.components.astype(np.int64)  # room for a column of state ids
     components[:, 3] = np.arange(len(pairs))
     states = np.array([q for q, _ in pairs])
-    graph = replace(graph, components=PackedStates.of(components), task_lost=None if true.lost is None else true.lost[states])
+    lost = None if true.lost is None else true.lost[states]
+    graph = replace(graph, components=PackedStates.of(components), task_lost=lost)
     priority = None if acceptance.priority is None else on_states(true, acceptance.priority)[states]
     lifted = Acceptance(acceptance.kind, on_states(true, acceptance.marks)[states], priority)
     return pairs, solve_objective(graph, lifted, dead_ends=planner.dead_ends).winning

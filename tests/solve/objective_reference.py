@@ -35,7 +35,7 @@ def with_lost(game: Game, seeds: list[int]) -> Game:
         hopeful |= grown
     lost = np.zeros(game.n_states, dtype=bool)
     lost[[q for q in closure if q not in hopeful]] = True
-    components = game.components.copy()
+    components = game.components.astype(np.int64)  # room for a column of state ids
     components[:, 3] = np.arange(game.n_states)
     return replace(game, components=PackedStates.of(components), task_states=tuple(str(q) for q in range(game.n_states)),
                    task_lost=lost)
@@ -174,7 +174,7 @@ def gr1_reference(game: Game, guarantee: np.ndarray, assumptions: list[np.ndarra
 
     edges = [(q * (m + 1) + c, t * (m + 1) + after(c, t)) for q in range(n) for c in range(m + 1) for t in succ[q]]
     product = game_from_edges(np.repeat(np.asarray(game.turn), m + 1), edges, [False] * (n * (m + 1)))
-    components = product.components.copy()
+    components = product.components.astype(np.int64)  # room for a column of state ids
     components[:, 3] = np.arange(product.n_states)
     lost = None if game.lost is None else np.repeat(np.asarray(game.lost), m + 1)
     product = replace(product, components=PackedStates.of(components), task_states=tuple(map(str, range(product.n_states))),

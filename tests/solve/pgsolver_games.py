@@ -32,7 +32,7 @@ def game_of_pgsolver(text: str) -> tuple[Game, Acceptance]:
     turn = [AGENT if rows[v][1] == 0 else ENVIRONMENT for v in range(n)]
     edges = [(v, s) for v in range(n) for s in rows[v][2]]
     game = game_from_edges(turn, edges, [False] * n)
-    components = game.components.copy()
+    components = game.components.astype(np.int64)  # room for a column of state ids
     components[:, 3] = np.arange(n)
     game = replace(game, components=PackedStates.of(components), task_states=tuple(map(str, range(n))))
     priority = np.array([rows[v][0] for v in range(n)], dtype=np.int32)

@@ -48,7 +48,7 @@ def environment_escapes(game: Game, strategy: np.ndarray, winning: np.ndarray, m
 
 def own_environment_states(game: Game) -> Game:
     """The game with environment state q at state q, so the assumptions are per state."""
-    components = game.components.copy()
+    components = game.components.astype(np.int64)  # room for a column of state ids
     components[:, 1] = np.arange(game.n_states)
     return replace(game, components=PackedStates.of(components), environment_states=tuple(map(str, range(game.n_states))))
 

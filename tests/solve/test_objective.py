@@ -25,7 +25,7 @@ BACKENDS = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(not numba_av
 
 def own_task_states(game: Game) -> Game:
     """The game with task state q at state q, so an acceptance over task states is per state."""
-    components = game.components.copy()
+    components = game.components.astype(np.int64)  # room for a column of state ids
     components[:, 3] = np.arange(game.n_states)
     return replace(game, components=PackedStates.of(components), task_states=tuple(str(q) for q in range(game.n_states)))
 
