@@ -34,6 +34,7 @@ import numpy as np
 from gisynth.arrays import csr_positions, readonly
 from gisynth.automata.acceptance import Acceptance
 from gisynth.game.compiled import ENVIRONMENT, Game
+from gisynth.game.packed import PackedStates
 from gisynth.solve.attractor import DeadEnds
 from gisynth.solve.objective import assumptions_on_states, on_states, settle_dead_ends
 from gisynth.solve.parity import zielonka
@@ -84,11 +85,11 @@ def memory_game(game: Game, assumptions: list[np.ndarray]) -> Memory:
     owed = np.repeat(counter, degree)
     seen = np.stack(assumptions)[owed, game.source[edge_of]]
     targets = game.targets[edge_of].astype(np.int64) * m + np.where(seen, (owed + 1) % m, owed)
-    components = np.asarray(game.components, dtype=np.int32)[state_of]
+    components = game.components[state_of].astype(np.int32)
     components[:, 3] = components[:, 3] * m + counter.astype(np.int32)
     names = tuple(f"{t} [assume {i}]" for t in game.task_states for i in range(m))
     lost = None if game.task_lost is None else np.repeat(np.asarray(game.task_lost), m)
-    product = replace(game, components=readonly(components), indptr=readonly(indptr),
+    product = replace(game, components=PackedStates.of(components), indptr=readonly(indptr),
                       targets=readonly(targets.astype(np.int32 if len(targets) < 2**31 else np.int64)),
                       actions=readonly(game.actions[edge_of]), initial=readonly(game.initial.astype(np.int64) * m),
                       final=readonly(np.asarray(game.final)[state_of]), task_states=names, task_lost=lost)

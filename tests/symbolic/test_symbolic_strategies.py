@@ -43,7 +43,7 @@ Key = tuple[str, str, bool, str]
 
 
 def _keys(game: Game) -> dict[Key, int]:
-    c = game.components
+    c = game.components[:]
     return {(game.agent_states[c[q, 0]], game.environment_states[c[q, 1]], bool(c[q, 2]), game.task_states[c[q, 3]]): q
             for q in range(game.n_states)}
 
