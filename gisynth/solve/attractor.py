@@ -124,7 +124,7 @@ def layered_ranks(game: Game, target: np.ndarray, enabled: np.ndarray | None, is
     return rank
 
 
-def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray, enabled: np.ndarray,
+def _seed_kernel(indptr: np.ndarray, turn: np.ndarray, target: np.ndarray, enabled: np.ndarray,
                  masked: bool, stuck_wins: bool, lost: np.ndarray, has_lost: bool, counter: np.ndarray,
                  queue: np.ndarray) -> tuple[int, int]:
     """Ranks 0 and 1 into ``queue``: (how many of rank 0, its length), and one counter per state
@@ -141,7 +141,7 @@ def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray,
                     c += 1
         else:
             c = indptr[q + 1] - indptr[q]
-        if components[q, 2] == AGENT and c > 1:
+        if turn[q] == AGENT and c > 1:
             c = 1
         if target[q]:
             c = 0
@@ -150,7 +150,7 @@ def _seed_kernel(indptr: np.ndarray, components: np.ndarray, target: np.ndarray,
         counter[q] = c
     targets = tail
     for q in range(n):  # rank 1: stuck environment states, queued after all of rank 0
-        if stuck_wins and not target[q] and counter[q] == 0 and components[q, 2] != AGENT \
+        if stuck_wins and not target[q] and counter[q] == 0 and turn[q] != AGENT \
                 and not (has_lost and lost[q]):
             queue[tail] = q
             tail += 1
@@ -254,9 +254,7 @@ def _numba_attractor(game: Game, target: np.ndarray, enabled: np.ndarray | None,
     fresh = np.zeros(n, dtype=np.uint8)
     mask = np.ones(1, dtype=bool) if enabled is None else enabled
     lost = np.zeros(1, dtype=bool) if game.lost is None else game.lost
-    # The seed kernel reads the turn as ``components[q, 2]``: a view whose every column is the turn.
-    turn = np.lib.stride_tricks.as_strided(game.turn, (n, 3), (game.turn.strides[0], 0), writeable=False)
-    targets, tail = jit(_seed_kernel)(game.indptr, turn, target, mask, enabled is not None, stuck_wins,
+    targets, tail = jit(_seed_kernel)(game.indptr, game.turn, target, mask, enabled is not None, stuck_wins,
                                       lost, game.lost is not None, counter, queue)
     if enabled is None:  # no mask to read: no edge ids, no ``source`` (4 bytes per edge) needed
         rindptr, items = game.predecessors
