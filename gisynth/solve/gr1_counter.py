@@ -96,10 +96,9 @@ def memory_game(game: Game, assumptions: list[np.ndarray]) -> Memory:
     return Memory(product, m, readonly(state_of), readonly(edge_of))
 
 
-def gr1_counter(game: Game, acceptance: Acceptance, edge_mask: np.ndarray | None, dead_ends: DeadEnds,
-                backend: str | None = None) -> tuple[Memory, np.ndarray, np.ndarray]:
-    """The product with the counter, the environment's winning states on it and its strategy
-    there (edge ids of the product, -1 elsewhere), by the parity reduction (module docstring)."""
+def gr1_parity(game: Game, acceptance: Acceptance) -> tuple[Memory, np.ndarray]:
+    """The product with the counter and its max-parity priorities, the agent Even (module
+    docstring): 2 at the guarantee, 1 at a wrap, 0 elsewhere. Also what oink cross-checks."""
     assumptions = assumptions_on_states(game, acceptance)
     memory = memory_game(game, assumptions)
     product, m = memory.game, len(assumptions)
@@ -109,7 +108,15 @@ def gr1_counter(game: Game, acceptance: Acceptance, edge_mask: np.ndarray | None
     else:
         counter = np.arange(product.n_states) % memory.size
         wrap = (counter == memory.size - 1) & memory.lift(assumptions[-1])
-    priority = np.where(guarantee, 2, wrap.astype(np.int32)).astype(np.int32)
+    return memory, np.where(guarantee, 2, wrap.astype(np.int32)).astype(np.int32)
+
+
+def gr1_counter(game: Game, acceptance: Acceptance, edge_mask: np.ndarray | None, dead_ends: DeadEnds,
+                backend: str | None = None) -> tuple[Memory, np.ndarray, np.ndarray]:
+    """The product with the counter, the environment's winning states on it and its strategy
+    there (edge ids of the product, -1 elsewhere), by the parity reduction (module docstring)."""
+    memory, priority = gr1_parity(game, acceptance)
+    product = memory.game
     mask = None if edge_mask is None else memory.lift_edges(np.asarray(edge_mask, dtype=bool))
     sub = Subgame(product, mask, backend, track_degrees=False)
     agent = settle_dead_ends(sub, dead_ends)

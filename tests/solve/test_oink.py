@@ -14,8 +14,10 @@ from pgsolver_games import game_of_pgsolver, oink, oink_even_region
 from test_objective import acceptance_of, own_task_states
 
 import gisynth
+from gisynth.automata.acceptance import Acceptance
 from gisynth.game.build import game_from_edges
 from gisynth.report.pgsolver import pgsolver_text
+from gisynth.solve.gr1_counter import gr1_parity
 from gisynth.solve.objective import solve_objective
 
 OINK = oink()
@@ -40,8 +42,19 @@ def test_specs_agree_with_oink(path, tmp_path):
     model = gisynth.build_model(gisynth.load_spec(path))
     game = gisynth.compile_game(model)
     condition = model.task.condition()
-    even = oink_even_region(OINK, pgsolver_text(game, condition, names=False), tmp_path)
     ours = solve_objective(game, condition).winning
+    if condition is not None and condition.kind == "gr1":
+        # No parity condition on the game's own states: oink solves the parity game of the
+        # counter product (solve.gr1_counter), whose every copy of q is won exactly when q is.
+        memory, priority = gr1_parity(game, condition)
+        product = own_task_states(memory.game)
+        acceptance = Acceptance("parity", np.zeros(product.n_states, bool), priority)
+        even = set(oink_even_region(OINK, pgsolver_text(product, acceptance, names=False), tmp_path))
+        copies = np.arange(product.n_states).reshape(game.n_states, memory.size)
+        assert [all(int(p) in even for p in row) for row in copies] == ours.tolist()
+        assert [any(int(p) in even for p in row) for row in copies] == ours.tolist()
+        return
+    even = oink_even_region(OINK, pgsolver_text(game, condition, names=False), tmp_path)
     assert sorted(q for q in even if q < game.n_states) == np.flatnonzero(ours).tolist()
 
 
