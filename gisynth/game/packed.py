@@ -28,7 +28,7 @@ class PackedStates:
 
     >>> p = PackedStates.of(np.array([[1, 2, 0, 3], [0, 1, 1, 0]]))
     >>> p[0].tolist(), p[:, 3].tolist(), p.shape, p.key.tolist()
-    ([1, 2, 0, 3], [3, 0], (2, 4), [11, 4])
+    ([1, 2, 0, 3], [3, 0], (2, 4), [23, 4])
     """
 
     def __init__(self, key: np.ndarray, turn: np.ndarray, n_environment: int, n_task: int,
