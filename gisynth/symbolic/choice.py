@@ -5,8 +5,8 @@ Stage: ``Spec`` + the option -> ``Choice`` (the backend and the sentence a repor
 states, or the product of a parametric player's domains, two turns, the task's states; times
 the mean of the players' moves per state) without building anything, since the explicit cost
 is per transition and the symbolic one is not; it takes the symbolic backend past
-``AUTO_TRANSITIONS`` (``AUTO_TRANSITIONS_GR1`` for a GR(1) task, whose symbolic fixpoint nests
-three deep and so pays off later) when it supports the spec and oxidd is installed; otherwise,
+``AUTO_TRANSITIONS`` (``AUTO_TRANSITIONS_GR1`` for a GR(1) task, where the explicit solver's nested fixpoint
+costs many passes over the game, so the symbolic one pays off earlier) when it supports the spec and oxidd is installed; otherwise,
 and below it, the explicit one, saying why. ``symbolic`` on a spec it cannot
 handle is the backend's one-line error, never a silent switch.
 """
@@ -23,7 +23,7 @@ from gisynth.symbolic.game import check_supported
 
 BACKENDS = ("auto", "explicit", "symbolic")
 AUTO_TRANSITIONS = 200_000   # where the obstacle family's backends cross over (docs/symbolic.md)
-AUTO_TRANSITIONS_GR1 = 2_000_000   # the same on its GR(1) task (patrol under an assumption)
+AUTO_TRANSITIONS_GR1 = 50_000   # the same on its GR(1) task (patrol under an assumption), after the symbolic speed work
 
 
 @dataclass(frozen=True)

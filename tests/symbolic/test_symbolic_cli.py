@@ -49,10 +49,11 @@ def test_auto_follows_the_family_crossover() -> None:
 
 
 def test_auto_follows_the_family_crossover_on_gr1() -> None:
-    """Measured: on the GR(1) task explicit is faster up to (12, 1) and (4, 2), level at (16, 1) and (5, 2), symbolic from (24, 1) and (6, 2)."""
-    sizes = [(12, 1), (16, 1), (24, 1), (4, 2), (6, 2)]
+    """Measured quiet (docs/symbolic.md): on the GR(1) task the backends are level at (8, 1), symbolic
+    faster from (10, 1) and (4, 2) on; explicit below."""
+    sizes = [(6, 1), (10, 1), (16, 1), (4, 2), (6, 2)]
     picked = {(n, k): choose_backend(to_spec(obstacle_spec(n, k, "gr1")), "auto").backend for n, k in sizes}
-    assert picked == {(12, 1): "explicit", (16, 1): "explicit", (24, 1): "symbolic", (4, 2): "explicit", (6, 2): "symbolic"}
+    assert picked == {(6, 1): "explicit", (10, 1): "symbolic", (16, 1): "symbolic", (4, 2): "symbolic", (6, 2): "symbolic"}
 
 
 def test_auto_keeps_the_explicit_backend_for_a_task_symbolic_lacks(tmp_path: Path) -> None:
