@@ -16,6 +16,9 @@ from gisynth.cli.app import app
 from gisynth.control.controller import Controller
 from gisynth.control.session_client import play_session
 
+# Slow: a whole-pipeline cross-check of many specs; `.ci/run` runs it with -m slow (the default suite's budget).
+pytestmark = pytest.mark.slow
+
 pytest.importorskip("oxidd")
 runner = CliRunner()
 

@@ -11,6 +11,9 @@ from typer.testing import CliRunner
 from gisynth.check.checks import check_spec
 from gisynth.cli.app import app
 
+# Slow: a whole-pipeline cross-check of many specs; `.ci/run` runs it with -m slow (the default suite's budget).
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parent.parent.parent
 SPECS = sorted([*ROOT.glob("specs/**/*.yaml"), *ROOT.glob("tests/data/**/*.yaml")])
 LARGE = "tulip_gridworld_40"  # 3.8 M states: its check alone is 20 s of CPU, so its cases are slow

@@ -20,6 +20,9 @@ from gisynth.learn.experiment import Experiment, LearningSetup, prepare
 from gisynth.learn.symbolic_planner import learn_choice
 from gisynth.pipeline import builtin_spec_path
 
+# Slow: a whole-pipeline cross-check of many specs; `.ci/run` runs it with -m slow (the default suite's budget).
+pytestmark = pytest.mark.slow
+
 pytest.importorskip("oxidd")
 SLOW = ("grid_obstacle",)  # the largest G^(0) shipped: seconds of CPU per case
 LEARNED = ["grid_obstacle", "keeper_avoid", "keeper_reach_avoid", "ring_guard", "sp_doors", "tier_learned", "tsl_doors"]

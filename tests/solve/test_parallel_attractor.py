@@ -33,7 +33,7 @@ def _max_threads() -> int:
     return int(config.NUMBA_NUM_THREADS)
 
 
-pytestmark = pytest.mark.skipif(_max_threads() < 2, reason="needs numba with at least 2 threads")
+pytestmark = [pytest.mark.skipif(_max_threads() < 2, reason="needs numba with at least 2 threads"), pytest.mark.slow]
 
 
 @contextmanager

@@ -16,6 +16,9 @@ from gisynth.errors import CompileError
 from gisynth.spec.load import load_spec
 from gisynth.symbolic.game import compile_symbolic
 
+# Slow: a whole-pipeline cross-check of many specs; `.ci/run` runs it with -m slow (the default suite's budget).
+pytestmark = pytest.mark.slow
+
 LEARNING = sorted((ROOT / "specs" / "learning").glob("*.yaml"))
 DOORS = [f"close_{x}" for x in "abcdef"]
 CELLS = [f"g{i}" for i in range(8)]

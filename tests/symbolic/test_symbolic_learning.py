@@ -13,6 +13,9 @@ from gisynth.errors import GisynthError
 from gisynth.families import to_spec
 from gisynth.learn.experiment import Experiment, prepare
 
+# Slow: a whole-pipeline cross-check of many specs; `.ci/run` runs it with -m slow (the default suite's budget).
+pytestmark = pytest.mark.slow
+
 pytest.importorskip("oxidd")
 
 

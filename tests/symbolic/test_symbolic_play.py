@@ -31,6 +31,9 @@ from gisynth.symbolic.play import JOINT, find_start, symbolic_play
 from gisynth.symbolic.solution import solve_symbolic
 from gisynth.symbolic.strategy import winning_strategy
 
+# Slow: a whole-pipeline cross-check of many specs; `.ci/run` runs it with -m slow (the default suite's budget).
+pytestmark = pytest.mark.slow
+
 SHIPPED = [ROOT / "specs" / p for p in ("objectives/avoid.yaml", "grid/two_obstacles.yaml", "grid/grid_5x5.yaml",
                                          "door_robot/opposite.yaml")]
 MAX_STARTS = 6

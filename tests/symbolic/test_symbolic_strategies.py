@@ -35,6 +35,9 @@ from gisynth.symbolic.strategy import SymbolicStrategy, winning_strategy
 sys.path.insert(0, str(Path(__file__).parents[1] / "solve"))
 from one_player_reference import can_win  # noqa: E402
 
+# Slow: a whole-pipeline cross-check of many specs; `.ci/run` runs it with -m slow (the default suite's budget).
+pytestmark = pytest.mark.slow
+
 pytest.importorskip("oxidd")
 SETTINGS = settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 FORMS = ("reach", "visit_in_order", "patrol", "persist", "ltlf", None)
