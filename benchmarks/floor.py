@@ -39,7 +39,6 @@ import json
 import os
 import platform
 import statistics
-import subprocess
 import sys
 import time
 from collections.abc import Callable
@@ -48,7 +47,7 @@ from unittest import mock
 
 import numpy as np
 
-from benchmarks.run import CASES, _build, _forget_solver_structures
+from benchmarks.run import CASES, _build, _forget_solver_structures, child_row
 
 DEFAULT_SIZES = ("1e7",)
 OBJECTIVES = ("safety", "buchi", "cobuchi", "parity")
@@ -198,11 +197,7 @@ def _child(family: str, tier: str, repeat: int, objectives: bool, clock: str) ->
     command += ([] if objectives else ["--no-objectives"]) + ["--clock", clock]
     # CPU seconds count a waiting OpenMP thread's spinning too, unless it sleeps instead.
     env = {**os.environ, "OMP_WAIT_POLICY": "PASSIVE"} if clock == "cpu" else None
-    done = subprocess.run(command, capture_output=True, text=True, check=False, env=env)
-    if done.returncode != 0:
-        raise RuntimeError(f"{family} {tier} failed:\n{done.stderr}")
-    row: dict[str, Any] = json.loads(done.stdout.strip().splitlines()[-1])
-    return row
+    return child_row(command, f"{family} {tier}", env)
 
 
 def print_table(rows: list[dict[str, Any]]) -> None:

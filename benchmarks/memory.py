@@ -25,13 +25,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 from typing import Any
 
-from benchmarks.run import CASES, E2E_GRID, MAX_STATES, _build
+from benchmarks.run import CASES, E2E_GRID, MAX_STATES, _build, child_row
 
 
 def required_bytes(n_states: int, n_transitions: int) -> int:
@@ -105,12 +104,7 @@ def run_cli(tier: str) -> dict[str, Any]:
 
 
 def _child(*arguments: str) -> dict[str, Any]:
-    done = subprocess.run([sys.executable, "-m", "benchmarks.memory", *arguments], capture_output=True, text=True,
-                          check=False)
-    if done.returncode != 0:
-        raise RuntimeError(f"{' '.join(arguments)} failed:\n{done.stderr}")
-    row: dict[str, Any] = json.loads(done.stdout.strip().splitlines()[-1])
-    return row
+    return child_row([sys.executable, "-m", "benchmarks.memory", *arguments], " ".join(arguments))
 
 
 def print_rows(rows: list[dict[str, Any]]) -> None:

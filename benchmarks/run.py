@@ -35,6 +35,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 from benchmarks import tables
 from benchmarks.oink_compare import binary as oink_binary
@@ -239,15 +240,22 @@ def run_parametric(tier: str) -> dict:
     return out
 
 
+def child_row(command: list[str], what: str, env: dict[str, str] | None = None) -> dict[str, Any]:
+    """The JSON row a benchmark's child process prints last (each case runs in a fresh process,
+    so its peak memory is its own); a failed child raises with its stderr."""
+    done = subprocess.run(command, capture_output=True, text=True, check=False, env=env)
+    if done.returncode != 0:
+        raise RuntimeError(f"{what} failed:\n{done.stderr}")
+    row: dict[str, Any] = json.loads(done.stdout.strip().splitlines()[-1])
+    return row
+
+
 def _child(family: str, tier: str, costs: tuple[float, float], budget: float, oink: Path | None) -> dict:
     command = [sys.executable, "-m", "benchmarks.run", "--case", f"{family}:{tier}",
                "--costs", f"{costs[0]!r},{costs[1]!r}", "--budget", str(budget)]
     if oink is not None:
         command += ["--oink", str(oink)]
-    done = subprocess.run(command, capture_output=True, text=True, check=False)
-    if done.returncode != 0:
-        raise RuntimeError(f"{family} {tier} failed:\n{done.stderr}")
-    return json.loads(done.stdout.strip().splitlines()[-1])
+    return child_row(command, f"{family} {tier}")
 
 
 def main() -> None:
