@@ -5,6 +5,8 @@ physical keeper (their adversary's rule dropped; test_symbolic_adversary.py play
 from __future__ import annotations
 
 import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -41,9 +43,10 @@ def parity_hoa(states: list[str], colour: list[int], memory: bool) -> str:
     return "\n".join(lines + ["--END--"]) + "\n"
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(listed_specs("patrol"), st.data())
-def test_parity_tasks_agree(data: dict[str, Any], draw: st.DataObject) -> None:
+@contextmanager
+def with_parity_task(data: dict[str, Any], draw: st.DataObject) -> Iterator[dict[str, Any]]:
+    """The listed spec ``data`` with a random parity HOA task (its file kept while the context is
+    open), and the spec's avoid beside it or not."""
     states = data["agent"]["states"]
     colour = draw.draw(st.lists(st.integers(0, 3), min_size=len(states), max_size=len(states)))
     with tempfile.TemporaryDirectory() as folder:
@@ -52,7 +55,14 @@ def test_parity_tasks_agree(data: dict[str, Any], draw: st.DataObject) -> None:
         task = {"hoa": str(path), "dead_ends": data["task"]["dead_ends"]}
         if "avoid" in data["task"] and draw.draw(st.booleans()):
             task["avoid"] = data["task"]["avoid"]
-        explicit, symbolic = verdicts(to_spec({**data, "task": task}))
+        yield {**data, "task": task}
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(listed_specs("patrol"), st.data())
+def test_parity_tasks_agree(data: dict[str, Any], draw: st.DataObject) -> None:
+    with with_parity_task(data, draw) as spec:
+        explicit, symbolic = verdicts(to_spec(spec))
     assert symbolic == explicit
 
 

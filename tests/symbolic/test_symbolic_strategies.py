@@ -7,7 +7,6 @@ play, and its lost initial states are the explicit counter-strategy's."""
 from __future__ import annotations
 
 import sys
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -17,7 +16,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from test_symbolic_agrees import listed_specs, parametric_specs
-from test_symbolic_objectives import parity_hoa
+from test_symbolic_objectives import with_parity_task
 
 from gisynth import pipeline
 from gisynth.automata.acceptance import Acceptance
@@ -172,15 +171,8 @@ def test_the_strategies_of_random_parametric_specs_win(data: dict[str, Any]) -> 
 @SETTINGS
 @given(listed_specs("patrol"), st.data())
 def test_the_parity_strategies_win(data: dict[str, Any], draw: st.DataObject) -> None:
-    states = data["agent"]["states"]
-    colour = draw.draw(st.lists(st.integers(0, 3), min_size=len(states), max_size=len(states)))
-    with tempfile.TemporaryDirectory() as folder:
-        path = Path(folder) / "task.hoa"
-        path.write_text(parity_hoa(states, colour, draw.draw(st.booleans())))
-        task = {"hoa": str(path), "dead_ends": data["task"]["dead_ends"]}
-        if "avoid" in data["task"] and draw.draw(st.booleans()):
-            task["avoid"] = data["task"]["avoid"]
-        check_strategies(to_spec({**data, "task": task}))
+    with with_parity_task(data, draw) as spec:
+        check_strategies(to_spec(spec))
 
 
 @SETTINGS
