@@ -63,13 +63,13 @@ def solve(
     from gisynth.symbolic.choice import Choice, choose_backend
     from gisynth.report.symbolic_play import play_document, play_lines
     from gisynth.symbolic.play import SymbolicPlay, play_from
-    from gisynth.symbolic.solution import SymbolicSolution
+    from gisynth.symbolic.solution import SymbolicSolution, solve_symbolic
 
     with user_errors(), as_option("start", "--from"):
         with progress("reading the spec") as advance:
             loaded = read_spec(spec)
             if explain and backend.value == "symbolic":
-                raise GisynthError("--explain needs the explicit backend: the symbolic one has no counter-strategy yet",
+                raise GisynthError("--explain needs the explicit backend: the symbolic one does not explain lost states yet",
                                    hint="gisynth solve --backend explicit --explain (or leave --backend auto)")
             choice = choose_backend(loaded, backend.value)
             if explain and choice.backend == "symbolic":
@@ -83,7 +83,7 @@ def solve(
                 solution, symbolic_play = play_from(loaded, start)
             elif choice.backend == "symbolic":
                 advance(0, "solving symbolically")
-                solution = symbolic_report.solve_for_cli(loaded, start)
+                solution = solve_symbolic(loaded)
             else:
                 solution = pipeline.solve_spec(loaded, start=start, max_states=max_states,
                                                on_stage=lambda name: advance(0, name))

@@ -15,9 +15,7 @@ from rich.console import Console
 from rich.table import Table
 from rich.text import Text
 
-from gisynth.errors import Location, SolveError
-from gisynth.spec.models import Spec
-from gisynth.symbolic.solution import MAX_LISTED, SymbolicSolution, solve_symbolic
+from gisynth.symbolic.solution import MAX_LISTED, SymbolicSolution
 
 REPORT_VERSION = 1
 MAX_TABLE_ROWS = 64
@@ -37,14 +35,6 @@ def solution_document(solution: SymbolicSolution) -> dict[str, Any]:
 
 def solution_json(solution: SymbolicSolution) -> bytes:
     return (json.dumps(solution_document(solution), ensure_ascii=False) + "\n").encode("utf-8")
-
-
-def solve_for_cli(spec: Spec, start: str | None) -> SymbolicSolution:
-    """``gisynth solve --backend symbolic``: refuses ``--from`` (there is no play to start)."""
-    if start is not None:
-        raise SolveError("--from names the start of a play, and the symbolic backend does not extract plays yet",
-                         Location(path="start"), "use --backend explicit")
-    return solve_symbolic(spec)
 
 
 def show_symbolic_solution(console: Console, solution: SymbolicSolution, reason: str, no_play: bool = True) -> None:
