@@ -9,11 +9,12 @@ variable order is the declaration order (oxidd does not reorder): the spec gives
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping
+from contextlib import contextmanager
 import resource
 from itertools import product
 from typing import Any
 
-from gisynth.errors import CompileError, install_hint
+from gisynth.errors import CompileError, Location, SolveError, install_hint
 
 INSTALL_HINT = install_hint("symbolic")
 NODES = 1 << 26       # inner nodes the manager may hold, fewer under an address-space limit
@@ -37,6 +38,17 @@ def available() -> bool:
     except ImportError:
         return False
     return True
+
+
+@contextmanager
+def full_table_is_an_error() -> Iterator[None]:
+    """oxidd's DDMemoryError (a MemoryError: the manager's node table is full, ``node_capacity``)
+    as the solver's one-line error, never a traceback."""
+    try:
+        yield
+    except MemoryError:
+        raise SolveError("the symbolic game outgrew the BDD manager's node table", Location(path="task"),
+                         "shrink the instance") from None
 
 
 def node_capacity() -> int:

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from gisynth.errors import Location, SolveError
 from gisynth.spec.models import Spec
+from gisynth.symbolic.bdd import full_table_is_an_error
 from gisynth.symbolic.game import SymbolicGame, compile_symbolic
 from gisynth.symbolic.solve import solve_game
 
@@ -52,11 +52,8 @@ def solve_symbolic(spec: Spec, game: SymbolicGame | None = None) -> SymbolicSolu
     SolveError
         When the BDDs outgrow the manager's node table (``symbolic.bdd.node_capacity``).
     """
-    try:
+    with full_table_is_an_error():
         return _solve(spec, compile_symbolic(spec) if game is None else game)
-    except MemoryError:  # oxidd's DDMemoryError: its node table is full
-        raise SolveError("the symbolic game outgrew the BDD manager's node table", Location(path="task"),
-                         "shrink the instance") from None
 
 
 def _solve(spec: Spec, game: SymbolicGame) -> SymbolicSolution:

@@ -17,9 +17,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from gisynth.errors import Location, SolveError
 from gisynth.symbolic.attractor import PLAYERS, attractor, safety
-from gisynth.symbolic.bdd import BDD
+from gisynth.symbolic.bdd import BDD, full_table_is_an_error
 from gisynth.symbolic.game import SymbolicGame
 from gisynth.symbolic.strategy_infinite import infinite_split
 from gisynth.symbolic.strategy_moves import Mover, union
@@ -87,8 +86,5 @@ def bounded(build: Callable[[SymbolicGame], SymbolicStrategy], game: SymbolicGam
     SolveError
         When the BDDs outgrow the manager's node table.
     """
-    try:
+    with full_table_is_an_error():
         return build(game)
-    except MemoryError:  # oxidd's DDMemoryError
-        raise SolveError("the symbolic game outgrew the BDD manager's node table", Location(path="task"),
-                         "shrink the instance") from None
